@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(coral VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Release keeps assertions off but stays IEEE-exact: no -ffast-math, so results are bit-identical
+# across builds and thread counts.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+option(CORAL_SANITIZE "Build with ASan+UBSan" OFF)
+option(CORAL_TSAN "Build with TSan" OFF)
+if(CORAL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CORAL_TSAN)
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+enable_testing()
+include(GoogleTest)
+
+# coral_test(NAME SOURCES... LIBS ...): one GoogleTest binary beside the code it tests.
+function(coral_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE CORAL_SHARED_DIR="${CORAL_SHARED_DIR}"
+                                             CORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# coral_app_link(TARGET...): libraries linked into the coral binary.
+function(coral_app_link)
+  set_property(GLOBAL APPEND PROPERTY CORAL_APP_LIBRARIES ${ARGN})
+endfunction()
+
+# ../shared beside the project: the spec's data files used by tests (read-only).
+get_filename_component(CORAL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+
+# Modules, in dependency order (DESIGN.md). A module folder exists only once it has code.
+foreach(module core rl envs policy algos viz acl platform transport robots web apps bench)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt")
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+# The module dependency rule of DESIGN.md, checked on every test run.
+add_test(NAME module_dependencies
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_includes.py ${PROJECT_SOURCE_DIR})

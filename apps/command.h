@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// Subcommand registration for the `coral` binary: each `apps/<name>_command.cc` defines a
+/// function that adds its subcommand to the root CLI11 app, and registers it with
+/// `CORAL_REGISTER_COMMAND`. `main.cc` adds them all in name order.
+///
+/// Exit statuses: 0 success; 1 a run-time failure (`core::Error`: bad file, bad data);
+/// 2 wrong arguments (any `CLI::ParseError`, including `CLI::ValidationError` thrown by a
+/// command for a semantic argument error).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace coral::apps {
+
+using CommandSetup = std::function<void(CLI::App& root)>;
+
+struct RegisteredCommand {
+  std::string name;
+  CommandSetup setup;
+};
+
+/// The registry (filled by static initializers before main runs).
+std::vector<RegisteredCommand>& command_registry();
+
+struct CommandRegistrar {
+  CommandRegistrar(std::string name, CommandSetup setup) {
+    command_registry().push_back({std::move(name), std::move(setup)});
+  }
+};
+
+#define CORAL_REGISTER_COMMAND(name, setup_function) \
+  static ::coral::apps::CommandRegistrar coral_command_registrar_##setup_function(name, setup_function)
+
+}  // namespace coral::apps

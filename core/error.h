@@ -1,0 +1,25 @@
+#pragma once
+/// \file
+/// coral's error type: every failure a user can cause (bad file, bad field, bad argument) is
+/// reported as a `coral::core::Error` whose message names what was wrong and, where possible,
+/// how to fix it.
+
+#include <stdexcept>
+#include <string>
+
+namespace coral::core {
+
+/// An error with a message a user can act on.
+class Error : public std::runtime_error {
+ public:
+  /// `what` names the file, field or input that was wrong; `hint` (optional) says how to fix it.
+  explicit Error(const std::string& what, const std::string& hint = "")
+      : std::runtime_error(hint.empty() ? what : what + " (" + hint + ")") {}
+};
+
+/// Throws `Error(what, hint)` unless `condition` holds.
+inline void require(bool condition, const std::string& what, const std::string& hint = "") {
+  if (!condition) throw Error(what, hint);
+}
+
+}  // namespace coral::core

@@ -1,0 +1,62 @@
+#include "core/json.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+namespace coral::core {
+namespace {
+
+std::filesystem::path temp_file(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("coral_json_test_" + name);
+}
+
+TEST(Json, RoundTripsAFile) {
+  const auto path = temp_file("roundtrip.json");
+  Json value = {{"a", 1}, {"b", {1.5, 2.5}}};
+  write_json_file(path, value);
+  EXPECT_EQ(read_json_file(path), value);
+  std::filesystem::remove(path);
+}
+
+TEST(Json, MissingFileNamesTheFile) {
+  try {
+    read_json_file("/nonexistent/coral.json");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/coral.json"), std::string::npos);
+  }
+}
+
+TEST(Json, CorruptFileNamesTheFile) {
+  const auto path = temp_file("corrupt.json");
+  write_text_file(path, "{\"a\": [1, 2");
+  try {
+    read_json_file(path);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Json, FieldErrorsNameTheField) {
+  Json value = {{"size", "big"}};
+  try {
+    get_field<int>(value, "size", "config");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("config.size"), std::string::npos);
+  }
+  try {
+    get_field<int>(value, "seed", "config");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("\"seed\""), std::string::npos);
+  }
+  EXPECT_EQ(get_field_or<int>(value, "seed", "config", 9), 9);
+}
+
+}  // namespace
+}  // namespace coral::core

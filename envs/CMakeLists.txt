@@ -1,0 +1,4 @@
+add_library(coral_envs gridworld/gridworld.cc)
+target_link_libraries(coral_envs PUBLIC coral_rl)
+
+coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)
