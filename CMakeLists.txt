@@ -54,7 +54,9 @@ endfunction()
 # ../shared beside the project: the spec's data files used by tests (read-only).
 get_filename_component(CORAL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
-# Modules, in dependency order (DESIGN.md). A module folder exists only once it has code.
+# Modules, in dependency order (DESIGN.md). A module folder exists only once it has code; the glob
+# makes the build re-configure when a module's CMakeLists.txt appears.
+file(GLOB coral_module_lists CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(module core rl envs policy algos viz acl platform transport robots web apps bench)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
