@@ -57,7 +57,11 @@ get_filename_component(CORAL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLU
 # Modules, in dependency order (DESIGN.md). A module folder exists only once it has code; the glob
 # makes the build re-configure when a module's CMakeLists.txt appears.
 file(GLOB coral_module_lists CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/*/CMakeLists.txt)
+set(CORAL_SKIP_MODULES "" CACHE STRING "Modules to leave out of this build (for partial builds)")
 foreach(module core rl envs policy algos viz acl platform transport robots web apps bench)
+  if(module IN_LIST CORAL_SKIP_MODULES)
+    continue()
+  endif()
   if(EXISTS "${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()
