@@ -4,11 +4,10 @@ namespace coral::acl {
 namespace {
 
 constexpr std::array<std::string_view, kPerformativeCount> kNames = {
-    "accept-proposal", "agree",       "cancel",          "cfp",
-    "confirm",         "disconfirm",  "failure",         "inform",
-    "inform-if",       "inform-ref",  "not-understood",  "propagate",
-    "propose",         "proxy",       "query-if",        "query-ref",
-    "refuse",          "reject-proposal", "request",     "request-when",
+    "accept-proposal",  "agree",     "cancel",          "cfp",       "confirm",
+    "disconfirm",       "failure",   "inform",          "inform-if", "inform-ref",
+    "not-understood",   "propagate", "propose",         "proxy",     "query-if",
+    "query-ref",        "refuse",    "reject-proposal", "request",   "request-when",
     "request-whenever", "subscribe"};
 
 char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
