@@ -1,5 +1,9 @@
 # The coral binary: main.cc plus every *_command.cc (each registers its subcommand).
-file(GLOB coral_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cc)
+file(GLOB coral_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER coral_command_sources EXCLUDE REGEX "(main|_test)\\.cc$")
+foreach(skipped ${CORAL_SKIP_MODULES})
+  list(FILTER coral_command_sources EXCLUDE REGEX "/${skipped}_[a-z_]*\\.cc$")
+endforeach()
 add_executable(coral main.cc ${coral_command_sources})
 target_link_libraries(coral PRIVATE coral_core CLI11::CLI11)
 # Libraries the commands need; a module appends itself with coral_app_link(<target>).

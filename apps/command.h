@@ -32,6 +32,18 @@ struct CommandRegistrar {
   }
 };
 
+/// The subcommand `name` of `parent`, created (with `description`) on first use, so that several
+/// files can add to one group ("grid dp", "grid learn", ...).
+inline CLI::App& command_group(CLI::App& parent, const std::string& name,
+                               const std::string& description) {
+  for (CLI::App* sub : parent.get_subcommands({})) {
+    if (sub->get_name() == name) return *sub;
+  }
+  CLI::App* group = parent.add_subcommand(name, description);
+  group->require_subcommand(1);
+  return *group;
+}
+
 #define CORAL_REGISTER_COMMAND(name, setup_function) \
   static ::coral::apps::CommandRegistrar coral_command_registrar_##setup_function(name, setup_function)
 

@@ -1,0 +1,142 @@
+#include "apps/grid_common.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+
+#include "viz/heatmap.h"
+
+namespace coral::apps {
+
+namespace {
+/// The cells of the window around `centre`, clipped to the grid.
+std::pair<int, int> window_range(int centre, int size) {
+  int lo = std::max(1, centre - 2);
+  int hi = std::min(size, lo + 4);
+  lo = std::max(1, hi - 4);
+  return {lo, hi};
+}
+
+std::string terminal_text(double reward) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+g", reward);
+  return buf;
+}
+}  // namespace
+
+void print_value_window(std::ostream& out, const envs::GridWorld& world,
+                        const std::vector<double>& values, envs::Cell centre, int decimals) {
+  const auto [i0, i1] = window_range(centre.i, world.rows());
+  const auto [j0, j1] = window_range(centre.j, world.cols());
+  const int width = decimals + 5;
+  char buf[64];
+  out << "   ";
+  for (int j = j0; j <= j1; ++j) {
+    std::snprintf(buf, sizeof buf, "%*d", width, j);
+    out << buf;
+  }
+  out << "\n";
+  for (int i = i0; i <= i1; ++i) {
+    std::snprintf(buf, sizeof buf, "%3d", i);
+    out << buf;
+    for (int j = j0; j <= j1; ++j) {
+      const int s = world.state_of({i, j});
+      if (world.is_terminal(s)) {
+        std::snprintf(buf, sizeof buf, "%*s", width, terminal_text(world.reward_on_entering(s)).c_str());
+      } else {
+        double v = values[s];
+        if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.00"
+        std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, v);
+      }
+      out << buf;
+    }
+    out << "\n";
+  }
+}
+
+core::Json value_window_json(const envs::GridWorld& world, const std::vector<double>& values,
+                             envs::Cell centre) {
+  const auto [i0, i1] = window_range(centre.i, world.rows());
+  const auto [j0, j1] = window_range(centre.j, world.cols());
+  core::Json rows = core::Json::array(), cols = core::Json::array(), grid = core::Json::array();
+  for (int j = j0; j <= j1; ++j) cols.push_back(j);
+  for (int i = i0; i <= i1; ++i) {
+    rows.push_back(i);
+    core::Json line = core::Json::array();
+    for (int j = j0; j <= j1; ++j) {
+      const int s = world.state_of({i, j});
+      line.push_back(world.is_terminal(s) ? world.reward_on_entering(s) : values[s]);
+    }
+    grid.push_back(line);
+  }
+  return {{"rows", rows}, {"cols", cols}, {"values", grid}};
+}
+
+void print_arrow_map(std::ostream& out, const envs::GridWorld& world, const std::vector<int>& actions) {
+  out << "greedy policy (rows i = 1.." << world.rows() << " top to bottom, columns j = 1.."
+      << world.cols() << " left to right; v +i, > +j, ^ -i, < -j; G goal, X obstacle, S start)\n";
+  for (int i = 1; i <= world.rows(); ++i) {
+    for (int j = 1; j <= world.cols(); ++j) {
+      const int s = world.state_of({i, j});
+      char c;
+      if (s == world.goal_state()) {
+        c = 'G';
+      } else if (s == world.obstacle_state()) {
+        c = 'X';
+      } else if (s == world.start_state() && !world.config().random_start) {
+        c = 'S';
+      } else {
+        c = actions[s] >= 0 ? envs::action_arrow(actions[s]) : '.';
+      }
+      out << c;
+      if (j < world.cols()) out << ' ';
+    }
+    out << "\n";
+  }
+}
+
+void write_value_csv(const std::filesystem::path& path, const envs::GridWorld& world,
+                     const std::vector<double>& values) {
+  std::string text;
+  char buf[48];
+  for (int i = 1; i <= world.rows(); ++i) {
+    for (int j = 1; j <= world.cols(); ++j) {
+      const int s = world.state_of({i, j});
+      std::snprintf(buf, sizeof buf, "%.9f", world.is_terminal(s) ? 0.0 : values[s]);
+      text += buf;
+      text += j < world.cols() ? ',' : '\n';
+    }
+  }
+  core::write_text_file(path, text);
+}
+
+void draw_value_picture(const std::filesystem::path& path, const envs::GridWorld& world,
+                        const std::vector<double>& values, const std::vector<int>& actions,
+                        const std::string& title) {
+  viz::GridPicture picture;
+  picture.rows = world.rows();
+  picture.cols = world.cols();
+  picture.values = values;
+  picture.arrows = actions;
+  picture.title = title;
+  picture.labels = {{world.goal_state(), "G"}, {world.obstacle_state(), "X"}};
+  for (int s = 0; s < world.num_states(); ++s) {
+    if (world.is_terminal(s)) {
+      picture.values[s] = world.reward_on_entering(s);
+      picture.arrows[s] = -1;
+    }
+  }
+  viz::write_grid_picture(picture, path);
+}
+
+void make_run_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    throw core::Error("--out " + dir.string() + " is a file, not a folder");
+  }
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw core::Error("cannot create the run folder " + dir.string() + ": " + ec.message());
+}
+
+}  // namespace coral::apps

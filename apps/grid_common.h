@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// Helpers shared by the `coral grid ...` commands: printing value windows and arrow maps,
+/// drawing the heat map, and the run folder.
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+#include "envs/gridworld/gridworld.h"
+
+namespace coral::apps {
+
+/// Prints the 5×5 window of `values` centred on `centre` (rows i, columns j), with terminal cells
+/// shown as their reward ("+1", "-1"), as the thesis' Figs 2.3–2.5.
+void print_value_window(std::ostream& out, const envs::GridWorld& world,
+                        const std::vector<double>& values, envs::Cell centre, int decimals);
+
+/// The window as JSON: {"rows":[i...], "cols":[j...], "values":[[...]...]} (terminal: reward).
+core::Json value_window_json(const envs::GridWorld& world, const std::vector<double>& values,
+                             envs::Cell centre);
+
+/// Prints the greedy actions as an arrow map (rows i top to bottom, columns j left to right):
+/// v = +i, > = +j, ^ = −i, < = −j; G goal, X obstacle, S start.
+void print_arrow_map(std::ostream& out, const envs::GridWorld& world, const std::vector<int>& actions);
+
+/// Writes the whole grid of values as CSV: line i = row i, field j = column j, no header,
+/// 9 decimals, terminal cells 0.
+void write_value_csv(const std::filesystem::path& path, const envs::GridWorld& world,
+                     const std::vector<double>& values);
+
+/// Draws a value heat map with the greedy arrows to `path` (.png or .svg).
+void draw_value_picture(const std::filesystem::path& path, const envs::GridWorld& world,
+                        const std::vector<double>& values, const std::vector<int>& actions,
+                        const std::string& title);
+
+/// Creates the run folder `dir` (and its parents); throws `core::Error` if that fails or if it
+/// is an existing file.
+void make_run_folder(const std::filesystem::path& dir);
+
+}  // namespace coral::apps
