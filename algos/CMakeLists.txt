@@ -5,3 +5,13 @@ coral_app_link(coral_algos)
 coral_test(dp_test SOURCES dp/dp_test.cc LIBS coral_algos)
 coral_test(td_test SOURCES td/td_test.cc LIBS coral_algos)
 coral_test(mc_test SOURCES mc/mc_test.cc LIBS coral_algos)
+# The grid sweep vectorises only when NaN, signed-zero and FP-trap semantics may be
+# ignored; the values are finite and the result is the same (max is exact and order-free).
+set_source_files_properties(dp/grid_value_iteration.cc PROPERTIES COMPILE_OPTIONS
+                            "-ffinite-math-only;-fno-signed-zeros;-fno-trapping-math")
+
+# Function approximation (issue 3): linear Sarsa, linear actor-critic, DQN.
+add_library(coral_algos_approx linear/linear_sarsa.cc linear/actor_critic.cc)
+target_link_libraries(coral_algos_approx PUBLIC coral_envs coral_policy_approx)
+coral_app_link(coral_algos_approx)
+coral_test(linear_test SOURCES linear/linear_test.cc LIBS coral_algos_approx)
