@@ -1,0 +1,140 @@
+#pragma once
+/// \file
+/// The agent platform: containers, the white pages of the AMS, the yellow pages of the DF and
+/// the message transport service (MTS) that routes every message: to a local agent, to the
+/// first plugged-in transport that can reach the receiver, or back to the sender as the AMS
+/// failure of FIPA SC00023 when the receiver is unknown.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <shared_mutex>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "acl/acl_message.h"
+#include "platform/container.h"
+#include "platform/df_directory.h"
+#include "platform/message_transport.h"
+
+namespace coral::platform {
+
+/// Platform settings.
+struct PlatformOptions {
+  /// The platform name, the part after '@' in every agent name.
+  std::string name = "coral";
+  /// Transport addresses put in every local AID (e.g. "http://host:7778/acc"), so that
+  /// foreign platforms can route replies.
+  std::vector<std::string> addresses;
+  /// Scheduler of the main container.
+  SchedulerOptions scheduler;
+};
+
+/// What the AMS knows about one agent (SC00023 ams-agent-description).
+struct AmsAgentDescription {
+  acl::AgentId name;
+  AgentState state = AgentState::kActive;
+  std::string container;
+};
+
+/// SC00023 platform-description: the platform name and its services.
+struct PlatformDescription {
+  std::string name;
+  std::vector<std::string> addresses;
+  std::vector<std::string> services;  // e.g. "fipa.agent-management.ams"
+  size_t agent_count = 0;
+};
+
+/// An agent platform living in this process.
+class Platform {
+ public:
+  explicit Platform(PlatformOptions options = {});
+  /// Deletes every agent (take_down runs) and stops the containers.
+  ~Platform();
+  Platform(const Platform&) = delete;
+  Platform& operator=(const Platform&) = delete;
+
+  /// The platform name.
+  const std::string& name() const { return options_.name; }
+  /// The container hosting the AMS and the DF.
+  Container& main_container() { return *containers_.front(); }
+  /// Adds a peripheral container with its own scheduler.
+  Container& create_container(const std::string& name, SchedulerOptions options = {});
+  /// The AID `local_name@platform` with the platform's addresses.
+  acl::AgentId make_aid(const std::string& local_name) const;
+  /// The full name for `name` (adds "@platform" when it has no '@').
+  std::string full_name(std::string_view name) const;
+
+  /// Creates and starts an agent of type A in the main container.
+  template <class A, class... Args>
+  std::shared_ptr<A> create_agent(const std::string& local_name, Args&&... args) {
+    return main_container().create_agent<A>(local_name, std::forward<Args>(args)...);
+  }
+
+  // ---- AMS, typed API (thread-safe) ----
+
+  /// Registers a factory so that agents of `type` can be created by name (also over ACL).
+  void register_agent_type(const std::string& type,
+                           std::function<std::shared_ptr<Agent>()> factory);
+  /// Creates an agent of a registered type; throws core::Error for an unknown type or a taken name.
+  std::shared_ptr<Agent> create_agent_of_type(const std::string& local_name,
+                                              const std::string& type);
+  /// The agent with this (full or local) name, or nullptr.
+  std::shared_ptr<Agent> find_agent(std::string_view name) const;
+  /// Deletes the agent; false if there is none of that name.
+  bool kill_agent(std::string_view name);
+  /// Suspends the agent; false if there is none.
+  bool suspend_agent(std::string_view name);
+  /// Resumes the agent; false if there is none.
+  bool resume_agent(std::string_view name);
+  /// All agents (at most `max_results`), optionally only those whose name is `name`.
+  std::vector<AmsAgentDescription> search_agents(
+      std::optional<std::string> name = std::nullopt,
+      size_t max_results = static_cast<size_t>(-1)) const;
+  /// The platform description.
+  PlatformDescription description() const;
+  /// The AMS's AID.
+  acl::AgentId ams_aid() const { return make_aid("ams"); }
+  /// The DF's AID.
+  acl::AgentId df_aid() const { return make_aid("df"); }
+
+  // ---- DF, typed API ----
+
+  /// The yellow pages (thread-safe); the DF agent answers ACL requests from the same data.
+  DfDirectory& df() { return df_; }
+
+  // ---- message transport service ----
+
+  /// Routes `message` to each receiver (thread-safe).
+  void send(acl::AclMessage message);
+  /// Plugs in a transport for receivers outside this process; tried in the order added.
+  void add_transport(std::shared_ptr<MessageTransport> transport);
+  /// Delivers a message that a transport received, encoded in the SC00070 string form;
+  /// throws acl::ParseError if it is malformed.
+  void deliver_encoded(std::string_view text);
+  /// Messages routed since start (for statistics).
+  std::uint64_t messages_routed() const { return routed_.load(std::memory_order_relaxed); }
+
+ private:
+  friend class Container;
+  void register_agent(const std::shared_ptr<Agent>& agent);
+  void unregister_agent(const Agent& agent);
+  void route(const acl::AclMessage& message, const acl::AgentId& receiver);
+  void send_failure(const acl::AclMessage& original, const acl::AgentId& receiver,
+                    const std::string& reason);
+
+  PlatformOptions options_;
+  DfDirectory df_;
+  mutable std::shared_mutex registry_mutex_;
+  std::unordered_map<std::string, std::weak_ptr<Agent>> registry_;
+  std::map<std::string, std::function<std::shared_ptr<Agent>()>> factories_;
+  std::vector<std::shared_ptr<MessageTransport>> transports_;
+  std::atomic<std::uint64_t> routed_{0};
+  std::mutex containers_mutex_;
+  std::vector<std::unique_ptr<Container>> containers_;
+};
+
+}  // namespace coral::platform
