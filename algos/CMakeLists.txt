@@ -11,7 +11,8 @@ set_source_files_properties(dp/grid_value_iteration.cc PROPERTIES COMPILE_OPTION
                             "-ffinite-math-only;-fno-signed-zeros;-fno-trapping-math")
 
 # Function approximation (issue 3): linear Sarsa, linear actor-critic, DQN.
-add_library(coral_algos_approx linear/linear_sarsa.cc linear/actor_critic.cc)
+add_library(coral_algos_approx linear/linear_sarsa.cc linear/actor_critic.cc deep/dqn.cc)
 target_link_libraries(coral_algos_approx PUBLIC coral_envs coral_policy_approx)
 coral_app_link(coral_algos_approx)
 coral_test(linear_test SOURCES linear/linear_test.cc LIBS coral_algos_approx)
+coral_test(dqn_test SOURCES deep/dqn_test.cc LIBS coral_algos_approx)

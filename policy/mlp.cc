@@ -204,7 +204,7 @@ void Mlp::sgd_step(double learning_rate) {
   clear_first_layer_gradient();
 }
 
-void Mlp::adam_step(double learning_rate, const AdamConfig& adam) {
+void Mlp::adam_step(double learning_rate, const AdamConfig& adam, bool lazy_first_layer) {
   if (!adam_ready_) {  // the moments are allocated once, on the first Adam step
     for (Layer& layer : layers_) {
       layer.mw = layer.vw = Eigen::MatrixXd::Zero(layer.w.rows(), layer.w.cols());
@@ -221,8 +221,16 @@ void Mlp::adam_step(double learning_rate, const AdamConfig& adam) {
     v.array() = adam.beta2 * v.array() + (1.0 - adam.beta2) * g.array().square();
     theta.array() -= step * m.array() / (v.array().sqrt() + adam.epsilon * std::sqrt(correction2));
   };
-  for (Layer& layer : layers_) {
-    update(layer.w, layer.gw, layer.mw, layer.vw);
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    Layer& layer = layers_[l];
+    if (l == 0 && lazy_first_layer && !all_columns_touched_) {
+      for (int k : touched_columns_) {
+        auto w = layer.w.col(k), g = layer.gw.col(k), m = layer.mw.col(k), v = layer.vw.col(k);
+        update(w, g, m, v);
+      }
+    } else {
+      update(layer.w, layer.gw, layer.mw, layer.vw);
+    }
     update(layer.b, layer.gb, layer.mb, layer.vb);
   }
   for (std::size_t l = 1; l < layers_.size(); ++l) {

@@ -73,8 +73,11 @@ class Mlp {
   void backward(const Eigen::Ref<const Eigen::VectorXd>& output_gradient);
   /// Plain gradient descent: θ −= rate · g, then clears the gradients.
   void sgd_step(double learning_rate);
-  /// One Adam step with the accumulated gradients, then clears them.
-  void adam_step(double learning_rate, const AdamConfig& adam = {});
+  /// One Adam step with the accumulated gradients, then clears them. With `lazy_first_layer`
+  /// the first layer's weights (an embedding of the sparse input) are stepped, and their moments
+  /// decayed, only in the columns whose gradient was touched since the last step (the
+  /// semantics of PyTorch's SparseAdam); every other parameter gets the dense Adam step.
+  void adam_step(double learning_rate, const AdamConfig& adam = {}, bool lazy_first_layer = false);
   void zero_gradients();
   /// Copies the weights and biases of `other` (same sizes), e.g. into a target network.
   void copy_parameters_from(const Mlp& other);

@@ -146,9 +146,35 @@ TEST(Mlp, HotPathAllocatesNothing) {
     net.forward(x);
     net.backward(g);
     net.adam_step(1e-3);
+    net.forward_sparse(active);
+    net.backward(g);
+    net.adam_step(1e-3, {}, true);
   }
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
+}
+
+TEST(Mlp, LazyAdamStepsOnlyTheTouchedColumns) {
+  core::Rng rng(8);
+  Mlp lazy({6, 3, 2}, Activation::kTanh), dense({6, 3, 2}, Activation::kTanh);
+  lazy.initialize(rng);
+  dense.copy_parameters_from(lazy);
+  const Eigen::MatrixXd before = lazy.weight(0);
+  const int active[2] = {1, 4};
+  Eigen::VectorXd g(2);
+  g << 0.5, -0.25;
+  for (Mlp* net : {&lazy, &dense}) {
+    net->forward_sparse(active);
+    net->backward(g);
+  }
+  lazy.adam_step(0.01, {}, true);
+  dense.adam_step(0.01);
+  // The first step is identical where the gradient is non-zero; elsewhere dense Adam takes no
+  // step either (zero gradient, zero moments), so the two agree.
+  EXPECT_TRUE(lazy.weight(0) == dense.weight(0));
+  EXPECT_TRUE(lazy.weight(1) == dense.weight(1));
+  EXPECT_EQ(lazy.weight(0).col(0), before.col(0));
+  EXPECT_NE(lazy.weight(0).col(1), before.col(1));
 }
 
 TEST(Mlp, BadArgumentsAreErrors) {
