@@ -4,6 +4,7 @@ set(coral_acl_codec_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/date_time.cc ${CMAKE_CURRENT_SOURCE_DIR}/acl_message.cc
     ${CMAKE_CURRENT_SOURCE_DIR}/lexer.cc ${CMAKE_CURRENT_SOURCE_DIR}/string_codec.cc
     ${CMAKE_CURRENT_SOURCE_DIR}/sl_expression.cc ${CMAKE_CURRENT_SOURCE_DIR}/message_template.cc
+    ${CMAKE_CURRENT_SOURCE_DIR}/codec_benchmark.cc
     CACHE INTERNAL "acl sources without JSON (the fuzz build compiles these)")
 add_library(coral_acl ${coral_acl_codec_sources} acl_json.cc)
 target_link_libraries(coral_acl PUBLIC coral_core)
