@@ -5,6 +5,8 @@
 #include <fstream>
 #include <ostream>
 
+#include <CLI/CLI.hpp>
+
 #include "viz/heatmap.h"
 
 namespace coral::apps {
@@ -128,6 +130,14 @@ void draw_value_picture(const std::filesystem::path& path, const envs::GridWorld
     }
   }
   viz::write_grid_picture(picture, path);
+}
+
+void check_plot_option(const std::string& path) {
+  try {
+    viz::check_picture_path(path);
+  } catch (const core::Error& e) {
+    throw CLI::ValidationError("--plot", e.what());
+  }
 }
 
 void make_run_folder(const std::filesystem::path& dir) {

@@ -36,6 +36,9 @@ void draw_value_picture(const std::filesystem::path& path, const envs::GridWorld
                         const std::vector<double>& values, const std::vector<int>& actions,
                         const std::string& title);
 
+/// Checks a --plot argument's extension up front; throws CLI::ValidationError (exit status 2).
+void check_plot_option(const std::string& path);
+
 /// Creates the run folder `dir` (and its parents); throws `core::Error` if that fails or if it
 /// is an existing file.
 void make_run_folder(const std::filesystem::path& dir);

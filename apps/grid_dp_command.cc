@@ -26,7 +26,7 @@ void run_dp(const DpOptions& o) {
   if (o.thesis_quirk && o.method != "policy-iteration") {
     throw CLI::ValidationError("--thesis-quirk", "applies only to --method policy-iteration");
   }
-  if (!o.plot.empty()) viz::check_picture_path(o.plot);
+  if (!o.plot.empty()) check_plot_option(o.plot);
   const envs::GridWorld world;
   const envs::GridWorldModel model(world);
   const auto sweep = o.sweep == "in-place" ? algos::dp::Sweep::kInPlace : algos::dp::Sweep::kSynchronous;

@@ -2,9 +2,10 @@
 /// \file
 /// Value iteration specialised to the gridworld's structure (a 4-neighbour stencil with slip),
 /// for speed on large grids: no transition lists, rows processed as contiguous arrays, and the
-/// synchronous sweep vectorised. It computes exactly what `dp::value_iteration` computes on a
-/// `GridWorldModel` — the same operations in the same order, so bit-identical values and the
-/// same sweep count (tested).
+/// synchronous sweep vectorised, and the backup factored so that it needs half the arithmetic
+/// (see `combine` in the .cc). It computes what `dp::value_iteration` computes on a
+/// `GridWorldModel` up to rounding in the last bits (tested: values within 1e-12, the same
+/// sweep count); in-place and synchronous grid sweeps share the arithmetic exactly.
 
 #include "algos/dp/dp.h"
 #include "envs/gridworld/gridworld.h"
