@@ -109,14 +109,18 @@ void round_trip(int pairs, double seconds, size_t threads) {
     platform::Platform p(options);
     for (int i = 0; i < pairs; ++i) p.create_agent<Ponger>("pong" + std::to_string(i));
     auto start = Clock::now();
-    for (int i = 0; i < pairs; ++i) p.create_agent<Pinger>("ping" + std::to_string(i), run, p.make_aid("pong" + std::to_string(i)));
+    for (int i = 0; i < pairs; ++i)
+      p.create_agent<Pinger>("ping" + std::to_string(i), run,
+                             p.make_aid("pong" + std::to_string(i)));
     // Warm up a little, then count.
     while (Clock::now() - start < std::chrono::milliseconds(200)) {
     }
     long before = run.round_trips.load();
     auto t0 = Clock::now();
     while (Clock::now() - t0 < std::chrono::duration<double>(seconds)) {
-      struct timespec ts{0, 10'000'000};
+      struct timespec ts {
+        0, 10'000'000
+      };
       nanosleep(&ts, nullptr);
     }
     long counted = run.round_trips.load() - before;
@@ -128,7 +132,9 @@ void round_trip(int pairs, double seconds, size_t threads) {
         std::lock_guard lock(run.mutex);
         if (!run.latencies_us.empty() && spin > 5) break;
       }
-      struct timespec ts{0, 2'000'000};
+      struct timespec ts {
+        0, 2'000'000
+      };
       nanosleep(&ts, nullptr);
     }
     std::vector<double> lat;
@@ -137,11 +143,14 @@ void round_trip(int pairs, double seconds, size_t threads) {
       lat = run.latencies_us;
     }
     double p50 = percentile(lat, 0.50), p99 = percentile(lat, 0.99);
-    std::printf("%5d pairs  %zu threads  p50 %7.2f us  p99 %8.2f us  %10.0f round trips/s  (%zu samples)\n", pairs,
-                threads, p50, p99, counted / elapsed, lat.size());
-    std::printf("{\"bench\": \"round_trip\", \"pairs\": %d, \"threads\": %zu, \"p50_us\": %.3f, \"p99_us\": %.3f, "
-                "\"round_trips_per_s\": %.0f}\n",
-                pairs, threads, p50, p99, counted / elapsed);
+    std::printf(
+        "%5d pairs  %zu threads  p50 %7.2f us  p99 %8.2f us  %10.0f round trips/s  (%zu samples)\n",
+        pairs, threads, p50, p99, counted / elapsed, lat.size());
+    std::printf(
+        "{\"bench\": \"round_trip\", \"pairs\": %d, \"threads\": %zu, \"p50_us\": %.3f, "
+        "\"p99_us\": %.3f, "
+        "\"round_trips_per_s\": %.0f}\n",
+        pairs, threads, p50, p99, counted / elapsed);
     std::fflush(stdout);
   }
 }
@@ -158,7 +167,8 @@ long rss_kib() {
 double cpu_seconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_utime.tv_usec / 1e6 + usage.ru_stime.tv_sec + usage.ru_stime.tv_usec / 1e6;
+  return usage.ru_utime.tv_sec + usage.ru_utime.tv_usec / 1e6 + usage.ru_stime.tv_sec +
+         usage.ru_stime.tv_usec / 1e6;
 }
 
 void idle_agents(int count, double seconds, size_t threads) {
@@ -169,21 +179,26 @@ void idle_agents(int count, double seconds, size_t threads) {
   long before = rss_kib();
   std::vector<std::shared_ptr<Agent>> agents;
   agents.reserve(count);
-  for (int i = 0; i < count; ++i) agents.push_back(p.create_agent<Ponger>("idle" + std::to_string(i)));
-  for (auto& a : agents) a->wait_for_state(platform::AgentState::kWaiting, std::chrono::seconds(10));
+  for (int i = 0; i < count; ++i)
+    agents.push_back(p.create_agent<Ponger>("idle" + std::to_string(i)));
+  for (auto& a : agents)
+    a->wait_for_state(platform::AgentState::kWaiting, std::chrono::seconds(10));
   long after = rss_kib();
   double cpu0 = cpu_seconds();
   auto t0 = Clock::now();
-  struct timespec ts{static_cast<time_t>(seconds), static_cast<long>((seconds - static_cast<long>(seconds)) * 1e9)};
+  struct timespec ts {
+    static_cast<time_t>(seconds), static_cast<long>((seconds - static_cast<long>(seconds)) * 1e9)
+  };
   nanosleep(&ts, nullptr);
   double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   double cpu = (cpu_seconds() - cpu0) / wall * 100.0;
   double mb = (after - before) / 1024.0;
-  std::printf("%d idle agents: %.1f MB resident (%.0f bytes/agent), CPU %.2f %% over %.1f s\n", count, mb,
-              (after - before) * 1024.0 / count, cpu, wall);
-  std::printf("{\"bench\": \"idle_agents\", \"agents\": %d, \"rss_mb\": %.2f, \"bytes_per_agent\": %.0f, "
-              "\"cpu_percent\": %.3f}\n",
-              count, mb, (after - before) * 1024.0 / count, cpu);
+  std::printf("%d idle agents: %.1f MB resident (%.0f bytes/agent), CPU %.2f %% over %.1f s\n",
+              count, mb, (after - before) * 1024.0 / count, cpu, wall);
+  std::printf(
+      "{\"bench\": \"idle_agents\", \"agents\": %d, \"rss_mb\": %.2f, \"bytes_per_agent\": %.0f, "
+      "\"cpu_percent\": %.3f}\n",
+      count, mb, (after - before) * 1024.0 / count, cpu);
 }
 
 }  // namespace

@@ -8,3 +8,8 @@ coral_app_link(coral_platform)
 
 coral_test(platform_test SOURCES agent_test.cc behaviour_test.cc management_test.cc
            protocols/protocols_test.cc LIBS coral_platform)
+
+# Platform benchmark (bench/platform_bench.cc): round trips and idle agents; a plain executable.
+add_executable(platform_bench ${PROJECT_SOURCE_DIR}/bench/platform_bench.cc)
+target_link_libraries(platform_bench PRIVATE coral_platform)
+set_target_properties(platform_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
