@@ -57,6 +57,9 @@ bool is_approximate(const std::string& algo) {
 /// evaluates the learned rule from (5,5) as the thesis tests it (ε-greedy with ε 0.3, or the
 /// softmax); --plot draws the histogram of steps to the goal (Figs 2.10, 2.12, 2.13).
 void run_learn_approximate(const LearnOptions& o) {
+  if (o.algo == "actor-critic" && (o.epsilon_start || o.epsilon_end)) {
+    throw CLI::ValidationError("--epsilon-start/--epsilon-end", "actor-critic explores with its softmax; it has no epsilon");
+  }
   envs::GridWorldConfig env_config;
   env_config.random_start = o.start.empty() || o.start == "random";
   envs::GridWorld world(env_config);
@@ -100,9 +103,6 @@ void run_learn_approximate(const LearnOptions& o) {
     c.seed = o.seed;
     c.actor_alpha = c.critic_alpha = o.alpha.value_or(c.actor_alpha);
     c.gamma = o.gamma.value_or(c.gamma);
-    if (o.epsilon_start || o.epsilon_end) {
-      throw CLI::ValidationError("--epsilon-start/--epsilon-end", "actor-critic explores with its softmax; it has no epsilon");
-    }
     learner.update({{"episodes", c.episodes}, {"actor_alpha", c.actor_alpha}, {"critic_alpha", c.critic_alpha},
                     {"gamma", c.gamma}, {"actor_features", "bearing-pairs"}, {"critic_features", "distances"}});
     core::Progress bar("grid learn " + o.algo, c.episodes);
