@@ -12,6 +12,9 @@ endif()
 # across builds and thread counts.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No contraction of a*b+c into FMA: a clone compiled for a processor with FMA must give the
+# same bits as the baseline build, so runs are reproducible on every machine.
+add_compile_options(-ffp-contract=off)
 
 option(CORAL_SANITIZE "Build with ASan+UBSan" OFF)
 option(CORAL_TSAN "Build with TSan" OFF)

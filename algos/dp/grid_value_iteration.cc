@@ -21,14 +21,19 @@ struct Stencil {
 /// The backed-up value of a cell from its four neighbours' values (v*) and entering rewards
 /// (r*), directions in the thesis' order: 0 = +i (next row), 1 = +j, 2 = −i, 3 = −j.
 /// With u_d = r_d + γ v_d and equal side probabilities p_s, the action values are
-/// q_a = p_a u_a + p_s (u_{a+1} + u_{a+3}); actions a and a+2 share the side term, so
-/// max(q_0, q_2) = p_a max(u_0, u_2) + p_s (u_1 + u_3) exactly (rounding is monotonic), and the
-/// backup needs two maxima instead of four action values.
-inline double combine(double pa, double ps, double u0, double u1, double u2, double u3) {
-  const double m02 = u0 < u2 ? u2 : u0, m13 = u1 < u3 ? u3 : u1;
-  const double c02 = pa * m02 + ps * (u1 + u3);
-  const double c13 = pa * m13 + ps * (u0 + u2);
+/// q_a = p_a u_a + p_s (u_{a+1} + u_{a+3}); actions a and a+2 share the side term, so their
+/// maximum is max(p_a u_a, p_a u_{a+2}) + (p_s u_{a+1} + p_s u_{a+3}) (rounding is monotonic,
+/// so taking the max first is exact): two maxima instead of four action values, and the
+/// products p_a u, p_s u can be computed once per cell.
+inline double combine_scaled(double a0, double a1, double a2, double a3, double b0, double b1,
+                             double b2, double b3) {
+  const double m02 = a0 < a2 ? a2 : a0, m13 = a1 < a3 ? a3 : a1;
+  const double c02 = m02 + (b1 + b3), c13 = m13 + (b0 + b2);
   return c02 < c13 ? c13 : c02;
+}
+
+inline double combine(double pa, double ps, double u0, double u1, double u2, double u3) {
+  return combine_scaled(pa * u0, pa * u1, pa * u2, pa * u3, ps * u0, ps * u1, ps * u2, ps * u3);
 }
 
 inline double backup(const Stencil& g, double r0, double v0, double r1, double v1, double r2,
@@ -103,28 +108,39 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) double padded_sync_
 }
 
 /// The synchronous sweep for small grids (whose padded values fit in L1/L2): one flat loop for
-/// w = r + γ v over the whole padded grid, then one flat stencil loop over rows 1..R including
-/// the border columns, masked by `keep` (1 for updated cells, 0 for terminal and border cells):
-/// no per-row loop overhead, which dominates on a 30×30 grid. Same arithmetic as
-/// `padded_sync_sweep`.
+/// w = r + γ v over the whole padded grid, scaled into p_a w and p_s w, then one flat stencil
+/// loop over rows 1..R including the border columns (their results are overwritten when the
+/// border is refreshed), with `keep` (1 for updated cells, 0 for terminal and border cells)
+/// masking the largest change; terminal cells are reset to 0 afterwards. No per-row loop
+/// overhead, which dominates on a 30×30 grid. Same arithmetic as `combine`.
 __attribute__((target_clones("avx512f", "avx2", "default"))) double flat_sync_sweep(
     const Stencil& g, std::ptrdiff_t stride, std::ptrdiff_t size, const SparseCells& cells,
-    const double* __restrict keep, const double* __restrict v, double* __restrict w,
-    double* __restrict out) {
+    const double* __restrict keep, const double* __restrict v, double* __restrict scaled_a,
+    double* __restrict scaled_s, double* __restrict out) {
   const double gamma = g.gamma, pa = g.p_intended, ps = g.p_side, step = g.step_reward;
-  for (std::ptrdiff_t k = 0; k < size; ++k) w[k] = step + gamma * v[k];
+  for (std::ptrdiff_t k = 0; k < size; ++k) {
+    const double w = step + gamma * v[k];
+    scaled_a[k] = pa * w;
+    scaled_s[k] = ps * w;
+  }
   for (std::ptrdiff_t n = 0; n < cells.specials; ++n) {
     const std::ptrdiff_t k = cells.special[n];
-    w[k] = cells.special_reward[n] + gamma * v[k];
+    const double w = cells.special_reward[n] + gamma * v[k];
+    scaled_a[k] = pa * w;
+    scaled_s[k] = ps * w;
   }
   double delta = 0.0;
   const std::ptrdiff_t begin = stride, end = size - stride;
+  const double* __restrict A = scaled_a;
+  const double* __restrict S = scaled_s;
   for (std::ptrdiff_t k = begin; k < end; ++k) {
-    const double value = combine(pa, ps, w[k + stride], w[k + 1], w[k - stride], w[k - 1]) * keep[k];
+    const double value = combine_scaled(A[k + stride], A[k + 1], A[k - stride], A[k - 1],
+                                        S[k + stride], S[k + 1], S[k - stride], S[k - 1]);
     out[k] = value;
     const double change = std::abs(value - v[k]) * keep[k];
     delta = delta < change ? change : delta;
   }
+  for (std::ptrdiff_t n = 0; n < cells.terminals; ++n) out[cells.terminal[n]] = 0.0;
   return delta;
 }
 
@@ -139,7 +155,7 @@ struct PaddedGrid {
   std::vector<std::uint8_t> is_terminal;
   bool flat;                  ///< small grid: use `flat_sync_sweep`
   std::vector<double> keep;   ///< flat only: 1 updated, 0 terminal or border
-  std::vector<double> entering;  ///< flat only: w for the whole padded grid
+  std::vector<double> scaled_a, scaled_s;  ///< flat only: p_a w and p_s w for the padded grid
 
   PaddedGrid(const Stencil& g, const std::vector<double>& initial)
       : rows(g.rows), cols(g.cols), stride(g.cols + 2), step_reward(g.step_reward) {
@@ -176,7 +192,8 @@ struct PaddedGrid {
       for (int i = 0; i < rows; ++i) {
         for (int j = 0; j < cols; ++j) keep[at(i, j)] = is_terminal[at(i, j)] ? 0.0 : 1.0;
       }
-      entering.assign(n, 0.0);
+      scaled_a.assign(n, 0.0);
+      scaled_s.assign(n, 0.0);
     }
   }
   std::size_t at(int i, int j) const { return static_cast<std::size_t>(i + 1) * stride + (j + 1); }
@@ -197,7 +214,8 @@ struct PaddedGrid {
                             static_cast<std::ptrdiff_t>(terminal.size())};
     const double delta =
         flat ? flat_sync_sweep(g, stride, static_cast<std::ptrdiff_t>(values.size()), cells,
-                               keep.data(), values.data(), entering.data(), scratch.data())
+                               keep.data(), values.data(), scaled_a.data(), scaled_s.data(),
+                               scratch.data())
              : padded_sync_sweep(g, step_reward, stride, cells, values.data(), ring.data(),
                                  scratch.data());
     values.swap(scratch);
@@ -207,8 +225,7 @@ struct PaddedGrid {
   void copy_out(std::vector<double>& out) const {
     for (int i = 0; i < rows; ++i) {
       for (int j = 0; j < cols; ++j) {
-        // Terminal cells may hold -0 after the masked update; report them as +0.
-        out[static_cast<std::size_t>(i) * cols + j] = is_terminal[at(i, j)] ? 0.0 : values[at(i, j)];
+        out[static_cast<std::size_t>(i) * cols + j] = values[at(i, j)];
       }
     }
   }
