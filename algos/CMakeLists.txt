@@ -16,10 +16,3 @@ target_link_libraries(coral_algos_approx PUBLIC coral_envs coral_policy_approx)
 coral_app_link(coral_algos_approx)
 coral_test(linear_test SOURCES linear/linear_test.cc LIBS coral_algos_approx)
 coral_test(dqn_test SOURCES deep/dqn_test.cc LIBS coral_algos_approx)
-
-# The DQN benchmark (bench/dqn_bench.cc, run by bench/run.d/dqn.sh); built here because
-# bench/CMakeLists.txt belongs to another module's owner.
-add_executable(dqn_bench ${PROJECT_SOURCE_DIR}/bench/dqn_bench.cc)
-target_link_libraries(dqn_bench PRIVATE coral_algos_approx)
-target_compile_definitions(dqn_bench PRIVATE CORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(dqn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
