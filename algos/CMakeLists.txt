@@ -16,3 +16,9 @@ target_link_libraries(coral_algos_approx PUBLIC coral_envs coral_policy_approx)
 coral_app_link(coral_algos_approx)
 coral_test(linear_test SOURCES linear/linear_test.cc LIBS coral_algos_approx)
 coral_test(dqn_test SOURCES deep/dqn_test.cc LIBS coral_algos_approx)
+
+# Multi-agent learning (issue 4): centralized Q, hysteretic Q, MAAC.
+add_library(coral_algos_marl marl/marl.cc)
+target_link_libraries(coral_algos_marl PUBLIC coral_envs coral_policy_team)
+coral_app_link(coral_algos_marl)
+coral_test(marl_test SOURCES marl/marl_test.cc LIBS coral_algos_marl)

@@ -11,3 +11,9 @@ target_link_libraries(coral_policy_approx PUBLIC coral_policy coral_core Eigen3:
 coral_app_link(coral_policy_approx)
 coral_test(policy_approx_test SOURCES features_test.cc mlp_test.cc function_policy_file_test.cc
            LIBS coral_policy_approx)
+
+# Multi-agent (issue 4): team features and the team policy file, shared by learning and robots.
+add_library(coral_policy_team team_features.cc team_policy.cc)
+target_link_libraries(coral_policy_team PUBLIC coral_policy_approx)
+coral_app_link(coral_policy_team)
+coral_test(policy_team_test SOURCES team_features_test.cc LIBS coral_policy_team)
