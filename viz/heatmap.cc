@@ -4,10 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include <cairo-svg.h>
-#include <cairo.h>
 
 #include "core/error.h"
+#include "viz/figure.h"
 
 namespace coral::viz {
 
@@ -24,21 +23,11 @@ Rgb diverging(double v, double scale) {
   return {1.0 + 0.8 * t, 1.0 + 0.55 * t, 1.0};
 }
 
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 void draw(cairo_t* cr, const GridPicture& p, double width, double height) {
   const double margin_left = 40, margin_top = p.title.empty() ? 20 : 44, margin_right = 90,
                margin_bottom = 36;
   const double cell = std::min((width - margin_left - margin_right) / p.cols,
                                (height - margin_top - margin_bottom) / p.rows);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-
   double scale = 0;
   for (double v : p.values) scale = std::max(scale, std::abs(v));
   for (int r = 0; r < p.rows; ++r) {
@@ -144,37 +133,11 @@ void draw(cairo_t* cr, const GridPicture& p, double width, double height) {
 
 }  // namespace
 
-void check_picture_path(const std::filesystem::path& path) {
-  const std::string ext = lower_extension(path);
-  if (ext != ".png" && ext != ".svg") {
-    throw core::Error("cannot draw " + path.string(), "the picture's file name must end in .png or .svg");
-  }
-}
-
 void write_grid_picture(const GridPicture& picture, const std::filesystem::path& path) {
-  check_picture_path(path);
   if (picture.rows < 1 || picture.cols < 1) throw core::Error("an empty grid cannot be drawn");
   const double cell = std::clamp(720.0 / std::max(picture.rows, picture.cols), 1.0, 28.0);
   const double width = picture.cols * cell + 130, height = picture.rows * cell + 80;
-  const std::string ext = lower_extension(path);
-  cairo_surface_t* surface =
-      ext == ".svg" ? cairo_svg_surface_create(path.c_str(), width, height)
-                    : cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(width),
-                                                 static_cast<int>(height));
-  cairo_t* cr = cairo_create(surface);
-  draw(cr, picture, width, height);
-  cairo_destroy(cr);
-  cairo_status_t status = CAIRO_STATUS_SUCCESS;
-  if (ext == ".png") {
-    status = cairo_surface_write_to_png(surface, path.c_str());
-  } else {
-    cairo_surface_finish(surface);
-    status = cairo_surface_status(surface);
-  }
-  cairo_surface_destroy(surface);
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw core::Error("cannot write " + path.string() + ": " + cairo_status_to_string(status));
-  }
+  render_figure(path, width, height, [&](cairo_t* cr) { draw(cr, picture, width, height); });
 }
 
 }  // namespace coral::viz

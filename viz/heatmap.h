@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "viz/figure.h"
+
 namespace coral::viz {
 
 /// A rows × cols grid to draw; row 0 is drawn at the top (the layout of the thesis' tables).
@@ -27,7 +29,5 @@ struct GridPicture {
 /// I/O failure.
 void write_grid_picture(const GridPicture& picture, const std::filesystem::path& path);
 
-/// Checks that `path` names a format the figures support (.png, .svg); throws `core::Error`.
-void check_picture_path(const std::filesystem::path& path);
 
 }  // namespace coral::viz
