@@ -1,9 +1,16 @@
 # robots/: Sphero v1 protocol and links, the rolling-robot simulator, the camera feed (SPEC §6).
+# GCC 12 reports false -Wmaybe-uninitialized on moved std::optional<std::variant<...>> (GCC bug 105562).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+
 add_library(coral_robots
   sphero/packet.cc sphero/commands.cc sphero/describe.cc
+  sphero/sphero_link.cc sphero/robot_responder.cc sphero/simulated_link.cc
   sim/clock.cc sim/robot_simulator.cc)
 target_link_libraries(coral_robots PUBLIC coral_core)
 coral_app_link(coral_robots)
 
 coral_test(sphero_test SOURCES sphero/packet_test.cc LIBS coral_robots)
 coral_test(robot_simulator_test SOURCES sim/robot_simulator_test.cc LIBS coral_robots)
+coral_test(simulated_link_test SOURCES sphero/simulated_link_test.cc LIBS coral_robots)
