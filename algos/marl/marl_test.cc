@@ -81,3 +81,30 @@ TEST(Marl, CentralizedQRejectsManyAgents) {
 
 }  // namespace
 }  // namespace coral::algos::marl
+
+namespace coral::algos::marl {
+namespace {
+
+// Beyond the thesis: a decentralized method with the local features solves 4 agents and 4 goals
+// on 30×30 (random starts) with ≥ 90 % success in the last block.
+TEST(Marl, FourAgentsFourGoalsWithLocalFeatures) {
+  envs::CoverageWorld world(envs::multigrid(4));
+  MarlConfig config;
+  config.method = MarlMethod::kHystereticQ;
+  config.features = policy::TeamFeatureSet::kLocal;
+  config.seed = 1;
+  const auto result = train_marl(world, config);
+  const auto blocks = block_statistics({result.episodes}, 200);
+  std::printf("4 agents, hq/local: last block %.2f ± %.2f, success %.3f\n", blocks.back().mean,
+              blocks.back().std, blocks.back().success_rate);
+  EXPECT_GE(blocks.back().success_rate, 0.90);
+  envs::CoverageWorld eval_world(envs::multigrid(4));
+  auto policy = result.policy;
+  policy.set_epsilon(0.0);
+  const auto eval = evaluate_team(eval_world, policy, 200, 9, /*greedy=*/true);
+  std::printf("greedy evaluation: success %.3f, collision %.3f\n", eval.success_rate, eval.collision_rate);
+  EXPECT_GE(eval.success_rate, 0.85);
+}
+
+}  // namespace
+}  // namespace coral::algos::marl
