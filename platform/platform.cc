@@ -18,8 +18,10 @@ Platform::Platform(PlatformOptions options) : options_(std::move(options)) {
       !options_.name.empty() && options_.name.find_first_of(" \t\r\n()\"@") == std::string::npos,
       "platform name \"" + options_.name + "\" is not valid");
   containers_.push_back(std::make_unique<Container>(*this, "Main-Container", options_.scheduler));
-  main_container().create_agent<AmsAgent>("ams");
-  main_container().create_agent<DfAgent>("df");
+  if (options_.management_agents) {
+    main_container().create_agent<AmsAgent>("ams");
+    main_container().create_agent<DfAgent>("df");
+  }
 }
 
 Platform::~Platform() {
@@ -166,17 +168,17 @@ void Platform::route(const acl::AclMessage& message, const acl::AgentId& receive
     return;
   }
   std::string reason = "Agent not found: " + name;
-  if (acl::AgentId(name).platform() != options_.name) {
-    for (const auto& transport : transports) {
-      if (!transport->can_reach(receiver)) continue;
-      DeliveryResult result = transport->send(message, receiver);
-      if (result.delivered) return;
-      reason = transport->name() + ": " + result.error;
-      break;
-    }
-    if (transports.empty())
-      reason = "no transport reaches platform " + std::string(acl::AgentId(name).platform());
+  bool foreign = acl::AgentId(name).platform() != options_.name;
+  // Same-platform receivers not in this process may live in a container on another host.
+  for (const auto& transport : transports) {
+    if (!transport->can_reach(receiver)) continue;
+    DeliveryResult result = transport->send(message, receiver);
+    if (result.delivered) return;
+    reason = transport->name() + ": " + result.error;
+    break;
   }
+  if (foreign && transports.empty())
+    reason = "no transport reaches platform " + std::string(acl::AgentId(name).platform());
   send_failure(message, receiver, reason);
 }
 

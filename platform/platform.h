@@ -31,6 +31,10 @@ struct PlatformOptions {
   std::vector<std::string> addresses;
   /// Scheduler of the main container.
   SchedulerOptions scheduler;
+  /// Creates the AMS and the DF in the main container. False in the process of a peripheral
+  /// container on another host (transport/mqtt): those agents live in the main container's
+  /// process and are reached through a transport.
+  bool management_agents = true;
 };
 
 /// What the AMS knows about one agent (SC00023 ams-agent-description).
@@ -110,7 +114,8 @@ class Platform {
 
   /// Routes `message` to each receiver (thread-safe).
   void send(acl::AclMessage message);
-  /// Plugs in a transport for receivers outside this process; tried in the order added.
+  /// Plugs in a transport for receivers outside this process; tried in the order added, for
+  /// receivers of other platforms and for receivers of this platform not found in this process.
   void add_transport(std::shared_ptr<MessageTransport> transport);
   /// Delivers a message that a transport received, encoded in the SC00070 string form;
   /// throws acl::ParseError if it is malformed.
