@@ -143,8 +143,18 @@ void Platform::add_transport(std::shared_ptr<MessageTransport> transport) {
   transports_.push_back(std::move(transport));
 }
 
+void Platform::add_message_observer(std::function<void(const acl::AclMessage&)> observer) {
+  std::unique_lock lock(observers_mutex_);
+  observers_.push_back(std::move(observer));
+  has_observers_.store(true, std::memory_order_release);
+}
+
 void Platform::send(acl::AclMessage message) {
   routed_.fetch_add(1, std::memory_order_relaxed);
+  if (has_observers_.load(std::memory_order_acquire)) {
+    std::shared_lock lock(observers_mutex_);
+    for (const auto& observer : observers_) observer(message);
+  }
   if (message.receivers.size() == 1) {
     acl::AgentId receiver = message.receivers.front();
     route(std::move(message), receiver);

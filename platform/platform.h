@@ -120,6 +120,10 @@ class Platform {
   /// Delivers a message that a transport received, encoded in the SC00070 string form;
   /// throws acl::ParseError if it is malformed.
   void deliver_encoded(std::string_view text);
+  /// Calls `observer` with every message the MTS routes (before delivery, on the sender's
+  /// thread; keep it short and thread-safe). For sniffers and timelines; observers stay for
+  /// the platform's life.
+  void add_message_observer(std::function<void(const acl::AclMessage&)> observer);
   /// Messages routed since start (for statistics).
   std::uint64_t messages_routed() const { return routed_.load(std::memory_order_relaxed); }
 
@@ -138,6 +142,9 @@ class Platform {
   std::map<std::string, std::function<std::shared_ptr<Agent>()>> factories_;
   std::vector<std::shared_ptr<MessageTransport>> transports_;
   std::atomic<std::uint64_t> routed_{0};
+  mutable std::shared_mutex observers_mutex_;
+  std::vector<std::function<void(const acl::AclMessage&)>> observers_;
+  std::atomic<bool> has_observers_{false};
   std::mutex containers_mutex_;
   std::vector<std::unique_ptr<Container>> containers_;
 };
