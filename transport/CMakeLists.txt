@@ -1,0 +1,19 @@
+# transport: MQTT v5 containers on several hosts (Eclipse Paho MQTT C++ + a Mosquitto broker) and
+# the FIPA HTTP MTP with the XML envelope (cpp-httplib), plus the ping agent of every main container.
+find_package(PahoMqttCpp REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+add_library(coral_transport
+    ping_agent.cc
+    mqtt/mqtt_frame.cc mqtt/mqtt_container.cc mqtt/mqtt_container_routing.cc
+    mqtt/remote_agent_proxy.cc)
+target_link_libraries(coral_transport PUBLIC coral_platform coral_acl coral_core
+                      PRIVATE PahoMqttCpp::paho-mqttpp3 spdlog::spdlog)
+coral_app_link(coral_transport)
+
+# Test helper: a private Mosquitto broker on a free port (tests and benchmarks).
+add_library(coral_transport_testing testing/mosquitto_broker.cc)
+target_link_libraries(coral_transport_testing PUBLIC coral_core)
+
+coral_test(transport_test SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_test.cc
+           LIBS coral_transport coral_transport_testing PahoMqttCpp::paho-mqttpp3)

@@ -1,0 +1,235 @@
+#include "transport/mqtt/mqtt_container.h"
+
+#include <random>
+
+#include <mqtt/async_client.h>
+#include <spdlog/spdlog.h>
+
+#include "core/error.h"
+#include "transport/mqtt/remote_agent_proxy.h"
+
+namespace coral::transport::mqtt {
+namespace {
+
+constexpr int kQos = 1;
+constexpr int kSessionExpirySeconds = 3600;
+const std::string kMainContainer = "Main-Container";
+
+std::string broker_url(std::string url) {
+  if (url.rfind("mqtt://", 0) == 0) url = "tcp://" + url.substr(7);
+  if (url.rfind("mqtts://", 0) == 0) url = "ssl://" + url.substr(8);
+  if (url.rfind("tcp://", 0) != 0 && url.rfind("ssl://", 0) != 0)
+    throw core::Error("--mqtt URL \"" + url + "\" is not valid",
+                      "use tcp://host:port or ssl://host:port");
+  return url;
+}
+
+std::uint64_t random_incarnation() {
+  std::random_device device;
+  return (static_cast<std::uint64_t>(device()) << 32 | device()) & 0x7fffffffffffffffULL;
+}
+
+}  // namespace
+
+MqttContainer::MqttContainer(platform::Platform& platform, MqttOptions options)
+    : platform_(platform),
+      options_(std::move(options)),
+      platform_name_(platform.name()),
+      incarnation_(random_incarnation()) {
+  options_.url = broker_url(options_.url);
+  require_topic_safe(platform_name_, "platform name");
+  require_topic_safe(options_.container, "container name");
+  if (options_.main && options_.container != kMainContainer)
+    throw core::Error("the main container must be named " + kMainContainer);
+  if (!options_.main && options_.container == kMainContainer)
+    throw core::Error("container name " + kMainContainer + " is the main container's",
+                      "give the joining container another --container name");
+  core::require(options_.death_timeout.count() > 0, "the death timeout must be positive");
+}
+
+MqttContainer::~MqttContainer() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (watcher_.joinable()) watcher_.join();
+  if (client_) {
+    try {
+      if (client_->is_connected()) client_->disconnect()->wait_for(std::chrono::seconds(2));
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+void MqttContainer::set_event_handler(std::function<void(const std::string&)> handler) {
+  std::lock_guard lock(mutex_);
+  event_handler_ = std::move(handler);
+}
+
+void MqttContainer::event(const std::string& line) {
+  std::function<void(const std::string&)> handler;
+  {
+    std::lock_guard lock(mutex_);
+    handler = event_handler_;
+  }
+  spdlog::info("mqtt: {}", line);
+  if (handler) handler(line);
+}
+
+void MqttContainer::start() {
+  ::mqtt::create_options create(MQTTVERSION_5);
+  create.set_send_while_disconnected(true, true);
+  create.set_max_buffered_messages(1 << 20);
+  std::string client_id = "coral." + platform_name_ + "." + options_.container;
+  client_ = std::make_unique<::mqtt::async_client>(options_.url, client_id, create);
+  client_->set_message_callback([this](::mqtt::const_message_ptr msg) { on_message(msg); });
+  client_->set_connected_handler([this](const std::string&) {
+    bool first;
+    {
+      std::lock_guard lock(mutex_);
+      first = !echoed_;
+    }
+    if (!first) {
+      event("reconnected to the broker");
+      publish_status();
+    }
+  });
+  client_->set_connection_lost_handler(
+      [this](const std::string& cause) { event("connection to the broker lost: " + cause); });
+
+  ::mqtt::connect_options connect;
+  connect.set_mqtt_version(MQTTVERSION_5);
+  connect.set_clean_start(false);
+  connect.set_properties(
+      ::mqtt::properties{{::mqtt::property::SESSION_EXPIRY_INTERVAL, kSessionExpirySeconds}});
+  auto keep_alive = std::max<long>(1, options_.death_timeout.count() * 2 / 3000);
+  connect.set_keep_alive_interval(static_cast<int>(keep_alive));
+  connect.set_connect_timeout(std::chrono::duration_cast<std::chrono::seconds>(
+                                  std::max(options_.connect_timeout, std::chrono::milliseconds(1000))));
+  connect.set_automatic_reconnect(1, 2);
+  connect.set_max_inflight(65535);
+  ContainerStatus will_status{false, incarnation_, {}};
+  connect.set_will_message(::mqtt::make_message(status_topic(platform_name_, options_.container),
+                                                encode_status(will_status), kQos, true));
+  if (!options_.user.empty()) {
+    connect.set_user_name(options_.user);
+    connect.set_password(options_.password);
+  }
+  if (options_.url.rfind("ssl://", 0) == 0) {
+    ::mqtt::ssl_options ssl;
+    if (!options_.ca_file.empty()) ssl.set_trust_store(options_.ca_file);
+    if (!options_.cert_file.empty()) ssl.set_key_store(options_.cert_file);
+    if (!options_.key_file.empty()) ssl.set_private_key(options_.key_file);
+    ssl.set_enable_server_cert_auth(true);
+    connect.set_ssl(ssl);
+  }
+
+  const std::string where = "MQTT broker " + options_.url;
+  try {
+    auto token = client_->connect(connect);
+    if (!token->wait_for(options_.connect_timeout))
+      throw core::Error(where + ": no answer to CONNECT within " +
+                        std::to_string(options_.connect_timeout.count()) + " ms");
+    auto sub_options = ::mqtt::subscribe_options(true);  // no local: no echo of own frames
+    client_->subscribe(inbox_filter(platform_name_, options_.container), kQos, sub_options)
+        ->wait_for(options_.connect_timeout);
+    client_->subscribe(status_filter(platform_name_), kQos)->wait_for(options_.connect_timeout);
+  } catch (const ::mqtt::exception& e) {
+    std::string reason = e.get_reason_code() != 0 ? ::mqtt::exception::reason_code_str(
+                                                        e.get_reason_code())
+                                                  : e.what();
+    throw core::Error(where + " refused container " + options_.container + ": " + reason,
+                      "check --mqtt, --user/--password and TLS options");
+  }
+  publish_status();
+  std::unique_lock lock(mutex_);
+  bool ok = cv_.wait_for(lock, options_.connect_timeout, [&] {
+    if (!echoed_) return false;
+    if (options_.main) return true;
+    auto it = remotes_.find(kMainContainer);
+    return it != remotes_.end() && it->second.online;
+  });
+  if (!ok) {
+    if (!echoed_)
+      throw core::Error(where + ": the container's announcement was not echoed",
+                        "is the user allowed to publish and subscribe on coral/" + platform_name_ +
+                            "/#?");
+    throw core::Error("platform " + platform_name_ + " has no main container online at " +
+                          options_.url,
+                      "start `coral platform main --mqtt URL --name " + platform_name_ + "` first");
+  }
+  lock.unlock();
+  watcher_ = std::thread([this] { watch_local_agents(); });
+}
+
+void MqttContainer::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return;
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (watcher_.joinable()) watcher_.join();
+  if (!client_) return;
+  try {
+    ContainerStatus gone{false, incarnation_, {}};
+    client_->publish(status_topic(platform_name_, options_.container), encode_status(gone), kQos,
+                     true)
+        ->wait_for(std::chrono::seconds(2));
+    client_->disconnect()->wait_for(std::chrono::seconds(2));
+  } catch (const std::exception& e) {
+    spdlog::warn("mqtt: leaving the broker: {}", e.what());
+  }
+}
+
+std::set<std::string> MqttContainer::local_agents() const {
+  std::set<std::string> names;
+  for (const auto& d : platform_.search_agents()) {
+    // The main container announces only itself; proxies are other containers' agents.
+    if (options_.main && proxy_containers_.count(d.container)) continue;
+    names.insert(d.name.name);
+  }
+  return names;
+}
+
+void MqttContainer::publish_status() {
+  std::lock_guard publish_lock(publish_mutex_);
+  ContainerStatus status{true, incarnation_, {}};
+  std::set<std::string> agents;
+  {
+    std::lock_guard lock(mutex_);
+    agents = local_agents();
+    published_agents_ = agents;
+  }
+  status.agents.assign(agents.begin(), agents.end());
+  try {
+    client_->publish(status_topic(platform_name_, options_.container), encode_status(status), kQos,
+                     true);
+  } catch (const std::exception& e) {
+    spdlog::warn("mqtt: publishing the status of {}: {}", options_.container, e.what());
+  }
+}
+
+void MqttContainer::watch_local_agents() {
+  auto period = std::max(options_.death_timeout / 4, std::chrono::milliseconds(50));
+  std::unique_lock lock(mutex_);
+  while (!cv_.wait_for(lock, period, [&] { return stopping_; })) {
+    bool changed = local_agents() != published_agents_;
+    if (changed) {
+      lock.unlock();
+      publish_status();
+      lock.lock();
+    }
+  }
+}
+
+std::vector<std::string> MqttContainer::online_containers() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> result{options_.container};
+  for (const auto& [name, remote] : remotes_)
+    if (remote.online && name != options_.container) result.push_back(name);
+  return result;
+}
+
+}  // namespace coral::transport::mqtt

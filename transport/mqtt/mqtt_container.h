@@ -1,0 +1,137 @@
+#pragma once
+/// \file
+/// A container of a platform spread over several hosts, linked through an MQTT v5 broker
+/// (Eclipse Paho MQTT C++). One MqttContainer per process: the main container's process (AMS,
+/// DF; `main = true`) or a peripheral container's process (a Platform built with
+/// `management_agents = false`). Topics and framing: mqtt_frame.h and README.md.
+///
+/// - A peripheral plugs itself into its Platform as a MessageTransport: every receiver not in
+///   the process goes straight to the container that hosts it (from the retained status
+///   topics), or to the main container, which routes it or answers the AMS failure.
+/// - The main container keeps one RemoteAgentProxy per agent of every joined container, so the
+///   AMS lists them and the MTS routes to them; when a container's last will arrives (or it
+///   leaves), the proxies are deleted and the agents' DF entries deregistered.
+/// - QoS 1 everywhere, persistent sessions (clean start off, session expiry of an hour), and
+///   buffering while disconnected, so a broker restart loses no message.
+/// - A container may send only as the agents it hosts: outgoing messages from any other sender
+///   are refused, incoming frames whose sender is not hosted by the publishing container are
+///   dropped, logged and counted (the main container, the platform's authority and gateway to
+///   other platforms, may send as anyone).
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "platform/message_transport.h"
+#include "platform/platform.h"
+#include "transport/mqtt/mqtt_frame.h"
+
+namespace mqtt {
+class async_client;
+class message;
+}  // namespace mqtt
+
+namespace coral::transport::mqtt {
+
+/// Connection settings of one container.
+struct MqttOptions {
+  /// Broker URL: tcp://host:port, or ssl://host:port for TLS (mqtts:// is accepted too).
+  std::string url = "tcp://127.0.0.1:1883";
+  /// This container's name (the main container is always "Main-Container").
+  std::string container = "Main-Container";
+  /// True for the main container's process.
+  bool main = false;
+  /// Broker authentication (empty user: none).
+  std::string user;
+  std::string password;
+  /// TLS: CA certificates to trust, and an optional client certificate and key (PEM).
+  std::string ca_file;
+  std::string cert_file;
+  std::string key_file;
+  /// How soon the broker must notice a silent container (keep-alive = death_timeout / 1.5,
+  /// at least one second, since MQTT counts keep-alive in seconds). A killed process is noticed
+  /// at once: its TCP connection closes and the broker publishes its will.
+  std::chrono::milliseconds death_timeout{2000};
+  /// How long start() waits for the broker (and, for a peripheral, the main container).
+  std::chrono::milliseconds connect_timeout{10000};
+};
+
+/// The MQTT link of one container process.
+class MqttContainer : public platform::MessageTransport,
+                      public std::enable_shared_from_this<MqttContainer> {
+ public:
+  /// Prepares the link; nothing is connected before start(). Throws core::Error for bad names.
+  MqttContainer(platform::Platform& platform, MqttOptions options);
+  ~MqttContainer() override;
+
+  /// Connects, subscribes, announces this container and waits until the broker echoes the
+  /// announcement (and, for a peripheral, until the main container is known to be online).
+  /// Throws core::Error naming the broker and the cause (refused credentials, no broker, …).
+  void start();
+  /// Announces that the container leaves (its agents are deregistered) and disconnects.
+  void stop();
+
+  /// Called (from the MQTT thread) with one line per notable event: joins, deaths, rejections.
+  void set_event_handler(std::function<void(const std::string&)> handler);
+
+  // ---- MessageTransport (used by a peripheral's Platform) ----
+  std::string name() const override { return "mqtt"; }
+  bool can_reach(const acl::AgentId& receiver) const override;
+  platform::DeliveryResult send(const acl::AclMessage& message,
+                                const acl::AgentId& receiver) override;
+
+  /// Publishes `message` for `receiver` to the container that hosts it (used by proxies).
+  bool publish_frame(const std::string& container, const acl::AclMessage& message,
+                     const std::string& receiver);
+
+  /// Frames dropped because their sender is not hosted by the publishing container.
+  std::uint64_t rejected_count() const { return rejected_.load(); }
+  /// Frames or statuses that could not be decoded.
+  std::uint64_t malformed_count() const { return malformed_.load(); }
+  /// Containers known to be online (names), this one included.
+  std::vector<std::string> online_containers() const;
+
+ private:
+  struct Remote {
+    std::uint64_t incarnation = 0;
+    bool online = false;
+    std::set<std::string> agents;
+  };
+  void on_message(const std::shared_ptr<const ::mqtt::message>& msg);
+  void on_status(const std::string& container, std::string_view payload);
+  void on_frame(const std::string& source, std::string_view payload);
+  void apply_remote(const std::string& container, const Remote& before, const Remote& after);
+  void deregister_agents(const std::string& container, const std::set<std::string>& agents);
+  void publish_status();
+  std::set<std::string> local_agents() const;
+  void event(const std::string& line);
+  void watch_local_agents();
+
+  platform::Platform& platform_;
+  MqttOptions options_;
+  std::string platform_name_;
+  std::uint64_t incarnation_;
+  std::unique_ptr<::mqtt::async_client> client_;
+  std::function<void(const std::string&)> event_handler_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  bool echoed_ = false;
+  bool stopping_ = false;
+  std::map<std::string, Remote> remotes_;            // container → status
+  std::map<std::string, std::string> agent_home_;    // agent full name → container
+  std::set<std::string> published_agents_;
+  std::map<std::string, platform::Container*> proxy_containers_;  // main only
+  std::mutex publish_mutex_;
+  std::thread watcher_;
+  std::atomic<std::uint64_t> rejected_{0}, malformed_{0};
+};
+
+}  // namespace coral::transport::mqtt

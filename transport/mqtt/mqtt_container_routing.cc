@@ -1,0 +1,243 @@
+// MqttContainer: what arrives (statuses, frames) and what leaves (frames) — the routing half.
+
+#include <mqtt/async_client.h>
+#include <spdlog/spdlog.h>
+
+#include "core/error.h"
+#include "transport/mqtt/mqtt_container.h"
+#include "transport/mqtt/remote_agent_proxy.h"
+
+namespace coral::transport::mqtt {
+namespace {
+
+constexpr int kQos = 1;
+const std::string kMainContainer = "Main-Container";
+
+std::string join(const std::set<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : " ") + n;
+  return out.empty() ? "-" : out;
+}
+
+}  // namespace
+
+void MqttContainer::on_message(const std::shared_ptr<const ::mqtt::message>& msg) {
+  const std::string& topic = msg->get_topic();
+  const std::string prefix = "coral/" + platform_name_ + "/";
+  std::string_view rest(topic);
+  if (rest.substr(0, prefix.size()) != prefix) return;
+  rest.remove_prefix(prefix.size());
+  std::string source(last_level(topic));
+  const std::string& payload = msg->get_payload_ref().str();
+  if (rest.rfind("status/", 0) == 0) {
+    on_status(source, payload);
+  } else if (rest.rfind("inbox/", 0) == 0) {
+    on_frame(source, payload);
+  }
+}
+
+void MqttContainer::on_status(const std::string& container, std::string_view payload) {
+  if (payload.empty()) return;  // A cleared retained status.
+  ContainerStatus status;
+  try {
+    status = decode_status(payload);
+  } catch (const core::Error& e) {
+    malformed_.fetch_add(1);
+    spdlog::warn("mqtt: status of container {}: {}", container, e.what());
+    return;
+  }
+  if (container == options_.container) {
+    if (status.incarnation != incarnation_) {
+      if (status.online)
+        spdlog::debug("mqtt: stale status of an earlier run of container {}", container);
+      return;
+    }
+    {
+      std::lock_guard lock(mutex_);
+      echoed_ = true;
+    }
+    cv_.notify_all();
+    return;
+  }
+  Remote before, after;
+  {
+    std::lock_guard lock(mutex_);
+    Remote& remote = remotes_[container];
+    before = remote;
+    if (!status.online && status.incarnation != remote.incarnation) return;  // Stale will.
+    remote.online = status.online;
+    remote.incarnation = status.incarnation;
+    remote.agents.clear();
+    for (auto& agent : status.agents) {
+      auto [it, inserted] = agent_home_.try_emplace(agent, container);
+      if (!inserted && it->second != container) {
+        auto other = remotes_.find(it->second);
+        if (other != remotes_.end() && other->second.online && other->second.agents.count(agent)) {
+          spdlog::warn("mqtt: container {} claims agent {}, hosted by {}; ignored", container,
+                       agent, it->second);
+          continue;
+        }
+        it->second = container;
+      }
+      remote.agents.insert(agent);
+    }
+    for (const auto& agent : before.agents)
+      if (!remote.agents.count(agent)) {
+        auto it = agent_home_.find(agent);
+        if (it != agent_home_.end() && it->second == container) agent_home_.erase(it);
+      }
+    after = remote;
+  }
+  cv_.notify_all();
+  apply_remote(container, before, after);
+}
+
+void MqttContainer::apply_remote(const std::string& container, const Remote& before,
+                                 const Remote& after) {
+  if (!options_.main) {
+    if (container == kMainContainer && before.online && !after.online)
+      event("main container went offline");
+    return;
+  }
+  std::set<std::string> gone, added;
+  for (const auto& a : before.agents)
+    if (!after.agents.count(a)) gone.insert(a);
+  for (const auto& a : after.agents)
+    if (!before.agents.count(a)) added.insert(a);
+  if (!gone.empty()) deregister_agents(container, gone);
+  if (!after.online) {
+    event("container " + container + " left: deregistered " + join(gone));
+    return;
+  }
+  if (added.empty()) return;
+  platform::Container* host = nullptr;
+  {
+    std::lock_guard lock(mutex_);
+    auto it = proxy_containers_.find(container);
+    if (it != proxy_containers_.end()) host = it->second;
+  }
+  if (!host) {
+    try {
+      host = &platform_.create_container(container, platform::SchedulerOptions{1, {}});
+    } catch (const core::Error& e) {
+      spdlog::error("mqtt: container {}: {}", container, e.what());
+      return;
+    }
+    std::lock_guard lock(mutex_);
+    proxy_containers_[container] = host;
+  }
+  for (const auto& name : added) {
+    acl::AgentId aid(name);
+    if (aid.platform() != platform_name_) continue;
+    try {
+      host->start_agent(std::string(aid.local_name()),
+                        std::make_shared<RemoteAgentProxy>(weak_from_this(), container));
+    } catch (const core::Error& e) {
+      spdlog::warn("mqtt: agent {} of container {}: {}", name, container, e.what());
+    }
+  }
+  event("container " + container + " joined: " + join(after.agents));
+}
+
+void MqttContainer::deregister_agents(const std::string& container,
+                                      const std::set<std::string>& agents) {
+  for (const auto& name : agents) {
+    auto agent = platform_.find_agent(name);
+    if (agent && &agent->container() != &platform_.main_container() &&
+        agent->container().name() == container)
+      agent->do_delete();
+    try {
+      platform_.df().deregister(acl::AgentId(name));
+    } catch (const core::Error&) {
+      // It had no DF entry.
+    }
+  }
+}
+
+void MqttContainer::on_frame(const std::string& source, std::string_view payload) {
+  Frame frame;
+  try {
+    frame = decode_frame(payload);
+  } catch (const core::Error& e) {
+    malformed_.fetch_add(1);
+    spdlog::warn("mqtt: frame from container {}: {}", source, e.what());
+    return;
+  }
+  const acl::AclMessage& message = frame.message;
+  bool trusted = source == kMainContainer;
+  if (!trusted && message.sender) {
+    std::lock_guard lock(mutex_);
+    auto it = remotes_.find(source);
+    trusted = it != remotes_.end() && it->second.online && it->second.agents.count(message.sender->name);
+  }
+  if (!trusted) {
+    rejected_.fetch_add(1);
+    std::string sender = message.sender ? message.sender->name : "(none)";
+    spdlog::warn("mqtt: rejected {} from container {}: sender {} is not hosted there",
+                 acl::to_string(message.performative), source, sender);
+    event("rejected " + std::string(acl::to_string(message.performative)) + " from container " +
+          source + ": sender " + sender + " is not hosted there");
+    return;
+  }
+  for (const auto& receiver : frame.receivers) {
+    auto agent = platform_.find_agent(receiver);
+    if (agent) {
+      agent->deliver(message);
+    } else if (options_.main) {
+      acl::AclMessage copy = message;  // Let the MTS route it or answer the AMS failure.
+      copy.receivers = {acl::AgentId(receiver)};
+      platform_.send(std::move(copy));
+    } else {
+      spdlog::warn("mqtt: {} from {} for {}: no such agent in container {}; dropped",
+                   acl::to_string(message.performative), source, receiver, options_.container);
+    }
+  }
+}
+
+bool MqttContainer::can_reach(const acl::AgentId& receiver) const {
+  if (options_.main) return false;  // The main container reaches remote agents by proxies.
+  std::lock_guard lock(mutex_);
+  // An agent this container announced but no longer has is simply gone.
+  return !published_agents_.count(receiver.name);
+}
+
+platform::DeliveryResult MqttContainer::send(const acl::AclMessage& message,
+                                             const acl::AgentId& receiver) {
+  if (!message.sender) return {false, "the message has no sender"};
+  const std::string& sender = message.sender->name;
+  auto local = platform_.find_agent(sender);
+  if (!local) {
+    spdlog::warn("mqtt: refused to send {} as {}: not hosted by container {}",
+                 acl::to_string(message.performative), sender, options_.container);
+    return {false, "sender " + sender + " is not hosted by container " + options_.container};
+  }
+  bool announce;
+  std::string destination = kMainContainer;
+  std::string name = platform_.full_name(receiver.name);
+  {
+    std::lock_guard lock(mutex_);
+    announce = !published_agents_.count(sender);
+    auto it = agent_home_.find(name);
+    if (it != agent_home_.end()) destination = it->second;
+  }
+  if (announce) publish_status();  // Receivers check the sender against the announcement.
+  if (!publish_frame(destination, message, name))
+    return {false, "the MQTT client did not accept the message"};
+  return {true, {}};
+}
+
+bool MqttContainer::publish_frame(const std::string& container, const acl::AclMessage& message,
+                                  const std::string& receiver) {
+  if (!client_) return false;
+  try {
+    auto msg = ::mqtt::make_message(inbox_topic(platform_name_, container, options_.container),
+                                    encode_frame(message, {receiver}), kQos, false);
+    client_->publish(msg);
+    return true;
+  } catch (const std::exception& e) {
+    spdlog::warn("mqtt: publishing to container {}: {}", container, e.what());
+    return false;
+  }
+}
+
+}  // namespace coral::transport::mqtt

@@ -1,0 +1,158 @@
+// MqttContainer against a real Mosquitto broker started by the test: a request across two
+// containers, AMS listing and deregistration, spoofed senders, refused credentials.
+#include "transport/mqtt/mqtt_container.h"
+
+#include <gtest/gtest.h>
+#include <mqtt/async_client.h>
+
+#include "core/error.h"
+#include "platform/protocols/request_initiator.h"
+#include "platform/test_util.h"
+#include "transport/ping_agent.h"
+#include "transport/testing/mosquitto_broker.h"
+
+namespace coral::transport::mqtt {
+namespace {
+
+using platform::testing::Inbox;
+using platform::testing::LambdaAgent;
+using platform::testing::collect_into;
+using namespace std::chrono_literals;
+
+struct Site {
+  std::unique_ptr<platform::Platform> platform;
+  std::shared_ptr<MqttContainer> link;
+};
+
+Site make_site(const std::string& url, const std::string& container, bool main,
+               std::string user = "", std::string password = "") {
+  platform::PlatformOptions po;
+  po.name = "P";
+  po.management_agents = main;
+  po.scheduler.threads = 1;
+  Site site{std::make_unique<platform::Platform>(po), nullptr};
+  MqttOptions mo;
+  mo.url = url;
+  mo.container = container;
+  mo.main = main;
+  mo.user = std::move(user);
+  mo.password = std::move(password);
+  site.link = std::make_shared<MqttContainer>(*site.platform, mo);
+  if (main) site.platform->create_agent<PingAgent>("ping");
+  if (!main) site.platform->add_transport(site.link);
+  return site;
+}
+
+template <class F>
+bool eventually(F condition, std::chrono::milliseconds timeout = 10s) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(5ms);  // Polling a condition, with a deadline.
+  }
+  return true;
+}
+
+TEST(MqttContainer, RequestAcrossContainersAndDeregistrationOnLeave) {
+  testing::MosquittoBroker broker;
+  Site main = make_site(broker.url(), "Main-Container", true);
+  main.link->start();
+  Site peripheral = make_site(broker.url(), "c1", false);
+  Inbox inbox;
+  peripheral.platform->main_container().create_agent<LambdaAgent>("alice", collect_into(inbox));
+  peripheral.link->start();
+
+  // The AMS of the main container lists alice in container c1.
+  ASSERT_TRUE(eventually([&] { return main.platform->find_agent("alice") != nullptr; }));
+  auto found = main.platform->search_agents(std::string("alice@P"));
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].container, "c1");
+
+  // alice → ping (main) → alice.
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.sender = acl::AgentId("alice@P");
+  request.receivers = {acl::AgentId("ping@P")};
+  request.content = "ping";
+  request.conversation_id = "conv-1";
+  peripheral.platform->send(request);
+  ASSERT_TRUE(inbox.wait_for(1, 10s));
+  EXPECT_EQ(inbox.messages()[0].performative, acl::Performative::kInform);
+  EXPECT_EQ(inbox.messages()[0].content, "pong");
+  EXPECT_EQ(inbox.messages()[0].conversation_id, "conv-1");
+
+  // An unknown agent of the platform: the main container's AMS answers failure.
+  request.receivers = {acl::AgentId("nobody@P")};
+  peripheral.platform->send(request);
+  ASSERT_TRUE(inbox.wait_for(2, 10s));
+  EXPECT_EQ(inbox.messages()[1].performative, acl::Performative::kFailure);
+  EXPECT_EQ(inbox.messages()[1].sender->name, "ams@P");
+
+  // A sender the container does not host is refused before it leaves the process.
+  acl::AclMessage spoof = request;
+  spoof.sender = acl::AgentId("ping@P");
+  spoof.receivers = {acl::AgentId("ping@P")};
+  EXPECT_FALSE(peripheral.link->send(spoof, acl::AgentId("ping@P")).delivered);
+
+  peripheral.link->stop();
+  EXPECT_TRUE(eventually([&] { return main.platform->find_agent("alice") == nullptr; }));
+}
+
+TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
+  testing::MosquittoBroker broker;
+  Site main = make_site(broker.url(), "Main-Container", true);
+  main.link->start();
+  Site peripheral = make_site(broker.url(), "c1", false);
+  Inbox inbox;
+  peripheral.platform->main_container().create_agent<LambdaAgent>("bob", collect_into(inbox));
+  peripheral.link->start();
+
+  // A rogue client publishes as container c2 a message whose sender is c1's agent bob.
+  ::mqtt::async_client rogue(broker.url(), "rogue", ::mqtt::create_options(MQTTVERSION_5));
+  ::mqtt::connect_options co;
+  co.set_mqtt_version(MQTTVERSION_5);
+  rogue.connect(co)->wait();
+  acl::AclMessage forged(acl::Performative::kRequest);
+  forged.sender = acl::AgentId("bob@P");
+  forged.receivers = {acl::AgentId("ping@P")};
+  forged.content = "ping";
+  rogue.publish(inbox_topic("P", "Main-Container", "c2"), encode_frame(forged, {"ping@P"}), 1, false)
+      ->wait();
+  rogue.publish(inbox_topic("P", "Main-Container", "c2"), std::string("garbage"), 1, false)->wait();
+  EXPECT_TRUE(eventually([&] {
+    return main.link->rejected_count() >= 1 && main.link->malformed_count() >= 1;
+  }));
+  rogue.disconnect()->wait();
+  // The ping agent never answered the forged request.
+  acl::AclMessage probe(acl::Performative::kRequest);
+  probe.sender = acl::AgentId("bob@P");
+  probe.receivers = {acl::AgentId("ping@P")};
+  probe.content = "ping";
+  probe.conversation_id = "real";
+  peripheral.platform->send(probe);
+  ASSERT_TRUE(inbox.wait_for(1, 10s));
+  auto messages = inbox.messages();
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_EQ(messages[0].conversation_id, "real");
+}
+
+TEST(MqttContainer, BrokerRefusesWrongCredentials) {
+  testing::BrokerOptions auth;
+  auth.users = {{"main", "s3cret"}, {"c1", "pw1"}};
+  testing::MosquittoBroker broker(auth);
+  Site main = make_site(broker.url(), "Main-Container", true, "main", "s3cret");
+  main.link->start();
+  Site intruder = make_site(broker.url(), "c1", false, "c1", "wrong");
+  try {
+    intruder.link->start();
+    FAIL() << "a wrong password was accepted";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("refused container c1"), std::string::npos) << e.what();
+  }
+  Site anonymous = make_site(broker.url(), "c2", false);
+  EXPECT_THROW(anonymous.link->start(), core::Error);
+  Site member = make_site(broker.url(), "c1", false, "c1", "pw1");
+  EXPECT_NO_THROW(member.link->start());
+}
+
+}  // namespace
+}  // namespace coral::transport::mqtt

@@ -1,0 +1,40 @@
+#include "transport/mqtt/remote_agent_proxy.h"
+
+#include <spdlog/spdlog.h>
+
+#include "platform/behaviour.h"
+#include "transport/mqtt/mqtt_container.h"
+
+namespace coral::transport::mqtt {
+namespace {
+
+class ForwardBehaviour : public platform::CyclicBehaviour {
+ public:
+  ForwardBehaviour(RemoteAgentProxy& proxy, std::weak_ptr<MqttContainer> link,
+                   std::string container)
+      : proxy_(proxy), link_(std::move(link)), container_(std::move(container)) {}
+  void action() override {
+    auto message = proxy_.receive();
+    if (!message) {
+      block();
+      return;
+    }
+    auto link = link_.lock();
+    if (!link || !link->publish_frame(container_, *message, proxy_.aid().name))
+      spdlog::warn("mqtt: could not forward {} to {} in container {}",
+                   acl::to_string(message->performative), proxy_.aid().name, container_);
+  }
+
+ private:
+  RemoteAgentProxy& proxy_;
+  std::weak_ptr<MqttContainer> link_;
+  std::string container_;
+};
+
+}  // namespace
+
+void RemoteAgentProxy::setup() {
+  add_behaviour(std::make_unique<ForwardBehaviour>(*this, link_, container_));
+}
+
+}  // namespace coral::transport::mqtt

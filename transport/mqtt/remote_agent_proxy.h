@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// Stand-in, in the main container's process, for an agent hosted by a container on another
+/// host: the AMS lists it (in a container named after the remote one) and every message routed
+/// to it is forwarded over MQTT to the container that hosts the agent.
+
+#include <memory>
+#include <string>
+
+#include "platform/agent.h"
+
+namespace coral::transport::mqtt {
+
+class MqttContainer;
+
+/// Forwards everything it receives to its remote agent.
+class RemoteAgentProxy : public platform::Agent {
+ public:
+  /// `link` publishes; `container` hosts the real agent.
+  RemoteAgentProxy(std::weak_ptr<MqttContainer> link, std::string container)
+      : link_(std::move(link)), container_(std::move(container)) {}
+
+ protected:
+  void setup() override;
+
+ private:
+  std::weak_ptr<MqttContainer> link_;
+  std::string container_;
+};
+
+}  // namespace coral::transport::mqtt
