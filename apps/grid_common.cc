@@ -7,7 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "algos/linear/grid_features.h"
+#include "policy/grid_policy.h"
 #include "viz/heatmap.h"
+#include "viz/histogram.h"
 
 namespace coral::apps {
 
@@ -130,6 +133,46 @@ void draw_value_picture(const std::filesystem::path& path, const envs::GridWorld
     }
   }
   viz::write_grid_picture(picture, path);
+}
+
+GridPolicyRun evaluate_grid_policy_file(const std::string& path, int episodes, std::uint64_t seed,
+                                        std::optional<int> size, std::optional<int> max_steps,
+                                        std::optional<double> epsilon) {
+  GridPolicyRun run;
+  run.document = policy::read_policy_file(path);
+  if (run.document.env_name != "gridworld") {
+    throw core::Error(path + " was learned on \"" + run.document.env_name + "\", not on the gridworld");
+  }
+  envs::GridWorldConfig config = envs::GridWorldConfig::from_json(run.document.env_config);
+  config.random_start = false;  // evaluation starts at the start cell
+  if (size && *size != config.rows) {
+    if (config.rows != config.cols || *size % config.rows != 0) {
+      throw CLI::ValidationError("--size", std::to_string(*size) + " is not a multiple of the policy's " +
+                                               std::to_string(config.rows) + " × " + std::to_string(config.cols) +
+                                               " grid");
+    }
+    config = config.scaled(*size / config.rows);
+  }
+  if (max_steps) config.max_steps = *max_steps;
+  run.config = config;
+  envs::GridWorld world(config);
+  const auto rule = policy::GridPolicy::load(run.document, algos::geometry_of(config), epsilon);
+  run.description = rule.description();
+  run.evaluation = algos::evaluate_on_grid(world, episodes, seed,
+                                           [&](int s, core::Rng& rng) { return rule.choose(s, rng); });
+  return run;
+}
+
+void draw_steps_histogram(const std::filesystem::path& path, const GridPolicyRun& run) {
+  viz::Histogram h;
+  const auto& eval = run.evaluation;
+  for (std::size_t e = 0; e < eval.steps.size(); ++e) {
+    if (eval.outcomes[e] == 1) h.values.push_back(eval.steps[e]);
+  }
+  h.left_out = eval.episodes - static_cast<int>(h.values.size());
+  h.title = run.document.kind + " on " + std::to_string(run.config.rows) + " × " + std::to_string(run.config.cols) +
+            ": steps to the goal";
+  viz::write_histogram(h, path);
 }
 
 void check_plot_option(const std::string& path) {

@@ -4,13 +4,8 @@
 #include <iostream>
 #include <optional>
 
-#include "algos/grid_evaluation.h"
-#include "algos/linear/grid_features.h"
 #include "apps/command.h"
 #include "apps/grid_common.h"
-#include "policy/grid_policy.h"
-#include "policy/policy_file.h"
-#include "viz/histogram.h"
 
 namespace coral::apps {
 namespace {
@@ -27,35 +22,10 @@ struct EvalOptions {
 
 void run_eval(const EvalOptions& o) {
   if (!o.plot.empty()) check_plot_option(o.plot);
-  const auto document = policy::read_policy_file(o.policy);
-  if (document.env_name != "gridworld") {
-    throw core::Error(o.policy + " was learned on \"" + document.env_name + "\", not on the gridworld");
-  }
-  envs::GridWorldConfig config = envs::GridWorldConfig::from_json(document.env_config);
-  config.random_start = false;  // evaluation starts at the start cell
-  if (o.size && *o.size != config.rows) {
-    if (config.rows != config.cols || *o.size % config.rows != 0) {
-      throw CLI::ValidationError("--size", std::to_string(*o.size) + " is not a multiple of the policy's " +
-                                               std::to_string(config.rows) + " × " + std::to_string(config.cols) +
-                                               " grid");
-    }
-    config = config.scaled(*o.size / config.rows);
-  }
-  if (o.max_steps) config.max_steps = *o.max_steps;
-  envs::GridWorld world(config);
-  const auto rule = policy::GridPolicy::load(document, algos::geometry_of(config), o.epsilon);
-  const auto eval = algos::evaluate_on_grid(world, o.episodes, o.seed,
-                                            [&](int s, core::Rng& rng) { return rule.choose(s, rng); });
-  if (!o.plot.empty()) {
-    viz::Histogram h;
-    for (std::size_t e = 0; e < eval.steps.size(); ++e) {
-      if (eval.outcomes[e] == 1) h.values.push_back(eval.steps[e]);
-    }
-    h.left_out = eval.episodes - static_cast<int>(h.values.size());
-    h.title = document.kind + " on " + std::to_string(config.rows) + " × " + std::to_string(config.cols) +
-              ": steps to the goal";
-    viz::write_histogram(h, o.plot);
-  }
+  const auto run = evaluate_grid_policy_file(o.policy, o.episodes, o.seed, o.size, o.max_steps, o.epsilon);
+  const auto& eval = run.evaluation;
+  const auto& config = run.config;
+  if (!o.plot.empty()) draw_steps_histogram(o.plot, run);
   const core::Json out = {{"episodes", eval.episodes},
                           {"success_rate", eval.success_rate},
                           {"obstacle_rate", eval.obstacle_rate},
@@ -63,7 +33,7 @@ void run_eval(const EvalOptions& o) {
   if (o.json) {
     std::cout << out.dump() << "\n";
   } else {
-    std::printf("%s on %d × %d (cap %d)\n", rule.description().c_str(), config.rows, config.cols, config.max_steps);
+    std::printf("%s on %d × %d (cap %d)\n", run.description.c_str(), config.rows, config.cols, config.max_steps);
     std::printf("%d episodes from (%d,%d): success %.1f %%, obstacle %.1f %%, timeout %.1f %%, mean steps %.1f, "
                 "mean steps to the goal %.1f\n",
                 eval.episodes, config.start.i, config.start.j, 100 * eval.success_rate,

@@ -97,7 +97,8 @@ void draw(cairo_t* cr, const LineChart& c, double width, double height) {
     }
     cairo_stroke(cr);
     // Legend.
-    const double ly = top + 16 + 18 * k;
+    // Bottom right: learning curves end high, so the corner below them is free.
+    const double ly = top + plot_h - 14 - 18 * (c.series.size() - 1 - k);
     cairo_move_to(cr, left + plot_w - 150, ly);
     cairo_line_to(cr, left + plot_w - 126, ly);
     cairo_stroke(cr);

@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""End-to-end tests of `coral plot`. argv: CORAL_BINARY SHARED_DIR."""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def coral(*args, check=True):
+    proc = subprocess.run([CORAL, *args], capture_output=True, text=True, timeout=600)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"coral {' '.join(args)} exited {proc.returncode}: {proc.stderr}")
+    return proc
+
+
+class Plot(unittest.TestCase):
+    def test_every_kind_of_run_folder(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for algo in ("cq", "maac"):
+                coral("marl", "train", "--algo", algo, "--episodes", "400", "--seeds", "2", "--out",
+                      os.path.join(tmp, algo))
+            fig = os.path.join(tmp, "fig3_2.png")
+            self.assertIn("2 curve(s)", coral("plot", os.path.join(tmp, "cq"), os.path.join(tmp, "maac"),
+                                               "--out", fig).stdout)
+            self.assertEqual(open(fig, "rb").read(8), PNG)
+            one_seed = os.path.join(tmp, "seed.svg")
+            coral("plot", os.path.join(tmp, "maac", "seed-1"), "--out", one_seed)
+            self.assertIn("<svg", open(one_seed).read(300))
+            coral("grid", "learn", "--algo", "q-learning", "--episodes", "2000", "--out", os.path.join(tmp, "q"))
+            coral("plot", os.path.join(tmp, "q"), "--out", os.path.join(tmp, "q.png"))
+            coral("grid", "learn", "--algo", "linear-sarsa", "--episodes", "2000", "--out", os.path.join(tmp, "ls"))
+            self.assertIn("histogram", coral("plot", os.path.join(tmp, "ls"), "--out",
+                                             os.path.join(tmp, "ls.png")).stdout)
+            for name in ("q.png", "ls.png"):
+                self.assertEqual(open(os.path.join(tmp, name), "rb").read(8), PNG)
+            # Mixed kinds, a missing folder, a bad extension: wrong arguments.
+            for args in ((os.path.join(tmp, "q"), os.path.join(tmp, "cq")),
+                         (os.path.join(tmp, "nothing"),)):
+                self.assertEqual(coral("plot", *args, "--out", os.path.join(tmp, "x.png"), check=False).returncode, 2)
+            self.assertEqual(coral("plot", os.path.join(tmp, "q"), "--out", os.path.join(tmp, "x.jpg"),
+                                   check=False).returncode, 2)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
