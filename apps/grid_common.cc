@@ -1,8 +1,10 @@
 #include "apps/grid_common.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
@@ -35,29 +37,24 @@ void print_value_window(std::ostream& out, const envs::GridWorld& world,
   const auto [i0, i1] = window_range(centre.i, world.rows());
   const auto [j0, j1] = window_range(centre.j, world.cols());
   const int width = decimals + 5;
-  char buf[64];
   out << "   ";
-  for (int j = j0; j <= j1; ++j) {
-    std::snprintf(buf, sizeof buf, "%*d", width, j);
-    out << buf;
-  }
+  for (int j = j0; j <= j1; ++j) out << std::setw(width) << j;
   out << "\n";
   for (int i = i0; i <= i1; ++i) {
-    std::snprintf(buf, sizeof buf, "%3d", i);
-    out << buf;
+    out << std::setw(3) << i;
     for (int j = j0; j <= j1; ++j) {
       const int s = world.state_of({i, j});
       if (world.is_terminal(s)) {
-        std::snprintf(buf, sizeof buf, "%*s", width, terminal_text(world.reward_on_entering(s)).c_str());
+        out << std::setw(width) << terminal_text(world.reward_on_entering(s));
       } else {
         double v = values[s];
         if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.00"
-        std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, v);
+        out << std::setw(width) << std::fixed << std::setprecision(decimals) << v;
       }
-      out << buf;
     }
     out << "\n";
   }
+  out << std::defaultfloat;
 }
 
 core::Json value_window_json(const envs::GridWorld& world, const std::vector<double>& values,

@@ -69,7 +69,9 @@ bool check_parallel_env_conformance(Factory make_env, Encode encode, int episode
       EXPECT_EQ(static_cast<int>(step.truncated.size()), env.num_agents());
       for (int i = 0; i < env.num_agents(); ++i) {
         EXPECT_FALSE(step.terminated[i] && step.truncated[i]) << "both flags for agent " << i;
-        if (t == env.max_steps() && !step.terminated[i]) EXPECT_TRUE(step.truncated[i]);
+        if (t == env.max_steps() && !step.terminated[i]) {
+          EXPECT_TRUE(step.truncated[i]);
+        }
         if (step.truncated[i]) {
           EXPECT_EQ(t, env.max_steps()) << "truncated before the cap";
           saw_truncation = true;

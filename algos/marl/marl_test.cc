@@ -30,7 +30,9 @@ TEST(Marl, ThesisComparisonWithTenSeeds) {
                 last.std, last.success_rate);
     EXPECT_GE(last.success_rate, 0.95) << marl_method_name(method);
     EXPECT_LE(last.mean, -8.0) << "nothing beats the optimum";
-    if (method == MarlMethod::kActorCritic) EXPECT_GE(last.mean, -12.0);
+    if (method == MarlMethod::kActorCritic) {
+      EXPECT_GE(last.mean, -12.0);
+    }
     EXPECT_LT(blocks.front().mean, last.mean) << "learning must improve the return";
   }
 }
