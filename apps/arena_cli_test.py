@@ -2,21 +2,14 @@
 """End-to-end tests of `coral arena ...` (SPEC §4). argv: CORAL_BINARY SHARED_DIR."""
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import unittest
 
-CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
-SHARED = sys.argv[2] if len(sys.argv) > 2 else "../shared"
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import SHARED, coral  # noqa: E402
+
 TABLE = os.path.join(SHARED, "data", "table5_1.csv")
-
-
-def coral(*args, check=True):
-    proc = subprocess.run([CORAL, *args], capture_output=True, text=True, timeout=600)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"coral {' '.join(args)} exited {proc.returncode}: {proc.stderr}")
-    return proc
 
 
 class Arena(unittest.TestCase):

@@ -2,19 +2,12 @@
 """End-to-end tests of `coral marl train`. argv: CORAL_BINARY SHARED_DIR."""
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import unittest
 
-CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
-
-
-def coral(*args, check=True):
-    proc = subprocess.run([CORAL, *args], capture_output=True, text=True, timeout=600)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"coral {' '.join(args)} exited {proc.returncode}: {proc.stderr}")
-    return proc
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import coral  # noqa: E402
 
 
 class MarlTrain(unittest.TestCase):

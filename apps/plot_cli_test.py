@@ -1,20 +1,12 @@
 #!/usr/bin/env python3
 """End-to-end tests of `coral plot`. argv: CORAL_BINARY SHARED_DIR."""
 import os
-import subprocess
 import sys
 import tempfile
 import unittest
 
-CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
-PNG = b"\x89PNG\r\n\x1a\n"
-
-
-def coral(*args, check=True):
-    proc = subprocess.run([CORAL, *args], capture_output=True, text=True, timeout=600)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"coral {' '.join(args)} exited {proc.returncode}: {proc.stderr}")
-    return proc
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import PNG_MAGIC, coral  # noqa: E402
 
 
 class Plot(unittest.TestCase):
@@ -26,7 +18,7 @@ class Plot(unittest.TestCase):
             fig = os.path.join(tmp, "fig3_2.png")
             self.assertIn("2 curve(s)", coral("plot", os.path.join(tmp, "cq"), os.path.join(tmp, "maac"),
                                                "--out", fig).stdout)
-            self.assertEqual(open(fig, "rb").read(8), PNG)
+            self.assertEqual(open(fig, "rb").read(8), PNG_MAGIC)
             one_seed = os.path.join(tmp, "seed.svg")
             coral("plot", os.path.join(tmp, "maac", "seed-1"), "--out", one_seed)
             self.assertIn("<svg", open(one_seed).read(300))
@@ -36,7 +28,7 @@ class Plot(unittest.TestCase):
             self.assertIn("histogram", coral("plot", os.path.join(tmp, "ls"), "--out",
                                              os.path.join(tmp, "ls.png")).stdout)
             for name in ("q.png", "ls.png"):
-                self.assertEqual(open(os.path.join(tmp, name), "rb").read(8), PNG)
+                self.assertEqual(open(os.path.join(tmp, name), "rb").read(8), PNG_MAGIC)
             # Mixed kinds, a missing folder, a bad extension: wrong arguments.
             for args in ((os.path.join(tmp, "q"), os.path.join(tmp, "cq")),
                          (os.path.join(tmp, "nothing"),)):

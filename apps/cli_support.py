@@ -1,0 +1,22 @@
+"""What every `apps/*_cli_test.py` shares: the coral binary and the shared folder from argv, and a
+runner that fails the test with coral's stderr when a command that should succeed does not."""
+import subprocess
+import sys
+import unittest
+
+CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
+SHARED = sys.argv[2] if len(sys.argv) > 2 else "../shared"
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def coral(*args, check=True, timeout=600, input=None):
+    """Runs `coral ARGS`; with `check`, a non-zero exit status fails with coral's stderr."""
+    proc = subprocess.run([CORAL, *args], capture_output=True, text=True, timeout=timeout, input=input)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"coral {' '.join(args)} exited {proc.returncode}: {proc.stderr}")
+    return proc
+
+
+def main():
+    """unittest.main without coral's own arguments."""
+    unittest.main(argv=[sys.argv[0], "-v"])
