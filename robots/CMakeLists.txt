@@ -29,3 +29,11 @@ if(sdbus-c++_FOUND)
 else()
   message(STATUS "robots: sdbus-c++ not found, the BLE link is left out (install libsdbus-c++-dev)")
 endif()
+
+# robots/agents: the broker and robot agents of SPEC §6.1 and the whole mission (issue 7).
+add_library(coral_robot_agents
+  agents/lockstep_clock.cc agents/mission_content.cc agents/robot_agent.cc agents/broker_agent.cc
+  agents/mission.cc)
+target_link_libraries(coral_robot_agents PUBLIC coral_robots coral_platform coral_policy_team)
+coral_app_link(coral_robot_agents)
+coral_test(robot_agents_test SOURCES agents/agents_test.cc LIBS coral_robot_agents)

@@ -1,0 +1,187 @@
+// The robot and broker agents of SPEC §6.1 on the simulated robots and camera: the mission
+// content language, the lock-step clock, and whole missions with real agents, ACL messages and
+// UDP camera datagrams — in lock-step virtual time, so faster than real time.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "platform/protocols/request_responder.h"
+#include "robots/agents/lockstep_clock.h"
+#include "robots/agents/mission.h"
+#include "robots/agents/mission_content.h"
+#include "robots/camera/udp.h"
+
+namespace coral::robots::agents {
+namespace {
+
+// The thesis' learned actor weights (SPEC §4, Table 5.1) as team policies, built with policy/
+// alone: column c of the CSV is agent c % 2 of task c / 2.
+policy::TeamPolicy table_policy(const std::string& task) {
+  std::ifstream in(std::string(CORAL_SHARED_DIR) + "/data/table5_1.csv");
+  EXPECT_TRUE(in.good());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> columns(4);
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string field;
+    for (auto& column : columns) {
+      std::getline(fields, field, ',');
+      column.push_back(std::stod(field));
+    }
+  }
+  std::vector<policy::XY> goals = task == kLandmarksTask ? std::vector<policy::XY>{{200, 200}, {300, 200}}
+                                                         : std::vector<policy::XY>{{100, 100}, {100, 300}};
+  policy::TeamFeatures features(policy::TeamFeatureSet::kBearings, goals, 399 * std::sqrt(2.0), 22.0);
+  policy::TeamPolicy team("table5.1", features, policy::ActionRule::kSoftmax, false);
+  const int first = task == kLandmarksTask ? 0 : 2;
+  team.weights()[0].set_weights(columns[first]);
+  team.weights()[1].set_weights(columns[first + 1]);
+  return team;
+}
+
+TEST(MissionContent, NavigateRoundTripAndErrors) {
+  acl::AgentId robot("robot0@coral");
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.content = navigate_content(robot, kLandmarksTask);
+  EXPECT_EQ(request.content, "((action (agent-identifier :name robot0@coral) (navigate :task landmarks)))");
+  EXPECT_EQ(parse_navigate(request).task, "landmarks");
+  request.content = navigate_content(robot, "kitchen");
+  EXPECT_THROW(parse_navigate(request), platform::NotUnderstood);
+  request.content = "((action (agent-identifier :name robot0@coral) (dance :task landmarks)))";
+  EXPECT_THROW(parse_navigate(request), platform::NotUnderstood);
+  request.content = "((action (agent-identifier :name robot0@coral) (navigate))";
+  EXPECT_THROW(parse_navigate(request), platform::NotUnderstood);
+}
+
+TEST(LockstepClock, TimeMovesOnlyWhenEveryDriverSleeps) {
+  LockstepClock clock;
+  std::vector<std::pair<int, sim::SimTime>> wakes;
+  std::mutex mutex;
+  std::atomic<int> joined{0};
+  auto driver = [&](int id, sim::SimTime step) {
+    clock.join();
+    ++joined;
+    while (joined.load() < 2) std::this_thread::yield();  // both are drivers before time moves
+    for (int k = 0; k < 5; ++k) {
+      clock.sleep_for(step);
+      std::lock_guard lock(mutex);
+      wakes.push_back({id, clock.now()});
+    }
+    clock.leave();
+  };
+  std::thread a(driver, 0, sim::milliseconds(10)), b(driver, 1, sim::milliseconds(25));
+  a.join();
+  b.join();
+  // Each driver woke exactly at its own deadlines: time never ran past a sleeper.
+  std::vector<sim::SimTime> a_times, b_times;
+  for (auto [id, t] : wakes) (id == 0 ? a_times : b_times).push_back(t);
+  ASSERT_EQ(a_times.size(), 5u);
+  ASSERT_EQ(b_times.size(), 5u);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(a_times[static_cast<std::size_t>(k)], sim::milliseconds(10.0 * (k + 1)));
+    EXPECT_EQ(b_times[static_cast<std::size_t>(k)], sim::milliseconds(25.0 * (k + 1)));
+  }
+  EXPECT_EQ(clock.now(), sim::milliseconds(125));
+}
+
+MissionConfig virtual_time(std::uint64_t seed) {
+  MissionConfig config;
+  config.speed = 0;
+  config.seed = seed;
+  config.wall_limit = std::chrono::milliseconds(60000);
+  return config;
+}
+
+TEST(Mission, SucceedsInVirtualTimeWithTheThesisPolicies) {
+  std::vector<std::string> states;
+  auto config = virtual_time(1);
+  const auto result = run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
+  ASSERT_TRUE(result.success) << result.outcome.detail;
+  EXPECT_TRUE(result.contacts.empty());
+  // The ACL conversation of SPEC §6.1, in order for each robot.
+  for (const std::string robot : {"robot0", "robot1"}) {
+    std::vector<std::string> messages, states;
+    for (const auto& e : result.timeline) {
+      if (e.kind == "acl" && e.text.find("broker -> " + robot + "  request") == 0) messages.push_back("request");
+      if (e.kind == "acl" && e.text.find(robot + " -> broker  agree") == 0) messages.push_back("agree");
+      if (e.kind == "acl" && e.text.find(robot + " -> broker  inform") == 0) messages.push_back("inform");
+      if (e.kind == "state" && e.text.find(robot + "  ") == 0) {
+        const std::string rest = e.text.substr(robot.size() + 2);
+        states.push_back(rest.substr(0, rest.find(' ')));
+      }
+    }
+    const std::vector<std::string> conversation = {"request", "agree", "inform", "request", "agree", "inform"};
+    const std::vector<std::string> machine = {"IDLE", "TO_LOCATION", "WAIT", "INFORM", "TO_STATION", "IDLE"};
+    EXPECT_EQ(messages, conversation) << robot;
+    EXPECT_EQ(states, machine) << robot;
+  }
+  // Registration and search went through the DF over ACL.
+  int df_requests = 0;
+  for (const auto& e : result.timeline) df_requests += e.text.find(" -> df  request") != std::string::npos;
+  EXPECT_GE(df_requests, 4);  // 3 registrations, at least one search
+  // The robots really drove: about 4 units per action, and ended at the stations.
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_GT(result.robot_statistics[static_cast<std::size_t>(r)].actions, 40u);
+    const auto end = result.trajectories[static_cast<std::size_t>(r)].back();
+    double nearest = 1e9;
+    for (auto s : result.stations) nearest = std::min(nearest, (end - s).norm());
+    EXPECT_LT(nearest, 6.0);
+  }
+  EXPECT_GT(result.sim_seconds, 5.0);
+  EXPECT_LT(result.wall_seconds, result.sim_seconds);  // faster than real time
+}
+
+TEST(Mission, MalformedDatagramsAreCountedAndIgnored) {
+  auto config = virtual_time(2);
+  std::atomic<int> sent{0};
+  std::unique_ptr<camera::UdpSender> garbage;
+  std::mutex mutex;
+  config.on_frame = [&](std::uint16_t port) {
+    std::lock_guard lock(mutex);
+    if (!garbage) garbage = std::make_unique<camera::UdpSender>(camera::kLocalBroadcast, port);
+    if (sent.load() >= 200) return;
+    const std::vector<std::uint8_t> junk = {'n', 'o', 't', ' ', 'a', ' ', 'f', 'r', 'a', 'm', 'e', 0xFF, 0x00};
+    garbage->send(junk);
+    ++sent;
+  };
+  const auto result = run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
+  ASSERT_TRUE(result.success) << result.outcome.detail;
+  EXPECT_EQ(sent.load(), 200);
+  for (const auto& s : result.feed_statistics) {
+    EXPECT_EQ(s.malformed(), 200u);  // every robot agent's receiver saw each and counted it
+    EXPECT_GT(s.accepted, 100u);
+  }
+}
+
+// Camera noise (the low preset: σ = 1 unit, 30 ms latency, misses, swaps) with 10 % of the
+// frames dropped: the mission succeeds in at least 90 % of 50 seeded runs, and no robot ever
+// touches another.
+TEST(Mission, NoisyCameraFiftySeeds) {
+  int successes = 0, contacts = 0;
+  std::size_t stale_stops = 0;
+  std::uint32_t dropped = 0, captured = 0;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    auto config = virtual_time(100 + seed);
+    config.noise = camera::CameraNoise::low();
+    config.noise.drop_probability = 0.10;
+    const auto result = run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
+    successes += result.success;
+    contacts += static_cast<int>(result.contacts.size());
+    dropped += result.frames_dropped;
+    captured += result.frames_captured;
+    for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops;
+    if (!result.success) ADD_FAILURE() << "seed " << seed << ": " << result.outcome.detail;
+  }
+  RecordProperty("successes", successes);
+  EXPECT_GE(successes, 45);
+  EXPECT_EQ(contacts, 0);
+  EXPECT_GT(dropped, captured / 20);  // the drops really happened
+}
+
+}  // namespace
+}  // namespace coral::robots::agents

@@ -1,0 +1,78 @@
+#pragma once
+/// \file
+/// The whole scenario of SPEC §6 in one process, as `coral demo` and the tests run it: the
+/// platform with the broker in the main container, one container per robot agent, the
+/// simulated robots (one simulated Sphero link each), and the simulated camera broadcasting
+/// over real UDP on loopback to one feed receiver per robot agent. Time is either a scaled
+/// steady clock (1 = real time) or, with speed 0, the lock-step virtual clock: the same agents
+/// and messages, as fast as the CPU allows.
+///
+/// Reproducibility: the camera noise, the starts and each robot's action sampling are seeded,
+/// but the agents run on their own threads, so the order in which two robots act and see camera
+/// frames can differ between runs with the same seed (in real time as in lock step).
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "policy/team_policy.h"
+#include "robots/agents/broker_agent.h"
+#include "robots/agents/robot_agent.h"
+#include "robots/camera/simulated_camera.h"
+#include "robots/sim/robot_simulator.h"
+
+namespace coral::robots::agents {
+
+/// One line of the mission's timeline.
+struct TimelineEntry {
+  double time = 0.0;   ///< simulated seconds since the start
+  std::string kind;    ///< "acl" or "state"
+  std::string text;    ///< e.g. "broker -> robot0  request  (fipa-request) ((action …))"
+};
+
+/// Settings of a mission run.
+struct MissionConfig {
+  int robots = 2;
+  camera::CameraNoise noise = camera::CameraNoise::none();
+  std::uint64_t seed = 0;
+  /// Simulated time relative to real time (1 = real time); 0 = lock-step virtual time.
+  double speed = 1.0;
+  /// Give up (mission failed) after this much wall time.
+  std::chrono::milliseconds wall_limit{600000};
+  /// Template of every robot agent's settings (robot_index and seed are set per robot).
+  RobotAgentConfig robot;
+  BrokerConfig broker;
+  /// Where the robots start; empty = the stations (robot k at station k).
+  std::vector<sim::Vec2> starts;
+  /// Called for each timeline entry as it happens (from agent threads; serialised).
+  std::function<void(const TimelineEntry&)> on_entry;
+  /// Called on the camera thread after each frame was broadcast, with the feed's UDP port
+  /// (tests inject datagrams there).
+  std::function<void(std::uint16_t port)> on_frame;
+};
+
+/// What happened.
+struct MissionResult {
+  /// The broker said every task was done and no two robots ever touched.
+  bool success = false;
+  MissionOutcome outcome;
+  std::vector<TimelineEntry> timeline;
+  /// Each robot's true position at every camera frame.
+  std::vector<std::vector<sim::Vec2>> trajectories;
+  std::vector<sim::Vec2> landmarks, stations;
+  std::vector<sim::Contact> contacts;
+  std::vector<RobotStatistics> robot_statistics;
+  std::vector<camera::FeedStatistics> feed_statistics;
+  std::uint32_t frames_captured = 0, frames_dropped = 0;
+  std::size_t messages = 0;  ///< ACL messages routed
+  double sim_seconds = 0.0, wall_seconds = 0.0;
+};
+
+/// Runs the mission with these two policies (same number of robots as `config.robots`);
+/// throws core::Error for an inconsistent configuration.
+MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+                          const MissionConfig& config);
+
+}  // namespace coral::robots::agents

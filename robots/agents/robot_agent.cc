@@ -1,0 +1,275 @@
+#include "robots/agents/robot_agent.h"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "platform/agent_management.h"
+#include "platform/platform.h"
+#include "platform/protocols/request_initiator.h"
+#include "robots/agents/mission_content.h"
+#include "robots/sim/geometry.h"
+#include "robots/sphero/commands.h"
+
+namespace coral::robots::agents {
+
+namespace {
+constexpr std::uint8_t kCollisionAsync = 0x07;  // Sphero API v1 collision-detected message
+
+}  // namespace
+
+const char* to_string(RobotState state) {
+  switch (state) {
+    case RobotState::kIdle: return "IDLE";
+    case RobotState::kToLocation: return "TO_LOCATION";
+    case RobotState::kWait: return "WAIT";
+    case RobotState::kInform: return "INFORM";
+    case RobotState::kToStation: return "TO_STATION";
+  }
+  return "?";
+}
+
+RobotAgent::RobotAgent(RobotAgentConfig config, std::map<std::string, policy::TeamPolicy> policies,
+                       sphero::SpheroLink& link, camera::CameraFeedReceiver& feed, sim::Clock& clock,
+                       LockstepClock* lockstep, std::function<void(const RobotEvent&)> observer)
+    : config_(config), policies_(std::move(policies)), link_(link), feed_(feed), clock_(clock),
+      lockstep_(lockstep), observer_(std::move(observer)), rng_(config.seed) {
+  for (const char* task : {kLandmarksTask, kStationsTask}) {
+    auto it = policies_.find(task);
+    if (it == policies_.end()) throw core::Error(std::string("robot agent: no policy for the ") + task + " task");
+    if (config_.robot_index < 0 || config_.robot_index >= it->second.num_agents()) {
+      throw core::Error("robot agent: robot index " + std::to_string(config_.robot_index) + " is outside the " + task +
+                        " policy's " + std::to_string(it->second.num_agents()) + " robots");
+    }
+  }
+  if (policies_.at(kLandmarksTask).num_agents() != policies_.at(kStationsTask).num_agents()) {
+    throw core::Error("robot agent: the landmarks and stations policies drive different numbers of robots");
+  }
+}
+
+RobotStatistics RobotAgent::statistics() const {
+  std::lock_guard lock(stats_mutex_);
+  return stats_;
+}
+
+void RobotAgent::setup() {
+  platform::DfAgentDescription description;
+  description.name = aid();
+  platform::ServiceDescription service;
+  service.name = local_name();
+  service.type = kRobotService;
+  service.protocols = {platform::kFipaRequest};
+  service.ontologies = {kArenaOntology};
+  service.languages = {platform::kSlLanguage};
+  service.properties = {{"robot-index", std::to_string(config_.robot_index)}};
+  description.services.push_back(service);
+  send(df_register_request(platform().df_aid(), description));
+  feed_thread_ = std::thread([this] {
+    while (!stop_feed_.load()) feed_.poll(std::chrono::milliseconds(20));
+  });
+
+  // The DF's answers to the registration (a failure is logged; the broker will not find us).
+  const auto df = platform().df_aid();
+  add_behaviour(std::make_unique<platform::LambdaCyclic>([this, df](platform::Behaviour& b) {
+    auto m = receive(acl::MessageTemplate::match_sender(df));
+    if (!m) return b.block();
+    if (m->performative != acl::Performative::kInform && m->performative != acl::Performative::kAgree)
+      spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m->performative), m->content);
+  }));
+
+  platform::RequestResponder::Handlers handlers;
+  handlers.request = [this](const acl::AclMessage& m) { return on_request(m); };
+  handlers.result = [](const acl::AclMessage&, const acl::AclMessage*) { return std::optional<acl::AclMessage>(); };
+  auto responder = std::make_unique<platform::RequestResponder>(handlers);
+  responder_ = responder.get();
+  add_behaviour(std::move(responder));
+  driver_ = add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) { drive_step(b); }));
+  enter(RobotState::kIdle, "registered with the DF as a robot");
+}
+
+void RobotAgent::take_down() {
+  if (state_.load() != RobotState::kIdle) link_.send(sphero::stop());
+  if (lockstep_) lockstep_->leave();
+  stop_feed_.store(true);
+  if (feed_thread_.joinable()) feed_thread_.join();
+}
+
+RobotAgent::~RobotAgent() {
+  stop_feed_.store(true);
+  if (feed_thread_.joinable()) feed_thread_.join();
+}
+
+platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessage& request) {
+  const NavigateAction nav = parse_navigate(request);  // NotUnderstood for a bad content
+  auto refuse = [&](const std::string& why) {
+    acl::AclMessage r = request.create_reply(acl::Performative::kRefuse);
+    r.content = platform::error_content(nav.action, "busy", why);
+    return r;
+  };
+  const RobotState state = state_.load();
+  if (nav.task == kLandmarksTask) {
+    if (state != RobotState::kIdle) return refuse(std::string("the robot is in state ") + to_string(state));
+    landmarks_request_ = request;
+    task_ = kLandmarksTask;
+    task_started_ = last_fresh_ = clock_.now();
+    covered_since_ = sim::SimTime(-1);
+    last_failure_.clear();
+    enter(RobotState::kToLocation, "task landmarks");
+  } else {
+    if (stations_request_) return refuse("a stations request is already pending");
+    stations_request_ = request;
+    if (state == RobotState::kIdle) {
+      if (!last_failure_.empty()) {
+        // The last return to the stations failed (e.g. a collision): report it now.
+        const std::string why = last_failure_;
+        last_failure_.clear();
+        acl::AclMessage failure = request.create_reply(acl::Performative::kFailure);
+        failure.content = platform::error_content(nav.action, why.substr(0, why.find(':')), why);
+        stations_request_.reset();
+        return failure;
+      }
+      task_ = kStationsTask;
+      task_started_ = last_fresh_ = clock_.now();
+      enter(RobotState::kToStation, "task stations");
+    }
+  }
+  driver_->restart();
+  acl::AclMessage agree = request.create_reply(acl::Performative::kAgree);
+  agree.content = "(" + nav.action.to_string() + " true)";
+  return agree;
+}
+
+void RobotAgent::enter(RobotState state, const std::string& detail) {
+  state_.store(state);
+  if (lockstep_) {
+    if (state == RobotState::kIdle) {
+      lockstep_->leave();
+    } else {
+      lockstep_->join();
+    }
+  }
+  if (observer_) observer_({local_name(), state, clock_.now(), detail});
+}
+
+void RobotAgent::answer(std::optional<acl::AclMessage>& request, acl::Performative performative,
+                        const std::string& proposition, const std::string& detail) {
+  if (!request) return;
+  const NavigateAction nav = parse_navigate(*request);
+  acl::AclMessage result = request->create_reply(performative);
+  result.content = performative == acl::Performative::kInform ? platform::done_content(nav.action)
+                                                              : platform::error_content(nav.action, proposition, detail);
+  responder_->send_result(*request, std::move(result));
+  request.reset();
+}
+
+void RobotAgent::finish_with_failure(const std::string& proposition, const std::string& detail) {
+  link_.send(sphero::stop());
+  const bool had_request = landmarks_request_ || stations_request_;
+  answer(landmarks_request_, acl::Performative::kFailure, proposition, detail);
+  answer(stations_request_, acl::Performative::kFailure, proposition, detail);
+  last_failure_ = had_request ? "" : proposition + ": " + detail;
+  enter(RobotState::kIdle, proposition + ": " + detail);
+}
+
+bool RobotAgent::read_positions(std::vector<policy::XY>& positions) {
+  const int n = policies_.at(kLandmarksTask).num_agents();
+  positions.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const auto fix = feed_.fresh(static_cast<std::uint16_t>(i));
+    if (!fix || !fix->observation.detected()) return false;
+    positions[static_cast<std::size_t>(i)] = {fix->observation.x, fix->observation.y};
+  }
+  return true;
+}
+
+bool RobotAgent::goals_covered(const std::vector<policy::XY>& positions, const std::string& task,
+                               double distance) const {
+  const auto& goals = policies_.at(task).features().goals();
+  std::vector<bool> used(positions.size(), false);
+  for (const auto& goal : goals) {
+    bool covered = false;
+    for (std::size_t r = 0; r < positions.size() && !covered; ++r) {
+      if (!used[r] && std::hypot(positions[r].x - goal.x, positions[r].y - goal.y) < distance) {
+        used[r] = covered = true;
+      }
+    }
+    if (!covered) return false;
+  }
+  return true;
+}
+
+bool RobotAgent::check_collision() {
+  bool collided = false;
+  while (auto message = link_.receive(sim::SimTime(0))) {
+    if (const auto* async = std::get_if<sphero::AsyncMessage>(&*message); async && async->id == kCollisionAsync) {
+      collided = true;
+    }
+  }
+  if (collided) {
+    std::lock_guard lock(stats_mutex_);
+    ++stats_.collisions;
+  }
+  return collided;
+}
+
+void RobotAgent::act_once(const std::vector<policy::XY>& positions, const std::string& task) {
+  int actions[16];
+  const auto& team = policies_.at(task);
+  team.act(positions, rng_, config_.greedy, std::span<int>(actions, static_cast<std::size_t>(team.num_agents())));
+  const int heading = sim::heading_for_action(actions[config_.robot_index]);
+  const sim::SimTime start = clock_.now();
+  link_.send(sphero::roll(config_.roll_speed, heading));
+  clock_.sleep_until(start + config_.roll_time);
+  link_.send(sphero::stop());
+  clock_.sleep_for(config_.settle_time);
+  std::lock_guard lock(stats_mutex_);
+  ++stats_.actions;
+}
+
+void RobotAgent::drive_step(platform::Behaviour& behaviour) {
+  const RobotState state = state_.load();
+  if (state == RobotState::kIdle) return behaviour.block();
+  if (check_collision()) return finish_with_failure("collision", "the robot reported a collision");
+  const sim::SimTime now = clock_.now();
+  if (now - task_started_ > config_.task_limit) return finish_with_failure("timeout", "task " + task_ + " took too long");
+  if (state == RobotState::kInform) {
+    answer(landmarks_request_, acl::Performative::kInform);
+    task_ = kStationsTask;
+    task_started_ = now;
+    return enter(RobotState::kToStation, "returning to the stations");
+  }
+  std::vector<policy::XY> positions;
+  if (!read_positions(positions)) {
+    if (!stopped_for_stale_) {
+      link_.send(sphero::stop());
+      stopped_for_stale_ = true;
+      std::lock_guard lock(stats_mutex_);
+      ++stats_.stale_stops;
+    }
+    if (now - last_fresh_ > config_.stale_limit) return finish_with_failure("stale-camera", "no fresh camera fix");
+    return clock_.sleep_for(config_.stale_pause);
+  }
+  stopped_for_stale_ = false;
+  last_fresh_ = now;
+  if (state == RobotState::kWait) {
+    if (!goals_covered(positions, task_, config_.success_distance + config_.wait_tolerance)) {
+      covered_since_ = sim::SimTime(-1);
+    } else if (covered_since_ < sim::SimTime(0)) {
+      covered_since_ = now;
+    } else if (now - covered_since_ >= config_.wait_time) {
+      return enter(RobotState::kInform, "goals covered for the wait time");
+    }
+    return clock_.sleep_for(config_.stale_pause);
+  }
+  if (goals_covered(positions, task_, config_.success_distance)) {
+    if (state == RobotState::kToLocation) {
+      covered_since_ = now;
+      return enter(RobotState::kWait, "every landmark covered");
+    }
+    enter(RobotState::kIdle, "back at the stations");
+    return answer(stations_request_, acl::Performative::kInform);
+  }
+  act_once(positions, task_);
+}
+
+}  // namespace coral::robots::agents
