@@ -33,3 +33,14 @@ format:
 
 clean:
 	rm -rf $(BUILD)
+
+# The suite under ASan+UBSan (build-asan/), then the platform tests under TSan (build-tsan/).
+.PHONY: test-sanitize
+test-sanitize: setup
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCORAL_SANITIZE=ON $(CMAKE_FLAGS) >/dev/null
+	@cmake --build build-asan -j $(JOBS)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+		ctest --test-dir build-asan --output-on-failure -j $(JOBS)
+	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCORAL_TSAN=ON $(CMAKE_FLAGS) >/dev/null
+	@cmake --build build-tsan -j $(JOBS) --target platform_test
+	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/platform/platform_test

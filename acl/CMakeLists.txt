@@ -17,3 +17,7 @@ coral_test(acl_test SOURCES string_codec_test.cc malformed_test.cc date_time_tes
 add_executable(acl_bench ${PROJECT_SOURCE_DIR}/bench/acl_bench.cc)
 target_link_libraries(acl_bench PRIVATE coral_acl)
 set_target_properties(acl_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# The fuzz target's properties on its seed corpus, in every normal test run (no libFuzzer).
+coral_test(acl_fuzz_corpus_test SOURCES fuzz_corpus_test.cc ${PROJECT_SOURCE_DIR}/fuzz/acl_codec_fuzz.cc
+           LIBS coral_acl)

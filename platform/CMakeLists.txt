@@ -1,7 +1,7 @@
 # platform: agents, behaviours, scheduler, containers, AMS, DF, MTS, interaction protocols.
 add_library(coral_platform
     behaviour.cc composite_behaviour.cc scheduler.cc agent.cc container.cc platform.cc
-    df_directory.cc agent_management.cc ams_agent.cc df_agent.cc
+    df_directory.cc agent_management.cc ams_agent.cc df_agent.cc receiver_behaviour.cc
     protocols/request_initiator.cc protocols/request_responder.cc protocols/contract_net.cc)
 target_link_libraries(coral_platform PUBLIC coral_acl coral_core Threads::Threads)
 coral_app_link(coral_platform)

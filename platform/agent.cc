@@ -221,7 +221,9 @@ void Agent::process_events() {
     if (it == timers_.end()) continue;
     Behaviour* behaviour = it->second;
     timers_.erase(it);
-    if (behaviour->timer_token_ == token && !behaviour->is_runnable()) behaviour->restart();
+    if (behaviour->timer_token_ != token) continue;  // stale: re-blocked or unblocked since
+    behaviour->timer_token_ = 0;
+    if (!behaviour->is_runnable()) behaviour->restart();
   }
   for (auto& task : tasks) {
     try {

@@ -14,13 +14,14 @@ void Behaviour::block(Clock::duration timeout) { block_until(Clock::now() + time
 
 void Behaviour::block_until(Clock::time_point deadline) {
   runnable_ = false;
+  // Re-blocking until the same deadline (e.g. after a message that did not end the wait)
+  // keeps the timer already queued instead of adding another.
+  if (timer_token_ != 0 && timer_deadline_ == deadline) return;
+  timer_deadline_ = deadline;
   timer_token_ = agent_->schedule_timer(this, deadline);
 }
 
-void Behaviour::restart() {
-  timer_token_ = 0;
-  set_runnable_upwards();
-}
+void Behaviour::restart() { set_runnable_upwards(); }
 
 void Behaviour::set_runnable_upwards() {
   for (Behaviour* b = this; b != nullptr; b = b->parent_) {
@@ -29,10 +30,7 @@ void Behaviour::set_runnable_upwards() {
   }
 }
 
-void Behaviour::restart_all() {
-  runnable_ = true;
-  timer_token_ = 0;
-}
+void Behaviour::restart_all() { runnable_ = true; }
 
 void Behaviour::run_action() {
   if (!started_) {

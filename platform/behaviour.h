@@ -71,7 +71,10 @@ class Behaviour {
   CompositeBehaviour* parent_ = nullptr;
   bool runnable_ = true;
   bool started_ = false;
+  // The pending timer (0 = none) and its deadline; a fired timer whose token is no longer
+  // this one is stale and ignored.
   std::uint64_t timer_token_ = 0;
+  Clock::time_point timer_deadline_;
 };
 
 /// Runs action() once.

@@ -4,6 +4,7 @@
 
 #include "platform/composite_behaviour.h"
 #include "platform/platform.h"
+#include "platform/receiver_behaviour.h"
 #include "platform/test_util.h"
 
 namespace coral::platform {
@@ -190,6 +191,31 @@ TEST(Behaviour, BlockedBehaviourWakesOnMessageOrTimeoutAndCostsNothingMeanwhile)
   platform.send(m);
   ASSERT_TRUE(messages.wait_for(1));
   ASSERT_TRUE(timeouts.wait_for(1));  // then the 30 ms timer woke it with an empty queue
+}
+
+TEST(Behaviour, ReceiverGetsTheMatchingMessageOrTimesOut) {
+  Platform platform(PlatformOptions{"t", {}, {2}});
+  Trace trace;
+  auto agent = platform.create_agent<LambdaAgent>("rx", [&](Agent& a) {
+    auto seq = std::make_unique<SequentialBehaviour>();
+    seq->add_sub_behaviour(std::make_unique<ReceiverBehaviour>(
+        acl::MessageTemplate::match_performative(acl::Performative::kConfirm), 10s,
+        [&](std::optional<acl::AclMessage> m) { trace.add(m ? "got:" + m->content : "timeout"); }));
+    seq->add_sub_behaviour(std::make_unique<ReceiverBehaviour>(
+        acl::MessageTemplate::match_performative(acl::Performative::kConfirm), 20ms,
+        [&](std::optional<acl::AclMessage> m) { trace.add(m ? "got:" + m->content : "timeout"); }));
+    a.add_behaviour(std::move(seq));
+  });
+  ASSERT_TRUE(agent->wait_for_state(AgentState::kWaiting, 5s));
+  acl::AclMessage other(acl::Performative::kInform);
+  other.receivers = {agent->aid()};
+  platform.send(other);  // does not match: the receiver keeps waiting
+  acl::AclMessage confirm(acl::Performative::kConfirm);
+  confirm.receivers = {agent->aid()};
+  confirm.content = "yes";
+  platform.send(confirm);
+  ASSERT_TRUE(trace.count.wait_for(2));
+  EXPECT_EQ(trace.get(), (std::vector<std::string>{"got:yes", "timeout"}));
 }
 
 }  // namespace

@@ -41,6 +41,7 @@ void ContractNetInitiator::send_cfps() {
     AclMessage m = cfp_;
     m.receivers = {receiver};
     m.reply_with = cfp_.conversation_id + "-P" + std::to_string(index++);
+    by_reply_with_[m.reply_with] = receiver.name;
     me.send(std::move(m));
   }
 }
@@ -79,7 +80,12 @@ void ContractNetInitiator::action() {
   while (!finished_) {
     auto m = agent().receive(tpl);
     if (!m) break;
-    std::string from = m->sender ? m->sender->name : "";
+    // Who answers: by in-reply-to (the AMS failure for an unknown receiver comes from the AMS),
+    // else by sender.
+    auto by_reply = by_reply_with_.find(m->in_reply_to);
+    std::string from = by_reply != by_reply_with_.end() ? by_reply->second
+                       : m->sender                      ? m->sender->name
+                                                        : "";
     if (!proposals_closed_) {
       auto it = answered_.find(from);
       if (it == answered_.end() || it->second) continue;  // not ours, or a second answer

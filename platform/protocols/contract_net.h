@@ -72,7 +72,8 @@ class ContractNetInitiator : public Behaviour {
 
   acl::AclMessage cfp_;
   Handlers handlers_;
-  std::map<std::string, bool> answered_;  // receiver name → answered
+  std::map<std::string, bool> answered_;              // receiver name → answered
+  std::map<std::string, std::string> by_reply_with_;  // reply-with of each cfp → receiver name
   std::vector<acl::AclMessage> responses_, results_;
   std::map<std::string, bool> awaiting_result_;
   bool sent_ = false, proposals_closed_ = false, finished_ = false, has_deadline_ = false;

@@ -221,13 +221,17 @@ TEST(ContractNet, BestProposalWinsAndLateOnesAreIgnored) {
   Log log;
   platform.create_agent<LambdaAgent>("manager", [&](Agent& a) {
     AclMessage cfp(Performative::kCfp);
-    for (const char* n : {"bidder7", "bidder3", "bidder5", "lazy"})
+    for (const char* n : {"bidder7", "bidder3", "bidder5", "lazy", "ghost"}) {
       cfp.receivers.push_back(a.platform().make_aid(n));
+    }
     cfp.content = "(deliver parcel)";
     cfp.reply_by = acl::DateTime::from_time_point(std::chrono::system_clock::now() + 50ms);
     ContractNetInitiator::Handlers h;
     h.propose = [&](const AclMessage& m) { log.add("propose:" + m.content); };
     h.timeout = [&] { log.add("timeout"); };
+    h.failure = [&](const AclMessage& m) {
+      log.add("failure:" + std::string(m.sender->local_name()));
+    };
     h.all_responses = [&](const std::vector<AclMessage>& responses,
                           std::vector<AclMessage>& acceptances) {
       const AclMessage* best = nullptr;
@@ -249,10 +253,12 @@ TEST(ContractNet, BestProposalWinsAndLateOnesAreIgnored) {
   ASSERT_TRUE(log.finished.wait_for(1));
   ASSERT_TRUE(rejected.wait_for(2));
   auto events = log.get();
-  ASSERT_EQ(events.size(), 6u);
-  EXPECT_EQ(events[3], "timeout");  // "lazy" never answered
-  EXPECT_EQ(events[4], "inform:delivered-by-3");
-  EXPECT_EQ(events[5], "results:1");
+  ASSERT_EQ(events.size(), 7u);
+  EXPECT_EQ(std::count(events.begin(), events.end(), "failure:ams"), 1);  // "ghost" is unknown
+  EXPECT_EQ(std::count(events.begin(), events.begin() + 4, "propose:3"), 1);
+  EXPECT_EQ(events[4], "timeout");  // "lazy" never answered
+  EXPECT_EQ(events[5], "inform:delivered-by-3");
+  EXPECT_EQ(events[6], "results:1");
 }
 
 }  // namespace
