@@ -6,9 +6,10 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(coral_transport
     ping_agent.cc
     mqtt/mqtt_frame.cc mqtt/mqtt_container.cc mqtt/mqtt_container_routing.cc
-    mqtt/remote_agent_proxy.cc)
+    mqtt/remote_agent_proxy.cc
+    http_mtp/envelope.cc http_mtp/multipart.cc http_mtp/http_mtp.cc)
 target_link_libraries(coral_transport PUBLIC coral_platform coral_acl coral_core
-                      PRIVATE PahoMqttCpp::paho-mqttpp3 spdlog::spdlog)
+                      PRIVATE PahoMqttCpp::paho-mqttpp3 PkgConfig::CPP_HTTPLIB spdlog::spdlog)
 coral_app_link(coral_transport)
 
 # Test helper: a private Mosquitto broker on a free port (tests and benchmarks).
@@ -16,4 +17,6 @@ add_library(coral_transport_testing testing/mosquitto_broker.cc)
 target_link_libraries(coral_transport_testing PUBLIC coral_core)
 
 coral_test(transport_test SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_test.cc
-           LIBS coral_transport coral_transport_testing PahoMqttCpp::paho-mqttpp3)
+           http_mtp/http_mtp_test.cc
+           LIBS coral_transport coral_transport_testing PahoMqttCpp::paho-mqttpp3
+                PkgConfig::CPP_HTTPLIB)

@@ -1,0 +1,288 @@
+// coral platform main|join: an agent platform whose containers live in several processes or
+// hosts, linked by an MQTT v5 broker (transport/mqtt), optionally reachable from other FIPA
+// platforms over the HTTP MTP (transport/http_mtp).
+//   coral platform main [--mqtt URL] [--name P] [--http HOST:PORT] [--agent NAME[:TYPE]]...
+//   coral platform join --mqtt URL --platform P --container NAME [--agent NAME[:TYPE]]...
+// Both print "ready …" once they serve, one "event …" line per join, death or rejection, and
+// read commands from stdin, one per line:
+//   request AGENT CONTENT…   a fipa-request from the local agent "cli-<container>"; AGENT is
+//                            name[@platform][,url]; prints "result <n> <act> <content>" or
+//                            "result <n> timeout"
+//   agents                   prints "agents name:container …" (the white pages of this process)
+//   quit                     leaves the platform and exits (so do SIGINT and SIGTERM)
+
+#include <signal.h>
+
+#include <condition_variable>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/command.h"
+#include "core/error.h"
+#include "platform/platform.h"
+#include "platform/protocols/request_initiator.h"
+#include "platform/protocols/request_responder.h"
+#include "transport/http_mtp/http_mtp.h"
+#include "transport/mqtt/mqtt_container.h"
+#include "transport/ping_agent.h"
+
+namespace coral::apps {
+namespace {
+
+struct PlatformArgs {
+  std::string mqtt, name = "coral", http, container, user, password, ca_file, cert_file, key_file;
+  std::vector<std::string> agents;
+  double death_timeout = 2.0;
+  double request_timeout = 5.0;
+  size_t threads = 2;
+};
+
+std::mutex output_mutex;
+void print_line(const std::string& line) {
+  std::lock_guard lock(output_mutex);
+  std::cout << line << std::endl;
+}
+
+/// An agent that answers every fipa-request with inform, its content echoed.
+class EchoAgent : public platform::Agent {
+ protected:
+  void setup() override {
+    platform::RequestResponder::Handlers handlers;
+    handlers.request = [](const acl::AclMessage&) { return platform::RequestResponder::Response{}; };
+    handlers.result = [](const acl::AclMessage& request, const acl::AclMessage*) {
+      acl::AclMessage inform = request.create_reply(acl::Performative::kInform);
+      inform.content = request.content;
+      return std::optional<acl::AclMessage>(inform);
+    };
+    add_behaviour(std::make_unique<platform::RequestResponder>(handlers));
+  }
+};
+
+/// The agent that runs the requests typed on stdin.
+class CliAgent : public platform::Agent {};
+
+std::shared_ptr<platform::Agent> make_agent(const std::string& type) {
+  if (type == "echo") return std::make_shared<EchoAgent>();
+  if (type == "ping") return std::make_shared<transport::PingAgent>();
+  throw CLI::ValidationError("--agent", "unknown agent type \"" + type + "\" (echo or ping)");
+}
+
+void start_agents(platform::Platform& platform, const std::vector<std::string>& specs) {
+  for (const auto& spec : specs) {
+    auto colon = spec.find(':');
+    std::string name = spec.substr(0, colon);
+    std::string type = colon == std::string::npos ? "echo" : spec.substr(colon + 1);
+    if (name.empty()) throw CLI::ValidationError("--agent", "\"" + spec + "\" has no name");
+    auto agent = make_agent(type);
+    try {
+      platform.main_container().start_agent(name, agent);
+    } catch (const core::Error& e) {
+      throw CLI::ValidationError("--agent", e.what());
+    }
+  }
+}
+
+void run_request(platform::Agent& cli, const std::string& target, const std::string& content,
+                 int number, double timeout) {
+  auto comma = target.find(',');
+  acl::AgentId receiver(cli.platform().full_name(target.substr(0, comma)));
+  if (comma != std::string::npos) receiver.addresses.push_back(target.substr(comma + 1));
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.receivers = {receiver};
+  request.content = content;
+  request.reply_by = acl::DateTime::from_time_point(
+      std::chrono::system_clock::now() +
+      std::chrono::milliseconds(static_cast<long>(timeout * 1000)));
+  auto prefix = "result " + std::to_string(number) + " ";
+  platform::RequestInitiator::Handlers h;
+  auto report = [prefix](const acl::AclMessage& m) {
+    print_line(prefix + std::string(acl::to_string(m.performative)) + " " + m.content);
+  };
+  h.inform = report;
+  h.failure = report;
+  h.refuse = report;
+  h.not_understood = report;
+  h.timeout = [prefix] { print_line(prefix + "timeout"); };
+  cli.add_behaviour(std::make_unique<platform::RequestInitiator>(request, h));
+}
+
+void serve(platform::Platform& platform, const std::string& cli_name, double request_timeout) {
+  auto cli = platform.main_container().create_agent<CliAgent>(cli_name);
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool done = false;
+  auto finish = [&] {
+    std::lock_guard lock(mutex);
+    done = true;
+    cv.notify_all();
+  };
+  std::thread signals([&] {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    int signal = 0;
+    sigwait(&set, &signal);
+    finish();
+  });
+  signals.detach();
+  std::thread input([&, cli] {
+    std::string line;
+    int number = 0;
+    while (std::getline(std::cin, line)) {
+      std::istringstream words(line);
+      std::string command;
+      words >> command;
+      if (command == "quit") break;
+      if (command == "agents") {
+        std::string out = "agents";
+        for (const auto& d : platform.search_agents())
+          out += " " + d.name.name + ":" + d.container;
+        print_line(out);
+      } else if (command == "request") {
+        std::string target, content;
+        words >> target;
+        std::getline(words >> std::ws, content);
+        int n = ++number;
+        if (target.empty()) {
+          print_line("error request needs AGENT CONTENT");
+          continue;
+        }
+        cli->post([cli, target, content, n, request_timeout] {
+          run_request(*cli, target, content, n, request_timeout);
+        });
+      } else if (!command.empty()) {
+        print_line("error unknown command \"" + command + "\" (request, agents, quit)");
+      }
+    }
+    if (std::cin.eof()) return;  // Stdin closed: serve until a signal.
+    finish();
+  });
+  input.detach();
+  std::unique_lock lock(mutex);
+  cv.wait(lock, [&] { return done; });
+}
+
+transport::mqtt::MqttOptions mqtt_options(const PlatformArgs& a, bool main) {
+  transport::mqtt::MqttOptions o;
+  o.url = a.mqtt;
+  o.main = main;
+  o.container = main ? "Main-Container" : a.container;
+  o.user = a.user;
+  o.password = a.password;
+  o.ca_file = a.ca_file;
+  o.cert_file = a.cert_file;
+  o.key_file = a.key_file;
+  o.death_timeout = std::chrono::milliseconds(static_cast<long>(a.death_timeout * 1000));
+  return o;
+}
+
+void block_signals() {
+  // Before any thread starts, so that only the waiting thread takes SIGINT/SIGTERM.
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+}
+
+void run_main(const PlatformArgs& a) {
+  if (a.death_timeout <= 0) throw CLI::ValidationError("--death-timeout", "must be positive");
+  block_signals();
+  std::unique_ptr<transport::http_mtp::HttpMtp> http;
+  platform::PlatformOptions po;
+  po.name = a.name;
+  po.scheduler.threads = a.threads;
+  if (!a.http.empty()) {
+    auto endpoint = transport::http_mtp::parse_endpoint(a.http);  // Throws ValidationError-worthy.
+    po.addresses.push_back(endpoint.url());
+  }
+  platform::Platform platform(po);
+  platform.create_agent<transport::PingAgent>("ping");
+  start_agents(platform, a.agents);
+  if (!a.http.empty()) {
+    http = std::make_unique<transport::http_mtp::HttpMtp>(
+        platform, transport::http_mtp::parse_endpoint(a.http));
+    http->start();
+    platform.add_transport(http->transport());
+  }
+  std::shared_ptr<transport::mqtt::MqttContainer> link;
+  if (!a.mqtt.empty()) {
+    link = std::make_shared<transport::mqtt::MqttContainer>(platform, mqtt_options(a, true));
+    link->set_event_handler([](const std::string& line) { print_line("event " + line); });
+    link->start();
+  }
+  print_line("ready platform " + a.name + " container Main-Container" +
+             (http ? " http " + http->address() : std::string()));
+  serve(platform, "cli", a.request_timeout);
+  if (link) link->stop();
+  if (http) http->stop();
+}
+
+void run_join(const PlatformArgs& a) {
+  if (a.death_timeout <= 0) throw CLI::ValidationError("--death-timeout", "must be positive");
+  block_signals();
+  platform::PlatformOptions po;
+  po.name = a.name;
+  po.scheduler.threads = a.threads;
+  po.management_agents = false;
+  platform::Platform platform(po);
+  auto link = std::make_shared<transport::mqtt::MqttContainer>(platform, mqtt_options(a, false));
+  platform.add_transport(link);
+  start_agents(platform, a.agents);
+  link->set_event_handler([](const std::string& line) { print_line("event " + line); });
+  link->start();
+  print_line("ready platform " + a.name + " container " + a.container);
+  serve(platform, "cli-" + a.container, a.request_timeout);
+  link->stop();
+}
+
+void add_common(CLI::App& app, PlatformArgs& a) {
+  app.add_option("--agent", a.agents, "start an agent NAME[:TYPE], TYPE echo (default) or ping");
+  app.add_option("--user", a.user, "broker user name");
+  app.add_option("--password", a.password, "broker password");
+  app.add_option("--ca-file", a.ca_file, "TLS: CA certificates (PEM) to trust (ssl:// URL)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--cert-file", a.cert_file, "TLS: client certificate (PEM)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--key-file", a.key_file, "TLS: client private key (PEM)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--death-timeout", a.death_timeout,
+                 "seconds within which a silent container is declared dead (default 2)");
+  app.add_option("--request-timeout", a.request_timeout,
+                 "seconds a stdin request waits for its answer (default 5)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--threads", a.threads, "scheduler worker threads (default 2)")
+      ->check(CLI::PositiveNumber);
+}
+
+void setup_platform(CLI::App& root) {
+  auto& group = command_group(root, "platform",
+                              "Run an agent platform whose containers live in several processes");
+  auto args = std::make_shared<PlatformArgs>();
+  auto* main = group.add_subcommand("main", "Run the main container (AMS, DF, ping agent)");
+  main->add_option("--mqtt", args->mqtt, "MQTT v5 broker URL, e.g. tcp://127.0.0.1:1883");
+  main->add_option("--name", args->name, "platform name (default coral)");
+  main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc");
+  add_common(*main, *args);
+  main->callback([args] { run_main(*args); });
+
+  auto join_args = std::make_shared<PlatformArgs>();
+  auto* join = group.add_subcommand("join", "Run a peripheral container of a platform");
+  join->add_option("--mqtt", join_args->mqtt, "MQTT v5 broker URL")->required();
+  join->add_option("--platform", join_args->name, "the platform to join")->required();
+  join->add_option("--container", join_args->container, "this container's name")->required();
+  add_common(*join, *join_args);
+  join->callback([join_args] { run_join(*join_args); });
+}
+
+}  // namespace
+
+CORAL_REGISTER_COMMAND("platform", setup_platform);
+
+}  // namespace coral::apps

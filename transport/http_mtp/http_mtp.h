@@ -1,0 +1,82 @@
+#pragma once
+/// \file
+/// The FIPA HTTP message transport (SC00084) with the XML envelope (SC00085), interoperable
+/// with JADE: the platform's ACC listens at http://HOST:PORT/acc (cpp-httplib), answers every
+/// well-formed POST with 200 at once and delivers the message to the envelope's intended
+/// receivers (else its `to`); a malformed one gets 400 (415 for a wrong Content-Type) naming
+/// the fault. Sending is one POST per message and receiver, on kept-alive connections, from a
+/// sender thread, so an agent never waits for the network; a receiver that cannot be reached
+/// gets the sender the AMS failure of SC00023.
+
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "platform/message_transport.h"
+#include "platform/platform.h"
+#include "transport/http_mtp/envelope.h"
+
+namespace httplib {
+class Server;
+class Client;
+}  // namespace httplib
+
+namespace coral::transport::http_mtp {
+
+/// Where an ACC listens.
+struct Endpoint {
+  std::string host;
+  int port = 0;
+  /// http://host:port/acc.
+  std::string url() const;
+};
+
+/// Parses "HOST:PORT" (port 1..65535); throws core::Error naming the text.
+Endpoint parse_endpoint(std::string_view text);
+/// Parses an ACC URL "http://host[:port]/path"; nullopt if it is not one.
+std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url);
+
+/// The outcome of handling one POST body.
+struct AccResponse {
+  int status = 200;
+  std::string message;
+};
+
+/// The HTTP MTP of one platform: ACC server and sender.
+class HttpMtp {
+ public:
+  HttpMtp(platform::Platform& platform, Endpoint endpoint);
+  /// Stops the server and the sender.
+  ~HttpMtp();
+  HttpMtp(const HttpMtp&) = delete;
+  HttpMtp& operator=(const HttpMtp&) = delete;
+
+  /// Binds and starts serving; throws core::Error if the address cannot be bound.
+  void start();
+  /// Stops serving and sending.
+  void stop();
+  /// The ACC URL, http://host:port/acc.
+  std::string address() const { return endpoint_.url(); }
+  /// The MessageTransport to plug into the Platform (sends to http:// addresses).
+  std::shared_ptr<platform::MessageTransport> transport();
+
+  /// Handles one POST to the ACC (what the server calls; public for tests).
+  AccResponse handle_post(std::string_view content_type, std::string_view body);
+
+  /// Messages POSTed to peers with a 2xx answer.
+  std::uint64_t sent_count() const;
+
+ private:
+  class Sender;
+  platform::Platform& platform_;
+  Endpoint endpoint_;
+  std::unique_ptr<httplib::Server> server_;
+  std::thread server_thread_;
+  std::shared_ptr<Sender> sender_;
+};
+
+}  // namespace coral::transport::http_mtp
