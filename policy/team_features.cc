@@ -54,8 +54,7 @@ TeamFeatures::TeamFeatures(TeamFeatureSet set, std::vector<XY> goals, double max
   }
   if (!(max_distance_ > 0)) throw core::Error("team features: max_distance must be positive");
   if (!(neighbour_range_ > 0)) throw core::Error("team features: neighbour_range must be positive");
-  order_.resize(static_cast<std::size_t>(n) * n);
-  pair_distance_.resize(static_cast<std::size_t>(n) * n);
+  pairs_.resize(static_cast<std::size_t>(n) * n);
   agent_done_.resize(n);
   goal_done_.resize(n);
   assigned_.resize(n);
@@ -69,18 +68,19 @@ void TeamFeatures::assign_goals(std::span<const XY> agents, std::span<int> assig
     assigned[1] = swap ? 0 : 1;
     return;
   }
+  // (squared distance, agent·n + goal): sorting the pairs orders by distance, then agent, then goal.
   for (int i = 0; i < n; ++i) {
-    for (int g = 0; g < n; ++g) pair_distance_[i * n + g] = distance(agents[i], goals_[g]);
+    for (int g = 0; g < n; ++g) {
+      const double dx = agents[i].x - goals_[g].x, dy = agents[i].y - goals_[g].y;
+      pairs_[i * n + g] = {dx * dx + dy * dy, i * n + g};
+    }
   }
-  for (int k = 0; k < n * n; ++k) order_[k] = k;
-  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
-    return pair_distance_[a] < pair_distance_[b] || (pair_distance_[a] == pair_distance_[b] && a < b);
-  });
+  std::sort(pairs_.begin(), pairs_.end());
   std::fill(agent_done_.begin(), agent_done_.end(), 0);
   std::fill(goal_done_.begin(), goal_done_.end(), 0);
   int left = n;
   for (int k = 0; k < n * n && left > 0; ++k) {
-    const int i = order_[k] / n, g = order_[k] % n;
+    const int i = pairs_[k].second / n, g = pairs_[k].second % n;
     if (agent_done_[i] || goal_done_[g]) continue;
     agent_done_[i] = goal_done_[g] = 1;
     assigned[i] = g;
@@ -96,15 +96,17 @@ void TeamFeatures::compute(std::span<const XY> agents, double* out) const {
       double* f = out + static_cast<std::size_t>(i) * 5;
       write_bearing(agents[i], goals_[assigned_[i]], f);
       int nearest = -1;
-      double nearest_distance = 0.0;
+      double nearest_squared = 0.0;
       for (int k = 0; k < n; ++k) {
         if (k == i) continue;
-        const double d = distance(agents[i], agents[k]);
-        if (nearest < 0 || d < nearest_distance) {
+        const double dx = agents[k].x - agents[i].x, dy = agents[k].y - agents[i].y;
+        const double d2 = dx * dx + dy * dy;
+        if (nearest < 0 || d2 < nearest_squared) {
           nearest = k;
-          nearest_distance = d;
+          nearest_squared = d2;
         }
       }
+      const double nearest_distance = std::sqrt(nearest_squared);
       const double p = nearest < 0 ? 0.0 : std::max(0.0, 1.0 - nearest_distance / neighbour_range_);
       if (nearest < 0) {
         f[2] = f[3] = 0.0;

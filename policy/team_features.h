@@ -26,6 +26,7 @@
 
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/json.h"
@@ -81,8 +82,7 @@ class TeamFeatures {
   double max_distance_;
   double neighbour_range_;
   // Scratch for the greedy assignment (mutable: compute() is logically const).
-  mutable std::vector<int> order_;
-  mutable std::vector<double> pair_distance_;
+  mutable std::vector<std::pair<double, int>> pairs_;
   mutable std::vector<char> agent_done_, goal_done_;
   mutable std::vector<int> assigned_;
 };
