@@ -150,7 +150,11 @@ TEST(Mission, MalformedDatagramsAreCountedAndIgnored) {
     ++sent;
   };
   const auto result = run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
-  ASSERT_TRUE(result.success) << result.outcome.detail;
+  std::string stats;
+  for (const auto& f : result.feed_statistics)
+    stats += " [accepted " + std::to_string(f.accepted) + ", stale " + std::to_string(f.stale) + ", out of order " +
+             std::to_string(f.out_of_order) + ", malformed " + std::to_string(f.malformed()) + "]";
+  ASSERT_TRUE(result.success) << result.outcome.detail << stats << " frames " << result.frames_captured;
   EXPECT_EQ(sent.load(), 200);
   for (const auto& s : result.feed_statistics) {
     EXPECT_EQ(s.malformed(), 200u);  // every robot agent's receiver saw each and counted it
@@ -175,7 +179,13 @@ TEST(Mission, NoisyCameraFiftySeeds) {
     dropped += result.frames_dropped;
     captured += result.frames_captured;
     for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops;
-    if (!result.success) ADD_FAILURE() << "seed " << seed << ": " << result.outcome.detail;
+    if (!result.success) {
+      std::string tail;
+      for (std::size_t k = result.timeline.size() > 8 ? result.timeline.size() - 8 : 0; k < result.timeline.size(); ++k)
+        tail += "\n  " + std::to_string(result.timeline[k].time) + " " + result.timeline[k].text;
+      for (const auto& t : result.trajectories) tail += "\n  end at " + std::to_string(t.back().x) + "," + std::to_string(t.back().y);
+      ADD_FAILURE() << "seed " << seed << ": " << result.outcome.detail << tail;
+    }
   }
   RecordProperty("successes", successes);
   EXPECT_GE(successes, 45);

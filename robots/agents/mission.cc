@@ -112,7 +112,7 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
       if (lockstep) {
         // Virtual time must not run ahead of the datagrams: wait (real time, bounded) until every
         // robot agent's receiver has taken the frames sent so far.
-        const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(1000);
         for (const auto& feed : feeds) {
           while (std::chrono::steady_clock::now() < give_up) {
             const auto st = feed->statistics();

@@ -171,15 +171,19 @@ void RobotAgent::finish_with_failure(const std::string& proposition, const std::
   enter(RobotState::kIdle, proposition + ": " + detail);
 }
 
-bool RobotAgent::read_positions(std::vector<policy::XY>& positions) {
+RobotAgent::Fixes RobotAgent::read_positions(std::vector<policy::XY>& positions) {
   const int n = policies_.at(kLandmarksTask).num_agents();
   positions.resize(static_cast<std::size_t>(n));
+  // Decide only on a frame taken after the last action came to rest, never on an older one.
+  const sim::SimTime rest = last_stop_ + config_.settle_time / 2;
+  bool old = false;
   for (int i = 0; i < n; ++i) {
     const auto fix = feed_.fresh(static_cast<std::uint16_t>(i));
-    if (!fix || !fix->observation.detected()) return false;
+    if (!fix || !fix->observation.detected()) return Fixes::kStale;
+    old = old || fix->capture_time < rest;
     positions[static_cast<std::size_t>(i)] = {fix->observation.x, fix->observation.y};
   }
-  return true;
+  return old ? Fixes::kOld : Fixes::kReady;
 }
 
 bool RobotAgent::goals_covered(const std::vector<policy::XY>& positions, const std::string& task,
@@ -221,6 +225,7 @@ void RobotAgent::act_once(const std::vector<policy::XY>& positions, const std::s
   link_.send(sphero::roll(config_.roll_speed, heading));
   clock_.sleep_until(start + config_.roll_time);
   link_.send(sphero::stop());
+  last_stop_ = clock_.now();
   clock_.sleep_for(config_.settle_time);
   std::lock_guard lock(stats_mutex_);
   ++stats_.actions;
@@ -239,7 +244,12 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
     return enter(RobotState::kToStation, "returning to the stations");
   }
   std::vector<policy::XY> positions;
-  if (!read_positions(positions)) {
+  const Fixes fixes = read_positions(positions);
+  if (fixes == Fixes::kOld) {
+    if (now - last_fresh_ > config_.stale_limit) return finish_with_failure("stale-camera", "no new camera frame");
+    return clock_.sleep_for(config_.stale_pause / 4);
+  }
+  if (fixes == Fixes::kStale) {
     if (!stopped_for_stale_) {
       link_.send(sphero::stop());
       stopped_for_stale_ = true;
@@ -252,18 +262,21 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
   stopped_for_stale_ = false;
   last_fresh_ = now;
   if (state == RobotState::kWait) {
-    if (!goals_covered(positions, task_, config_.success_distance + config_.wait_tolerance)) {
+    if (goals_covered(positions, task_, config_.success_distance + config_.wait_tolerance)) {
+      uncovered_since_ = sim::SimTime(-1);
+      if (covered_since_ < sim::SimTime(0)) covered_since_ = now;
+      if (now - covered_since_ >= config_.wait_time) return enter(RobotState::kInform, "goals covered for the wait time");
+    } else {
       covered_since_ = sim::SimTime(-1);
-    } else if (covered_since_ < sim::SimTime(0)) {
-      covered_since_ = now;
-    } else if (now - covered_since_ >= config_.wait_time) {
-      return enter(RobotState::kInform, "goals covered for the wait time");
+      if (uncovered_since_ < sim::SimTime(0)) uncovered_since_ = now;
+      if (now - uncovered_since_ >= config_.wait_time) return enter(RobotState::kToLocation, "a landmark was left");
     }
     return clock_.sleep_for(config_.stale_pause);
   }
   if (goals_covered(positions, task_, config_.success_distance)) {
     if (state == RobotState::kToLocation) {
       covered_since_ = now;
+      uncovered_since_ = sim::SimTime(-1);
       return enter(RobotState::kWait, "every landmark covered");
     }
     enter(RobotState::kIdle, "back at the stations");

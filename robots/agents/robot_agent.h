@@ -44,13 +44,14 @@ struct RobotAgentConfig {
   int roll_speed = 20;                          ///< Sphero speed of one action
   sim::SimTime roll_time = sim::milliseconds(50);    ///< roll, then stop after this long
   sim::SimTime settle_time = sim::milliseconds(50);  ///< after the stop, before looking again
-  sim::SimTime wait_time = sim::milliseconds(1000);  ///< WAIT: goals covered this long
+  sim::SimTime wait_time = sim::milliseconds(2000);  ///< WAIT: goals covered this long
   sim::SimTime stale_pause = sim::milliseconds(20);  ///< re-check after a stale fix
   sim::SimTime stale_limit = sim::milliseconds(10000);  ///< no fresh fix this long: failure
   sim::SimTime task_limit = sim::milliseconds(300000);  ///< a task not done by then: failure
   double success_distance = 5.0;                ///< SPEC §4: goal covered at distance < 5
   /// WAIT keeps counting while every goal stays within success_distance + this (camera noise
-  /// makes a covered goal flicker); a robot farther away restarts the wait.
+  /// makes a covered goal flicker); a robot farther away restarts the wait, and when that lasts
+  /// a whole wait time the agent drives again (TO_LOCATION).
   double wait_tolerance = 3.0;
   bool greedy = false;                          ///< most preferred action instead of sampling
   std::uint64_t seed = 0;                       ///< the action-sampling stream
@@ -96,7 +97,8 @@ class RobotAgent : public platform::Agent {
   class Responder;
   platform::RequestResponder::Response on_request(const acl::AclMessage& request);
   void drive_step(platform::Behaviour& behaviour);
-  bool read_positions(std::vector<policy::XY>& positions);
+  enum class Fixes { kReady, kStale, kOld };
+  Fixes read_positions(std::vector<policy::XY>& positions);
   bool goals_covered(const std::vector<policy::XY>& positions, const std::string& task, double distance) const;
   void act_once(const std::vector<policy::XY>& positions, const std::string& task);
   bool check_collision();
@@ -119,7 +121,7 @@ class RobotAgent : public platform::Agent {
   std::optional<acl::AclMessage> landmarks_request_, stations_request_;
   std::string last_failure_;   // why the last return to the stations failed ("" = it did not)
   std::string task_;           // policy used in the current motion state
-  sim::SimTime task_started_{0}, covered_since_{-1}, last_fresh_{0};
+  sim::SimTime task_started_{0}, covered_since_{-1}, uncovered_since_{-1}, last_fresh_{0}, last_stop_{-1};
   bool stopped_for_stale_ = false;
   std::atomic<bool> stop_feed_{false};
   std::thread feed_thread_;  // reads the camera datagrams as they come

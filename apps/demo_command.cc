@@ -1,0 +1,167 @@
+// coral demo: the benchmark application of thesis ch. 5 (SPEC §6) — the MAAC policies learned in
+// the simulated arena drive simulated Spheros through the agent platform: a broker agent asks the
+// robot agents (one container each) to cover the landmarks and return to their stations, the
+// robot agents read positions from a simulated camera over UDP on loopback. Prints the timeline
+// of ACL messages and robot states, draws the trajectories, exits 0 only if the mission succeeded.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "algos/marl/marl.h"
+#include "apps/command.h"
+#include "core/error.h"
+#include "envs/arena/arena.h"
+#include "policy/policy_file.h"
+#include "robots/agents/mission.h"
+#include "viz/trajectory.h"
+
+namespace coral::apps {
+namespace {
+
+struct DemoOptions {
+  int robots = 2, episodes = 5000;
+  std::string noise = "none", policy_landmarks, policy_stations, mqtt, out = "demo";
+  std::uint64_t seed = 0;
+  double speed = 1.0;
+  bool quiet = false;
+};
+
+/// The arena of `task` for `robots` robots: the thesis' for two; otherwise N landmarks evenly on
+/// y = 200 between x = 200 and 300 and N stations on x = 100 between y = 100 and 300 (the layout
+/// of `coral arena train --robots N`).
+envs::CoverageConfig demo_arena(const std::string& task, int robots) {
+  auto config = envs::thesis_arena(envs::arena_task_from_name(task));
+  if (robots == 2) return config;
+  config.num_agents = robots;
+  std::vector<envs::Point> landmarks, stations;
+  for (int k = 0; k < robots; ++k) {
+    const double f = robots > 1 ? static_cast<double>(k) / (robots - 1) : 0.5;
+    landmarks.push_back({static_cast<int>(std::lround(200 + 100 * f)), 200});
+    stations.push_back({100, static_cast<int>(std::lround(100 + 200 * f))});
+  }
+  config.goals = task == "landmarks" ? landmarks : stations;
+  config.starts = stations;
+  config.validate();
+  return config;
+}
+
+policy::TeamPolicy train_policy(const std::string& task, const DemoOptions& o) {
+  const auto env = demo_arena(task, o.robots);
+  algos::marl::MarlConfig config;
+  config.method = algos::marl::MarlMethod::kActorCritic;
+  config.episodes = o.episodes;
+  config.seed = o.seed;
+  config.gamma = 1.0;  // SPEC §4
+  config.features = o.robots == 2 ? policy::TeamFeatureSet::kBearings : policy::TeamFeatureSet::kLocal;
+  envs::CoverageWorld world(env);
+  const auto start = std::chrono::steady_clock::now();
+  auto result = algos::marl::train_marl(world, config);
+  envs::CoverageWorld eval_world(env);
+  const auto eval = algos::marl::evaluate_team(eval_world, result.policy, 200, o.seed + 1, false);
+  std::printf("  %-9s MAAC, %d episodes, seed %llu: %.2f s; 200 random starts: success %.1f %%\n", task.c_str(),
+              o.episodes, static_cast<unsigned long long>(o.seed),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 100 * eval.success_rate);
+  return std::move(result.policy);
+}
+
+policy::TeamPolicy load_policy(const std::string& path, const std::string& task, int robots) {
+  const auto document = policy::read_policy_file(path);
+  if (document.kind != policy::kTeamLinearKind) {
+    throw core::Error(path + ": a policy of kind \"" + document.kind + "\" cannot drive the robots",
+                      "use a policy from coral arena train --task " + task + " or coral arena import-table");
+  }
+  auto team = policy::TeamPolicy::from_json(document.body, document.source);
+  if (team.num_agents() != robots) {
+    throw core::Error(path + ": the policy drives " + std::to_string(team.num_agents()) + " robots, the demo has " +
+                      std::to_string(robots), "pass --robots " + std::to_string(team.num_agents()));
+  }
+  std::printf("  %-9s %s (%s)\n", task.c_str(), path.c_str(), team.algo().c_str());
+  return team;
+}
+
+void run_demo(const DemoOptions& o) {
+  if (!o.mqtt.empty()) {
+    throw core::Error("--mqtt is not available yet: the MQTT transport (issue 6) cannot host peripheral containers "
+                      "in other processes so far",
+                      "run coral demo without --mqtt (every container in this process)");
+  }
+  if (o.policy_landmarks.empty() != o.policy_stations.empty()) {
+    throw CLI::ValidationError("--policy-landmarks", "give both --policy-landmarks and --policy-stations, or neither");
+  }
+  const std::filesystem::path picture = std::filesystem::path(o.out) / "mission.png";
+  std::printf("== Policies\n");
+  auto landmarks = o.policy_landmarks.empty() ? train_policy("landmarks", o) : load_policy(o.policy_landmarks, "landmarks", o.robots);
+  auto stations = o.policy_stations.empty() ? train_policy("stations", o) : load_policy(o.policy_stations, "stations", o.robots);
+
+  robots::agents::MissionConfig config;
+  config.robots = o.robots;
+  config.seed = o.seed;
+  config.speed = o.speed;
+  config.noise = o.noise == "low" ? robots::camera::CameraNoise::low()
+                 : o.noise == "high" ? robots::camera::CameraNoise::high()
+                                     : robots::camera::CameraNoise::none();
+  if (!o.quiet) {
+    config.on_entry = [](const robots::agents::TimelineEntry& e) {
+      std::printf("%9.3f s  %-5s  %s\n", e.time, e.kind.c_str(), e.text.c_str());
+      std::fflush(stdout);
+    };
+  }
+  std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s\n", o.robots, o.noise.c_str(),
+              static_cast<unsigned long long>(o.seed),
+              o.speed == 0 ? "virtual time" : ("speed " + std::to_string(o.speed)).c_str());
+  const auto result = robots::agents::run_mission(landmarks, stations, config);
+
+  viz::TrajectoryFigure figure;
+  figure.title = std::string("coral demo: ") + std::to_string(o.robots) + " robots, noise " + o.noise + ", " +
+                 (result.success ? "mission succeeded" : "mission FAILED");
+  for (std::size_t r = 0; r < result.trajectories.size(); ++r) {
+    std::vector<std::pair<double, double>> path;
+    for (const auto& p : result.trajectories[r]) path.push_back({p.x, p.y});
+    figure.paths.push_back(std::move(path));
+    figure.path_labels.push_back("robot" + std::to_string(r));
+  }
+  auto points = [](const std::vector<robots::sim::Vec2>& v) {
+    std::vector<std::pair<double, double>> out;
+    for (const auto& p : v) out.push_back({p.x, p.y});
+    return out;
+  };
+  figure.goals = {{"landmark", points(result.landmarks)}, {"station", points(result.stations)}};
+  std::filesystem::create_directories(o.out);
+  viz::render_trajectories(picture, figure);
+
+  std::size_t malformed = 0, stale_stops = 0, actions = 0;
+  for (const auto& s : result.feed_statistics) malformed += s.malformed();
+  for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops, actions += s.actions;
+  std::printf("== Result\n%s: %s\n", result.success ? "mission succeeded" : "mission FAILED", result.outcome.detail.c_str());
+  std::printf("simulated %.1f s in %.2f s of wall time; %zu ACL messages; %zu actions; camera frames %u (%u dropped); "
+              "%zu stale-fix stops; %zu malformed datagrams; %zu contacts\npicture: %s\n",
+              result.sim_seconds, result.wall_seconds, result.messages, actions, result.frames_captured,
+              result.frames_dropped, stale_stops, malformed, result.contacts.size(), picture.string().c_str());
+  if (!result.success) {
+    throw core::Error("the mission failed: " + (result.contacts.empty() ? result.outcome.detail : "two robots touched"));
+  }
+}
+
+void setup_demo(CLI::App& root) {
+  auto o = std::make_shared<DemoOptions>();
+  CLI::App* demo = root.add_subcommand("demo", "the benchmark application: learned policies drive simulated Spheros through the agent platform");
+  demo->add_option("--robots", o->robots, "robots (default 2, the thesis')")->check(CLI::Range(1, 8));
+  demo->add_option("--noise", o->noise, "camera noise: none (default), low or high")->check(CLI::IsMember({"none", "low", "high"}));
+  demo->add_option("--seed", o->seed, "seed of training, camera noise and action sampling (default 0)");
+  demo->add_option("--speed", o->speed, "simulated time relative to real time (default 1); 0 = virtual time, as fast as possible")
+      ->check(CLI::Range(0.0, 1000.0));
+  demo->add_option("--episodes", o->episodes, "MAAC training episodes per task (default 5000)")->check(CLI::PositiveNumber);
+  demo->add_option("--policy-landmarks", o->policy_landmarks, "load the landmarks policy instead of training it")->check(CLI::ExistingFile);
+  demo->add_option("--policy-stations", o->policy_stations, "load the stations policy instead of training it")->check(CLI::ExistingFile);
+  demo->add_option("--out", o->out, "folder for the trajectory picture (default ./demo)");
+  demo->add_option("--mqtt", o->mqtt, "run the robot containers as separate processes through this MQTT broker (not yet available)");
+  demo->add_flag("--quiet", o->quiet, "print no timeline, only the result");
+  demo->callback([o] { run_demo(*o); });
+}
+
+CORAL_REGISTER_COMMAND("demo", setup_demo);
+
+}  // namespace
+}  // namespace coral::apps
