@@ -1,0 +1,33 @@
+# web: the dashboard server (arena live view, message sniffer, platform view, learning curves),
+# the page embedded into the binary at build time, and the showcase scene of `coral web`.
+pkg_check_modules(WEB_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+# The page's files (web/page/*) become byte arrays in a generated source, so `coral` needs no
+# files at run time.
+file(GLOB coral_web_page_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/page/*)
+set(coral_web_assets_cc ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cc)
+string(REPLACE ";" "|" coral_web_page_list "${coral_web_page_files}")
+add_custom_command(
+    OUTPUT ${coral_web_assets_cc}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${coral_web_assets_cc}
+            -DINPUTS=${coral_web_page_list} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
+    DEPENDS ${coral_web_page_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
+    COMMENT "Embedding the dashboard page" VERBATIM)
+
+add_library(coral_web
+    dashboard.cc event_stream.cc message_log.cc arena_snapshot.cc platform_view.cc
+    run_curves.cc showcase_scene.cc ${coral_web_assets_cc})
+target_link_libraries(coral_web PUBLIC coral_platform coral_acl coral_core
+                      PRIVATE PkgConfig::WEB_HTTPLIB)
+coral_app_link(coral_web)
+
+coral_test(web_test SOURCES dashboard_test.cc run_curves_test.cc LIBS coral_web)
+
+# The page in headless Chromium (playwright-core from npm, Debian's /usr/bin/chromium) against a
+# running `coral web --showcase`; the screenshot goes to build/dashboard.png.
+add_test(NAME web_node_setup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup-node)
+set_tests_properties(web_node_setup PROPERTIES FIXTURES_SETUP web_node TIMEOUT 300)
+add_test(NAME web_browser_test
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs $<TARGET_FILE:coral>
+                 ${CMAKE_BINARY_DIR}/dashboard.png)
+set_tests_properties(web_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 120)
