@@ -169,6 +169,9 @@ void serve(platform::Platform& platform, const std::string& cli_name, double req
 }
 
 transport::mqtt::MqttOptions mqtt_options(const PlatformArgs& a, bool main) {
+  if (a.mqtt.rfind("tcp://", 0) != 0 && a.mqtt.rfind("ssl://", 0) != 0 &&
+      a.mqtt.rfind("mqtt://", 0) != 0 && a.mqtt.rfind("mqtts://", 0) != 0)
+    throw CLI::ValidationError("--mqtt", "\"" + a.mqtt + "\" is not tcp://HOST:PORT or ssl://HOST:PORT");
   transport::mqtt::MqttOptions o;
   o.url = a.mqtt;
   o.main = main;
@@ -199,8 +202,11 @@ void run_main(const PlatformArgs& a) {
   po.name = a.name;
   po.scheduler.threads = a.threads;
   if (!a.http.empty()) {
-    auto endpoint = transport::http_mtp::parse_endpoint(a.http);  // Throws ValidationError-worthy.
-    po.addresses.push_back(endpoint.url());
+    try {
+      po.addresses.push_back(transport::http_mtp::parse_endpoint(a.http).url());
+    } catch (const core::Error& e) {
+      throw CLI::ValidationError("--http", e.what());
+    }
   }
   platform::Platform platform(po);
   platform.create_agent<transport::PingAgent>("ping");
@@ -232,7 +238,12 @@ void run_join(const PlatformArgs& a) {
   po.scheduler.threads = a.threads;
   po.management_agents = false;
   platform::Platform platform(po);
-  auto link = std::make_shared<transport::mqtt::MqttContainer>(platform, mqtt_options(a, false));
+  std::shared_ptr<transport::mqtt::MqttContainer> link;
+  try {
+    link = std::make_shared<transport::mqtt::MqttContainer>(platform, mqtt_options(a, false));
+  } catch (const core::Error& e) {
+    throw CLI::ValidationError("--container", e.what());
+  }
   platform.add_transport(link);
   start_agents(platform, a.agents);
   link->set_event_handler([](const std::string& line) { print_line("event " + line); });

@@ -90,6 +90,10 @@ void MqttContainer::start() {
       std::lock_guard lock(mutex_);
       first = !echoed_;
     }
+    {
+      std::lock_guard lock(mutex_);
+      last_connect_ = std::chrono::steady_clock::now();
+    }
     if (!first) {
       event("reconnected to the broker");
       publish_status();
@@ -107,7 +111,7 @@ void MqttContainer::start() {
   connect.set_keep_alive_interval(static_cast<int>(keep_alive));
   connect.set_connect_timeout(std::chrono::duration_cast<std::chrono::seconds>(
                                   std::max(options_.connect_timeout, std::chrono::milliseconds(1000))));
-  connect.set_automatic_reconnect(1, 2);
+  connect.set_automatic_reconnect(1, 1);
   connect.set_max_inflight(65535);
   ContainerStatus will_status{false, incarnation_, {}};
   connect.set_will_message(::mqtt::make_message(status_topic(platform_name_, options_.container),
@@ -216,11 +220,46 @@ void MqttContainer::watch_local_agents() {
   std::unique_lock lock(mutex_);
   while (!cv_.wait_for(lock, period, [&] { return stopping_; })) {
     bool changed = local_agents() != published_agents_;
-    if (changed) {
-      lock.unlock();
-      publish_status();
-      lock.lock();
+    lock.unlock();
+    if (changed) publish_status();
+    if (options_.main) declare_deaths();
+    lock.lock();
+  }
+}
+
+void MqttContainer::declare_deaths() {
+  std::vector<std::pair<std::string, std::set<std::string>>> dead;
+  {
+    std::lock_guard lock(mutex_);
+    if (!client_ || !client_->is_connected()) return;  // Wills may be the broker's restart.
+    auto now = std::chrono::steady_clock::now();
+    for (auto it = pending_deaths_.begin(); it != pending_deaths_.end();) {
+      auto& [container, will] = *it;
+      auto remote = remotes_.find(container);
+      bool still_offline = remote != remotes_.end() && !remote->second.online &&
+                           remote->second.incarnation == will.first;
+      if (!still_offline) {
+        it = pending_deaths_.erase(it);
+        continue;
+      }
+      if (now - std::max(will.second, last_connect_) < options_.death_timeout) {
+        ++it;
+        continue;
+      }
+      dead.emplace_back(container, remote->second.agents);
+      for (const auto& agent : remote->second.agents) {
+        auto home = agent_home_.find(agent);
+        if (home != agent_home_.end() && home->second == container) agent_home_.erase(home);
+      }
+      remote->second.agents.clear();
+      it = pending_deaths_.erase(it);
     }
+  }
+  for (const auto& [container, agents] : dead) {
+    deregister_agents(container, agents);
+    std::string names;
+    for (const auto& n : agents) names += (names.empty() ? "" : " ") + n;
+    event("container " + container + " left: deregistered " + (names.empty() ? "-" : names));
   }
 }
 

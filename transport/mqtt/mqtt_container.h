@@ -113,6 +113,7 @@ class MqttContainer : public platform::MessageTransport,
   std::set<std::string> local_agents() const;
   void event(const std::string& line);
   void watch_local_agents();
+  void declare_deaths();
 
   platform::Platform& platform_;
   MqttOptions options_;
@@ -129,6 +130,12 @@ class MqttContainer : public platform::MessageTransport,
   std::map<std::string, std::string> agent_home_;    // agent full name → container
   std::set<std::string> published_agents_;
   std::map<std::string, platform::Container*> proxy_containers_;  // main only
+  // Main only: containers whose last will arrived, with the time it did. They are declared dead
+  // once the main container has been connected for death_timeout since then (a broker that
+  // restarts publishes every will, and the containers come back within that time).
+  std::map<std::string, std::pair<std::uint64_t, std::chrono::steady_clock::time_point>>
+      pending_deaths_;
+  std::chrono::steady_clock::time_point last_connect_;
   std::mutex publish_mutex_;
   std::thread watcher_;
   std::atomic<std::uint64_t> rejected_{0}, malformed_{0};

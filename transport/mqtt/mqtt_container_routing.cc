@@ -65,7 +65,13 @@ void MqttContainer::on_status(const std::string& container, std::string_view pay
     Remote& remote = remotes_[container];
     before = remote;
     if (!status.online && status.incarnation != remote.incarnation) return;  // Stale will.
-    remote.online = status.online;
+    if (!status.online) {
+      // Keep its agents (senders stay trusted, proxies stay) until it is declared dead.
+      remote.online = false;
+      if (options_.main)
+        pending_deaths_[container] = {status.incarnation, std::chrono::steady_clock::now()};
+    } else {
+    remote.online = true;
     remote.incarnation = status.incarnation;
     remote.agents.clear();
     for (auto& agent : status.agents) {
@@ -86,6 +92,7 @@ void MqttContainer::on_status(const std::string& container, std::string_view pay
         auto it = agent_home_.find(agent);
         if (it != agent_home_.end() && it->second == container) agent_home_.erase(it);
       }
+    }
     after = remote;
   }
   cv_.notify_all();
@@ -104,11 +111,8 @@ void MqttContainer::apply_remote(const std::string& container, const Remote& bef
     if (!after.agents.count(a)) gone.insert(a);
   for (const auto& a : after.agents)
     if (!before.agents.count(a)) added.insert(a);
+  if (!after.online) return;  // Declared dead later by declare_deaths().
   if (!gone.empty()) deregister_agents(container, gone);
-  if (!after.online) {
-    event("container " + container + " left: deregistered " + join(gone));
-    return;
-  }
   if (added.empty()) return;
   platform::Container* host = nullptr;
   {
@@ -168,7 +172,7 @@ void MqttContainer::on_frame(const std::string& source, std::string_view payload
   if (!trusted && message.sender) {
     std::lock_guard lock(mutex_);
     auto it = remotes_.find(source);
-    trusted = it != remotes_.end() && it->second.online && it->second.agents.count(message.sender->name);
+    trusted = it != remotes_.end() && it->second.agents.count(message.sender->name);
   }
   if (!trusted) {
     rejected_.fetch_add(1);
@@ -218,7 +222,11 @@ platform::DeliveryResult MqttContainer::send(const acl::AclMessage& message,
     std::lock_guard lock(mutex_);
     announce = !published_agents_.count(sender);
     auto it = agent_home_.find(name);
-    if (it != agent_home_.end()) destination = it->second;
+    if (it != agent_home_.end()) {
+      auto remote = remotes_.find(it->second);
+      // To a container that went offline, go through the main container, which knows best.
+      if (remote != remotes_.end() && remote->second.online) destination = it->second;
+    }
   }
   if (announce) publish_status();  // Receivers check the sender against the announcement.
   if (!publish_frame(destination, message, name))
