@@ -134,7 +134,9 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     auto observer = [&](const RobotEvent& e) {
       add_entry("state", e.agent + "  " + to_string(e.state) + (e.detail.empty() ? "" : "  (" + e.detail + ")"));
     };
-    std::map<std::string, policy::TeamPolicy> policies = {{kLandmarksTask, landmarks}, {kStationsTask, stations}};
+    std::map<std::string, policy::TeamPolicy> policies;
+    policies.emplace(kLandmarksTask, landmarks);
+    policies.emplace(kStationsTask, stations);
     for (int i = 0; i < n; ++i) {
       platform::SchedulerOptions one_worker;
       one_worker.threads = 1;
