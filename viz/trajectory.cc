@@ -35,6 +35,7 @@ void render_trajectories(const std::filesystem::path& path, const TrajectoryFigu
       cairo_set_source_rgb(cr, station ? 0.2 : 0.75, 0.2, station ? 0.2 : 0.2);
       for (const auto& [x, y] : points) {
         cairo_set_line_width(cr, 2);
+        cairo_new_path(cr);
         cairo_arc(cr, px(x), py(y), 5 * scale, 0, 2 * M_PI);  // the success radius
         cairo_stroke(cr);
         cairo_move_to(cr, px(x) - 6, py(y) - 6);
@@ -51,14 +52,18 @@ void render_trajectories(const std::filesystem::path& path, const TrajectoryFigu
       if (p.empty()) continue;
       cairo_set_source_rgb(cr, c[0], c[1], c[2]);
       cairo_set_line_width(cr, 1.6);
+      cairo_new_path(cr);
       cairo_move_to(cr, px(p.front().first), py(p.front().second));
       for (const auto& [x, y] : p) cairo_line_to(cr, px(x), py(y));
       cairo_stroke(cr);
+      cairo_new_path(cr);
       cairo_arc(cr, px(p.front().first), py(p.front().second), 6, 0, 2 * M_PI);
       cairo_stroke(cr);
+      cairo_new_path(cr);
       cairo_arc(cr, px(p.back().first), py(p.back().second), 4, 0, 2 * M_PI);
       cairo_fill(cr);
       const double lx = margin + 150.0 * static_cast<double>(r), ly = height - legend / 2;
+      cairo_new_path(cr);
       cairo_move_to(cr, lx, ly);
       cairo_line_to(cr, lx + 24, ly);
       cairo_stroke(cr);

@@ -1,0 +1,57 @@
+"""CLI test of `coral demo`: the whole mission in virtual time (speed 0), with MAAC trained by the
+command and with loaded policy files; bad options and bad policy files give clear errors."""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
+SHARED = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(__file__), "..", "..", "shared")
+
+
+def run(*args):
+    return subprocess.run([CORAL, *args], capture_output=True, text=True, timeout=600)
+
+
+class DemoTest(unittest.TestCase):
+    def test_trained_mission_succeeds_in_virtual_time(self):
+        with tempfile.TemporaryDirectory() as out:
+            r = run("demo", "--speed", "0", "--seed", "0", "--out", out)
+            self.assertEqual(r.returncode, 0, r.stdout[-2000:] + r.stderr)
+            self.assertIn("mission succeeded", r.stdout)
+            for text in ("broker -> robot0  request", "robot1 -> broker  agree", "robot0  WAIT", "robot1  TO_STATION",
+                         "-> df  request", "0 contacts"):
+                self.assertIn(text, r.stdout)
+            self.assertGreater(os.path.getsize(os.path.join(out, "mission.png")), 5000)
+
+    def test_loaded_table_policies_with_camera_noise(self):
+        with tempfile.TemporaryDirectory() as out:
+            for task in ("landmarks", "stations"):
+                r = run("arena", "import-table", os.path.join(SHARED, "data", "table5_1.csv"), "--task", task,
+                        "--out", os.path.join(out, task + ".json"))
+                self.assertEqual(r.returncode, 0, r.stderr)
+            r = run("demo", "--speed", "0", "--noise", "low", "--seed", "3", "--quiet", "--out", out,
+                    "--policy-landmarks", os.path.join(out, "landmarks.json"),
+                    "--policy-stations", os.path.join(out, "stations.json"))
+            self.assertEqual(r.returncode, 0, r.stdout[-2000:] + r.stderr)
+            self.assertIn("mission succeeded", r.stdout)
+            self.assertNotIn("broker -> robot0", r.stdout)  # --quiet: no timeline
+
+    def test_bad_input(self):
+        with tempfile.TemporaryDirectory() as out:
+            bad = os.path.join(out, "bad.json")
+            with open(bad, "w") as f:
+                f.write("{not json")
+            r = run("demo", "--speed", "0", "--policy-landmarks", bad, "--policy-stations", bad, "--out", out)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("bad.json", r.stderr)
+        r = run("demo", "--noise", "loud")
+        self.assertEqual(r.returncode, 2)
+        r = run("demo", "--mqtt", "tcp://127.0.0.1:1883")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("--mqtt is not available", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0]])
