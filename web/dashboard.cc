@@ -253,7 +253,7 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
   s.server.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
   s.server.set_keep_alive_timeout(2);
   // httplib's default also sets SO_REUSEPORT, which would let a second server share the port.
-  s.server.set_socket_options([](httplib::socket_t sock) {
+  s.server.set_socket_options([](socket_t sock) {
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
