@@ -25,8 +25,8 @@ AclMessage message_to(const acl::AgentId& receiver, Performative p, std::string 
 }
 
 TEST(Agent, SetupRunsAndMessagesArrive) {
-  Platform platform(PlatformOptions{"test", {}, {2}});
   Inbox inbox;
+  Platform platform(PlatformOptions{"test", {}, {2}});
   auto receiver = platform.create_agent<LambdaAgent>("receiver", testing::collect_into(inbox));
   EXPECT_EQ(receiver->aid().name, "receiver@test");
   auto sender = platform.create_agent<LambdaAgent>("sender", [](Agent& a) {
@@ -50,9 +50,10 @@ TEST(Agent, NamesAreUnique) {
 }
 
 TEST(Agent, ReceiveMatchesTemplatesAndLeavesTheRest) {
-  Platform platform(PlatformOptions{"test", {}, {2}});
   Inbox informs;
   Counter all_sent;
+  Counter checked;
+  Platform platform(PlatformOptions{"test", {}, {2}});
   auto agent = platform.create_agent<LambdaAgent>("picky", [&](Agent& a) {
     a.add_behaviour(std::make_unique<LambdaCyclic>([&, &a = a](Behaviour& self) {
       auto m = a.receive(acl::MessageTemplate::match_performative(Performative::kInform) &&
@@ -81,7 +82,6 @@ TEST(Agent, ReceiveMatchesTemplatesAndLeavesTheRest) {
   ASSERT_TRUE(all_sent.wait_for(1));
   EXPECT_EQ(informs.messages().at(0).content, "yes");
   // The two messages that did not match stay queued.
-  Counter checked;
   agent->post([&] {
     EXPECT_EQ(agent->queue_size(), 2u);
     checked.add();
@@ -90,8 +90,8 @@ TEST(Agent, ReceiveMatchesTemplatesAndLeavesTheRest) {
 }
 
 TEST(Agent, UnknownReceiverGetsTheAmsFailure) {
-  Platform platform(PlatformOptions{"test", {}, {2}});
   Inbox inbox;
+  Platform platform(PlatformOptions{"test", {}, {2}});
   auto sender = platform.create_agent<LambdaAgent>("lonely", [&](Agent& a) {
     testing::collect_into(inbox)(a);
     AclMessage m = message_to(acl::AgentId("nobody@test"), Performative::kRequest, "hi");
@@ -120,9 +120,9 @@ TEST(Agent, UnknownReceiverGetsTheAmsFailure) {
 }
 
 TEST(Agent, LifeCycleSuspendResumeDelete) {
-  Platform platform(PlatformOptions{"test", {}, {2}});
   Inbox inbox;
   Counter taken_down;
+  Platform platform(PlatformOptions{"test", {}, {2}});
   auto agent = platform.create_agent<LambdaAgent>("cycler", testing::collect_into(inbox),
                                                   [&](Agent&) { taken_down.add(); });
   ASSERT_TRUE(agent->wait_for_state(AgentState::kWaiting, std::chrono::seconds(5)));
@@ -146,12 +146,12 @@ TEST(Agent, LifeCycleSuspendResumeDelete) {
 }
 
 TEST(Agent, DescriptionAndAgentTypes) {
+  Counter started;
   Platform platform(PlatformOptions{"desc", {"http://localhost:7778/acc"}, {1}});
   PlatformDescription d = platform.description();
   EXPECT_EQ(d.name, "desc");
   EXPECT_EQ(d.agent_count, 2u);  // ams and df
   EXPECT_EQ(platform.ams_aid().addresses.at(0), "http://localhost:7778/acc");
-  Counter started;
   platform.register_agent_type(
       "counter", [&] { return std::make_shared<LambdaAgent>([&](Agent&) { started.add(); }); });
   platform.create_agent_of_type("c1", "counter");
@@ -166,10 +166,10 @@ TEST(Agent, DescriptionAndAgentTypes) {
 
 // Each of N agents sends one message to the next; every message must arrive.
 TEST(Agent, TenThousandAgentsExchangeMessages) {
-  Platform platform(PlatformOptions{"big", {}, {2}});
-  const int n = 10000;
   Counter received;
   Counter ready;
+  Platform platform(PlatformOptions{"big", {}, {2}});
+  const int n = 10000;
   std::vector<std::shared_ptr<Agent>> agents;
   agents.reserve(n);
   for (int i = 0; i < n; ++i) {

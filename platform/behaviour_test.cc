@@ -58,8 +58,9 @@ class Delayed : public WakerBehaviour {
 };
 
 TEST(Behaviour, TickerTicksOnScheduleUntilStopped) {
-  Platform platform(PlatformOptions{"t", {}, {2}});
   Counter ticks;
+  Counter checked;
+  Platform platform(PlatformOptions{"t", {}, {2}});
   Clock::time_point start = Clock::now(), third;
   struct Ticker : TickerBehaviour {
     Ticker(Counter& c, Clock::time_point& t) : TickerBehaviour(10ms), count(c), third(t) {}
@@ -79,7 +80,6 @@ TEST(Behaviour, TickerTicksOnScheduleUntilStopped) {
   ASSERT_TRUE(agent->wait_for_state(AgentState::kWaiting, 5s));
   EXPECT_EQ(ticks.value(), 3);
   EXPECT_GE(third - start, 30ms);
-  Counter checked;
   agent->post([&] {
     EXPECT_EQ(agent->behaviour_count(), 0u);
     checked.add();
@@ -88,8 +88,8 @@ TEST(Behaviour, TickerTicksOnScheduleUntilStopped) {
 }
 
 TEST(Behaviour, WakersFireInDeadlineOrder) {
-  Platform platform(PlatformOptions{"t", {}, {2}});
   Trace trace;
+  Platform platform(PlatformOptions{"t", {}, {2}});
   auto start = Clock::now();
   platform.create_agent<LambdaAgent>("waker", [&](Agent& a) {
     a.add_behaviour(std::make_unique<Delayed>(trace, "late", 40ms));
@@ -101,8 +101,8 @@ TEST(Behaviour, WakersFireInDeadlineOrder) {
 }
 
 TEST(Behaviour, SequentialRunsChildrenInOrderAcrossTimers) {
-  Platform platform(PlatformOptions{"t", {}, {2}});
   Trace trace;
+  Platform platform(PlatformOptions{"t", {}, {2}});
   platform.create_agent<LambdaAgent>("seq", [&](Agent& a) {
     auto seq = std::make_unique<SequentialBehaviour>();
     seq->add_sub_behaviour(std::make_unique<Step>(trace, "one"));
@@ -118,8 +118,8 @@ TEST(Behaviour, SequentialRunsChildrenInOrderAcrossTimers) {
 }
 
 TEST(Behaviour, ParallelEndsWhenAnyOrAll) {
-  Platform platform(PlatformOptions{"t", {}, {2}});
   Trace trace;
+  Platform platform(PlatformOptions{"t", {}, {2}});
   platform.create_agent<LambdaAgent>("par", [&](Agent& a) {
     auto any = std::make_unique<ParallelBehaviour>(ParallelBehaviour::Termination::kWhenAny);
     any->add_sub_behaviour(std::make_unique<Delayed>(trace, "any-fast", 5ms));
@@ -138,8 +138,8 @@ TEST(Behaviour, ParallelEndsWhenAnyOrAll) {
 }
 
 TEST(Behaviour, FsmFollowsExitCodes) {
-  Platform platform(PlatformOptions{"t", {}, {2}});
   Trace trace;
+  Platform platform(PlatformOptions{"t", {}, {2}});
   // start -> (1) loop -> (0 twice via counter) ... -> done
   struct Loop : OneShotBehaviour {
     explicit Loop(Trace& t) : trace(t) {}
@@ -168,8 +168,8 @@ TEST(Behaviour, FsmFollowsExitCodes) {
 }
 
 TEST(Behaviour, BlockedBehaviourWakesOnMessageOrTimeoutAndCostsNothingMeanwhile) {
-  Platform platform(PlatformOptions{"t", {}, {2}});
   Counter runs, timeouts, messages;
+  Platform platform(PlatformOptions{"t", {}, {2}});
   auto agent = platform.create_agent<LambdaAgent>("waiter", [&](Agent& a) {
     a.add_behaviour(std::make_unique<LambdaCyclic>([&, &a = a](Behaviour& self) {
       runs.add();
@@ -194,8 +194,8 @@ TEST(Behaviour, BlockedBehaviourWakesOnMessageOrTimeoutAndCostsNothingMeanwhile)
 }
 
 TEST(Behaviour, ReceiverGetsTheMatchingMessageOrTimesOut) {
-  Platform platform(PlatformOptions{"t", {}, {2}});
   Trace trace;
+  Platform platform(PlatformOptions{"t", {}, {2}});
   auto agent = platform.create_agent<LambdaAgent>("rx", [&](Agent& a) {
     auto seq = std::make_unique<SequentialBehaviour>();
     seq->add_sub_behaviour(std::make_unique<ReceiverBehaviour>(

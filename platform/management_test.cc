@@ -131,10 +131,11 @@ AclMessage management_request(Platform& platform, const acl::AgentId& to, const 
 }
 
 TEST(DfAgent, RegisterSearchAndSubscribeOverAcl) {
+  Inbox subscriber_inbox;
+  Inbox inbox;
   Platform platform(PlatformOptions{"p", {}, {2}});
   acl::AgentId df = platform.df_aid();
   // A subscriber for cameras.
-  Inbox subscriber_inbox;
   DfAgentDescription camera_tpl;
   camera_tpl.services.push_back({});
   camera_tpl.services[0].type = "camera";
@@ -145,7 +146,6 @@ TEST(DfAgent, RegisterSearchAndSubscribeOverAcl) {
   ASSERT_TRUE(subscriber_inbox.wait_for(1));
   EXPECT_EQ(subscriber_inbox.messages()[0].performative, Performative::kAgree);
 
-  Inbox inbox;
   auto camera = robot("cam@p", "camera", "none");
   SlExpression reg = SlExpression::list({SlExpression::word("register"), to_sl(camera)});
   SlExpression reg_robot =
@@ -184,8 +184,8 @@ TEST(DfAgent, RegisterSearchAndSubscribeOverAcl) {
 }
 
 TEST(DfAgent, MalformedContentIsNotUnderstood) {
-  Platform platform(PlatformOptions{"p", {}, {2}});
   Inbox inbox;
+  Platform platform(PlatformOptions{"p", {}, {2}});
   AclMessage bad(Performative::kRequest);
   bad.receivers = {platform.df_aid()};
   bad.content = "((action (agent-identifier :name df@p) (register (df-agent-description)";
@@ -203,6 +203,8 @@ TEST(DfAgent, MalformedContentIsNotUnderstood) {
 }
 
 TEST(AmsAgent, SearchDescribeSuspendAndKillOverAcl) {
+  Inbox inbox;
+  Inbox second;
   Platform platform(PlatformOptions{"p", {}, {2}});
   acl::AgentId ams = platform.ams_aid();
   auto target = platform.create_agent<LambdaAgent>("target", nullptr);
@@ -222,7 +224,6 @@ TEST(AmsAgent, SearchDescribeSuspendAndKillOverAcl) {
   SlExpression kill_ghost =
       SlExpression::list({SlExpression::word("kill-agent"), SlExpression::word(":agent"),
                           acl::agent_id_to_sl(acl::AgentId("ghost@p"))});
-  Inbox inbox;
   client(platform, "admin", inbox,
          {management_request(platform, ams, search), management_request(platform, ams, describe),
           management_request(platform, ams, suspend)});
@@ -236,7 +237,6 @@ TEST(AmsAgent, SearchDescribeSuspendAndKillOverAcl) {
       << replies[1].content;
   EXPECT_EQ(replies[2].performative, Performative::kInform);
   ASSERT_TRUE(target->wait_for_state(AgentState::kSuspended, 5s));
-  Inbox second;
   client(platform, "admin2", second,
          {management_request(platform, ams, kill), management_request(platform, ams, kill_ghost)});
   ASSERT_TRUE(second.wait_for(2));
@@ -247,8 +247,8 @@ TEST(AmsAgent, SearchDescribeSuspendAndKillOverAcl) {
 }
 
 TEST(Platform, DeliverEncodedParsesOrThrows) {
-  Platform platform(PlatformOptions{"p", {}, {1}});
   Inbox inbox;
+  Platform platform(PlatformOptions{"p", {}, {1}});
   auto receiver = client(platform, "in", inbox, {});
   platform.deliver_encoded(
       "(INFORM :sender (agent-identifier :name x@remote) :receiver (set (agent-identifier :name "

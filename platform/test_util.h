@@ -14,11 +14,10 @@ namespace coral::platform::testing {
 /// Counts events and lets a test wait (with a timeout, never a sleep) until enough happened.
 class Counter {
  public:
+  // Notifies under the lock, so a waiter that returns may destroy the counter at once.
   void add(int n = 1) {
-    {
-      std::lock_guard lock(mutex_);
-      count_ += n;
-    }
+    std::lock_guard lock(mutex_);
+    count_ += n;
     cv_.notify_all();
   }
   int value() const {
@@ -40,10 +39,8 @@ class Counter {
 class Inbox {
  public:
   void push(acl::AclMessage m) {
-    {
-      std::lock_guard lock(mutex_);
-      messages_.push_back(std::move(m));
-    }
+    std::lock_guard lock(mutex_);
+    messages_.push_back(std::move(m));
     cv_.notify_all();
   }
   bool wait_for(size_t count, std::chrono::milliseconds timeout = std::chrono::seconds(10)) const {

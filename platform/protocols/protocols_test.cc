@@ -99,9 +99,9 @@ void start_initiator(Platform& platform, AclMessage request, Log& log,
 }
 
 TEST(Request, AgreeThenInform) {
+  Log log;
   Platform platform(PlatformOptions{"p", {}, {2}});
   start_robot(platform, "robot");
-  Log log;
   start_initiator(platform, request_to(platform, {"robot"}, "(move north)"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
   EXPECT_EQ(log.get(), (std::vector<std::string>{"agree", "responses:1", "inform:done:(move north)",
@@ -109,9 +109,9 @@ TEST(Request, AgreeThenInform) {
 }
 
 TEST(Request, InformWithoutAgreeCountsAsResponseAndResult) {
+  Log log;
   Platform platform(PlatformOptions{"p", {}, {2}});
   start_robot(platform, "robot");
-  Log log;
   start_initiator(platform, request_to(platform, {"robot"}, "(report)"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
   EXPECT_EQ(log.get(),
@@ -119,18 +119,18 @@ TEST(Request, InformWithoutAgreeCountsAsResponseAndResult) {
 }
 
 TEST(Request, RefuseEndsTheConversation) {
+  Log log;
   Platform platform(PlatformOptions{"p", {}, {2}});
   start_robot(platform, "robot");
-  Log log;
   start_initiator(platform, request_to(platform, {"robot"}, "(fly)"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
   EXPECT_EQ(log.get(), (std::vector<std::string>{"refuse:cannot-fly", "responses:1", "results:0"}));
 }
 
 TEST(Request, MalformedContentIsNotUnderstood) {
+  Log log;
   Platform platform(PlatformOptions{"p", {}, {2}});
   start_robot(platform, "robot");
-  Log log;
   start_initiator(platform, request_to(platform, {"robot"}, "(move (north"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
   auto events = log.get();
@@ -142,10 +142,10 @@ TEST(Request, MalformedContentIsNotUnderstood) {
 }
 
 TEST(Request, SeveralReceiversAndAnUnknownOne) {
+  Log log;
   Platform platform(PlatformOptions{"p", {}, {2}});
   start_robot(platform, "r1");
   start_robot(platform, "r2");
-  Log log;
   start_initiator(platform, request_to(platform, {"r1", "ghost", "r2"}, "(move west)"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
   auto events = log.get();
@@ -156,12 +156,12 @@ TEST(Request, SeveralReceiversAndAnUnknownOne) {
 }
 
 TEST(Request, ReplyByDeadlineTimesOut) {
+  Log log;
   Platform platform(PlatformOptions{"p", {}, {2}});
   // A receiver that never answers.
   platform.create_agent<LambdaAgent>("silent", [](Agent& a) {
     a.add_behaviour(std::make_unique<LambdaCyclic>([](Behaviour& self) { self.block(); }));
   });
-  Log log;
   AclMessage request = request_to(platform, {"silent"}, "(move)");
   request.reply_by = acl::DateTime::from_time_point(std::chrono::system_clock::now() + 30ms);
   auto start = Clock::now();
@@ -172,12 +172,12 @@ TEST(Request, ReplyByDeadlineTimesOut) {
 }
 
 TEST(Request, CancelAPendingRequest) {
+  Log log;
+  Counter agreed;
   Platform platform(PlatformOptions{"p", {}, {2}});
   start_robot(platform, "robot");
-  Log log;
   RequestInitiator* initiator = nullptr;
   auto handlers = logging(log);
-  Counter agreed;
   handlers.agree = [&](const AclMessage&) {
     log.add("agree");
     agreed.add();
@@ -193,8 +193,9 @@ TEST(Request, CancelAPendingRequest) {
 }
 
 TEST(ContractNet, BestProposalWinsAndLateOnesAreIgnored) {
-  Platform platform(PlatformOptions{"p", {}, {2}});
   Counter rejected;
+  Log log;
+  Platform platform(PlatformOptions{"p", {}, {2}});
   for (int cost : {7, 3, 5}) {
     platform.create_agent<LambdaAgent>(
         "bidder" + std::to_string(cost), [cost, &rejected](Agent& a) {
@@ -218,7 +219,6 @@ TEST(ContractNet, BestProposalWinsAndLateOnesAreIgnored) {
   platform.create_agent<LambdaAgent>("lazy", [](Agent& a) {
     a.add_behaviour(std::make_unique<LambdaCyclic>([](Behaviour& self) { self.block(); }));
   });
-  Log log;
   platform.create_agent<LambdaAgent>("manager", [&](Agent& a) {
     AclMessage cfp(Performative::kCfp);
     for (const char* n : {"bidder7", "bidder3", "bidder5", "lazy", "ghost"}) {
