@@ -267,8 +267,9 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
       if (covered_since_ < sim::SimTime(0)) covered_since_ = now;
       if (now - covered_since_ >= config_.wait_time) return enter(RobotState::kInform, "goals covered for the wait time");
     } else {
-      covered_since_ = sim::SimTime(-1);
+      // Noise makes single frames miss; only a quarter of the wait time uncovered restarts it.
       if (uncovered_since_ < sim::SimTime(0)) uncovered_since_ = now;
+      if (now - uncovered_since_ >= config_.wait_time / 4) covered_since_ = sim::SimTime(-1);
       if (now - uncovered_since_ >= config_.wait_time) return enter(RobotState::kToLocation, "a landmark was left");
     }
     return clock_.sleep_for(config_.stale_pause);

@@ -50,8 +50,8 @@ struct RobotAgentConfig {
   sim::SimTime task_limit = sim::milliseconds(300000);  ///< a task not done by then: failure
   double success_distance = 5.0;                ///< SPEC §4: goal covered at distance < 5
   /// WAIT keeps counting while every goal stays within success_distance + this (camera noise
-  /// makes a covered goal flicker); a robot farther away restarts the wait, and when that lasts
-  /// a whole wait time the agent drives again (TO_LOCATION).
+  /// makes a covered goal flicker); a robot farther away for a quarter of the wait time restarts
+  /// the wait, and for a whole wait time makes the agent drive again (TO_LOCATION).
   double wait_tolerance = 3.0;
   bool greedy = false;                          ///< most preferred action instead of sampling
   std::uint64_t seed = 0;                       ///< the action-sampling stream
