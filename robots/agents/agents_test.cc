@@ -183,7 +183,8 @@ TEST(Mission, NoisyCameraFiftySeeds) {
       std::string tail;
       for (std::size_t k = result.timeline.size() > 8 ? result.timeline.size() - 8 : 0; k < result.timeline.size(); ++k)
         tail += "\n  " + std::to_string(result.timeline[k].time) + " " + result.timeline[k].text;
-      for (const auto& t : result.trajectories) tail += "\n  end at " + std::to_string(t.back().x) + "," + std::to_string(t.back().y);
+      for (const auto& t : result.trajectories)
+        if (!t.empty()) tail += "\n  end at " + std::to_string(t.back().x) + "," + std::to_string(t.back().y);
       ADD_FAILURE() << "seed " << seed << ": " << result.outcome.detail << tail;
     }
   }

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -102,9 +103,11 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
   // Camera thread: capture, broadcast, record the true positions.
   std::atomic<bool> stop{false};
   result.trajectories.assign(static_cast<std::size_t>(n), {});
+  std::promise<void> following;
   std::thread camera_thread([&] {
     std::size_t sent = 0;
     if (lockstep) lockstep->follow();
+    following.set_value();
     while (!stop.load()) {
       clock->sleep_until(camera.next_capture());
       if (stop.load()) break;
@@ -127,6 +130,7 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     if (lockstep) lockstep->unfollow();
   });
 
+  following.get_future().wait();  // virtual time must not move before the camera follows it
   std::vector<std::shared_ptr<RobotAgent>> robots;
   {
     platform::Platform platform;
