@@ -17,22 +17,8 @@
 namespace coral::apps {
 namespace {
 
-/// The arena for `task` with `robots` robots: the thesis' for two, otherwise N landmarks evenly
-/// on y = 200 between x = 200 and 300 and N stations on x = 100 between y = 100 and 300.
 envs::CoverageConfig arena_config(const std::string& task, int robots) {
-  auto config = envs::thesis_arena(envs::arena_task_from_name(task));
-  if (robots == 2) return config;
-  config.num_agents = robots;
-  std::vector<envs::Point> landmarks, stations;
-  for (int k = 0; k < robots; ++k) {
-    const double f = robots > 1 ? static_cast<double>(k) / (robots - 1) : 0.5;
-    landmarks.push_back({static_cast<int>(std::lround(200 + 100 * f)), 200});
-    stations.push_back({100, static_cast<int>(std::lround(100 + 200 * f))});
-  }
-  config.goals = task == "landmarks" ? landmarks : stations;
-  config.starts = stations;
-  config.validate();
-  return config;
+  return envs::arena_for(envs::arena_task_from_name(task), robots);
 }
 
 struct TrainOptions {

@@ -1,5 +1,7 @@
 #include "envs/arena/arena.h"
 
+#include <cmath>
+
 namespace coral::envs {
 
 CoverageConfig thesis_arena(ArenaTask task) {
@@ -21,6 +23,22 @@ CoverageConfig thesis_arena(ArenaTask task) {
   c.collision_distance = 10.0;
   c.max_steps = 3000;
   return c;
+}
+
+CoverageConfig arena_for(ArenaTask task, int robots) {
+  CoverageConfig config = thesis_arena(task);
+  if (robots == 2) return config;
+  config.num_agents = robots;
+  std::vector<Point> landmarks, stations;
+  for (int k = 0; k < robots; ++k) {
+    const double f = robots > 1 ? static_cast<double>(k) / (robots - 1) : 0.5;
+    landmarks.push_back({static_cast<int>(std::lround(200 + 100 * f)), 200});
+    stations.push_back({100, static_cast<int>(std::lround(100 + 200 * f))});
+  }
+  config.goals = task == ArenaTask::kLandmarks ? landmarks : stations;
+  config.starts = stations;
+  config.validate();
+  return config;
 }
 
 ArenaTask arena_task_from_name(const std::string& name) {

@@ -16,6 +16,11 @@ enum class ArenaTask { kLandmarks, kStations };
 /// The thesis' arena for `task` (two robots).
 CoverageConfig thesis_arena(ArenaTask task);
 
+/// The arena of `task` with `robots` robots: the thesis' for two; otherwise N landmarks evenly on
+/// y = 200 between x = 200 and 300 and N stations on x = 100 between y = 100 and 300 (the
+/// stations are also the fallback starts).
+CoverageConfig arena_for(ArenaTask task, int robots);
+
 /// "landmarks" or "stations"; throws `core::Error` for another name.
 ArenaTask arena_task_from_name(const std::string& name);
 std::string arena_task_name(ArenaTask task);
