@@ -20,3 +20,8 @@ coral_test(transport_test SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_te
            http_mtp/http_mtp_test.cc
            LIBS coral_transport coral_transport_testing PahoMqttCpp::paho-mqttpp3
                 PkgConfig::CPP_HTTPLIB)
+
+# Benchmark (bench/transport_bench.cc): MQTT containers and HTTP MTP round trips, throughput.
+add_executable(transport_bench ${PROJECT_SOURCE_DIR}/bench/transport_bench.cc)
+target_link_libraries(transport_bench PRIVATE coral_transport coral_transport_testing)
+set_target_properties(transport_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -129,6 +129,7 @@ class HttpMtp::Sender : public platform::MessageTransport {
       if (!client) {
         client = std::make_unique<httplib::Client>(url->first.host, url->first.port);
         client->set_keep_alive(true);
+        client->set_tcp_nodelay(true);
         client->set_connection_timeout(std::chrono::seconds(3));
         client->set_read_timeout(std::chrono::seconds(10));
       }
@@ -232,6 +233,7 @@ void HttpMtp::start() {
   server_ = std::make_unique<httplib::Server>();
   server_->set_keep_alive_max_count(1000000);
   server_->set_keep_alive_timeout(5);
+  server_->set_tcp_nodelay(true);
   server_->set_payload_max_length(64 << 20);
   server_->Post("/acc", [this](const httplib::Request& request, httplib::Response& response) {
     AccResponse r = handle_post(request.get_header_value("Content-Type"), request.body);

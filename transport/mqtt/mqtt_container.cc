@@ -1,5 +1,12 @@
 #include "transport/mqtt/mqtt_container.h"
 
+#include <dirent.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <random>
 
 #include <mqtt/async_client.h>
@@ -27,6 +34,36 @@ std::string broker_url(std::string url) {
 std::uint64_t random_incarnation() {
   std::random_device device;
   return (static_cast<std::uint64_t>(device()) << 32 | device()) & 0x7fffffffffffffffULL;
+}
+
+// Paho does not set TCP_NODELAY, and Nagle's algorithm with delayed ACKs turns every small
+// MQTT packet into a 40 ms wait on loopback. Paho does not expose its socket either, so set the
+// option on this process's TCP sockets whose peer is the broker's port.
+void enable_tcp_nodelay(int broker_port) {
+  DIR* fds = ::opendir("/proc/self/fd");
+  if (!fds) return;
+  while (dirent* entry = ::readdir(fds)) {
+    int fd = std::atoi(entry->d_name);
+    if (fd <= 2) continue;
+    sockaddr_storage peer{};
+    socklen_t length = sizeof peer;
+    if (::getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &length) != 0) continue;
+    int port = peer.ss_family == AF_INET
+                   ? ntohs(reinterpret_cast<sockaddr_in*>(&peer)->sin_port)
+                   : peer.ss_family == AF_INET6
+                         ? ntohs(reinterpret_cast<sockaddr_in6*>(&peer)->sin6_port)
+                         : -1;
+    if (port != broker_port) continue;
+    int one = 1;
+    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  }
+  ::closedir(fds);
+}
+
+int port_of(const std::string& url) {
+  size_t colon = url.rfind(':');
+  int port = colon == std::string::npos ? 0 : std::atoi(url.c_str() + colon + 1);
+  return port > 0 ? port : (url.rfind("ssl://", 0) == 0 ? 8883 : 1883);
 }
 
 }  // namespace
@@ -90,6 +127,7 @@ void MqttContainer::start() {
       std::lock_guard lock(mutex_);
       first = !echoed_;
     }
+    enable_tcp_nodelay(port_of(options_.url));
     {
       std::lock_guard lock(mutex_);
       last_connect_ = std::chrono::steady_clock::now();

@@ -55,7 +55,7 @@ MosquittoBroker::MosquittoBroker(BrokerOptions options) : options_(std::move(opt
   if (me) config << "user " << me->pw_name << "\n";
   config << "listener " << port_ << " 127.0.0.1\n"
          << "persistence true\npersistence_location " << directory_ << "/\n"
-         << "autosave_interval 0\nmax_queued_messages 0\nmax_inflight_messages 0\n"
+         << "set_tcp_nodelay true\nautosave_interval 0\nmax_queued_messages 0\nmax_inflight_messages 0\n"
          << "log_dest file " << directory_ << "/mosquitto.log\n";
   if (options_.users.empty()) {
     config << "allow_anonymous true\n";
