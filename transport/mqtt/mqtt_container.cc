@@ -267,9 +267,10 @@ void MqttContainer::watch_local_agents() {
 
 void MqttContainer::declare_deaths() {
   std::vector<std::pair<std::string, std::set<std::string>>> dead;
+  // Asked outside mutex_: Paho holds its own lock while it calls on_message, which takes mutex_.
+  if (!client_ || !client_->is_connected()) return;  // Wills may be the broker's restart.
   {
     std::lock_guard lock(mutex_);
-    if (!client_ || !client_->is_connected()) return;  // Wills may be the broker's restart.
     auto now = std::chrono::steady_clock::now();
     for (auto it = pending_deaths_.begin(); it != pending_deaths_.end();) {
       auto& [container, will] = *it;
