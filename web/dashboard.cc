@@ -268,7 +268,17 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
     throw core::Error("the dashboard cannot listen on " + host + ":" + std::to_string(port),
                       "is the address local and the port free?");
   }
-  s.server_thread = std::thread([&s] { s.server.listen_after_bind(); });
+  auto listening_ended = std::make_shared<std::atomic<bool>>(false);
+  s.server_thread = std::thread([&s, listening_ended] {
+    s.server.listen_after_bind();
+    *listening_ended = true;
+  });
+  // httplib's stop() does nothing before the accept loop runs, so a dashboard stopped at once
+  // would never stop: wait (briefly) until it runs.
+  auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!s.server.is_running() && !*listening_ended && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   s.platform_thread = std::thread([&s] { s.watch_platform(); });
 }
 
