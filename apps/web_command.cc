@@ -37,8 +37,8 @@ std::pair<std::string, int> parse_host_port(const std::string& text, const std::
   bool digits = !port.empty() && port.size() <= 5 &&
                 port.find_first_not_of("0123456789") == std::string::npos;
   if (colon == 0 || !digits || std::stoi(port) > 65535) {
-    throw CLI::ValidationError(option, "expected HOST:PORT (PORT 0 to 65535, 0 = any free port), not \"" +
-                                           text + "\"");
+    throw CLI::ValidationError(
+        option, "expected HOST:PORT (PORT 0 to 65535, 0 = any free port), not \"" + text + "\"");
   }
   return {text.substr(0, colon), std::stoi(port)};
 }
@@ -91,8 +91,9 @@ void run_web(const WebArgs& args) {
 
 void setup_web(CLI::App& root) {
   auto args = std::make_shared<WebArgs>();
-  CLI::App* web = root.add_subcommand(
-      "web", "Serve the dashboard (arena, message sniffer, platform, learning curves) for a live platform");
+  CLI::App* web = root.add_subcommand("web",
+                                      "Serve the dashboard (arena, message sniffer, platform, "
+                                      "learning curves) for a live platform");
   web->add_option("--web", args->web, "HOST:PORT to serve on (PORT 0 = any free port)")
       ->capture_default_str();
   web->add_option("--runs", args->runs, "Run folders whose learning curves to show");
@@ -100,7 +101,8 @@ void setup_web(CLI::App& root) {
                 "Run the showcase scene: agents exchanging fipa-request and moving robots");
   web->add_option("--robots", args->robots, "Robots of the showcase scene (1 to 6)")
       ->capture_default_str();
-  web->add_option("--duration", args->duration, "Stop after this many seconds (0 = at SIGINT/SIGTERM)")
+  web->add_option("--duration", args->duration,
+                  "Stop after this many seconds (0 = at SIGINT/SIGTERM)")
       ->capture_default_str();
   web->callback([args] { run_web(*args); });
 }

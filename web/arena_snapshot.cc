@@ -19,10 +19,11 @@ nlohmann::json to_json(const ArenaSnapshot& snapshot) {
                      {"covered", goal.covered}});
   }
   const auto& b = snapshot.bounds;
-  return {{"title", snapshot.title},
-          {"bounds", {{"min_x", b.min_x}, {"min_y", b.min_y}, {"max_x", b.max_x}, {"max_y", b.max_y}}},
-          {"robots", std::move(robots)},
-          {"goals", std::move(goals)}};
+  return {
+      {"title", snapshot.title},
+      {"bounds", {{"min_x", b.min_x}, {"min_y", b.min_y}, {"max_x", b.max_x}, {"max_y", b.max_y}}},
+      {"robots", std::move(robots)},
+      {"goals", std::move(goals)}};
 }
 
 }  // namespace coral::web

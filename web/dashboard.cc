@@ -94,8 +94,10 @@ struct Dashboard::State {
       try {
         runs.push_back(to_json(load_run_curve(folder, episodes_per_block)));
       } catch (const core::Error& e) {
-        runs.push_back({{"name", folder.filename().string()}, {"path", folder.string()},
-                        {"error", e.what()}, {"points", nlohmann::json::array()}});
+        runs.push_back({{"name", folder.filename().string()},
+                        {"path", folder.string()},
+                        {"error", e.what()},
+                        {"points", nlohmann::json::array()}});
       }
     }
     return {{"runs", std::move(runs)}};
@@ -103,8 +105,11 @@ struct Dashboard::State {
 
   nlohmann::json platform_json() {
     std::lock_guard lock(mutex);
-    if (platform == nullptr) return {{"name", nullptr}, {"containers", nlohmann::json::array()},
-                                     {"df", nlohmann::json::array()}, {"messages_routed", 0}};
+    if (platform == nullptr)
+      return {{"name", nullptr},
+              {"containers", nlohmann::json::array()},
+              {"df", nlohmann::json::array()},
+              {"messages_routed", 0}};
     return platform_view(*platform);
   }
 
@@ -116,7 +121,8 @@ struct Dashboard::State {
       for (const auto& [x, y] : points) list.push_back({x, y});
       trail_json[id] = std::move(list);
     }
-    return {{"snapshot", arena ? *arena : nlohmann::json(nullptr)}, {"trails", std::move(trail_json)}};
+    return {{"snapshot", arena ? *arena : nlohmann::json(nullptr)},
+            {"trails", std::move(trail_json)}};
   }
 
   /// Re-reads the platform view every period and publishes it when it changed.
@@ -147,8 +153,9 @@ void Dashboard::State::serve_events(const httplib::Request& request, httplib::Re
   if (streams.fetch_add(1) >= options.max_streams) {
     streams.fetch_sub(1);
     response.status = 503;
-    response.set_content("too many event streams open (at most " +
-                             std::to_string(options.max_streams) + ")\n", "text/plain");
+    response.set_content(
+        "too many event streams open (at most " + std::to_string(options.max_streams) + ")\n",
+        "text/plain");
     return;
   }
   response.set_header("Cache-Control", "no-store");
@@ -162,11 +169,13 @@ void Dashboard::State::serve_events(const httplib::Request& request, httplib::Re
         std::string out;
         if (*hello) {
           *hello = false;
-          out = "retry: 1000\n" + to_sse({*cursor, "hello", nlohmann::json{{"after", *cursor}}.dump()});
+          out = "retry: 1000\n" +
+                to_sse({*cursor, "hello", nlohmann::json{{"after", *cursor}}.dump()});
         } else {
           std::vector<StreamEvent> batch;
           std::uint64_t missed = events.wait_after(*cursor, batch, options.keepalive);
-          if (missed > 0) out += to_sse({*cursor, "missed", nlohmann::json{{"count", missed}}.dump()});
+          if (missed > 0)
+            out += to_sse({*cursor, "missed", nlohmann::json{{"count", missed}}.dump()});
           for (const auto& event : batch) out += to_sse(event);
           if (out.empty()) out = ": keep-alive\n\n";
         }
@@ -195,47 +204,48 @@ void Dashboard::State::add_routes() {
     if (asset.path == "/index.html") server.Get("/", serve);
   }
   server.Get("/api/platform", guarded([this](const auto& request, auto& response) {
-    allow_only(request, {});
-    send_json(response, platform_json());
-  }));
+               allow_only(request, {});
+               send_json(response, platform_json());
+             }));
   server.Get("/api/arena", guarded([this](const auto& request, auto& response) {
-    allow_only(request, {});
-    send_json(response, arena_json());
-  }));
+               allow_only(request, {});
+               send_json(response, arena_json());
+             }));
   server.Get("/api/agents", guarded([this](const auto& request, auto& response) {
-    allow_only(request, {});
-    send_json(response, messages.index());
-  }));
+               allow_only(request, {});
+               send_json(response, messages.index());
+             }));
   server.Get("/api/messages", guarded([this](const auto& request, auto& response) {
-    allow_only(request, {"agent", "conversation", "after", "limit"});
-    MessageFilter filter;
-    filter.agent = request.get_param_value("agent");
-    filter.conversation = request.get_param_value("conversation");
-    filter.after = integer_parameter(request, "after", 0, UINT64_MAX >> 12, 0);
-    filter.limit = integer_parameter(request, "limit", 1, 5000, 500);
-    nlohmann::json rows = messages.query(filter);
-    send_json(response, {{"messages", std::move(rows)}});
-  }));
+               allow_only(request, {"agent", "conversation", "after", "limit"});
+               MessageFilter filter;
+               filter.agent = request.get_param_value("agent");
+               filter.conversation = request.get_param_value("conversation");
+               filter.after = integer_parameter(request, "after", 0, UINT64_MAX >> 12, 0);
+               filter.limit = integer_parameter(request, "limit", 1, 5000, 500);
+               nlohmann::json rows = messages.query(filter);
+               send_json(response, {{"messages", std::move(rows)}});
+             }));
   server.Get("/api/runs", guarded([this](const auto& request, auto& response) {
-    allow_only(request, {"episodes_per_block"});
-    int per_block = static_cast<int>(integer_parameter(request, "episodes_per_block", 1, 1000000, 100));
-    send_json(response, runs_json(per_block));
-  }));
+               allow_only(request, {"episodes_per_block"});
+               int per_block = static_cast<int>(
+                   integer_parameter(request, "episodes_per_block", 1, 1000000, 100));
+               send_json(response, runs_json(per_block));
+             }));
   server.Get("/events", guarded([this](const auto& request, auto& response) {
-    serve_events(request, response);
-  }));
-  server.set_exception_handler([](const httplib::Request&, httplib::Response& response,
-                                  std::exception_ptr error) {
-    std::string what = "internal error";
-    try {
-      std::rethrow_exception(error);
-    } catch (const std::exception& e) {
-      what += std::string(": ") + e.what();
-    } catch (...) {
-    }
-    response.status = 500;
-    response.set_content(what + "\n", "text/plain");
-  });
+               serve_events(request, response);
+             }));
+  server.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& response, std::exception_ptr error) {
+        std::string what = "internal error";
+        try {
+          std::rethrow_exception(error);
+        } catch (const std::exception& e) {
+          what += std::string(": ") + e.what();
+        } catch (...) {
+        }
+        response.status = 500;
+        response.set_content(what + "\n", "text/plain");
+      });
 }
 
 Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options)
@@ -250,7 +260,9 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
   s.options = options;
   s.host = host;
   int threads = std::max(2, options.threads);
-  s.server.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
+  s.server.new_task_queue = [threads] {
+    return new httplib::ThreadPool(static_cast<size_t>(threads));
+  };
   s.server.set_keep_alive_timeout(2);
   // httplib's default also sets SO_REUSEPORT, which would let a second server share the port.
   s.server.set_socket_options([](socket_t sock) {
@@ -276,7 +288,8 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
   // httplib's stop() does nothing before the accept loop runs, so a dashboard stopped at once
   // would never stop: wait (briefly) until it runs.
   auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (!s.server.is_running() && !*listening_ended && std::chrono::steady_clock::now() < give_up) {
+  while (!s.server.is_running() && !*listening_ended &&
+         std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   s.platform_thread = std::thread([&s] { s.watch_platform(); });

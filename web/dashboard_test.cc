@@ -114,8 +114,8 @@ TEST(Dashboard, SniffsTheShowcaseRequestAgreeInformAndShowsThePlatform) {
   options.request_period = 100ms;
   options.frame_period = 50ms;
   options.speed = 40;
-  ShowcaseScene scene(platform, [&](const ArenaSnapshot& frame) { dashboard.publish_arena(frame); },
-                      options);
+  ShowcaseScene scene(
+      platform, [&](const ArenaSnapshot& frame) { dashboard.publish_arena(frame); }, options);
   httplib::Client client("127.0.0.1", dashboard.port());
   std::string conversation;
   ASSERT_TRUE(eventually([&] {
@@ -153,14 +153,15 @@ TEST(Dashboard, SurvivesClientsThatDisconnectMidStream) {
   dashboard.attach(platform);
   ShowcaseOptions scene_options;
   scene_options.frame_period = 20ms;
-  ShowcaseScene scene(platform, [&](const ArenaSnapshot& frame) { dashboard.publish_arena(frame); },
-                      scene_options);
+  ShowcaseScene scene(
+      platform, [&](const ArenaSnapshot& frame) { dashboard.publish_arena(frame); }, scene_options);
   // Many more clients than stream slots, each leaving after its first arena event: each slot
   // must be given back, or later clients would get 503.
   for (int i = 0; i < 12; ++i) {
     int fd = connect_and_send(dashboard.port(), "GET /events HTTP/1.1\r\nHost: x\r\n\r\n");
     std::string got = read_until(fd, "event: arena");
-    ASSERT_NE(got.find("200 OK"), std::string::npos) << "client " << i << ": " << got.substr(0, 200);
+    ASSERT_NE(got.find("200 OK"), std::string::npos)
+        << "client " << i << ": " << got.substr(0, 200);
     ASSERT_NE(got.find("event: arena"), std::string::npos) << "client " << i;
     if (i % 2) shutdown(fd, SHUT_RDWR);  // half leave abruptly, half just close
     close(fd);

@@ -48,8 +48,8 @@ bool EventStream::closed() const {
 
 std::string to_sse(const StreamEvent& event) {
   // JSON from nlohmann::json::dump() holds no raw newline, so one data line is enough.
-  return "id: " + std::to_string(event.sequence) + "\nevent: " + event.name + "\ndata: " +
-         event.data + "\n\n";
+  return "id: " + std::to_string(event.sequence) + "\nevent: " + event.name +
+         "\ndata: " + event.data + "\n\n";
 }
 
 }  // namespace coral::web

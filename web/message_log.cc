@@ -52,7 +52,8 @@ std::vector<nlohmann::json> MessageLog::query(const MessageFilter& filter) const
     if (!filter.conversation.empty() && row["conversation_id"] != filter.conversation) continue;
     if (!filter.agent.empty()) {
       bool involved = names_agent(row["sender"], filter.agent);
-      for (const auto& receiver : row["receivers"]) involved = involved || names_agent(receiver, filter.agent);
+      for (const auto& receiver : row["receivers"])
+        involved = involved || names_agent(receiver, filter.agent);
       if (!involved) continue;
     }
     out.push_back(row);

@@ -107,13 +107,14 @@ std::vector<CurvePoint> blocks_of_metrics(const fs::path& path, int per_block) {
 }  // namespace
 
 RunCurve load_run_curve(const fs::path& path, int episodes_per_block) {
-  core::require(episodes_per_block > 0, "episodes per block must be positive, not " +
-                                            std::to_string(episodes_per_block));
+  core::require(episodes_per_block > 0,
+                "episodes per block must be positive, not " + std::to_string(episodes_per_block));
   core::require(fs::is_directory(path), path.string() + " is not a run folder (no such directory)");
   RunCurve curve;
   curve.path = path;
   curve.name = fs::path(path).lexically_normal().filename().string();
-  if (curve.name.empty()) curve.name = fs::path(path).lexically_normal().parent_path().filename().string();
+  if (curve.name.empty())
+    curve.name = fs::path(path).lexically_normal().parent_path().filename().string();
 
   if (fs::exists(path / "blocks.csv")) {
     Table table = read_table(path / "blocks.csv");

@@ -10,7 +10,8 @@ namespace coral::web {
 namespace {
 
 constexpr const char* kRobotService = "showcase-robot";
-constexpr const char* kColors[] = {"#2e7d32", "#1565c0", "#c62828", "#ef6c00", "#6a1b9a", "#00838f"};
+constexpr const char* kColors[] = {"#2e7d32", "#1565c0", "#c62828",
+                                   "#ef6c00", "#6a1b9a", "#00838f"};
 
 /// A ticker from a function.
 class FunctionTicker : public platform::TickerBehaviour {
@@ -39,7 +40,8 @@ class ShowcaseDispatcherAgent : public platform::Agent {
  protected:
   void setup() override {
     register_service(*this, "showcase-dispatcher");
-    add_behaviour(std::make_unique<FunctionTicker>(options_.request_period, [this] { dispatch(); }));
+    add_behaviour(
+        std::make_unique<FunctionTicker>(options_.request_period, [this] { dispatch(); }));
   }
   void take_down() override {
     try {
@@ -82,7 +84,10 @@ class ShowcaseDispatcherAgent : public platform::Agent {
 class ShowcaseRobotAgent : public platform::Agent {
  public:
   ShowcaseRobotAgent(ArenaRobot start, std::vector<ArenaGoal> goals, ShowcaseOptions options)
-      : robot_(std::move(start)), home_x_(robot_.x), home_y_(robot_.y), goals_(std::move(goals)),
+      : robot_(std::move(start)),
+        home_x_(robot_.x),
+        home_y_(robot_.y),
+        goals_(std::move(goals)),
         options_(options) {}
 
   /// The robot now (thread-safe).
@@ -120,7 +125,8 @@ class ShowcaseRobotAgent : public platform::Agent {
     for (const auto& g : goals_) {
       if (request.content == "(go-to " + g.id + ")") goal = &g;
     }
-    if (goal == nullptr) throw platform::NotUnderstood("expected (go-to goal-N), got " + request.content);
+    if (goal == nullptr)
+      throw platform::NotUnderstood("expected (go-to goal-N), got " + request.content);
     std::lock_guard lock(mutex_);
     if (request_) return request.create_reply(acl::Performative::kRefuse);
     request_ = request;
@@ -184,7 +190,8 @@ ShowcaseScene::ShowcaseScene(platform::Platform& platform,
                              std::function<void(const ArenaSnapshot&)> publish,
                              ShowcaseOptions options)
     : platform_(platform), options_(options), publish_(std::move(publish)) {
-  goals_ = {{.id = "goal-1", .x = 320, .y = 320}, {.id = "goal-2", .x = 300, .y = 90},
+  goals_ = {{.id = "goal-1", .x = 320, .y = 320},
+            {.id = "goal-2", .x = 300, .y = 90},
             {.id = "goal-3", .x = 210, .y = 210}};
   platform.create_agent<ShowcaseDispatcherAgent>("showcase-dispatcher", goals_, options_);
   agent_names_.push_back("showcase-dispatcher");

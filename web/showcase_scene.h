@@ -9,8 +9,8 @@
 /// handed to a callback a few times a second.
 
 #include <chrono>
-#include <functional>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
