@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -117,6 +118,11 @@ Site mqtt_site(const std::string& url, const std::string& container, bool main) 
   po.name = "P";
   po.management_agents = main;
   po.scheduler.threads = 1;
+  // No polling before a worker sleeps: an MQTT reply takes 100+ us, far longer than the 50 us
+  // default spin, which only takes the CPU from Paho's threads and Mosquitto (3 platforms on 2
+  // cores here: 205 -> 108 us p50 round trip). SPIN_US=50 measures the default.
+  po.scheduler.spin = std::chrono::microseconds(0);
+  if (const char* spin = std::getenv("SPIN_US")) po.scheduler.spin = std::chrono::microseconds(std::atoi(spin));
   Site s{std::make_unique<platform::Platform>(po), nullptr};
   transport::mqtt::MqttOptions mo;
   mo.url = url;
