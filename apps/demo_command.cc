@@ -8,21 +8,26 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 #include "algos/marl/marl.h"
 #include "apps/command.h"
+#include "apps/host_port.h"
+#include "apps/marl_common.h"
 #include "core/error.h"
 #include "envs/arena/arena.h"
 #include "policy/policy_file.h"
 #include "robots/agents/mission.h"
 #include "viz/trajectory.h"
+#include "web/dashboard.h"
 
 namespace coral::apps {
 namespace {
 
 struct DemoOptions {
   int robots = 2, episodes = 5000;
-  std::string noise = "none", policy_landmarks, policy_stations, mqtt, out = "demo";
+  std::string noise = "none", policy_landmarks, policy_stations, mqtt, out = "demo", web;
+  double linger = 0.0;
   std::uint64_t seed = 0;
   double speed = 1.0;
   bool quiet = false;
@@ -43,11 +48,14 @@ policy::TeamPolicy train_policy(const std::string& task, const DemoOptions& o) {
   envs::CoverageWorld world(env);
   const auto start = std::chrono::steady_clock::now();
   auto result = algos::marl::train_marl(world, config);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The run folder (policy, metrics, the learning curve the dashboard shows).
+  write_marl_run_folder(std::filesystem::path(o.out) / ("train-" + task), "arena train", config, env, result, seconds);
   envs::CoverageWorld eval_world(env);
   const auto eval = algos::marl::evaluate_team(eval_world, result.policy, 200, o.seed + 1, false);
   std::printf("  %-9s MAAC, %d episodes, seed %llu: %.2f s; 200 random starts: success %.1f %%\n", task.c_str(),
               o.episodes, static_cast<unsigned long long>(o.seed),
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 100 * eval.success_rate);
+              seconds, 100 * eval.success_rate);
   return std::move(result.policy);
 }
 
@@ -76,11 +84,52 @@ void run_demo(const DemoOptions& o) {
     throw CLI::ValidationError("--policy-landmarks", "give both --policy-landmarks and --policy-stations, or neither");
   }
   const std::filesystem::path picture = std::filesystem::path(o.out) / "mission.png";
+  // The dashboard (issue 8): the platform view and sniffer follow the mission's platform, the
+  // arena view its camera frames.
+  std::unique_ptr<web::Dashboard> dashboard;
+  if (!o.web.empty()) {
+    const auto [host, port] = parse_host_port(o.web, "--web");
+    dashboard = std::make_unique<web::Dashboard>(host, port);
+    std::printf("dashboard %s\n", dashboard->url().c_str());
+    std::fflush(stdout);
+  }
+
   std::printf("== Policies\n");
   auto landmarks = o.policy_landmarks.empty() ? train_policy("landmarks", o) : load_policy(o.policy_landmarks, "landmarks", o.robots);
   auto stations = o.policy_stations.empty() ? train_policy("stations", o) : load_policy(o.policy_stations, "stations", o.robots);
+  if (dashboard && o.policy_landmarks.empty()) {
+    for (const char* task : {"landmarks", "stations"}) dashboard->add_run_folder(std::filesystem::path(o.out) / (std::string("train-") + task));
+  }
 
   robots::agents::MissionConfig config;
+  if (dashboard) {
+    config.on_platform_start = [&](platform::Platform& p) { dashboard->attach(p); };
+    config.on_platform_end = [&](platform::Platform&) { dashboard->detach(); };
+    config.on_snapshot = [&](const robots::agents::MissionSnapshot& s) {
+      web::ArenaSnapshot frame;
+      bool returning = false;
+      for (const auto& state : s.states) returning = returning || state == "TO_STATION";
+      frame.title = std::string("coral demo: ") + (returning ? "back to the stations" : "to the landmarks") + ", t = " +
+                    std::to_string(static_cast<int>(s.time)) + " s";
+      frame.bounds = {0, 0, 400, 400};
+      auto add_goals = [&](const std::vector<robots::sim::Vec2>& goals, const std::string& name) {
+        for (std::size_t k = 0; k < goals.size(); ++k) {
+          bool covered = false;  // SPEC §4: a robot within distance < 5
+          for (const auto& p : s.positions) covered = covered || std::hypot(p.x - goals[k].x, p.y - goals[k].y) < 5;
+          frame.goals.push_back({.id = name + "-" + std::to_string(k + 1), .x = goals[k].x, .y = goals[k].y,
+                                 .radius = 5, .covered = covered});
+        }
+      };
+      add_goals(s.landmarks, "landmark");
+      add_goals(s.stations, "station");
+      for (std::size_t r = 0; r < s.positions.size(); ++r) {
+        frame.robots.push_back({.id = "robot" + std::to_string(r), .x = s.positions[r].x, .y = s.positions[r].y,
+                                .heading_degrees = static_cast<double>(s.headings[r]), .state = s.states[r],
+                                .agent = "robot" + std::to_string(r) + "@coral"});
+      }
+      dashboard->publish_arena(frame);
+    };
+  }
   config.robots = o.robots;
   config.seed = o.seed;
   config.speed = o.speed;
@@ -124,6 +173,11 @@ void run_demo(const DemoOptions& o) {
               "%zu stale-fix stops; %zu malformed datagrams; %zu contacts\npicture: %s\n",
               result.sim_seconds, result.wall_seconds, result.messages, actions, result.frames_captured,
               result.frames_dropped, stale_stops, malformed, result.contacts.size(), picture.string().c_str());
+  if (dashboard && o.linger > 0) {
+    std::printf("the dashboard stays at %s for %.0f s\n", dashboard->url().c_str(), o.linger);
+    std::fflush(stdout);
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.linger));
+  }
   if (!result.success) {
     throw core::Error("the mission failed: " + (result.contacts.empty() ? result.outcome.detail : "two robots touched"));
   }
@@ -141,6 +195,9 @@ void setup_demo(CLI::App& root) {
   demo->add_option("--policy-landmarks", o->policy_landmarks, "load the landmarks policy instead of training it")->check(CLI::ExistingFile);
   demo->add_option("--policy-stations", o->policy_stations, "load the stations policy instead of training it")->check(CLI::ExistingFile);
   demo->add_option("--out", o->out, "folder for the trajectory picture (default ./demo)");
+  demo->add_option("--web", o->web, "serve the dashboard (arena, sniffer, platform) at http://HOST:PORT/ (PORT 0: any free port)");
+  demo->add_option("--linger", o->linger, "with --web: keep serving this many seconds after the mission (default 0)")
+      ->check(CLI::Range(0.0, 86400.0));
   demo->add_option("--mqtt", o->mqtt, "run the robot containers as separate processes through this MQTT broker (not yet available)");
   demo->add_flag("--quiet", o->quiet, "print no timeline, only the result");
   demo->callback([o] { run_demo(*o); });

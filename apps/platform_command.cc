@@ -23,11 +23,13 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "apps/host_port.h"
 #include "core/error.h"
 #include "platform/platform.h"
 #include "platform/protocols/request_initiator.h"
 #include "platform/protocols/request_responder.h"
 #include "transport/http_mtp/http_mtp.h"
+#include "web/dashboard.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "transport/ping_agent.h"
 
@@ -35,6 +37,7 @@ namespace coral::apps {
 namespace {
 
 struct PlatformArgs {
+  std::string web;
   std::string mqtt, name = "coral", http, container, user, password, ca_file, cert_file, key_file;
   std::vector<std::string> agents;
   double death_timeout = 2.0;
@@ -223,9 +226,17 @@ void run_main(const PlatformArgs& a) {
     link->set_event_handler([](const std::string& line) { print_line("event " + line); });
     link->start();
   }
+  std::unique_ptr<web::Dashboard> dashboard;  // after the platform: destroyed first
+  if (!a.web.empty()) {
+    const auto [host, port] = parse_host_port(a.web, "--web");
+    dashboard = std::make_unique<web::Dashboard>(host, port);
+    dashboard->attach(platform);
+    print_line("dashboard " + dashboard->url());
+  }
   print_line("ready platform " + a.name + " container Main-Container" +
              (http ? " http " + http->address() : std::string()));
   serve(platform, "cli", a.request_timeout);
+  if (dashboard) dashboard->detach();
   if (link) link->stop();
   if (http) http->stop();
 }
@@ -280,6 +291,7 @@ void setup_platform(CLI::App& root) {
   main->add_option("--mqtt", args->mqtt, "MQTT v5 broker URL, e.g. tcp://127.0.0.1:1883");
   main->add_option("--name", args->name, "platform name (default coral)");
   main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc");
+  main->add_option("--web", args->web, "serve the dashboard (platform view, message sniffer) at http://HOST:PORT/");
   add_common(*main, *args);
   main->callback([args] { run_main(*args); });
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "apps/host_port.h"
 #include "core/error.h"
 #include "platform/platform.h"
 #include "web/dashboard.h"
@@ -31,17 +32,6 @@ struct WebArgs {
 };
 
 /// Splits "HOST:PORT"; throws CLI::ValidationError naming the option.
-std::pair<std::string, int> parse_host_port(const std::string& text, const std::string& option) {
-  auto colon = text.rfind(':');
-  std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
-  bool digits = !port.empty() && port.size() <= 5 &&
-                port.find_first_not_of("0123456789") == std::string::npos;
-  if (colon == 0 || !digits || std::stoi(port) > 65535) {
-    throw CLI::ValidationError(
-        option, "expected HOST:PORT (PORT 0 to 65535, 0 = any free port), not \"" + text + "\"");
-  }
-  return {text.substr(0, colon), std::stoi(port)};
-}
 
 void run_web(const WebArgs& args) {
   auto [host, port] = parse_host_port(args.web, "--web");

@@ -31,3 +31,11 @@ add_test(NAME web_browser_test
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs $<TARGET_FILE:coral>
                  ${CMAKE_BINARY_DIR}/dashboard.png)
 set_tests_properties(web_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 120)
+
+# The same page against a running `coral demo --web` (the mission in real time): the robots move,
+# the sniffer shows the broker's request, the robot's agree and inform; the screenshot goes to
+# build/demo_dashboard.png.
+add_test(NAME web_demo_browser_test
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/demo_browser_test.mjs $<TARGET_FILE:coral>
+                 ${CMAKE_BINARY_DIR}/demo_dashboard.png)
+set_tests_properties(web_demo_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 180)

@@ -228,7 +228,7 @@ void Dashboard::State::add_routes() {
   server.Get("/api/runs", guarded([this](const auto& request, auto& response) {
                allow_only(request, {"episodes_per_block"});
                int per_block = static_cast<int>(
-                   integer_parameter(request, "episodes_per_block", 1, 1000000, 100));
+                   integer_parameter(request, "episodes_per_block", 1, 1000000, 200));
                send_json(response, runs_json(per_block));
              }));
   server.Get("/events", guarded([this](const auto& request, auto& response) {

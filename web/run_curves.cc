@@ -93,7 +93,10 @@ std::vector<CurvePoint> blocks_of_metrics(const fs::path& path, int per_block) {
     int successes = 0;
     for (size_t row = start; row < end; ++row) {
       values.push_back(table.number(row, returns));
-      if (outcome >= 0 && table.rows[row][static_cast<size_t>(outcome)] == "success") ++successes;
+      if (outcome >= 0) {
+        const std::string& o = table.rows[row][static_cast<size_t>(outcome)];
+        successes += o == "1" || o == "success";  // coral writes 1 success, -1 collision, 0 cut by the cap
+      }
     }
     CurvePoint point;
     point.block = static_cast<int>(points.size());

@@ -42,7 +42,7 @@ struct RunCurve {
 /// Reads the curve of the run folder `path`, grouping `episodes_per_block` episodes when it
 /// reads metrics. Throws core::Error naming the file and line that could not be read, or the
 /// folder when it holds none of the files above.
-RunCurve load_run_curve(const std::filesystem::path& path, int episodes_per_block = 100);
+RunCurve load_run_curve(const std::filesystem::path& path, int episodes_per_block = 200);
 
 /// `{"name", "path", "source", "episodes_per_block", "points": [{"block", "mean", "std",
 ///   "success_rate"?}]}`.

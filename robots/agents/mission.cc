@@ -1,5 +1,6 @@
 #include "robots/agents/mission.h"
 
+#include <cstdlib>
 #include <atomic>
 #include <condition_variable>
 #include <future>
@@ -95,6 +96,10 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     result.timeline.push_back(std::move(e));
   };
 
+  // Each robot agent's latest state, for snapshots.
+  std::mutex states_mutex;
+  std::vector<std::string> states(static_cast<std::size_t>(n), "IDLE");
+
   // The mission's end.
   std::mutex done_mutex;
   std::condition_variable done_cv;
@@ -126,6 +131,21 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
       }
       for (int i = 0; i < n; ++i) result.trajectories[static_cast<std::size_t>(i)].push_back(simulator.state(i).position);
       if (config.on_frame) config.on_frame(port);
+      if (config.on_snapshot) {
+        MissionSnapshot snapshot;
+        snapshot.time = sim::seconds(clock->now());
+        for (int i = 0; i < n; ++i) {
+          snapshot.positions.push_back(simulator.state(i).position);
+          snapshot.headings.push_back(simulator.state(i).heading);
+        }
+        {
+          std::lock_guard lock(states_mutex);
+          snapshot.states = states;
+        }
+        snapshot.landmarks = result.landmarks;
+        snapshot.stations = result.stations;
+        config.on_snapshot(snapshot);
+      }
     }
     if (lockstep) lockstep->unfollow();
   });
@@ -135,8 +155,14 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
   {
     platform::Platform platform;
     platform.add_message_observer([&](const acl::AclMessage& m) { add_entry("acl", describe(m)); });
+    if (config.on_platform_start) config.on_platform_start(platform);
     auto observer = [&](const RobotEvent& e) {
       add_entry("state", e.agent + "  " + to_string(e.state) + (e.detail.empty() ? "" : "  (" + e.detail + ")"));
+      if (e.agent.rfind("robot", 0) == 0) {
+        const int index = std::atoi(e.agent.c_str() + 5);
+        std::lock_guard lock(states_mutex);
+        if (index >= 0 && index < n) states[static_cast<std::size_t>(index)] = to_string(e.state);
+      }
     };
     std::map<std::string, policy::TeamPolicy> policies;
     policies.emplace(kLandmarksTask, landmarks);
@@ -173,8 +199,9 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     }
     stop.store(true);
     if (lockstep) lockstep->shutdown();  // release every sleeper before the agents go
+    camera_thread.join();
+    if (config.on_platform_end) config.on_platform_end(platform);
   }
-  camera_thread.join();
   result.contacts = simulator.contacts();
   result.frames_captured = camera.captured();
   result.frames_dropped = camera.dropped();

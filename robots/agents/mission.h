@@ -32,6 +32,15 @@ struct TimelineEntry {
   std::string text;    ///< e.g. "broker -> robot0  request  (fipa-request) ((action …))"
 };
 
+/// The arena at one camera frame, for live views (e.g. a dashboard).
+struct MissionSnapshot {
+  double time = 0.0;                  ///< simulated seconds since the start
+  std::vector<sim::Vec2> positions;   ///< each robot's true position
+  std::vector<int> headings;          ///< each robot's commanded heading (degrees)
+  std::vector<std::string> states;    ///< each robot agent's latest state ("IDLE", "TO_LOCATION", ...)
+  std::vector<sim::Vec2> landmarks, stations;
+};
+
 /// Settings of a mission run.
 struct MissionConfig {
   int robots = 2;
@@ -51,6 +60,11 @@ struct MissionConfig {
   /// Called on the camera thread after each frame was broadcast, with the feed's UDP port
   /// (tests inject datagrams there).
   std::function<void(std::uint16_t port)> on_frame;
+  /// Called on the camera thread after each frame with the arena as it is (live views).
+  std::function<void(const MissionSnapshot&)> on_snapshot;
+  /// Called once the platform exists, before any agent starts, and once before it ends (e.g.
+  /// to attach a dashboard, and to detach it).
+  std::function<void(platform::Platform&)> on_platform_start, on_platform_end;
 };
 
 /// What happened.

@@ -154,7 +154,11 @@ function onPlatform(view) {
   for (const entry of view.df) for (const s of entry.services.length ? entry.services : [{ name: '', type: '' }]) {
     const row = html('tr'); row.append(html('td', {}, shortName(entry.agent)), html('td', {}, s.name), html('td', {}, s.type)); body.append(row);
   }
-  if (!view.df.length) body.append(html('tr', {}, '')).append(html('td', { class: 'empty', colspan: 3 }, 'no registrations'));
+  if (!view.df.length) {
+    const row = html('tr');
+    row.append(html('td', { class: 'empty', colspan: 3 }, 'no registrations'));
+    body.append(row);
+  }
 }
 
 // ---- learning curves ----
