@@ -125,7 +125,7 @@ void run_demo(const DemoOptions& o) {
       for (std::size_t r = 0; r < s.positions.size(); ++r) {
         frame.robots.push_back({.id = "robot" + std::to_string(r), .x = s.positions[r].x, .y = s.positions[r].y,
                                 .heading_degrees = static_cast<double>(s.headings[r]), .state = s.states[r],
-                                .agent = "robot" + std::to_string(r) + "@coral"});
+                                .agent = "robot" + std::to_string(r) + "@coral", .color = ""});
       }
       dashboard->publish_arena(frame);
     };
