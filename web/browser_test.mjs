@@ -4,11 +4,10 @@
 // request/agree/inform sequence and that the platform and curve views are filled; saves a
 // screenshot. Every wait is for a condition, with a deadline.
 //   node web/browser_test.mjs CORAL_BINARY SCREENSHOT.png
-import { spawn } from 'node:child_process';
 import { mkdtempSync, writeFileSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
-import { chromium } from 'playwright-core';
+import { launchBrowser, robotPositions, startWithDashboard, waitForMovement, waitForRequestAgreeInform } from './browser_support.mjs';
 
 const [coral, screenshot] = process.argv.slice(2);
 if (!coral || !screenshot) { console.error('usage: browser_test.mjs CORAL SCREENSHOT.png'); process.exit(2); }
@@ -32,37 +31,12 @@ function writeRunFolder(name, scale) {
   return dir;
 }
 
-/// Starts coral web and resolves with the URL it prints.
-function startServer() {
-  return new Promise((resolve, reject) => {
-    server = spawn(coral, ['web', '--web', '127.0.0.1:0', '--showcase',
-      '--runs', writeRunFolder('cq', 1), '--runs', writeRunFolder('hq', 2)], { stdio: ['ignore', 'pipe', 'inherit'] });
-    let out = '';
-    const timer = setTimeout(() => reject(new Error('coral web printed no URL: ' + out)), DEADLINE);
-    server.stdout.on('data', (chunk) => {
-      out += chunk;
-      const m = out.match(/dashboard (http:\/\/127\.0\.0\.1:\d+\/)/);
-      if (m) { clearTimeout(timer); resolve(m[1]); }
-    });
-    server.on('exit', (code) => reject(new Error('coral web exited with ' + code + ': ' + out)));
-  });
-}
-
-async function robotPositions(page) {
-  return page.$$eval('#robots tr[data-robot]', (rows) =>
-    Object.fromEntries(rows.map((r) => [r.dataset.robot, [Number(r.dataset.x), Number(r.dataset.y)]])));
-}
-
 try {
-  const url = await startServer();
+  let url;
+  [server, url] = await startWithDashboard(coral, ['web', '--web', '127.0.0.1:0', '--showcase',
+    '--runs', writeRunFolder('cq', 1), '--runs', writeRunFolder('hq', 2)], DEADLINE);
   // A fresh profile directory (playwright passes it to Chromium as --user-data-dir).
-  browser = await chromium.launchPersistentContext(profile, {
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-    viewport: { width: 1360, height: 1120 },
-  });
+  browser = await launchBrowser(profile);
   const page = browser.pages()[0] || await browser.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
@@ -74,25 +48,12 @@ try {
   // The robots move: a position differs between two reads.
   await page.waitForFunction(() => document.querySelectorAll('#robots tr[data-robot]').length === 3, null, { timeout: DEADLINE });
   const first = await robotPositions(page);
-  await page.waitForFunction((before) => [...document.querySelectorAll('#robots tr[data-robot]')].some((r) => {
-    const [x, y] = before[r.dataset.robot];
-    return Math.hypot(Number(r.dataset.x) - x, Number(r.dataset.y) - y) > 1;
-  }), first, { timeout: DEADLINE });
+  await waitForMovement(page, first, 1, DEADLINE);
   const second = await robotPositions(page);
   console.log('robots moved:', JSON.stringify(first), '->', JSON.stringify(second));
 
   // The sniffer shows request, agree, inform in that order in one conversation.
-  const sequence = await page.waitForFunction(() => {
-    const byConversation = {};
-    for (const g of document.querySelectorAll('#sequence g.msg')) {
-      (byConversation[g.dataset.conversation] ||= []).push(g.dataset.performative);
-    }
-    for (const [id, acts] of Object.entries(byConversation)) {
-      if (acts.join(' ').startsWith('request agree inform')) return id;
-    }
-    return false;
-  }, null, { timeout: DEADLINE });
-  const conversation = await sequence.jsonValue();
+  const conversation = await waitForRequestAgreeInform(page, '', DEADLINE);
   console.log('sniffer conversation', conversation);
 
   // Filtering by that conversation leaves exactly its three messages.

@@ -6,11 +6,10 @@
 // learning curves of the demo's two trainings are drawn; saves
 // a screenshot. Every wait is for a condition, with a deadline.
 //   node web/demo_browser_test.mjs CORAL_BINARY SCREENSHOT.png
-import { spawn } from 'node:child_process';
 import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
-import { chromium } from 'playwright-core';
+import { launchBrowser, robotPositions, startWithDashboard, waitForMovement, waitForRequestAgreeInform } from './browser_support.mjs';
 
 const [coral, screenshot] = process.argv.slice(2);
 if (!coral || !screenshot) { console.error('usage: demo_browser_test.mjs CORAL SCREENSHOT.png'); process.exit(2); }
@@ -21,36 +20,11 @@ const out = mkdtempSync(join(tmpdir(), 'coral-demo-out-'));
 
 function check(condition, message) { if (!condition) throw new Error(message); }
 
-/// Starts coral demo with the dashboard and resolves with the URL it prints.
-function startDemo() {
-  return new Promise((resolve, reject) => {
-    demo = spawn(coral, ['demo', '--web', '127.0.0.1:0', '--speed', '1', '--linger', '120', '--quiet',
-      '--episodes', '3000', '--out', out], { stdio: ['ignore', 'pipe', 'inherit'] });
-    let text = '';
-    const timer = setTimeout(() => reject(new Error('coral demo printed no dashboard URL: ' + text)), DEADLINE);
-    demo.stdout.on('data', (chunk) => {
-      text += chunk;
-      const m = text.match(/dashboard (http:\/\/127\.0\.0\.1:\d+\/)/);
-      if (m) { clearTimeout(timer); resolve(m[1]); }
-    });
-    demo.on('exit', (code) => reject(new Error('coral demo exited with ' + code + ': ' + text)));
-  });
-}
-
-async function robotPositions(page) {
-  return page.$$eval('#robots tr[data-robot]', (rows) =>
-    Object.fromEntries(rows.map((r) => [r.dataset.robot, [Number(r.dataset.x), Number(r.dataset.y)]])));
-}
-
 try {
-  const url = await startDemo();
-  browser = await chromium.launchPersistentContext(profile, {
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-    viewport: { width: 1360, height: 1120 },
-  });
+  let url;
+  [demo, url] = await startWithDashboard(coral, ['demo', '--web', '127.0.0.1:0', '--speed', '1', '--linger', '120',
+    '--quiet', '--episodes', '3000', '--out', out], DEADLINE);
+  browser = await launchBrowser(profile);
   const page = browser.pages()[0] || await browser.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
@@ -60,24 +34,11 @@ try {
   // The two robots of the mission appear and move.
   await page.waitForFunction(() => document.querySelectorAll('#robots tr[data-robot]').length === 2, null, { timeout: DEADLINE });
   const first = await robotPositions(page);
-  await page.waitForFunction((before) => [...document.querySelectorAll('#robots tr[data-robot]')].some((r) => {
-    const [x, y] = before[r.dataset.robot];
-    return Math.hypot(Number(r.dataset.x) - x, Number(r.dataset.y) - y) > 4;
-  }), first, { timeout: DEADLINE });
+  await waitForMovement(page, first, 4, DEADLINE);
   console.log('robots moved from', JSON.stringify(first), 'to', JSON.stringify(await robotPositions(page)));
 
   // The sniffer: the broker's fipa-request to a robot agent, its agree and its inform.
-  const sequence = await page.waitForFunction(() => {
-    const byConversation = {};
-    for (const g of document.querySelectorAll('#sequence g.msg')) {
-      (byConversation[g.dataset.conversation] ||= []).push(g.dataset.performative);
-    }
-    for (const [id, acts] of Object.entries(byConversation)) {
-      if (id.startsWith('broker') && acts.join(' ').startsWith('request agree inform')) return id;
-    }
-    return false;
-  }, null, { timeout: DEADLINE });
-  const conversation = await sequence.jsonValue();
+  const conversation = await waitForRequestAgreeInform(page, 'broker', DEADLINE);
   console.log('sniffer conversation', conversation);
   await page.selectOption('#filter-conversation', conversation);
   const acts = await page.$$eval('#sequence g.msg', (gs) => gs.map((g) => g.dataset.performative));

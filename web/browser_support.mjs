@@ -1,0 +1,61 @@
+// What the browser tests share: starting a coral process that prints its dashboard URL, launching
+// Debian's Chromium through playwright-core with the flags this machine needs, and reading the
+// robots' positions off the page.
+import { spawn } from 'node:child_process';
+import { chromium } from 'playwright-core';
+
+/// Spawns `coral ARGS` and resolves with [process, url] once it prints "dashboard http://…/".
+export function startWithDashboard(coral, args, deadline) {
+  return new Promise((resolve, reject) => {
+    const child = spawn(coral, args, { stdio: ['ignore', 'pipe', 'inherit'] });
+    let out = '';
+    const timer = setTimeout(() => reject(new Error(`coral ${args[0]} printed no dashboard URL: ${out}`)), deadline);
+    child.stdout.on('data', (chunk) => {
+      out += chunk;
+      const m = out.match(/dashboard (http:\/\/127\.0\.0\.1:\d+\/)/);
+      if (m) { clearTimeout(timer); resolve([child, m[1]]); }
+    });
+    child.on('exit', (code) => reject(new Error(`coral ${args[0]} exited with ${code}: ${out}`)));
+  });
+}
+
+/// Headless Chromium (/usr/bin/chromium) with a fresh profile in `profile`.
+export function launchBrowser(profile) {
+  return chromium.launchPersistentContext(profile, {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+    viewport: { width: 1360, height: 1120 },
+  });
+}
+
+/// {robot id: [x, y]} as the page's robot table shows them.
+export function robotPositions(page) {
+  return page.$$eval('#robots tr[data-robot]', (rows) =>
+    Object.fromEntries(rows.map((r) => [r.dataset.robot, [Number(r.dataset.x), Number(r.dataset.y)]])));
+}
+
+/// Waits until some robot is more than `distance` away from where `before` had it.
+export function waitForMovement(page, before, distance, timeout) {
+  return page.waitForFunction(([b, d]) => [...document.querySelectorAll('#robots tr[data-robot]')].some((r) => {
+    const [x, y] = b[r.dataset.robot];
+    return Math.hypot(Number(r.dataset.x) - x, Number(r.dataset.y) - y) > d;
+  }), [before, distance], { timeout });
+}
+
+/// Waits for a conversation whose id starts with `prefix` and whose performatives begin
+/// "request agree inform", and returns its id.
+export async function waitForRequestAgreeInform(page, prefix, timeout) {
+  const handle = await page.waitForFunction((p) => {
+    const byConversation = {};
+    for (const g of document.querySelectorAll('#sequence g.msg')) {
+      (byConversation[g.dataset.conversation] ||= []).push(g.dataset.performative);
+    }
+    for (const [id, acts] of Object.entries(byConversation)) {
+      if (id.startsWith(p) && acts.join(' ').startsWith('request agree inform')) return id;
+    }
+    return false;
+  }, prefix, { timeout });
+  return handle.jsonValue();
+}
