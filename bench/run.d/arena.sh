@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The benchmark application (issue 7), called by bench/run with the build folder:
-#  1. MAAC on the arena, 5000 episodes per task: `coral arena train` against bench/arena_numpy.py
+#  1. MAAC on the arena, 5000 episodes per task: `coral arena train` against bench/marl_numpy.py
 #     (same task, features and updates), side by side: time per step and the ratio (target ≥ 50×);
 #  2. mission wall time: `coral demo` in virtual time (speed 0) for a few seeds and noise levels,
 #     simulated seconds against wall seconds (training excluded).
@@ -17,7 +17,7 @@ echo "| task | coral ns/step | numpy ns/step | numpy / coral | coral steps | cor
 echo "|---|---:|---:|---:|---:|---:|---:|---:|"
 for task in landmarks stations; do
   coral_json="$("$build/coral" arena train --task "$task" --episodes 5000 --seed 0 --out "$out/$task" --json)"
-  numpy_json="$(/usr/bin/python3 "$here/arena_numpy.py" "$task" 5000 0)"
+  numpy_json="$(/usr/bin/python3 "$here/marl_numpy.py" maac 5000 0 "$task")"
   python3 - "$coral_json" "$numpy_json" <<'PY'
 import json, sys
 c, n = json.loads(sys.argv[1]), json.loads(sys.argv[2])
