@@ -204,6 +204,10 @@ void run_main(const PlatformArgs& a) {
   platform::PlatformOptions po;
   po.name = a.name;
   po.scheduler.threads = a.threads;
+  // Across containers a reply takes longer than the workers' idle spin (50 µs), which then only
+  // takes CPU from Paho's threads and the broker: no spin when the containers talk over MQTT
+  // (p50 round trip 217 → 108 µs in bench/transport_bench).
+  if (!a.mqtt.empty()) po.scheduler.spin = std::chrono::microseconds(0);
   if (!a.http.empty()) {
     try {
       po.addresses.push_back(transport::http_mtp::parse_endpoint(a.http).url());
@@ -247,6 +251,10 @@ void run_join(const PlatformArgs& a) {
   platform::PlatformOptions po;
   po.name = a.name;
   po.scheduler.threads = a.threads;
+  // Across containers a reply takes longer than the workers' idle spin (50 µs), which then only
+  // takes CPU from Paho's threads and the broker: no spin when the containers talk over MQTT
+  // (p50 round trip 217 → 108 µs in bench/transport_bench).
+  if (!a.mqtt.empty()) po.scheduler.spin = std::chrono::microseconds(0);
   po.management_agents = false;
   platform::Platform platform(po);
   std::shared_ptr<transport::mqtt::MqttContainer> link;

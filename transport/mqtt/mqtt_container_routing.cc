@@ -145,17 +145,23 @@ void MqttContainer::apply_remote(const std::string& container, const Remote& bef
 
 void MqttContainer::deregister_agents(const std::string& container,
                                       const std::set<std::string>& agents) {
+  std::vector<std::shared_ptr<platform::Agent>> deleted;
   for (const auto& name : agents) {
     auto agent = platform_.find_agent(name);
     if (agent && &agent->container() != &platform_.main_container() &&
-        agent->container().name() == container)
+        agent->container().name() == container) {
       agent->do_delete();
+      deleted.push_back(agent);
+    }
     try {
       platform_.df().deregister(acl::AgentId(name));
     } catch (const core::Error&) {
       // It had no DF entry.
     }
   }
+  // Deletion runs on the agents' workers; wait for it, so that once the caller reports the
+  // container gone the AMS no longer lists its agents.
+  for (const auto& agent : deleted) agent->wait_for_state(platform::AgentState::kDeleted, std::chrono::seconds(2));
 }
 
 void MqttContainer::on_frame(const std::string& source, std::string_view payload) {
