@@ -18,6 +18,7 @@
 #include "envs/arena/arena.h"
 #include "policy/policy_file.h"
 #include "robots/agents/mission.h"
+#include "viz/figure.h"
 #include "viz/trajectory.h"
 #include "web/dashboard.h"
 
@@ -144,7 +145,7 @@ void run_demo(const DemoOptions& o) {
   }
   std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s\n", o.robots, o.noise.c_str(),
               static_cast<unsigned long long>(o.seed),
-              o.speed == 0 ? "virtual time" : ("speed " + std::to_string(o.speed)).c_str());
+              o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str());
   const auto result = robots::agents::run_mission(landmarks, stations, config);
 
   viz::TrajectoryFigure figure;
