@@ -51,7 +51,20 @@ class ActionBlockWeights {
     for (int k = 0; k < feature_size_; ++k) sum += block[k] * phi[k];
     return sum;
   }
-  /// w += scale · x(s, a).
+  /// The action with the largest wᵀx(s, a); ties go to the first action (SPEC §1).
+  int best_action(const double* phi) const {
+    int best = 0;
+    double best_value = dot(phi, 0);
+    for (int a = 1; a < num_actions_; ++a) {
+      const double v = dot(phi, a);
+      if (v > best_value) {
+        best = a;
+        best_value = v;
+      }
+    }
+    return best;
+  }
+    /// w += scale · x(s, a).
   void add_scaled_features(const double* phi, int action, double scale) {
     weights_[0] += scale;
     double* block = weights_.data() + 1 + static_cast<std::size_t>(action) * feature_size_;
@@ -70,18 +83,7 @@ class LinearActionValues : public ActionBlockWeights {
   using ActionBlockWeights::ActionBlockWeights;
   double value(const double* phi, int action) const { return dot(phi, action); }
   /// The greedy action; ties go to the first action (SPEC §1).
-  int greedy(const double* phi) const {
-    int best = 0;
-    double best_value = dot(phi, 0);
-    for (int a = 1; a < num_actions_; ++a) {
-      const double v = dot(phi, a);
-      if (v > best_value) {
-        best = a;
-        best_value = v;
-      }
-    }
-    return best;
-  }
+  int greedy(const double* phi) const { return best_action(phi); }
   /// ε-greedy from one random draw: the high 32 bits decide exploration, the low bits pick the
   /// random action (as the tabular learners' `EpsilonGreedy`). `threshold` is ε·2³².
   int epsilon_greedy(const double* phi, std::uint64_t threshold, core::Rng& rng) const {
@@ -126,18 +128,7 @@ class SoftmaxLinearPolicy : public ActionBlockWeights {
     return num_actions_ - 1;
   }
   /// The most probable action (ties to the first).
-  int most_probable(const double* phi) const {
-    int best = 0;
-    double best_value = dot(phi, 0);
-    for (int a = 1; a < num_actions_; ++a) {
-      const double v = dot(phi, a);
-      if (v > best_value) {
-        best = a;
-        best_value = v;
-      }
-    }
-    return best;
-  }
+  int most_probable(const double* phi) const { return best_action(phi); }
   /// θ += scale · ∇ln π(a | s) = scale · (x(s, a) − Σ_b π(b | s) x(s, b))  (thesis eq. 2.39);
   /// `probabilities` is π(· | s) before the update.
   void add_scaled_log_gradient(const double* phi, int action, const double* probabilities, double scale) {
