@@ -60,7 +60,8 @@ TEST(SpheroGolden, EncoderReproducesEveryPacket) {
 }
 
 TEST(SpheroGolden, ResponsesDecode) {
-  for (const auto& r : golden()["responses"]) {
+  const auto vectors = golden();  // a range-for over golden()["..."] would outlive the temporary
+  for (const auto& r : vectors["responses"]) {
     const Message m = decode_message(from_hex(r["packet"]));
     if (r["kind"] == "sync") {
       const auto& resp = std::get<Response>(m);
