@@ -1,22 +1,9 @@
 #include "acl/acl_message.h"
 
+#include "acl/text.h"
 #include "core/error.h"
 
 namespace coral::acl {
-namespace {
-
-bool equals_ignore_case(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 std::optional<std::string_view> AclMessage::user_parameter(std::string_view name) const {
   for (const auto& [key, value] : user_defined) {

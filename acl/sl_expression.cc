@@ -2,19 +2,10 @@
 
 #include <utility>
 
+#include "acl/text.h"
+
 namespace coral::acl {
 namespace {
-
-bool equals_ignore_case(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
 
 // Reads one expression starting at the lexer's position, with an explicit stack.
 SlExpression read_one(Lexer& lexer, const ParseLimits& limits) {
