@@ -30,6 +30,17 @@ export function launchBrowser(profile) {
   });
 }
 
+/// Opens `url` in the browser and waits until the page's event stream is live; returns the page
+/// and the list that collects its errors.
+export async function openDashboard(browser, url, timeout) {
+  const page = browser.pages()[0] || await browser.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForSelector('#status.live', { timeout });
+  return [page, errors];
+}
+
 /// {robot id: [x, y]} as the page's robot table shows them.
 export function robotPositions(page) {
   return page.$$eval('#robots tr[data-robot]', (rows) =>

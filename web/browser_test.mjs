@@ -7,7 +7,7 @@
 import { mkdtempSync, writeFileSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
-import { launchBrowser, robotPositions, startWithDashboard, waitForMovement, waitForRequestAgreeInform } from './browser_support.mjs';
+import { launchBrowser, openDashboard, robotPositions, startWithDashboard, waitForMovement, waitForRequestAgreeInform } from './browser_support.mjs';
 
 const [coral, screenshot] = process.argv.slice(2);
 if (!coral || !screenshot) { console.error('usage: browser_test.mjs CORAL SCREENSHOT.png'); process.exit(2); }
@@ -37,13 +37,8 @@ try {
     '--runs', writeRunFolder('cq', 1), '--runs', writeRunFolder('hq', 2)], DEADLINE);
   // A fresh profile directory (playwright passes it to Chromium as --user-data-dir).
   browser = await launchBrowser(profile);
-  const page = browser.pages()[0] || await browser.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(url);
-
   // It connects: the server-sent events stream is open.
-  await page.waitForSelector('#status.live', { timeout: DEADLINE });
+  const [page, errors] = await openDashboard(browser, url, DEADLINE);
 
   // The robots move: a position differs between two reads.
   await page.waitForFunction(() => document.querySelectorAll('#robots tr[data-robot]').length === 3, null, { timeout: DEADLINE });

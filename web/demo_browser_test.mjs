@@ -9,7 +9,7 @@
 import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
-import { launchBrowser, robotPositions, startWithDashboard, waitForMovement, waitForRequestAgreeInform } from './browser_support.mjs';
+import { launchBrowser, openDashboard, robotPositions, startWithDashboard, waitForMovement, waitForRequestAgreeInform } from './browser_support.mjs';
 
 const [coral, screenshot] = process.argv.slice(2);
 if (!coral || !screenshot) { console.error('usage: demo_browser_test.mjs CORAL SCREENSHOT.png'); process.exit(2); }
@@ -25,11 +25,7 @@ try {
   [demo, url] = await startWithDashboard(coral, ['demo', '--web', '127.0.0.1:0', '--speed', '1', '--linger', '120',
     '--quiet', '--episodes', '3000', '--out', out], DEADLINE);
   browser = await launchBrowser(profile);
-  const page = browser.pages()[0] || await browser.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(url);
-  await page.waitForSelector('#status.live', { timeout: DEADLINE });
+  const [page, errors] = await openDashboard(browser, url, DEADLINE);
 
   // The two robots of the mission appear and move.
   await page.waitForFunction(() => document.querySelectorAll('#robots tr[data-robot]').length === 2, null, { timeout: DEADLINE });
