@@ -19,6 +19,7 @@
 #include "transport/http_mtp/http_mtp.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "transport/ping_agent.h"
+#include "transport/testing/http_platform.h"
 #include "transport/testing/mosquitto_broker.h"
 
 using namespace coral;
@@ -162,23 +163,10 @@ int main(int argc, char** argv) {
     main.link->stop();
   }
   {
-    using transport::http_mtp::Endpoint;
-    using transport::http_mtp::HttpMtp;
-    Endpoint ea{"127.0.0.1", transport::testing::free_port()};
-    Endpoint eb{"127.0.0.1", transport::testing::free_port()};
-    platform::PlatformOptions pa, pb;
-    pa.name = "A";
-    pa.addresses = {ea.url()};
-    pa.scheduler.threads = 1;
-    pb.name = "B";
-    pb.addresses = {eb.url()};
-    pb.scheduler.threads = 1;
-    platform::Platform a(pa), b(pb);
-    HttpMtp ha(a, ea), hb(b, eb);
-    ha.start();
-    hb.start();
-    a.add_transport(ha.transport());
-    b.add_transport(hb.transport());
+    transport::testing::HttpPlatform http_a("A"), http_b("B");
+    platform::Platform& a = http_a.platform;
+    platform::Platform& b = http_b.platform;
+    const auto& eb = http_b.endpoint;
     b.create_agent<transport::PingAgent>("ping");
     auto sink_b = b.create_agent<Sink>("sink");
     auto sink_a = a.create_agent<Sink>("sink");

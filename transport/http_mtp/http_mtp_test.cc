@@ -13,6 +13,7 @@
 #include "platform/test_util.h"
 #include "transport/http_mtp/multipart.h"
 #include "transport/ping_agent.h"
+#include "transport/testing/http_platform.h"
 #include "transport/testing/mosquitto_broker.h"
 
 namespace coral::transport::http_mtp {
@@ -121,20 +122,10 @@ TEST(HttpMtp, HandlePostDeliversTheCaptureToItsReceiver) {
 }
 
 TEST(HttpMtp, RequestBetweenTwoPlatformsAndMalformedBodies) {
-  Endpoint ea{"127.0.0.1", testing::free_port()}, eb{"127.0.0.1", testing::free_port()};
-  platform::PlatformOptions pa, pb;
-  pa.name = "A";
-  pa.addresses = {ea.url()};
-  pa.scheduler.threads = 1;
-  pb.name = "B";
-  pb.addresses = {eb.url()};
-  pb.scheduler.threads = 1;
-  platform::Platform a(pa), b(pb);
-  HttpMtp mtp_a(a, ea), mtp_b(b, eb);
-  mtp_a.start();
-  mtp_b.start();
-  a.add_transport(mtp_a.transport());
-  b.add_transport(mtp_b.transport());
+  testing::HttpPlatform http_a("A"), http_b("B");
+  platform::Platform& a = http_a.platform;
+  platform::Platform& b = http_b.platform;
+  const Endpoint& eb = http_b.endpoint;
   b.create_agent<PingAgent>("ping");
   Inbox inbox;
   auto client = a.create_agent<LambdaAgent>("client", collect_into(inbox));

@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// For tests and benchmarks: a platform reachable over the HTTP MTP on 127.0.0.1 and a free port,
+/// with its transport started and plugged in.
+
+#include <string>
+
+#include "platform/platform.h"
+#include "transport/http_mtp/http_mtp.h"
+#include "transport/testing/mosquitto_broker.h"
+
+namespace coral::transport::testing {
+
+struct HttpPlatform {
+  http_mtp::Endpoint endpoint;
+  platform::Platform platform;
+  http_mtp::HttpMtp mtp;  ///< declared after the platform: stopped before it goes
+
+  /// The platform `name` with one scheduler thread, its ACC at endpoint.url().
+  explicit HttpPlatform(const std::string& name)
+      : endpoint{"127.0.0.1", free_port()}, platform(options(name, endpoint)), mtp(platform, endpoint) {
+    mtp.start();
+    platform.add_transport(mtp.transport());
+  }
+
+ private:
+  static platform::PlatformOptions options(const std::string& name, const http_mtp::Endpoint& endpoint) {
+    platform::PlatformOptions o;
+    o.name = name;
+    o.addresses = {endpoint.url()};
+    o.scheduler.threads = 1;
+    return o;
+  }
+};
+
+}  // namespace coral::transport::testing
