@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.h"
+#include "transport/mqtt/mqtt_outbox.h"
 #include "transport/mqtt/remote_agent_proxy.h"
 
 namespace coral::transport::mqtt {
@@ -96,6 +97,7 @@ MqttContainer::~MqttContainer() {
       if (client_->is_connected()) client_->disconnect()->wait_for(std::chrono::seconds(2));
     } catch (const std::exception&) {
     }
+    client_.reset();  // Before the outboxes, which its outstanding tokens call back.
   }
 }
 
@@ -214,6 +216,7 @@ void MqttContainer::stop() {
   cv_.notify_all();
   if (watcher_.joinable()) watcher_.join();
   if (!client_) return;
+  drain_outboxes(std::chrono::seconds(2));
   try {
     ContainerStatus gone{false, incarnation_, {}};
     client_->publish(status_topic(platform_name_, options_.container), encode_status(gone), kQos,

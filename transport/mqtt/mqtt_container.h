@@ -3,7 +3,7 @@
 /// A container of a platform spread over several hosts, linked through an MQTT v5 broker
 /// (Eclipse Paho MQTT C++). One MqttContainer per process: the main container's process (AMS,
 /// DF; `main = true`) or a peripheral container's process (a Platform built with
-/// `management_agents = false`). Topics and framing: mqtt_frame.h and README.md.
+/// `management_agents = false`). Topics and framing: mqtt_frame.h.
 ///
 /// - A peripheral plugs itself into its Platform as a MessageTransport: every receiver not in
 ///   the process goes straight to the container that hosts it (from the retained status
@@ -11,6 +11,9 @@
 /// - The main container keeps one RemoteAgentProxy per agent of every joined container, so the
 ///   AMS lists them and the MTS routes to them; when a container's last will arrives (or it
 ///   leaves), the proxies are deleted and the agents' DF entries deregistered.
+/// - Frames for one container go out one publish at a time: while a publish awaits its PUBACK,
+///   further frames for that container queue up and leave together as one payload when it
+///   arrives. A lone message is published at once; under load a publish carries many frames.
 /// - QoS 1 everywhere, persistent sessions (clean start off, session expiry of an hour), and
 ///   buffering while disconnected, so a broker restart loses no message.
 /// - A container may send only as the agents it hosts: outgoing messages from any other sender
@@ -61,6 +64,9 @@ struct MqttOptions {
   std::chrono::milliseconds death_timeout{2000};
   /// How long start() waits for the broker (and, for a peripheral, the main container).
   std::chrono::milliseconds connect_timeout{10000};
+  /// Frames that queue up for a container while its previous publish awaits the PUBACK leave
+  /// together, up to this many bytes per publish. 0: every frame is its own publish.
+  std::size_t batch_bytes = 64 * 1024;
 };
 
 /// The MQTT link of one container process.
@@ -95,10 +101,14 @@ class MqttContainer : public platform::MessageTransport,
   std::uint64_t rejected_count() const { return rejected_.load(); }
   /// Frames or statuses that could not be decoded.
   std::uint64_t malformed_count() const { return malformed_.load(); }
+  /// Frames handed to the broker, and the publishes that carried them.
+  std::uint64_t sent_frames() const { return sent_frames_.load(); }
+  std::uint64_t sent_payloads() const { return sent_payloads_.load(); }
   /// Containers known to be online (names), this one included.
   std::vector<std::string> online_containers() const;
 
  private:
+  struct Outbox;
   struct Remote {
     std::uint64_t incarnation = 0;
     bool online = false;
@@ -106,7 +116,11 @@ class MqttContainer : public platform::MessageTransport,
   };
   void on_message(const std::shared_ptr<const ::mqtt::message>& msg);
   void on_status(const std::string& container, std::string_view payload);
-  void on_frame(const std::string& source, std::string_view payload);
+  void on_payload(const std::string& source, std::string_view payload);
+  void on_frame(const std::string& source, const Frame& frame);
+  bool try_publish(const std::string& container, std::string payload, Outbox* box);
+  void send_next(Outbox& box);
+  void drain_outboxes(std::chrono::milliseconds timeout);
   void apply_remote(const std::string& container, const Remote& before, const Remote& after);
   void deregister_agents(const std::string& container, const std::set<std::string>& agents);
   void publish_status();
@@ -137,8 +151,11 @@ class MqttContainer : public platform::MessageTransport,
       pending_deaths_;
   std::chrono::steady_clock::time_point last_connect_;
   std::mutex publish_mutex_;
+  std::mutex out_mutex_;
+  std::condition_variable out_cv_;
+  std::map<std::string, std::unique_ptr<Outbox>> outboxes_;  // container → its outbox
   std::thread watcher_;
-  std::atomic<std::uint64_t> rejected_{0}, malformed_{0};
+  std::atomic<std::uint64_t> rejected_{0}, malformed_{0}, sent_frames_{0}, sent_payloads_{0};
 };
 
 }  // namespace coral::transport::mqtt

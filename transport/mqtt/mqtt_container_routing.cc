@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "transport/mqtt/mqtt_container.h"
+#include "transport/mqtt/mqtt_outbox.h"
 #include "transport/mqtt/remote_agent_proxy.h"
 
 namespace coral::transport::mqtt {
@@ -32,7 +33,7 @@ void MqttContainer::on_message(const std::shared_ptr<const ::mqtt::message>& msg
   if (rest.rfind("status/", 0) == 0) {
     on_status(source, payload);
   } else if (rest.rfind("inbox/", 0) == 0) {
-    on_frame(source, payload);
+    on_payload(source, payload);
   }
 }
 
@@ -164,15 +165,16 @@ void MqttContainer::deregister_agents(const std::string& container,
   for (const auto& agent : deleted) agent->wait_for_state(platform::AgentState::kDeleted, std::chrono::seconds(2));
 }
 
-void MqttContainer::on_frame(const std::string& source, std::string_view payload) {
-  Frame frame;
-  try {
-    frame = decode_frame(payload);
-  } catch (const core::Error& e) {
+void MqttContainer::on_payload(const std::string& source, std::string_view payload) {
+  DecodedPayload decoded = decode_payload(payload);
+  for (const auto& error : decoded.errors) {
     malformed_.fetch_add(1);
-    spdlog::warn("mqtt: frame from container {}: {}", source, e.what());
-    return;
+    spdlog::warn("mqtt: payload from container {}: {}", source, error);
   }
+  for (const auto& frame : decoded.frames) on_frame(source, frame);
+}
+
+void MqttContainer::on_frame(const std::string& source, const Frame& frame) {
   const acl::AclMessage& message = frame.message;
   bool trusted = source == kMainContainer;
   if (!trusted && message.sender) {
@@ -243,15 +245,79 @@ platform::DeliveryResult MqttContainer::send(const acl::AclMessage& message,
 bool MqttContainer::publish_frame(const std::string& container, const acl::AclMessage& message,
                                   const std::string& receiver) {
   if (!client_) return false;
+  std::string frame = encode_frame(message, {receiver});
+  if (options_.batch_bytes == 0) {
+    sent_frames_.fetch_add(1);
+    return try_publish(container, std::move(frame), nullptr);
+  }
+  Outbox* box;
+  {
+    std::lock_guard lock(out_mutex_);
+    auto& slot = outboxes_[container];
+    if (!slot) slot = std::make_unique<Outbox>(*this, container);
+    box = slot.get();
+    if (box->in_flight) {  // Queue behind the publish awaiting its PUBACK.
+      if (box->queued.empty() || box->queued.back().size() + frame.size() > options_.batch_bytes) {
+        box->queued.push_back(std::move(frame));
+        box->queued_frames.push_back(1);
+      } else {
+        box->queued.back() += frame;
+        ++box->queued_frames.back();
+      }
+      return true;
+    }
+    box->in_flight = true;
+  }
+  sent_frames_.fetch_add(1);
+  if (try_publish(container, std::move(frame), box)) return true;
+  send_next(*box);
+  return false;
+}
+
+bool MqttContainer::try_publish(const std::string& container, std::string payload, Outbox* box) {
   try {
     auto msg = ::mqtt::make_message(inbox_topic(platform_name_, container, options_.container),
-                                    encode_frame(message, {receiver}), kQos, false);
-    client_->publish(msg);
+                                    std::move(payload), kQos, false);
+    if (box)
+      client_->publish(msg, nullptr, *box);
+    else
+      client_->publish(msg);
+    sent_payloads_.fetch_add(1);
     return true;
   } catch (const std::exception& e) {
     spdlog::warn("mqtt: publishing to container {}: {}", container, e.what());
     return false;
   }
+}
+
+void MqttContainer::send_next(Outbox& box) {
+  for (;;) {
+    std::string payload;
+    {
+      std::lock_guard lock(out_mutex_);
+      if (box.queued.empty()) {
+        box.in_flight = false;
+        out_cv_.notify_all();
+        return;
+      }
+      payload = std::move(box.queued.front());
+      sent_frames_.fetch_add(box.queued_frames.front());
+      box.queued.pop_front();
+      box.queued_frames.pop_front();
+    }
+    if (try_publish(box.container, std::move(payload), &box)) return;
+  }
+}
+
+void MqttContainer::drain_outboxes(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(out_mutex_);
+  bool drained = out_cv_.wait_for(lock, timeout, [&] {
+    for (const auto& [name, box] : outboxes_)
+      if (box->in_flight) return false;
+    return true;
+  });
+  if (!drained) spdlog::warn("mqtt: frames still unacknowledged when container {} left",
+                             options_.container);
 }
 
 }  // namespace coral::transport::mqtt

@@ -25,7 +25,8 @@ struct Site {
 };
 
 Site make_site(const std::string& url, const std::string& container, bool main,
-               std::string user = "", std::string password = "") {
+               std::string user = "", std::string password = "",
+               std::size_t batch_bytes = MqttOptions{}.batch_bytes) {
   platform::PlatformOptions po;
   po.name = "P";
   po.management_agents = main;
@@ -37,6 +38,7 @@ Site make_site(const std::string& url, const std::string& container, bool main,
   mo.main = main;
   mo.user = std::move(user);
   mo.password = std::move(password);
+  mo.batch_bytes = batch_bytes;
   site.link = std::make_shared<MqttContainer>(*site.platform, mo);
   if (main) site.platform->create_agent<PingAgent>("ping");
   if (!main) site.platform->add_transport(site.link);
@@ -96,6 +98,47 @@ TEST(MqttContainer, RequestAcrossContainersAndDeregistrationOnLeave) {
   peripheral.link->stop();
   EXPECT_TRUE(eventually([&] { return main.platform->find_agent("alice") == nullptr; }));
 }
+
+// A burst of informs from c2 to c1: every one arrives, in order; frames that queued up behind an
+// unacknowledged publish left together (fewer publishes than frames), or, with batching off, one
+// publish each.
+void burst_arrives_in_order(std::size_t batch_bytes, int count) {
+  testing::MosquittoBroker broker;
+  Site main = make_site(broker.url(), "Main-Container", true);
+  main.link->start();
+  Site c1 = make_site(broker.url(), "c1", false, "", "", batch_bytes);
+  Inbox inbox;
+  c1.platform->main_container().create_agent<LambdaAgent>("sink", collect_into(inbox));
+  c1.link->start();
+  Site c2 = make_site(broker.url(), "c2", false, "", "", batch_bytes);
+  c2.platform->main_container().create_agent<LambdaAgent>("source", [](platform::Agent&) {});
+  c2.link->start();
+  ASSERT_TRUE(eventually([&] {
+    auto names = c2.link->online_containers();
+    return std::find(names.begin(), names.end(), "c1") != names.end();
+  }));
+  acl::AclMessage inform(acl::Performative::kInform);
+  inform.sender = acl::AgentId("source@P");
+  inform.receivers = {acl::AgentId("sink@P")};
+  for (int i = 0; i < count; ++i) {
+    inform.content = std::to_string(i);
+    c2.platform->send(inform);
+  }
+  ASSERT_TRUE(inbox.wait_for(count, 30s)) << inbox.messages().size() << " of " << count;
+  auto messages = inbox.messages();
+  ASSERT_EQ(messages.size(), static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i) ASSERT_EQ(messages[i].content, std::to_string(i)) << i;
+  EXPECT_EQ(c2.link->sent_frames(), static_cast<std::uint64_t>(count));
+  if (batch_bytes == 0)
+    EXPECT_EQ(c2.link->sent_payloads(), static_cast<std::uint64_t>(count));
+  else
+    EXPECT_LT(c2.link->sent_payloads(), static_cast<std::uint64_t>(count) / 4);
+  EXPECT_EQ(c1.link->malformed_count(), 0u);
+}
+
+TEST(MqttContainer, BurstArrivesInOrderInBatches) { burst_arrives_in_order(64 * 1024, 20000); }
+
+TEST(MqttContainer, BurstArrivesInOrderUnbatched) { burst_arrives_in_order(0, 500); }
 
 TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
   testing::MosquittoBroker broker;

@@ -24,32 +24,85 @@ std::vector<std::string_view> split_words(std::string_view line) {
 
 std::string encode_frame(const acl::AclMessage& message,
                          const std::vector<std::string>& receivers) {
-  std::string out(kFrameMagic);
+  std::string out;
+  append_frame(message, receivers, out);
+  return out;
+}
+
+void append_frame(const acl::AclMessage& message, const std::vector<std::string>& receivers,
+                  std::string& out) {
+  thread_local std::string body;  // Reused: a batch appends many frames.
+  body.clear();
+  acl::serialize_message(message, body);
+  out += kFrameMagic;
+  out += ' ';
+  out += std::to_string(body.size());
   for (const auto& r : receivers) {
     out += ' ';
     out += r;
   }
   out += '\n';
-  acl::serialize_message(message, out);
-  return out;
+  out += body;
+}
+
+DecodedPayload decode_payload(std::string_view payload) {
+  DecodedPayload result;
+  if (payload.empty()) {
+    result.errors.push_back("MQTT payload: empty (expected \"CORAL/2 <length> <receiver>…\\n\")");
+    return result;
+  }
+  size_t at = 0;
+  for (int index = 1; at < payload.size(); ++index) {
+    std::string where = "MQTT frame " + std::to_string(index) + " (byte " + std::to_string(at) + ")";
+    size_t newline = payload.find('\n', at);
+    if (newline == std::string_view::npos) {
+      result.errors.push_back(where + ": no envelope line (expected \"CORAL/2 <length> <receiver>…\\n\")");
+      break;
+    }
+    auto words = split_words(payload.substr(at, newline - at));
+    if (words.empty() || words.front() != kFrameMagic) {
+      result.errors.push_back(where + ": envelope does not start with " + std::string(kFrameMagic));
+      break;
+    }
+    size_t length = 0;
+    if (words.size() < 2 ||
+        std::from_chars(words[1].data(), words[1].data() + words[1].size(), length).ptr !=
+            words[1].data() + words[1].size()) {
+      result.errors.push_back(where + ": envelope has no message length");
+      break;
+    }
+    if (length > payload.size() - newline - 1) {
+      result.errors.push_back(where + ": message length " + std::to_string(length) +
+                              " runs past the payload's end (" +
+                              std::to_string(payload.size() - newline - 1) + " bytes left)");
+      break;
+    }
+    std::string_view body = payload.substr(newline + 1, length);
+    at = newline + 1 + length;
+    if (words.size() < 3) {
+      result.errors.push_back(where + ": envelope names no receiver");
+      continue;
+    }
+    Frame frame;
+    for (size_t i = 2; i < words.size(); ++i) frame.receivers.emplace_back(words[i]);
+    try {
+      frame.message = acl::parse_message(body);
+    } catch (const std::exception& e) {
+      result.errors.push_back(where + ": ACL message after the envelope: " + e.what());
+      continue;
+    }
+    result.frames.push_back(std::move(frame));
+  }
+  return result;
 }
 
 Frame decode_frame(std::string_view payload) {
-  size_t newline = payload.find('\n');
-  if (newline == std::string_view::npos)
-    throw core::Error("MQTT frame: no envelope line (expected \"CORAL/1 <receiver>…\\n\")");
-  auto words = split_words(payload.substr(0, newline));
-  if (words.empty() || words.front() != kFrameMagic)
-    throw core::Error("MQTT frame: envelope does not start with CORAL/1");
-  if (words.size() < 2) throw core::Error("MQTT frame: envelope names no receiver");
-  Frame frame;
-  for (size_t i = 1; i < words.size(); ++i) frame.receivers.emplace_back(words[i]);
-  try {
-    frame.message = acl::parse_message(payload.substr(newline + 1));
-  } catch (const std::exception& e) {
-    throw core::Error(std::string("MQTT frame: ACL message after the envelope: ") + e.what());
-  }
-  return frame;
+  DecodedPayload decoded = decode_payload(payload);
+  if (!decoded.errors.empty()) throw core::Error(decoded.errors.front());
+  if (decoded.frames.size() != 1)
+    throw core::Error("MQTT payload: " + std::to_string(decoded.frames.size()) +
+                      " frames where one was expected");
+  return std::move(decoded.frames.front());
 }
 
 bool is_topic_safe(std::string_view name) {

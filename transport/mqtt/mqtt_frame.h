@@ -1,14 +1,17 @@
 #pragma once
 /// \file
-/// Topic layout and message framing of the MQTT v5 container transport (see README.md here).
+/// Topic layout and message framing of the MQTT v5 container transport.
 ///
 /// Topics, for platform P and container C (names never hold '/', '+', '#' or white space):
 ///   coral/P/inbox/C/SRC   frames for agents hosted by C, published by container SRC (QoS 1);
 ///                         C subscribes to coral/P/inbox/C/+ in a persistent session.
 ///   coral/P/status/C      retained status of C: "online <incarnation> <agent>…", replaced by
 ///                         its last will "offline <incarnation>" when C dies.
-/// A frame is one line "CORAL/1 <receiver-name>…\n" (the envelope: the receivers on C this copy
-/// is for) followed by the message in the FIPA string representation (SC00070).
+/// A payload holds one or more frames, back to back (a container batches the frames that queue
+/// up while its previous publish to the same container awaits its PUBACK). A frame is one line
+/// "CORAL/2 <length> <receiver-name>…\n" (the envelope: the byte length of the message that
+/// follows and the receivers on C this copy is for), then the message in the FIPA string
+/// representation (SC00070), exactly <length> bytes.
 
 #include <cstdint>
 #include <string>
@@ -20,7 +23,7 @@
 namespace coral::transport::mqtt {
 
 /// The frame magic that starts every message payload.
-inline constexpr std::string_view kFrameMagic = "CORAL/1";
+inline constexpr std::string_view kFrameMagic = "CORAL/2";
 
 /// A decoded frame: the receivers it is meant for, and the message.
 struct Frame {
@@ -28,9 +31,23 @@ struct Frame {
   acl::AclMessage message;
 };
 
-/// Encodes `message` for `receivers` (full agent names).
+/// Encodes `message` for `receivers` (full agent names) as one frame.
 std::string encode_frame(const acl::AclMessage& message, const std::vector<std::string>& receivers);
-/// Decodes a frame; throws core::Error naming what is wrong (magic, envelope, ACL offset).
+/// Appends the frame to `out` (a batch being built).
+void append_frame(const acl::AclMessage& message, const std::vector<std::string>& receivers,
+                  std::string& out);
+
+/// What a payload decodes to: its good frames in order, and one line per fault.
+struct DecodedPayload {
+  std::vector<Frame> frames;
+  /// A frame whose message does not parse is skipped and named here; a broken envelope ends
+  /// the payload (what follows cannot be delimited), also named here.
+  std::vector<std::string> errors;
+};
+/// Decodes every frame of a payload.
+DecodedPayload decode_payload(std::string_view payload);
+/// Decodes a payload that must hold exactly one good frame; throws core::Error naming the
+/// first fault (magic, length, envelope, ACL offset).
 Frame decode_frame(std::string_view payload);
 
 /// True when `name` can be one level of a topic (non-empty, no '/', '+', '#', space, control).
