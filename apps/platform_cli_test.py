@@ -40,8 +40,9 @@ def wait_until(condition, timeout=DEADLINE, what="condition"):
 class Broker:
     """mosquitto with its own config file, on a free port; stopped by PID."""
 
-    def __init__(self, users=None):
+    def __init__(self, users=None, tls=False):
         self.dir = tempfile.TemporaryDirectory(prefix="coral-broker-")
+        self.tls = tls
         self.port = free_port()
         conf = os.path.join(self.dir.name, "mosquitto.conf")
         lines = [f"listener {self.port} 127.0.0.1", "persistence true",
@@ -58,15 +59,34 @@ class Broker:
             lines += ["allow_anonymous false", f"password_file {pw}"]
         else:
             lines.append("allow_anonymous true")
+        if tls:
+            lines += self._certificates()
         with open(conf, "w") as f:
             f.write("\n".join(lines) + "\n")
         self.conf = conf
         self.proc = None
         self.start()
 
+    def _certificates(self):
+        """A CA and a server certificate for 127.0.0.1 signed by it (openssl command)."""
+        d = self.dir.name
+        self.ca_file = os.path.join(d, "ca.crt")
+        ec = ["-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes"]
+        run = lambda *a: subprocess.run(["openssl", *a], check=True, capture_output=True)
+        run("req", "-x509", *ec, "-days", "1", "-subj", "/CN=coral-test-ca",
+            "-keyout", f"{d}/ca.key", "-out", self.ca_file)
+        run("req", *ec, "-subj", "/CN=127.0.0.1", "-keyout", f"{d}/server.key",
+            "-out", f"{d}/server.csr")
+        with open(f"{d}/server.ext", "w") as f:
+            f.write("subjectAltName=IP:127.0.0.1\n")
+        run("x509", "-req", "-in", f"{d}/server.csr", "-CA", self.ca_file, "-CAkey",
+            f"{d}/ca.key", "-CAcreateserial", "-days", "1", "-extfile", f"{d}/server.ext",
+            "-out", f"{d}/server.crt")
+        return [f"cafile {self.ca_file}", f"certfile {d}/server.crt", f"keyfile {d}/server.key"]
+
     @property
     def url(self):
-        return f"tcp://127.0.0.1:{self.port}"
+        return f"{'ssl' if self.tls else 'tcp'}://127.0.0.1:{self.port}"
 
     def start(self):
         self.proc = subprocess.Popen(["mosquitto", "-c", self.conf])
@@ -230,6 +250,37 @@ class PlatformCliTest(unittest.TestCase):
         m = c2.expect(rf"^result {number} (\S+) ?(.*)$", start=start)
         self.assertEqual(m.groups(), ("inform", "during-the-outage"))
         self.assertEqual(c1.request("echo2", "after").groups(), ("inform", "after"))
+
+    def test_ams_kill_reaches_another_process(self):
+        self.broker = Broker()
+        main, c1, c2 = self.three_processes(self.broker)
+        kill = ("((action (agent-identifier :name ams@P) (kill-agent :agent "
+                "(agent-identifier :name echo1@P))))")
+        self.assertEqual(c2.request("ams", kill).group(1), "inform")
+        c1.expect(r"the AMS ordered kill-agent for echo1@P")
+        main.expect(r"container c1 no longer hosts echo1@P: deregistered")
+        self.assertNotIn("echo1@P", main.agents())
+        self.assertNotIn("echo1@P", c1.agents())
+        self.assertIn(c2.request("echo1", "anyone?").group(1), ("failure", "timeout"))
+        self.assertEqual(c2.request("ping", "ping").groups(), ("inform", "pong"))
+
+    def test_tls_broker_with_ca_file(self):
+        self.broker = Broker(tls=True)
+        main = self.coral("main", "--mqtt", self.broker.url, "--name", "P", "--ca-file",
+                          self.broker.ca_file)
+        main.expect(r"^ready platform P container Main-Container")
+        c1 = self.coral("join", "--mqtt", self.broker.url, "--platform", "P", "--container",
+                        "c1", "--agent", "echo1", "--ca-file", self.broker.ca_file)
+        c1.expect(r"^ready platform P container c1")
+        self.assertEqual(c1.request("ping", "ping").groups(), ("inform", "pong"))
+        self.assertEqual(main.request("echo1", "over tls").groups(), ("inform", "over tls"))
+        # Without the CA the broker's certificate is not trusted: a clear refusal, exit 1.
+        untrusted = subprocess.run([CORAL, "platform", "join", "--mqtt", self.broker.url,
+                                    "--platform", "P", "--container", "c2"],
+                                   capture_output=True, text=True, timeout=60)
+        self.assertEqual(untrusted.returncode, 1, untrusted.stderr)
+        self.assertIn("refused container c2", untrusted.stderr)
+        self.assertIn("certificate verify failed", untrusted.stderr)
 
     def test_unauthenticated_container_is_refused(self):
         self.broker = Broker(users={"main": "m-pass", "c1": "c1-pass"})

@@ -76,6 +76,12 @@ class Agent : public std::enable_shared_from_this<Agent> {
   void do_suspend();
   /// Resumes a suspended agent.
   void do_activate();
+  /// The platform's life-cycle orders (AMS kill-agent and modify, Platform::kill_agent …):
+  /// do_delete(), do_suspend(), do_activate(). An agent that stands in for one hosted
+  /// elsewhere overrides them to pass the order on.
+  virtual void kill() { do_delete(); }
+  virtual void suspend() { do_suspend(); }
+  virtual void resume() { do_activate(); }
   /// Runs `task` on the agent's thread, soon.
   void post(std::function<void()> task);
   /// Puts a message into the queue and wakes the agent (the MTS calls this).

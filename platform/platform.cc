@@ -95,21 +95,21 @@ std::shared_ptr<Agent> Platform::find_agent(std::string_view name) const {
 bool Platform::kill_agent(std::string_view name) {
   auto agent = find_agent(name);
   if (!agent) return false;
-  agent->do_delete();
+  agent->kill();
   return true;
 }
 
 bool Platform::suspend_agent(std::string_view name) {
   auto agent = find_agent(name);
   if (!agent) return false;
-  agent->do_suspend();
+  agent->suspend();
   return true;
 }
 
 bool Platform::resume_agent(std::string_view name) {
   auto agent = find_agent(name);
   if (!agent) return false;
-  agent->do_activate();
+  agent->resume();
   return true;
 }
 

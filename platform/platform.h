@@ -88,7 +88,7 @@ class Platform {
                                               const std::string& type);
   /// The agent with this (full or local) name, or nullptr.
   std::shared_ptr<Agent> find_agent(std::string_view name) const;
-  /// Deletes the agent; false if there is none of that name.
+  /// Deletes the agent (Agent::kill); false if there is none of that name.
   bool kill_agent(std::string_view name);
   /// Suspends the agent; false if there is none.
   bool suspend_agent(std::string_view name);

@@ -166,6 +166,11 @@ void MqttContainer::start() {
     if (!options_.cert_file.empty()) ssl.set_key_store(options_.cert_file);
     if (!options_.key_file.empty()) ssl.set_private_key(options_.key_file);
     ssl.set_enable_server_cert_auth(true);
+    ssl.set_verify(true);  // The certificate must also name the host of the URL.
+    ssl.set_error_handler([this](const std::string& error) {
+      std::lock_guard lock(mutex_);
+      if (tls_error_.empty()) tls_error_ = error;
+    });
     connect.set_ssl(ssl);
   }
 
@@ -183,6 +188,12 @@ void MqttContainer::start() {
     std::string reason = e.get_reason_code() != 0 ? ::mqtt::exception::reason_code_str(
                                                         e.get_reason_code())
                                                   : e.what();
+    std::string tls;
+    {
+      std::lock_guard lock(mutex_);
+      tls = tls_error_;
+    }
+    if (!tls.empty()) reason += " (TLS: " + tls + ")";
     throw core::Error(where + " refused container " + options_.container + ": " + reason,
                       "check --mqtt, --user/--password and TLS options");
   }

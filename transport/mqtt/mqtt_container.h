@@ -96,6 +96,11 @@ class MqttContainer : public platform::MessageTransport,
   /// Publishes `message` for `receiver` to the container that hosts it (used by proxies).
   bool publish_frame(const std::string& container, const acl::AclMessage& message,
                      const std::string& receiver);
+  /// Main container: passes the AMS's order ("kill-agent", "suspend" or "resume") for `agent`
+  /// to the container that hosts it, as a FIPA-Agent-Management request from the AMS to the
+  /// AMS (kill-agent, or modify with :state), which that container carries out.
+  bool publish_order(const std::string& container, const std::string& order,
+                     const std::string& agent);
 
   /// Frames dropped because their sender is not hosted by the publishing container.
   std::uint64_t rejected_count() const { return rejected_.load(); }
@@ -118,6 +123,7 @@ class MqttContainer : public platform::MessageTransport,
   void on_status(const std::string& container, std::string_view payload);
   void on_payload(const std::string& source, std::string_view payload);
   void on_frame(const std::string& source, const Frame& frame);
+  void carry_out_order(const acl::AclMessage& message);
   bool try_publish(const std::string& container, std::string payload, Outbox* box);
   void send_next(Outbox& box);
   void drain_outboxes(std::chrono::milliseconds timeout);
@@ -139,6 +145,7 @@ class MqttContainer : public platform::MessageTransport,
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   bool echoed_ = false;
+  std::string tls_error_;  // The first TLS failure Paho reported.
   bool stopping_ = false;
   std::map<std::string, Remote> remotes_;            // container → status
   std::map<std::string, std::string> agent_home_;    // agent full name → container

@@ -3,7 +3,9 @@
 #include <mqtt/async_client.h>
 #include <spdlog/spdlog.h>
 
+#include "acl/sl_expression.h"
 #include "core/error.h"
+#include "platform/agent_management.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "transport/mqtt/mqtt_outbox.h"
 #include "transport/mqtt/remote_agent_proxy.h"
@@ -113,7 +115,10 @@ void MqttContainer::apply_remote(const std::string& container, const Remote& bef
   for (const auto& a : after.agents)
     if (!before.agents.count(a)) added.insert(a);
   if (!after.online) return;  // Declared dead later by declare_deaths().
-  if (!gone.empty()) deregister_agents(container, gone);
+  if (!gone.empty()) {
+    deregister_agents(container, gone);
+    event("container " + container + " no longer hosts " + join(gone) + ": deregistered");
+  }
   if (added.empty()) return;
   platform::Container* host = nullptr;
   {
@@ -191,7 +196,16 @@ void MqttContainer::on_frame(const std::string& source, const Frame& frame) {
           source + ": sender " + sender + " is not hosted there");
     return;
   }
+  const std::string ams = platform_.full_name("ams");
   for (const auto& receiver : frame.receivers) {
+    if (!options_.main && receiver == ams) {
+      // A peripheral has no AMS: the main container's AMS sends it the orders it gave.
+      if (source == kMainContainer)
+        carry_out_order(message);
+      else
+        spdlog::warn("mqtt: an order for the AMS from container {} ignored", source);
+      continue;
+    }
     auto agent = platform_.find_agent(receiver);
     if (agent) {
       agent->deliver(message);
@@ -204,6 +218,71 @@ void MqttContainer::on_frame(const std::string& source, const Frame& frame) {
                    acl::to_string(message.performative), source, receiver, options_.container);
     }
   }
+}
+
+bool MqttContainer::publish_order(const std::string& container, const std::string& order,
+                                  const std::string& agent) {
+  using acl::SlExpression;
+  acl::AgentId ams(platform_.full_name("ams"));
+  SlExpression target = acl::agent_id_to_sl(acl::AgentId(agent));
+  SlExpression act;
+  if (order == "kill-agent") {
+    act = SlExpression::list({SlExpression::word("kill-agent")});
+    act.add_slot("agent", target);
+  } else {
+    SlExpression description = SlExpression::list({SlExpression::word("ams-agent-description")});
+    description.add_slot("name", target);
+    description.add_slot("state", SlExpression::word(order == "suspend" ? "suspended" : "active"));
+    act = SlExpression::list({SlExpression::word("modify"), description});
+  }
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.sender = ams;
+  request.receivers = {ams};
+  request.language = platform::kSlLanguage;
+  request.ontology = platform::kAgentManagementOntology;
+  request.protocol = "fipa-request";
+  request.content = platform::action_content(ams, act);
+  return publish_frame(container, request, ams.name);
+}
+
+void MqttContainer::carry_out_order(const acl::AclMessage& message) {
+  std::string verb, name, state;
+  try {
+    platform::ManagementAction parsed = platform::parse_management_action(message);
+    verb = parsed.verb;
+    const acl::SlExpression& act = parsed.act();
+    const acl::SlExpression* target =
+        verb == "kill-agent" ? act.slot("agent")
+        : verb == "modify" && act.items.size() > 1 ? act.items[1].slot("name")
+                                                   : nullptr;
+    if (!target) throw core::Error("no agent named");
+    name = target->is_atom() ? platform_.full_name(target->text) : acl::agent_id_from_sl(*target).name;
+    if (verb == "modify") {
+      const acl::SlExpression* s = act.items[1].slot("state");
+      state = s ? s->text : "";
+    }
+  } catch (const std::exception& e) {
+    malformed_.fetch_add(1);
+    spdlog::warn("mqtt: an order of the AMS not understood: {}", e.what());
+    return;
+  }
+  auto agent = platform_.find_agent(name);
+  if (!agent) {
+    spdlog::warn("mqtt: the AMS ordered {} for {}, which container {} does not host", verb, name,
+                 options_.container);
+    return;
+  }
+  if (verb == "kill-agent") {
+    agent->kill();
+  } else if (verb == "modify" && state == "suspended") {
+    agent->suspend();
+  } else if (verb == "modify" && state == "active") {
+    agent->resume();
+  } else {
+    spdlog::warn("mqtt: the AMS ordered {} {} for {}; not supported", verb, state, name);
+    return;
+  }
+  event("the AMS ordered " + (verb == "modify" ? state : verb) + " for " + name);
 }
 
 bool MqttContainer::can_reach(const acl::AgentId& receiver) const {

@@ -24,9 +24,13 @@ struct Site {
   std::shared_ptr<MqttContainer> link;
 };
 
+struct Tls {
+  std::string ca_file, cert_file, key_file;
+};
+
 Site make_site(const std::string& url, const std::string& container, bool main,
                std::string user = "", std::string password = "",
-               std::size_t batch_bytes = MqttOptions{}.batch_bytes) {
+               std::size_t batch_bytes = MqttOptions{}.batch_bytes, Tls tls = {}) {
   platform::PlatformOptions po;
   po.name = "P";
   po.management_agents = main;
@@ -39,6 +43,10 @@ Site make_site(const std::string& url, const std::string& container, bool main,
   mo.user = std::move(user);
   mo.password = std::move(password);
   mo.batch_bytes = batch_bytes;
+  mo.ca_file = tls.ca_file;
+  mo.cert_file = tls.cert_file;
+  mo.key_file = tls.key_file;
+  mo.connect_timeout = 5s;
   site.link = std::make_shared<MqttContainer>(*site.platform, mo);
   if (main) site.platform->create_agent<PingAgent>("ping");
   if (!main) site.platform->add_transport(site.link);
@@ -195,6 +203,111 @@ TEST(MqttContainer, BrokerRefusesWrongCredentials) {
   EXPECT_THROW(anonymous.link->start(), core::Error);
   Site member = make_site(broker.url(), "c1", false, "c1", "pw1");
   EXPECT_NO_THROW(member.link->start());
+}
+
+// The AMS's orders reach agents in other containers: a kill-agent request from an agent of c2
+// deletes c1's agent (and the AMS then no longer lists it); suspend and resume act on it too.
+TEST(MqttContainer, AmsOrdersReachAgentsInOtherContainers) {
+  testing::MosquittoBroker broker;
+  Site main = make_site(broker.url(), "Main-Container", true);
+  main.link->start();
+  Site c1 = make_site(broker.url(), "c1", false);
+  Inbox alice_inbox;
+  auto alice = c1.platform->main_container().create_agent<LambdaAgent>("alice",
+                                                                       collect_into(alice_inbox));
+  c1.link->start();
+  Site c2 = make_site(broker.url(), "c2", false);
+  Inbox inbox;
+  c2.platform->main_container().create_agent<LambdaAgent>("bob", collect_into(inbox));
+  c2.link->start();
+  ASSERT_TRUE(eventually([&] { return main.platform->find_agent("alice") != nullptr; }));
+
+  // Suspended through the main container's platform: alice stops running, then resumes.
+  ASSERT_TRUE(main.platform->suspend_agent("alice"));
+  ASSERT_TRUE(eventually([&] { return alice->state() == platform::AgentState::kSuspended; }));
+  ASSERT_TRUE(main.platform->resume_agent("alice"));
+  ASSERT_TRUE(eventually([&] { return alice->state() != platform::AgentState::kSuspended; }));
+
+  // bob asks the AMS, in FIPA-Agent-Management, to kill alice.
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.sender = acl::AgentId("bob@P");
+  request.receivers = {acl::AgentId("ams@P")};
+  request.language = "fipa-sl";
+  request.ontology = "FIPA-Agent-Management";
+  request.content =
+      "((action (agent-identifier :name ams@P) (kill-agent :agent (agent-identifier :name "
+      "alice@P))))";
+  c2.platform->send(request);
+  ASSERT_TRUE(inbox.wait_for(1, 10s));
+  EXPECT_EQ(inbox.messages()[0].performative, acl::Performative::kInform)
+      << inbox.messages()[0].content;
+  EXPECT_TRUE(alice->wait_for_state(platform::AgentState::kDeleted, 10s));
+  EXPECT_EQ(c1.platform->find_agent("alice"), nullptr);
+  EXPECT_TRUE(eventually([&] { return main.platform->find_agent("alice") == nullptr; }));
+  // An order for an agent c1 does not host, or one that is not an order, changes nothing.
+  EXPECT_TRUE(main.link->publish_order("c1", "kill-agent", "nobody@P"));
+  EXPECT_EQ(c1.link->malformed_count(), 0u);
+}
+
+std::string refusal(Site& site) {
+  try {
+    site.link->start();
+  } catch (const core::Error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+// TLS: the CA given with ca_file authenticates the broker (the certificate names 127.0.0.1), a
+// request crosses containers over it; a container that trusts another CA is refused, naming the
+// certificate check.
+TEST(MqttContainer, RequestOverTlsAndUntrustedBrokerRefused) {
+  testing::BrokerOptions options;
+  options.tls = true;
+  testing::MosquittoBroker broker(options);
+  ASSERT_EQ(broker.url().rfind("ssl://", 0), 0u);
+  Tls trusted{broker.ca_file(), "", ""};
+  Site main = make_site(broker.url(), "Main-Container", true, "", "", 64 * 1024, trusted);
+  main.link->start();
+  Site peripheral = make_site(broker.url(), "c1", false, "", "", 64 * 1024, trusted);
+  Inbox inbox;
+  peripheral.platform->main_container().create_agent<LambdaAgent>("alice", collect_into(inbox));
+  peripheral.link->start();
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.sender = acl::AgentId("alice@P");
+  request.receivers = {acl::AgentId("ping@P")};
+  request.content = "ping";
+  peripheral.platform->send(request);
+  ASSERT_TRUE(inbox.wait_for(1, 10s));
+  EXPECT_EQ(inbox.messages()[0].content, "pong");
+
+  Site stranger = make_site(broker.url(), "c2", false, "", "", 64 * 1024,
+                            Tls{broker.other_ca_file(), "", ""});
+  std::string why = refusal(stranger);
+  EXPECT_NE(why.find("refused container c2"), std::string::npos) << why;
+  EXPECT_NE(why.find("certificate verify failed"), std::string::npos) << why;
+  // A plain-TCP client on the TLS port gets no MQTT session either.
+  Site plain = make_site("tcp://127.0.0.1:" + std::to_string(broker.port()), "c3", false);
+  EXPECT_NE(refusal(plain), "accepted");
+}
+
+// Mutual TLS: with require_certificate, a container without a client certificate is refused,
+// one with the CA-signed certificate joins.
+TEST(MqttContainer, ClientCertificateRequired) {
+  testing::BrokerOptions options;
+  options.tls = true;
+  options.require_client_certificate = true;
+  testing::MosquittoBroker broker(options);
+  Tls full{broker.ca_file(), broker.client_cert_file(), broker.client_key_file()};
+  Site main = make_site(broker.url(), "Main-Container", true, "", "", 64 * 1024, full);
+  main.link->start();
+  Site anonymous = make_site(broker.url(), "c1", false, "", "", 64 * 1024,
+                             Tls{broker.ca_file(), "", ""});
+  std::string why = refusal(anonymous);
+  EXPECT_NE(why.find("refused container c1"), std::string::npos) << why;
+  Site member = make_site(broker.url(), "c1", false, "", "", 64 * 1024, full);
+  EXPECT_EQ(refusal(member), "accepted");
+  EXPECT_TRUE(eventually([&] { return main.platform->find_agent("ping@P") != nullptr; }));
 }
 
 }  // namespace

@@ -33,6 +33,25 @@ class ForwardBehaviour : public platform::CyclicBehaviour {
 
 }  // namespace
 
+void RemoteAgentProxy::forward(const std::string& order) {
+  auto link = link_.lock();
+  if (!link || !link->publish_order(container_, order, aid().name))
+    spdlog::warn("mqtt: could not pass the order {} for {} to container {}", order, aid().name,
+                 container_);
+}
+
+void RemoteAgentProxy::kill() { forward("kill-agent"); }
+
+void RemoteAgentProxy::suspend() {
+  do_suspend();  // Messages wait here meanwhile, as they would in a suspended agent's queue.
+  forward("suspend");
+}
+
+void RemoteAgentProxy::resume() {
+  do_activate();
+  forward("resume");
+}
+
 void RemoteAgentProxy::setup() {
   add_behaviour(std::make_unique<ForwardBehaviour>(*this, link_, container_));
 }

@@ -2,7 +2,8 @@
 /// \file
 /// A private Mosquitto broker for tests and benchmarks: its own config in a temporary
 /// directory, 127.0.0.1 on a free port, persistence on (so restart() keeps sessions and queued
-/// messages), optional password file; started as a child process and stopped by its PID.
+/// messages), optional password file, optional TLS with certificates made for the occasion by
+/// the openssl command; started as a child process and stopped by its PID.
 
 #include <sys/types.h>
 
@@ -18,6 +19,11 @@ struct BrokerOptions {
   std::vector<std::pair<std::string, std::string>> users;
   /// The mosquitto executable.
   std::string executable = "mosquitto";
+  /// TLS only: the fixture makes a CA, a server certificate for 127.0.0.1 and localhost, and a
+  /// client certificate, all signed by that CA.
+  bool tls = false;
+  /// TLS: refuse clients that present no certificate signed by the CA.
+  bool require_client_certificate = false;
 };
 
 /// A running Mosquitto broker owned by the test.
@@ -32,8 +38,14 @@ class MosquittoBroker {
 
   /// The port it listens on.
   int port() const { return port_; }
-  /// tcp://127.0.0.1:<port>.
+  /// tcp://127.0.0.1:<port>, or ssl://127.0.0.1:<port> with TLS.
   std::string url() const;
+  /// TLS: the CA certificate, a client certificate and its key (PEM files); a second CA that
+  /// signed nothing here (for refusals).
+  std::string ca_file() const { return directory_ + "/ca.crt"; }
+  std::string client_cert_file() const { return directory_ + "/client.crt"; }
+  std::string client_key_file() const { return directory_ + "/client.key"; }
+  std::string other_ca_file() const { return directory_ + "/other-ca.crt"; }
   /// Stops the broker gracefully (it saves its persistence file).
   void stop();
   /// Starts it again on the same port with the same state.
