@@ -283,7 +283,8 @@ void add_common(CLI::App& app, PlatformArgs& a) {
   app.add_option("--key-file", a.key_file, "TLS: client private key (PEM)")
       ->check(CLI::ExistingFile);
   app.add_option("--death-timeout", a.death_timeout,
-                 "seconds within which a silent container is declared dead (default 2)");
+                 "seconds from a container's last will until its agents are deregistered "
+                 "(default 2; keep-alive: this / 1.5, at least 2)");
   app.add_option("--request-timeout", a.request_timeout,
                  "seconds a stdin request waits for its answer (default 5)")
       ->check(CLI::PositiveNumber);

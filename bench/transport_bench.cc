@@ -1,6 +1,8 @@
 // Transport benchmark (issue 6): request→inform round trips and one-way throughput between two
 // containers in separate MQTT connections through a private Mosquitto broker, and between two
-// platforms over the FIPA HTTP MTP on loopback.
+// platforms over the FIPA HTTP MTP on loopback. Side by side in the same run, through the same
+// broker: the same ping-pong written directly on Paho MQTT C++ (no coral: the floor of any
+// Paho-based transport), and the throughput with batching off (batch_bytes = 0).
 //   transport_bench [--round-trips N] [--messages M]
 #include <algorithm>
 #include <atomic>
@@ -13,6 +15,8 @@
 #include <mutex>
 #include <string>
 #include <vector>
+
+#include <mqtt/async_client.h>
 
 #include "platform/behaviour.h"
 #include "platform/platform.h"
@@ -62,6 +66,59 @@ class Sink : public platform::Agent {
   };
 };
 
+/// Runs round trips itself: sends a request, and on each reply records the time and sends the
+/// next, so the measured path is agent → agent → agent with no outside thread.
+class Pinger : public platform::Agent {
+ public:
+  Pinger(acl::AgentId to, int count) : to_(std::move(to)), count_(count) {}
+  std::vector<double> us;
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool done = false;
+  void wait() {
+    std::unique_lock lock(mutex);
+    if (!cv.wait_for(lock, std::chrono::seconds(120), [&] { return done; })) {
+      std::fprintf(stderr, "pinger: only %zu of %d round trips\n", us.size(), count_);
+      std::exit(1);
+    }
+  }
+
+ protected:
+  void setup() override {
+    send_next();
+    add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& self) {
+      auto reply = receive();
+      if (!reply) {
+        self.block();
+        return;
+      }
+      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0_).count());
+      if (static_cast<int>(us.size()) < count_) {
+        send_next();
+        return;
+      }
+      std::lock_guard lock(mutex);
+      done = true;
+      cv.notify_all();
+      self.block();
+    }));
+  }
+
+ private:
+  void send_next() {
+    acl::AclMessage request(acl::Performative::kRequest);
+    request.receivers = {to_};
+    request.content = "ping";
+    request.protocol = "fipa-request";
+    request.conversation_id = "c" + std::to_string(us.size());
+    t0_ = Clock::now();
+    send(std::move(request));
+  }
+  acl::AgentId to_;
+  int count_;
+  Clock::time_point t0_;
+};
+
 struct Stats {
   double p50, p99, mean;
 };
@@ -71,6 +128,57 @@ Stats stats(std::vector<double> us) {
   double sum = 0;
   for (double v : us) sum += v;
   return {us[us.size() / 2], us[us.size() * 99 / 100], sum / us.size()};
+}
+
+Stats after_warm_up(std::vector<double> us) {
+  us.erase(us.begin(), us.begin() + static_cast<long>(us.size() / 11));
+  return stats(std::move(us));
+}
+
+// The same ping-pong on Paho alone: client a publishes 200 bytes to t/b, b's callback publishes
+// them back to t/a, a's callback records the time and publishes the next (QoS 1, MQTT v5,
+// TCP_NODELAY as in MqttContainer).
+Stats paho_ping_pong(const std::string& url, int n) {
+  ::mqtt::create_options create(MQTTVERSION_5);
+  ::mqtt::async_client a(url, "bench.a", create), b(url, "bench.b", create);
+  ::mqtt::connect_options connect;
+  connect.set_mqtt_version(MQTTVERSION_5);
+  // The containers' keep-alive (2 s). Paho C checks the keep-alives of all the clients of a
+  // process on one timer, set from the keep-alive of the latest connect: the default 60 s here
+  // would space the containers' pings 5 s apart, and the broker would drop them after 3 s.
+  connect.set_keep_alive_interval(2);
+  std::string payload(200, 'x');
+  std::vector<double> us;
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool done = false;
+  Clock::time_point t0;
+  b.set_message_callback([&](::mqtt::const_message_ptr m) { b.publish("bench/a", m->get_payload(), 1, false); });
+  a.set_message_callback([&](::mqtt::const_message_ptr) {
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    if (static_cast<int>(us.size()) < n + n / 10) {
+      t0 = Clock::now();
+      a.publish("bench/b", payload, 1, false);
+      return;
+    }
+    std::lock_guard lock(mutex);
+    done = true;
+    cv.notify_all();
+  });
+  a.connect(connect)->wait();
+  b.connect(connect)->wait();
+  transport::mqtt::enable_tcp_nodelay(transport::mqtt::port_of(url));
+  a.subscribe("bench/a", 1)->wait();
+  b.subscribe("bench/b", 1)->wait();
+  t0 = Clock::now();
+  a.publish("bench/b", payload, 1, false);
+  {
+    std::unique_lock lock(mutex);
+    if (!cv.wait_for(lock, std::chrono::seconds(120), [&] { return done; })) std::exit(1);
+  }
+  a.disconnect()->wait();
+  b.disconnect()->wait();
+  return after_warm_up(us);
 }
 
 Stats round_trips(platform::Platform& from, Sink& sink, const acl::AgentId& to, int n) {
@@ -114,7 +222,8 @@ struct Site {
   std::shared_ptr<transport::mqtt::MqttContainer> link;
 };
 
-Site mqtt_site(const std::string& url, const std::string& container, bool main) {
+Site mqtt_site(const std::string& url, const std::string& container, bool main,
+               std::size_t batch_bytes = transport::mqtt::MqttOptions{}.batch_bytes) {
   platform::PlatformOptions po;
   po.name = "P";
   po.management_agents = main;
@@ -129,6 +238,7 @@ Site mqtt_site(const std::string& url, const std::string& container, bool main) 
   mo.url = url;
   mo.container = container;
   mo.main = main;
+  mo.batch_bytes = batch_bytes;
   s.link = std::make_shared<transport::mqtt::MqttContainer>(*s.platform, mo);
   if (!main) s.platform->add_transport(s.link);
   return s;
@@ -153,11 +263,47 @@ int main(int argc, char** argv) {
     Site c2 = mqtt_site(broker.url(), "c2", false);
     auto sink2 = c2.platform->create_agent<Sink>("sink2");
     c2.link->start();
-    Stats rt = round_trips(*c2.platform, *sink2, acl::AgentId("ping1@P"), n);
-    std::printf("mqtt round trip c2->c1 (request->inform, %d): p50 %.1f us  p99 %.1f us  mean %.1f us\n",
-                n, rt.p50, rt.p99, rt.mean);
+    Site c3 = mqtt_site(broker.url(), "c3", false, 0);
+    auto sink3 = c3.platform->create_agent<Sink>("sink3");
+    c3.link->start();
+    Site c4 = mqtt_site(broker.url(), "c4", false, 0);
+    auto sink4 = c4.platform->create_agent<Sink>("sink4");
+    c4.link->start();
+
+    // Round trips, coral and Paho alone interleaved in two rounds each.
+    std::vector<double> coral_p50, paho_p50;
+    Stats coral_rt{}, paho_rt{};
+    for (int round = 0; round < 2; ++round) {
+      auto pinger = c2.platform->create_agent<Pinger>("pinger" + std::to_string(round),
+                                                      acl::AgentId("ping1@P"), n + n / 10);
+      pinger->wait();
+      coral_rt = after_warm_up(pinger->us);
+      paho_rt = paho_ping_pong(broker.url(), n);
+      coral_p50.push_back(coral_rt.p50);
+      paho_p50.push_back(paho_rt.p50);
+      std::printf("mqtt round trip c2->c1 agent to agent (request->inform, %d): p50 %.1f us  p99 %.1f us  mean %.1f us\n",
+                  n, coral_rt.p50, coral_rt.p99, coral_rt.mean);
+      std::printf("paho alone ping-pong (same broker, QoS 1, %d):              p50 %.1f us  p99 %.1f us  mean %.1f us\n",
+                  n, paho_rt.p50, paho_rt.p99, paho_rt.mean);
+    }
+    std::printf("mqtt round trip p50, coral / paho alone: %.2f and %.2f\n", coral_p50[0] / paho_p50[0],
+                coral_p50[1] / paho_p50[1]);
+    // The old measurement (a thread outside the platform sends, and waits on the reply).
+    Stats rt = round_trips(*c2.platform, *sink2, acl::AgentId("ping1@P"), n / 2);
+    std::printf("mqtt round trip from a thread outside the platform (%d): p50 %.1f us  p99 %.1f us\n",
+                n / 2, rt.p50, rt.p99);
+
+    auto frames0 = c2.link->sent_frames(), payloads0 = c2.link->sent_payloads();
     double mps = throughput(*c2.platform, sink2->aid(), *sink1, messages);
-    std::printf("mqtt one-way throughput c2->c1 (%d informs): %.0f messages/s\n", messages, mps);
+    double per = double(c2.link->sent_frames() - frames0) / double(c2.link->sent_payloads() - payloads0);
+    double unbatched = throughput(*c4.platform, sink4->aid(), *sink3, messages / 5);
+    std::printf("mqtt one-way throughput c2->c1 (%d informs, batched): %.0f messages/s, %.1f frames per publish\n",
+                messages, mps, per);
+    std::printf("mqtt one-way throughput c4->c3 (%d informs, batch_bytes 0): %.0f messages/s\n", messages / 5,
+                unbatched);
+    std::printf("mqtt throughput, batched / unbatched: %.1f\n", mps / unbatched);
+    c4.link->stop();
+    c3.link->stop();
     c2.link->stop();
     c1.link->stop();
     main.link->stop();

@@ -37,9 +37,10 @@ std::uint64_t random_incarnation() {
   return (static_cast<std::uint64_t>(device()) << 32 | device()) & 0x7fffffffffffffffULL;
 }
 
-// Paho does not set TCP_NODELAY, and Nagle's algorithm with delayed ACKs turns every small
-// MQTT packet into a 40 ms wait on loopback. Paho does not expose its socket either, so set the
-// option on this process's TCP sockets whose peer is the broker's port.
+}  // namespace
+
+// Nagle's algorithm with delayed ACKs turns every small MQTT packet into a 40 ms wait on
+// loopback.
 void enable_tcp_nodelay(int broker_port) {
   DIR* fds = ::opendir("/proc/self/fd");
   if (!fds) return;
@@ -67,7 +68,6 @@ int port_of(const std::string& url) {
   return port > 0 ? port : (url.rfind("ssl://", 0) == 0 ? 8883 : 1883);
 }
 
-}  // namespace
 
 MqttContainer::MqttContainer(platform::Platform& platform, MqttOptions options)
     : platform_(platform),
@@ -147,7 +147,9 @@ void MqttContainer::start() {
   connect.set_clean_start(false);
   connect.set_properties(
       ::mqtt::properties{{::mqtt::property::SESSION_EXPIRY_INTERVAL, kSessionExpirySeconds}});
-  auto keep_alive = std::max<long>(1, options_.death_timeout.count() * 2 / 3000);
+  // At least 2 s: with 1 s, Paho C let idle clients of a busy process miss their pings, and the
+  // broker dropped them (in half of the benchmark's runs; none in its runs with 2 s).
+  auto keep_alive = std::max<long>(2, options_.death_timeout.count() * 2 / 3000);
   connect.set_keep_alive_interval(static_cast<int>(keep_alive));
   connect.set_connect_timeout(std::chrono::duration_cast<std::chrono::seconds>(
                                   std::max(options_.connect_timeout, std::chrono::milliseconds(1000))));
@@ -235,7 +237,7 @@ void MqttContainer::stop() {
         ->wait_for(std::chrono::seconds(2));
     client_->disconnect()->wait_for(std::chrono::seconds(2));
   } catch (const std::exception& e) {
-    spdlog::warn("mqtt: leaving the broker: {}", e.what());
+    spdlog::warn("mqtt: container {} leaving the broker: {}", options_.container, e.what());
   }
 }
 

@@ -58,9 +58,10 @@ struct MqttOptions {
   std::string ca_file;
   std::string cert_file;
   std::string key_file;
-  /// How soon the broker must notice a silent container (keep-alive = death_timeout / 1.5,
-  /// at least one second, since MQTT counts keep-alive in seconds). A killed process is noticed
-  /// at once: its TCP connection closes and the broker publishes its will.
+  /// How long the main container waits after a container's last will before it declares the
+  /// container dead and deregisters its agents (one that is back by then, as after a broker
+  /// restart, stays). A killed process's will comes at once (its TCP connection closes); a silent
+  /// one's after 1.5 × the keep-alive, which is death_timeout / 1.5 but at least 2 s.
   std::chrono::milliseconds death_timeout{2000};
   /// How long start() waits for the broker (and, for a peripheral, the main container).
   std::chrono::milliseconds connect_timeout{10000};
@@ -68,6 +69,12 @@ struct MqttOptions {
   /// together, up to this many bytes per publish. 0: every frame is its own publish.
   std::size_t batch_bytes = 64 * 1024;
 };
+
+/// Sets TCP_NODELAY on this process's TCP sockets whose peer is `broker_port` (Paho neither
+/// sets it nor exposes its socket; without it each small packet waits for a delayed ACK).
+void enable_tcp_nodelay(int broker_port);
+/// The port of a broker URL; 1883 (tcp://) or 8883 (ssl://) when it names none.
+int port_of(const std::string& url);
 
 /// The MQTT link of one container process.
 class MqttContainer : public platform::MessageTransport,
