@@ -6,7 +6,7 @@ endif()
 
 add_library(coral_robots
   sphero/packet.cc sphero/commands.cc sphero/describe.cc
-  sphero/sphero_link.cc sphero/robot_responder.cc sphero/simulated_link.cc
+  sphero/sphero_link.cc sphero/robot_responder.cc sphero/simulated_link.cc sphero/udp_link.cc
   sim/clock.cc sim/robot_simulator.cc
   camera/frame_codec.cc camera/udp.cc camera/feed_receiver.cc camera/simulated_camera.cc)
 target_link_libraries(coral_robots PUBLIC coral_core)
@@ -15,6 +15,7 @@ coral_app_link(coral_robots)
 coral_test(sphero_test SOURCES sphero/packet_test.cc LIBS coral_robots)
 coral_test(robot_simulator_test SOURCES sim/robot_simulator_test.cc LIBS coral_robots)
 coral_test(simulated_link_test SOURCES sphero/simulated_link_test.cc LIBS coral_robots)
+coral_test(udp_link_test SOURCES sphero/udp_link_test.cc LIBS coral_robots)
 coral_test(camera_test SOURCES camera/camera_test.cc LIBS coral_robots)
 
 # The BLE link needs sdbus-c++ (Debian libsdbus-c++-dev); without it the rest of robots/ builds.

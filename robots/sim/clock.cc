@@ -38,7 +38,10 @@ void VirtualClock::advance_to(SimTime t) {
   }
 }
 
-ScaledSteadyClock::ScaledSteadyClock(double speed) : start_(std::chrono::steady_clock::now()), speed_(speed) {
+ScaledSteadyClock::ScaledSteadyClock(double speed) : ScaledSteadyClock(speed, std::chrono::steady_clock::now()) {}
+
+ScaledSteadyClock::ScaledSteadyClock(double speed, std::chrono::steady_clock::time_point start)
+    : start_(start), speed_(speed) {
   core::require(speed > 0, "clock speed factor " + std::to_string(speed) + " is not positive");
 }
 

@@ -51,6 +51,10 @@ class ScaledSteadyClock : public Clock {
  public:
   /// Throws `core::Error` unless `speed` > 0.
   explicit ScaledSteadyClock(double speed = 1.0);
+  /// Time 0 at `start` (processes on one host share steady_clock: give them the same start and
+  /// they share the simulated time).
+  ScaledSteadyClock(double speed, std::chrono::steady_clock::time_point start);
+  std::chrono::steady_clock::time_point start() const { return start_; }
   SimTime now() const override;
   void sleep_until(SimTime t) override;
   double speed() const { return speed_; }

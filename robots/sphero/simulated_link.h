@@ -36,6 +36,11 @@ class SimulatedSpheroLink : public SpheroLink {
   std::size_t malformed() const override;
   int robot() const { return robot_; }
 
+  /// The robot's end of the link, for a bridge that carries the bytes elsewhere
+  /// (`UdpRobotServer`): takes written bytes as the robot would, and gives its next message.
+  void robot_write(std::span<const std::uint8_t> bytes) { write(bytes); }
+  std::optional<Message> robot_next(sim::SimTime timeout) { return receive_message(timeout); }
+
  protected:
   void write(std::span<const std::uint8_t> piece) override;
   std::optional<Message> receive_message(sim::SimTime timeout) override;
