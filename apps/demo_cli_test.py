@@ -1,10 +1,13 @@
 """CLI test of `coral demo`: the whole mission in virtual time (speed 0), with MAAC trained by the
 command and with loaded policy files; bad options and bad policy files give clear errors."""
 import os
+import re
 import subprocess
 import sys
 import tempfile
 import unittest
+
+from mosquitto_support import Broker, free_port
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
 SHARED = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(__file__), "..", "..", "shared")
@@ -46,11 +49,44 @@ class DemoTest(unittest.TestCase):
             r = run("demo", "--speed", "0", "--policy-landmarks", bad, "--policy-stations", bad, "--out", out)
             self.assertEqual(r.returncode, 1)
             self.assertIn("bad.json", r.stderr)
+            # coral robot (what demo --mqtt starts per robot): the same clear errors.
+            r = run("robot", "--mqtt", "tcp://127.0.0.1:1", "--robot", "0", "--policy-landmarks", bad,
+                    "--policy-stations", bad, "--sphero-udp", "127.0.0.1:9")
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("bad.json", r.stderr)
+            r = run("robot", "--mqtt", "tcp://127.0.0.1:1", "--robot", "0", "--policy-landmarks", bad,
+                    "--policy-stations", bad)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("--sphero-udp", r.stderr)
         r = run("demo", "--noise", "loud")
         self.assertEqual(r.returncode, 2)
-        r = run("demo", "--mqtt", "tcp://127.0.0.1:1883")
-        self.assertEqual(r.returncode, 1)
-        self.assertIn("--mqtt is not available", r.stderr)
+        r = run("demo", "--mqtt", "tcp://127.0.0.1:1883", "--speed", "0")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--speed > 0", r.stderr)
+
+    def test_robot_containers_in_their_own_processes_over_mqtt(self):
+        broker = Broker()
+        try:
+            with tempfile.TemporaryDirectory() as out:
+                r = run("demo", "--mqtt", broker.url, "--speed", "4", "--seed", "0", "--out", out)
+                self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-2000:])
+                self.assertIn("mission succeeded", r.stdout)
+                for text in ("robot containers in their own processes", "mqtt   container robot0 joined: robot0@coral",
+                             "mqtt   container robot1 joined: robot1@coral", "robot0 -> df  request",
+                             "broker -> robot1  request", "robot0 -> broker  agree", "robot1 -> broker  inform",
+                             "robot0  WAIT", "robot1  TO_STATION", "0 contacts"):
+                    self.assertIn(text, r.stdout)
+                actions = int(re.search(r"(\d+) actions", r.stdout).group(1))
+                self.assertGreater(actions, 20)  # counted by the robot processes, reported when they left
+                self.assertGreater(os.path.getsize(os.path.join(out, "mission.png")), 5000)
+        finally:
+            broker.close()
+        # A broker that is not there: a clear error, exit 1.
+        with tempfile.TemporaryDirectory() as out:
+            r = run("demo", "--mqtt", f"tcp://127.0.0.1:{free_port()}", "--speed", "4", "--episodes", "10",
+                    "--out", out)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("MQTT broker", r.stderr)
 
 
 if __name__ == "__main__":

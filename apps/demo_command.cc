@@ -5,12 +5,16 @@
 // of ACL messages and robot states, draws the trajectories, exits 0 only if the mission succeeded.
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
 
 #include "algos/marl/marl.h"
+#include "apps/child_process.h"
 #include "apps/command.h"
 #include "apps/host_port.h"
 #include "apps/marl_common.h"
@@ -18,6 +22,7 @@
 #include "envs/arena/arena.h"
 #include "policy/policy_file.h"
 #include "robots/agents/mission.h"
+#include "transport/mqtt/mqtt_container.h"
 #include "viz/figure.h"
 #include "viz/trajectory.h"
 #include "web/dashboard.h"
@@ -75,11 +80,115 @@ policy::TeamPolicy load_policy(const std::string& path, const std::string& task,
   return team;
 }
 
+robots::agents::RobotState robot_state_named(const std::string& name) {
+  using robots::agents::RobotState;
+  for (RobotState s : {RobotState::kIdle, RobotState::kToLocation, RobotState::kWait, RobotState::kInform,
+                       RobotState::kToStation})
+    if (name == robots::agents::to_string(s)) return s;
+  throw core::Error("unknown robot state \"" + name + "\"");
+}
+
+/// `--mqtt`: the main container (broker agent, AMS, DF) in this process, linked through the MQTT
+/// broker to one `coral robot` process per robot agent; the simulated robots stay here and each
+/// robot process drives its own over the Sphero link carried by UDP.
+class RobotProcesses {
+ public:
+  RobotProcesses(std::string url, std::string landmarks, std::string stations)
+      : url_(std::move(url)), landmarks_(std::move(landmarks)), stations_(std::move(stations)) {}
+  ~RobotProcesses() { stop(); }  // the children's reader threads use the members below
+
+  void attach(platform::Platform& platform) {
+    transport::mqtt::MqttOptions mo;
+    mo.url = url_;
+    mo.main = true;
+    link_ = std::make_shared<transport::mqtt::MqttContainer>(platform, mo);
+    link_->set_event_handler([](const std::string& line) {
+      std::printf("          mqtt   %s\n", line.c_str());
+      std::fflush(stdout);
+    });
+    link_->start();
+    platform_ = platform.name();
+  }
+
+  void start(const robots::agents::RemoteRobotEndpoints& e,
+             const std::function<void(const robots::agents::RobotEvent&)>& report) {
+    const long long start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(e.clock_start.time_since_epoch()).count();
+    for (std::size_t k = 0; k < e.command_ports.size(); ++k) {
+      std::vector<std::string> args = {"robot", "--mqtt", url_, "--platform", platform_, "--robot", std::to_string(k),
+                                       "--policy-landmarks", landmarks_, "--policy-stations", stations_,
+                                       "--sphero-udp", "127.0.0.1:" + std::to_string(e.command_ports[k]),
+                                       "--reply-port", std::to_string(e.reply_ports[k]),
+                                       "--camera-port", std::to_string(e.camera_port),
+                                       "--speed", std::to_string(e.speed), "--clock-start", std::to_string(start_ns),
+                                       "--seed", std::to_string(e.seeds[k])};
+      children_.push_back(std::make_unique<ChildProcess>(
+          args, [this, report](const std::string& line) { on_line(line, report); },
+          [this] {
+            std::lock_guard lock(mutex_);
+            ++ended_;
+            ready_cv_.notify_all();
+          }));
+    }
+    std::unique_lock lock(mutex_);
+    if (!ready_cv_.wait_for(lock, std::chrono::seconds(30), [&] { return ready_ == children_.size() || ended_ > 0; }) ||
+        ended_ > 0)
+      throw core::Error("only " + std::to_string(ready_) + " of " + std::to_string(children_.size()) +
+                        " robot processes joined through " + url_ + (ended_ ? " (one exited; see its error above)" : " within 30 s"));
+  }
+
+  /// The robot processes' counters (each prints them when it leaves).
+  std::size_t actions() const { return actions_; }
+  std::size_t stale_stops() const { return stale_stops_; }
+  std::size_t malformed() const { return malformed_; }
+
+  void stop() {
+    for (auto& child : children_) child->stop();
+    children_.clear();
+    if (link_) link_->stop();
+  }
+
+ private:
+  void on_line(const std::string& line, const std::function<void(const robots::agents::RobotEvent&)>& report) {
+    if (line.rfind("ready ", 0) == 0) {
+      std::lock_guard lock(mutex_);
+      ++ready_;
+      ready_cv_.notify_all();
+      return;
+    }
+    std::istringstream in(line);
+    if (line.rfind("stats ", 0) == 0) {
+      std::string word, k1, k2, k3, k4;
+      std::size_t actions = 0, stale = 0, collisions = 0, malformed = 0;
+      if (in >> word >> k1 >> actions >> k2 >> stale >> k3 >> collisions >> k4 >> malformed) {
+        std::lock_guard lock(mutex_);
+        actions_ += actions, stale_stops_ += stale, malformed_ += malformed;
+      }
+      return;
+    }
+    std::string word, agent, state;
+    double t = 0;
+    if (!(in >> word >> t >> agent >> state) || word != "state") return;
+    std::string detail;
+    std::getline(in >> std::ws, detail);
+    try {
+      report({agent, robot_state_named(state), robots::sim::milliseconds(t * 1000), detail});
+    } catch (const core::Error&) {
+      // A line the robot process printed for people, not a state.
+    }
+  }
+
+  std::string url_, landmarks_, stations_, platform_;
+  std::shared_ptr<transport::mqtt::MqttContainer> link_;
+  std::vector<std::unique_ptr<ChildProcess>> children_;
+  std::mutex mutex_;
+  std::condition_variable ready_cv_;
+  std::size_t ready_ = 0, ended_ = 0;
+  std::size_t actions_ = 0, stale_stops_ = 0, malformed_ = 0;
+};
+
 void run_demo(const DemoOptions& o) {
-  if (!o.mqtt.empty()) {
-    throw core::Error("--mqtt is not available yet: the MQTT transport (issue 6) cannot host peripheral containers "
-                      "in other processes so far",
-                      "run coral demo without --mqtt (every container in this process)");
+  if (!o.mqtt.empty() && o.speed == 0) {
+    throw CLI::ValidationError("--mqtt", "robot agents in other processes run in real time: give --speed > 0, not 0");
   }
   if (o.policy_landmarks.empty() != o.policy_stations.empty()) {
     throw CLI::ValidationError("--policy-landmarks", "give both --policy-landmarks and --policy-stations, or neither");
@@ -103,9 +212,28 @@ void run_demo(const DemoOptions& o) {
   }
 
   robots::agents::MissionConfig config;
+  std::unique_ptr<RobotProcesses> processes;
+  if (!o.mqtt.empty()) {
+    auto policy_path = [&](const std::string& given, const std::string& task) {
+      return std::filesystem::absolute(given.empty() ? std::filesystem::path(o.out) / ("train-" + task) / "policy.json"
+                                                     : std::filesystem::path(given)).string();
+    };
+    processes = std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
+                                                 policy_path(o.policy_stations, "stations"));
+    config.start_remote_robots = [&](const robots::agents::RemoteRobotEndpoints& e,
+                                     std::function<void(const robots::agents::RobotEvent&)> report) {
+      processes->start(e, report);
+    };
+  }
+  config.on_platform_start = [&](platform::Platform& p) {
+    if (processes) processes->attach(p);
+    if (dashboard) dashboard->attach(p);
+  };
+  config.on_platform_end = [&](platform::Platform&) {
+    if (dashboard) dashboard->detach();
+    if (processes) processes->stop();
+  };
   if (dashboard) {
-    config.on_platform_start = [&](platform::Platform& p) { dashboard->attach(p); };
-    config.on_platform_end = [&](platform::Platform&) { dashboard->detach(); };
     config.on_snapshot = [&](const robots::agents::MissionSnapshot& s) {
       web::ArenaSnapshot frame;
       bool returning = false;
@@ -143,9 +271,10 @@ void run_demo(const DemoOptions& o) {
       std::fflush(stdout);
     };
   }
-  std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s\n", o.robots, o.noise.c_str(),
+  std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s%s\n", o.robots, o.noise.c_str(),
               static_cast<unsigned long long>(o.seed),
-              o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str());
+              o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
+              o.mqtt.empty() ? "" : (", robot containers in their own processes through " + o.mqtt).c_str());
   const auto result = robots::agents::run_mission(landmarks, stations, config);
 
   viz::TrajectoryFigure figure;
@@ -169,6 +298,9 @@ void run_demo(const DemoOptions& o) {
   std::size_t malformed = 0, stale_stops = 0, actions = 0;
   for (const auto& s : result.feed_statistics) malformed += s.malformed();
   for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops, actions += s.actions;
+  if (processes) {  // the robot agents ran in their own processes
+    actions += processes->actions(), stale_stops += processes->stale_stops(), malformed += processes->malformed();
+  }
   std::printf("== Result\n%s: %s\n", result.success ? "mission succeeded" : "mission FAILED", result.outcome.detail.c_str());
   std::printf("simulated %.1f s in %.2f s of wall time; %zu ACL messages; %zu actions; camera frames %u (%u dropped); "
               "%zu stale-fix stops; %zu malformed datagrams; %zu contacts\npicture: %s\n",
@@ -199,7 +331,7 @@ void setup_demo(CLI::App& root) {
   demo->add_option("--web", o->web, "serve the dashboard (arena, sniffer, platform) at http://HOST:PORT/ (PORT 0: any free port)");
   demo->add_option("--linger", o->linger, "with --web: keep serving this many seconds after the mission (default 0)")
       ->check(CLI::Range(0.0, 86400.0));
-  demo->add_option("--mqtt", o->mqtt, "run the robot containers as separate processes through this MQTT broker (not yet available)");
+  demo->add_option("--mqtt", o->mqtt, "run each robot agent's container as a process of its own (coral robot), linked through this MQTT v5 broker");
   demo->add_flag("--quiet", o->quiet, "print no timeline, only the result");
   demo->callback([o] { run_demo(*o); });
 }

@@ -14,6 +14,7 @@
 #include "robots/agents/mission_content.h"
 #include "robots/camera/feed_receiver.h"
 #include "robots/sphero/simulated_link.h"
+#include "robots/sphero/udp_link.h"
 
 namespace coral::robots::agents {
 
@@ -49,6 +50,9 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
                       std::to_string(stations.num_agents()) + " robots, the mission has " + std::to_string(n));
   }
   if (config.speed < 0) throw core::Error("mission: speed must be > 0 (or 0 for virtual time)");
+  const bool remote = static_cast<bool>(config.start_remote_robots);
+  if (remote && config.speed == 0)
+    throw core::Error("mission: robot agents in other processes need real time (speed > 0), not virtual time");
   MissionResult result;
   result.landmarks = goal_points(landmarks);
   result.stations = goal_points(stations);
@@ -75,7 +79,7 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
   std::vector<std::unique_ptr<camera::CameraFeedReceiver>> feeds;
   camera::FeedReceiverConfig feed_config;
   feed_config.port = 0;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < (remote ? 1 : n); ++i) {  // remote: one receiver holds the port
     feeds.push_back(std::make_unique<camera::CameraFeedReceiver>(*clock, feed_config));
     feed_config.port = feeds.front()->port();  // every robot agent listens on the same port
   }
@@ -86,6 +90,25 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
   sphero::SimulatedLinkConfig link_config;
   link_config.link.command_interval = config.robot.roll_time;  // roll for 50 ms, then stop
   for (int i = 0; i < n; ++i) links.push_back(std::make_unique<sphero::SimulatedSpheroLink>(simulator, i, *clock, link_config));
+  // Remote robot agents reach their links over UDP.
+  RemoteRobotEndpoints endpoints;
+  std::vector<std::unique_ptr<sphero::UdpRobotServer>> servers;
+  if (remote) {
+    endpoints.camera_port = port;
+    endpoints.speed = config.speed;
+    endpoints.clock_start = static_cast<sim::ScaledSteadyClock&>(*clock).start();
+    for (int i = 0; i < n; ++i) {
+      std::uint16_t reply_port = 0;
+      {
+        camera::UdpReceiver probe(0, "127.0.0.1");  // a free port for the robot agent's link
+        reply_port = probe.port();
+      }
+      servers.push_back(std::make_unique<sphero::UdpRobotServer>(*links[static_cast<std::size_t>(i)], 0, "127.0.0.1", reply_port));
+      endpoints.command_ports.push_back(servers.back()->command_port());
+      endpoints.reply_ports.push_back(reply_port);
+      endpoints.seeds.push_back(config.seed * 1000003ULL + static_cast<std::uint64_t>(i) + 1);
+    }
+  }
 
   // Timeline.
   std::mutex timeline_mutex;
@@ -150,6 +173,17 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     if (lockstep) lockstep->unfollow();
   });
 
+  // However the mission ends (a hook may throw: a broker that is not there), the camera stops.
+  struct CameraStop {
+    std::atomic<bool>& stop;
+    LockstepClock* lockstep;
+    std::thread& thread;
+    ~CameraStop() {
+      stop.store(true);
+      if (lockstep) lockstep->shutdown();
+      if (thread.joinable()) thread.join();
+    }
+  } camera_stop{stop, lockstep, camera_thread};
   following.get_future().wait();  // virtual time must not move before the camera follows it
   std::vector<std::shared_ptr<RobotAgent>> robots;
   {
@@ -167,7 +201,8 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     std::map<std::string, policy::TeamPolicy> policies;
     policies.emplace(kLandmarksTask, landmarks);
     policies.emplace(kStationsTask, stations);
-    for (int i = 0; i < n; ++i) {
+    if (remote) config.start_remote_robots(endpoints, observer);
+    for (int i = 0; i < (remote ? 0 : n); ++i) {
       platform::SchedulerOptions one_worker;
       one_worker.threads = 1;
       auto& container = platform.create_container("robot" + std::to_string(i) + "-container", one_worker);
@@ -193,10 +228,8 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     lock.unlock();
     result.sim_seconds = sim::seconds(clock->now());
     result.messages = platform.messages_routed();
-    for (int i = 0; i < n; ++i) {
-      result.robot_statistics.push_back(robots[static_cast<std::size_t>(i)]->statistics());
-      result.feed_statistics.push_back(feeds[static_cast<std::size_t>(i)]->statistics());
-    }
+    for (std::size_t i = 0; i < robots.size(); ++i) result.robot_statistics.push_back(robots[i]->statistics());
+    for (const auto& feed : feeds) result.feed_statistics.push_back(feed->statistics());
     stop.store(true);
     if (lockstep) lockstep->shutdown();  // release every sleeper before the agents go
     camera_thread.join();

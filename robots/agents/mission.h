@@ -41,6 +41,17 @@ struct MissionSnapshot {
   std::vector<sim::Vec2> landmarks, stations;
 };
 
+/// Where robot agents hosted by other processes on this host find their robots and the camera
+/// (MissionConfig::start_remote_robots).
+struct RemoteRobotEndpoints {
+  std::uint16_t camera_port = 0;               ///< the camera feed (local broadcast)
+  std::vector<std::uint16_t> command_ports;    ///< robot k's Sphero link: datagrams go here …
+  std::vector<std::uint16_t> reply_ports;      ///< … and its answers come back to this port
+  std::chrono::steady_clock::time_point clock_start;  ///< simulated time 0 (steady clock)
+  double speed = 1.0;                          ///< simulated time relative to real time
+  std::vector<std::uint64_t> seeds;            ///< robot k's action-sampling seed
+};
+
 /// Settings of a mission run.
 struct MissionConfig {
   int robots = 2;
@@ -65,6 +76,12 @@ struct MissionConfig {
   /// Called once the platform exists, before any agent starts, and once before it ends (e.g.
   /// to attach a dashboard, and to detach it).
   std::function<void(platform::Platform&)> on_platform_start, on_platform_end;
+  /// Robot agents in other processes (`coral demo --mqtt`): when set, the mission starts no
+  /// robot agent itself. It serves each simulated robot's Sphero link over UDP and calls this
+  /// once, after on_platform_start and before the broker starts; the robots' state changes come
+  /// back through `report`. Needs speed > 0 (the processes share the steady clock).
+  std::function<void(const RemoteRobotEndpoints&, std::function<void(const RobotEvent&)> report)>
+      start_remote_robots;
 };
 
 /// What happened.
@@ -77,7 +94,7 @@ struct MissionResult {
   std::vector<std::vector<sim::Vec2>> trajectories;
   std::vector<sim::Vec2> landmarks, stations;
   std::vector<sim::Contact> contacts;
-  std::vector<RobotStatistics> robot_statistics;
+  std::vector<RobotStatistics> robot_statistics;  ///< empty with remote robot agents
   std::vector<camera::FeedStatistics> feed_statistics;
   std::uint32_t frames_captured = 0, frames_dropped = 0;
   std::size_t messages = 0;  ///< ACL messages routed

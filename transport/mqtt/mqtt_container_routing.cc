@@ -206,11 +206,13 @@ void MqttContainer::on_frame(const std::string& source, const Frame& frame) {
         spdlog::warn("mqtt: an order for the AMS from container {} ignored", source);
       continue;
     }
-    auto agent = platform_.find_agent(receiver);
+    auto agent = options_.main ? nullptr : platform_.find_agent(receiver);
     if (agent) {
       agent->deliver(message);
     } else if (options_.main) {
-      acl::AclMessage copy = message;  // Let the MTS route it or answer the AMS failure.
+      // Through the MTS: its observers (sniffer, timeline) see what crosses containers, and it
+      // delivers, forwards to another container's proxy, or answers the AMS failure.
+      acl::AclMessage copy = message;
       copy.receivers = {acl::AgentId(receiver)};
       platform_.send(std::move(copy));
     } else {
