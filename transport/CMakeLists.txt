@@ -1,6 +1,7 @@
 # transport: MQTT v5 containers on several hosts (Eclipse Paho MQTT C++ + a Mosquitto broker) and
 # the FIPA HTTP MTP with the XML envelope (cpp-httplib), plus the ping agent of every main container.
 find_package(PahoMqttCpp REQUIRED)
+find_package(OpenSSL REQUIRED)  # explains a refused TLS connection to the broker
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(coral_transport
@@ -9,7 +10,7 @@ add_library(coral_transport
     mqtt/remote_agent_proxy.cc
     http_mtp/envelope.cc http_mtp/multipart.cc http_mtp/http_mtp.cc)
 target_link_libraries(coral_transport PUBLIC coral_platform coral_acl coral_core
-                      PRIVATE PahoMqttCpp::paho-mqttpp3 PkgConfig::CPP_HTTPLIB spdlog::spdlog)
+                      PRIVATE PahoMqttCpp::paho-mqttpp3 PkgConfig::CPP_HTTPLIB OpenSSL::SSL spdlog::spdlog)
 coral_app_link(coral_transport)
 
 # Test helper: a private Mosquitto broker on a free port (tests and benchmarks).

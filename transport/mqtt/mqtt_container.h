@@ -152,7 +152,6 @@ class MqttContainer : public platform::MessageTransport,
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   bool echoed_ = false;
-  std::string tls_error_;  // The first TLS failure Paho reported.
   bool stopping_ = false;
   std::map<std::string, Remote> remotes_;            // container → status
   std::map<std::string, std::string> agent_home_;    // agent full name → container

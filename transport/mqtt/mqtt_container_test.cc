@@ -286,6 +286,7 @@ TEST(MqttContainer, RequestOverTlsAndUntrustedBrokerRefused) {
   std::string why = refusal(stranger);
   EXPECT_NE(why.find("refused container c2"), std::string::npos) << why;
   EXPECT_NE(why.find("certificate verify failed"), std::string::npos) << why;
+  EXPECT_NE(why.find("self-signed certificate in certificate chain"), std::string::npos) << why;
   // A plain-TCP client on the TLS port gets no MQTT session either.
   Site plain = make_site("tcp://127.0.0.1:" + std::to_string(broker.port()), "c3", false);
   EXPECT_NE(refusal(plain), "accepted");
@@ -305,6 +306,7 @@ TEST(MqttContainer, ClientCertificateRequired) {
                              Tls{broker.ca_file(), "", ""});
   std::string why = refusal(anonymous);
   EXPECT_NE(why.find("refused container c1"), std::string::npos) << why;
+  EXPECT_NE(why.find("certificate required"), std::string::npos) << why;
   Site member = make_site(broker.url(), "c1", false, "", "", 64 * 1024, full);
   EXPECT_EQ(refusal(member), "accepted");
   EXPECT_TRUE(eventually([&] { return main.platform->find_agent("ping@P") != nullptr; }));
