@@ -28,7 +28,10 @@ std::string describe(const acl::AclMessage& m) {
   text += acl::to_string(m.performative);
   if (!m.protocol.empty()) text += " [" + m.protocol + "]";
   std::string content = m.content;
-  if (content.size() > 110) content = content.substr(0, 107) + "...";
+  if (content.size() > 110) {
+    content.resize(107);
+    content += "...";
+  }
   if (!content.empty()) text += "  " + content;
   return text;
 }
