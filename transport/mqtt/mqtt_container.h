@@ -68,6 +68,9 @@ struct MqttOptions {
   /// Frames that queue up for a container while its previous publish awaits the PUBACK leave
   /// together, up to this many bytes per publish. 0: every frame is its own publish.
   std::size_t batch_bytes = 64 * 1024;
+  /// At most this many bytes of frames wait for one container (while the broker is away, say);
+  /// a message beyond it is refused (its sender gets the MTS failure), none is dropped silently.
+  std::size_t max_queued_bytes = 64 * 1024 * 1024;
 };
 
 /// Sets TCP_NODELAY on this process's TCP sockets whose peer is `broker_port` (Paho neither
@@ -100,9 +103,10 @@ class MqttContainer : public platform::MessageTransport,
   platform::DeliveryResult send(const acl::AclMessage& message,
                                 const acl::AgentId& receiver) override;
 
-  /// Publishes `message` for `receiver` to the container that hosts it (used by proxies).
+  /// Publishes `message` for `receiver` to the container that hosts it (used by proxies);
+  /// false, with the reason in `why` when given, if it was refused.
   bool publish_frame(const std::string& container, const acl::AclMessage& message,
-                     const std::string& receiver);
+                     const std::string& receiver, std::string* why = nullptr);
   /// Main container: passes the AMS's order ("kill-agent", "suspend" or "resume") for `agent`
   /// to the container that hosts it, as a FIPA-Agent-Management request from the AMS to the
   /// AMS (kill-agent, or modify with :state), which that container carries out.
@@ -116,6 +120,8 @@ class MqttContainer : public platform::MessageTransport,
   /// Frames handed to the broker, and the publishes that carried them.
   std::uint64_t sent_frames() const { return sent_frames_.load(); }
   std::uint64_t sent_payloads() const { return sent_payloads_.load(); }
+  /// Messages refused because too many bytes already waited for their container.
+  std::uint64_t refused_count() const { return refused_.load(); }
   /// Containers known to be online (names), this one included.
   std::vector<std::string> online_containers() const;
 
@@ -168,7 +174,7 @@ class MqttContainer : public platform::MessageTransport,
   std::condition_variable out_cv_;
   std::map<std::string, std::unique_ptr<Outbox>> outboxes_;  // container → its outbox
   std::thread watcher_;
-  std::atomic<std::uint64_t> rejected_{0}, malformed_{0}, sent_frames_{0}, sent_payloads_{0};
+  std::atomic<std::uint64_t> rejected_{0}, malformed_{0}, sent_frames_{0}, sent_payloads_{0}, refused_{0};
 };
 
 }  // namespace coral::transport::mqtt

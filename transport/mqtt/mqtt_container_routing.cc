@@ -318,14 +318,18 @@ platform::DeliveryResult MqttContainer::send(const acl::AclMessage& message,
     }
   }
   if (announce) publish_status();  // Receivers check the sender against the announcement.
-  if (!publish_frame(destination, message, name))
-    return {false, "the MQTT client did not accept the message"};
+  std::string why;
+  if (!publish_frame(destination, message, name, &why))
+    return {false, why.empty() ? "the MQTT client did not accept the message" : why};
   return {true, {}};
 }
 
 bool MqttContainer::publish_frame(const std::string& container, const acl::AclMessage& message,
-                                  const std::string& receiver) {
-  if (!client_) return false;
+                                  const std::string& receiver, std::string* why) {
+  if (!client_) {
+    if (why) *why = "container " + options_.container + " is not connected to the broker";
+    return false;
+  }
   std::string frame = encode_frame(message, {receiver});
   if (options_.batch_bytes == 0) {
     sent_frames_.fetch_add(1);
@@ -338,6 +342,18 @@ bool MqttContainer::publish_frame(const std::string& container, const acl::AclMe
     if (!slot) slot = std::make_unique<Outbox>(*this, container);
     box = slot.get();
     if (box->in_flight) {  // Queue behind the publish awaiting its PUBACK.
+      if (box->queued_bytes + frame.size() > options_.max_queued_bytes) {
+        if (!box->refusing)
+          spdlog::warn("mqtt: {} bytes already wait for container {} (broker away?); refusing messages for it",
+                       box->queued_bytes, container);
+        box->refusing = true;
+        refused_.fetch_add(1);
+        if (why)
+          *why = std::to_string(box->queued_bytes) + " bytes already wait for container " + container +
+                 " (the broker has not acknowledged them)";
+        return false;
+      }
+      box->queued_bytes += frame.size();
       if (box->queued.empty() || box->queued.back().size() + frame.size() > options_.batch_bytes) {
         box->queued.push_back(std::move(frame));
         box->queued_frames.push_back(1);
@@ -352,6 +368,7 @@ bool MqttContainer::publish_frame(const std::string& container, const acl::AclMe
   sent_frames_.fetch_add(1);
   if (try_publish(container, std::move(frame), box)) return true;
   send_next(*box);
+  if (why) *why = "the MQTT client did not accept the message";
   return false;
 }
 
@@ -382,6 +399,8 @@ void MqttContainer::send_next(Outbox& box) {
         return;
       }
       payload = std::move(box.queued.front());
+      box.queued_bytes -= payload.size();
+      box.refusing = false;
       sent_frames_.fetch_add(box.queued_frames.front());
       box.queued.pop_front();
       box.queued_frames.pop_front();

@@ -30,7 +30,8 @@ struct Tls {
 
 Site make_site(const std::string& url, const std::string& container, bool main,
                std::string user = "", std::string password = "",
-               std::size_t batch_bytes = MqttOptions{}.batch_bytes, Tls tls = {}) {
+               std::size_t batch_bytes = MqttOptions{}.batch_bytes, Tls tls = {},
+               std::size_t max_queued_bytes = MqttOptions{}.max_queued_bytes) {
   platform::PlatformOptions po;
   po.name = "P";
   po.management_agents = main;
@@ -47,6 +48,7 @@ Site make_site(const std::string& url, const std::string& container, bool main,
   mo.cert_file = tls.cert_file;
   mo.key_file = tls.key_file;
   mo.connect_timeout = 5s;
+  mo.max_queued_bytes = max_queued_bytes;
   site.link = std::make_shared<MqttContainer>(*site.platform, mo);
   if (main) site.platform->create_agent<PingAgent>("ping");
   if (!main) site.platform->add_transport(site.link);
@@ -147,6 +149,51 @@ void burst_arrives_in_order(std::size_t batch_bytes, int count) {
 TEST(MqttContainer, BurstArrivesInOrderInBatches) { burst_arrives_in_order(64 * 1024, 20000); }
 
 TEST(MqttContainer, BurstArrivesInOrderUnbatched) { burst_arrives_in_order(0, 500); }
+
+// While the broker is away, frames wait in the sender's outbox up to max_queued_bytes; beyond
+// that a message is refused and its sender gets the MTS failure. Once the broker is back, every
+// accepted message arrives, in order. (The stopping broker publishes c1's will, so c2 sends by
+// way of the main container meanwhile.)
+TEST(MqttContainer, FullOutboxRefusesAndNothingAcceptedIsLost) {
+  testing::MosquittoBroker broker;
+  Site main = make_site(broker.url(), "Main-Container", true);
+  main.link->start();
+  Site c1 = make_site(broker.url(), "c1", false);
+  Inbox received;
+  c1.platform->main_container().create_agent<LambdaAgent>("sink", collect_into(received));
+  c1.link->start();
+  Site c2 = make_site(broker.url(), "c2", false, "", "", MqttOptions{}.batch_bytes, {}, 3000);
+  Inbox bounced;
+  c2.platform->main_container().create_agent<LambdaAgent>("source", collect_into(bounced));
+  c2.link->start();
+  ASSERT_TRUE(eventually([&] {
+    auto names = c2.link->online_containers();
+    return std::find(names.begin(), names.end(), "c1") != names.end();
+  }));
+  broker.stop();
+  acl::AclMessage inform(acl::Performative::kInform);
+  inform.sender = acl::AgentId("source@P");
+  inform.receivers = {acl::AgentId("sink@P")};
+  const int count = 100;  // about 100 bytes a frame: far more than 3000 bytes in all
+  for (int i = 0; i < count; ++i) {
+    inform.content = std::to_string(i);
+    c2.platform->send(inform);
+  }
+  const auto refused = c2.link->refused_count();  // refused at once, broker or not
+  const auto accepted = count - refused;
+  ASSERT_TRUE(bounced.wait_for(refused, 10s));
+  broker.start();
+  EXPECT_GT(accepted, 5u);
+  EXPECT_LT(accepted, static_cast<std::uint64_t>(count));
+  ASSERT_TRUE(received.wait_for(accepted, 30s)) << received.messages().size() << " of " << accepted;
+  auto messages = received.messages();
+  ASSERT_EQ(messages.size(), accepted);
+  for (std::size_t i = 0; i < messages.size(); ++i) EXPECT_EQ(messages[i].content, std::to_string(i));
+  auto failures = bounced.messages();
+  EXPECT_EQ(failures.size(), count - accepted);
+  EXPECT_EQ(failures[0].performative, acl::Performative::kFailure);
+  EXPECT_NE(failures[0].content.find("bytes already wait for container"), std::string::npos) << failures[0].content;
+}
 
 TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
   testing::MosquittoBroker broker;

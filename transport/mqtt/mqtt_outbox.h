@@ -26,6 +26,8 @@ struct MqttContainer::Outbox : ::mqtt::iaction_listener {
   bool in_flight = false;
   std::deque<std::string> queued;
   std::deque<std::uint64_t> queued_frames;
+  std::size_t queued_bytes = 0;
+  bool refusing = false;  // over max_queued_bytes (logged once per episode)
 };
 
 }  // namespace coral::transport::mqtt
