@@ -24,14 +24,25 @@ struct Site {
   std::shared_ptr<MqttContainer> link;
 };
 
-struct Tls {
-  std::string ca_file, cert_file, key_file;
-};
+/// Changes to a site's MQTT options.
+using Tweak = std::function<void(MqttOptions&)>;
 
-Site make_site(const std::string& url, const std::string& container, bool main,
-               std::string user = "", std::string password = "",
-               std::size_t batch_bytes = MqttOptions{}.batch_bytes, Tls tls = {},
-               std::size_t max_queued_bytes = MqttOptions{}.max_queued_bytes) {
+Tweak credentials(std::string user, std::string password) {
+  return [=](MqttOptions& o) {
+    o.user = user;
+    o.password = password;
+  };
+}
+
+Tweak tls(std::string ca_file, std::string cert_file = "", std::string key_file = "") {
+  return [=](MqttOptions& o) {
+    o.ca_file = ca_file;
+    o.cert_file = cert_file;
+    o.key_file = key_file;
+  };
+}
+
+Site make_site(const std::string& url, const std::string& container, bool main, const Tweak& tweak = {}) {
   platform::PlatformOptions po;
   po.name = "P";
   po.management_agents = main;
@@ -41,17 +52,20 @@ Site make_site(const std::string& url, const std::string& container, bool main,
   mo.url = url;
   mo.container = container;
   mo.main = main;
-  mo.user = std::move(user);
-  mo.password = std::move(password);
-  mo.batch_bytes = batch_bytes;
-  mo.ca_file = tls.ca_file;
-  mo.cert_file = tls.cert_file;
-  mo.key_file = tls.key_file;
   mo.connect_timeout = 5s;
-  mo.max_queued_bytes = max_queued_bytes;
+  if (tweak) tweak(mo);
   site.link = std::make_shared<MqttContainer>(*site.platform, mo);
   if (main) site.platform->create_agent<PingAgent>("ping");
   if (!main) site.platform->add_transport(site.link);
+  return site;
+}
+
+/// A started peripheral container with one agent that collects what it receives in `inbox`.
+Site joined(const std::string& url, const std::string& container, const std::string& agent, Inbox& inbox,
+            const Tweak& tweak = {}) {
+  Site site = make_site(url, container, false, tweak);
+  site.platform->main_container().create_agent<LambdaAgent>(agent, collect_into(inbox));
+  site.link->start();
   return site;
 }
 
@@ -69,10 +83,8 @@ TEST(MqttContainer, RequestAcrossContainersAndDeregistrationOnLeave) {
   testing::MosquittoBroker broker;
   Site main = make_site(broker.url(), "Main-Container", true);
   main.link->start();
-  Site peripheral = make_site(broker.url(), "c1", false);
   Inbox inbox;
-  peripheral.platform->main_container().create_agent<LambdaAgent>("alice", collect_into(inbox));
-  peripheral.link->start();
+  Site peripheral = joined(broker.url(), "c1", "alice", inbox);
 
   // The AMS of the main container lists alice in container c1.
   ASSERT_TRUE(eventually([&] { return main.platform->find_agent("alice") != nullptr; }));
@@ -116,13 +128,10 @@ void burst_arrives_in_order(std::size_t batch_bytes, int count) {
   testing::MosquittoBroker broker;
   Site main = make_site(broker.url(), "Main-Container", true);
   main.link->start();
-  Site c1 = make_site(broker.url(), "c1", false, "", "", batch_bytes);
-  Inbox inbox;
-  c1.platform->main_container().create_agent<LambdaAgent>("sink", collect_into(inbox));
-  c1.link->start();
-  Site c2 = make_site(broker.url(), "c2", false, "", "", batch_bytes);
-  c2.platform->main_container().create_agent<LambdaAgent>("source", [](platform::Agent&) {});
-  c2.link->start();
+  auto batching = [&](MqttOptions& o) { o.batch_bytes = batch_bytes; };
+  Inbox inbox, unused;
+  Site c1 = joined(broker.url(), "c1", "sink", inbox, batching);
+  Site c2 = joined(broker.url(), "c2", "source", unused, batching);
   ASSERT_TRUE(eventually([&] {
     auto names = c2.link->online_containers();
     return std::find(names.begin(), names.end(), "c1") != names.end();
@@ -158,14 +167,9 @@ TEST(MqttContainer, FullOutboxRefusesAndNothingAcceptedIsLost) {
   testing::MosquittoBroker broker;
   Site main = make_site(broker.url(), "Main-Container", true);
   main.link->start();
-  Site c1 = make_site(broker.url(), "c1", false);
-  Inbox received;
-  c1.platform->main_container().create_agent<LambdaAgent>("sink", collect_into(received));
-  c1.link->start();
-  Site c2 = make_site(broker.url(), "c2", false, "", "", MqttOptions{}.batch_bytes, {}, 3000);
-  Inbox bounced;
-  c2.platform->main_container().create_agent<LambdaAgent>("source", collect_into(bounced));
-  c2.link->start();
+  Inbox received, bounced;
+  Site c1 = joined(broker.url(), "c1", "sink", received);
+  Site c2 = joined(broker.url(), "c2", "source", bounced, [](MqttOptions& o) { o.max_queued_bytes = 3000; });
   ASSERT_TRUE(eventually([&] {
     auto names = c2.link->online_containers();
     return std::find(names.begin(), names.end(), "c1") != names.end();
@@ -199,10 +203,8 @@ TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
   testing::MosquittoBroker broker;
   Site main = make_site(broker.url(), "Main-Container", true);
   main.link->start();
-  Site peripheral = make_site(broker.url(), "c1", false);
   Inbox inbox;
-  peripheral.platform->main_container().create_agent<LambdaAgent>("bob", collect_into(inbox));
-  peripheral.link->start();
+  Site peripheral = joined(broker.url(), "c1", "bob", inbox);
 
   // A rogue client publishes as container c2 a message whose sender is c1's agent bob.
   ::mqtt::async_client rogue(broker.url(), "rogue", ::mqtt::create_options(MQTTVERSION_5));
@@ -237,9 +239,9 @@ TEST(MqttContainer, BrokerRefusesWrongCredentials) {
   testing::BrokerOptions auth;
   auth.users = {{"main", "s3cret"}, {"c1", "pw1"}};
   testing::MosquittoBroker broker(auth);
-  Site main = make_site(broker.url(), "Main-Container", true, "main", "s3cret");
+  Site main = make_site(broker.url(), "Main-Container", true, credentials("main", "s3cret"));
   main.link->start();
-  Site intruder = make_site(broker.url(), "c1", false, "c1", "wrong");
+  Site intruder = make_site(broker.url(), "c1", false, credentials("c1", "wrong"));
   try {
     intruder.link->start();
     FAIL() << "a wrong password was accepted";
@@ -248,7 +250,7 @@ TEST(MqttContainer, BrokerRefusesWrongCredentials) {
   }
   Site anonymous = make_site(broker.url(), "c2", false);
   EXPECT_THROW(anonymous.link->start(), core::Error);
-  Site member = make_site(broker.url(), "c1", false, "c1", "pw1");
+  Site member = make_site(broker.url(), "c1", false, credentials("c1", "pw1"));
   EXPECT_NO_THROW(member.link->start());
 }
 
@@ -263,10 +265,8 @@ TEST(MqttContainer, AmsOrdersReachAgentsInOtherContainers) {
   auto alice = c1.platform->main_container().create_agent<LambdaAgent>("alice",
                                                                        collect_into(alice_inbox));
   c1.link->start();
-  Site c2 = make_site(broker.url(), "c2", false);
   Inbox inbox;
-  c2.platform->main_container().create_agent<LambdaAgent>("bob", collect_into(inbox));
-  c2.link->start();
+  Site c2 = joined(broker.url(), "c2", "bob", inbox);
   ASSERT_TRUE(eventually([&] { return main.platform->find_agent("alice") != nullptr; }));
 
   // Suspended through the main container's platform: alice stops running, then resumes.
@@ -313,13 +313,10 @@ TEST(MqttContainer, RequestOverTlsAndUntrustedBrokerRefused) {
   options.tls = true;
   testing::MosquittoBroker broker(options);
   ASSERT_EQ(broker.url().rfind("ssl://", 0), 0u);
-  Tls trusted{broker.ca_file(), "", ""};
-  Site main = make_site(broker.url(), "Main-Container", true, "", "", 64 * 1024, trusted);
+  Site main = make_site(broker.url(), "Main-Container", true, tls(broker.ca_file()));
   main.link->start();
-  Site peripheral = make_site(broker.url(), "c1", false, "", "", 64 * 1024, trusted);
   Inbox inbox;
-  peripheral.platform->main_container().create_agent<LambdaAgent>("alice", collect_into(inbox));
-  peripheral.link->start();
+  Site peripheral = joined(broker.url(), "c1", "alice", inbox, tls(broker.ca_file()));
   acl::AclMessage request(acl::Performative::kRequest);
   request.sender = acl::AgentId("alice@P");
   request.receivers = {acl::AgentId("ping@P")};
@@ -328,8 +325,7 @@ TEST(MqttContainer, RequestOverTlsAndUntrustedBrokerRefused) {
   ASSERT_TRUE(inbox.wait_for(1, 10s));
   EXPECT_EQ(inbox.messages()[0].content, "pong");
 
-  Site stranger = make_site(broker.url(), "c2", false, "", "", 64 * 1024,
-                            Tls{broker.other_ca_file(), "", ""});
+  Site stranger = make_site(broker.url(), "c2", false, tls(broker.other_ca_file()));
   std::string why = refusal(stranger);
   EXPECT_NE(why.find("refused container c2"), std::string::npos) << why;
   EXPECT_NE(why.find("certificate verify failed"), std::string::npos) << why;
@@ -346,15 +342,14 @@ TEST(MqttContainer, ClientCertificateRequired) {
   options.tls = true;
   options.require_client_certificate = true;
   testing::MosquittoBroker broker(options);
-  Tls full{broker.ca_file(), broker.client_cert_file(), broker.client_key_file()};
-  Site main = make_site(broker.url(), "Main-Container", true, "", "", 64 * 1024, full);
+  Tweak full = tls(broker.ca_file(), broker.client_cert_file(), broker.client_key_file());
+  Site main = make_site(broker.url(), "Main-Container", true, full);
   main.link->start();
-  Site anonymous = make_site(broker.url(), "c1", false, "", "", 64 * 1024,
-                             Tls{broker.ca_file(), "", ""});
+  Site anonymous = make_site(broker.url(), "c1", false, tls(broker.ca_file()));
   std::string why = refusal(anonymous);
   EXPECT_NE(why.find("refused container c1"), std::string::npos) << why;
   EXPECT_NE(why.find("certificate required"), std::string::npos) << why;
-  Site member = make_site(broker.url(), "c1", false, "", "", 64 * 1024, full);
+  Site member = make_site(broker.url(), "c1", false, full);
   EXPECT_EQ(refusal(member), "accepted");
   EXPECT_TRUE(eventually([&] { return main.platform->find_agent("ping@P") != nullptr; }));
 }
