@@ -221,7 +221,7 @@ void run_demo(const DemoOptions& o) {
     processes = std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
                                                  policy_path(o.policy_stations, "stations"));
     config.start_remote_robots = [&](const robots::agents::RemoteRobotEndpoints& e,
-                                     std::function<void(const robots::agents::RobotEvent&)> report) {
+                                     const std::function<void(const robots::agents::RobotEvent&)>& report) {
       processes->start(e, report);
     };
   }

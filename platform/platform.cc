@@ -156,8 +156,8 @@ void Platform::send(acl::AclMessage message) {
     for (const auto& observer : observers_) observer(message);
   }
   if (message.receivers.size() == 1) {
-    acl::AgentId receiver = message.receivers.front();
-    route(std::move(message), receiver);
+    const acl::AgentId& receiver = message.receivers.front();
+    route(message, receiver);
     return;
   }
   for (const auto& receiver : message.receivers) route(message, receiver);

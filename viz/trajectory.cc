@@ -32,7 +32,7 @@ void render_trajectories(const std::filesystem::path& path, const TrajectoryFigu
     text_at(cr, px(0) - 6, py(f.arena_height) + 4, format_number(f.arena_height), 1.0);
     for (const auto& [name, points] : f.goals) {
       const bool station = name.find("station") != std::string::npos;
-      cairo_set_source_rgb(cr, station ? 0.2 : 0.75, 0.2, station ? 0.2 : 0.2);
+      cairo_set_source_rgb(cr, station ? 0.2 : 0.75, 0.2, 0.2);
       for (const auto& [x, y] : points) {
         cairo_set_line_width(cr, 2);
         cairo_new_path(cr);

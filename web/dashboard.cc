@@ -235,7 +235,7 @@ void Dashboard::State::add_routes() {
                serve_events(request, response);
              }));
   server.set_exception_handler(
-      [](const httplib::Request&, httplib::Response& response, std::exception_ptr error) {
+      [](const httplib::Request&, httplib::Response& response, const std::exception_ptr& error) {
         std::string what = "internal error";
         try {
           std::rethrow_exception(error);

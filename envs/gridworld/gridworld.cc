@@ -92,7 +92,7 @@ GridWorldConfig GridWorldConfig::scaled(int factor) const {
   return c;
 }
 
-GridWorld::GridWorld(GridWorldConfig config) : config_(std::move(config)) {
+GridWorld::GridWorld(const GridWorldConfig& config) : config_(config) {
   config_.validate();
   const int n = num_states();
   next_.resize(4 * static_cast<std::size_t>(n));

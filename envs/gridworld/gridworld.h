@@ -60,7 +60,7 @@ class GridWorld {
   using Observation = int;
   using Action = int;
 
-  explicit GridWorld(GridWorldConfig config = {});
+  explicit GridWorld(const GridWorldConfig& config = {});
 
   /// Seeds the environment's stream and starts an episode.
   int reset(std::uint64_t seed) {

@@ -29,10 +29,10 @@ const char* to_string(RobotState state) {
   return "?";
 }
 
-RobotAgent::RobotAgent(RobotAgentConfig config, std::map<std::string, policy::TeamPolicy> policies,
+RobotAgent::RobotAgent(const RobotAgentConfig& config, std::map<std::string, policy::TeamPolicy> policies,
                        sphero::SpheroLink& link, camera::CameraFeedReceiver& feed, sim::Clock& clock,
                        LockstepClock* lockstep, std::function<void(const RobotEvent&)> observer)
-    : config_(std::move(config)), policies_(std::move(policies)), link_(link), feed_(feed), clock_(clock),
+    : config_(config), policies_(std::move(policies)), link_(link), feed_(feed), clock_(clock),
       lockstep_(lockstep), observer_(std::move(observer)), rng_(config_.seed) {
   for (const char* task : {kLandmarksTask, kStationsTask}) {
     auto it = policies_.find(task);

@@ -78,7 +78,7 @@ class RobotAgent : public platform::Agent {
   /// `policies` maps "landmarks" and "stations" to team policies whose agent count is the number
   /// of robots; the link, feed and clock must outlive the agent. `lockstep`, when given, is the
   /// clock itself in virtual-time runs: the agent drives it while it is not idle.
-  RobotAgent(RobotAgentConfig config, std::map<std::string, policy::TeamPolicy> policies,
+  RobotAgent(const RobotAgentConfig& config, std::map<std::string, policy::TeamPolicy> policies,
              sphero::SpheroLink& link, camera::CameraFeedReceiver& feed, sim::Clock& clock,
              LockstepClock* lockstep = nullptr, std::function<void(const RobotEvent&)> observer = {});
 

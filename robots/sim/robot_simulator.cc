@@ -36,7 +36,7 @@ double RobotSimulator::reference_displacement(const SimulatorConfig& config, dou
   return r.position.norm();
 }
 
-RobotSimulator::RobotSimulator(SimulatorConfig config, std::vector<Vec2> starts) : config_(std::move(config)) {
+RobotSimulator::RobotSimulator(const SimulatorConfig& config, const std::vector<Vec2>& starts) : config_(config) {
   core::require(config_.width > 0 && config_.height > 0, "simulator arena size must be positive");
   core::require(config_.radius > 0, "simulator robot radius must be positive");
   core::require(config_.acceleration > 0 && config_.friction > 0, "simulator acceleration and friction must be positive");

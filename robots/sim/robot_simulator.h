@@ -55,7 +55,7 @@ struct Contact {
 class RobotSimulator {
  public:
   /// Robots at `starts`; throws `core::Error` for an invalid configuration or overlapping starts.
-  explicit RobotSimulator(SimulatorConfig config = {}, std::vector<Vec2> starts = {});
+  explicit RobotSimulator(const SimulatorConfig& config = {}, const std::vector<Vec2>& starts = {});
 
   /// Adds a robot at `position`; returns its index.
   int add_robot(Vec2 position);

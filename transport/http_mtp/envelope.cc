@@ -141,11 +141,11 @@ class XmlReader {
   size_t pos_ = 0;
 };
 
-std::string trim(std::string s) {
+std::string trim(std::string_view s) {
   size_t a = s.find_first_not_of(" \t\r\n");
   if (a == std::string::npos) return {};
   size_t b = s.find_last_not_of(" \t\r\n");
-  return s.substr(a, b - a + 1);
+  return std::string(s.substr(a, b - a + 1));
 }
 
 acl::AgentId aid_of(const Node& node) {

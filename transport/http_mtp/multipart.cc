@@ -104,7 +104,7 @@ MultipartBody parse_multipart(std::string_view boundary, std::string_view body) 
       skip = 2;
     }
     if (part.rfind("\r\n", 0) == 0) { split = 0; skip = 2; }  // No headers at all.
-    else if (part.rfind("\n", 0) == 0) { split = 0; skip = 1; }
+    else if (part.rfind('\n', 0) == 0) { split = 0; skip = 1; }
     if (split == std::string_view::npos)
       throw core::Error("multipart body: part " + std::to_string(i + 1) +
                         " has no blank line after its headers");

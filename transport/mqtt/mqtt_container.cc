@@ -192,7 +192,7 @@ void MqttContainer::start() {
   create.set_max_buffered_messages(1 << 20);
   std::string client_id = "coral." + platform_name_ + "." + options_.container;
   client_ = std::make_unique<::mqtt::async_client>(options_.url, client_id, create);
-  client_->set_message_callback([this](::mqtt::const_message_ptr msg) { on_message(msg); });
+  client_->set_message_callback([this](const ::mqtt::const_message_ptr& msg) { on_message(msg); });
   client_->set_connected_handler([this](const std::string&) {
     bool first;
     {
