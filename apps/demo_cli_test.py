@@ -68,7 +68,7 @@ class DemoTest(unittest.TestCase):
         broker = Broker()
         try:
             with tempfile.TemporaryDirectory() as out:
-                r = run("demo", "--mqtt", broker.url, "--speed", "4", "--seed", "0", "--out", out)
+                r = run("demo", "--mqtt", broker.url, "--speed", "2", "--seed", "0", "--out", out)
                 self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-2000:])
                 self.assertIn("mission succeeded", r.stdout)
                 for text in ("robot containers in their own processes", "mqtt   container robot0 joined: robot0@coral",
