@@ -16,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <mqtt/async_client.h>
 
 #include "platform/behaviour.h"
@@ -138,27 +141,90 @@ Stats after_warm_up(std::vector<double> us) {
 // The same ping-pong on Paho alone: client a publishes 200 bytes to t/b, b's callback publishes
 // them back to t/a, a's callback records the time and publishes the next (QoS 1, MQTT v5,
 // TCP_NODELAY as in MqttContainer).
-Stats paho_ping_pong(const std::string& url, int n) {
-  ::mqtt::create_options create(MQTTVERSION_5);
-  ::mqtt::async_client a(url, "bench.a", create), b(url, "bench.b", create);
+::mqtt::connect_options paho_connect_options() {
   ::mqtt::connect_options connect;
   connect.set_mqtt_version(MQTTVERSION_5);
   // The containers' keep-alive (2 s). Paho C checks the keep-alives of all the clients of a
   // process on one timer, set from the keep-alive of the latest connect: the default 60 s here
   // would space the containers' pings 5 s apart, and the broker would drop them after 3 s.
   connect.set_keep_alive_interval(2);
+  return connect;
+}
+
+// The echoing half of the Paho ping-pong: republishes what comes on `tag`/b to `tag`/a.
+std::unique_ptr<::mqtt::async_client> paho_echo(const std::string& url, const std::string& tag) {
+  auto b = std::make_unique<::mqtt::async_client>(url, "bench.echo." + tag, ::mqtt::create_options(MQTTVERSION_5));
+  auto* raw = b.get();
+  b->set_message_callback([raw, tag](::mqtt::const_message_ptr m) { raw->publish(tag + "/a", m->get_payload(), 1, false); });
+  b->connect(paho_connect_options())->wait();
+  transport::mqtt::enable_tcp_nodelay(transport::mqtt::port_of(url));
+  b->subscribe(tag + "/b", 1)->wait();
+  return b;
+}
+
+// A child process, forked before this process uses Paho (Paho's threads do not survive a
+// fork): runs `body` once, says so on a pipe, and lives until the parent closes the other one.
+struct Child {
+  pid_t pid = -1;
+  int release = -1;
+  template <class F>
+  explicit Child(F body) {
+    int ready[2], hold[2];
+    if (::pipe(ready) != 0 || ::pipe(hold) != 0) std::exit(1);
+    pid = ::fork();
+    if (pid == 0) {
+      ::close(ready[0]);
+      ::close(hold[1]);
+      {
+        auto keep = body();
+        char byte = 1;
+        if (::write(ready[1], &byte, 1) != 1) ::_exit(1);
+        while (::read(hold[0], &byte, 1) > 0) {
+        }
+      }
+      ::_exit(0);
+    }
+    ::close(ready[1]);
+    ::close(hold[0]);
+    release = hold[1];
+    ready_fd = ready[0];
+  }
+  void wait_ready() {
+    char byte;
+    if (::read(ready_fd, &byte, 1) != 1) {
+      std::fprintf(stderr, "a child process of the benchmark failed\n");
+      std::exit(1);
+    }
+    ::close(ready_fd);
+  }
+  ~Child() {
+    ::close(release);
+    int status;
+    ::waitpid(pid, &status, 0);
+  }
+  int ready_fd = -1;
+};
+
+// The same ping-pong on Paho alone: client a publishes 200 bytes to `tag`/b, the echo (here, or in
+// another process) publishes them back to `tag`/a, a's callback records the time and publishes the
+// next (QoS 1, MQTT v5, TCP_NODELAY as in MqttContainer).
+Stats paho_ping_pong(const std::string& url, int n, const std::string& tag, bool echo_here) {
+  ::mqtt::create_options create(MQTTVERSION_5);
+  ::mqtt::async_client a(url, "bench.a." + tag, create);
+  std::unique_ptr<::mqtt::async_client> b;
+  if (echo_here) b = paho_echo(url, tag);
+  ::mqtt::connect_options connect = paho_connect_options();
   std::string payload(200, 'x');
   std::vector<double> us;
   std::mutex mutex;
   std::condition_variable cv;
   bool done = false;
   Clock::time_point t0;
-  b.set_message_callback([&](::mqtt::const_message_ptr m) { b.publish("bench/a", m->get_payload(), 1, false); });
   a.set_message_callback([&](::mqtt::const_message_ptr) {
     us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     if (static_cast<int>(us.size()) < n + n / 10) {
       t0 = Clock::now();
-      a.publish("bench/b", payload, 1, false);
+      a.publish(tag + "/b", payload, 1, false);
       return;
     }
     std::lock_guard lock(mutex);
@@ -166,18 +232,16 @@ Stats paho_ping_pong(const std::string& url, int n) {
     cv.notify_all();
   });
   a.connect(connect)->wait();
-  b.connect(connect)->wait();
   transport::mqtt::enable_tcp_nodelay(transport::mqtt::port_of(url));
-  a.subscribe("bench/a", 1)->wait();
-  b.subscribe("bench/b", 1)->wait();
+  a.subscribe(tag + "/a", 1)->wait();
   t0 = Clock::now();
-  a.publish("bench/b", payload, 1, false);
+  a.publish(tag + "/b", payload, 1, false);
   {
     std::unique_lock lock(mutex);
     if (!cv.wait_for(lock, std::chrono::seconds(120), [&] { return done; })) std::exit(1);
   }
   a.disconnect()->wait();
-  b.disconnect()->wait();
+  if (b) b->disconnect()->wait();
   return after_warm_up(us);
 }
 
@@ -254,6 +318,15 @@ int main(int argc, char** argv) {
   }
   {
     transport::testing::MosquittoBroker broker;
+    // Before any Paho client here: a container (p1, with a ping agent) and a Paho echo client,
+    // each in a process of its own, as deployed.
+    Child remote_container([&] {
+      auto site = std::make_shared<Site>(mqtt_site(broker.url(), "p1", false));
+      site->platform->create_agent<transport::PingAgent>("pingp");
+      site->link->start();
+      return site;
+    });
+    Child remote_echo([&] { return std::shared_ptr<::mqtt::async_client>(paho_echo(broker.url(), "bench/x")); });
     Site main = mqtt_site(broker.url(), "Main-Container", true);
     main.link->start();
     Site c1 = mqtt_site(broker.url(), "c1", false);
@@ -278,7 +351,7 @@ int main(int argc, char** argv) {
                                                       acl::AgentId("ping1@P"), n + n / 10);
       pinger->wait();
       coral_rt = after_warm_up(pinger->us);
-      paho_rt = paho_ping_pong(broker.url(), n);
+      paho_rt = paho_ping_pong(broker.url(), n, "bench/in", true);
       coral_p50.push_back(coral_rt.p50);
       paho_p50.push_back(paho_rt.p50);
       std::printf("mqtt round trip c2->c1 agent to agent (request->inform, %d): p50 %.1f us  p99 %.1f us  mean %.1f us\n",
@@ -288,6 +361,22 @@ int main(int argc, char** argv) {
     }
     std::printf("mqtt round trip p50, coral / paho alone: %.2f and %.2f\n", coral_p50[0] / paho_p50[0],
                 coral_p50[1] / paho_p50[1]);
+    // Across processes: c2 here to the ping agent of container p1 in another process, and Paho
+    // alone to an echo client in another process.
+    remote_container.wait_ready();
+    remote_echo.wait_ready();
+    for (int round = 0; round < 2; ++round) {
+      auto pinger = c2.platform->create_agent<Pinger>("xpinger" + std::to_string(round), acl::AgentId("pingp@P"),
+                                                      n + n / 10);
+      pinger->wait();
+      Stats x = after_warm_up(pinger->us);
+      Stats px = paho_ping_pong(broker.url(), n, "bench/x", false);
+      std::printf("mqtt round trip c2->p1, p1 in another process (%d):           p50 %.1f us  p99 %.1f us  mean %.1f us\n",
+                  n, x.p50, x.p99, x.mean);
+      std::printf("paho alone ping-pong, echo in another process (%d):          p50 %.1f us  p99 %.1f us  mean %.1f us\n",
+                  n, px.p50, px.p99, px.mean);
+      std::printf("across processes p50, coral / paho alone: %.2f\n", x.p50 / px.p50);
+    }
     // The old measurement (a thread outside the platform sends, and waits on the reply).
     Stats rt = round_trips(*c2.platform, *sink2, acl::AgentId("ping1@P"), n / 2);
     std::printf("mqtt round trip from a thread outside the platform (%d): p50 %.1f us  p99 %.1f us\n",
