@@ -66,12 +66,8 @@ policy::TeamPolicy train_policy(const std::string& task, const DemoOptions& o) {
 }
 
 policy::TeamPolicy load_policy(const std::string& path, const std::string& task, int robots) {
-  const auto document = policy::read_policy_file(path);
-  if (document.kind != policy::kTeamLinearKind) {
-    throw core::Error(path + ": a policy of kind \"" + document.kind + "\" cannot drive the robots",
-                      "use a policy from coral arena train --task " + task + " or coral arena import-table");
-  }
-  auto team = policy::TeamPolicy::from_json(document.body, document.source);
+  auto team = read_team_policy(path, "the robots",
+                               "use a policy from coral arena train --task " + task + " or coral arena import-table");
   if (team.num_agents() != robots) {
     throw core::Error(path + ": the policy drives " + std::to_string(team.num_agents()) + " robots, the demo has " +
                       std::to_string(robots), "pass --robots " + std::to_string(team.num_agents()));

@@ -24,6 +24,7 @@
 
 #include "apps/command.h"
 #include "apps/host_port.h"
+#include "apps/output.h"
 #include "core/error.h"
 #include "platform/platform.h"
 #include "platform/protocols/request_initiator.h"
@@ -45,11 +46,6 @@ struct PlatformArgs {
   size_t threads = 2;
 };
 
-std::mutex output_mutex;
-void print_line(const std::string& line) {
-  std::lock_guard lock(output_mutex);
-  std::cout << line << std::endl;
-}
 
 /// An agent that answers every fipa-request with inform, its content echoed.
 class EchoAgent : public platform::Agent {

@@ -9,13 +9,13 @@
 
 #include <cstdio>
 #include <iostream>
-#include <mutex>
 
 #include "apps/command.h"
 #include "apps/host_port.h"
+#include "apps/marl_common.h"
+#include "apps/output.h"
 #include "core/error.h"
 #include "platform/platform.h"
-#include "policy/policy_file.h"
 #include "robots/agents/mission_content.h"
 #include "robots/agents/robot_agent.h"
 #include "robots/camera/feed_receiver.h"
@@ -35,18 +35,8 @@ struct RobotArgs {
   std::uint64_t seed = 1;
 };
 
-std::mutex output_mutex;
-void print_line(const std::string& line) {
-  std::lock_guard lock(output_mutex);
-  std::cout << line << std::endl;
-}
-
 policy::TeamPolicy load_team(const std::string& path) {
-  const auto document = policy::read_policy_file(path);
-  if (document.kind != policy::kTeamLinearKind)
-    throw core::Error(path + ": a policy of kind \"" + document.kind + "\" cannot drive a robot",
-                      "use a policy from coral arena train or coral arena import-table");
-  return policy::TeamPolicy::from_json(document.body, document.source);
+  return read_team_policy(path, "a robot", "use a policy from coral arena train or coral arena import-table");
 }
 
 void run_robot(const RobotArgs& a) {

@@ -101,11 +101,7 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     endpoints.speed = config.speed;
     endpoints.clock_start = static_cast<sim::ScaledSteadyClock&>(*clock).start();
     for (int i = 0; i < n; ++i) {
-      std::uint16_t reply_port = 0;
-      {
-        camera::UdpReceiver probe(0, "127.0.0.1");  // a free port for the robot agent's link
-        reply_port = probe.port();
-      }
+      const std::uint16_t reply_port = camera::free_udp_port();  // the robot agent's link listens there
       servers.push_back(std::make_unique<sphero::UdpRobotServer>(*links[static_cast<std::size_t>(i)], 0, "127.0.0.1", reply_port));
       endpoints.command_ports.push_back(servers.back()->command_port());
       endpoints.reply_ports.push_back(reply_port);

@@ -85,4 +85,9 @@ std::optional<std::vector<std::uint8_t>> UdpReceiver::receive(std::chrono::milli
   return buffer;
 }
 
+std::uint16_t free_udp_port() {
+  UdpReceiver probe(0, "127.0.0.1");
+  return probe.port();
+}
+
 }  // namespace coral::robots::camera

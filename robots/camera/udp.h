@@ -16,6 +16,9 @@ namespace coral::robots::camera {
 /// The local broadcast address that reaches every receiver on this host.
 inline constexpr const char* kLocalBroadcast = "127.255.255.255";
 
+/// A UDP port on 127.0.0.1 that was free a moment ago (for a receiver another process binds).
+std::uint16_t free_udp_port();
+
 /// Sends datagrams to one IPv4 address (broadcast allowed).
 class UdpSender {
  public:

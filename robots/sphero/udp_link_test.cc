@@ -21,11 +21,7 @@ TEST(UdpSpheroLink, DrivesASimulatedRobotOverDatagrams) {
   SimulatedLinkConfig config;
   config.link.command_interval = milliseconds(50);
   SimulatedSpheroLink robot(simulator, 0, clock, config);
-  std::uint16_t reply_port = 0;
-  {
-    camera::UdpReceiver probe(0, "127.0.0.1");  // a free port for the agent's link to listen on
-    reply_port = probe.port();
-  }
+  const std::uint16_t reply_port = camera::free_udp_port();  // the agent's link listens there
   UdpRobotServer server(robot, 0, "127.0.0.1", reply_port);
   UdpSpheroLink link("127.0.0.1", server.command_port(), reply_port, clock, config.link);
   EXPECT_EQ(link.reply_port(), reply_port);
