@@ -69,6 +69,22 @@ Site joined(const std::string& url, const std::string& container, const std::str
   return site;
 }
 
+/// A fipa-request "ping" from `sender` to the main container's ping agent.
+acl::AclMessage ping_request(const std::string& sender, const std::string& conversation = "") {
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.sender = acl::AgentId(sender);
+  request.receivers = {acl::AgentId("ping@P")};
+  request.content = "ping";
+  request.conversation_id = conversation;
+  return request;
+}
+
+/// True when `site` counts `container` among the containers online.
+bool knows(const Site& site, const std::string& container) {
+  auto names = site.link->online_containers();
+  return std::find(names.begin(), names.end(), container) != names.end();
+}
+
 template <class F>
 bool eventually(F condition, std::chrono::milliseconds timeout = 10s) {
   auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -93,11 +109,7 @@ TEST(MqttContainer, RequestAcrossContainersAndDeregistrationOnLeave) {
   EXPECT_EQ(found[0].container, "c1");
 
   // alice → ping (main) → alice.
-  acl::AclMessage request(acl::Performative::kRequest);
-  request.sender = acl::AgentId("alice@P");
-  request.receivers = {acl::AgentId("ping@P")};
-  request.content = "ping";
-  request.conversation_id = "conv-1";
+  acl::AclMessage request = ping_request("alice@P", "conv-1");
   peripheral.platform->send(request);
   ASSERT_TRUE(inbox.wait_for(1, 10s));
   EXPECT_EQ(inbox.messages()[0].performative, acl::Performative::kInform);
@@ -132,10 +144,7 @@ void burst_arrives_in_order(std::size_t batch_bytes, int count) {
   Inbox inbox, unused;
   Site c1 = joined(broker.url(), "c1", "sink", inbox, batching);
   Site c2 = joined(broker.url(), "c2", "source", unused, batching);
-  ASSERT_TRUE(eventually([&] {
-    auto names = c2.link->online_containers();
-    return std::find(names.begin(), names.end(), "c1") != names.end();
-  }));
+  ASSERT_TRUE(eventually([&] { return knows(c2, "c1"); }));
   acl::AclMessage inform(acl::Performative::kInform);
   inform.sender = acl::AgentId("source@P");
   inform.receivers = {acl::AgentId("sink@P")};
@@ -170,10 +179,7 @@ TEST(MqttContainer, FullOutboxRefusesAndNothingAcceptedIsLost) {
   Inbox received, bounced;
   Site c1 = joined(broker.url(), "c1", "sink", received);
   Site c2 = joined(broker.url(), "c2", "source", bounced, [](MqttOptions& o) { o.max_queued_bytes = 3000; });
-  ASSERT_TRUE(eventually([&] {
-    auto names = c2.link->online_containers();
-    return std::find(names.begin(), names.end(), "c1") != names.end();
-  }));
+  ASSERT_TRUE(eventually([&] { return knows(c2, "c1"); }));
   broker.stop();
   acl::AclMessage inform(acl::Performative::kInform);
   inform.sender = acl::AgentId("source@P");
@@ -211,10 +217,7 @@ TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
   ::mqtt::connect_options co;
   co.set_mqtt_version(MQTTVERSION_5);
   rogue.connect(co)->wait();
-  acl::AclMessage forged(acl::Performative::kRequest);
-  forged.sender = acl::AgentId("bob@P");
-  forged.receivers = {acl::AgentId("ping@P")};
-  forged.content = "ping";
+  acl::AclMessage forged = ping_request("bob@P");
   rogue.publish(inbox_topic("P", "Main-Container", "c2"), encode_frame(forged, {"ping@P"}), 1, false)
       ->wait();
   rogue.publish(inbox_topic("P", "Main-Container", "c2"), std::string("garbage"), 1, false)->wait();
@@ -223,12 +226,7 @@ TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
   }));
   rogue.disconnect()->wait();
   // The ping agent never answered the forged request.
-  acl::AclMessage probe(acl::Performative::kRequest);
-  probe.sender = acl::AgentId("bob@P");
-  probe.receivers = {acl::AgentId("ping@P")};
-  probe.content = "ping";
-  probe.conversation_id = "real";
-  peripheral.platform->send(probe);
+  peripheral.platform->send(ping_request("bob@P", "real"));
   ASSERT_TRUE(inbox.wait_for(1, 10s));
   auto messages = inbox.messages();
   ASSERT_EQ(messages.size(), 1u);
@@ -317,11 +315,7 @@ TEST(MqttContainer, RequestOverTlsAndUntrustedBrokerRefused) {
   main.link->start();
   Inbox inbox;
   Site peripheral = joined(broker.url(), "c1", "alice", inbox, tls(broker.ca_file()));
-  acl::AclMessage request(acl::Performative::kRequest);
-  request.sender = acl::AgentId("alice@P");
-  request.receivers = {acl::AgentId("ping@P")};
-  request.content = "ping";
-  peripheral.platform->send(request);
+  peripheral.platform->send(ping_request("alice@P"));
   ASSERT_TRUE(inbox.wait_for(1, 10s));
   EXPECT_EQ(inbox.messages()[0].content, "pong");
 
