@@ -354,12 +354,11 @@ bool MqttContainer::publish_frame(const std::string& container, const acl::AclMe
         return false;
       }
       box->queued_bytes += frame.size();
-      if (box->queued.empty() || box->queued.back().size() + frame.size() > options_.batch_bytes) {
-        box->queued.push_back(std::move(frame));
-        box->queued_frames.push_back(1);
+      if (box->queued.empty() || box->queued.back().payload.size() + frame.size() > options_.batch_bytes) {
+        box->queued.push_back({std::move(frame), 1});
       } else {
-        box->queued.back() += frame;
-        ++box->queued_frames.back();
+        box->queued.back().payload += frame;
+        ++box->queued.back().frames;
       }
       return true;
     }
@@ -398,12 +397,11 @@ void MqttContainer::send_next(Outbox& box) {
         out_cv_.notify_all();
         return;
       }
-      payload = std::move(box.queued.front());
+      payload = std::move(box.queued.front().payload);
       box.queued_bytes -= payload.size();
       box.refusing = false;
-      sent_frames_.fetch_add(box.queued_frames.front());
+      sent_frames_.fetch_add(box.queued.front().frames);
       box.queued.pop_front();
-      box.queued_frames.pop_front();
     }
     if (try_publish(box.container, std::move(payload), &box)) return;
   }

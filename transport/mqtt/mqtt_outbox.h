@@ -24,8 +24,11 @@ struct MqttContainer::Outbox : ::mqtt::iaction_listener {
   const std::string container;
   // Guarded by owner.out_mutex_: a publish awaits its PUBACK; payloads queued behind it.
   bool in_flight = false;
-  std::deque<std::string> queued;
-  std::deque<std::uint64_t> queued_frames;
+  struct Batch {
+    std::string payload;
+    std::uint64_t frames = 0;
+  };
+  std::deque<Batch> queued;
   std::size_t queued_bytes = 0;
   bool refusing = false;  // over max_queued_bytes (logged once per episode)
 };
