@@ -44,7 +44,7 @@ function(coral_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE CORAL_SHARED_DIR="${CORAL_SHARED_DIR}"
+  target_compile_definitions(${name} PRIVATE CORAL_DATA_DIR="${CORAL_DATA_DIR}"
                                              CORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
@@ -54,8 +54,8 @@ function(coral_app_link)
   set_property(GLOBAL APPEND PROPERTY CORAL_APP_LIBRARIES ${ARGN})
 endfunction()
 
-# ../shared beside the project: the spec's data files used by tests (read-only).
-get_filename_component(CORAL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+# data/: the reference files the tests read (see data/README.md); the repository stands alone.
+set(CORAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
 # Modules, in dependency order (DESIGN.md). A module folder exists only once it has code; the glob
 # makes the build re-configure when a module's CMakeLists.txt appears.
@@ -69,6 +69,10 @@ foreach(module core rl envs policy algos viz acl platform transport robots web a
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The repository stands alone: nothing refers to files outside it.
+add_test(NAME stands_alone
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_standalone.py ${PROJECT_SOURCE_DIR})
 
 # The module dependency rule of DESIGN.md, checked on every test run.
 add_test(NAME module_dependencies

@@ -126,11 +126,24 @@ Token Lexer::lex_string(size_t start) {
   token.offset = base_ + start;
   size_t i = start + 1;
   bool ascii = true;
+  // The last `\"` seen, and whether an escape came before it: where the string ends when no
+  // unescaped quote follows (JADE writes content ending in a backslash as `"…\"` and reads it
+  // back so, its lexer taking the longest string that ends in a quote).
+  size_t last_escaped_quote = 0;
+  bool escaped_before_last = false;
   for (;;) {
-    if (i >= input_.size()) fail(base_ + start, "unterminated string (no closing quote)");
+    if (i >= input_.size()) {
+      if (last_escaped_quote == 0) fail(base_ + start, "unterminated string (no closing quote)");
+      i = last_escaped_quote;
+      token.escaped = escaped_before_last;
+      ascii = false;  // Re-checked below over the shortened range.
+      break;
+    }
     char c = input_[i];
     if (c == '"') break;
     if (c == '\\' && i + 1 < input_.size() && input_[i + 1] == '"') {
+      escaped_before_last = token.escaped;
+      last_escaped_quote = i + 1;
       token.escaped = true;
       i += 2;
       continue;

@@ -42,7 +42,9 @@ TEST(Malformed, WrongByteCounts) {
 
 TEST(Malformed, TruncatedStrings) {
   expect_error("(inform :content \"abc", 17, "unterminated string");
-  expect_error("(inform :content \"abc\\\")", 17, "unterminated string");
+  // `"abc\"` then no other quote: JADE's reading, the string ends at the last quote (content
+  // `abc\`, see StringCodec.ReadsWhatJadeWritesAndReadsBack); what follows must still parse.
+  expect_error("(inform :content \"abc\\\" x)", 24, "expected a parameter name");
   expect_error("(inform :content", 16, "expected a value");
 }
 

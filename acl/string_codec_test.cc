@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace coral::acl {
 namespace {
@@ -19,7 +20,7 @@ std::string read_file(const std::string& path) {
 
 // The ACL part of the captured HTTP MTP request: the second MIME part.
 std::string jade_capture_acl() {
-  std::string capture = read_file(std::string(CORAL_SHARED_DIR) + "/data/jade_http_mtp_inform.txt");
+  std::string capture = read_file(std::string(CORAL_DATA_DIR) + "/jade_http_mtp_inform.txt");
   const std::string marker = "Content-Type: application/text\n\n";
   auto begin = capture.find(marker);
   EXPECT_NE(begin, std::string::npos);
@@ -27,6 +28,46 @@ std::string jade_capture_acl() {
   auto end = capture.find("\n--f3aae424c3aa4d0e414db3b1276d5cc--", begin);
   EXPECT_NE(end, std::string::npos);
   return capture.substr(begin, end - begin);
+}
+
+// Every message JADE's own StringACLCodec wrote and read back (data/jade_string_acl.txt, made by
+// tools/jade/WriteAcl.java) coral reads with the same content, content that ends in a backslash
+// (written by JADE as `"…\"`) included.
+TEST(StringCodec, ReadsWhatJadeWritesAndReadsBack) {
+  std::ifstream in(std::string(CORAL_DATA_DIR) + "/jade_string_acl.txt");
+  ASSERT_TRUE(in) << "data/jade_string_acl.txt";
+  std::string line;
+  int checked = 0, backslash_ended = 0;
+  while (std::getline(in, line)) {
+    auto record = nlohmann::json::parse(line);
+    if (!record["jade_reads_back"].get<bool>()) continue;
+    const auto content = record["content"].get<std::string>();
+    const auto acl = record["acl"].get<std::string>();
+    try {
+      AclMessage m = parse_message(acl);
+      EXPECT_EQ(m.content, content) << acl;
+      EXPECT_EQ(m.conversation_id, "c1") << acl;
+      EXPECT_EQ(m.protocol, "fipa-request") << acl;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what() << " in " << acl;
+    }
+    ++checked;
+    if (!content.empty() && content.back() == '\\') ++backslash_ended;
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(backslash_ended, 100);
+}
+
+// coral's writer stays strict: content that ends in a backslash goes byte-length encoded, and
+// reads back the same.
+TEST(StringCodec, WritesBackslashEndedContentStrictly) {
+  AclMessage m(Performative::kInform);
+  m.content = "C:\\temp\\";
+  std::string text = serialize_message(m);
+  EXPECT_NE(text.find("#8\""), std::string::npos) << text;
+  EXPECT_EQ(parse_message(text).content, m.content);
+  // The lenient reading never hides a real fault: a string with no closing quote at all fails.
+  EXPECT_THROW(parse_message("(inform :content \"abc)"), ParseError);
 }
 
 TEST(StringCodec, ParsesTheJadeCapture) {

@@ -15,6 +15,6 @@ set_target_properties(coral PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 file(GLOB coral_cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_cli_test.py)
 foreach(script ${coral_cli_tests})
   get_filename_component(name ${script} NAME_WE)
-  add_test(NAME ${name} COMMAND python3 ${script} $<TARGET_FILE:coral> ${CORAL_SHARED_DIR})
+  add_test(NAME ${name} COMMAND python3 ${script} $<TARGET_FILE:coral> ${CORAL_DATA_DIR})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()

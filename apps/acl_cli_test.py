@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""End-to-end tests of `coral acl ...`: runs the built binary. argv: CORAL_BINARY SHARED_DIR."""
+"""End-to-end tests of `coral acl ...`: runs the built binary. argv: CORAL_BINARY DATA_DIR."""
 import json
 import os
 import subprocess
@@ -7,7 +7,7 @@ import sys
 import unittest
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
-SHARED = sys.argv[2] if len(sys.argv) > 2 else "../shared"
+DATA = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
 
 
 def coral(args, stdin=b""):
@@ -15,7 +15,7 @@ def coral(args, stdin=b""):
 
 
 def jade_acl():
-    with open(os.path.join(SHARED, "data", "jade_http_mtp_inform.txt"), "rb") as f:
+    with open(os.path.join(DATA, "jade_http_mtp_inform.txt"), "rb") as f:
         capture = f.read()
     start = capture.index(b"Content-Type: application/text\n\n") + len(b"Content-Type: application/text\n\n")
     end = capture.index(b"\n--f3aae424c3aa4d0e414db3b1276d5cc--", start)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""End-to-end tests of `coral arena ...` (SPEC §4). argv: CORAL_BINARY SHARED_DIR."""
+"""End-to-end tests of `coral arena ...` (SPEC §4). argv: CORAL_BINARY DATA_DIR."""
 import json
 import os
 import sys
@@ -7,9 +7,9 @@ import tempfile
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cli_support import SHARED, coral  # noqa: E402
+from cli_support import DATA, coral  # noqa: E402
 
-TABLE = os.path.join(SHARED, "data", "table5_1.csv")
+TABLE = os.path.join(DATA, "table5_1.csv")
 
 
 class Arena(unittest.TestCase):

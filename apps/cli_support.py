@@ -1,11 +1,12 @@
-"""What every `apps/*_cli_test.py` shares: the coral binary and the shared folder from argv, and a
+"""What every `apps/*_cli_test.py` shares: the coral binary and the data folder from argv, and a
 runner that fails the test with coral's stderr when a command that should succeed does not."""
+import os
 import subprocess
 import sys
 import unittest
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
-SHARED = sys.argv[2] if len(sys.argv) > 2 else "../shared"
+DATA = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 

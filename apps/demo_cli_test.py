@@ -10,7 +10,7 @@ import unittest
 from mosquitto_support import Broker, free_port
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
-SHARED = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(__file__), "..", "..", "shared")
+DATA = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
 
 
 def run(*args):
@@ -31,7 +31,7 @@ class DemoTest(unittest.TestCase):
     def test_loaded_table_policies_with_camera_noise(self):
         with tempfile.TemporaryDirectory() as out:
             for task in ("landmarks", "stations"):
-                r = run("arena", "import-table", os.path.join(SHARED, "data", "table5_1.csv"), "--task", task,
+                r = run("arena", "import-table", os.path.join(DATA, "table5_1.csv"), "--task", task,
                         "--out", os.path.join(out, task + ".json"))
                 self.assertEqual(r.returncode, 0, r.stderr)
             r = run("demo", "--speed", "0", "--noise", "low", "--seed", "3", "--quiet", "--out", out,

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """End-to-end tests of `coral grid learn|eval` with the function-approximation learners (issue 3):
 linear Sarsa, actor-critic, DQN; the 300x300 transfer; histograms; policy-file errors.
-argv: CORAL_BINARY SHARED_DIR."""
+argv: CORAL_BINARY DATA_DIR."""
 import json
 import os
 import sys

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """CLI tests of `coral platform main|join` (issue 6), with a private Mosquitto broker.
 
-argv[1] = the coral binary, argv[2] = the shared dir. Every test starts its own broker on
+argv[1] = the coral binary, argv[2] = the data dir. Every test starts its own broker on
 127.0.0.1 on a free port (own config and persistence in a temp dir) and stops it by PID.
 Nothing waits by sleeping: each step waits for a line on a process's output, with a deadline.
 """

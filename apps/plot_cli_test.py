@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""End-to-end tests of `coral plot`. argv: CORAL_BINARY SHARED_DIR."""
+"""End-to-end tests of `coral plot`. argv: CORAL_BINARY DATA_DIR."""
 import os
 import sys
 import tempfile

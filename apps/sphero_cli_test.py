@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""End-to-end tests of `coral sphero encode|decode`. argv: CORAL_BINARY SHARED_DIR."""
+"""End-to-end tests of `coral sphero encode|decode`. argv: CORAL_BINARY DATA_DIR."""
 import json
 import os
 import re
@@ -8,7 +8,7 @@ import sys
 import unittest
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
-SHARED = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(__file__), "../../shared")
+DATA = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
 
 
 def coral(*args):
@@ -30,7 +30,7 @@ def words_for_call(call):
 
 class Encode(unittest.TestCase):
     def test_every_golden_packet(self):
-        golden = json.load(open(os.path.join(SHARED, "data", "sphero_golden.json")))
+        golden = json.load(open(os.path.join(DATA, "sphero_golden.json")))
         for v in golden["vectors"]:
             with self.subTest(call=v["call"]):
                 proc = coral("sphero", "encode", *words_for_call(v["call"]), "--seq", str(v["seq"]))

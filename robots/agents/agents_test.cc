@@ -21,7 +21,7 @@ namespace {
 // The thesis' learned actor weights (SPEC §4, Table 5.1) as team policies, built with policy/
 // alone: column c of the CSV is agent c % 2 of task c / 2.
 policy::TeamPolicy table_policy(const std::string& task) {
-  std::ifstream in(std::string(CORAL_SHARED_DIR) + "/data/table5_1.csv");
+  std::ifstream in(std::string(CORAL_DATA_DIR) + "/table5_1.csv");
   EXPECT_TRUE(in.good());
   std::string line;
   std::getline(in, line);

@@ -1,4 +1,4 @@
-// The Sphero v1 codec against the packets of the official Orbotix SDK (../shared/data/sphero_golden.json)
+// The Sphero v1 codec against the packets of the official Orbotix SDK (data/sphero_golden.json)
 // and against malformed input.
 
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@
 namespace coral::robots::sphero {
 namespace {
 
-core::Json golden() { return core::read_json_file(std::string(CORAL_SHARED_DIR) + "/data/sphero_golden.json"); }
+core::Json golden() { return core::read_json_file(std::string(CORAL_DATA_DIR) + "/sphero_golden.json"); }
 
 // The coral builder for one SDK call of the golden file, e.g. "roll(100, 90)".
 Command command_for_call(const std::string& call) {

@@ -3,11 +3,13 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <charconv>
 
 #include "acl/sl_expression.h"
 #include "acl/string_codec.h"
 #include "core/error.h"
+#include "transport/http_mtp/http_client.h"
 #include "transport/http_mtp/multipart.h"
 
 namespace coral::transport::http_mtp {
@@ -51,19 +53,12 @@ std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url) 
 
 class HttpMtp::Sender : public platform::MessageTransport {
  public:
-  explicit Sender(platform::Platform& platform) : platform_(platform) {
-    thread_ = std::thread([this] { run(); });
-  }
+  Sender(platform::Platform& platform, const HttpClientOptions& options)
+      : platform_(platform), client_(options) {}
   ~Sender() override { stop(); }
   void stop() {
-    {
-      std::lock_guard lock(mutex_);
-      if (stopped_) return;
-      stopped_ = true;
-    }
-    cv_.notify_all();
-    if (thread_.joinable()) thread_.join();
-    clients_.clear();  // Closes the kept-alive connections, so peers need not wait them out.
+    stopped_ = true;
+    client_.stop();  // Closes the kept-alive connections, so peers need not wait them out.
   }
   std::string name() const override { return "http"; }
   bool can_reach(const acl::AgentId& receiver) const override {
@@ -74,77 +69,69 @@ class HttpMtp::Sender : public platform::MessageTransport {
   }
   platform::DeliveryResult send(const acl::AclMessage& message,
                                 const acl::AgentId& receiver) override {
-    std::lock_guard lock(mutex_);
     if (stopped_) return {false, "the HTTP MTP is stopped"};
-    queue_.push_back({message, receiver});
-    cv_.notify_one();
+    auto job = std::make_shared<Job>(Job{message, receiver, 0, {}});
+    post_next(std::move(job));
     return {true, {}};
   }
-  std::uint64_t sent() const {
-    std::lock_guard lock(mutex_);
-    return sent_;
-  }
+  std::uint64_t sent() const { return sent_.load(); }
 
  private:
   struct Job {
     acl::AclMessage message;
     acl::AgentId receiver;
+    std::size_t address = 0;  ///< The receiver's address tried next.
+    std::string errors;       ///< Why the addresses tried so far failed.
   };
-  void run() {
-    std::unique_lock lock(mutex_);
-    for (;;) {
-      cv_.wait(lock, [&] { return stopped_ || !queue_.empty(); });
-      if (queue_.empty()) return;
-      Job job = std::move(queue_.front());
-      queue_.pop_front();
-      lock.unlock();
-      std::string error = post(job);
-      lock.lock();
-      if (error.empty()) {
-        ++sent_;
-      } else {
-        lock.unlock();
-        report_failure(job, error);
-        lock.lock();
-      }
-    }
-  }
-  std::string post(const Job& job) {
-    std::string error = "no http:// address";
-    for (const auto& address : job.receiver.addresses) {
+
+  // Posts the message to the receiver's next http:// address; when none is left, the sender
+  // gets the failure naming why each failed.
+  void post_next(std::shared_ptr<Job> job) {
+    const auto& addresses = job->receiver.addresses;
+    while (job->address < addresses.size()) {
+      const std::string& address = addresses[job->address++];
       auto url = parse_url(address);
       if (!url) continue;
-      Envelope envelope;
-      envelope.to = {job.receiver};
-      envelope.from = job.message.sender;
-      envelope.acl_representation = std::string(kStringRepresentation);
-      std::string payload = acl::serialize_message(job.message);
-      envelope.payload_length = payload.size();
-      envelope.date = acl::DateTime::from_time_point(std::chrono::system_clock::now()).to_string();
-      envelope.intended_receivers = {job.receiver};
-      std::string boundary = "coral" + std::to_string(++boundary_counter_) + "a5f3c9";
-      std::string body = build_multipart(boundary, envelope_to_xml(envelope), payload);
-      std::string key = url->first.host + ":" + std::to_string(url->first.port);
-      auto& client = clients_[key];
-      if (!client) {
-        client = std::make_unique<httplib::Client>(url->first.host, url->first.port);
-        client->set_keep_alive(true);
-        client->set_tcp_nodelay(true);
-        client->set_connection_timeout(std::chrono::seconds(3));
-        client->set_read_timeout(std::chrono::seconds(10));
-      }
-      httplib::Headers headers = {{"Cache-Control", "no-cache"}, {"Mime-Version", "1.0"}};
-      auto result = client->Post(url->second, headers, body, content_type_for(boundary));
-      if (result && result->status / 100 == 2) return {};
-      error = result ? "HTTP " + std::to_string(result->status) + " from " + address
-                     : "cannot reach " + address + ": " + httplib::to_string(result.error());
-      if (!result) clients_.erase(key);  // Reconnect next time.
+      HttpPost post;
+      post.host = url->first.host;
+      post.port = url->first.port;
+      post.target = url->second;
+      post.body = encode(*job, boundary_counter_.fetch_add(1) + 1, post.headers);
+      post.ordering_key = (job->message.sender ? job->message.sender->name : std::string()) + '\n' +
+                          job->receiver.name;
+      client_.post(std::move(post), [this, job, address](const HttpOutcome& outcome) {
+        if (outcome.delivered) {
+          ++sent_;
+          return;
+        }
+        job->errors += (job->errors.empty() ? "" : "; ") + outcome.error;
+        post_next(job);
+      });
+      return;
     }
-    return error;
+    report_failure(*job, job->errors.empty() ? "no http:// address" : job->errors);
   }
+
+  std::string encode(const Job& job, std::uint64_t id,
+                     std::vector<std::pair<std::string, std::string>>& headers) const {
+    Envelope envelope;
+    envelope.to = {job.receiver};
+    envelope.from = job.message.sender;
+    envelope.acl_representation = std::string(kStringRepresentation);
+    std::string payload = acl::serialize_message(job.message);
+    envelope.payload_length = payload.size();
+    envelope.date = acl::DateTime::from_time_point(std::chrono::system_clock::now()).to_string();
+    envelope.intended_receivers = {job.receiver};
+    std::string boundary = "coral" + std::to_string(id) + "a5f3c9";
+    headers = {{"Content-Type", content_type_for(boundary)},
+               {"Cache-Control", "no-cache"},
+               {"Mime-Version", "1.0"}};
+    return build_multipart(boundary, envelope_to_xml(envelope), payload);
+  }
+
   void report_failure(const Job& job, const std::string& reason) {
-    spdlog::warn("http: {} for {}: {}", acl::to_string(job.message.performative),
-                 job.receiver.name, reason);
+    spdlog::warn("http: {} for {}: {}", acl::to_string(job.message.performative), job.receiver.name,
+                 reason);
     const auto& original = job.message;
     if (!original.sender || original.performative == acl::Performative::kFailure) return;
     if (!platform_.find_agent(original.sender->name)) return;
@@ -168,21 +155,18 @@ class HttpMtp::Sender : public platform::MessageTransport {
   }
 
   platform::Platform& platform_;
-  mutable std::mutex mutex_;
-  std::condition_variable cv_;
-  std::deque<Job> queue_;
-  bool stopped_ = false;
-  std::uint64_t sent_ = 0;
-  std::uint64_t boundary_counter_ = 0;
-  std::map<std::string, std::unique_ptr<httplib::Client>> clients_;
-  std::thread thread_;
+  std::atomic<bool> stopped_{false};
+  std::atomic<std::uint64_t> sent_{0};
+  std::atomic<std::uint64_t> boundary_counter_{0};
+  HttpClient client_;  ///< Last: stopped (its callbacks run) before the members above go.
 };
 
 // ---- receiving ----
 
-HttpMtp::HttpMtp(platform::Platform& platform, Endpoint endpoint)
-    : platform_(platform), endpoint_(std::move(endpoint)),
-      sender_(std::make_shared<Sender>(platform)) {}
+HttpMtp::HttpMtp(platform::Platform& platform, Endpoint endpoint, HttpClientOptions client)
+    : platform_(platform),
+      endpoint_(std::move(endpoint)),
+      sender_(std::make_shared<Sender>(platform, client)) {}
 
 HttpMtp::~HttpMtp() { stop(); }
 
@@ -214,8 +198,8 @@ AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view
   } catch (const std::exception& e) {
     return {400, e.what()};
   }
-  const auto& targets = envelope.intended_receivers.empty() ? envelope.to
-                                                            : envelope.intended_receivers;
+  const auto& targets =
+      envelope.intended_receivers.empty() ? envelope.to : envelope.intended_receivers;
   for (const auto& target : targets) {
     auto agent = platform_.find_agent(target.name);
     if (agent) {
@@ -235,11 +219,18 @@ void HttpMtp::start() {
   server_->set_keep_alive_timeout(5);
   server_->set_tcp_nodelay(true);
   server_->set_payload_max_length(64 << 20);
-  server_->Post("/acc", [this](const httplib::Request& request, httplib::Response& response) {
+  // The origin form (`POST /acc`) and the absolute form JADE's client sends
+  // (`POST http://host:port/acc`, RFC 9112 §3.2.2); the authority of the absolute form is not
+  // checked against Host, as a platform is often reached under several names.
+  server_->Post(R"((?:[hH][tT][tT][pP]://[^/]*)?/acc)", [this](const httplib::Request& request,
+                                                               httplib::Response& response) {
     AccResponse r = handle_post(request.get_header_value("Content-Type"), request.body);
     if (r.status != 200) spdlog::warn("http: refused a POST to /acc: {}", r.message);
     response.status = r.status;
-    response.set_content(r.message, "text/plain");
+    // A body whose last line ends: JADE's client reads the answer by lines and
+    // never reads a body, so an unterminated one would be glued to the next
+    // status line on the kept-alive connection.
+    response.set_content(r.message + "\r\n", "text/plain");
   });
   if (!server_->bind_to_port(endpoint_.host.c_str(), endpoint_.port))
     throw core::Error("cannot listen on " + endpoint_.host + ":" + std::to_string(endpoint_.port),

@@ -4,25 +4,26 @@
 /// with JADE: the platform's ACC listens at http://HOST:PORT/acc (cpp-httplib), answers every
 /// well-formed POST with 200 at once and delivers the message to the envelope's intended
 /// receivers (else its `to`); a malformed one gets 400 (415 for a wrong Content-Type) naming
-/// the fault. Sending is one POST per message and receiver, on kept-alive connections, from a
-/// sender thread, so an agent never waits for the network; a receiver that cannot be reached
-/// gets the sender the AMS failure of SC00023.
+/// the fault. The ACC accepts the origin form (`POST /acc`) and the absolute form JADE sends
+/// (`POST http://host:port/acc`), and ends every answer's body with a line end (JADE reads by
+/// lines). Sending is one POST per message and receiver through `HttpClient` (one event loop,
+/// kept-alive connections, several in flight per peer, in order per sender and receiver), so an
+/// agent never waits for the network and a slow peer never holds up another; a message tried at
+/// every address of its receiver without a 2xx gets the sender the AMS failure of SC00023,
+/// naming why.
 
-#include <condition_variable>
-#include <deque>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <thread>
 
 #include "platform/message_transport.h"
 #include "platform/platform.h"
 #include "transport/http_mtp/envelope.h"
+#include "transport/http_mtp/http_client.h"
 
 namespace httplib {
 class Server;
-class Client;
 }  // namespace httplib
 
 namespace coral::transport::http_mtp {
@@ -49,7 +50,7 @@ struct AccResponse {
 /// The HTTP MTP of one platform: ACC server and sender.
 class HttpMtp {
  public:
-  HttpMtp(platform::Platform& platform, Endpoint endpoint);
+  HttpMtp(platform::Platform& platform, Endpoint endpoint, HttpClientOptions client = {});
   /// Stops the server and the sender.
   ~HttpMtp();
   HttpMtp(const HttpMtp&) = delete;

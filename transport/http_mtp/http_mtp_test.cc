@@ -33,7 +33,7 @@ struct Wire {
 };
 
 Wire jade_capture() {
-  std::ifstream in(std::string(CORAL_SHARED_DIR) + "/data/jade_http_mtp_inform.txt", std::ios::binary);
+  std::ifstream in(std::string(CORAL_DATA_DIR) + "/jade_http_mtp_inform.txt", std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
