@@ -13,12 +13,13 @@ target_link_libraries(coral_transport PUBLIC coral_platform coral_acl coral_core
                       PRIVATE PahoMqttCpp::paho-mqttpp3 PkgConfig::CPP_HTTPLIB OpenSSL::SSL spdlog::spdlog)
 coral_app_link(coral_transport)
 
-# Test helper: a private Mosquitto broker on a free port (tests and benchmarks).
-add_library(coral_transport_testing testing/mosquitto_broker.cc)
+# Test helpers: a private Mosquitto broker on a free port (tests and benchmarks), HTTP peers that
+# speak exactly as JADE does.
+add_library(coral_transport_testing testing/mosquitto_broker.cc testing/jade_peer.cc)
 target_link_libraries(coral_transport_testing PUBLIC coral_core)
 
 coral_test(transport_test SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_test.cc
-           http_mtp/http_mtp_test.cc
+           http_mtp/http_mtp_test.cc http_mtp/http_client_test.cc
            LIBS coral_transport coral_transport_testing PahoMqttCpp::paho-mqttpp3
                 PkgConfig::CPP_HTTPLIB)
 

@@ -138,9 +138,12 @@ HttpResponseReader::State HttpResponseReader::feed(std::string& buffer) {
           return fail("response headers longer than " + std::to_string(max_header_bytes_) +
                       " bytes");
         if (phase_ == Phase::kStatus) {
-          // Lines before the status line are skipped, as JADE's client does: an undelimited body
-          // of the previous response on a kept-alive connection must not wedge the next one.
-          if (line.rfind("HTTP/1.", 0) != 0) continue;
+          // What comes before the status line is skipped, as JADE's client skips lines: JADE's
+          // server ends its 200 OK with `<html>…</html>` but no Content-Length and no line end,
+          // so on a kept-alive connection that body comes glued to the next status line.
+          size_t at = line.find("HTTP/1.");
+          if (at == std::string::npos) continue;
+          line.erase(0, at);
           started_ = true;
           http10_ = line.size() > 7 && line[7] == '0';
           size_t sp = line.find(' ');

@@ -11,10 +11,11 @@
 ///   closed before answering (EOF or reset before any response byte) is sent once more on a fresh
 ///   connection; any other fault fails the request. A request is reported delivered only on a
 ///   2xx status, and failed only when no 2xx came.
-/// - Responses are read leniently, as JADE's peers need (FIPA.md): lines before the status line
-///   that do not start with `HTTP/1.` are skipped; a response with neither Content-Length nor
-///   chunked coding on a kept-alive connection (JADE's `200 OK`) has an empty body and is
-///   complete at its blank line; with `Connection: close` (or HTTP/1.0) the body runs to EOF.
+/// - Responses are read leniently, as JADE's peers need: a response with neither Content-Length
+///   nor chunked coding on a kept-alive connection (JADE's `200 OK`) is complete at its blank
+///   line, and what it sends after that (JADE's `<html>…</html>`, with no line end) is skipped up
+///   to the next `HTTP/1.` status line; with `Connection: close` (or HTTP/1.0) the body runs to
+///   EOF, as RFC 9112 §6.3 says.
 
 #include <chrono>
 #include <cstdint>

@@ -14,18 +14,17 @@
 #include "transport/http_mtp/multipart.h"
 #include "transport/ping_agent.h"
 #include "transport/testing/http_platform.h"
+#include "transport/testing/jade_peer.h"
 #include "transport/testing/mosquitto_broker.h"
 
 namespace coral::transport::http_mtp {
 namespace {
 
 using namespace std::chrono_literals;
+using platform::testing::collect_into;
 using platform::testing::Inbox;
 using platform::testing::LambdaAgent;
-using platform::testing::collect_into;
 
-// The capture as it was on the wire: CRLF ends the HTTP headers and the MIME framing lines;
-// the XML envelope and the ACL payload keep their own LF line ends.
 struct Wire {
   std::map<std::string, std::string> headers;
   std::string body;
@@ -33,38 +32,9 @@ struct Wire {
 };
 
 Wire jade_capture() {
-  std::ifstream in(std::string(CORAL_DATA_DIR) + "/jade_http_mtp_inform.txt", std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  Wire wire;
-  size_t blank = text.find("\n\n");
-  std::istringstream head(text.substr(0, blank));
-  std::string line;
-  std::getline(head, line);  // Request line.
-  while (std::getline(head, line)) {
-    auto colon = line.find(':');
-    wire.headers[line.substr(0, colon)] = line.substr(colon + 2);
-  }
-  std::string body = text.substr(blank + 2);
-  std::string boundary = "--f3aae424c3aa4d0e414db3b1276d5cc";
-  size_t xml = body.find("<?xml");
-  size_t acl = body.find("(INFORM");
-  size_t acl_end = body.find("\n" + boundary + "--");
-  size_t xml_end = body.find("\n" + boundary, xml);
-  auto crlf = [](std::string s) {
-    std::string out;
-    for (char c : s) out += c == '\n' ? std::string("\r\n") : std::string(1, c);
-    return out;
-  };
-  // Framing (CRLF) | envelope (its own LF) | framing | payload (its own LF) | framing.
-  size_t xml_prolog_end = body.find('\n', xml) + 1;
-  wire.body = crlf(body.substr(0, xml)) + body.substr(xml, xml_prolog_end - xml) +
-              body.substr(xml_prolog_end, xml_end - xml_prolog_end) +
-              crlf(body.substr(xml_end, acl - xml_end)) + body.substr(acl, acl_end - acl) +
-              crlf(body.substr(acl_end));
-  wire.payload_as_shown = body.substr(acl, acl_end - acl);
-  return wire;
+  auto capture =
+      testing::read_jade_capture(std::string(CORAL_DATA_DIR) + "/jade_http_mtp_inform.txt");
+  return {capture.headers, capture.body, capture.payload};
 }
 
 TEST(HttpMtp, JadeCaptureParsesByteForByte) {
@@ -101,7 +71,8 @@ TEST(HttpMtp, JadeCaptureParsesByteForByte) {
   // Our own envelope and body read back the same way.
   Envelope again = parse_envelope(envelope_to_xml(e));
   EXPECT_EQ(again, e);
-  MultipartBody rebuilt = parse_multipart("b1", build_multipart("b1", parts.envelope, parts.payload));
+  MultipartBody rebuilt =
+      parse_multipart("b1", build_multipart("b1", parts.envelope, parts.payload));
   EXPECT_EQ(rebuilt.envelope, parts.envelope);
   EXPECT_EQ(rebuilt.payload, parts.payload);
 }
@@ -159,8 +130,24 @@ TEST(HttpMtp, RequestBetweenTwoPlatformsAndMalformedBodies) {
   EXPECT_EQ(post(good_type, "no delimiter at all"), 400);
   EXPECT_EQ(post(good_type, "--zz\r\nContent-Type: application/xml\r\n\r\n<envelope>"), 400);
   EXPECT_EQ(post(good_type, build_multipart("zz", "<envelope><params>", "(inform)")), 400);
-  EXPECT_EQ(post(good_type, build_multipart("zz", "<?xml version=\"1.0\"?><envelope><params index=\"1\"><to><agent-identifier><name>ping@B</name></agent-identifier></to><acl-representation>fipa.acl.rep.string.std</acl-representation><payload-length>99</payload-length></params></envelope>", "(inform)")), 400);
-  EXPECT_EQ(post(good_type, build_multipart("zz", "<?xml version=\"1.0\"?><envelope><params index=\"1\"><to><agent-identifier><name>ping@B</name></agent-identifier></to><acl-representation>fipa.acl.rep.string.std</acl-representation></params></envelope>", "(inform :content")), 400);
+  EXPECT_EQ(post(good_type,
+                 build_multipart(
+                     "zz",
+                     "<?xml version=\"1.0\"?><envelope><params "
+                     "index=\"1\"><to><agent-identifier><name>ping@B</name></agent-identifier></"
+                     "to><acl-representation>fipa.acl.rep.string.std</"
+                     "acl-representation><payload-length>99</payload-length></params></envelope>",
+                     "(inform)")),
+            400);
+  EXPECT_EQ(
+      post(good_type,
+           build_multipart("zz",
+                           "<?xml version=\"1.0\"?><envelope><params "
+                           "index=\"1\"><to><agent-identifier><name>ping@B</name></"
+                           "agent-identifier></to><acl-representation>fipa.acl.rep.string.std</"
+                           "acl-representation></params></envelope>",
+                           "(inform :content")),
+      400);
   EXPECT_EQ(post(good_type, build_multipart("zz", std::string(100, '<'), "x")), 400);
   // Still serving after all that.
   request.receivers = {acl::AgentId("ping@B", {eb.url()})};
