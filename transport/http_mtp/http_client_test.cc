@@ -110,9 +110,14 @@ TEST(HttpWire, JadesClientReachesTheAccAndReadsEveryAnswer) {
   for (int i = 1; i <= 8; ++i) {
     jade.send(capture.bytes());
     std::vector<std::string> skipped;
-    auto status = jade.read_status(5s, &skipped);
+    std::map<std::string, std::string> headers;
+    auto status = jade.read_status(5s, &skipped, &headers);
     ASSERT_TRUE(status) << "answer " << i << " not found on the kept-alive connection";
-    EXPECT_EQ(*status, 200);
+    EXPECT_EQ(*status, 200);  // JADE counts only exactly 200 as delivered.
+    // JADE keeps the connection when the header is missing or spelled exactly `Keep-Alive` (its
+    // comparison is case-sensitive); anything else makes it reconnect for every message.
+    EXPECT_TRUE(!headers.count("Connection") || headers["Connection"] == "Keep-Alive")
+        << headers["Connection"];
     // Only the previous answer's body line, never a glued status line.
     EXPECT_LE(skipped.size(), 1u);
     ASSERT_TRUE(inbox.wait_for(static_cast<std::size_t>(i), 5s));

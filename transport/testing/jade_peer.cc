@@ -19,7 +19,7 @@ namespace {
 
 constexpr char kJadeAnswer[] =
     "HTTP/1.1 200 OK\r\nContent-Type: text/html\r\nCache-Control: no-cache\r\n"
-    "Connection: Keep-Alive\r\n\r\n<html><body><h1>200 OK</h1></body></html>";
+    "Connection: Keep-Alive\r\n\r\n<html><body><h1>200 OK</h1></body></html>\r\n";
 
 std::string crlf(const std::string& s) {
   std::string out;
@@ -219,7 +219,7 @@ JadeLikeClient::JadeLikeClient(int port) {
 
 JadeLikeClient::~JadeLikeClient() { ::close(fd_); }
 
-void JadeLikeClient::send(const std::string& bytes) { write_all(fd_, bytes); }
+void JadeLikeClient::send(const std::string& bytes) { write_all(fd_, bytes + "\r\n"); }
 
 std::optional<std::string> JadeLikeClient::read_line(
     std::chrono::steady_clock::time_point deadline) {
@@ -241,7 +241,8 @@ std::optional<std::string> JadeLikeClient::read_line(
 }
 
 std::optional<int> JadeLikeClient::read_status(std::chrono::milliseconds timeout,
-                                               std::vector<std::string>* skipped) {
+                                               std::vector<std::string>* skipped,
+                                               std::map<std::string, std::string>* headers) {
   auto deadline = std::chrono::steady_clock::now() + timeout;
   std::optional<std::string> line;
   while ((line = read_line(deadline)) && line->rfind("HTTP/1.", 0) != 0)
@@ -249,6 +250,9 @@ std::optional<int> JadeLikeClient::read_status(std::chrono::milliseconds timeout
   if (!line) return std::nullopt;
   int status = std::stoi(line->substr(9, 3));
   while ((line = read_line(deadline)) && !line->empty()) {
+    auto colon = line->find(':');
+    if (headers && colon != std::string::npos)
+      (*headers)[line->substr(0, colon)] = line->substr(line->find_first_not_of(' ', colon + 1));
   }
   return status;
 }

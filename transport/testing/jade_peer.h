@@ -3,12 +3,13 @@
 /// For tests: peers that speak HTTP over real sockets exactly as a JADE 4.6.5 platform does
 /// (jade.mtp.http, FIPA.md), so coral's HTTP MTP is tested against JADE's bytes, not through
 /// internal functions.
-/// - `JadeLikeServer` answers every POST with JADE's `200 OK`: `Content-Type: text/html`,
-///   `Cache-Control: no-cache`, `Connection: Keep-Alive`, no Content-Length, and the body
-///   `<html><body><h1>200 OK</h1></body></html>` with no line end; it keeps the connection open.
-/// - `JadeLikeClient` sends POSTs on one kept-alive connection and reads each answer as JADE's
-///   client does: it skips lines until one starts with `HTTP/1.`, reads the header lines up to
-///   the blank line and never reads a body.
+/// - `JadeLikeServer` answers every POST with JADE's exact `200 OK`: `Content-Type: text/html`,
+///   `Cache-Control: no-cache`, `Connection: Keep-Alive`, no Content-Length, then the body
+///   `<html><body><h1>200 OK</h1></body></html>` and CRLF; it keeps the connection open.
+/// - `JadeLikeClient` sends POSTs on one kept-alive connection, each followed by the CRLF that
+///   JADE's writer appends beyond Content-Length, and reads each answer as JADE's client does:
+///   it skips lines until one starts with `HTTP/1.`, reads the header lines up to the blank line
+///   and never reads a body.
 /// Every wait is bounded by a deadline (poll), never a sleep.
 
 #include <chrono>
@@ -92,12 +93,13 @@ class JadeLikeClient {
   JadeLikeClient(const JadeLikeClient&) = delete;
   JadeLikeClient& operator=(const JadeLikeClient&) = delete;
 
-  /// Sends raw bytes.
+  /// Sends a request's bytes and, as JADE does, CRLF after them.
   void send(const std::string& bytes);
   /// Reads one answer JADE's way; the status code, or nullopt at the deadline or on EOF.
-  /// `skipped` receives the lines skipped before the status line.
+  /// `skipped` receives the lines skipped before the status line, `headers` the header lines.
   std::optional<int> read_status(std::chrono::milliseconds timeout,
-                                 std::vector<std::string>* skipped = nullptr);
+                                 std::vector<std::string>* skipped = nullptr,
+                                 std::map<std::string, std::string>* headers = nullptr);
 
  private:
   std::optional<std::string> read_line(std::chrono::steady_clock::time_point deadline);
