@@ -6,6 +6,8 @@ import subprocess
 import sys
 import unittest
 
+from jade_like import JadeLikePlatform
+
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
 DATA = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
 
@@ -61,6 +63,63 @@ class AclParse(unittest.TestCase):
         self.assertEqual(coral(["acl", "parse"], b"  \n").returncode, 1)
         self.assertEqual(coral(["acl", "parse", "--bogus"]).returncode, 2)
         self.assertEqual(coral(["acl"]).returncode, 2)
+
+
+class AclSend(unittest.TestCase):
+    """`coral acl send` against a platform that speaks exactly as JADE does, and against coral."""
+
+    def setUp(self):
+        self.jade = JadeLikePlatform("jadeplat")
+
+    def tearDown(self):
+        self.jade.close()
+
+    def test_ping_gets_pong(self):
+        proc = coral(["acl", "send", "--to", f"ping@jadeplat,{self.jade.url}", "--content", "ping",
+                      "--protocol", "fipa-request", "--json"])
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        reply = json.loads(proc.stdout)
+        self.assertEqual(reply["performative"], "inform")
+        self.assertEqual(reply["content"], "pong")
+        self.assertEqual(reply["sender"]["name"], "ping@jadeplat")
+        # JADE's client sent the absolute form and got a 200 it could read.
+        self.assertEqual(self.jade.replies_answered, ["HTTP/1.1 200 OK"])
+        sent = self.jade.received[0]
+        self.assertRegex(sent, r"^\(request ")
+        self.assertRegex(sent, r":addresses \(sequence http://127\.0\.0\.1:\d+/acc\)")
+        self.assertIn(":protocol fipa-request", sent)
+
+    def test_df_search_gets_the_result_as_text(self):
+        proc = coral(["acl", "send", "--to", f"df@jadeplat,{self.jade.url}", "--language", "fipa-sl0",
+                      "--ontology", "FIPA-Agent-Management", "--protocol", "fipa-request", "--content",
+                      "((action (agent-identifier :name df@jadeplat) (search (df-agent-description) "
+                      "(search-constraints :max-results -1))))"])
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        self.assertTrue(proc.stdout.decode().startswith("(inform :sender (agent-identifier :name df@jadeplat"))
+        self.assertIn(b"service-description :name ping@jadeplat :type PingAgent", proc.stdout)
+        sent = self.jade.received[0]
+        self.assertIn(":language fipa-sl0", sent)
+        self.assertIn(":ontology FIPA-Agent-Management", sent)
+
+    def test_no_reply_and_unreachable_exit_1_naming_why(self):
+        proc = coral(["acl", "send", "--to", f"nobody@jadeplat,{self.jade.url}", "--timeout", "0.5"])
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn(b"no reply from nobody@jadeplat within 0.5 s", proc.stderr)
+        self.jade.close()
+        dead = self.jade.url
+        proc = coral(["acl", "send", "--to", f"ping@jadeplat,{dead}", "--content", "ping"])
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn(b"(failure ", proc.stdout)
+        self.assertIn(b"Connection refused", proc.stderr)
+
+    def test_bad_arguments_exit_2(self):
+        for args in (["--to", "ping"], ["--to", "ping@jadeplat"], ["--to", "ping@j,ftp://x"],
+                     ["--to", f"ping@jadeplat,{self.jade.url}", "--performative", "shout"],
+                     ["--to", f"ping@jadeplat,{self.jade.url}", "--timeout", "0"],
+                     ["--to", f"ping@jadeplat,{self.jade.url}", "--http", "nope"], []):
+            proc = coral(["acl", "send", *args])
+            self.assertEqual(proc.returncode, 2, (args, proc.stderr))
+            self.assertIn(b"error", proc.stderr)
 
 
 class AclBench(unittest.TestCase):

@@ -1,6 +1,7 @@
 // coral acl: the FIPA ACL string codec from the command line (SC00070).
 //   coral acl parse [--json]   reads messages from stdin, one after another, prints each normalized
 //   coral acl bench            codec throughput on a typical message
+// (`coral acl send` is in acl_send_command.cc.)
 
 #include <iostream>
 #include <iterator>
@@ -61,8 +62,8 @@ void run_bench(double seconds, bool json) {
 }
 
 void setup_acl(CLI::App& root) {
-  auto* acl = root.add_subcommand("acl", "FIPA ACL messages: parse/normalize, benchmark the codec");
-  acl->require_subcommand(1);
+  auto* acl = &command_group(root, "acl",
+                             "FIPA ACL messages: parse/normalize, benchmark the codec, send one");
 
   auto* parse = acl->add_subcommand(
       "parse", "Read ACL messages (SC00070 string form) from stdin and print each normalized");

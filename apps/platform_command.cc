@@ -11,15 +11,15 @@
 //   agents                   prints "agents name:container …" (the white pages of this process)
 //   quit                     leaves the platform and exits (so do SIGINT and SIGTERM)
 
+#include <poll.h>
 #include <signal.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
 
-#include <condition_variable>
-#include <iostream>
+#include <cerrno>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "apps/command.h"
@@ -30,9 +30,9 @@
 #include "platform/protocols/request_initiator.h"
 #include "platform/protocols/request_responder.h"
 #include "transport/http_mtp/http_mtp.h"
-#include "web/dashboard.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "transport/ping_agent.h"
+#include "web/dashboard.h"
 
 namespace coral::apps {
 namespace {
@@ -46,13 +46,14 @@ struct PlatformArgs {
   size_t threads = 2;
 };
 
-
 /// An agent that answers every fipa-request with inform, its content echoed.
 class EchoAgent : public platform::Agent {
  protected:
   void setup() override {
     platform::RequestResponder::Handlers handlers;
-    handlers.request = [](const acl::AclMessage&) { return platform::RequestResponder::Response{}; };
+    handlers.request = [](const acl::AclMessage&) {
+      return platform::RequestResponder::Response{};
+    };
     handlers.result = [](const acl::AclMessage& request, const acl::AclMessage*) {
       acl::AclMessage inform = request.create_reply(acl::Performative::kInform);
       inform.content = request.content;
@@ -94,9 +95,9 @@ void run_request(platform::Agent& cli, const std::string& target, const std::str
   acl::AclMessage request(acl::Performative::kRequest);
   request.receivers = {receiver};
   request.content = content;
-  request.reply_by = acl::DateTime::from_time_point(
-      std::chrono::system_clock::now() +
-      std::chrono::milliseconds(static_cast<long>(timeout * 1000)));
+  request.reply_by =
+      acl::DateTime::from_time_point(std::chrono::system_clock::now() +
+                                     std::chrono::milliseconds(static_cast<long>(timeout * 1000)));
   auto prefix = "result " + std::to_string(number) + " ";
   platform::RequestInitiator::Handlers h;
   auto report = [prefix](const acl::AclMessage& m) {
@@ -110,67 +111,78 @@ void run_request(platform::Agent& cli, const std::string& target, const std::str
   cli.add_behaviour(std::make_unique<platform::RequestInitiator>(request, h));
 }
 
+// One stdin command; false for quit.
+bool run_command(platform::Platform& platform, const std::shared_ptr<platform::Agent>& cli,
+                 const std::string& line, int& number, double request_timeout) {
+  std::istringstream words(line);
+  std::string command;
+  words >> command;
+  if (command == "quit") return false;
+  if (command == "agents") {
+    std::string out = "agents";
+    for (const auto& d : platform.search_agents()) out += " " + d.name.name + ":" + d.container;
+    print_line(out);
+  } else if (command == "request") {
+    std::string target, content;
+    words >> target;
+    std::getline(words >> std::ws, content);
+    if (target.empty()) {
+      print_line("error request needs AGENT CONTENT");
+      return true;
+    }
+    const int n = ++number;
+    cli->post([cli, target, content, n, request_timeout] {
+      run_request(*cli, target, content, n, request_timeout);
+    });
+  } else if (!command.empty()) {
+    print_line("error unknown command \"" + command + "\" (request, agents, quit)");
+  }
+  return true;
+}
+
+// Serves until `quit` on stdin, SIGINT or SIGTERM, on the calling thread: it polls stdin and a
+// signalfd (the signals are blocked in every thread, see block_signals), so no thread outlives
+// the objects of this stack frame. When stdin closes it serves on until a signal.
 void serve(platform::Platform& platform, const std::string& cli_name, double request_timeout) {
   auto cli = platform.main_container().create_agent<CliAgent>(cli_name);
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool done = false;
-  auto finish = [&] {
-    std::lock_guard lock(mutex);
-    done = true;
-    cv.notify_all();
-  };
-  std::thread signals([&] {
-    sigset_t set;
-    sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
-    int signal = 0;
-    sigwait(&set, &signal);
-    finish();
-  });
-  signals.detach();
-  std::thread input([&, cli] {
-    std::string line;
-    int number = 0;
-    while (std::getline(std::cin, line)) {
-      std::istringstream words(line);
-      std::string command;
-      words >> command;
-      if (command == "quit") break;
-      if (command == "agents") {
-        std::string out = "agents";
-        for (const auto& d : platform.search_agents())
-          out += " " + d.name.name + ":" + d.container;
-        print_line(out);
-      } else if (command == "request") {
-        std::string target, content;
-        words >> target;
-        std::getline(words >> std::ws, content);
-        int n = ++number;
-        if (target.empty()) {
-          print_line("error request needs AGENT CONTENT");
-          continue;
-        }
-        cli->post([cli, target, content, n, request_timeout] {
-          run_request(*cli, target, content, n, request_timeout);
-        });
-      } else if (!command.empty()) {
-        print_line("error unknown command \"" + command + "\" (request, agents, quit)");
-      }
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  const int signals = ::signalfd(-1, &set, SFD_CLOEXEC);
+  if (signals < 0) throw core::Error("coral platform: signalfd failed");
+  std::string buffer;
+  bool input_open = true;
+  int number = 0;
+  for (;;) {
+    pollfd fds[2] = {{signals, POLLIN, 0}, {input_open ? STDIN_FILENO : -1, POLLIN, 0}};
+    if (::poll(fds, 2, -1) < 0 && errno != EINTR) break;
+    if (fds[0].revents & POLLIN) break;
+    if (!(fds[1].revents & (POLLIN | POLLHUP))) continue;
+    char chunk[4096];
+    const ssize_t n = ::read(STDIN_FILENO, chunk, sizeof chunk);
+    if (n <= 0) {
+      input_open = false;  // Stdin closed: serve until a signal.
+      continue;
     }
-    if (std::cin.eof()) return;  // Stdin closed: serve until a signal.
-    finish();
-  });
-  input.detach();
-  std::unique_lock lock(mutex);
-  cv.wait(lock, [&] { return done; });
+    buffer.append(chunk, static_cast<size_t>(n));
+    size_t nl;
+    bool quit = false;
+    while (!quit && (nl = buffer.find('\n')) != std::string::npos) {
+      const std::string line = buffer.substr(0, nl);
+      buffer.erase(0, nl + 1);
+      quit = !run_command(platform, cli, line, number, request_timeout);
+    }
+    if (quit) break;
+  }
+  ::close(signals);
 }
 
 transport::mqtt::MqttOptions mqtt_options(const PlatformArgs& a, bool main) {
   if (a.mqtt.rfind("tcp://", 0) != 0 && a.mqtt.rfind("ssl://", 0) != 0 &&
       a.mqtt.rfind("mqtt://", 0) != 0 && a.mqtt.rfind("mqtts://", 0) != 0)
-    throw CLI::ValidationError("--mqtt", "\"" + a.mqtt + "\" is not tcp://HOST:PORT or ssl://HOST:PORT");
+    throw CLI::ValidationError("--mqtt",
+                               "\"" + a.mqtt + "\" is not tcp://HOST:PORT or ssl://HOST:PORT");
   transport::mqtt::MqttOptions o;
   o.url = a.mqtt;
   o.main = main;
@@ -185,7 +197,8 @@ transport::mqtt::MqttOptions mqtt_options(const PlatformArgs& a, bool main) {
 }
 
 void block_signals() {
-  // Before any thread starts, so that only the waiting thread takes SIGINT/SIGTERM.
+  // Before any thread starts, so that no thread takes SIGINT/SIGTERM: serve() reads them from a
+  // signalfd.
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
@@ -296,7 +309,8 @@ void setup_platform(CLI::App& root) {
   main->add_option("--mqtt", args->mqtt, "MQTT v5 broker URL, e.g. tcp://127.0.0.1:1883");
   main->add_option("--name", args->name, "platform name (default coral)");
   main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc");
-  main->add_option("--web", args->web, "serve the dashboard (platform view, message sniffer) at http://HOST:PORT/");
+  main->add_option("--web", args->web,
+                   "serve the dashboard (platform view, message sniffer) at http://HOST:PORT/");
   add_common(*main, *args);
   main->callback([args] { run_main(*args); });
 

@@ -8,7 +8,8 @@ add_library(coral_transport
     ping_agent.cc
     mqtt/mqtt_frame.cc mqtt/mqtt_container.cc mqtt/mqtt_container_routing.cc
     mqtt/remote_agent_proxy.cc
-    http_mtp/envelope.cc http_mtp/multipart.cc http_mtp/http_client.cc http_mtp/http_mtp.cc)
+    http_mtp/envelope.cc http_mtp/multipart.cc http_mtp/http_client.cc http_mtp/http_mtp.cc
+    http_mtp/send_once.cc)
 target_link_libraries(coral_transport PUBLIC coral_platform coral_acl coral_core
                       PRIVATE PahoMqttCpp::paho-mqttpp3 PkgConfig::CPP_HTTPLIB OpenSSL::SSL spdlog::spdlog)
 coral_app_link(coral_transport)

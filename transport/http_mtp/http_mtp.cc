@@ -216,7 +216,9 @@ AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view
 void HttpMtp::start() {
   server_ = std::make_unique<httplib::Server>();
   server_->set_keep_alive_max_count(1000000);
-  server_->set_keep_alive_timeout(5);
+  // An idle kept-alive connection is closed after 1 s: cpp-httplib's stop() waits out this time
+  // for each open one (5 s made every `coral acl send` linger); peers reconnect when they need to.
+  server_->set_keep_alive_timeout(1);
   server_->set_tcp_nodelay(true);
   server_->set_payload_max_length(64 << 20);
   // The origin form (`POST /acc`) and the absolute form JADE's client sends
@@ -232,9 +234,15 @@ void HttpMtp::start() {
     // status line on the kept-alive connection.
     response.set_content(r.message + "\r\n", "text/plain");
   });
-  if (!server_->bind_to_port(endpoint_.host.c_str(), endpoint_.port))
+  if (endpoint_.port == 0) {  // Any free port: the address names the one bound.
+    const int port = server_->bind_to_any_port(endpoint_.host.c_str());
+    if (port <= 0)
+      throw core::Error("cannot listen on " + endpoint_.host + " (any port)", "is the host local?");
+    endpoint_.port = port;
+  } else if (!server_->bind_to_port(endpoint_.host.c_str(), endpoint_.port)) {
     throw core::Error("cannot listen on " + endpoint_.host + ":" + std::to_string(endpoint_.port),
                       "is the port in use?");
+  }
   server_thread_ = std::thread([this] { server_->listen_after_bind(); });
 }
 

@@ -56,7 +56,8 @@ class HttpMtp {
   HttpMtp(const HttpMtp&) = delete;
   HttpMtp& operator=(const HttpMtp&) = delete;
 
-  /// Binds and starts serving; throws core::Error if the address cannot be bound.
+  /// Binds (port 0: any free port, then named by address()) and starts serving; throws
+  /// core::Error if the address cannot be bound.
   void start();
   /// Stops serving and sending.
   void stop();
