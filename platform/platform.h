@@ -124,6 +124,13 @@ class Platform {
   /// thread; keep it short and thread-safe). For sniffers and timelines; observers stay for
   /// the platform's life.
   void add_message_observer(std::function<void(const acl::AclMessage&)> observer);
+  /// Sends the sender of `original` the AMS's failure of SC00023, `((action <sender>
+  /// (ACLMessage)) (MTS-error <receiver> (internal-error "<reason>")))`, in reply to it: what the
+  /// MTS does for a receiver it cannot reach, and what a transport or proxy does when a message
+  /// it had accepted could not be passed on. Never answers a failure, nor a message without a
+  /// sender (those are logged).
+  void send_failure(const acl::AclMessage& original, const acl::AgentId& receiver,
+                    const std::string& reason);
   /// Messages routed since start (for statistics).
   std::uint64_t messages_routed() const { return routed_.load(std::memory_order_relaxed); }
 
@@ -132,8 +139,6 @@ class Platform {
   void register_agent(const std::shared_ptr<Agent>& agent);
   void unregister_agent(const Agent& agent);
   void route(const acl::AclMessage& message, const acl::AgentId& receiver);
-  void send_failure(const acl::AclMessage& original, const acl::AgentId& receiver,
-                    const std::string& reason);
 
   PlatformOptions options_;
   DfDirectory df_;

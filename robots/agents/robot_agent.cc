@@ -45,6 +45,7 @@ RobotAgent::RobotAgent(const RobotAgentConfig& config, std::map<std::string, pol
   if (policies_.at(kLandmarksTask).num_agents() != policies_.at(kStationsTask).num_agents()) {
     throw core::Error("robot agent: the landmarks and stations policies drive different numbers of robots");
   }
+  actions_.resize(static_cast<std::size_t>(policies_.at(kLandmarksTask).num_agents()));
 }
 
 RobotStatistics RobotAgent::statistics() const {
@@ -118,7 +119,12 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
   } else {
     if (stations_request_) return refuse("a stations request is already pending");
     stations_request_ = request;
-    if (state == RobotState::kIdle) {
+    if (state == RobotState::kInform) {
+      // Holding the landmark since it informed: the whole team is done, go back.
+      task_ = kStationsTask;
+      task_started_ = last_fresh_ = clock_.now();
+      enter(RobotState::kToStation, "task stations");
+    } else if (state == RobotState::kIdle) {
       if (!last_failure_.empty()) {
         // The last return to the stations failed (e.g. a collision): report it now.
         const std::string why = last_failure_;
@@ -142,7 +148,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
 void RobotAgent::enter(RobotState state, const std::string& detail) {
   state_.store(state);
   if (lockstep_) {
-    if (state == RobotState::kIdle) {
+    if (state == RobotState::kIdle || state == RobotState::kInform) {  // waiting for a message
       lockstep_->leave();
     } else {
       lockstep_->join();
@@ -217,10 +223,9 @@ bool RobotAgent::check_collision() {
 }
 
 void RobotAgent::act_once(const std::vector<policy::XY>& positions, const std::string& task) {
-  int actions[16];
   const auto& team = policies_.at(task);
-  team.act(positions, rng_, config_.greedy, std::span<int>(actions, static_cast<std::size_t>(team.num_agents())));
-  const int heading = sim::heading_for_action(actions[config_.robot_index]);
+  team.act(positions, rng_, config_.greedy, actions_);  // Sized for the team in the constructor.
+  const int heading = sim::heading_for_action(actions_[static_cast<std::size_t>(config_.robot_index)]);
   const sim::SimTime start = clock_.now();
   link_.send(sphero::roll(config_.roll_speed, heading));
   clock_.sleep_until(start + config_.roll_time);
@@ -238,10 +243,11 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
   const sim::SimTime now = clock_.now();
   if (now - task_started_ > config_.task_limit) return finish_with_failure("timeout", "task " + task_ + " took too long");
   if (state == RobotState::kInform) {
+    // The robot holds its landmark (it stands still) until the broker, having every robot's
+    // inform, sends the stations task: leaving now could strand a teammate that is still
+    // waiting (SPEC §6.1 as coral runs it; see robot_agent.h).
     answer(landmarks_request_, acl::Performative::kInform);
-    task_ = kStationsTask;
-    task_started_ = now;
-    return enter(RobotState::kToStation, "returning to the stations");
+    return behaviour.block();
   }
   std::vector<policy::XY> positions;
   const Fixes fixes = read_positions(positions);

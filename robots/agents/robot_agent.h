@@ -7,9 +7,14 @@
 /// learned policy of the current task (its index in the policy is its robot index), rolls its
 /// Sphero that way — roll(20, heading) for 50 ms, then stop — and repeats. When every goal is
 /// covered (each robot within the success distance of a different goal) it holds still for the
-/// wait time, sends `inform`, and drives back to its station with the stations policy; a
-/// `stations` request is answered when it is back. A collision reported by the robot ends the
-/// task with `failure`; a stale camera fix stops the robot until the feed is fresh again.
+/// wait time and sends `inform` (INFORM); it then holds its landmark, standing still, until the
+/// broker — which has every robot's inform by then — sends the `stations` request, and only then
+/// drives back to its station with the stations policy (TO_STATION), answering that request when
+/// it is back. Holding is what makes the end of a task a team decision: a robot that drove off
+/// at its own inform would uncover its landmark while a slower teammate (a stalled Raspberry Pi,
+/// a late camera frame) still waits on the team's coverage, and that teammate could never
+/// finish. A collision reported by the robot ends the task with `failure`; a stale camera fix
+/// stops the robot until the feed is fresh again.
 ///
 /// The agent reads its feed receiver on a thread of its own (started in setup, joined in
 /// take_down), so positions are current whenever it looks. Driving blocks the agent's worker for one action at a time (about 100 ms of robot time), as
@@ -115,6 +120,7 @@ class RobotAgent : public platform::Agent {
   LockstepClock* lockstep_;
   std::function<void(const RobotEvent&)> observer_;
   core::Rng rng_;
+  std::vector<int> actions_;  // every robot's action of one step, as many as the team has
   std::atomic<RobotState> state_{RobotState::kIdle};
   platform::RequestResponder* responder_ = nullptr;
   platform::Behaviour* driver_ = nullptr;

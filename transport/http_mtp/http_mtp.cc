@@ -6,7 +6,6 @@
 #include <atomic>
 #include <charconv>
 
-#include "acl/sl_expression.h"
 #include "acl/string_codec.h"
 #include "core/error.h"
 #include "transport/http_mtp/http_client.h"
@@ -130,28 +129,11 @@ class HttpMtp::Sender : public platform::MessageTransport {
   }
 
   void report_failure(const Job& job, const std::string& reason) {
-    spdlog::warn("http: {} for {}: {}", acl::to_string(job.message.performative), job.receiver.name,
-                 reason);
-    const auto& original = job.message;
-    if (!original.sender || original.performative == acl::Performative::kFailure) return;
-    if (!platform_.find_agent(original.sender->name)) return;
-    using acl::SlExpression;
-    SlExpression action =
-        SlExpression::list({SlExpression::word("action"), acl::agent_id_to_sl(*original.sender),
-                            SlExpression::list({SlExpression::word("ACLMessage")})});
-    SlExpression error = SlExpression::list(
-        {SlExpression::word("MTS-error"), acl::agent_id_to_sl(job.receiver),
-         SlExpression::list({SlExpression::word("internal-error"), SlExpression::string(reason)})});
-    acl::AclMessage failure(acl::Performative::kFailure);
-    failure.sender = platform_.ams_aid();
-    failure.receivers = {*original.sender};
-    failure.content = SlExpression::list({action, error}).to_string();
-    failure.language = "fipa-sl";
-    failure.ontology = "FIPA-Agent-Management";
-    failure.protocol = original.protocol;
-    failure.conversation_id = original.conversation_id;
-    failure.in_reply_to = original.reply_with;
-    platform_.send(std::move(failure));
+    spdlog::warn("http: {} for {}: {}", acl::to_string(job.message.performative),
+                 job.receiver.name, reason);
+    const auto& sender = job.message.sender;
+    if (sender && platform_.find_agent(sender->name))  // Only our own agents hear from our AMS.
+      platform_.send_failure(job.message, job.receiver, reason);
   }
 
   platform::Platform& platform_;

@@ -372,6 +372,9 @@ bool MqttContainer::publish_frame(const std::string& container, const acl::AclMe
 }
 
 bool MqttContainer::try_publish(const std::string& container, std::string payload, Outbox* box) {
+  // Destroying the client calls back its outstanding tokens on this thread, which come here to
+  // send what queued behind them; unique_ptr::reset has already cleared the pointer by then.
+  if (!client_) return false;
   try {
     auto msg = ::mqtt::make_message(inbox_topic(platform_name_, container, options_.container),
                                     std::move(payload), kQos, false);

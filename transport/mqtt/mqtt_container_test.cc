@@ -205,6 +205,42 @@ TEST(MqttContainer, FullOutboxRefusesAndNothingAcceptedIsLost) {
   EXPECT_NE(failures[0].content.find("bytes already wait for container"), std::string::npos) << failures[0].content;
 }
 
+// The main container reaches agents of other containers through proxies; a message a proxy
+// cannot pass on (its container's outbox full while the broker is away) reaches its sender as
+// the MTS failure naming why, never just a log line.
+TEST(MqttContainer, AProxysFailedForwardReachesItsSender) {
+  testing::MosquittoBroker broker;
+  Inbox bounced, received;  // Outlive the sites whose agents fill them.
+  Site main = make_site(broker.url(), "Main-Container", true,
+                        [](MqttOptions& o) { o.max_queued_bytes = 3000; });
+  main.platform->create_agent<LambdaAgent>("source", collect_into(bounced));
+  main.link->start();
+  Site c1 = joined(broker.url(), "c1", "sink", received);
+  ASSERT_TRUE(eventually([&] { return main.platform->find_agent("sink@P") != nullptr; }));
+  broker.stop();
+  acl::AclMessage inform(acl::Performative::kInform);
+  inform.sender = main.platform->make_aid("source");
+  inform.receivers = {acl::AgentId("sink@P")};
+  inform.reply_with = "w1";
+  for (int i = 0; i < 100; ++i) {
+    inform.content = std::to_string(i);
+    main.platform->send(inform);
+  }
+  ASSERT_TRUE(bounced.wait_for(1, 10s));
+  const acl::AclMessage failure = bounced.messages()[0];
+  EXPECT_EQ(failure.performative, acl::Performative::kFailure);
+  EXPECT_EQ(failure.in_reply_to, "w1");
+  EXPECT_NE(failure.content.find("cannot forward to container c1"), std::string::npos) << failure.content;
+  EXPECT_NE(failure.content.find("bytes already wait for container c1"), std::string::npos) << failure.content;
+  // What was accepted arrives once the broker is back; every message is accounted for.
+  broker.start();
+  const auto accepted = 100 - main.link->refused_count();
+  ASSERT_TRUE(received.wait_for(accepted, 30s)) << received.messages().size() << " of " << accepted;
+  ASSERT_TRUE(bounced.wait_for(100 - accepted, 10s));
+  EXPECT_EQ(bounced.messages().size(), 100 - accepted);
+  EXPECT_EQ(received.messages().back().content, std::to_string(accepted - 1));
+}
+
 TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
   testing::MosquittoBroker broker;
   Site main = make_site(broker.url(), "Main-Container", true);

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "platform/behaviour.h"
+#include "platform/platform.h"
 #include "transport/mqtt/mqtt_container.h"
 
 namespace coral::transport::mqtt {
@@ -20,9 +21,13 @@ class ForwardBehaviour : public platform::CyclicBehaviour {
       return;
     }
     auto link = link_.lock();
-    if (!link || !link->publish_frame(container_, *message, proxy_.aid().name))
-      spdlog::warn("mqtt: could not forward {} to {} in container {}",
-                   acl::to_string(message->performative), proxy_.aid().name, container_);
+    std::string why = "the MQTT link of this container is gone";
+    if (link && link->publish_frame(container_, *message, proxy_.aid().name, &why)) return;
+    spdlog::warn("mqtt: could not forward {} to {} in container {}: {}",
+                 acl::to_string(message->performative), proxy_.aid().name, container_, why);
+    // The sender learns it, as from the MTS for any receiver it cannot reach.
+    proxy_.platform().send_failure(*message, proxy_.aid(),
+                                   "cannot forward to container " + container_ + ": " + why);
   }
 
  private:
