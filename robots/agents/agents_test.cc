@@ -34,9 +34,11 @@ policy::TeamPolicy table_policy(const std::string& task) {
       column.push_back(std::stod(field));
     }
   }
-  std::vector<policy::XY> goals = task == kLandmarksTask ? std::vector<policy::XY>{{200, 200}, {300, 200}}
-                                                         : std::vector<policy::XY>{{100, 100}, {100, 300}};
-  policy::TeamFeatures features(policy::TeamFeatureSet::kBearings, goals, 399 * std::sqrt(2.0), 22.0);
+  std::vector<policy::XY> goals = task == kLandmarksTask
+                                      ? std::vector<policy::XY>{{200, 200}, {300, 200}}
+                                      : std::vector<policy::XY>{{100, 100}, {100, 300}};
+  policy::TeamFeatures features(policy::TeamFeatureSet::kBearings, goals, 399 * std::sqrt(2.0),
+                                22.0);
   policy::TeamPolicy team("table5.1", features, policy::ActionRule::kSoftmax, false);
   const int first = task == kLandmarksTask ? 0 : 2;
   team.weights()[0].set_weights(columns[first]);
@@ -48,7 +50,8 @@ TEST(MissionContent, NavigateRoundTripAndErrors) {
   acl::AgentId robot("robot0@coral");
   acl::AclMessage request(acl::Performative::kRequest);
   request.content = navigate_content(robot, kLandmarksTask);
-  EXPECT_EQ(request.content, "((action (agent-identifier :name robot0@coral) (navigate :task landmarks)))");
+  EXPECT_EQ(request.content,
+            "((action (agent-identifier :name robot0@coral) (navigate :task landmarks)))");
   EXPECT_EQ(parse_navigate(request).task, "landmarks");
   request.content = navigate_content(robot, "kitchen");
   EXPECT_THROW(parse_navigate(request), platform::NotUnderstood);
@@ -100,29 +103,54 @@ MissionConfig virtual_time(std::uint64_t seed) {
 TEST(Mission, SucceedsInVirtualTimeWithTheThesisPolicies) {
   std::vector<std::string> states;
   auto config = virtual_time(1);
-  const auto result = run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
+  const auto result =
+      run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
   ASSERT_TRUE(result.success) << result.outcome.detail;
   EXPECT_TRUE(result.contacts.empty());
   // The ACL conversation of SPEC §6.1, in order for each robot.
   for (const std::string robot : {"robot0", "robot1"}) {
     std::vector<std::string> messages, states;
     for (const auto& e : result.timeline) {
-      if (e.kind == "acl" && e.text.find("broker -> " + robot + "  request") == 0) messages.push_back("request");
-      if (e.kind == "acl" && e.text.find(robot + " -> broker  agree") == 0) messages.push_back("agree");
-      if (e.kind == "acl" && e.text.find(robot + " -> broker  inform") == 0) messages.push_back("inform");
+      if (e.kind == "acl" && e.text.find("broker -> " + robot + "  request") == 0)
+        messages.push_back("request");
+      if (e.kind == "acl" && e.text.find(robot + " -> broker  agree") == 0)
+        messages.push_back("agree");
+      if (e.kind == "acl" && e.text.find(robot + " -> broker  inform") == 0)
+        messages.push_back("inform");
       if (e.kind == "state" && e.text.find(robot + "  ") == 0) {
         const std::string rest = e.text.substr(robot.size() + 2);
         states.push_back(rest.substr(0, rest.find(' ')));
       }
     }
-    const std::vector<std::string> conversation = {"request", "agree", "inform", "request", "agree", "inform"};
-    const std::vector<std::string> machine = {"IDLE", "TO_LOCATION", "WAIT", "INFORM", "TO_STATION", "IDLE"};
+    const std::vector<std::string> conversation = {"request", "agree", "inform",
+                                                   "request", "agree", "inform"};
+    const std::vector<std::string> machine = {"IDLE",   "TO_LOCATION", "WAIT",
+                                              "INFORM", "TO_STATION",  "IDLE"};
     EXPECT_EQ(messages, conversation) << robot;
     EXPECT_EQ(states, machine) << robot;
   }
+  // The end of a task is the team's: no robot leaves its landmark (TO_STATION) before every
+  // robot has informed the broker and the broker has sent the stations task.
+  std::size_t last_inform = 0, first_return = result.timeline.size(), stations_request = 0;
+  int informs = 0;
+  for (std::size_t i = 0; i < result.timeline.size(); ++i) {
+    const auto& e = result.timeline[i];
+    const bool robot_inform = e.kind == "acl" && e.text.find("robot") == 0 &&
+                              e.text.find(" -> broker  inform") != std::string::npos;
+    if (robot_inform && informs++ < 2) last_inform = i;
+    if (e.kind == "acl" && e.text.find("broker -> robot") == 0 &&
+        e.text.find("stations") != std::string::npos && !stations_request)
+      stations_request = i;
+    if (e.kind == "state" && e.text.find("TO_STATION") != std::string::npos)
+      first_return = std::min(first_return, i);
+  }
+  EXPECT_EQ(informs, 4);
+  EXPECT_LT(last_inform, stations_request);
+  EXPECT_LT(stations_request, first_return);
   // Registration and search went through the DF over ACL.
   int df_requests = 0;
-  for (const auto& e : result.timeline) df_requests += e.text.find(" -> df  request") != std::string::npos;
+  for (const auto& e : result.timeline)
+    df_requests += e.text.find(" -> df  request") != std::string::npos;
   EXPECT_GE(df_requests, 4);  // 3 registrations, at least one search
   // The robots really drove: about 4 units per action, and ended at the stations.
   for (int r = 0; r < 2; ++r) {
@@ -145,16 +173,20 @@ TEST(Mission, MalformedDatagramsAreCountedAndIgnored) {
     std::lock_guard lock(mutex);
     if (!garbage) garbage = std::make_unique<camera::UdpSender>(camera::kLocalBroadcast, port);
     if (sent.load() >= 200) return;
-    const std::vector<std::uint8_t> junk = {'n', 'o', 't', ' ', 'a', ' ', 'f', 'r', 'a', 'm', 'e', 0xFF, 0x00};
+    const std::vector<std::uint8_t> junk = {'n', 'o', 't', ' ', 'a',  ' ', 'f',
+                                            'r', 'a', 'm', 'e', 0xFF, 0x00};
     garbage->send(junk);
     ++sent;
   };
-  const auto result = run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
+  const auto result =
+      run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
   std::string stats;
   for (const auto& f : result.feed_statistics)
-    stats += " [accepted " + std::to_string(f.accepted) + ", stale " + std::to_string(f.stale) + ", out of order " +
-             std::to_string(f.out_of_order) + ", malformed " + std::to_string(f.malformed()) + "]";
-  ASSERT_TRUE(result.success) << result.outcome.detail << stats << " frames " << result.frames_captured;
+    stats += " [accepted " + std::to_string(f.accepted) + ", stale " + std::to_string(f.stale) +
+             ", out of order " + std::to_string(f.out_of_order) + ", malformed " +
+             std::to_string(f.malformed()) + "]";
+  ASSERT_TRUE(result.success) << result.outcome.detail << stats << " frames "
+                              << result.frames_captured;
   EXPECT_EQ(sent.load(), 200);
   for (const auto& s : result.feed_statistics) {
     EXPECT_EQ(s.malformed(), 200u);  // every robot agent's receiver saw each and counted it
@@ -173,7 +205,8 @@ TEST(Mission, NoisyCameraFiftySeeds) {
     auto config = virtual_time(100 + seed);
     config.noise = camera::CameraNoise::low();
     config.noise.drop_probability = 0.10;
-    const auto result = run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
+    const auto result =
+        run_mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
     successes += result.success;
     contacts += static_cast<int>(result.contacts.size());
     dropped += result.frames_dropped;
@@ -181,10 +214,12 @@ TEST(Mission, NoisyCameraFiftySeeds) {
     for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops;
     if (!result.success) {
       std::string tail;
-      for (std::size_t k = result.timeline.size() > 8 ? result.timeline.size() - 8 : 0; k < result.timeline.size(); ++k)
+      for (std::size_t k = result.timeline.size() > 8 ? result.timeline.size() - 8 : 0;
+           k < result.timeline.size(); ++k)
         tail += "\n  " + std::to_string(result.timeline[k].time) + " " + result.timeline[k].text;
       for (const auto& t : result.trajectories)
-        if (!t.empty()) tail += "\n  end at " + std::to_string(t.back().x) + "," + std::to_string(t.back().y);
+        if (!t.empty())
+          tail += "\n  end at " + std::to_string(t.back().x) + "," + std::to_string(t.back().y);
       ADD_FAILURE() << "seed " << seed << ": " << result.outcome.detail << tail;
     }
   }

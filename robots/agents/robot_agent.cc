@@ -20,30 +20,45 @@ constexpr std::uint8_t kCollisionAsync = 0x07;  // Sphero API v1 collision-detec
 
 const char* to_string(RobotState state) {
   switch (state) {
-    case RobotState::kIdle: return "IDLE";
-    case RobotState::kToLocation: return "TO_LOCATION";
-    case RobotState::kWait: return "WAIT";
-    case RobotState::kInform: return "INFORM";
-    case RobotState::kToStation: return "TO_STATION";
+    case RobotState::kIdle:
+      return "IDLE";
+    case RobotState::kToLocation:
+      return "TO_LOCATION";
+    case RobotState::kWait:
+      return "WAIT";
+    case RobotState::kInform:
+      return "INFORM";
+    case RobotState::kToStation:
+      return "TO_STATION";
   }
   return "?";
 }
 
-RobotAgent::RobotAgent(const RobotAgentConfig& config, std::map<std::string, policy::TeamPolicy> policies,
-                       sphero::SpheroLink& link, camera::CameraFeedReceiver& feed, sim::Clock& clock,
-                       LockstepClock* lockstep, std::function<void(const RobotEvent&)> observer)
-    : config_(config), policies_(std::move(policies)), link_(link), feed_(feed), clock_(clock),
-      lockstep_(lockstep), observer_(std::move(observer)), rng_(config_.seed) {
+RobotAgent::RobotAgent(const RobotAgentConfig& config,
+                       std::map<std::string, policy::TeamPolicy> policies, sphero::SpheroLink& link,
+                       camera::CameraFeedReceiver& feed, sim::Clock& clock, LockstepClock* lockstep,
+                       std::function<void(const RobotEvent&)> observer)
+    : config_(config),
+      policies_(std::move(policies)),
+      link_(link),
+      feed_(feed),
+      clock_(clock),
+      lockstep_(lockstep),
+      observer_(std::move(observer)),
+      rng_(config_.seed) {
   for (const char* task : {kLandmarksTask, kStationsTask}) {
     auto it = policies_.find(task);
-    if (it == policies_.end()) throw core::Error(std::string("robot agent: no policy for the ") + task + " task");
+    if (it == policies_.end())
+      throw core::Error(std::string("robot agent: no policy for the ") + task + " task");
     if (config_.robot_index < 0 || config_.robot_index >= it->second.num_agents()) {
-      throw core::Error("robot agent: robot index " + std::to_string(config_.robot_index) + " is outside the " + task +
-                        " policy's " + std::to_string(it->second.num_agents()) + " robots");
+      throw core::Error("robot agent: robot index " + std::to_string(config_.robot_index) +
+                        " is outside the " + task + " policy's " +
+                        std::to_string(it->second.num_agents()) + " robots");
     }
   }
   if (policies_.at(kLandmarksTask).num_agents() != policies_.at(kStationsTask).num_agents()) {
-    throw core::Error("robot agent: the landmarks and stations policies drive different numbers of robots");
+    throw core::Error(
+        "robot agent: the landmarks and stations policies drive different numbers of robots");
   }
   actions_.resize(static_cast<std::size_t>(policies_.at(kLandmarksTask).num_agents()));
 }
@@ -74,17 +89,22 @@ void RobotAgent::setup() {
   add_behaviour(std::make_unique<platform::LambdaCyclic>([this, df](platform::Behaviour& b) {
     auto m = receive(acl::MessageTemplate::match_sender(df));
     if (!m) return b.block();
-    if (m->performative != acl::Performative::kInform && m->performative != acl::Performative::kAgree)
-      spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m->performative), m->content);
+    if (m->performative != acl::Performative::kInform &&
+        m->performative != acl::Performative::kAgree)
+      spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m->performative),
+                    m->content);
   }));
 
   platform::RequestResponder::Handlers handlers;
   handlers.request = [this](const acl::AclMessage& m) { return on_request(m); };
-  handlers.result = [](const acl::AclMessage&, const acl::AclMessage*) { return std::optional<acl::AclMessage>(); };
+  handlers.result = [](const acl::AclMessage&, const acl::AclMessage*) {
+    return std::optional<acl::AclMessage>();
+  };
   auto responder = std::make_unique<platform::RequestResponder>(handlers);
   responder_ = responder.get();
   add_behaviour(std::move(responder));
-  driver_ = add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) { drive_step(b); }));
+  driver_ = add_behaviour(
+      std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) { drive_step(b); }));
   enter(RobotState::kIdle, "registered with the DF as a robot");
 }
 
@@ -109,7 +129,8 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
   };
   const RobotState state = state_.load();
   if (nav.task == kLandmarksTask) {
-    if (state != RobotState::kIdle) return refuse(std::string("the robot is in state ") + to_string(state));
+    if (state != RobotState::kIdle)
+      return refuse(std::string("the robot is in state ") + to_string(state));
     landmarks_request_ = request;
     task_ = kLandmarksTask;
     task_started_ = last_fresh_ = clock_.now();
@@ -162,8 +183,9 @@ void RobotAgent::answer(std::optional<acl::AclMessage>& request, acl::Performati
   if (!request) return;
   const NavigateAction nav = parse_navigate(*request);
   acl::AclMessage result = request->create_reply(performative);
-  result.content = performative == acl::Performative::kInform ? platform::done_content(nav.action)
-                                                              : platform::error_content(nav.action, proposition, detail);
+  result.content = performative == acl::Performative::kInform
+                       ? platform::done_content(nav.action)
+                       : platform::error_content(nav.action, proposition, detail);
   responder_->send_result(*request, std::move(result));
   request.reset();
 }
@@ -211,7 +233,8 @@ bool RobotAgent::goals_covered(const std::vector<policy::XY>& positions, const s
 bool RobotAgent::check_collision() {
   bool collided = false;
   while (auto message = link_.receive(sim::SimTime(0))) {
-    if (const auto* async = std::get_if<sphero::AsyncMessage>(&*message); async && async->id == kCollisionAsync) {
+    if (const auto* async = std::get_if<sphero::AsyncMessage>(&*message);
+        async && async->id == kCollisionAsync) {
       collided = true;
     }
   }
@@ -225,7 +248,8 @@ bool RobotAgent::check_collision() {
 void RobotAgent::act_once(const std::vector<policy::XY>& positions, const std::string& task) {
   const auto& team = policies_.at(task);
   team.act(positions, rng_, config_.greedy, actions_);  // Sized for the team in the constructor.
-  const int heading = sim::heading_for_action(actions_[static_cast<std::size_t>(config_.robot_index)]);
+  const int heading =
+      sim::heading_for_action(actions_[static_cast<std::size_t>(config_.robot_index)]);
   const sim::SimTime start = clock_.now();
   link_.send(sphero::roll(config_.roll_speed, heading));
   clock_.sleep_until(start + config_.roll_time);
@@ -241,7 +265,8 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
   if (state == RobotState::kIdle) return behaviour.block();
   if (check_collision()) return finish_with_failure("collision", "the robot reported a collision");
   const sim::SimTime now = clock_.now();
-  if (now - task_started_ > config_.task_limit) return finish_with_failure("timeout", "task " + task_ + " took too long");
+  if (now - task_started_ > config_.task_limit)
+    return finish_with_failure("timeout", "task " + task_ + " took too long");
   if (state == RobotState::kInform) {
     // The robot holds its landmark (it stands still) until the broker, having every robot's
     // inform, sends the stations task: leaving now could strand a teammate that is still
@@ -252,7 +277,8 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
   std::vector<policy::XY> positions;
   const Fixes fixes = read_positions(positions);
   if (fixes == Fixes::kOld) {
-    if (now - last_fresh_ > config_.stale_limit) return finish_with_failure("stale-camera", "no new camera frame");
+    if (now - last_fresh_ > config_.stale_limit)
+      return finish_with_failure("stale-camera", "no new camera frame");
     return clock_.sleep_for(config_.stale_pause / 4);
   }
   if (fixes == Fixes::kStale) {
@@ -262,7 +288,8 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
       std::lock_guard lock(stats_mutex_);
       ++stats_.stale_stops;
     }
-    if (now - last_fresh_ > config_.stale_limit) return finish_with_failure("stale-camera", "no fresh camera fix");
+    if (now - last_fresh_ > config_.stale_limit)
+      return finish_with_failure("stale-camera", "no fresh camera fix");
     return clock_.sleep_for(config_.stale_pause);
   }
   stopped_for_stale_ = false;
@@ -271,12 +298,14 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
     if (goals_covered(positions, task_, config_.success_distance + config_.wait_tolerance)) {
       uncovered_since_ = sim::SimTime(-1);
       if (covered_since_ < sim::SimTime(0)) covered_since_ = now;
-      if (now - covered_since_ >= config_.wait_time) return enter(RobotState::kInform, "goals covered for the wait time");
+      if (now - covered_since_ >= config_.wait_time)
+        return enter(RobotState::kInform, "goals covered for the wait time");
     } else {
       // Noise makes single frames miss; only a quarter of the wait time uncovered restarts it.
       if (uncovered_since_ < sim::SimTime(0)) uncovered_since_ = now;
       if (now - uncovered_since_ >= config_.wait_time / 4) covered_since_ = sim::SimTime(-1);
-      if (now - uncovered_since_ >= config_.wait_time) return enter(RobotState::kToLocation, "a landmark was left");
+      if (now - uncovered_since_ >= config_.wait_time)
+        return enter(RobotState::kToLocation, "a landmark was left");
     }
     return clock_.sleep_for(config_.stale_pause);
   }

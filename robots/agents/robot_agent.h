@@ -17,9 +17,10 @@
 /// stops the robot until the feed is fresh again.
 ///
 /// The agent reads its feed receiver on a thread of its own (started in setup, joined in
-/// take_down), so positions are current whenever it looks. Driving blocks the agent's worker for one action at a time (about 100 ms of robot time), as
-/// an agent on a robot's own computer would: give each robot agent its own container with one
-/// worker thread. ACL messages are handled between two actions.
+/// take_down), so positions are current whenever it looks. Driving blocks the agent's worker for
+/// one action at a time (about 100 ms of robot time), as an agent on a robot's own computer would:
+/// give each robot agent its own container with one worker thread. ACL messages are handled between
+/// two actions.
 
 #include <functional>
 #include <map>
@@ -45,21 +46,21 @@ const char* to_string(RobotState state);
 
 /// Settings of a robot agent (defaults: the thesis').
 struct RobotAgentConfig {
-  int robot_index = 0;                          ///< index in the policies and camera id
-  int roll_speed = 20;                          ///< Sphero speed of one action
-  sim::SimTime roll_time = sim::milliseconds(50);    ///< roll, then stop after this long
-  sim::SimTime settle_time = sim::milliseconds(50);  ///< after the stop, before looking again
-  sim::SimTime wait_time = sim::milliseconds(2000);  ///< WAIT: goals covered this long
-  sim::SimTime stale_pause = sim::milliseconds(20);  ///< re-check after a stale fix
+  int robot_index = 0;                                  ///< index in the policies and camera id
+  int roll_speed = 20;                                  ///< Sphero speed of one action
+  sim::SimTime roll_time = sim::milliseconds(50);       ///< roll, then stop after this long
+  sim::SimTime settle_time = sim::milliseconds(50);     ///< after the stop, before looking again
+  sim::SimTime wait_time = sim::milliseconds(2000);     ///< WAIT: goals covered this long
+  sim::SimTime stale_pause = sim::milliseconds(20);     ///< re-check after a stale fix
   sim::SimTime stale_limit = sim::milliseconds(10000);  ///< no fresh fix this long: failure
   sim::SimTime task_limit = sim::milliseconds(300000);  ///< a task not done by then: failure
-  double success_distance = 5.0;                ///< SPEC §4: goal covered at distance < 5
+  double success_distance = 5.0;                        ///< SPEC §4: goal covered at distance < 5
   /// WAIT keeps counting while every goal stays within success_distance + this (camera noise
   /// makes a covered goal flicker); a robot farther away for a quarter of the wait time restarts
   /// the wait, and for a whole wait time makes the agent drive again (TO_LOCATION).
   double wait_tolerance = 3.0;
-  bool greedy = false;                          ///< most preferred action instead of sampling
-  std::uint64_t seed = 0;                       ///< the action-sampling stream
+  bool greedy = false;     ///< most preferred action instead of sampling
+  std::uint64_t seed = 0;  ///< the action-sampling stream
 };
 
 /// What the robot agent reports to an observer (the demo's timeline, tests).
@@ -72,9 +73,9 @@ struct RobotEvent {
 
 /// Counters of one robot agent.
 struct RobotStatistics {
-  std::size_t actions = 0;       ///< roll commands sent
-  std::size_t stale_stops = 0;   ///< times the robot was stopped for a stale fix
-  std::size_t collisions = 0;    ///< collision messages from the robot while driving
+  std::size_t actions = 0;      ///< roll commands sent
+  std::size_t stale_stops = 0;  ///< times the robot was stopped for a stale fix
+  std::size_t collisions = 0;   ///< collision messages from the robot while driving
 };
 
 /// The robot agent.
@@ -85,7 +86,8 @@ class RobotAgent : public platform::Agent {
   /// clock itself in virtual-time runs: the agent drives it while it is not idle.
   RobotAgent(const RobotAgentConfig& config, std::map<std::string, policy::TeamPolicy> policies,
              sphero::SpheroLink& link, camera::CameraFeedReceiver& feed, sim::Clock& clock,
-             LockstepClock* lockstep = nullptr, std::function<void(const RobotEvent&)> observer = {});
+             LockstepClock* lockstep = nullptr,
+             std::function<void(const RobotEvent&)> observer = {});
 
   ~RobotAgent() override;
 
@@ -104,7 +106,8 @@ class RobotAgent : public platform::Agent {
   void drive_step(platform::Behaviour& behaviour);
   enum class Fixes { kReady, kStale, kOld };
   Fixes read_positions(std::vector<policy::XY>& positions);
-  bool goals_covered(const std::vector<policy::XY>& positions, const std::string& task, double distance) const;
+  bool goals_covered(const std::vector<policy::XY>& positions, const std::string& task,
+                     double distance) const;
   void act_once(const std::vector<policy::XY>& positions, const std::string& task);
   bool check_collision();
   void enter(RobotState state, const std::string& detail = "");
@@ -125,9 +128,10 @@ class RobotAgent : public platform::Agent {
   platform::RequestResponder* responder_ = nullptr;
   platform::Behaviour* driver_ = nullptr;
   std::optional<acl::AclMessage> landmarks_request_, stations_request_;
-  std::string last_failure_;   // why the last return to the stations failed ("" = it did not)
-  std::string task_;           // policy used in the current motion state
-  sim::SimTime task_started_{0}, covered_since_{-1}, uncovered_since_{-1}, last_fresh_{0}, last_stop_{-1};
+  std::string last_failure_;  // why the last return to the stations failed ("" = it did not)
+  std::string task_;          // policy used in the current motion state
+  sim::SimTime task_started_{0}, covered_since_{-1}, uncovered_since_{-1}, last_fresh_{0},
+      last_stop_{-1};
   bool stopped_for_stale_ = false;
   std::atomic<bool> stop_feed_{false};
   std::thread feed_thread_;  // reads the camera datagrams as they come
