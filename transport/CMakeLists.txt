@@ -28,3 +28,9 @@ coral_test(transport_test SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_te
 add_executable(transport_bench ${PROJECT_SOURCE_DIR}/bench/transport_bench.cc)
 target_link_libraries(transport_bench PRIVATE coral_transport coral_transport_testing)
 set_target_properties(transport_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# Benchmark (bench/http_ping_bench.cc): request→inform round trips to any platform's ping agent
+# over HTTP (tools/jade_interop.sh runs it against JADE).
+add_executable(http_ping_bench ${PROJECT_SOURCE_DIR}/bench/http_ping_bench.cc)
+target_link_libraries(http_ping_bench PRIVATE coral_transport)
+set_target_properties(http_ping_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
