@@ -164,6 +164,31 @@ TEST(Mission, SucceedsInVirtualTimeWithTheThesisPolicies) {
   EXPECT_LT(result.wall_seconds, result.sim_seconds);  // faster than real time
 }
 
+// Teams larger than 16 (an old fixed action buffer overflowed on them): every robot agent acts
+// on the whole team's policy; more than the mission allows is refused naming the limit.
+TEST(Mission, SeventeenRobotsAllActAndTooManyAreRefused) {
+  auto untrained = [](double y) {  // zero weights: every action equally likely
+    std::vector<policy::XY> goals;
+    for (int i = 0; i < 17; ++i) goals.push_back({24.0 + 22.0 * i, y});
+    policy::TeamFeatures features(policy::TeamFeatureSet::kLocal, goals, 400 * std::sqrt(2.0),
+                                  22.0);
+    return policy::TeamPolicy("untrained", features, policy::ActionRule::kSoftmax, false);
+  };
+  auto config = virtual_time(4);
+  config.robots = 17;
+  config.wall_limit = std::chrono::milliseconds(3000);
+  const auto result = run_mission(untrained(150), untrained(380), config);
+  ASSERT_EQ(result.robot_statistics.size(), 17u);
+  for (const auto& s : result.robot_statistics) EXPECT_GT(s.actions, 0u);
+  config.robots = kMaxMissionRobots + 1;
+  try {
+    run_mission(untrained(150), untrained(380), config);
+    ADD_FAILURE() << "no error for " << config.robots << " robots";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("1..64"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Mission, MalformedDatagramsAreCountedAndIgnored) {
   auto config = virtual_time(2);
   std::atomic<int> sent{0};

@@ -47,7 +47,8 @@ std::vector<sim::Vec2> goal_points(const policy::TeamPolicy& team) {
 MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
                           const MissionConfig& config) {
   const int n = config.robots;
-  if (n < 1 || n > 16) throw core::Error("mission: robots must be 1..16, not " + std::to_string(n));
+  if (n < 1 || n > kMaxMissionRobots)
+    throw core::Error("mission: robots must be 1.." + std::to_string(kMaxMissionRobots) + ", not " + std::to_string(n));
   if (landmarks.num_agents() != n || stations.num_agents() != n) {
     throw core::Error("mission: the policies drive " + std::to_string(landmarks.num_agents()) + " and " +
                       std::to_string(stations.num_agents()) + " robots, the mission has " + std::to_string(n));

@@ -27,30 +27,34 @@ namespace coral::robots::agents {
 
 /// One line of the mission's timeline.
 struct TimelineEntry {
-  double time = 0.0;   ///< simulated seconds since the start
-  std::string kind;    ///< "acl" or "state"
-  std::string text;    ///< e.g. "broker -> robot0  request  (fipa-request) ((action …))"
+  double time = 0.0;  ///< simulated seconds since the start
+  std::string kind;   ///< "acl" or "state"
+  std::string text;   ///< e.g. "broker -> robot0  request  (fipa-request) ((action …))"
 };
 
 /// The arena at one camera frame, for live views (e.g. a dashboard).
 struct MissionSnapshot {
-  double time = 0.0;                  ///< simulated seconds since the start
-  std::vector<sim::Vec2> positions;   ///< each robot's true position
-  std::vector<int> headings;          ///< each robot's commanded heading (degrees)
-  std::vector<std::string> states;    ///< each robot agent's latest state ("IDLE", "TO_LOCATION", ...)
+  double time = 0.0;                 ///< simulated seconds since the start
+  std::vector<sim::Vec2> positions;  ///< each robot's true position
+  std::vector<int> headings;         ///< each robot's commanded heading (degrees)
+  std::vector<std::string>
+      states;  ///< each robot agent's latest state ("IDLE", "TO_LOCATION", ...)
   std::vector<sim::Vec2> landmarks, stations;
 };
 
 /// Where robot agents hosted by other processes on this host find their robots and the camera
 /// (MissionConfig::start_remote_robots).
 struct RemoteRobotEndpoints {
-  std::uint16_t camera_port = 0;               ///< the camera feed (local broadcast)
-  std::vector<std::uint16_t> command_ports;    ///< robot k's Sphero link: datagrams go here …
-  std::vector<std::uint16_t> reply_ports;      ///< … and its answers come back to this port
+  std::uint16_t camera_port = 0;             ///< the camera feed (local broadcast)
+  std::vector<std::uint16_t> command_ports;  ///< robot k's Sphero link: datagrams go here …
+  std::vector<std::uint16_t> reply_ports;    ///< … and its answers come back to this port
   std::chrono::steady_clock::time_point clock_start;  ///< simulated time 0 (steady clock)
-  double speed = 1.0;                          ///< simulated time relative to real time
-  std::vector<std::uint64_t> seeds;            ///< robot k's action-sampling seed
+  double speed = 1.0;                                 ///< simulated time relative to real time
+  std::vector<std::uint64_t> seeds;                   ///< robot k's action-sampling seed
 };
+
+/// The most robots a mission runs (each robot agent has a container of its own here).
+inline constexpr int kMaxMissionRobots = 64;
 
 /// Settings of a mission run.
 struct MissionConfig {
