@@ -43,7 +43,10 @@ struct Token {
 
 /// Splits input into tokens. Words, numbers and dates are all kAtom: the reader decides what an
 /// atom must be. Atoms and quoted strings must be valid UTF-8; byte-length strings may hold any
-/// bytes. Throws ParseError on a fault.
+/// bytes, and their length counts bytes, as SC00070 says (JADE counts characters, UTF-16 units:
+/// the two agree on ASCII; JADE never writes them itself). A quoted string with no unescaped
+/// closing quote before the end of the input ends at its last `\"`, as JADE reads the content it
+/// writes when that content ends in a backslash (`"C:\temp\"`). Throws ParseError on a fault.
 class Lexer {
  public:
   /// `base_offset` is added to every offset reported (for inputs that are slices).

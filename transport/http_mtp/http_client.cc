@@ -373,7 +373,7 @@ struct HttpClient::Loop {
       return false;
     }
     c.state = rc == 0 ? ConnState::kWriting : ConnState::kConnecting;
-    c.deadline = Clock::now() + options.connect_timeout;
+    c.deadline = Clock::now() + (rc == 0 ? options.response_timeout : options.connect_timeout);
     return true;
   }
 
@@ -421,6 +421,7 @@ struct HttpClient::Loop {
       ::getsockopt(c.fd, SOL_SOCKET, SO_ERROR, &err, &len);
       if (err != 0) return connection_failed(p, c, describe_errno(err));
       c.state = ConnState::kWriting;
+      c.deadline = Clock::now() + options.response_timeout;
     }
     if (c.state != ConnState::kWriting || !c.job) return;
     const std::string& bytes = c.job->bytes;
