@@ -12,6 +12,11 @@ endif()
 # across builds and thread counts.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12's -Wrestrict false positive on `"literal" + std::string&&` inlined at -O2/-O3 (GCC bugs
+# 105329 and 105651, fixed in GCC 13): libstdc++'s own code, not ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 # No contraction of a*b+c into FMA: a clone compiled for a processor with FMA must give the
 # same bits as the baseline build, so runs are reproducible on every machine.
 add_compile_options(-ffp-contract=off)
@@ -69,6 +74,10 @@ foreach(module core rl envs policy algos viz acl platform transport robots web a
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# Every C++ source as .clang-format says (`make format` fixes them).
+add_test(NAME formatted
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_format.py ${PROJECT_SOURCE_DIR})
 
 # The repository stands alone: nothing refers to files outside it.
 add_test(NAME stands_alone

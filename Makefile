@@ -29,7 +29,7 @@ bench: build
 	@bench/run $(BUILD)
 
 format:
-	@find . -path ./$(BUILD) -prune -o \( -name '*.h' -o -name '*.cc' \) -print | xargs clang-format -i
+	@python3 tools/check_format.py . --fix
 
 clean:
 	rm -rf $(BUILD)

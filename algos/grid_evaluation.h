@@ -14,15 +14,15 @@ namespace coral::algos {
 
 struct GridEvaluation {
   int episodes = 0;
-  double success_rate = 0.0;   ///< reached the goal
-  double obstacle_rate = 0.0;  ///< entered the obstacle
-  double timeout_rate = 0.0;   ///< cut by the cap
-  double mean_steps = 0.0;     ///< over all episodes
+  double success_rate = 0.0;        ///< reached the goal
+  double obstacle_rate = 0.0;       ///< entered the obstacle
+  double timeout_rate = 0.0;        ///< cut by the cap
+  double mean_steps = 0.0;          ///< over all episodes
   double mean_steps_to_goal = 0.0;  ///< over successful episodes (0 if none)
   /// Mean over episodes of the smallest Euclidean distance between agent and obstacle.
   double mean_closest_obstacle_distance = 0.0;
-  std::vector<int> steps;      ///< per episode
-  std::vector<int> outcomes;   ///< per episode: 1 goal, −1 obstacle, 0 cap
+  std::vector<int> steps;     ///< per episode
+  std::vector<int> outcomes;  ///< per episode: 1 goal, −1 obstacle, 0 cap
 };
 
 /// Runs `episodes` episodes from the world's start cell, choosing actions with

@@ -20,7 +20,8 @@ struct ActionValueTable {
 
   ActionValueTable() = default;
   ActionValueTable(int states, int actions, double initial = 0.0)
-      : num_states(states), num_actions(actions),
+      : num_states(states),
+        num_actions(actions),
         q(static_cast<std::size_t>(states) * actions, initial) {}
 
   double* row(int state) { return q.data() + static_cast<std::size_t>(state) * num_actions; }
@@ -76,7 +77,7 @@ class EpsilonGreedy {
 
 /// One training episode's outcome, as written to metrics.csv.
 struct EpisodeRecord {
-  int episode = 0;   ///< 1-based
+  int episode = 0;  ///< 1-based
   int steps = 0;
   double ret = 0.0;  ///< undiscounted sum of rewards
   bool terminated = false;

@@ -34,36 +34,49 @@ void run_train(const TrainOptions& o) {
   config.method = algos::marl::marl_method_from_name(o.algo);
   config.episodes = o.episodes;
   config.seed = o.seed;
-  config.features = o.robots == 2 ? policy::TeamFeatureSet::kBearings : policy::TeamFeatureSet::kLocal;
+  config.features =
+      o.robots == 2 ? policy::TeamFeatureSet::kBearings : policy::TeamFeatureSet::kLocal;
   if (config.method == algos::marl::MarlMethod::kCentralizedQ && o.robots > 2) {
-    throw CLI::ValidationError("--robots", "centralized Q is limited to two robots; use maac or hq");
+    throw CLI::ValidationError("--robots",
+                               "centralized Q is limited to two robots; use maac or hq");
   }
   config.gamma = 1.0;  // SPEC §4
   envs::CoverageWorld world(env);
   const auto start = std::chrono::steady_clock::now();
   const auto result = algos::marl::train_marl(world, config);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_marl_run_folder(o.out, "arena train", config, env, result, seconds);
   envs::CoverageWorld eval_world(env);
   const auto eval = algos::marl::evaluate_team(eval_world, result.policy, 200, o.seed + 1, false);
   const auto blocks = algos::marl::block_statistics({result.episodes}, 200);
   if (o.json) {
-    std::cout << core::Json{{"task", o.task}, {"robots", o.robots}, {"algo", o.algo}, {"episodes", o.episodes},
-                            {"wall_seconds", seconds}, {"steps", result.total_steps},
-                            {"evaluation", {{"episodes", eval.episodes}, {"success_rate", eval.success_rate},
-                                            {"collision_rate", eval.collision_rate}, {"timeout_rate", eval.timeout_rate},
-                                            {"mean_steps", eval.mean_steps}}}}
+    std::cout << core::Json{{"task", o.task},
+                            {"robots", o.robots},
+                            {"algo", o.algo},
+                            {"episodes", o.episodes},
+                            {"wall_seconds", seconds},
+                            {"steps", result.total_steps},
+                            {"evaluation",
+                             {{"episodes", eval.episodes},
+                              {"success_rate", eval.success_rate},
+                              {"collision_rate", eval.collision_rate},
+                              {"timeout_rate", eval.timeout_rate},
+                              {"mean_steps", eval.mean_steps}}}}
                      .dump()
               << "\n";
     return;
   }
-  std::printf("arena, task %s, %d robots, %s: %d episodes, %llu steps in %.2f s\n", o.task.c_str(), o.robots,
-              o.algo.c_str(), o.episodes, static_cast<unsigned long long>(result.total_steps), seconds);
+  std::printf("arena, task %s, %d robots, %s: %d episodes, %llu steps in %.2f s\n", o.task.c_str(),
+              o.robots, o.algo.c_str(), o.episodes,
+              static_cast<unsigned long long>(result.total_steps), seconds);
   print_blocks(std::cout, blocks);
-  std::printf("200 random starts with the learned policy: success %.1f %%, collision %.1f %%, timeout %.1f %%, "
-              "mean steps %.1f\npolicy: %s/policy.json\n",
-              100 * eval.success_rate, 100 * eval.collision_rate, 100 * eval.timeout_rate, eval.mean_steps,
-              o.out.c_str());
+  std::printf(
+      "200 random starts with the learned policy: success %.1f %%, collision %.1f %%, timeout %.1f "
+      "%%, "
+      "mean steps %.1f\npolicy: %s/policy.json\n",
+      100 * eval.success_rate, 100 * eval.collision_rate, 100 * eval.timeout_rate, eval.mean_steps,
+      o.out.c_str());
 }
 
 struct EvalOptions {
@@ -76,14 +89,15 @@ struct EvalOptions {
 void run_eval(const EvalOptions& o) {
   const auto document = policy::read_policy_file(o.policy);
   if (document.kind != policy::kTeamLinearKind) {
-    throw core::Error(o.policy + ": policies of kind \"" + document.kind + "\" cannot drive the arena",
-                      "use a policy from coral arena train or coral arena import-table");
+    throw core::Error(
+        o.policy + ": policies of kind \"" + document.kind + "\" cannot drive the arena",
+        "use a policy from coral arena train or coral arena import-table");
   }
   const auto env = envs::CoverageConfig::from_json(document.env_config);
   auto team = policy::TeamPolicy::from_json(document.body, document.source);
   if (team.num_agents() != env.num_agents) {
-    throw core::Error(o.policy + ": the policy drives " + std::to_string(team.num_agents()) + " robots, its arena has " +
-                      std::to_string(env.num_agents));
+    throw core::Error(o.policy + ": the policy drives " + std::to_string(team.num_agents()) +
+                      " robots, its arena has " + std::to_string(env.num_agents));
   }
   envs::CoverageWorld world(env);
   const auto e = algos::marl::evaluate_team(world, team, o.episodes, o.seed, o.greedy);
@@ -95,10 +109,12 @@ void run_eval(const EvalOptions& o) {
   if (o.json) {
     std::cout << out.dump() << "\n";
   } else {
-    std::printf("%s, %d episodes from random starts (%s): success %.1f %%, collision %.1f %%, timeout %.1f %%, "
-                "mean steps %.1f\n",
-                env.name.c_str(), e.episodes, o.greedy ? "greedy" : "sampling the softmax", 100 * e.success_rate,
-                100 * e.collision_rate, 100 * e.timeout_rate, e.mean_steps);
+    std::printf(
+        "%s, %d episodes from random starts (%s): success %.1f %%, collision %.1f %%, timeout %.1f "
+        "%%, "
+        "mean steps %.1f\n",
+        env.name.c_str(), e.episodes, o.greedy ? "greedy" : "sampling the softmax",
+        100 * e.success_rate, 100 * e.collision_rate, 100 * e.timeout_rate, e.mean_steps);
   }
 }
 
@@ -115,7 +131,8 @@ void run_import(const ImportOptions& o) {
   std::getline(in, header);
   if (!header.empty() && header.back() == '\r') header.pop_back();
   const std::string expected = "land_agent1,land_agent2,station_agent1,station_agent2";
-  if (header != expected) throw core::Error(o.csv + ": the header is \"" + header + "\", expected \"" + expected + "\"");
+  if (header != expected)
+    throw core::Error(o.csv + ": the header is \"" + header + "\", expected \"" + expected + "\"");
   std::vector<std::vector<double>> columns(4);
   std::string line;
   for (int number = 2; std::getline(in, line); ++number) {
@@ -124,26 +141,30 @@ void run_import(const ImportOptions& o) {
     std::stringstream fields(line);
     std::string field;
     for (int c = 0; c < 4; ++c) {
-      if (!std::getline(fields, field, ',')) throw core::Error(o.csv + ":" + std::to_string(number) + ": expected 4 numbers");
+      if (!std::getline(fields, field, ','))
+        throw core::Error(o.csv + ":" + std::to_string(number) + ": expected 4 numbers");
       try {
         std::size_t used = 0;
         columns[c].push_back(std::stod(field, &used));
         if (used != field.size()) throw std::invalid_argument(field);
       } catch (const std::exception&) {
-        throw core::Error(o.csv + ":" + std::to_string(number) + ": \"" + field + "\" is not a number");
+        throw core::Error(o.csv + ":" + std::to_string(number) + ": \"" + field +
+                          "\" is not a number");
       }
     }
   }
   for (const auto& column : columns) {
     if (column.size() != 41) {
-      throw core::Error(o.csv + ": " + std::to_string(column.size()) + " rows of weights, expected 41 (1 + 4 actions × 10 features)");
+      throw core::Error(o.csv + ": " + std::to_string(column.size()) +
+                        " rows of weights, expected 41 (1 + 4 actions × 10 features)");
     }
   }
   const auto env = arena_config(o.task, 2);
   envs::CoverageWorld world(env);
   algos::marl::MarlConfig config;
   config.features = policy::TeamFeatureSet::kBearings;
-  policy::TeamPolicy team("table5.1", algos::marl::make_team_features(world, config), policy::ActionRule::kSoftmax, false);
+  policy::TeamPolicy team("table5.1", algos::marl::make_team_features(world, config),
+                          policy::ActionRule::kSoftmax, false);
   const int first = o.task == "landmarks" ? 0 : 2;
   team.weights()[0].set_weights(columns[first]);
   team.weights()[1].set_weights(columns[first + 1]);
@@ -158,13 +179,19 @@ void run_import(const ImportOptions& o) {
 }
 
 void setup_arena(CLI::App& root) {
-  CLI::App& arena = command_group(root, "arena", "the benchmark arena of thesis §5.1 (two Spheros, landmarks and stations)");
+  CLI::App& arena = command_group(
+      root, "arena", "the benchmark arena of thesis §5.1 (two Spheros, landmarks and stations)");
   auto t = std::make_shared<TrainOptions>();
   CLI::App* train = arena.add_subcommand("train", "learn a task's policy in the simulated arena");
-  train->add_option("--task", t->task, "landmarks or stations")->required()->check(CLI::IsMember({"landmarks", "stations"}));
-  train->add_option("--robots", t->robots, "robots (default 2, the thesis')")->check(CLI::Range(1, 16));
-  train->add_option("--algo", t->algo, "maac (default), hq or cq")->check(CLI::IsMember({"cq", "hq", "maac"}));
-  train->add_option("--episodes", t->episodes, "training episodes (default 5000)")->check(CLI::PositiveNumber);
+  train->add_option("--task", t->task, "landmarks or stations")
+      ->required()
+      ->check(CLI::IsMember({"landmarks", "stations"}));
+  train->add_option("--robots", t->robots, "robots (default 2, the thesis')")
+      ->check(CLI::Range(1, 16));
+  train->add_option("--algo", t->algo, "maac (default), hq or cq")
+      ->check(CLI::IsMember({"cq", "hq", "maac"}));
+  train->add_option("--episodes", t->episodes, "training episodes (default 5000)")
+      ->check(CLI::PositiveNumber);
   train->add_option("--seed", t->seed, "seed (default 0)");
   train->add_option("--out", t->out, "run folder")->required();
   train->add_flag("--json", t->json, "print the result as JSON");
@@ -180,14 +207,18 @@ void setup_arena(CLI::App& root) {
   eval->callback([e] { run_eval(*e); });
 
   auto i = std::make_shared<ImportOptions>();
-  CLI::App* import = arena.add_subcommand("import-table", "turn the thesis' Table 5.1 into a policy file");
+  CLI::App* import =
+      arena.add_subcommand("import-table", "turn the thesis' Table 5.1 into a policy file");
   import->add_option("csv", i->csv, "the table (shared/data/table5_1.csv)")->required();
-  import->add_option("--task", i->task, "landmarks or stations")->required()->check(CLI::IsMember({"landmarks", "stations"}));
+  import->add_option("--task", i->task, "landmarks or stations")
+      ->required()
+      ->check(CLI::IsMember({"landmarks", "stations"}));
   import->add_option("--out", i->out, "policy file to write")->required();
-  import->callback([i] { run_import(*i); });
-}
-
+  import->callback([i] { run_import(*i);
+});
 }  // namespace
+
+}  // namespace coral::apps
 
 CORAL_REGISTER_COMMAND("arena", setup_arena);
 

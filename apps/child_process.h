@@ -24,11 +24,12 @@ class ChildProcess {
  public:
   /// Runs this binary (/proc/self/exe) with `args`; `on_line` gets each line it prints and
   /// `on_end` is called once its stdout closes (it left or died).
-  ChildProcess(const std::vector<std::string>& args, std::function<void(const std::string&)> on_line,
-               std::function<void()> on_end = {})
+  ChildProcess(const std::vector<std::string>& args,
+               std::function<void(const std::string&)> on_line, std::function<void()> on_end = {})
       : on_line_(std::move(on_line)), on_end_(std::move(on_end)) {
     int in[2], out[2];
-    core::require(::pipe2(in, O_CLOEXEC) == 0 && ::pipe2(out, O_CLOEXEC) == 0, "cannot create pipes for a child process");
+    core::require(::pipe2(in, O_CLOEXEC) == 0 && ::pipe2(out, O_CLOEXEC) == 0,
+                  "cannot create pipes for a child process");
     pid_ = ::fork();
     core::require(pid_ >= 0, "cannot fork a child process");
     if (pid_ == 0) {
@@ -75,8 +76,10 @@ class ChildProcess {
       const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
       int status = 0;
       pid_t done;
-      while ((done = ::waitpid(pid_, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));  // Polling the exit, with a deadline.
+      while ((done = ::waitpid(pid_, &status, WNOHANG)) == 0 &&
+             std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(
+            std::chrono::milliseconds(10));  // Polling the exit, with a deadline.
       if (done == 0) {
         ::kill(pid_, SIGKILL);
         ::waitpid(pid_, &status, 0);

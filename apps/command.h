@@ -44,7 +44,8 @@ inline CLI::App& command_group(CLI::App& parent, const std::string& name,
   return *group;
 }
 
-#define CORAL_REGISTER_COMMAND(name, setup_function) \
-  static ::coral::apps::CommandRegistrar coral_command_registrar_##setup_function(name, setup_function)
+#define CORAL_REGISTER_COMMAND(name, setup_function)                                    \
+  static ::coral::apps::CommandRegistrar coral_command_registrar_##setup_function(name, \
+                                                                                  setup_function)
 
 }  // namespace coral::apps

@@ -5,12 +5,12 @@
 // of ACL messages and robot states, draws the trajectories, exits 0 only if the mission succeeded.
 
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
-#include <sstream>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "algos/marl/marl.h"
@@ -50,27 +50,32 @@ policy::TeamPolicy train_policy(const std::string& task, const DemoOptions& o) {
   config.episodes = o.episodes;
   config.seed = o.seed;
   config.gamma = 1.0;  // SPEC §4
-  config.features = o.robots == 2 ? policy::TeamFeatureSet::kBearings : policy::TeamFeatureSet::kLocal;
+  config.features =
+      o.robots == 2 ? policy::TeamFeatureSet::kBearings : policy::TeamFeatureSet::kLocal;
   envs::CoverageWorld world(env);
   const auto start = std::chrono::steady_clock::now();
   auto result = algos::marl::train_marl(world, config);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The run folder (policy, metrics, the learning curve the dashboard shows).
-  write_marl_run_folder(std::filesystem::path(o.out) / ("train-" + task), "arena train", config, env, result, seconds);
+  write_marl_run_folder(std::filesystem::path(o.out) / ("train-" + task), "arena train", config,
+                        env, result, seconds);
   envs::CoverageWorld eval_world(env);
   const auto eval = algos::marl::evaluate_team(eval_world, result.policy, 200, o.seed + 1, false);
-  std::printf("  %-9s MAAC, %d episodes, seed %llu: %.2f s; 200 random starts: success %.1f %%\n", task.c_str(),
-              o.episodes, static_cast<unsigned long long>(o.seed),
-              seconds, 100 * eval.success_rate);
+  std::printf("  %-9s MAAC, %d episodes, seed %llu: %.2f s; 200 random starts: success %.1f %%\n",
+              task.c_str(), o.episodes, static_cast<unsigned long long>(o.seed), seconds,
+              100 * eval.success_rate);
   return std::move(result.policy);
 }
 
 policy::TeamPolicy load_policy(const std::string& path, const std::string& task, int robots) {
-  auto team = read_team_policy(path, "the robots",
-                               "use a policy from coral arena train --task " + task + " or coral arena import-table");
+  auto team = read_team_policy(
+      path, "the robots",
+      "use a policy from coral arena train --task " + task + " or coral arena import-table");
   if (team.num_agents() != robots) {
-    throw core::Error(path + ": the policy drives " + std::to_string(team.num_agents()) + " robots, the demo has " +
-                      std::to_string(robots), "pass --robots " + std::to_string(team.num_agents()));
+    throw core::Error(path + ": the policy drives " + std::to_string(team.num_agents()) +
+                          " robots, the demo has " + std::to_string(robots),
+                      "pass --robots " + std::to_string(team.num_agents()));
   }
   std::printf("  %-9s %s (%s)\n", task.c_str(), path.c_str(), team.algo().c_str());
   return team;
@@ -78,8 +83,8 @@ policy::TeamPolicy load_policy(const std::string& path, const std::string& task,
 
 robots::agents::RobotState robot_state_named(const std::string& name) {
   using robots::agents::RobotState;
-  for (RobotState s : {RobotState::kIdle, RobotState::kToLocation, RobotState::kWait, RobotState::kInform,
-                       RobotState::kToStation})
+  for (RobotState s : {RobotState::kIdle, RobotState::kToLocation, RobotState::kWait,
+                       RobotState::kInform, RobotState::kToStation})
     if (name == robots::agents::to_string(s)) return s;
   throw core::Error("unknown robot state \"" + name + "\"");
 }
@@ -108,15 +113,33 @@ class RobotProcesses {
 
   void start(const robots::agents::RemoteRobotEndpoints& e,
              const std::function<void(const robots::agents::RobotEvent&)>& report) {
-    const long long start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(e.clock_start.time_since_epoch()).count();
+    const long long start_ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(e.clock_start.time_since_epoch())
+            .count();
     for (std::size_t k = 0; k < e.command_ports.size(); ++k) {
-      std::vector<std::string> args = {"robot", "--mqtt", url_, "--platform", platform_, "--robot", std::to_string(k),
-                                       "--policy-landmarks", landmarks_, "--policy-stations", stations_,
-                                       "--sphero-udp", "127.0.0.1:" + std::to_string(e.command_ports[k]),
-                                       "--reply-port", std::to_string(e.reply_ports[k]),
-                                       "--camera-port", std::to_string(e.camera_port),
-                                       "--speed", std::to_string(e.speed), "--clock-start", std::to_string(start_ns),
-                                       "--seed", std::to_string(e.seeds[k])};
+      std::vector<std::string> args = {"robot",
+                                       "--mqtt",
+                                       url_,
+                                       "--platform",
+                                       platform_,
+                                       "--robot",
+                                       std::to_string(k),
+                                       "--policy-landmarks",
+                                       landmarks_,
+                                       "--policy-stations",
+                                       stations_,
+                                       "--sphero-udp",
+                                       "127.0.0.1:" + std::to_string(e.command_ports[k]),
+                                       "--reply-port",
+                                       std::to_string(e.reply_ports[k]),
+                                       "--camera-port",
+                                       std::to_string(e.camera_port),
+                                       "--speed",
+                                       std::to_string(e.speed),
+                                       "--clock-start",
+                                       std::to_string(start_ns),
+                                       "--seed",
+                                       std::to_string(e.seeds[k])};
       children_.push_back(std::make_unique<ChildProcess>(
           args, [this, report](const std::string& line) { on_line(line, report); },
           [this] {
@@ -126,10 +149,12 @@ class RobotProcesses {
           }));
     }
     std::unique_lock lock(mutex_);
-    if (!ready_cv_.wait_for(lock, std::chrono::seconds(30), [&] { return ready_ == children_.size() || ended_ > 0; }) ||
+    if (!ready_cv_.wait_for(lock, std::chrono::seconds(30),
+                            [&] { return ready_ == children_.size() || ended_ > 0; }) ||
         ended_ > 0)
-      throw core::Error("only " + std::to_string(ready_) + " of " + std::to_string(children_.size()) +
-                        " robot processes joined through " + url_ + (ended_ ? " (one exited; see its error above)" : " within 30 s"));
+      throw core::Error("only " + std::to_string(ready_) + " of " +
+                        std::to_string(children_.size()) + " robot processes joined through " +
+                        url_ + (ended_ ? " (one exited; see its error above)" : " within 30 s"));
   }
 
   /// The robot processes' counters (each prints them when it leaves).
@@ -144,7 +169,8 @@ class RobotProcesses {
   }
 
  private:
-  void on_line(const std::string& line, const std::function<void(const robots::agents::RobotEvent&)>& report) {
+  void on_line(const std::string& line,
+               const std::function<void(const robots::agents::RobotEvent&)>& report) {
     if (line.rfind("ready ", 0) == 0) {
       std::lock_guard lock(mutex_);
       ++ready_;
@@ -184,10 +210,12 @@ class RobotProcesses {
 
 void run_demo(const DemoOptions& o) {
   if (!o.mqtt.empty() && o.speed == 0) {
-    throw CLI::ValidationError("--mqtt", "robot agents in other processes run in real time: give --speed > 0, not 0");
+    throw CLI::ValidationError(
+        "--mqtt", "robot agents in other processes run in real time: give --speed > 0, not 0");
   }
   if (o.policy_landmarks.empty() != o.policy_stations.empty()) {
-    throw CLI::ValidationError("--policy-landmarks", "give both --policy-landmarks and --policy-stations, or neither");
+    throw CLI::ValidationError("--policy-landmarks",
+                               "give both --policy-landmarks and --policy-stations, or neither");
   }
   const std::filesystem::path picture = std::filesystem::path(o.out) / "mission.png";
   // The dashboard (issue 8): the platform view and sniffer follow the mission's platform, the
@@ -201,25 +229,33 @@ void run_demo(const DemoOptions& o) {
   }
 
   std::printf("== Policies\n");
-  auto landmarks = o.policy_landmarks.empty() ? train_policy("landmarks", o) : load_policy(o.policy_landmarks, "landmarks", o.robots);
-  auto stations = o.policy_stations.empty() ? train_policy("stations", o) : load_policy(o.policy_stations, "stations", o.robots);
+  auto landmarks = o.policy_landmarks.empty()
+                       ? train_policy("landmarks", o)
+                       : load_policy(o.policy_landmarks, "landmarks", o.robots);
+  auto stations = o.policy_stations.empty() ? train_policy("stations", o)
+                                            : load_policy(o.policy_stations, "stations", o.robots);
   if (dashboard && o.policy_landmarks.empty()) {
-    for (const char* task : {"landmarks", "stations"}) dashboard->add_run_folder(std::filesystem::path(o.out) / (std::string("train-") + task));
+    for (const char* task : {"landmarks", "stations"})
+      dashboard->add_run_folder(std::filesystem::path(o.out) / (std::string("train-") + task));
   }
 
   robots::agents::MissionConfig config;
   std::unique_ptr<RobotProcesses> processes;
   if (!o.mqtt.empty()) {
     auto policy_path = [&](const std::string& given, const std::string& task) {
-      return std::filesystem::absolute(given.empty() ? std::filesystem::path(o.out) / ("train-" + task) / "policy.json"
-                                                     : std::filesystem::path(given)).string();
+      return std::filesystem::absolute(given.empty() ? std::filesystem::path(o.out) /
+                                                           ("train-" + task) / "policy.json"
+                                                     : std::filesystem::path(given))
+          .string();
     };
-    processes = std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
-                                                 policy_path(o.policy_stations, "stations"));
-    config.start_remote_robots = [&](const robots::agents::RemoteRobotEndpoints& e,
-                                     const std::function<void(const robots::agents::RobotEvent&)>& report) {
-      processes->start(e, report);
-    };
+    processes =
+        std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
+                                         policy_path(o.policy_stations, "stations"));
+    config.start_remote_robots =
+        [&](const robots::agents::RemoteRobotEndpoints& e,
+            const std::function<void(const robots::agents::RobotEvent&)>& report) {
+          processes->start(e, report);
+        };
   }
   config.on_platform_start = [&](platform::Platform& p) {
     if (processes) processes->attach(p);
@@ -234,23 +270,32 @@ void run_demo(const DemoOptions& o) {
       web::ArenaSnapshot frame;
       bool returning = false;
       for (const auto& state : s.states) returning = returning || state == "TO_STATION";
-      frame.title = std::string("coral demo: ") + (returning ? "back to the stations" : "to the landmarks") + ", t = " +
-                    std::to_string(static_cast<int>(s.time)) + " s";
+      frame.title = std::string("coral demo: ") +
+                    (returning ? "back to the stations" : "to the landmarks") +
+                    ", t = " + std::to_string(static_cast<int>(s.time)) + " s";
       frame.bounds = {0, 0, 400, 400};
       auto add_goals = [&](const std::vector<robots::sim::Vec2>& goals, const std::string& name) {
         for (std::size_t k = 0; k < goals.size(); ++k) {
           bool covered = false;  // SPEC §4: a robot within distance < 5
-          for (const auto& p : s.positions) covered = covered || std::hypot(p.x - goals[k].x, p.y - goals[k].y) < 5;
-          frame.goals.push_back({.id = name + "-" + std::to_string(k + 1), .x = goals[k].x, .y = goals[k].y,
-                                 .radius = 5, .covered = covered});
+          for (const auto& p : s.positions)
+            covered = covered || std::hypot(p.x - goals[k].x, p.y - goals[k].y) < 5;
+          frame.goals.push_back({.id = name + "-" + std::to_string(k + 1),
+                                 .x = goals[k].x,
+                                 .y = goals[k].y,
+                                 .radius = 5,
+                                 .covered = covered});
         }
       };
       add_goals(s.landmarks, "landmark");
       add_goals(s.stations, "station");
       for (std::size_t r = 0; r < s.positions.size(); ++r) {
-        frame.robots.push_back({.id = "robot" + std::to_string(r), .x = s.positions[r].x, .y = s.positions[r].y,
-                                .heading_degrees = static_cast<double>(s.headings[r]), .state = s.states[r],
-                                .agent = "robot" + std::to_string(r) + "@coral", .color = ""});
+        frame.robots.push_back({.id = "robot" + std::to_string(r),
+                                .x = s.positions[r].x,
+                                .y = s.positions[r].y,
+                                .heading_degrees = static_cast<double>(s.headings[r]),
+                                .state = s.states[r],
+                                .agent = "robot" + std::to_string(r) + "@coral",
+                                .color = ""});
       }
       dashboard->publish_arena(frame);
     };
@@ -258,7 +303,7 @@ void run_demo(const DemoOptions& o) {
   config.robots = o.robots;
   config.seed = o.seed;
   config.speed = o.speed;
-  config.noise = o.noise == "low" ? robots::camera::CameraNoise::low()
+  config.noise = o.noise == "low"    ? robots::camera::CameraNoise::low()
                  : o.noise == "high" ? robots::camera::CameraNoise::high()
                                      : robots::camera::CameraNoise::none();
   if (!o.quiet) {
@@ -267,15 +312,17 @@ void run_demo(const DemoOptions& o) {
       std::fflush(stdout);
     };
   }
-  std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s%s\n", o.robots, o.noise.c_str(),
-              static_cast<unsigned long long>(o.seed),
+  std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s%s\n", o.robots,
+              o.noise.c_str(), static_cast<unsigned long long>(o.seed),
               o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
-              o.mqtt.empty() ? "" : (", robot containers in their own processes through " + o.mqtt).c_str());
+              o.mqtt.empty()
+                  ? ""
+                  : (", robot containers in their own processes through " + o.mqtt).c_str());
   const auto result = robots::agents::run_mission(landmarks, stations, config);
 
   viz::TrajectoryFigure figure;
-  figure.title = std::string("coral demo: ") + std::to_string(o.robots) + " robots, noise " + o.noise + ", " +
-                 (result.success ? "mission succeeded" : "mission FAILED");
+  figure.title = std::string("coral demo: ") + std::to_string(o.robots) + " robots, noise " +
+                 o.noise + ", " + (result.success ? "mission succeeded" : "mission FAILED");
   for (std::size_t r = 0; r < result.trajectories.size(); ++r) {
     std::vector<std::pair<double, double>> path;
     for (const auto& p : result.trajectories[r]) path.push_back({p.x, p.y});
@@ -295,39 +342,62 @@ void run_demo(const DemoOptions& o) {
   for (const auto& s : result.feed_statistics) malformed += s.malformed();
   for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops, actions += s.actions;
   if (processes) {  // the robot agents ran in their own processes
-    actions += processes->actions(), stale_stops += processes->stale_stops(), malformed += processes->malformed();
+    actions += processes->actions(), stale_stops += processes->stale_stops(),
+        malformed += processes->malformed();
   }
-  std::printf("== Result\n%s: %s\n", result.success ? "mission succeeded" : "mission FAILED", result.outcome.detail.c_str());
-  std::printf("simulated %.1f s in %.2f s of wall time; %zu ACL messages; %zu actions; camera frames %u (%u dropped); "
-              "%zu stale-fix stops; %zu malformed datagrams; %zu contacts\npicture: %s\n",
-              result.sim_seconds, result.wall_seconds, result.messages, actions, result.frames_captured,
-              result.frames_dropped, stale_stops, malformed, result.contacts.size(), picture.string().c_str());
+  std::printf("== Result\n%s: %s\n", result.success ? "mission succeeded" : "mission FAILED",
+              result.outcome.detail.c_str());
+  std::printf(
+      "simulated %.1f s in %.2f s of wall time; %zu ACL messages; %zu actions; camera frames %u "
+      "(%u dropped); "
+      "%zu stale-fix stops; %zu malformed datagrams; %zu contacts\npicture: %s\n",
+      result.sim_seconds, result.wall_seconds, result.messages, actions, result.frames_captured,
+      result.frames_dropped, stale_stops, malformed, result.contacts.size(),
+      picture.string().c_str());
   if (dashboard && o.linger > 0) {
     std::printf("the dashboard stays at %s for %.0f s\n", dashboard->url().c_str(), o.linger);
     std::fflush(stdout);
     std::this_thread::sleep_for(std::chrono::duration<double>(o.linger));
   }
   if (!result.success) {
-    throw core::Error("the mission failed: " + (result.contacts.empty() ? result.outcome.detail : "two robots touched"));
+    throw core::Error("the mission failed: " +
+                      (result.contacts.empty() ? result.outcome.detail : "two robots touched"));
   }
 }
 
 void setup_demo(CLI::App& root) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* demo = root.add_subcommand("demo", "the benchmark application: learned policies drive simulated Spheros through the agent platform");
-  demo->add_option("--robots", o->robots, "robots (default 2, the thesis')")->check(CLI::Range(1, 8));
-  demo->add_option("--noise", o->noise, "camera noise: none (default), low or high")->check(CLI::IsMember({"none", "low", "high"}));
-  demo->add_option("--seed", o->seed, "seed of training, camera noise and action sampling (default 0)");
-  demo->add_option("--speed", o->speed, "simulated time relative to real time (default 1); 0 = virtual time, as fast as possible")
+  CLI::App* demo = root.add_subcommand("demo",
+                                       "the benchmark application: learned policies drive "
+                                       "simulated Spheros through the agent platform");
+  demo->add_option("--robots", o->robots, "robots (default 2, the thesis')")
+      ->check(CLI::Range(1, 8));
+  demo->add_option("--noise", o->noise, "camera noise: none (default), low or high")
+      ->check(CLI::IsMember({"none", "low", "high"}));
+  demo->add_option("--seed", o->seed,
+                   "seed of training, camera noise and action sampling (default 0)");
+  demo->add_option(
+          "--speed", o->speed,
+          "simulated time relative to real time (default 1); 0 = virtual time, as fast as possible")
       ->check(CLI::Range(0.0, 1000.0));
-  demo->add_option("--episodes", o->episodes, "MAAC training episodes per task (default 5000)")->check(CLI::PositiveNumber);
-  demo->add_option("--policy-landmarks", o->policy_landmarks, "load the landmarks policy instead of training it")->check(CLI::ExistingFile);
-  demo->add_option("--policy-stations", o->policy_stations, "load the stations policy instead of training it")->check(CLI::ExistingFile);
+  demo->add_option("--episodes", o->episodes, "MAAC training episodes per task (default 5000)")
+      ->check(CLI::PositiveNumber);
+  demo->add_option("--policy-landmarks", o->policy_landmarks,
+                   "load the landmarks policy instead of training it")
+      ->check(CLI::ExistingFile);
+  demo->add_option("--policy-stations", o->policy_stations,
+                   "load the stations policy instead of training it")
+      ->check(CLI::ExistingFile);
   demo->add_option("--out", o->out, "folder for the trajectory picture (default ./demo)");
-  demo->add_option("--web", o->web, "serve the dashboard (arena, sniffer, platform) at http://HOST:PORT/ (PORT 0: any free port)");
-  demo->add_option("--linger", o->linger, "with --web: keep serving this many seconds after the mission (default 0)")
+  demo->add_option("--web", o->web,
+                   "serve the dashboard (arena, sniffer, platform) at http://HOST:PORT/ (PORT 0: "
+                   "any free port)");
+  demo->add_option("--linger", o->linger,
+                   "with --web: keep serving this many seconds after the mission (default 0)")
       ->check(CLI::Range(0.0, 86400.0));
-  demo->add_option("--mqtt", o->mqtt, "run each robot agent's container as a process of its own (coral robot), linked through this MQTT v5 broker");
+  demo->add_option("--mqtt", o->mqtt,
+                   "run each robot agent's container as a process of its own (coral robot), linked "
+                   "through this MQTT v5 broker");
   demo->add_flag("--quiet", o->quiet, "print no timeline, only the result");
   demo->callback([o] { run_demo(*o); });
 }

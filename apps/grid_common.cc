@@ -75,7 +75,8 @@ core::Json value_window_json(const envs::GridWorld& world, const std::vector<dou
   return {{"rows", rows}, {"cols", cols}, {"values", grid}};
 }
 
-void print_arrow_map(std::ostream& out, const envs::GridWorld& world, const std::vector<int>& actions) {
+void print_arrow_map(std::ostream& out, const envs::GridWorld& world,
+                     const std::vector<int>& actions) {
   out << "greedy policy (rows i = 1.." << world.rows() << " top to bottom, columns j = 1.."
       << world.cols() << " left to right; v +i, > +j, ^ -i, < -j; G goal, X obstacle, S start)\n";
   for (int i = 1; i <= world.rows(); ++i) {
@@ -138,15 +139,17 @@ GridPolicyRun evaluate_grid_policy_file(const std::string& path, int episodes, s
   GridPolicyRun run;
   run.document = policy::read_policy_file(path);
   if (run.document.env_name != "gridworld") {
-    throw core::Error(path + " was learned on \"" + run.document.env_name + "\", not on the gridworld");
+    throw core::Error(path + " was learned on \"" + run.document.env_name +
+                      "\", not on the gridworld");
   }
   envs::GridWorldConfig config = envs::GridWorldConfig::from_json(run.document.env_config);
   config.random_start = false;  // evaluation starts at the start cell
   if (size && *size != config.rows) {
     if (config.rows != config.cols || *size % config.rows != 0) {
-      throw CLI::ValidationError("--size", std::to_string(*size) + " is not a multiple of the policy's " +
-                                               std::to_string(config.rows) + " × " + std::to_string(config.cols) +
-                                               " grid");
+      throw CLI::ValidationError("--size", std::to_string(*size) +
+                                               " is not a multiple of the policy's " +
+                                               std::to_string(config.rows) + " × " +
+                                               std::to_string(config.cols) + " grid");
     }
     config = config.scaled(*size / config.rows);
   }
@@ -155,8 +158,8 @@ GridPolicyRun evaluate_grid_policy_file(const std::string& path, int episodes, s
   envs::GridWorld world(config);
   const auto rule = policy::GridPolicy::load(run.document, algos::geometry_of(config), epsilon);
   run.description = rule.description();
-  run.evaluation = algos::evaluate_on_grid(world, episodes, seed,
-                                           [&](int s, core::Rng& rng) { return rule.choose(s, rng); });
+  run.evaluation = algos::evaluate_on_grid(
+      world, episodes, seed, [&](int s, core::Rng& rng) { return rule.choose(s, rng); });
   return run;
 }
 
@@ -167,8 +170,8 @@ void draw_steps_histogram(const std::filesystem::path& path, const GridPolicyRun
     if (eval.outcomes[e] == 1) h.values.push_back(eval.steps[e]);
   }
   h.left_out = eval.episodes - static_cast<int>(h.values.size());
-  h.title = run.document.kind + " on " + std::to_string(run.config.rows) + " × " + std::to_string(run.config.cols) +
-            ": steps to the goal";
+  h.title = run.document.kind + " on " + std::to_string(run.config.rows) + " × " +
+            std::to_string(run.config.cols) + ": steps to the goal";
   viz::write_histogram(h, path);
 }
 

@@ -28,7 +28,8 @@ core::Json value_window_json(const envs::GridWorld& world, const std::vector<dou
 
 /// Prints the greedy actions as an arrow map (rows i top to bottom, columns j left to right):
 /// v = +i, > = +j, ^ = −i, < = −j; G goal, X obstacle, S start.
-void print_arrow_map(std::ostream& out, const envs::GridWorld& world, const std::vector<int>& actions);
+void print_arrow_map(std::ostream& out, const envs::GridWorld& world,
+                     const std::vector<int>& actions);
 
 /// Writes the whole grid of values as CSV: line i = row i, field j = column j, no header,
 /// 9 decimals, terminal cells 0.
@@ -53,7 +54,8 @@ struct GridPolicyRun {
 /// transfer), `max_steps` and `epsilon` override the cap and the ε-greedy rule. Throws
 /// CLI::ValidationError for a bad `size`, core::Error for a bad file.
 GridPolicyRun evaluate_grid_policy_file(const std::string& path, int episodes, std::uint64_t seed,
-                                        std::optional<int> size = {}, std::optional<int> max_steps = {},
+                                        std::optional<int> size = {},
+                                        std::optional<int> max_steps = {},
                                         std::optional<double> epsilon = {});
 
 /// Draws the histogram of steps to the goal over a run's successful episodes (Figs 2.10–2.13).

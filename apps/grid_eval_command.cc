@@ -22,7 +22,8 @@ struct EvalOptions {
 
 void run_eval(const EvalOptions& o) {
   if (!o.plot.empty()) check_plot_option(o.plot);
-  const auto run = evaluate_grid_policy_file(o.policy, o.episodes, o.seed, o.size, o.max_steps, o.epsilon);
+  const auto run =
+      evaluate_grid_policy_file(o.policy, o.episodes, o.seed, o.size, o.max_steps, o.epsilon);
   const auto& eval = run.evaluation;
   const auto& config = run.config;
   if (!o.plot.empty()) draw_steps_histogram(o.plot, run);
@@ -33,11 +34,15 @@ void run_eval(const EvalOptions& o) {
   if (o.json) {
     std::cout << out.dump() << "\n";
   } else {
-    std::printf("%s on %d × %d (cap %d)\n", run.description.c_str(), config.rows, config.cols, config.max_steps);
-    std::printf("%d episodes from (%d,%d): success %.1f %%, obstacle %.1f %%, timeout %.1f %%, mean steps %.1f, "
-                "mean steps to the goal %.1f\n",
-                eval.episodes, config.start.i, config.start.j, 100 * eval.success_rate,
-                100 * eval.obstacle_rate, 100 * eval.timeout_rate, eval.mean_steps, eval.mean_steps_to_goal);
+    std::printf("%s on %d × %d (cap %d)\n", run.description.c_str(), config.rows, config.cols,
+                config.max_steps);
+    std::printf(
+        "%d episodes from (%d,%d): success %.1f %%, obstacle %.1f %%, timeout %.1f %%, mean steps "
+        "%.1f, "
+        "mean steps to the goal %.1f\n",
+        eval.episodes, config.start.i, config.start.j, 100 * eval.success_rate,
+        100 * eval.obstacle_rate, 100 * eval.timeout_rate, eval.mean_steps,
+        eval.mean_steps_to_goal);
     if (!o.plot.empty()) std::printf("histogram written to %s\n", o.plot.c_str());
   }
 }
@@ -47,16 +52,20 @@ void setup_grid_eval(CLI::App& root) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* eval = grid.add_subcommand("eval", "evaluate a policy file from the start cell");
   eval->add_option("--policy", o->policy, "policy file (policy.json of a run folder)")->required();
-  eval->add_option("--episodes", o->episodes, "evaluation episodes (default 200)")->check(CLI::PositiveNumber);
-  eval->add_option("--seed", o->seed, "seed (default 0)");
-  eval->add_option("--size", o->size,
-                   "grid size: a multiple of the policy's; grid, start, goal, obstacle and cap are scaled "
-                   "(e.g. 300: the thesis' transfer)")
+  eval->add_option("--episodes", o->episodes, "evaluation episodes (default 200)")
       ->check(CLI::PositiveNumber);
-  eval->add_option("--max-steps", o->max_steps, "episode cap (default: the policy's grid's, scaled with --size)")
+  eval->add_option("--seed", o->seed, "seed (default 0)");
+  eval->add_option(
+          "--size", o->size,
+          "grid size: a multiple of the policy's; grid, start, goal, obstacle and cap are scaled "
+          "(e.g. 300: the thesis' transfer)")
+      ->check(CLI::PositiveNumber);
+  eval->add_option("--max-steps", o->max_steps,
+                   "episode cap (default: the policy's grid's, scaled with --size)")
       ->check(CLI::PositiveNumber);
   eval->add_option("--epsilon", o->epsilon,
-                   "epsilon of the epsilon-greedy rule (default: the file's, 0.3 for linear-q and mlp-q, 0 for tabular)")
+                   "epsilon of the epsilon-greedy rule (default: the file's, 0.3 for linear-q and "
+                   "mlp-q, 0 for tabular)")
       ->check(CLI::Range(0.0, 1.0));
   eval->add_option("--plot", o->plot, "draw the histogram of steps to the goal (.png or .svg)");
   eval->add_flag("--json", o->json, "print the result as JSON");

@@ -16,7 +16,8 @@ void write_marl_run_folder(const std::filesystem::path& dir, const std::string& 
                            const algos::marl::MarlResult& result, double seconds) {
   make_run_folder(dir);
   const core::Json env_json = {{"name", env.name}, {"config", env.to_json()}};
-  core::write_json_file(dir / "config.json", {{"command", command}, {"learner", config.to_json()}, {"env", env_json}});
+  core::write_json_file(dir / "config.json",
+                        {{"command", command}, {"learner", config.to_json()}, {"env", env_json}});
   std::string text = "episode,steps,return,outcome\n";
   char buf[96];
   for (const auto& e : result.episodes) {
@@ -32,24 +33,27 @@ void write_marl_run_folder(const std::filesystem::path& dir, const std::string& 
   document.body = result.policy.to_json();
   policy::write_policy_file(dir / "policy.json", document);
   const auto blocks = algos::marl::block_statistics({result.episodes}, 200);
-  core::write_json_file(dir / "summary.json",
-                        {{"algo", algos::marl::marl_method_name(config.method)},
-                         {"seed", config.seed},
-                         {"episodes", result.episodes.size()},
-                         {"total_steps", result.total_steps},
-                         {"wall_seconds", seconds},
-                         {"ns_per_step", result.total_steps ? seconds / result.total_steps * 1e9 : 0.0},
-                         {"final_block",
-                          {{"mean", blocks.back().mean},
-                           {"std", blocks.back().std},
-                           {"success_rate", blocks.back().success_rate}}}});
+  core::write_json_file(
+      dir / "summary.json",
+      {{"algo", algos::marl::marl_method_name(config.method)},
+       {"seed", config.seed},
+       {"episodes", result.episodes.size()},
+       {"total_steps", result.total_steps},
+       {"wall_seconds", seconds},
+       {"ns_per_step", result.total_steps ? seconds / result.total_steps * 1e9 : 0.0},
+       {"final_block",
+        {{"mean", blocks.back().mean},
+         {"std", blocks.back().std},
+         {"success_rate", blocks.back().success_rate}}}});
 }
 
-void write_blocks_csv(const std::filesystem::path& path, const std::vector<algos::marl::BlockStats>& blocks) {
+void write_blocks_csv(const std::filesystem::path& path,
+                      const std::vector<algos::marl::BlockStats>& blocks) {
   std::string text = "block,mean,std,success_rate\n";
   char buf[128];
   for (const auto& b : blocks) {
-    std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g\n", b.block, b.mean, b.std, b.success_rate);
+    std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g\n", b.block, b.mean, b.std,
+                  b.success_rate);
     text += buf;
   }
   core::write_text_file(path, text);
@@ -67,8 +71,10 @@ std::vector<algos::marl::BlockStats> read_blocks_csv(const std::filesystem::path
   for (int number = 2; std::getline(in, line); ++number) {
     algos::marl::BlockStats b;
     char tail;
-    if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf%c", &b.block, &b.mean, &b.std, &b.success_rate, &tail) != 4) {
-      throw core::Error(path.string() + ":" + std::to_string(number) + ": expected block,mean,std,success_rate");
+    if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf%c", &b.block, &b.mean, &b.std, &b.success_rate,
+                    &tail) != 4) {
+      throw core::Error(path.string() + ":" + std::to_string(number) +
+                        ": expected block,mean,std,success_rate");
     }
     blocks.push_back(b);
   }
@@ -79,17 +85,19 @@ void print_blocks(std::ostream& out, const std::vector<algos::marl::BlockStats>&
   out << "   episodes        mean ±    std   success\n";
   char buf[96];
   for (const auto& b : blocks) {
-    std::snprintf(buf, sizeof buf, "%5d-%-5d %10.2f ± %6.2f   %6.1f %%\n", (b.block - 1) * 200 + 1, b.block * 200,
-                  b.mean, b.std, 100 * b.success_rate);
+    std::snprintf(buf, sizeof buf, "%5d-%-5d %10.2f ± %6.2f   %6.1f %%\n", (b.block - 1) * 200 + 1,
+                  b.block * 200, b.mean, b.std, 100 * b.success_rate);
     out << buf;
   }
 }
 
-void draw_fig_3_2(const std::filesystem::path& path,
-                  const std::vector<std::pair<std::string, std::vector<algos::marl::BlockStats>>>& curves,
-                  int agents) {
+void draw_fig_3_2(
+    const std::filesystem::path& path,
+    const std::vector<std::pair<std::string, std::vector<algos::marl::BlockStats>>>& curves,
+    int agents) {
   viz::LineChart chart;
-  chart.title = "Return per block of 200 episodes, mean ± std (Fig 3.2), " + std::to_string(agents) + " agents";
+  chart.title = "Return per block of 200 episodes, mean ± std (Fig 3.2), " +
+                std::to_string(agents) + " agents";
   chart.x_label = "episode";
   chart.y_label = "return";
   double lowest = 0;
@@ -110,10 +118,12 @@ void draw_fig_3_2(const std::filesystem::path& path,
   viz::write_line_chart(chart, path);
 }
 
-policy::TeamPolicy read_team_policy(const std::string& path, const std::string& what, const std::string& hint) {
+policy::TeamPolicy read_team_policy(const std::string& path, const std::string& what,
+                                    const std::string& hint) {
   const auto document = policy::read_policy_file(path);
   if (document.kind != policy::kTeamLinearKind)
-    throw core::Error(path + ": a policy of kind \"" + document.kind + "\" cannot drive " + what, hint);
+    throw core::Error(path + ": a policy of kind \"" + document.kind + "\" cannot drive " + what,
+                      hint);
   return policy::TeamPolicy::from_json(document.body, document.source);
 }
 

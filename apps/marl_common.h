@@ -23,10 +23,12 @@ void write_marl_run_folder(const std::filesystem::path& dir, const std::string& 
 
 /// Reads a team policy file (kind "team-linear"); throws `core::Error` naming the file when it is
 /// of another kind ("… cannot drive `what`", with `hint`) or malformed.
-policy::TeamPolicy read_team_policy(const std::string& path, const std::string& what, const std::string& hint);
+policy::TeamPolicy read_team_policy(const std::string& path, const std::string& what,
+                                    const std::string& hint);
 
 /// blocks.csv: block,mean,std,success_rate.
-void write_blocks_csv(const std::filesystem::path& path, const std::vector<algos::marl::BlockStats>& blocks);
+void write_blocks_csv(const std::filesystem::path& path,
+                      const std::vector<algos::marl::BlockStats>& blocks);
 
 /// Reads a blocks.csv; throws `core::Error` naming the file and line when malformed.
 std::vector<algos::marl::BlockStats> read_blocks_csv(const std::filesystem::path& path);
@@ -35,8 +37,9 @@ std::vector<algos::marl::BlockStats> read_blocks_csv(const std::filesystem::path
 void print_blocks(std::ostream& out, const std::vector<algos::marl::BlockStats>& blocks);
 
 /// Fig 3.2: one curve (mean ± std per block of 200 episodes) per named method.
-void draw_fig_3_2(const std::filesystem::path& path,
-                  const std::vector<std::pair<std::string, std::vector<algos::marl::BlockStats>>>& curves,
-                  int agents);
+void draw_fig_3_2(
+    const std::filesystem::path& path,
+    const std::vector<std::pair<std::string, std::vector<algos::marl::BlockStats>>>& curves,
+    int agents);
 
 }  // namespace coral::apps

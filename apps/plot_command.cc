@@ -1,5 +1,6 @@
 // coral plot RUN_DIR… --out FILE: the thesis' figures from run folders.
-//  - a gridworld run folder with a tabular policy: max_a q(s,a) and the greedy arrows (Figs 2.7–2.9);
+//  - a gridworld run folder with a tabular policy: max_a q(s,a) and the greedy arrows
+//  (Figs 2.7–2.9);
 //  - a gridworld run folder with a linear, actor–critic or DQN policy: the histogram of steps to
 //    the goal over 200 evaluation episodes from (5,5) (Figs 2.10, 2.12, 2.13);
 //  - multi-agent folders (`coral marl train --out DIR`, or one seed's run folder): Fig 3.2, one
@@ -42,13 +43,15 @@ std::vector<algos::marl::BlockStats> blocks_of(const fs::path& dir) {
   std::string line;
   std::getline(in, line);
   if (line != "episode,steps,return,outcome") {
-    throw core::Error((dir / "metrics.csv").string() + " is not a multi-agent metrics file (header \"" + line + "\")");
+    throw core::Error((dir / "metrics.csv").string() +
+                      " is not a multi-agent metrics file (header \"" + line + "\")");
   }
   std::vector<algos::marl::MarlEpisode> episodes;
   for (int number = 2; std::getline(in, line); ++number) {
     algos::marl::MarlEpisode e;
     if (std::sscanf(line.c_str(), "%d,%d,%lf,%d", &e.episode, &e.steps, &e.ret, &e.outcome) != 4) {
-      throw core::Error((dir / "metrics.csv").string() + ":" + std::to_string(number) + ": malformed row");
+      throw core::Error((dir / "metrics.csv").string() + ":" + std::to_string(number) +
+                        ": malformed row");
     }
     episodes.push_back(e);
   }
@@ -95,7 +98,8 @@ void run_plot(const PlotOptions& o) {
     any_multi = any_multi || multi;
   }
   if (any_multi && !all_multi) {
-    throw CLI::ValidationError("RUN_DIR", "multi-agent folders and gridworld run folders cannot share one figure");
+    throw CLI::ValidationError(
+        "RUN_DIR", "multi-agent folders and gridworld run folders cannot share one figure");
   }
   if (all_multi) {
     std::vector<std::pair<std::string, std::vector<algos::marl::BlockStats>>> curves;
@@ -104,36 +108,46 @@ void run_plot(const PlotOptions& o) {
     std::cout << "Fig 3.2 with " << curves.size() << " curve(s) written to " << o.out << "\n";
     return;
   }
-  if (o.runs.size() != 1) throw CLI::ValidationError("RUN_DIR", "a gridworld figure takes exactly one run folder");
+  if (o.runs.size() != 1)
+    throw CLI::ValidationError("RUN_DIR", "a gridworld figure takes exactly one run folder");
   const fs::path dir = o.runs.front();
-  if (command_of(dir) != "grid learn") throw core::Error(dir.string() + " is not a run folder of coral grid learn");
+  if (command_of(dir) != "grid learn")
+    throw core::Error(dir.string() + " is not a run folder of coral grid learn");
   const auto document = policy::read_policy_file(dir / "policy.json");
   if (document.kind == "tabular") {
     const auto tabular = policy::TabularPolicy::from_json(document.body, document.source);
     const envs::GridWorld world(envs::GridWorldConfig::from_json(document.env_config));
-    if (tabular.num_states != world.num_states()) throw core::Error(document.source + " does not fit its gridworld");
+    if (tabular.num_states != world.num_states())
+      throw core::Error(document.source + " does not fit its gridworld");
     std::vector<double> values(world.num_states(), 0.0);
     for (int s = 0; s < world.num_states(); ++s) {
       if (world.is_terminal(s)) continue;
-      const double* q = tabular.action_values.data() + static_cast<std::size_t>(s) * tabular.num_actions;
+      const double* q =
+          tabular.action_values.data() + static_cast<std::size_t>(s) * tabular.num_actions;
       values[s] = *std::max_element(q, q + tabular.num_actions);
     }
-    const std::string algo = core::get_field_or<std::string>(document.learner_config, "algo", document.source, "tabular");
-    draw_value_picture(o.out, world, values, tabular.actions, algo + ": max_a q(s,a) and the greedy policy (Figs 2.7-2.9)");
+    const std::string algo = core::get_field_or<std::string>(document.learner_config, "algo",
+                                                             document.source, "tabular");
+    draw_value_picture(o.out, world, values, tabular.actions,
+                       algo + ": max_a q(s,a) and the greedy policy (Figs 2.7-2.9)");
     std::cout << "value map with the greedy policy written to " << o.out << "\n";
     return;
   }
   const auto run = evaluate_grid_policy_file((dir / "policy.json").string(), o.episodes, o.seed);
   draw_steps_histogram(o.out, run);
-  std::cout << "histogram of steps to the goal over " << o.episodes << " episodes written to " << o.out << "\n";
+  std::cout << "histogram of steps to the goal over " << o.episodes << " episodes written to "
+            << o.out << "\n";
 }
 
 void setup_plot(CLI::App& root) {
   auto o = std::make_shared<PlotOptions>();
-  CLI::App* plot = root.add_subcommand("plot", "the thesis' figures (2.7-2.13, 3.2) from run folders");
-  plot->add_option("RUN_DIR", o->runs, "run folders (several multi-agent folders: one curve each)")->required();
+  CLI::App* plot =
+      root.add_subcommand("plot", "the thesis' figures (2.7-2.13, 3.2) from run folders");
+  plot->add_option("RUN_DIR", o->runs, "run folders (several multi-agent folders: one curve each)")
+      ->required();
   plot->add_option("--out", o->out, "the figure (.png or .svg)")->required();
-  plot->add_option("--episodes", o->episodes, "evaluation episodes for histograms (default 200)")->check(CLI::PositiveNumber);
+  plot->add_option("--episodes", o->episodes, "evaluation episodes for histograms (default 200)")
+      ->check(CLI::PositiveNumber);
   plot->add_option("--seed", o->seed, "evaluation seed (default 0)");
   plot->callback([o] { run_plot(*o); });
 }

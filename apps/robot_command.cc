@@ -2,7 +2,8 @@
 // MQTT: what runs on each robot's computer in the thesis (a Raspberry Pi per Sphero). It drives its
 // Sphero through a link, reads the camera feed over UDP, and takes its orders from the broker
 // agent in the main container:
-//   coral robot --mqtt URL --robot K --policy-landmarks F --policy-stations F --sphero-udp HOST:PORT
+//   coral robot --mqtt URL --robot K --policy-landmarks F --policy-stations F --sphero-udp
+//   HOST:PORT
 // `coral demo --mqtt` starts one per robot, with the Sphero link carried over UDP to its simulator.
 // Prints "ready robot K container robotK" once joined, "state <t> robotK <STATE> [detail]" on
 // each change, and its counters ("stats actions …") when it leaves: when stdin closes or on "quit".
@@ -26,7 +27,8 @@ namespace coral::apps {
 namespace {
 
 struct RobotArgs {
-  std::string mqtt, platform = "coral", user, password, ca_file, policy_landmarks, policy_stations, sphero_udp;
+  std::string mqtt, platform = "coral", user, password, ca_file, policy_landmarks, policy_stations,
+                    sphero_udp;
   int robot = 0;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
@@ -36,7 +38,8 @@ struct RobotArgs {
 };
 
 policy::TeamPolicy load_team(const std::string& path) {
-  return read_team_policy(path, "a robot", "use a policy from coral arena train or coral arena import-table");
+  return read_team_policy(path, "a robot",
+                          "use a policy from coral arena train or coral arena import-table");
 }
 
 void run_robot(const RobotArgs& a) {
@@ -45,21 +48,23 @@ void run_robot(const RobotArgs& a) {
   policies.emplace(robots::agents::kStationsTask, load_team(a.policy_stations));
   for (const auto& [task, team] : policies)
     if (a.robot >= team.num_agents())
-      throw CLI::ValidationError("--robot", "the " + task + " policy drives " + std::to_string(team.num_agents()) +
-                                                " robots; there is no robot " + std::to_string(a.robot));
+      throw CLI::ValidationError(
+          "--robot", "the " + task + " policy drives " + std::to_string(team.num_agents()) +
+                         " robots; there is no robot " + std::to_string(a.robot));
   const auto [host, port] = parse_host_port(a.sphero_udp, "--sphero-udp");
 
-  const auto start = a.clock_start_ns >= 0
-                         ? std::chrono::steady_clock::time_point(std::chrono::nanoseconds(a.clock_start_ns))
-                         : std::chrono::steady_clock::now();
+  const auto start =
+      a.clock_start_ns >= 0
+          ? std::chrono::steady_clock::time_point(std::chrono::nanoseconds(a.clock_start_ns))
+          : std::chrono::steady_clock::now();
   robots::sim::ScaledSteadyClock clock(a.speed, start);
   robots::agents::RobotAgentConfig rc;
   rc.robot_index = a.robot;
   rc.seed = a.seed;
   robots::sphero::LinkConfig link_config;
   link_config.command_interval = rc.roll_time;  // roll for 50 ms, then stop, as in the mission
-  robots::sphero::UdpSpheroLink link(host, static_cast<std::uint16_t>(port), static_cast<std::uint16_t>(a.reply_port),
-                                     clock, link_config);
+  robots::sphero::UdpSpheroLink link(host, static_cast<std::uint16_t>(port),
+                                     static_cast<std::uint16_t>(a.reply_port), clock, link_config);
   robots::camera::FeedReceiverConfig feed_config;
   feed_config.port = static_cast<std::uint16_t>(a.camera_port);
   robots::camera::CameraFeedReceiver feed(clock, feed_config);
@@ -87,40 +92,59 @@ void run_robot(const RobotArgs& a) {
   auto observer = [](const robots::agents::RobotEvent& e) {
     char t[32];
     std::snprintf(t, sizeof t, "%.3f", robots::sim::seconds(e.time));
-    print_line("state " + std::string(t) + " " + e.agent + " " + robots::agents::to_string(e.state) +
-               (e.detail.empty() ? "" : " " + e.detail));
+    print_line("state " + std::string(t) + " " + e.agent + " " +
+               robots::agents::to_string(e.state) + (e.detail.empty() ? "" : " " + e.detail));
   };
   mqtt->start();  // the main container first knows the container, then the agent (its status)
-  auto agent = platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, link, feed, clock, nullptr, observer);
+  auto agent = platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, link, feed,
+                                                                 clock, nullptr, observer);
   print_line("ready robot " + std::to_string(a.robot) + " container " + name);
   std::string line;
   while (std::getline(std::cin, line) && line != "quit") {
   }
   const auto stats = agent->statistics();
-  print_line("stats actions " + std::to_string(stats.actions) + " stale_stops " + std::to_string(stats.stale_stops) +
-             " collisions " + std::to_string(stats.collisions) + " malformed " + std::to_string(feed.statistics().malformed()));
+  print_line("stats actions " + std::to_string(stats.actions) + " stale_stops " +
+             std::to_string(stats.stale_stops) + " collisions " + std::to_string(stats.collisions) +
+             " malformed " + std::to_string(feed.statistics().malformed()));
   mqtt->stop();
 }
 
 void setup_robot(CLI::App& root) {
   auto a = std::make_shared<RobotArgs>();
-  CLI::App* robot = root.add_subcommand("robot", "one robot agent in its own container, joined to a platform over MQTT");
+  CLI::App* robot = root.add_subcommand(
+      "robot", "one robot agent in its own container, joined to a platform over MQTT");
   robot->add_option("--mqtt", a->mqtt, "MQTT v5 broker URL of the platform")->required();
   robot->add_option("--platform", a->platform, "the platform to join (default coral)");
-  robot->add_option("--robot", a->robot, "robot index K: agent robotK, container robotK, index in the policies")
-      ->required()->check(CLI::Range(0, 15));
-  robot->add_option("--policy-landmarks", a->policy_landmarks, "the landmarks team policy")->required()->check(CLI::ExistingFile);
-  robot->add_option("--policy-stations", a->policy_stations, "the stations team policy")->required()->check(CLI::ExistingFile);
-  robot->add_option("--sphero-udp", a->sphero_udp, "HOST:PORT of the Sphero link carried over UDP (a simulated robot)")->required();
-  robot->add_option("--reply-port", a->reply_port, "UDP port for the robot's answers (default: any free port)")
+  robot
+      ->add_option("--robot", a->robot,
+                   "robot index K: agent robotK, container robotK, index in the policies")
+      ->required()
+      ->check(CLI::Range(0, 15));
+  robot->add_option("--policy-landmarks", a->policy_landmarks, "the landmarks team policy")
+      ->required()
+      ->check(CLI::ExistingFile);
+  robot->add_option("--policy-stations", a->policy_stations, "the stations team policy")
+      ->required()
+      ->check(CLI::ExistingFile);
+  robot
+      ->add_option("--sphero-udp", a->sphero_udp,
+                   "HOST:PORT of the Sphero link carried over UDP (a simulated robot)")
+      ->required();
+  robot
+      ->add_option("--reply-port", a->reply_port,
+                   "UDP port for the robot's answers (default: any free port)")
       ->check(CLI::Range(0, 65535));
-  robot->add_option("--camera-port", a->camera_port, "UDP port of the camera feed (default 55000)")->check(CLI::Range(1, 65535));
-  robot->add_option("--speed", a->speed, "simulated time relative to real time (default 1)")->check(CLI::Range(0.001, 1000.0));
-  robot->add_option("--clock-start", a->clock_start_ns, "simulated time 0, in steady-clock nanoseconds (default: now)");
+  robot->add_option("--camera-port", a->camera_port, "UDP port of the camera feed (default 55000)")
+      ->check(CLI::Range(1, 65535));
+  robot->add_option("--speed", a->speed, "simulated time relative to real time (default 1)")
+      ->check(CLI::Range(0.001, 1000.0));
+  robot->add_option("--clock-start", a->clock_start_ns,
+                    "simulated time 0, in steady-clock nanoseconds (default: now)");
   robot->add_option("--seed", a->seed, "seed of the action sampling (default 1)");
   robot->add_option("--user", a->user, "broker user name");
   robot->add_option("--password", a->password, "broker password");
-  robot->add_option("--ca-file", a->ca_file, "TLS: CA certificates (PEM) to trust (ssl:// URL)")->check(CLI::ExistingFile);
+  robot->add_option("--ca-file", a->ca_file, "TLS: CA certificates (PEM) to trust (ssl:// URL)")
+      ->check(CLI::ExistingFile);
   robot->callback([a] { run_robot(*a); });
 }
 

@@ -33,8 +33,9 @@ void run_encode(const EncodeOptions& o) {
   try {
     command = sphero::command_from_words(o.command, o.args);
     const sphero::Bytes sop2 = sphero::from_hex(o.sop2);
-    core::require(sop2.size() == 1 && sop2[0] >= 0xFC, "--sop2 '" + o.sop2 + "' is not one byte 0xFC..0xFF",
-                  "FF: answer and reset the inactivity timer; FE: reset only; FD: answer only; FC: neither");
+    core::require(
+        sop2.size() == 1 && sop2[0] >= 0xFC, "--sop2 '" + o.sop2 + "' is not one byte 0xFC..0xFF",
+        "FF: answer and reset the inactivity timer; FE: reset only; FD: answer only; FC: neither");
     command.sop2 = sop2[0];
   } catch (const core::Error& e) {
     throw CLI::ValidationError(o.command, e.what());
@@ -42,8 +43,12 @@ void run_encode(const EncodeOptions& o) {
   command.seq = static_cast<std::uint8_t>(o.seq);
   const sphero::Bytes packet = sphero::encode(command);
   if (o.json) {
-    std::cout << core::Json{{"command", o.command}, {"sop2", command.sop2}, {"did", command.did},
-                            {"cid", command.cid}, {"seq", command.seq}, {"data", sphero::to_hex(command.data)},
+    std::cout << core::Json{{"command", o.command},
+                            {"sop2", command.sop2},
+                            {"did", command.did},
+                            {"cid", command.cid},
+                            {"seq", command.seq},
+                            {"data", sphero::to_hex(command.data)},
                             {"packet", sphero::to_hex(packet)}}
                      .dump()
               << "\n";
@@ -62,8 +67,10 @@ void run_decode(const DecodeOptions& o) {
   std::string text;
   for (const auto& h : o.hex) text += h + " ";
   const sphero::Bytes bytes = sphero::from_hex(text);
-  core::require(!bytes.empty(), "no bytes to decode", "give the packet as hex, e.g. 'FF FF 00 05 01 F9'");
-  // Consecutive packets; any malformed one is an error (a stream would skip it, a user wants to know).
+  core::require(!bytes.empty(), "no bytes to decode",
+                "give the packet as hex, e.g. 'FF FF 00 05 01 F9'");
+  // Consecutive packets; any malformed one is an error (a stream would skip it, a user wants to
+  // know).
   std::size_t offset = 0;
   while (offset < bytes.size()) {
     const auto rest = std::span(bytes).subspan(offset);
@@ -93,16 +100,22 @@ void setup_sphero(CLI::App& root) {
                  "Numbers are decimal (or hex with 0x); raw takes hex bytes.");
   encode->add_option("command", e->command, "the command (see below)")->required();
   encode->add_option("args", e->args, "its arguments");
-  encode->add_option("--seq", e->seq, "sequence number (default 0, the SDK's first)")->check(CLI::Range(0, 255));
-  encode->add_option("--sop2", e->sop2, "SOP2 byte in hex (default FF: answer + reset the inactivity timer)");
+  encode->add_option("--seq", e->seq, "sequence number (default 0, the SDK's first)")
+      ->check(CLI::Range(0, 255));
+  encode->add_option("--sop2", e->sop2,
+                     "SOP2 byte in hex (default FF: answer + reset the inactivity timer)");
   encode->add_flag("--json", e->json, "print the fields and the packet as JSON");
   encode->callback([e] { run_encode(*e); });
 
   auto d = std::make_shared<DecodeOptions>();
-  CLI::App* decode = group.add_subcommand("decode", "parse responses and asynchronous messages given as hex");
-  decode->add_option("hex", d->hex, "the bytes, e.g. 'FF FF 00 05 01 F9' (several packets may follow each other)")
+  CLI::App* decode =
+      group.add_subcommand("decode", "parse responses and asynchronous messages given as hex");
+  decode
+      ->add_option("hex", d->hex,
+                   "the bytes, e.g. 'FF FF 00 05 01 F9' (several packets may follow each other)")
       ->required();
-  decode->add_option("--as", d->as, "interpret response data as the answer to: version or power-state");
+  decode->add_option("--as", d->as,
+                     "interpret response data as the answer to: version or power-state");
   decode->add_flag("--json", d->json, "print each message as one JSON object per line");
   decode->callback([d] { run_decode(*d); });
 }

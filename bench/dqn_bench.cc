@@ -70,14 +70,17 @@ double coral_updates_per_second(long updates) {
 }
 
 coral::core::Json run_torch(const std::string& python, const std::string& script, long updates) {
-  const std::string command = python + " " + script + " --updates " + std::to_string(updates) + " --threads 1";
+  const std::string command =
+      python + " " + script + " --updates " + std::to_string(updates) + " --threads 1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) throw coral::core::Error("cannot run " + command);
   std::string out;
   char buf[4096];
   while (std::fgets(buf, sizeof buf, pipe)) out += buf;
   const int status = pclose(pipe);
-  if (status != 0) throw coral::core::Error("the PyTorch baseline failed: " + command, "is python3-torch installed?");
+  if (status != 0)
+    throw coral::core::Error("the PyTorch baseline failed: " + command,
+                             "is python3-torch installed?");
   return coral::core::Json::parse(out);
 }
 
@@ -97,13 +100,20 @@ int main(int argc, char** argv) {
       }
       return argv[++k];
     };
-    if (a == "--updates") updates = std::stol(value());
-    else if (a == "--torch-updates") torch_updates = std::stol(value());
-    else if (a == "--python") python = value();
-    else if (a == "--torch-script") script = value();
-    else if (a == "--full") full = true;
-    else if (a == "--episodes") episodes = std::stoi(value());
-    else if (a == "--json") json = true;
+    if (a == "--updates")
+      updates = std::stol(value());
+    else if (a == "--torch-updates")
+      torch_updates = std::stol(value());
+    else if (a == "--python")
+      python = value();
+    else if (a == "--torch-script")
+      script = value();
+    else if (a == "--full")
+      full = true;
+    else if (a == "--episodes")
+      episodes = std::stoi(value());
+    else if (a == "--json")
+      json = true;
     else {
       std::fprintf(stderr, "dqn_bench: unknown argument %s\n", a.c_str());
       return 2;
@@ -114,17 +124,20 @@ int main(int argc, char** argv) {
     const double coral_rate = coral_updates_per_second(updates);
     const auto torch = run_torch(python, script, torch_updates);
     const double torch_rate = torch.at("updates_per_second").get<double>();
-    result["update"] = {{"network", "2700-40-40-4 sigmoid, SGD 0.1, single sample, no target network"},
-                        {"coral_updates_per_second", coral_rate},
-                        {"coral_updates", updates},
-                        {"torch", torch},
-                        {"ratio", coral_rate / torch_rate}};
-    std::printf("DQN update (thesis network, single sample): coral %.0f updates/s, PyTorch %s %.0f updates/s "
-                "(%s, %d thread(s), BLAS %s): %.1fx\n",
-                coral_rate, torch.at("torch").get<std::string>().c_str(), torch_rate,
-                torch.at("dtype").get<std::string>().c_str(), torch.at("threads").get<int>(),
-                torch.at("blas").empty() ? "none found" : torch.at("blas")[0].get<std::string>().c_str(),
-                coral_rate / torch_rate);
+    result["update"] = {
+        {"network", "2700-40-40-4 sigmoid, SGD 0.1, single sample, no target network"},
+        {"coral_updates_per_second", coral_rate},
+        {"coral_updates", updates},
+        {"torch", torch},
+        {"ratio", coral_rate / torch_rate}};
+    std::printf(
+        "DQN update (thesis network, single sample): coral %.0f updates/s, PyTorch %s %.0f "
+        "updates/s "
+        "(%s, %d thread(s), BLAS %s): %.1fx\n",
+        coral_rate, torch.at("torch").get<std::string>().c_str(), torch_rate,
+        torch.at("dtype").get<std::string>().c_str(), torch.at("threads").get<int>(),
+        torch.at("blas").empty() ? "none found" : torch.at("blas")[0].get<std::string>().c_str(),
+        coral_rate / torch_rate);
     std::fflush(stdout);
     if (full) {
       coral::envs::GridWorldConfig c;
@@ -139,23 +152,28 @@ int main(int argc, char** argv) {
       coral::envs::GridWorld test;
       const coral::policy::OneHotPlanes planes(coral::algos::geometry_of(test.config()));
       const auto threshold = static_cast<std::uint64_t>(config.test_epsilon * 4294967296.0);
-      const auto eval = coral::algos::evaluate_on_grid(test, 200, 2, [&](int s, coral::core::Rng& rng) {
-        const std::uint64_t u = rng.next();
-        if ((u >> 32) < threshold) return static_cast<int>((u & 0xFFFFFFFFu) % 4);
-        const auto& q = run.network.forward_sparse(planes.active(s));
-        int best = 0;
-        for (int a = 1; a < 4; ++a) best = q[a] > q[best] ? a : best;
-        return best;
-      });
-      result["full_run"] = {{"episodes", episodes},       {"wall_seconds", seconds},
-                            {"updates", run.updates},     {"env_steps", run.total_steps},
+      const auto eval =
+          coral::algos::evaluate_on_grid(test, 200, 2, [&](int s, coral::core::Rng& rng) {
+            const std::uint64_t u = rng.next();
+            if ((u >> 32) < threshold) return static_cast<int>((u & 0xFFFFFFFFu) % 4);
+            const auto& q = run.network.forward_sparse(planes.active(s));
+            int best = 0;
+            for (int a = 1; a < 4; ++a) best = q[a] > q[best] ? a : best;
+            return best;
+          });
+      result["full_run"] = {{"episodes", episodes},
+                            {"wall_seconds", seconds},
+                            {"updates", run.updates},
+                            {"env_steps", run.total_steps},
                             {"test_success_rate", eval.success_rate},
                             {"test_mean_steps_to_goal", eval.mean_steps_to_goal}};
-      std::printf("faithful DQN run: %d episodes, %llu updates, %llu steps in %.1f s (thesis: 37 h); "
-                  "200 test episodes (epsilon 0.3) from (5,5): success %.1f %%, mean steps to the goal %.1f\n",
-                  episodes, static_cast<unsigned long long>(run.updates),
-                  static_cast<unsigned long long>(run.total_steps), seconds, 100 * eval.success_rate,
-                  eval.mean_steps_to_goal);
+      std::printf(
+          "faithful DQN run: %d episodes, %llu updates, %llu steps in %.1f s (thesis: 37 h); "
+          "200 test episodes (epsilon 0.3) from (5,5): success %.1f %%, mean steps to the goal "
+          "%.1f\n",
+          episodes, static_cast<unsigned long long>(run.updates),
+          static_cast<unsigned long long>(run.total_steps), seconds, 100 * eval.success_rate,
+          eval.mean_steps_to_goal);
     }
     if (json) std::printf("%s\n", result.dump().c_str());
   } catch (const std::exception& e) {

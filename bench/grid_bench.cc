@@ -66,7 +66,9 @@ int main(int argc, char** argv) {
     for (auto [sweep, name] : {std::pair{algos::dp::Sweep::kSynchronous, "synchronous"},
                                std::pair{algos::dp::Sweep::kInPlace, "in-place"}}) {
       out["value_iteration"].push_back(
-          {{"size", size}, {"sweep", name}, {"sweeps_per_second", sweeps_per_second(size, sweep, min_seconds, 3)}});
+          {{"size", size},
+           {"sweep", name},
+           {"sweeps_per_second", sweeps_per_second(size, sweep, min_seconds, 3)}});
     }
   }
   out["q_learning_steps_per_second"] = q_learning_steps_per_second(3);

@@ -35,8 +35,11 @@ class Pinger : public platform::Agent {
  public:
   Pinger(acl::AgentId target, std::string address, int count, int inflight,
          std::promise<Outcome>& done)
-      : target_(std::move(target)), address_(std::move(address)), count_(count),
-        inflight_(inflight), done_(done) {}
+      : target_(std::move(target)),
+        address_(std::move(address)),
+        count_(count),
+        inflight_(inflight),
+        done_(done) {}
 
  protected:
   void setup() override {
@@ -137,8 +140,8 @@ int main(int argc, char** argv) {
   const acl::AgentId target(argv[1], {argv[2]});
   if (warmup > 0) run(platform, mtp.address(), target, "warmup", warmup, inflight);
   const Outcome o = run(platform, mtp.address(), target, "pinger", count, inflight);
-  std::printf("{\"count\":%d,\"p50_us\":%.0f,\"p99_us\":%.0f,\"msgs_per_s\":%.0f,\"failed\":%d}\n", count,
-              percentile(o.round_trips_us, 0.50), percentile(o.round_trips_us, 0.99),
+  std::printf("{\"count\":%d,\"p50_us\":%.0f,\"p99_us\":%.0f,\"msgs_per_s\":%.0f,\"failed\":%d}\n",
+              count, percentile(o.round_trips_us, 0.50), percentile(o.round_trips_us, 0.99),
               static_cast<double>(o.round_trips_us.size()) / o.seconds, o.failed);
   mtp.stop();
   return o.failed == 0 ? 0 : 1;

@@ -9,8 +9,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -46,9 +46,7 @@ class Sink : public platform::Agent {
   }
 
  protected:
-  void setup() override {
-    add_behaviour(std::make_unique<Loop>(*this));
-  }
+  void setup() override { add_behaviour(std::make_unique<Loop>(*this)); }
 
  private:
   struct Loop : platform::CyclicBehaviour {
@@ -153,9 +151,12 @@ Stats after_warm_up(std::vector<double> us) {
 
 // The echoing half of the Paho ping-pong: republishes what comes on `tag`/b to `tag`/a.
 std::unique_ptr<::mqtt::async_client> paho_echo(const std::string& url, const std::string& tag) {
-  auto b = std::make_unique<::mqtt::async_client>(url, "bench.echo." + tag, ::mqtt::create_options(MQTTVERSION_5));
+  auto b = std::make_unique<::mqtt::async_client>(url, "bench.echo." + tag,
+                                                  ::mqtt::create_options(MQTTVERSION_5));
   auto* raw = b.get();
-  b->set_message_callback([raw, tag](::mqtt::const_message_ptr m) { raw->publish(tag + "/a", m->get_payload(), 1, false); });
+  b->set_message_callback([raw, tag](::mqtt::const_message_ptr m) {
+    raw->publish(tag + "/a", m->get_payload(), 1, false);
+  });
   b->connect(paho_connect_options())->wait();
   transport::mqtt::enable_tcp_nodelay(transport::mqtt::port_of(url));
   b->subscribe(tag + "/b", 1)->wait();
@@ -261,7 +262,8 @@ Stats round_trips(platform::Platform& from, Sink& sink, const acl::AgentId& to, 
       std::fprintf(stderr, "round trip %d timed out\n", i);
       std::exit(1);
     }
-    if (i >= n / 10) us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    if (i >= n / 10)
+      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   }
   return stats(us);
 }
@@ -296,7 +298,8 @@ Site mqtt_site(const std::string& url, const std::string& container, bool main,
   // default spin, which only takes the CPU from Paho's threads and Mosquitto (3 platforms on 2
   // cores here: 205 -> 108 us p50 round trip). SPIN_US=50 measures the default.
   po.scheduler.spin = std::chrono::microseconds(0);
-  if (const char* spin = std::getenv("SPIN_US")) po.scheduler.spin = std::chrono::microseconds(std::atoi(spin));
+  if (const char* spin = std::getenv("SPIN_US"))
+    po.scheduler.spin = std::chrono::microseconds(std::atoi(spin));
   Site s{std::make_unique<platform::Platform>(po), nullptr};
   transport::mqtt::MqttOptions mo;
   mo.url = url;
@@ -326,7 +329,8 @@ int main(int argc, char** argv) {
       site->link->start();
       return site;
     });
-    Child remote_echo([&] { return std::shared_ptr<::mqtt::async_client>(paho_echo(broker.url(), "bench/x")); });
+    Child remote_echo(
+        [&] { return std::shared_ptr<::mqtt::async_client>(paho_echo(broker.url(), "bench/x")); });
     Site main = mqtt_site(broker.url(), "Main-Container", true);
     main.link->start();
     Site c1 = mqtt_site(broker.url(), "c1", false);
@@ -354,42 +358,54 @@ int main(int argc, char** argv) {
       paho_rt = paho_ping_pong(broker.url(), n, "bench/in", true);
       coral_p50.push_back(coral_rt.p50);
       paho_p50.push_back(paho_rt.p50);
-      std::printf("mqtt round trip c2->c1 agent to agent (request->inform, %d): p50 %.1f us  p99 %.1f us  mean %.1f us\n",
-                  n, coral_rt.p50, coral_rt.p99, coral_rt.mean);
-      std::printf("paho alone ping-pong (same broker, QoS 1, %d):              p50 %.1f us  p99 %.1f us  mean %.1f us\n",
-                  n, paho_rt.p50, paho_rt.p99, paho_rt.mean);
+      std::printf(
+          "mqtt round trip c2->c1 agent to agent (request->inform, %d): p50 %.1f us  p99 %.1f us  "
+          "mean %.1f us\n",
+          n, coral_rt.p50, coral_rt.p99, coral_rt.mean);
+      std::printf(
+          "paho alone ping-pong (same broker, QoS 1, %d):              p50 %.1f us  p99 %.1f us  "
+          "mean %.1f us\n",
+          n, paho_rt.p50, paho_rt.p99, paho_rt.mean);
     }
-    std::printf("mqtt round trip p50, coral / paho alone: %.2f and %.2f\n", coral_p50[0] / paho_p50[0],
-                coral_p50[1] / paho_p50[1]);
+    std::printf("mqtt round trip p50, coral / paho alone: %.2f and %.2f\n",
+                coral_p50[0] / paho_p50[0], coral_p50[1] / paho_p50[1]);
     // Across processes: c2 here to the ping agent of container p1 in another process, and Paho
     // alone to an echo client in another process.
     remote_container.wait_ready();
     remote_echo.wait_ready();
     for (int round = 0; round < 2; ++round) {
-      auto pinger = c2.platform->create_agent<Pinger>("xpinger" + std::to_string(round), acl::AgentId("pingp@P"),
-                                                      n + n / 10);
+      auto pinger = c2.platform->create_agent<Pinger>("xpinger" + std::to_string(round),
+                                                      acl::AgentId("pingp@P"), n + n / 10);
       pinger->wait();
       Stats x = after_warm_up(pinger->us);
       Stats px = paho_ping_pong(broker.url(), n, "bench/x", false);
-      std::printf("mqtt round trip c2->p1, p1 in another process (%d):           p50 %.1f us  p99 %.1f us  mean %.1f us\n",
-                  n, x.p50, x.p99, x.mean);
-      std::printf("paho alone ping-pong, echo in another process (%d):          p50 %.1f us  p99 %.1f us  mean %.1f us\n",
-                  n, px.p50, px.p99, px.mean);
+      std::printf(
+          "mqtt round trip c2->p1, p1 in another process (%d):           p50 %.1f us  p99 %.1f us  "
+          "mean %.1f us\n",
+          n, x.p50, x.p99, x.mean);
+      std::printf(
+          "paho alone ping-pong, echo in another process (%d):          p50 %.1f us  p99 %.1f us  "
+          "mean %.1f us\n",
+          n, px.p50, px.p99, px.mean);
       std::printf("across processes p50, coral / paho alone: %.2f\n", x.p50 / px.p50);
     }
     // The old measurement (a thread outside the platform sends, and waits on the reply).
     Stats rt = round_trips(*c2.platform, *sink2, acl::AgentId("ping1@P"), n / 2);
-    std::printf("mqtt round trip from a thread outside the platform (%d): p50 %.1f us  p99 %.1f us\n",
-                n / 2, rt.p50, rt.p99);
+    std::printf(
+        "mqtt round trip from a thread outside the platform (%d): p50 %.1f us  p99 %.1f us\n",
+        n / 2, rt.p50, rt.p99);
 
     auto frames0 = c2.link->sent_frames(), payloads0 = c2.link->sent_payloads();
     double mps = throughput(*c2.platform, sink2->aid(), *sink1, messages);
-    double per = double(c2.link->sent_frames() - frames0) / double(c2.link->sent_payloads() - payloads0);
+    double per =
+        double(c2.link->sent_frames() - frames0) / double(c2.link->sent_payloads() - payloads0);
     double unbatched = throughput(*c4.platform, sink4->aid(), *sink3, messages / 5);
-    std::printf("mqtt one-way throughput c2->c1 (%d informs, batched): %.0f messages/s, %.1f frames per publish\n",
-                messages, mps, per);
-    std::printf("mqtt one-way throughput c4->c3 (%d informs, batch_bytes 0): %.0f messages/s\n", messages / 5,
-                unbatched);
+    std::printf(
+        "mqtt one-way throughput c2->c1 (%d informs, batched): %.0f messages/s, %.1f frames per "
+        "publish\n",
+        messages, mps, per);
+    std::printf("mqtt one-way throughput c4->c3 (%d informs, batch_bytes 0): %.0f messages/s\n",
+                messages / 5, unbatched);
     std::printf("mqtt throughput, batched / unbatched: %.1f\n", mps / unbatched);
     c4.link->stop();
     c3.link->stop();
@@ -407,8 +423,9 @@ int main(int argc, char** argv) {
     auto sink_a = a.create_agent<Sink>("sink");
     int hn = std::max(n / 5, 100);
     Stats rt = round_trips(a, *sink_a, acl::AgentId("ping@B", {eb.url()}), hn);
-    std::printf("http round trip A->B (request->inform, %d): p50 %.1f us  p99 %.1f us  mean %.1f us\n",
-                hn, rt.p50, rt.p99, rt.mean);
+    std::printf(
+        "http round trip A->B (request->inform, %d): p50 %.1f us  p99 %.1f us  mean %.1f us\n", hn,
+        rt.p50, rt.p99, rt.mean);
     acl::AclMessage inform(acl::Performative::kInform);
     int hm = messages / 5;
     inform.sender = sink_a->aid();

@@ -7,7 +7,8 @@ namespace coral::core {
 
 Json read_json_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open " + path.string(), "check that the file exists and is readable");
+  if (!in)
+    throw Error("cannot open " + path.string(), "check that the file exists and is readable");
   std::stringstream buffer;
   buffer << in.rdbuf();
   try {
@@ -19,7 +20,8 @@ Json read_json_file(const std::filesystem::path& path) {
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error("cannot write " + path.string(), "check that its folder exists and is writable");
+  if (!out)
+    throw Error("cannot write " + path.string(), "check that its folder exists and is writable");
   out << text;
   if (!out) throw Error("failed writing " + path.string());
 }

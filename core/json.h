@@ -39,8 +39,7 @@ T get_field(const Json& object, const std::string& key, const std::string& conte
 
 /// Like `get_field`, but returns `fallback` when the field is absent.
 template <class T>
-T get_field_or(const Json& object, const std::string& key, const std::string& context,
-               T fallback) {
+T get_field_or(const Json& object, const std::string& key, const std::string& context, T fallback) {
   if (!object.is_object() || !object.contains(key)) return fallback;
   return get_field<T>(object, key, context);
 }

@@ -43,7 +43,8 @@ GridGeometry GridGeometry::from_json(const core::Json& json, const std::string& 
   return g;
 }
 
-std::array<double, BearingFeatures::kSize> BearingFeatures::compute(const GridGeometry& g, int i, int j) {
+std::array<double, BearingFeatures::kSize> BearingFeatures::compute(const GridGeometry& g, int i,
+                                                                    int j) {
   const auto goal = bearing_pair(g.goal_i - i, g.goal_j - j);
   const auto obstacle = bearing_pair(g.obstacle_i - i, g.obstacle_j - j);
   return {goal[0], goal[1], obstacle[0], obstacle[1]};

@@ -52,7 +52,9 @@ class BearingFeatures {
   static constexpr const char* kName = "bearing-pairs";
   explicit BearingFeatures(const GridGeometry& geometry);
   /// The 4 features of `state` (a pointer into the precomputed table).
-  const double* of(int state) const { return table_.data() + static_cast<std::size_t>(state) * kSize; }
+  const double* of(int state) const {
+    return table_.data() + static_cast<std::size_t>(state) * kSize;
+  }
   /// The features of cell (i, j), computed directly.
   static std::array<double, kSize> compute(const GridGeometry& geometry, int i, int j);
   const GridGeometry& geometry() const { return geometry_; }
@@ -69,7 +71,9 @@ class DistanceFeatures {
   static constexpr int kSize = 3;
   static constexpr const char* kName = "distances";
   explicit DistanceFeatures(const GridGeometry& geometry);
-  const double* of(int state) const { return table_.data() + static_cast<std::size_t>(state) * kSize; }
+  const double* of(int state) const {
+    return table_.data() + static_cast<std::size_t>(state) * kSize;
+  }
   double max_distance() const { return max_distance_; }
 
  private:

@@ -16,7 +16,8 @@ void check_features(const core::Json& body, const char* set, int size, const std
   }
   const int got = core::get_field_or<int>(features, "size", ctx + ".features", size);
   if (got != size) {
-    throw core::Error(ctx + ".features.size is " + std::to_string(got) + ", expected " + std::to_string(size));
+    throw core::Error(ctx + ".features.size is " + std::to_string(got) + ", expected " +
+                      std::to_string(size));
   }
 }
 
@@ -41,18 +42,21 @@ double read_epsilon(const core::Json& body, const std::string& ctx) {
   return e;
 }
 
-void read_action_blocks(const core::Json& body, ActionBlockWeights& weights, const std::string& ctx) {
+void read_action_blocks(const core::Json& body, ActionBlockWeights& weights,
+                        const std::string& ctx) {
   check_features(body, BearingFeatures::kName, BearingFeatures::kSize, ctx);
   const auto layout = core::get_field<std::string>(body, "layout", ctx);
   if (layout != kActionBlockLayout) {
-    throw core::Error(ctx + ".layout is \"" + layout + "\", expected \"" + kActionBlockLayout + "\"");
+    throw core::Error(ctx + ".layout is \"" + layout + "\", expected \"" + kActionBlockLayout +
+                      "\"");
   }
   const int actions = core::get_field<int>(body, "num_actions", ctx);
   if (actions != weights.num_actions()) {
     throw core::Error(ctx + ".num_actions is " + std::to_string(actions) + ", expected " +
                       std::to_string(weights.num_actions()));
   }
-  weights.set_weights(finite_numbers(body, "weights", static_cast<std::size_t>(weights.size()), ctx));
+  weights.set_weights(
+      finite_numbers(body, "weights", static_cast<std::size_t>(weights.size()), ctx));
 }
 
 }  // namespace
@@ -83,7 +87,8 @@ core::Json SoftmaxLinearPolicyBody::to_json() const {
             {"weights", critic_weights}}}};
 }
 
-SoftmaxLinearPolicyBody SoftmaxLinearPolicyBody::from_json(const core::Json& body, const std::string& source) {
+SoftmaxLinearPolicyBody SoftmaxLinearPolicyBody::from_json(const core::Json& body,
+                                                           const std::string& source) {
   const std::string ctx = source + ".policy";
   SoftmaxLinearPolicyBody p;
   read_action_blocks(body, p.actor, ctx);
@@ -103,7 +108,8 @@ core::Json mlp_to_json(const Mlp& network) {
       for (Eigen::Index c = 0; c < w.cols(); ++c) row_major.push_back(w(r, c));
     }
     const Eigen::VectorXd& b = network.bias(l);
-    layers.push_back({{"weights", row_major}, {"biases", std::vector<double>(b.data(), b.data() + b.size())}});
+    layers.push_back(
+        {{"weights", row_major}, {"biases", std::vector<double>(b.data(), b.data() + b.size())}});
   }
   return {{"layout",
            {{"sizes", network.sizes()},
@@ -115,13 +121,17 @@ core::Json mlp_to_json(const Mlp& network) {
 Mlp mlp_from_json(const core::Json& json, const std::string& ctx) {
   const auto layout = core::get_field<core::Json>(json, "layout", ctx);
   const auto sizes = core::get_field<std::vector<int>>(layout, "sizes", ctx + ".layout");
-  if (sizes.size() < 2) throw core::Error(ctx + ".layout.sizes needs at least an input and an output size");
+  if (sizes.size() < 2)
+    throw core::Error(ctx + ".layout.sizes needs at least an input and an output size");
   for (int n : sizes) {
-    if (n < 1 || n > 1'000'000) throw core::Error(ctx + ".layout.sizes has a size out of range: " + std::to_string(n));
+    if (n < 1 || n > 1'000'000)
+      throw core::Error(ctx + ".layout.sizes has a size out of range: " + std::to_string(n));
   }
   Mlp network(sizes,
-              activation_from_name(core::get_field<std::string>(layout, "hidden", ctx + ".layout"), ctx + ".layout.hidden"),
-              activation_from_name(core::get_field<std::string>(layout, "output", ctx + ".layout"), ctx + ".layout.output"));
+              activation_from_name(core::get_field<std::string>(layout, "hidden", ctx + ".layout"),
+                                   ctx + ".layout.hidden"),
+              activation_from_name(core::get_field<std::string>(layout, "output", ctx + ".layout"),
+                                   ctx + ".layout.output"));
   const auto layers = core::get_field<core::Json>(json, "layers", ctx);
   if (!layers.is_array() || layers.size() != sizes.size() - 1) {
     throw core::Error(ctx + ".layers must be an array of " + std::to_string(sizes.size() - 1) +
@@ -129,7 +139,8 @@ Mlp mlp_from_json(const core::Json& json, const std::string& ctx) {
   }
   for (int l = 0; l < network.num_layers(); ++l) {
     const std::string lctx = ctx + ".layers[" + std::to_string(l) + "]";
-    const std::size_t rows = static_cast<std::size_t>(sizes[l + 1]), cols = static_cast<std::size_t>(sizes[l]);
+    const std::size_t rows = static_cast<std::size_t>(sizes[l + 1]),
+                      cols = static_cast<std::size_t>(sizes[l]);
     const auto w = finite_numbers(layers[l], "weights", rows * cols, lctx);
     const auto b = finite_numbers(layers[l], "biases", rows, lctx);
     for (std::size_t r = 0; r < rows; ++r) {
@@ -155,7 +166,8 @@ MlpQPolicy MlpQPolicy::from_json(const core::Json& body, const std::string& sour
   const auto features = core::get_field<core::Json>(body, "features", ctx);
   const auto set = core::get_field<std::string>(features, "set", ctx + ".features");
   if (set != OneHotPlanes::kName) {
-    throw core::Error(ctx + ".features.set is \"" + set + "\", expected \"" + OneHotPlanes::kName + "\"");
+    throw core::Error(ctx + ".features.set is \"" + set + "\", expected \"" + OneHotPlanes::kName +
+                      "\"");
   }
   p.grid = GridGeometry::from_json(core::get_field<core::Json>(features, "grid", ctx + ".features"),
                                    ctx + ".features.grid");
@@ -163,8 +175,8 @@ MlpQPolicy MlpQPolicy::from_json(const core::Json& body, const std::string& sour
   if (p.network.input_size() != 3 * p.grid.num_states()) {
     throw core::Error(ctx + ".layout.sizes[0] is " + std::to_string(p.network.input_size()) +
                       ", but one-hot planes of a " + std::to_string(p.grid.rows) + " × " +
-                      std::to_string(p.grid.cols) + " grid have " + std::to_string(3 * p.grid.num_states()) +
-                      " inputs");
+                      std::to_string(p.grid.cols) + " grid have " +
+                      std::to_string(3 * p.grid.num_states()) + " inputs");
   }
   p.epsilon = read_epsilon(body, ctx);
   return p;

@@ -20,7 +20,8 @@ struct LinearQRule final : GridPolicy::Rule {
 };
 
 struct SoftmaxRule final : GridPolicy::Rule {
-  SoftmaxRule(SoftmaxLinearPolicyBody p, const GridGeometry& grid) : policy(std::move(p)), features(grid) {}
+  SoftmaxRule(SoftmaxLinearPolicyBody p, const GridGeometry& grid)
+      : policy(std::move(p)), features(grid) {}
   int choose(int state, core::Rng& rng) const override {
     double probabilities[SoftmaxLinearPolicy::kMaxActions];
     policy.actor.probabilities(features.of(state), probabilities);
@@ -52,7 +53,8 @@ struct MlpQRule final : GridPolicy::Rule {
 };
 
 struct TabularRule final : GridPolicy::Rule {
-  TabularRule(TabularPolicy p, double epsilon) : policy(std::move(p)), threshold(epsilon_threshold(epsilon)) {}
+  TabularRule(TabularPolicy p, double epsilon)
+      : policy(std::move(p)), threshold(epsilon_threshold(epsilon)) {}
   int choose(int state, core::Rng& rng) const override {
     if (threshold > 0) {
       const std::uint64_t u = rng.next();
@@ -65,7 +67,9 @@ struct TabularRule final : GridPolicy::Rule {
   std::uint64_t threshold;
 };
 
-std::string size_text(int rows, int cols) { return std::to_string(rows) + " × " + std::to_string(cols); }
+std::string size_text(int rows, int cols) {
+  return std::to_string(rows) + " × " + std::to_string(cols);
+}
 
 std::string epsilon_text(double epsilon) {
   char buf[64];
@@ -75,7 +79,8 @@ std::string epsilon_text(double epsilon) {
 
 }  // namespace
 
-GridPolicy GridPolicy::load(const PolicyDocument& d, const GridGeometry& grid, std::optional<double> epsilon) {
+GridPolicy GridPolicy::load(const PolicyDocument& d, const GridGeometry& grid,
+                            std::optional<double> epsilon) {
   grid.validate();
   if (epsilon && !(*epsilon >= 0.0 && *epsilon <= 1.0)) {
     throw core::Error("epsilon must lie in [0, 1] (got " + std::to_string(*epsilon) + ")");
@@ -87,16 +92,20 @@ GridPolicy GridPolicy::load(const PolicyDocument& d, const GridGeometry& grid, s
     result.rule_ = std::make_shared<LinearQRule>(std::move(p), grid, e);
     result.description_ = std::string(kLinearQKind) + ", " + epsilon_text(e);
   } else if (d.kind == kSoftmaxLinearKind) {
-    if (epsilon) throw core::Error(d.source + ": a softmax-linear policy samples its softmax; it takes no epsilon");
-    result.rule_ = std::make_shared<SoftmaxRule>(SoftmaxLinearPolicyBody::from_json(d.body, d.source), grid);
+    if (epsilon)
+      throw core::Error(d.source +
+                        ": a softmax-linear policy samples its softmax; it takes no epsilon");
+    result.rule_ =
+        std::make_shared<SoftmaxRule>(SoftmaxLinearPolicyBody::from_json(d.body, d.source), grid);
     result.description_ = std::string(kSoftmaxLinearKind) + ", sampling its softmax";
   } else if (d.kind == kMlpQKind) {
     auto p = MlpQPolicy::from_json(d.body, d.source);
     if (p.grid.rows != grid.rows || p.grid.cols != grid.cols) {
-      throw core::Error(d.source + ": this mlp-q policy was learned on a " + size_text(p.grid.rows, p.grid.cols) +
-                            " grid and its input layer is one-hot planes of that grid; it cannot run on a " +
-                            size_text(grid.rows, grid.cols) + " grid",
-                        "only the linear kinds transfer to another grid size");
+      throw core::Error(
+          d.source + ": this mlp-q policy was learned on a " + size_text(p.grid.rows, p.grid.cols) +
+              " grid and its input layer is one-hot planes of that grid; it cannot run on a " +
+              size_text(grid.rows, grid.cols) + " grid",
+          "only the linear kinds transfer to another grid size");
     }
     p.grid = grid;  // goal and obstacle planes of the grid it runs on
     const double e = epsilon.value_or(p.epsilon);

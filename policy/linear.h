@@ -27,7 +27,8 @@ class ActionBlockWeights {
  public:
   ActionBlockWeights() = default;
   ActionBlockWeights(int feature_size, int num_actions)
-      : feature_size_(feature_size), num_actions_(num_actions),
+      : feature_size_(feature_size),
+        num_actions_(num_actions),
         weights_(1 + static_cast<std::size_t>(feature_size) * num_actions, 0.0) {
     core::require(feature_size > 0 && num_actions > 0,
                   "linear weights: the feature size and the number of actions must be positive");
@@ -64,7 +65,7 @@ class ActionBlockWeights {
     }
     return best;
   }
-    /// w += scale · x(s, a).
+  /// w += scale · x(s, a).
   void add_scaled_features(const double* phi, int action, double scale) {
     weights_[0] += scale;
     double* block = weights_.data() + 1 + static_cast<std::size_t>(action) * feature_size_;
@@ -103,7 +104,8 @@ class SoftmaxLinearPolicy : public ActionBlockWeights {
  public:
   static constexpr int kMaxActions = 16;
   SoftmaxLinearPolicy() = default;
-  SoftmaxLinearPolicy(int feature_size, int num_actions) : ActionBlockWeights(feature_size, num_actions) {
+  SoftmaxLinearPolicy(int feature_size, int num_actions)
+      : ActionBlockWeights(feature_size, num_actions) {
     core::require(num_actions <= kMaxActions, "softmax policy: at most 16 actions");
   }
   /// Writes π(· | s) to `out` (num_actions numbers); stable for large preferences.
@@ -131,7 +133,8 @@ class SoftmaxLinearPolicy : public ActionBlockWeights {
   int most_probable(const double* phi) const { return best_action(phi); }
   /// θ += scale · ∇ln π(a | s) = scale · (x(s, a) − Σ_b π(b | s) x(s, b))  (thesis eq. 2.39);
   /// `probabilities` is π(· | s) before the update.
-  void add_scaled_log_gradient(const double* phi, int action, const double* probabilities, double scale) {
+  void add_scaled_log_gradient(const double* phi, int action, const double* probabilities,
+                               double scale) {
     // The bias's gradient is 1 − Σ_b π(b|s) = 0 up to rounding; computed as written.
     double total = 0.0;
     for (int b = 0; b < num_actions_; ++b) total += probabilities[b];

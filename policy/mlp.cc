@@ -8,16 +8,21 @@ namespace coral::policy {
 
 std::string activation_name(Activation activation) {
   switch (activation) {
-    case Activation::kIdentity: return "identity";
-    case Activation::kSigmoid: return "sigmoid";
-    case Activation::kTanh: return "tanh";
-    case Activation::kRelu: return "relu";
+    case Activation::kIdentity:
+      return "identity";
+    case Activation::kSigmoid:
+      return "sigmoid";
+    case Activation::kTanh:
+      return "tanh";
+    case Activation::kRelu:
+      return "relu";
   }
   return "identity";
 }
 
 Activation activation_from_name(const std::string& name, const std::string& context) {
-  for (auto a : {Activation::kIdentity, Activation::kSigmoid, Activation::kTanh, Activation::kRelu}) {
+  for (auto a :
+       {Activation::kIdentity, Activation::kSigmoid, Activation::kTanh, Activation::kRelu}) {
     if (activation_name(a) == name) return a;
   }
   throw core::Error(context + ": unknown activation \"" + name + "\"",
@@ -28,14 +33,18 @@ namespace {
 
 void activate(Activation f, const Eigen::VectorXd& z, Eigen::VectorXd& a) {
   switch (f) {
-    case Activation::kIdentity: a = z; break;
+    case Activation::kIdentity:
+      a = z;
+      break;
     case Activation::kSigmoid:
       for (Eigen::Index k = 0; k < z.size(); ++k) a[k] = 1.0 / (1.0 + std::exp(-z[k]));
       break;
     case Activation::kTanh:
       for (Eigen::Index k = 0; k < z.size(); ++k) a[k] = std::tanh(z[k]);
       break;
-    case Activation::kRelu: a = z.cwiseMax(0.0); break;
+    case Activation::kRelu:
+      a = z.cwiseMax(0.0);
+      break;
   }
 }
 
@@ -43,9 +52,14 @@ void activate(Activation f, const Eigen::VectorXd& z, Eigen::VectorXd& a) {
 void multiply_by_derivative(Activation f, const Eigen::VectorXd& z, const Eigen::VectorXd& a,
                             Eigen::VectorXd& delta) {
   switch (f) {
-    case Activation::kIdentity: break;
-    case Activation::kSigmoid: delta.array() *= a.array() * (1.0 - a.array()); break;
-    case Activation::kTanh: delta.array() *= 1.0 - a.array().square(); break;
+    case Activation::kIdentity:
+      break;
+    case Activation::kSigmoid:
+      delta.array() *= a.array() * (1.0 - a.array());
+      break;
+    case Activation::kTanh:
+      delta.array() *= 1.0 - a.array().square();
+      break;
     case Activation::kRelu:
       for (Eigen::Index k = 0; k < z.size(); ++k) {
         if (!(z[k] > 0.0)) delta[k] = 0.0;
@@ -104,13 +118,15 @@ const Eigen::VectorXd& Mlp::forward(const Eigen::Ref<const Eigen::VectorXd>& inp
 }
 
 const Eigen::VectorXd& Mlp::forward_sparse(std::span<const int> active) {
-  if (active.size() > active_.size()) throw core::Error("mlp: too many active inputs for forward_sparse");
+  if (active.size() > active_.size())
+    throw core::Error("mlp: too many active inputs for forward_sparse");
   Layer& first = layers_.front();
   first.z.setZero();
   num_active_ = 0;
   for (int k : active) {
     if (k < 0 || k >= input_size() || (num_active_ > 0 && k <= active_[num_active_ - 1])) {
-      throw core::Error("mlp: active inputs must be distinct increasing indices below the input size");
+      throw core::Error(
+          "mlp: active inputs must be distinct increasing indices below the input size");
     }
     active_[num_active_++] = k;
     first.z += first.w.col(k);
@@ -132,10 +148,12 @@ void Mlp::finish_forward() {
 }
 
 void Mlp::backward(const Eigen::Ref<const Eigen::VectorXd>& output_gradient) {
-  if (output_gradient.size() != output_size()) throw core::Error("mlp: the output gradient has the wrong size");
+  if (output_gradient.size() != output_size())
+    throw core::Error("mlp: the output gradient has the wrong size");
   const int last = num_layers() - 1;
   layers_[last].delta = output_gradient;
-  multiply_by_derivative(layers_[last].activation, layers_[last].z, layers_[last].a, layers_[last].delta);
+  multiply_by_derivative(layers_[last].activation, layers_[last].z, layers_[last].a,
+                         layers_[last].delta);
   for (int l = last; l >= 1; --l) {
     Layer& layer = layers_[l];
     Layer& below = layers_[l - 1];
@@ -241,7 +259,8 @@ void Mlp::adam_step(double learning_rate, const AdamConfig& adam, bool lazy_firs
 }
 
 void Mlp::copy_parameters_from(const Mlp& other) {
-  if (other.sizes_ != sizes_) throw core::Error("mlp: cannot copy parameters between networks of different sizes");
+  if (other.sizes_ != sizes_)
+    throw core::Error("mlp: cannot copy parameters between networks of different sizes");
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     layers_[l].w = other.layers_[l].w;
     layers_[l].b = other.layers_[l].b;

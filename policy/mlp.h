@@ -88,7 +88,7 @@ class Mlp {
   struct Layer {
     Eigen::MatrixXd w, gw, mw, vw;  // weights, gradient, Adam moments
     Eigen::VectorXd b, gb, mb, vb;
-    Eigen::VectorXd z, a, delta;    // pre-activation, activation, dL/dz
+    Eigen::VectorXd z, a, delta;  // pre-activation, activation, dL/dz
     Activation activation = Activation::kIdentity;
   };
   void finish_forward();
@@ -97,8 +97,8 @@ class Mlp {
   std::vector<int> sizes_;
   Activation hidden_, output_;
   std::vector<Layer> layers_;
-  Eigen::VectorXd input_;                 // the last dense input
-  std::vector<int> active_;               // the last sparse input (capacity fixed)
+  Eigen::VectorXd input_;    // the last dense input
+  std::vector<int> active_;  // the last sparse input (capacity fixed)
   int num_active_ = 0;
   bool last_input_sparse_ = false;
   // Columns of the first layer's gradient that may be non-zero.

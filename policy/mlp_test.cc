@@ -76,7 +76,8 @@ TEST(Mlp, SparseInputPathComputesTheDenseMath) {
   const GridGeometry g;
   const OneHotPlanes planes(g);
   core::Rng rng(5);
-  Mlp dense({2700, 40, 40, 4}, Activation::kSigmoid), sparse({2700, 40, 40, 4}, Activation::kSigmoid);
+  Mlp dense({2700, 40, 40, 4}, Activation::kSigmoid),
+      sparse({2700, 40, 40, 4}, Activation::kSigmoid);
   dense.initialize(rng);
   sparse.copy_parameters_from(dense);
   Eigen::VectorXd x(2700), grad(4);
@@ -92,7 +93,8 @@ TEST(Mlp, SparseInputPathComputesTheDenseMath) {
     dense.backward(grad);
     sparse.backward(grad);
     for (int l = 0; l < 3; ++l) {
-      EXPECT_LE((dense.weight_gradient(l) - sparse.weight_gradient(l)).cwiseAbs().maxCoeff(), 1e-13);
+      EXPECT_LE((dense.weight_gradient(l) - sparse.weight_gradient(l)).cwiseAbs().maxCoeff(),
+                1e-13);
     }
     dense.sgd_step(0.1);
     sparse.sgd_step(0.1);

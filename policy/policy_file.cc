@@ -22,16 +22,17 @@ PolicyDocument policy_from_json(const core::Json& json, const std::string& sourc
   }
   const int version = core::get_field<int>(json, "version", source);
   if (version != kPolicyVersion) {
-    throw core::Error(source + ": policy file version " + std::to_string(version) +
-                          " is not supported",
-                      "this coral reads version " + std::to_string(kPolicyVersion));
+    throw core::Error(
+        source + ": policy file version " + std::to_string(version) + " is not supported",
+        "this coral reads version " + std::to_string(kPolicyVersion));
   }
   PolicyDocument d;
   d.source = source;
   d.kind = core::get_field<std::string>(json, "kind", source);
   const auto env = core::get_field<core::Json>(json, "env", source);
   d.env_name = core::get_field<std::string>(env, "name", source + ".env");
-  d.env_config = core::get_field_or<core::Json>(env, "config", source + ".env", core::Json::object());
+  d.env_config =
+      core::get_field_or<core::Json>(env, "config", source + ".env", core::Json::object());
   d.learner_config = core::get_field_or<core::Json>(json, "config", source, core::Json::object());
   d.body = core::get_field<core::Json>(json, "policy", source);
   return d;
@@ -73,8 +74,8 @@ TabularPolicy TabularPolicy::from_json(const core::Json& body, const std::string
   }
   for (std::size_t s = 0; s < p.actions.size(); ++s) {
     if (p.actions[s] < -1 || p.actions[s] >= p.num_actions) {
-      throw core::Error(ctx + ".actions[" + std::to_string(s) + "] = " +
-                        std::to_string(p.actions[s]) + " is not an action");
+      throw core::Error(ctx + ".actions[" + std::to_string(s) +
+                        "] = " + std::to_string(p.actions[s]) + " is not an action");
     }
   }
   for (std::size_t k = 0; k < p.action_values.size(); ++k) {

@@ -28,9 +28,12 @@ bool swapped_pair(std::span<const XY> a, const std::vector<XY>& g) {
 
 std::string team_feature_set_name(TeamFeatureSet set) {
   switch (set) {
-    case TeamFeatureSet::kBearings: return "bearings";
-    case TeamFeatureSet::kDistances: return "distances";
-    case TeamFeatureSet::kLocal: return "local";
+    case TeamFeatureSet::kBearings:
+      return "bearings";
+    case TeamFeatureSet::kDistances:
+      return "distances";
+    case TeamFeatureSet::kLocal:
+      return "local";
   }
   return "?";
 }
@@ -39,17 +42,21 @@ TeamFeatureSet team_feature_set_from_name(const std::string& name) {
   if (name == "bearings") return TeamFeatureSet::kBearings;
   if (name == "distances") return TeamFeatureSet::kDistances;
   if (name == "local") return TeamFeatureSet::kLocal;
-  throw core::Error("unknown team feature set \"" + name + "\"", "use bearings, distances or local");
+  throw core::Error("unknown team feature set \"" + name + "\"",
+                    "use bearings, distances or local");
 }
 
 TeamFeatures::TeamFeatures(TeamFeatureSet set, std::vector<XY> goals, double max_distance,
                            double neighbour_range)
-    : set_(set), goals_(std::move(goals)), max_distance_(max_distance), neighbour_range_(neighbour_range) {
+    : set_(set),
+      goals_(std::move(goals)),
+      max_distance_(max_distance),
+      neighbour_range_(neighbour_range) {
   const int n = num_agents();
   if (n < 1) throw core::Error("team features need at least one goal");
   if (set_ != TeamFeatureSet::kLocal && n != 2) {
-    throw core::Error("the \"" + team_feature_set_name(set_) + "\" features are defined for two agents, not " +
-                          std::to_string(n),
+    throw core::Error("the \"" + team_feature_set_name(set_) +
+                          "\" features are defined for two agents, not " + std::to_string(n),
                       "use the \"local\" features for N agents");
   }
   if (!(max_distance_ > 0)) throw core::Error("team features: max_distance must be positive");
@@ -68,7 +75,8 @@ void TeamFeatures::assign_goals(std::span<const XY> agents, std::span<int> assig
     assigned[1] = swap ? 0 : 1;
     return;
   }
-  // (squared distance, agent·n + goal): sorting the pairs orders by distance, then agent, then goal.
+  // (squared distance, agent·n + goal): sorting the pairs orders by distance, then agent, then
+  // goal.
   for (int i = 0; i < n; ++i) {
     for (int g = 0; g < n; ++g) {
       const double dx = agents[i].x - goals_[g].x, dy = agents[i].y - goals_[g].y;

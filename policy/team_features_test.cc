@@ -20,7 +20,7 @@ TEST(TeamFeatures, ThesisBearingsAtTheStartByHand) {
   double phi[20];
   f.compute(agents, phi);
   const double pi = std::numbers::pi;
-  const double diag = std::sqrt(0.5) / pi;                       // θ = ±45°
+  const double diag = std::sqrt(0.5) / pi;                                  // θ = ±45°
   const double s2 = 1 / std::sqrt(5.0) / pi, c2 = 2 / std::sqrt(5.0) / pi;  // θ = atan2(7, 14)
   const double expected[10] = {diag, diag, s2, c2, -diag, diag, -s2, c2, 1 / pi, 0.0};
   for (int k = 0; k < 10; ++k) {
@@ -89,7 +89,8 @@ TEST(TeamFeatures, LocalFeaturesDoNotGrowWithN) {
 }
 
 TEST(TeamFeatures, ErrorsNameTheProblem) {
-  EXPECT_THROW(TeamFeatures(TeamFeatureSet::kBearings, {{1, 1}, {2, 2}, {3, 3}}, 10, 4), core::Error);
+  EXPECT_THROW(TeamFeatures(TeamFeatureSet::kBearings, {{1, 1}, {2, 2}, {3, 3}}, 10, 4),
+               core::Error);
   EXPECT_THROW(team_feature_set_from_name("angles"), core::Error);
 }
 
@@ -108,7 +109,8 @@ TEST(TeamPolicy, RoundTripsAndRejectsWrongSizes) {
     TeamPolicy::from_json(bad, "p.json");
     FAIL();
   } catch (const core::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("agents[1].weights has 40 numbers, expected 41"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("agents[1].weights has 40 numbers, expected 41"),
+              std::string::npos);
   }
   bad = json;
   bad["features"]["set"] = "nope";

@@ -16,7 +16,8 @@ TeamPolicy::TeamPolicy(std::string algo, TeamFeatures features, ActionRule rule,
     : algo_(std::move(algo)), features_(std::move(features)), rule_(rule), joint_(joint_actions) {
   const int n = features_.num_agents();
   if (joint_) {
-    if (n > 2) throw core::Error("joint actions are supported for at most 2 agents (16 joint actions)");
+    if (n > 2)
+      throw core::Error("joint actions are supported for at most 2 agents (16 joint actions)");
     weights_.emplace_back(features_.size(), joint_action_count(n));
   } else {
     for (int i = 0; i < n; ++i) weights_.emplace_back(features_.size(), 4);
@@ -59,7 +60,8 @@ void TeamPolicy::act(std::span<const XY> agents, core::Rng& rng, bool greedy,
       actions[i] = w.sample(scratch_.data(), rng);
     } else {
       const std::uint64_t u = rng.next();
-      actions[i] = (u >> 32) < threshold ? static_cast<int>((u & 0xFFFFFFFFu) % 4u) : w.most_probable(phi);
+      actions[i] =
+          (u >> 32) < threshold ? static_cast<int>((u & 0xFFFFFFFFu) % 4u) : w.most_probable(phi);
     }
   }
 }
@@ -82,18 +84,22 @@ core::Json TeamPolicy::to_json() const {
 TeamPolicy TeamPolicy::from_json(const core::Json& body, const std::string& source) {
   const std::string ctx = source + ".policy";
   const auto algo = core::get_field<std::string>(body, "algo", ctx);
-  auto features = TeamFeatures::from_json(core::get_field<core::Json>(body, "features", ctx), ctx + ".features");
+  auto features = TeamFeatures::from_json(core::get_field<core::Json>(body, "features", ctx),
+                                          ctx + ".features");
   const auto layout = core::get_field<std::string>(body, "layout", ctx);
   if (layout != kActionBlockLayout) {
-    throw core::Error(ctx + ".layout is \"" + layout + "\", expected \"" + kActionBlockLayout + "\"");
+    throw core::Error(ctx + ".layout is \"" + layout + "\", expected \"" + kActionBlockLayout +
+                      "\"");
   }
   const auto rule_name = core::get_field<std::string>(body, "action_rule", ctx);
   if (rule_name != "softmax" && rule_name != "epsilon-greedy") {
-    throw core::Error(ctx + ".action_rule is \"" + rule_name + "\"", "use softmax or epsilon-greedy");
+    throw core::Error(ctx + ".action_rule is \"" + rule_name + "\"",
+                      "use softmax or epsilon-greedy");
   }
   const bool joint = core::get_field_or<bool>(body, "joint_actions", ctx, false);
   TeamPolicy policy(algo, std::move(features),
-                    rule_name == "softmax" ? ActionRule::kSoftmax : ActionRule::kEpsilonGreedy, joint);
+                    rule_name == "softmax" ? ActionRule::kSoftmax : ActionRule::kEpsilonGreedy,
+                    joint);
   policy.epsilon_ = core::get_field_or<double>(body, "epsilon", ctx, 0.0);
   const auto agents = core::get_field<core::Json>(body, "agents", ctx);
   if (!agents.is_array() || agents.size() != policy.weights_.size()) {
@@ -102,7 +108,8 @@ TeamPolicy TeamPolicy::from_json(const core::Json& body, const std::string& sour
   }
   for (std::size_t i = 0; i < agents.size(); ++i) {
     const std::string where = ctx + ".agents[" + std::to_string(i) + "].weights";
-    const auto w = core::get_field<std::vector<double>>(agents[i], "weights", ctx + ".agents[" + std::to_string(i) + "]");
+    const auto w = core::get_field<std::vector<double>>(agents[i], "weights",
+                                                        ctx + ".agents[" + std::to_string(i) + "]");
     if (static_cast<int>(w.size()) != policy.weights_[i].size()) {
       throw core::Error(where + " has " + std::to_string(w.size()) + " numbers, expected " +
                         std::to_string(policy.weights_[i].size()) + " (1 + " +
@@ -110,15 +117,17 @@ TeamPolicy TeamPolicy::from_json(const core::Json& body, const std::string& sour
                         std::to_string(policy.features_.size()) + " features)");
     }
     for (std::size_t k = 0; k < w.size(); ++k) {
-      if (!std::isfinite(w[k])) throw core::Error(where + "[" + std::to_string(k) + "] is not a finite number");
+      if (!std::isfinite(w[k]))
+        throw core::Error(where + "[" + std::to_string(k) + "] is not a finite number");
     }
     policy.weights_[i].set_weights(w);
   }
   if (body.contains("critic")) {
-    const auto critic = core::get_field<std::vector<double>>(body["critic"], "weights", ctx + ".critic");
+    const auto critic =
+        core::get_field<std::vector<double>>(body["critic"], "weights", ctx + ".critic");
     if (critic.size() != static_cast<std::size_t>(TeamFeatures::kCriticSize)) {
-      throw core::Error(ctx + ".critic.weights has " + std::to_string(critic.size()) + " numbers, expected " +
-                        std::to_string(TeamFeatures::kCriticSize));
+      throw core::Error(ctx + ".critic.weights has " + std::to_string(critic.size()) +
+                        " numbers, expected " + std::to_string(TeamFeatures::kCriticSize));
     }
     policy.critic_ = critic;
   }

@@ -32,8 +32,8 @@ concept Env = requires(E env, const E cenv, std::uint64_t seed, typename E::Acti
   { env.reset(seed) } -> std::same_as<typename E::Observation>;
   { env.reset() } -> std::same_as<typename E::Observation>;
   { env.step(action) } -> std::same_as<Step<typename E::Observation>>;
-  { cenv.observation_space() };
-  { cenv.action_space() };
+  {cenv.observation_space()};
+  {cenv.action_space()};
   { cenv.steps() } -> std::convertible_to<int>;
   { cenv.max_steps() } -> std::convertible_to<int>;
 };

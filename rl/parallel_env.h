@@ -32,13 +32,14 @@ struct ParallelStep {
 
 /// A parallel multi-agent environment.
 template <class E>
-concept ParallelEnv = requires(E env, const E cenv, std::uint64_t seed, std::span<const int> actions) {
+concept ParallelEnv = requires(E env, const E cenv, std::uint64_t seed,
+                               std::span<const int> actions) {
   typename E::Observation;
   { cenv.num_agents() } -> std::convertible_to<int>;
   { env.reset(seed) } -> std::same_as<const typename E::Observation&>;
   { env.reset() } -> std::same_as<const typename E::Observation&>;
   { env.step(actions) } -> std::same_as<const ParallelStep<typename E::Observation>&>;
-  { cenv.action_space(0) };
+  {cenv.action_space(0)};
   { cenv.contains(std::declval<const typename E::Observation&>()) } -> std::convertible_to<bool>;
   { cenv.steps() } -> std::convertible_to<int>;
   { cenv.max_steps() } -> std::convertible_to<int>;

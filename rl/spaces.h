@@ -12,7 +12,9 @@ namespace coral::rl {
 struct DiscreteSpace {
   int n = 0;
   bool contains(int x) const { return x >= 0 && x < n; }
-  int sample(core::Rng& rng) const { return static_cast<int>(rng.below(static_cast<std::uint64_t>(n))); }
+  int sample(core::Rng& rng) const {
+    return static_cast<int>(rng.below(static_cast<std::uint64_t>(n)));
+  }
 };
 
 }  // namespace coral::rl

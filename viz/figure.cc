@@ -13,7 +13,8 @@ namespace coral::viz {
 namespace {
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 }  // namespace
@@ -21,7 +22,8 @@ std::string lower_extension(const std::filesystem::path& path) {
 void check_picture_path(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".png" && ext != ".svg") {
-    throw core::Error("cannot draw " + path.string(), "the picture's file name must end in .png or .svg");
+    throw core::Error("cannot draw " + path.string(),
+                      "the picture's file name must end in .png or .svg");
   }
 }
 

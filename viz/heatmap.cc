@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-
 #include "core/error.h"
 #include "viz/figure.h"
 

@@ -29,5 +29,4 @@ struct GridPicture {
 /// I/O failure.
 void write_grid_picture(const GridPicture& picture, const std::filesystem::path& path);
 
-
 }  // namespace coral::viz

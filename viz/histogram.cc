@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-
 #include "core/error.h"
 #include "viz/figure.h"
 
@@ -25,7 +24,8 @@ void draw(cairo_t* cr, const Histogram& h, double width, double height) {
   const double bin_width = (hi - lo) / bins;
   std::vector<int> counts(static_cast<std::size_t>(bins), 0);
   for (double v : h.values) ++counts[std::min(bins - 1, static_cast<int>((v - lo) / bin_width))];
-  const double total = std::max<std::size_t>(1, h.values.size() + static_cast<std::size_t>(h.left_out));
+  const double total =
+      std::max<std::size_t>(1, h.values.size() + static_cast<std::size_t>(h.left_out));
   double top_fraction = 0;
   for (int c : counts) top_fraction = std::max(top_fraction, c / total);
   if (top_fraction == 0) top_fraction = 1;
@@ -33,7 +33,8 @@ void draw(cairo_t* cr, const Histogram& h, double width, double height) {
   cairo_set_source_rgb(cr, 0.27, 0.45, 0.70);
   for (int b = 0; b < bins; ++b) {
     const double bar_h = plot_h * (counts[b] / total) / top_fraction;
-    cairo_rectangle(cr, left + plot_w * b / bins + 0.5, top + plot_h - bar_h, plot_w / bins - 1.0, bar_h);
+    cairo_rectangle(cr, left + plot_w * b / bins + 0.5, top + plot_h - bar_h, plot_w / bins - 1.0,
+                    bar_h);
   }
   cairo_fill(cr);
   // Axes and ticks.
@@ -47,7 +48,8 @@ void draw(cairo_t* cr, const Histogram& h, double width, double height) {
   for (int t = 0; t <= 5; ++t) {
     const double x = left + plot_w * t / 5, y = top + plot_h - plot_h * t / 5;
     text_at(cr, x, top + plot_h + 16, format_number(std::round(lo + (hi - lo) * t / 5)), 0.5);
-    text_at(cr, left - 6, y + 4, format_number(std::round(1000 * top_fraction * t / 5) / 1000), 1.0);
+    text_at(cr, left - 6, y + 4, format_number(std::round(1000 * top_fraction * t / 5) / 1000),
+            1.0);
   }
   cairo_set_font_size(cr, 12);
   text_at(cr, left + plot_w / 2, height - 12, h.x_label, 0.5);

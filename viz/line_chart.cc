@@ -118,7 +118,8 @@ void draw(cairo_t* cr, const LineChart& c, double width, double height) {
 void write_line_chart(const LineChart& chart, const std::filesystem::path& path) {
   for (const auto& s : chart.series) {
     if (s.x.size() != s.y.size() || (!s.error.empty() && s.error.size() != s.x.size())) {
-      throw core::Error("line chart series \"" + s.name + "\" has mismatched x, y and error lengths");
+      throw core::Error("line chart series \"" + s.name +
+                        "\" has mismatched x, y and error lengths");
     }
   }
   const double width = 800, height = 480;

@@ -11,12 +11,17 @@ void render_trajectories(const std::filesystem::path& path, const TrajectoryFigu
   check_picture_path(path);
   const double margin = 50, side = 500, legend = 40;
   const double scale = side / std::max(f.arena_width, f.arena_height);
-  const double width = f.arena_width * scale + 2 * margin, height = f.arena_height * scale + 2 * margin + legend;
+  const double width = f.arena_width * scale + 2 * margin,
+               height = f.arena_height * scale + 2 * margin + legend;
   // Arena y grows upwards (robots/sim/geometry.h); the picture's grows downwards.
   auto px = [&](double x) { return margin + x * scale; };
   auto py = [&](double y) { return margin + (f.arena_height - y) * scale; };
-  static constexpr std::array<std::array<double, 3>, 6> colours = {
-      {{0.10, 0.60, 0.20}, {0.15, 0.35, 0.80}, {0.85, 0.35, 0.10}, {0.60, 0.20, 0.70}, {0.80, 0.65, 0.05}, {0.2, 0.6, 0.7}}};
+  static constexpr std::array<std::array<double, 3>, 6> colours = {{{0.10, 0.60, 0.20},
+                                                                    {0.15, 0.35, 0.80},
+                                                                    {0.85, 0.35, 0.10},
+                                                                    {0.60, 0.20, 0.70},
+                                                                    {0.80, 0.65, 0.05},
+                                                                    {0.2, 0.6, 0.7}}};
   render_figure(path, width, height, [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
@@ -68,7 +73,8 @@ void render_trajectories(const std::filesystem::path& path, const TrajectoryFigu
       cairo_line_to(cr, lx + 24, ly);
       cairo_stroke(cr);
       cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-      text_at(cr, lx + 30, ly + 4, r < f.path_labels.size() ? f.path_labels[r] : "robot " + std::to_string(r));
+      text_at(cr, lx + 30, ly + 4,
+              r < f.path_labels.size() ? f.path_labels[r] : "robot " + std::to_string(r));
     }
   });
 }

@@ -95,7 +95,8 @@ std::vector<CurvePoint> blocks_of_metrics(const fs::path& path, int per_block) {
       values.push_back(table.number(row, returns));
       if (outcome >= 0) {
         const std::string& o = table.rows[row][static_cast<size_t>(outcome)];
-        successes += o == "1" || o == "success";  // coral writes 1 success, -1 collision, 0 cut by the cap
+        successes +=
+            o == "1" || o == "success";  // coral writes 1 success, -1 collision, 0 cut by the cap
       }
     }
     CurvePoint point;

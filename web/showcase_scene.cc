@@ -27,7 +27,10 @@ class FunctionTicker : public platform::TickerBehaviour {
 void register_service(platform::Agent& agent, const std::string& type) {
   platform::DfAgentDescription description;
   description.name = agent.aid();
-  description.services.push_back({.name = agent.local_name(), .type = type});
+  platform::ServiceDescription service;
+  service.name = agent.local_name();
+  service.type = type;
+  description.services.push_back(service);
   agent.platform().df().register_agent(description);
 }
 
@@ -53,7 +56,9 @@ class ShowcaseDispatcherAgent : public platform::Agent {
  private:
   void dispatch() {
     platform::DfAgentDescription tpl;
-    tpl.services.push_back({.name = "", .type = kRobotService});
+    platform::ServiceDescription wanted;
+    wanted.type = kRobotService;
+    tpl.services.push_back(wanted);
     auto robots = platform().df().search(tpl);
     for (size_t tried = 0; tried < robots.size(); ++tried) {
       const acl::AgentId robot = robots[next_robot_++ % robots.size()].name;

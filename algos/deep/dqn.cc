@@ -43,7 +43,8 @@ void DqnConfig::validate() const {
     throw core::Error("dqn: updates_per_episode and target_sync_interval must not be negative");
   }
   if (!(huber_delta > 0.0)) throw core::Error("dqn: huber_delta must be positive");
-  if (!(test_epsilon >= 0.0 && test_epsilon <= 1.0)) throw core::Error("dqn: test_epsilon must lie in [0, 1]");
+  if (!(test_epsilon >= 0.0 && test_epsilon <= 1.0))
+    throw core::Error("dqn: test_epsilon must lie in [0, 1]");
 }
 
 namespace {
@@ -60,8 +61,11 @@ struct Transition {
 class DqnLearner {
  public:
   DqnLearner(const envs::GridWorld& world, const DqnConfig& config)
-      : config_(config), planes_(geometry_of(world.config())), replay_(config.replay_capacity),
-        rng_(core::Rng::stream(config.seed, "dqn")), replay_rng_(core::Rng::stream(config.seed, "dqn-replay")),
+      : config_(config),
+        planes_(geometry_of(world.config())),
+        replay_(config.replay_capacity),
+        rng_(core::Rng::stream(config.seed, "dqn")),
+        replay_rng_(core::Rng::stream(config.seed, "dqn-replay")),
         online_(sizes(planes_.size(), config.hidden), config.activation),
         gradient_(Eigen::VectorXd::Zero(envs::kNumActions)) {
     core::Rng init = core::Rng::stream(config.seed, "dqn-init");
@@ -92,7 +96,8 @@ class DqnLearner {
       }
       const double q = online_.forward_sparse(planes_.active(t.state))[t.action];
       double error = q - y;
-      if (config_.loss == DqnLoss::kHuber) error = std::clamp(error, -config_.huber_delta, config_.huber_delta);
+      if (config_.loss == DqnLoss::kHuber)
+        error = std::clamp(error, -config_.huber_delta, config_.huber_delta);
       gradient_.setZero();
       gradient_[t.action] = error * scale;
       online_.backward(gradient_);
@@ -138,7 +143,8 @@ class DqnLearner {
 
 }  // namespace
 
-DqnResult train_dqn(envs::GridWorld& world, const DqnConfig& config, const EpisodeCallback& on_episode) {
+DqnResult train_dqn(envs::GridWorld& world, const DqnConfig& config,
+                    const EpisodeCallback& on_episode) {
   config.validate();
   DqnLearner learner(world, config);
   DqnResult result;

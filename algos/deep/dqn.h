@@ -73,6 +73,7 @@ struct DqnResult {
 };
 
 /// Trains on `world` (whose start rule is the world's; the thesis uses random starts).
-DqnResult train_dqn(envs::GridWorld& world, const DqnConfig& config, const EpisodeCallback& on_episode = {});
+DqnResult train_dqn(envs::GridWorld& world, const DqnConfig& config,
+                    const EpisodeCallback& on_episode = {});
 
 }  // namespace coral::algos::deep

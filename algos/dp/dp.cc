@@ -11,7 +11,8 @@ StochasticPolicy StochasticPolicy::uniform(int num_states, int num_actions) {
   return constant(num_states, std::vector<double>(num_actions, 1.0 / num_actions));
 }
 
-StochasticPolicy StochasticPolicy::constant(int num_states, const std::vector<double>& distribution) {
+StochasticPolicy StochasticPolicy::constant(int num_states,
+                                            const std::vector<double>& distribution) {
   StochasticPolicy p;
   p.num_actions = static_cast<int>(distribution.size());
   p.probabilities.reserve(distribution.size() * num_states);
@@ -111,16 +112,16 @@ DpResult evaluate_policy(const rl::TabularModel& model, const StochasticPolicy& 
   }
   DpResult result;
   result.values = initial.empty() ? std::vector<double>(n, 0.0) : std::move(initial);
-  result.sweeps = sweep_until_stable(
-      model, result.values, config.sweep, config.theta, config.max_sweeps, result.converged,
-      [&](int s, const std::vector<double>& v) {
-        double value = 0.0;
-        for (int a = 0; a < num_actions; ++a) {
-          const double p = policy(s, a);
-          if (p != 0.0) value += p * action_value(model, v, s, a, config.gamma);
-        }
-        return value;
-      });
+  result.sweeps =
+      sweep_until_stable(model, result.values, config.sweep, config.theta, config.max_sweeps,
+                         result.converged, [&](int s, const std::vector<double>& v) {
+                           double value = 0.0;
+                           for (int a = 0; a < num_actions; ++a) {
+                             const double p = policy(s, a);
+                             if (p != 0.0) value += p * action_value(model, v, s, a, config.gamma);
+                           }
+                           return value;
+                         });
   result.greedy_actions = greedy_actions(model, result.values, config.gamma);
   result.policy = policy;
   return result;
@@ -131,7 +132,8 @@ DpResult policy_iteration(const rl::TabularModel& model, const PolicyIterationCo
   const int n = model.num_states();
   const int num_actions = model.num_actions();
   if (static_cast<int>(config.initial_distribution.size()) != num_actions) {
-    throw core::Error("policy iteration: the initial distribution needs one probability per action");
+    throw core::Error(
+        "policy iteration: the initial distribution needs one probability per action");
   }
   StochasticPolicy policy = StochasticPolicy::constant(n, config.initial_distribution);
   std::vector<bool> deterministic(n, false);
@@ -187,23 +189,23 @@ DpResult value_iteration(const rl::TabularModel& model, const ValueIterationConf
   const int num_actions = model.num_actions();
   DpResult result;
   result.values.assign(n, 0.0);
-  result.sweeps = sweep_until_stable(model, result.values, config.sweep, config.theta,
-                                     config.max_sweeps, result.converged,
-                                     [&](int s, const std::vector<double>& v) {
-                                       double best = action_value(model, v, s, 0, config.gamma);
-                                       for (int a = 1; a < num_actions; ++a) {
-                                         best = std::max(best,
-                                                         action_value(model, v, s, a, config.gamma));
-                                       }
-                                       return best;
-                                     });
+  result.sweeps =
+      sweep_until_stable(model, result.values, config.sweep, config.theta, config.max_sweeps,
+                         result.converged, [&](int s, const std::vector<double>& v) {
+                           double best = action_value(model, v, s, 0, config.gamma);
+                           for (int a = 1; a < num_actions; ++a) {
+                             best = std::max(best, action_value(model, v, s, a, config.gamma));
+                           }
+                           return best;
+                         });
   result.greedy_actions = greedy_actions(model, result.values, config.gamma);
   result.policy.num_actions = num_actions;
   result.policy.probabilities.assign(static_cast<std::size_t>(n) * num_actions, 0.0);
   for (int s = 0; s < n; ++s) {
     if (result.greedy_actions[s] >= 0) {
-      result.policy.probabilities[static_cast<std::size_t>(s) * num_actions +
-                                  result.greedy_actions[s]] = 1.0;
+      result.policy
+          .probabilities[static_cast<std::size_t>(s) * num_actions + result.greedy_actions[s]] =
+          1.0;
     }
   }
   return result;

@@ -79,8 +79,7 @@ std::vector<int> greedy_actions(const rl::TabularModel& model, const std::vector
 
 /// Iterative policy evaluation of `policy`, starting from `initial` (zeros if empty).
 DpResult evaluate_policy(const rl::TabularModel& model, const StochasticPolicy& policy,
-                         const EvaluationConfig& config = {},
-                         std::vector<double> initial = {});
+                         const EvaluationConfig& config = {}, std::vector<double> initial = {});
 
 /// Policy iteration (evaluation warm-started from the previous values).
 DpResult policy_iteration(const rl::TabularModel& model, const PolicyIterationConfig& config = {});

@@ -87,7 +87,9 @@ TEST_F(ThesisGrid, CorrectPolicyIterationReachesTheOptimum) {
   EXPECT_TRUE(pi.converged);
   for (int s = 0; s < 900; ++s) ASSERT_NEAR(pi.values[s], vi.values[s], 1e-4) << s;
   EXPECT_NEAR(pi.values[world.state_of({25, 26})], 0.95, 0.005);
-  for (int s = 0; s < 900; ++s) EXPECT_DOUBLE_EQ(pi.policy.probabilities[s * 4 + pi.policy.argmax(s)], world.is_terminal(s) ? 0.4 : 1.0);
+  for (int s = 0; s < 900; ++s)
+    EXPECT_DOUBLE_EQ(pi.policy.probabilities[s * 4 + pi.policy.argmax(s)],
+                     world.is_terminal(s) ? 0.4 : 1.0);
 }
 
 TEST_F(ThesisGrid, SynchronousSweepsReachTheSameOptimum) {

@@ -14,8 +14,8 @@ struct Stencil {
   int rows, cols;
   double gamma, p_intended, p_side;  // p(a), and p((a+1)&3) = p((a+3)&3)
   double step_reward;
-  const double* reward;         // reward on entering, per state
-  const std::uint8_t* terminal; // per state
+  const double* reward;          // reward on entering, per state
+  const std::uint8_t* terminal;  // per state
 };
 
 /// The backed-up value of a cell from its four neighbours' values (v*) and entering rewards
@@ -44,7 +44,8 @@ inline double backup(const Stencil& g, double r0, double v0, double r1, double v
 
 /// Cells of the padded grid that need special treatment in a synchronous sweep.
 struct SparseCells {
-  const std::ptrdiff_t* special;  ///< padded indices whose entering reward differs from the step reward
+  const std::ptrdiff_t*
+      special;  ///< padded indices whose entering reward differs from the step reward
   const double* special_reward;
   std::ptrdiff_t specials;
   const std::ptrdiff_t* terminal;  ///< padded indices of terminal cells, ascending
@@ -153,8 +154,8 @@ struct PaddedGrid {
   std::vector<std::ptrdiff_t> special, terminal;
   std::vector<double> special_reward;
   std::vector<std::uint8_t> is_terminal;
-  bool flat;                  ///< small grid: use `flat_sync_sweep`
-  std::vector<double> keep;   ///< flat only: 1 updated, 0 terminal or border
+  bool flat;                               ///< small grid: use `flat_sync_sweep`
+  std::vector<double> keep;                ///< flat only: 1 updated, 0 terminal or border
   std::vector<double> scaled_a, scaled_s;  ///< flat only: p_a w and p_s w for the padded grid
 
   PaddedGrid(const Stencil& g, const std::vector<double>& initial)
@@ -176,8 +177,9 @@ struct PaddedGrid {
     for (std::size_t k = 0; k < n; ++k) {
       const bool border = k < static_cast<std::size_t>(stride) || k >= n - stride ||
                           k % stride == 0 || k % stride == static_cast<std::size_t>(stride - 1);
-      const bool corner_unused = border && (k < static_cast<std::size_t>(stride) || k >= n - stride) &&
-                                 (k % stride == 0 || k % stride == static_cast<std::size_t>(stride - 1));
+      const bool corner_unused =
+          border && (k < static_cast<std::size_t>(stride) || k >= n - stride) &&
+          (k % stride == 0 || k % stride == static_cast<std::size_t>(stride - 1));
       if (!corner_unused && reward[k] != step_reward) {
         special.push_back(static_cast<std::ptrdiff_t>(k));
         special_reward.push_back(reward[k]);
@@ -251,7 +253,8 @@ double in_place_sweep(const Stencil& g, double* values) {
       for (int j = 0; j < C; ++j) {
         if (term[j]) continue;
         const int east = j + 1 < C ? j + 1 : j, west = j > 0 ? j - 1 : j;
-        const double v = backup(g, rd[j], vd[j], rc[east], vc[east], ru[j], vu[j], rc[west], vc[west]);
+        const double v =
+            backup(g, rd[j], vd[j], rc[east], vc[east], ru[j], vu[j], rc[west], vc[west]);
         delta = std::max(delta, std::abs(v - out[j]));
         out[j] = v;
       }
@@ -279,7 +282,8 @@ GridData grid_data(const envs::GridWorld& world) {
 
 Stencil make_stencil(const envs::GridWorld& world, const ValueIterationConfig& config,
                      const GridData& data) {
-  if (!(config.gamma >= 0.0 && config.gamma <= 1.0)) throw core::Error("DP: gamma must lie in [0, 1]");
+  if (!(config.gamma >= 0.0 && config.gamma <= 1.0))
+    throw core::Error("DP: gamma must lie in [0, 1]");
   if (!(config.theta > 0.0)) throw core::Error("DP: theta must be positive");
   return {world.rows(),
           world.cols(),

@@ -13,7 +13,8 @@
 namespace coral::algos::dp {
 
 /// Value iteration on `world` (see `value_iteration`).
-DpResult grid_value_iteration(const envs::GridWorld& world, const ValueIterationConfig& config = {});
+DpResult grid_value_iteration(const envs::GridWorld& world,
+                              const ValueIterationConfig& config = {});
 
 /// Runs exactly `sweeps` sweeps of grid value iteration from `values` (for benchmarks); returns
 /// the largest change of the last sweep.

@@ -32,8 +32,9 @@ ActorCriticResult train_actor_critic(envs::GridWorld& world, const ActorCriticCo
       const int action = actor.sample(probabilities, rng);
       const auto step = world.step(action);
       record.ret += step.reward;
-      const double delta =
-          step.terminated ? step.reward - value(state) : step.reward + gamma * value(step.observation) - value(state);
+      const double delta = step.terminated
+                               ? step.reward - value(state)
+                               : step.reward + gamma * value(step.observation) - value(state);
       const double* psi = critic_features.of(state);
       const double critic_step = config.critic_alpha * delta;
       for (int k = 0; k < policy::DistanceFeatures::kSize; ++k) w[k] += critic_step * psi[k];

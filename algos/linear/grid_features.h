@@ -13,7 +13,8 @@ namespace coral::algos {
 
 /// The geometry the features of `config`'s grid need.
 inline policy::GridGeometry geometry_of(const envs::GridWorldConfig& config) {
-  return {config.rows, config.cols, config.goal.i, config.goal.j, config.obstacle.i, config.obstacle.j};
+  return {config.rows,   config.cols,       config.goal.i,
+          config.goal.j, config.obstacle.i, config.obstacle.j};
 }
 
 /// ε = max(base^ln(episode), floor) for the 1-based episode (SPEC §2.3: base 0.8, floor 0.3):

@@ -5,7 +5,8 @@ namespace coral::algos::linear {
 LinearSarsaResult train_linear_sarsa(envs::GridWorld& world, const LinearSarsaConfig& config,
                                      const EpisodeCallback& on_episode) {
   check_common(config.episodes, config.gamma);
-  if (!(config.alpha > 0.0 && config.alpha <= 1.0)) throw core::Error("linear sarsa: alpha must lie in (0, 1]");
+  if (!(config.alpha > 0.0 && config.alpha <= 1.0))
+    throw core::Error("linear sarsa: alpha must lie in (0, 1]");
   if (!(config.initial_low <= config.initial_high)) {
     throw core::Error("linear sarsa: initial_low must not exceed initial_high");
   }

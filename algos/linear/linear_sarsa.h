@@ -15,7 +15,8 @@
 namespace coral::algos::linear {
 
 /// Defaults: SPEC §2.3. Where the thesis is silent: `test_epsilon` is the ε the learned policy
-/// is evaluated with (SPEC: 0.3); the initial weights are U(initial_low, initial_high) (SPEC: U(0,1)).
+/// is evaluated with (SPEC: 0.3); the initial weights are U(initial_low, initial_high) (SPEC:
+/// U(0,1)).
 struct LinearSarsaConfig {
   double alpha = 0.1;
   double gamma = 0.9;

@@ -16,8 +16,9 @@ envs::GridWorld training_world() {
   return envs::GridWorld(c);
 }
 
-GridEvaluation evaluate_sarsa(const policy::LinearActionValues& q, const envs::GridWorldConfig& config,
-                              double epsilon, std::uint64_t seed) {
+GridEvaluation evaluate_sarsa(const policy::LinearActionValues& q,
+                              const envs::GridWorldConfig& config, double epsilon,
+                              std::uint64_t seed) {
   envs::GridWorld world(config);
   const policy::BearingFeatures features(geometry_of(config));
   const std::uint64_t threshold = policy::epsilon_threshold(epsilon);
@@ -26,8 +27,8 @@ GridEvaluation evaluate_sarsa(const policy::LinearActionValues& q, const envs::G
   });
 }
 
-GridEvaluation evaluate_actor(const policy::SoftmaxLinearPolicy& actor, const envs::GridWorldConfig& config,
-                              std::uint64_t seed) {
+GridEvaluation evaluate_actor(const policy::SoftmaxLinearPolicy& actor,
+                              const envs::GridWorldConfig& config, std::uint64_t seed) {
   envs::GridWorld world(config);
   const policy::BearingFeatures features(geometry_of(config));
   return evaluate_on_grid(world, 200, seed, [&](int s, core::Rng& rng) {

@@ -16,7 +16,8 @@ void fill_uniform(SoftmaxLinearPolicy& w, core::Rng& rng) {
 }
 
 void to_xy(const envs::Positions& p, std::vector<XY>& out) {
-  for (std::size_t i = 0; i < p.size(); ++i) out[i] = {static_cast<double>(p[i].x), static_cast<double>(p[i].y)};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out[i] = {static_cast<double>(p[i].x), static_cast<double>(p[i].y)};
 }
 
 double dot(const std::vector<double>& w, const double* x, int n) {
@@ -72,8 +73,9 @@ struct Learner {
     if (config.method == MarlMethod::kCentralizedQ) {
       const std::uint64_t u = rng.next();
       const auto& w = weights[0];
-      joint = (u >> 32) < threshold ? static_cast<int>((u & 0xFFFFFFFFu) % static_cast<unsigned>(w.num_actions()))
-                                    : w.most_probable(phi.data());
+      joint = (u >> 32) < threshold
+                  ? static_cast<int>((u & 0xFFFFFFFFu) % static_cast<unsigned>(w.num_actions()))
+                  : w.most_probable(phi.data());
       int rest = joint;
       for (int i = n - 1; i >= 0; --i) {
         actions[i] = rest % 4;
@@ -85,9 +87,11 @@ struct Learner {
       const double* f = phi_of(phi, i);
       if (config.method == MarlMethod::kHystereticQ) {
         const std::uint64_t u = rng.next();
-        actions[i] = (u >> 32) < threshold ? static_cast<int>((u & 0xFFFFFFFFu) % 4u) : weights[i].most_probable(f);
+        actions[i] = (u >> 32) < threshold ? static_cast<int>((u & 0xFFFFFFFFu) % 4u)
+                                           : weights[i].most_probable(f);
       } else {
-        double* p = probabilities.data() + static_cast<std::size_t>(i) * SoftmaxLinearPolicy::kMaxActions;
+        double* p =
+            probabilities.data() + static_cast<std::size_t>(i) * SoftmaxLinearPolicy::kMaxActions;
         weights[i].probabilities(f, p);
         actions[i] = weights[i].sample(p, rng);
       }
@@ -116,16 +120,19 @@ struct Learner {
         for (int i = 0; i < n; ++i) {
           const double* f = phi_of(phi, i);
           const double q = weights[i].dot(f, actions[i]);
-          const double target = terminated ? reward : reward + gamma * max_value(weights[i], phi_of(phi_next, i));
+          const double target =
+              terminated ? reward : reward + gamma * max_value(weights[i], phi_of(phi_next, i));
           const double delta = target - q;
-          weights[i].add_scaled_features(f, actions[i], (delta >= 0 ? config.alpha : config.beta) * delta);
+          weights[i].add_scaled_features(f, actions[i],
+                                         (delta >= 0 ? config.alpha : config.beta) * delta);
         }
         break;
       case MarlMethod::kActorCritic: {
         auto& critic = policy.critic();
         const int m = TeamFeatures::kCriticSize;
         const double v = dot(critic, psi.data(), m);
-        const double delta = (terminated ? reward : reward + gamma * dot(critic, psi_next.data(), m)) - v;
+        const double delta =
+            (terminated ? reward : reward + gamma * dot(critic, psi_next.data(), m)) - v;
         for (int k = 0; k < m; ++k) critic[k] += config.critic_lr * delta * psi[k];
         for (int i = 0; i < n; ++i) {
           weights[i].add_scaled_log_gradient(
@@ -150,9 +157,12 @@ MarlMethod marl_method_from_name(const std::string& name) {
 
 std::string marl_method_name(MarlMethod method) {
   switch (method) {
-    case MarlMethod::kCentralizedQ: return "cq";
-    case MarlMethod::kHystereticQ: return "hq";
-    case MarlMethod::kActorCritic: return "maac";
+    case MarlMethod::kCentralizedQ:
+      return "cq";
+    case MarlMethod::kHystereticQ:
+      return "hq";
+    case MarlMethod::kActorCritic:
+      return "maac";
   }
   return "?";
 }
@@ -173,11 +183,14 @@ core::Json MarlConfig::to_json() const {
           {"seed", seed}};
 }
 
-policy::TeamFeatures make_team_features(const envs::CoverageWorld& world, const MarlConfig& config) {
+policy::TeamFeatures make_team_features(const envs::CoverageWorld& world,
+                                        const MarlConfig& config) {
   std::vector<XY> goals;
-  for (const auto& g : world.goals()) goals.push_back({static_cast<double>(g.x), static_cast<double>(g.y)});
+  for (const auto& g : world.goals())
+    goals.push_back({static_cast<double>(g.x), static_cast<double>(g.y)});
   const auto& c = world.config();
-  const double range = config.neighbour_range > 0 ? config.neighbour_range : c.collision_distance + 3.0 * c.move;
+  const double range =
+      config.neighbour_range > 0 ? config.neighbour_range : c.collision_distance + 3.0 * c.move;
   return TeamFeatures(config.features, std::move(goals), c.max_distance(), range);
 }
 
@@ -191,9 +204,10 @@ MarlResult train_marl(envs::CoverageWorld& world, const MarlConfig& config,
   const auto& features = learner.policy.features();
   const std::uint64_t env_seed = core::Rng::stream(config.seed, "marl-env").next();
   for (int episode = 0; episode < config.episodes; ++episode) {
-    const double epsilon = config.episodes > 1
-        ? config.epsilon_start + (config.epsilon_end - config.epsilon_start) * episode / (config.episodes - 1)
-        : config.epsilon_end;
+    const double epsilon =
+        config.episodes > 1 ? config.epsilon_start + (config.epsilon_end - config.epsilon_start) *
+                                                         episode / (config.episodes - 1)
+                            : config.epsilon_end;
     const std::uint64_t threshold = policy::epsilon_threshold(epsilon);
     to_xy(episode == 0 ? world.reset(env_seed) : world.reset(), learner.xy);
     features.compute(learner.xy, learner.phi.data());
@@ -207,7 +221,8 @@ MarlResult train_marl(envs::CoverageWorld& world, const MarlConfig& config,
       const bool terminated = step.terminated[0] != 0;
       to_xy(step.observation, learner.xy);
       features.compute(learner.xy, learner.phi_next.data());
-      if (config.method == MarlMethod::kActorCritic) features.critic(learner.xy, learner.psi_next.data());
+      if (config.method == MarlMethod::kActorCritic)
+        features.critic(learner.xy, learner.psi_next.data());
       learner.update(reward, terminated);
       if (step.done()) {
         record.outcome = world.outcome();
@@ -226,7 +241,8 @@ MarlResult train_marl(envs::CoverageWorld& world, const MarlConfig& config,
   return result;
 }
 
-std::vector<BlockStats> block_statistics(const std::vector<std::vector<MarlEpisode>>& runs, int block_size) {
+std::vector<BlockStats> block_statistics(const std::vector<std::vector<MarlEpisode>>& runs,
+                                         int block_size) {
   std::vector<BlockStats> blocks;
   if (runs.empty() || block_size < 1) return blocks;
   const std::size_t episodes = runs[0].size();
@@ -252,8 +268,8 @@ std::vector<BlockStats> block_statistics(const std::vector<std::vector<MarlEpiso
   return blocks;
 }
 
-TeamEvaluation evaluate_team(envs::CoverageWorld& world, const policy::TeamPolicy& team, int episodes,
-                             std::uint64_t seed, bool greedy) {
+TeamEvaluation evaluate_team(envs::CoverageWorld& world, const policy::TeamPolicy& team,
+                             int episodes, std::uint64_t seed, bool greedy) {
   TeamEvaluation e;
   e.episodes = episodes;
   core::Rng rng = core::Rng::stream(seed, "team-evaluation");

@@ -30,11 +30,11 @@ struct MarlConfig {
   MarlMethod method = MarlMethod::kActorCritic;
   int episodes = 5000;
   double gamma = 0.99;
-  double alpha = 0.05;          ///< Q methods (hysteretic: the increase rate)
-  double beta = 0.005;          ///< hysteretic: the decrease rate (δ < 0)
-  double actor_lr = 0.0025;     ///< MAAC
-  double critic_lr = 0.05;      ///< MAAC
-  double epsilon_start = 0.8;   ///< Q methods: ε falls linearly over the episodes
+  double alpha = 0.05;         ///< Q methods (hysteretic: the increase rate)
+  double beta = 0.005;         ///< hysteretic: the decrease rate (δ < 0)
+  double actor_lr = 0.0025;    ///< MAAC
+  double critic_lr = 0.05;     ///< MAAC
+  double epsilon_start = 0.8;  ///< Q methods: ε falls linearly over the episodes
   double epsilon_end = 0.1;
   /// "bearings" (the thesis'), "distances" (Table 3.2) or "local" (N agents).
   policy::TeamFeatureSet features = policy::TeamFeatureSet::kBearings;
@@ -73,7 +73,8 @@ struct BlockStats {
 
 /// Mean ± standard deviation (population) of the return and the success rate over each block of
 /// `block_size` episodes, pooling the runs (seeds) given.
-std::vector<BlockStats> block_statistics(const std::vector<std::vector<MarlEpisode>>& runs, int block_size);
+std::vector<BlockStats> block_statistics(const std::vector<std::vector<MarlEpisode>>& runs,
+                                         int block_size);
 
 /// Evaluation of a team policy from the world's starts.
 struct TeamEvaluation {
@@ -81,7 +82,7 @@ struct TeamEvaluation {
   double success_rate = 0.0, collision_rate = 0.0, timeout_rate = 0.0, mean_steps = 0.0;
   double mean_return = 0.0;
 };
-TeamEvaluation evaluate_team(envs::CoverageWorld& world, const policy::TeamPolicy& policy, int episodes,
-                             std::uint64_t seed, bool greedy);
+TeamEvaluation evaluate_team(envs::CoverageWorld& world, const policy::TeamPolicy& policy,
+                             int episodes, std::uint64_t seed, bool greedy);
 
 }  // namespace coral::algos::marl

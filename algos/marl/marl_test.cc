@@ -22,12 +22,13 @@ std::vector<std::vector<MarlEpisode>> train_seeds(MarlMethod method, int seeds) 
 // SPEC §3 with 10 seeds: every method's last 200-episode block succeeds ≥ 95 %; MAAC's mean
 // return is ≥ −12 (the optimum is −8).
 TEST(Marl, ThesisComparisonWithTenSeeds) {
-  for (auto method : {MarlMethod::kCentralizedQ, MarlMethod::kHystereticQ, MarlMethod::kActorCritic}) {
+  for (auto method :
+       {MarlMethod::kCentralizedQ, MarlMethod::kHystereticQ, MarlMethod::kActorCritic}) {
     const auto blocks = block_statistics(train_seeds(method, 10), 200);
     ASSERT_EQ(blocks.size(), 25u);
     const auto& last = blocks.back();
-    std::printf("%s: last block %.2f ± %.2f, success %.3f\n", marl_method_name(method).c_str(), last.mean,
-                last.std, last.success_rate);
+    std::printf("%s: last block %.2f ± %.2f, success %.3f\n", marl_method_name(method).c_str(),
+                last.mean, last.std, last.success_rate);
     EXPECT_GE(last.success_rate, 0.95) << marl_method_name(method);
     EXPECT_LE(last.mean, -8.0) << "nothing beats the optimum";
     if (method == MarlMethod::kActorCritic) {
@@ -38,7 +39,8 @@ TEST(Marl, ThesisComparisonWithTenSeeds) {
 }
 
 TEST(Marl, SameSeedSameRunBitForBit) {
-  for (auto method : {MarlMethod::kCentralizedQ, MarlMethod::kHystereticQ, MarlMethod::kActorCritic}) {
+  for (auto method :
+       {MarlMethod::kCentralizedQ, MarlMethod::kHystereticQ, MarlMethod::kActorCritic}) {
     envs::CoverageWorld a_world(envs::thesis_multigrid()), b_world(envs::thesis_multigrid());
     MarlConfig config;
     config.method = method;
@@ -48,7 +50,8 @@ TEST(Marl, SameSeedSameRunBitForBit) {
     const auto b = train_marl(b_world, config);
     EXPECT_EQ(a.policy.to_json(), b.policy.to_json());
     ASSERT_EQ(a.episodes.size(), b.episodes.size());
-    for (std::size_t k = 0; k < a.episodes.size(); ++k) EXPECT_EQ(a.episodes[k].ret, b.episodes[k].ret);
+    for (std::size_t k = 0; k < a.episodes.size(); ++k)
+      EXPECT_EQ(a.episodes[k].ret, b.episodes[k].ret);
   }
 }
 
@@ -104,7 +107,8 @@ TEST(Marl, FourAgentsFourGoalsWithLocalFeatures) {
   auto policy = result.policy;
   policy.set_epsilon(0.0);
   const auto eval = evaluate_team(eval_world, policy, 200, 9, /*greedy=*/true);
-  std::printf("greedy evaluation: success %.3f, collision %.3f\n", eval.success_rate, eval.collision_rate);
+  std::printf("greedy evaluation: success %.3f, collision %.3f\n", eval.success_rate,
+              eval.collision_rate);
   EXPECT_GE(eval.success_rate, 0.85);
 }
 

@@ -64,8 +64,8 @@ TabularResult train_monte_carlo(E& env, MonteCarloMethod method, const MonteCarl
     for (;;) {
       const int action = policy.choose(table, state, rng);
       const auto step = env.step(action);
-      trajectory.push_back({state, action, step.reward,
-                            on_policy ? 1.0 : policy.probability(table, state, action)});
+      trajectory.push_back(
+          {state, action, step.reward, on_policy ? 1.0 : policy.probability(table, state, action)});
       record.ret += step.reward;
       if (step.done()) {
         record.terminated = step.terminated;

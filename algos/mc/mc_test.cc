@@ -8,10 +8,11 @@ namespace coral::algos::mc {
 namespace {
 
 TEST(MonteCarlo, GreedyPoliciesFromTheStartReachTheGoal) {
-  for (auto method : {MonteCarloMethod::kOnPolicyFirstVisit, MonteCarloMethod::kOffPolicyWeighted}) {
+  for (auto method :
+       {MonteCarloMethod::kOnPolicyFirstVisit, MonteCarloMethod::kOffPolicyWeighted}) {
     envs::GridWorld world;  // thesis: MC episodes start at (5,5)
     auto config = method == MonteCarloMethod::kOnPolicyFirstVisit ? MonteCarloConfig::on_policy()
-                                                                   : MonteCarloConfig::off_policy();
+                                                                  : MonteCarloConfig::off_policy();
     config.episodes = 30000;
     config.seed = 1;
     const auto result = train_monte_carlo(world, method, config);

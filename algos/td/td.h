@@ -34,7 +34,8 @@ TabularResult train_td(E& env, TdMethod method, const TdConfig& config,
   result.values = ActionValueTable(env.observation_space().n, env.action_space().n);
   result.episodes.reserve(config.episodes);
   ActionValueTable& table = result.values;
-  core::Rng rng = core::Rng::stream(config.seed, method == TdMethod::kSarsa ? "sarsa" : "q-learning");
+  core::Rng rng =
+      core::Rng::stream(config.seed, method == TdMethod::kSarsa ? "sarsa" : "q-learning");
   EpsilonGreedy policy;
   const double alpha = config.alpha, gamma = config.gamma;
   const std::uint64_t env_seed = core::Rng::stream(config.seed, "env").next();

@@ -37,9 +37,10 @@ TEST(TemporalDifference, SarsaKeepsFartherFromTheObstacleThanQLearning) {
   // Measured over three seeds: mean over 200 greedy episodes from (5,5) of the closest distance.
   double sarsa = 0, q_learning = 0;
   for (std::uint64_t seed : {1, 2, 3}) {
-    sarsa += evaluate_greedy(train(TdMethod::kSarsa, 20000, seed).values).mean_closest_obstacle_distance;
-    q_learning +=
-        evaluate_greedy(train(TdMethod::kQLearning, 20000, seed).values).mean_closest_obstacle_distance;
+    sarsa +=
+        evaluate_greedy(train(TdMethod::kSarsa, 20000, seed).values).mean_closest_obstacle_distance;
+    q_learning += evaluate_greedy(train(TdMethod::kQLearning, 20000, seed).values)
+                      .mean_closest_obstacle_distance;
   }
   RecordProperty("sarsa_closest_distance", std::to_string(sarsa / 3));
   RecordProperty("q_learning_closest_distance", std::to_string(q_learning / 3));

@@ -12,11 +12,13 @@ core::Json points_json(const std::vector<Point>& points) {
 }
 
 std::vector<Point> points_from(const core::Json& json, const std::string& field) {
-  if (!json.is_array()) throw core::Error("coverage config field \"" + field + "\" must be a list of [x, y]");
+  if (!json.is_array())
+    throw core::Error("coverage config field \"" + field + "\" must be a list of [x, y]");
   std::vector<Point> out;
   for (const auto& p : json) {
     if (!p.is_array() || p.size() != 2 || !p[0].is_number_integer() || !p[1].is_number_integer()) {
-      throw core::Error("coverage config field \"" + field + "\" must be a list of [x, y] integers");
+      throw core::Error("coverage config field \"" + field +
+                        "\" must be a list of [x, y] integers");
     }
     out.push_back({p[0].get<int>(), p[1].get<int>()});
   }
@@ -35,24 +37,33 @@ void CoverageConfig::validate() const {
     throw core::Error(ctx + ": " + std::to_string(goals.size()) + " goals for " +
                       std::to_string(num_agents) + " agents (need one goal per agent)");
   }
-  auto inside = [&](const Point& p) { return p.x >= 1 && p.x <= width && p.y >= 1 && p.y <= height; };
+  auto inside = [&](const Point& p) {
+    return p.x >= 1 && p.x <= width && p.y >= 1 && p.y <= height;
+  };
   for (const auto& g : goals) {
-    if (!inside(g)) throw core::Error(ctx + ": goal (" + std::to_string(g.x) + "," + std::to_string(g.y) + ") lies outside the area");
+    if (!inside(g))
+      throw core::Error(ctx + ": goal (" + std::to_string(g.x) + "," + std::to_string(g.y) +
+                        ") lies outside the area");
   }
   if (!random_start && static_cast<int>(starts.size()) != num_agents) {
     throw core::Error(ctx + ": fixed starts need one start per agent");
   }
   if (!starts.empty() && static_cast<int>(starts.size()) != num_agents) {
-    throw core::Error(ctx + ": " + std::to_string(starts.size()) + " starts for " + std::to_string(num_agents) + " agents");
+    throw core::Error(ctx + ": " + std::to_string(starts.size()) + " starts for " +
+                      std::to_string(num_agents) + " agents");
   }
   for (const auto& s : starts) {
-    if (!inside(s)) throw core::Error(ctx + ": start (" + std::to_string(s.x) + "," + std::to_string(s.y) + ") lies outside the area");
+    if (!inside(s))
+      throw core::Error(ctx + ": start (" + std::to_string(s.x) + "," + std::to_string(s.y) +
+                        ") lies outside the area");
   }
-  if (random_start && starts.empty() && static_cast<long long>(width) * height < 2LL * num_agents + 1) {
+  if (random_start && starts.empty() &&
+      static_cast<long long>(width) * height < 2LL * num_agents + 1) {
     throw core::Error(ctx + ": the area is too small for random starts");
   }
   if (move < 1) throw core::Error(ctx + ": move must be at least 1");
-  if (!(success_distance > 0) || !(collision_distance >= 0)) throw core::Error(ctx + ": distances must be positive");
+  if (!(success_distance > 0) || !(collision_distance >= 0))
+    throw core::Error(ctx + ": distances must be positive");
   if (max_steps < 1) throw core::Error(ctx + ": max_steps must be at least 1");
 }
 
@@ -83,14 +94,18 @@ CoverageConfig CoverageConfig::from_json(const core::Json& json) {
   c.height = core::get_field<int>(json, "height", ctx);
   c.move = core::get_field_or<int>(json, "move", ctx, c.move);
   c.goals = points_from(core::get_field<core::Json>(json, "goals", ctx), "goals");
-  c.starts = points_from(core::get_field_or<core::Json>(json, "starts", ctx, core::Json::array()), "starts");
+  c.starts = points_from(core::get_field_or<core::Json>(json, "starts", ctx, core::Json::array()),
+                         "starts");
   c.random_start = core::get_field_or<bool>(json, "random_start", ctx, c.random_start);
   c.num_agents = core::get_field_or<int>(json, "num_agents", ctx, static_cast<int>(c.goals.size()));
   c.step_reward = core::get_field_or<double>(json, "step_reward", ctx, c.step_reward);
   c.success_reward = core::get_field_or<double>(json, "success_reward", ctx, c.success_reward);
-  c.collision_reward = core::get_field_or<double>(json, "collision_reward", ctx, c.collision_reward);
-  c.success_distance = core::get_field_or<double>(json, "success_distance", ctx, c.success_distance);
-  c.collision_distance = core::get_field_or<double>(json, "collision_distance", ctx, c.collision_distance);
+  c.collision_reward =
+      core::get_field_or<double>(json, "collision_reward", ctx, c.collision_reward);
+  c.success_distance =
+      core::get_field_or<double>(json, "success_distance", ctx, c.success_distance);
+  c.collision_distance =
+      core::get_field_or<double>(json, "collision_distance", ctx, c.collision_distance);
   c.max_steps = core::get_field_or<int>(json, "max_steps", ctx, c.max_steps);
   c.validate();
   return c;
@@ -147,7 +162,8 @@ const Positions& CoverageWorld::reset() {
 }
 
 const Positions& CoverageWorld::reset_to(const Positions& positions) {
-  if (!contains(positions)) throw core::Error(config_.name + ": reset_to got positions outside the area");
+  if (!contains(positions))
+    throw core::Error(config_.name + ": reset_to got positions outside the area");
   reset();
   step_.observation = positions;
   return step_.observation;

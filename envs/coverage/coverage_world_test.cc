@@ -27,11 +27,13 @@ TEST(MultiGrid, PassesConformance) {
   small_cap.max_steps = 30;
   EXPECT_TRUE(rl::check_parallel_env_conformance([&] { return CoverageWorld(small_cap); }, encode,
                                                  10, /*random_starts=*/false));
-  EXPECT_TRUE(rl::check_parallel_env_conformance([] {
-    auto c = multigrid(4);
-    c.max_steps = 50;
-    return CoverageWorld(c);
-  }, encode, 10));
+  EXPECT_TRUE(rl::check_parallel_env_conformance(
+      [] {
+        auto c = multigrid(4);
+        c.max_steps = 50;
+        return CoverageWorld(c);
+      },
+      encode, 10));
 }
 
 TEST(Arena, PassesConformance) {

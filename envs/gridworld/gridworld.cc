@@ -122,10 +122,13 @@ GridWorld::GridWorld(const GridWorldConfig& config) : config_(config) {
 
 double GridWorld::direction_probability(int k) const {
   switch (k & 3) {
-    case 0: return 1.0 - config_.slip;
+    case 0:
+      return 1.0 - config_.slip;
     case 1:
-    case 3: return config_.slip / 2;
-    default: return 0.0;
+    case 3:
+      return config_.slip / 2;
+    default:
+      return 0.0;
   }
 }
 

@@ -116,8 +116,8 @@ class GridWorld {
 
  private:
   GridWorldConfig config_;
-  std::vector<int> next_;            // 4 per state
-  std::vector<double> reward_;       // reward on entering
+  std::vector<int> next_;       // 4 per state
+  std::vector<double> reward_;  // reward on entering
   std::vector<std::uint8_t> terminal_;
   std::vector<int> non_terminal_;
   int start_state_ = 0;

@@ -11,7 +11,8 @@
 
 namespace coral::robots::agents {
 
-BrokerAgent::BrokerAgent(BrokerConfig config, std::function<void(const MissionOutcome&)> on_finished)
+BrokerAgent::BrokerAgent(BrokerConfig config,
+                         std::function<void(const MissionOutcome&)> on_finished)
     : config_(std::move(config)), on_finished_(std::move(on_finished)) {
   if (config_.robots < 1) throw core::Error("broker: the mission needs at least one robot");
   if (config_.tasks.empty()) throw core::Error("broker: the mission has no task");
@@ -49,7 +50,8 @@ void BrokerAgent::setup() {
     auto m = receive(acl::MessageTemplate::match_sender(df));
     if (!m) return b.block();
     if (m->performative != acl::Performative::kInform) {
-      spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m->performative), m->content);
+      spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m->performative),
+                    m->content);
       return;
     }
     if (searching_ && m->conversation_id == search_conversation_) search_result(*m);
@@ -65,7 +67,8 @@ void BrokerAgent::search_result(const acl::AclMessage& inform) {
     return;
   }
   if (static_cast<int>(found.size()) < config_.robots) return;  // search again at the next tick
-  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
   found.resize(static_cast<std::size_t>(config_.robots));
   robots_ = found;
   searching_ = false;
@@ -93,7 +96,9 @@ void BrokerAgent::start_task(std::size_t index) {
     h.refuse = fail("refuse");
     h.not_understood = fail("not-understood");
     h.failure = fail("failure");
-    h.timeout = [this, name, task] { finish(false, name + " did not answer the " + task + " request in time"); };
+    h.timeout = [this, name, task] {
+      finish(false, name + " did not answer the " + task + " request in time");
+    };
     h.inform = [this, index](const acl::AclMessage&) {
       if (finished_ || index != task_) return;
       if (++informed_ < static_cast<int>(robots_.size())) return;

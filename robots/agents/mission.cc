@@ -1,8 +1,8 @@
 #include "robots/agents/mission.h"
 
-#include <cstdlib>
 #include <atomic>
 #include <condition_variable>
+#include <cstdlib>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -23,7 +23,8 @@ namespace {
 std::string describe(const acl::AclMessage& m) {
   std::string text = m.sender ? std::string(m.sender->local_name()) : "?";
   text += " -> ";
-  for (std::size_t i = 0; i < m.receivers.size(); ++i) text += (i ? "," : "") + std::string(m.receivers[i].local_name());
+  for (std::size_t i = 0; i < m.receivers.size(); ++i)
+    text += (i ? "," : "") + std::string(m.receivers[i].local_name());
   text += "  ";
   text += acl::to_string(m.performative);
   if (!m.protocol.empty()) text += " [" + m.protocol + "]";
@@ -48,15 +49,18 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
                           const MissionConfig& config) {
   const int n = config.robots;
   if (n < 1 || n > kMaxMissionRobots)
-    throw core::Error("mission: robots must be 1.." + std::to_string(kMaxMissionRobots) + ", not " + std::to_string(n));
+    throw core::Error("mission: robots must be 1.." + std::to_string(kMaxMissionRobots) + ", not " +
+                      std::to_string(n));
   if (landmarks.num_agents() != n || stations.num_agents() != n) {
-    throw core::Error("mission: the policies drive " + std::to_string(landmarks.num_agents()) + " and " +
-                      std::to_string(stations.num_agents()) + " robots, the mission has " + std::to_string(n));
+    throw core::Error("mission: the policies drive " + std::to_string(landmarks.num_agents()) +
+                      " and " + std::to_string(stations.num_agents()) +
+                      " robots, the mission has " + std::to_string(n));
   }
   if (config.speed < 0) throw core::Error("mission: speed must be > 0 (or 0 for virtual time)");
   const bool remote = static_cast<bool>(config.start_remote_robots);
   if (remote && config.speed == 0)
-    throw core::Error("mission: robot agents in other processes need real time (speed > 0), not virtual time");
+    throw core::Error(
+        "mission: robot agents in other processes need real time (speed > 0), not virtual time");
   MissionResult result;
   result.landmarks = goal_points(landmarks);
   result.stations = goal_points(stations);
@@ -73,7 +77,9 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     clock = std::make_unique<sim::ScaledSteadyClock>(config.speed);
   }
   std::vector<sim::Vec2> starts = config.starts.empty() ? result.stations : config.starts;
-  if (static_cast<int>(starts.size()) != n) throw core::Error("mission: " + std::to_string(starts.size()) + " starts for " + std::to_string(n) + " robots");
+  if (static_cast<int>(starts.size()) != n)
+    throw core::Error("mission: " + std::to_string(starts.size()) + " starts for " +
+                      std::to_string(n) + " robots");
   sim::RobotSimulator simulator({}, starts);
   camera::SimulatedCameraConfig camera_config;
   camera_config.noise = config.noise;
@@ -93,7 +99,9 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
   std::vector<std::unique_ptr<sphero::SimulatedSpheroLink>> links;
   sphero::SimulatedLinkConfig link_config;
   link_config.link.command_interval = config.robot.roll_time;  // roll for 50 ms, then stop
-  for (int i = 0; i < n; ++i) links.push_back(std::make_unique<sphero::SimulatedSpheroLink>(simulator, i, *clock, link_config));
+  for (int i = 0; i < n; ++i)
+    links.push_back(
+        std::make_unique<sphero::SimulatedSpheroLink>(simulator, i, *clock, link_config));
   // Remote robot agents reach their links over UDP.
   RemoteRobotEndpoints endpoints;
   std::vector<std::unique_ptr<sphero::UdpRobotServer>> servers;
@@ -102,8 +110,10 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     endpoints.speed = config.speed;
     endpoints.clock_start = static_cast<sim::ScaledSteadyClock&>(*clock).start();
     for (int i = 0; i < n; ++i) {
-      const std::uint16_t reply_port = camera::free_udp_port();  // the robot agent's link listens there
-      servers.push_back(std::make_unique<sphero::UdpRobotServer>(*links[static_cast<std::size_t>(i)], 0, "127.0.0.1", reply_port));
+      const std::uint16_t reply_port =
+          camera::free_udp_port();  // the robot agent's link listens there
+      servers.push_back(std::make_unique<sphero::UdpRobotServer>(
+          *links[static_cast<std::size_t>(i)], 0, "127.0.0.1", reply_port));
       endpoints.command_ports.push_back(servers.back()->command_port());
       endpoints.reply_ports.push_back(reply_port);
       endpoints.seeds.push_back(config.seed * 1000003ULL + static_cast<std::uint64_t>(i) + 1);
@@ -152,7 +162,8 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
           }
         }
       }
-      for (int i = 0; i < n; ++i) result.trajectories[static_cast<std::size_t>(i)].push_back(simulator.state(i).position);
+      for (int i = 0; i < n; ++i)
+        result.trajectories[static_cast<std::size_t>(i)].push_back(simulator.state(i).position);
       if (config.on_frame) config.on_frame(port);
       if (config.on_snapshot) {
         MissionSnapshot snapshot;
@@ -191,7 +202,8 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     platform.add_message_observer([&](const acl::AclMessage& m) { add_entry("acl", describe(m)); });
     if (config.on_platform_start) config.on_platform_start(platform);
     auto observer = [&](const RobotEvent& e) {
-      add_entry("state", e.agent + "  " + to_string(e.state) + (e.detail.empty() ? "" : "  (" + e.detail + ")"));
+      add_entry("state", e.agent + "  " + to_string(e.state) +
+                             (e.detail.empty() ? "" : "  (" + e.detail + ")"));
       if (e.agent.rfind("robot", 0) == 0) {
         const int index = std::atoi(e.agent.c_str() + 5);
         std::lock_guard lock(states_mutex);
@@ -205,12 +217,14 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     for (int i = 0; i < (remote ? 0 : n); ++i) {
       platform::SchedulerOptions one_worker;
       one_worker.threads = 1;
-      auto& container = platform.create_container("robot" + std::to_string(i) + "-container", one_worker);
+      auto& container =
+          platform.create_container("robot" + std::to_string(i) + "-container", one_worker);
       RobotAgentConfig rc = config.robot;
       rc.robot_index = i;
       rc.seed = config.seed * 1000003ULL + static_cast<std::uint64_t>(i) + 1;
-      robots.push_back(container.create_agent<RobotAgent>("robot" + std::to_string(i), rc, policies, *links[static_cast<std::size_t>(i)],
-                                                          *feeds[static_cast<std::size_t>(i)], *clock, lockstep, observer));
+      robots.push_back(container.create_agent<RobotAgent>(
+          "robot" + std::to_string(i), rc, policies, *links[static_cast<std::size_t>(i)],
+          *feeds[static_cast<std::size_t>(i)], *clock, lockstep, observer));
     }
     BrokerConfig bc = config.broker;
     bc.robots = n;
@@ -228,7 +242,8 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
     lock.unlock();
     result.sim_seconds = sim::seconds(clock->now());
     result.messages = platform.messages_routed();
-    for (std::size_t i = 0; i < robots.size(); ++i) result.robot_statistics.push_back(robots[i]->statistics());
+    for (std::size_t i = 0; i < robots.size(); ++i)
+      result.robot_statistics.push_back(robots[i]->statistics());
     for (const auto& feed : feeds) result.feed_statistics.push_back(feed->statistics());
     stop.store(true);
     if (lockstep) lockstep->shutdown();  // release every sleeper before the agents go
@@ -239,7 +254,8 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
   result.frames_captured = camera.captured();
   result.frames_dropped = camera.dropped();
   result.success = result.outcome.success && result.contacts.empty();
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 

@@ -11,7 +11,8 @@ using acl::SlExpression;
 
 std::string navigate_content(const acl::AgentId& actor, const std::string& task) {
   return platform::action_content(
-      actor, SlExpression::list({SlExpression::word("navigate"), SlExpression::word(":task"), SlExpression::word(task)}));
+      actor, SlExpression::list({SlExpression::word("navigate"), SlExpression::word(":task"),
+                                 SlExpression::word(task)}));
 }
 
 NavigateAction parse_navigate(const acl::AclMessage& request) {
@@ -21,11 +22,13 @@ NavigateAction parse_navigate(const acl::AclMessage& request) {
   } catch (const std::exception& e) {
     throw platform::NotUnderstood(std::string("not a navigate action: ") + e.what());
   }
-  if (parsed.verb != "navigate") throw platform::NotUnderstood("unsupported action \"" + parsed.verb + "\" (expected navigate)");
+  if (parsed.verb != "navigate")
+    throw platform::NotUnderstood("unsupported action \"" + parsed.verb + "\" (expected navigate)");
   const SlExpression* task = parsed.act().slot("task");
   if (!task || !task->is_atom()) throw platform::NotUnderstood("navigate without :task");
   if (task->text != kLandmarksTask && task->text != kStationsTask) {
-    throw platform::NotUnderstood("unknown task \"" + task->text + "\" (expected landmarks or stations)");
+    throw platform::NotUnderstood("unknown task \"" + task->text +
+                                  "\" (expected landmarks or stations)");
   }
   return {parsed.action, task->text};
 }
@@ -44,8 +47,10 @@ acl::AclMessage df_request(const acl::AgentId& df, const SlExpression& act) {
 
 }  // namespace
 
-acl::AclMessage df_register_request(const acl::AgentId& df, const platform::DfAgentDescription& description) {
-  return df_request(df, SlExpression::list({SlExpression::word("register"), platform::to_sl(description)}));
+acl::AclMessage df_register_request(const acl::AgentId& df,
+                                    const platform::DfAgentDescription& description) {
+  return df_request(
+      df, SlExpression::list({SlExpression::word("register"), platform::to_sl(description)}));
 }
 
 acl::AclMessage df_search_request(const acl::AgentId& df, const std::string& service_type) {
@@ -61,12 +66,16 @@ std::vector<acl::AgentId> df_search_result(const acl::AclMessage& inform) {
   const auto content = acl::parse_sl_sequence(inform.content);
   const SlExpression* result = nullptr;
   if (content.size() == 1 && content[0].head() == "result") result = &content[0];
-  if (content.size() == 1 && content[0].is_list() && content[0].items.size() == 1 && content[0].items[0].head() == "result")
+  if (content.size() == 1 && content[0].is_list() && content[0].items.size() == 1 &&
+      content[0].items[0].head() == "result")
     result = &content[0].items[0];
-  if (!result || result->items.size() != 3) throw core::Error("DF answer is not ((result <action> <value>)): " + inform.content.substr(0, 80));
+  if (!result || result->items.size() != 3)
+    throw core::Error("DF answer is not ((result <action> <value>)): " +
+                      inform.content.substr(0, 80));
   std::vector<acl::AgentId> found;
   const SlExpression& value = result->items[2];
-  for (size_t i = 1; i < value.items.size(); ++i) found.push_back(platform::df_description_from_sl(value.items[i]).name);
+  for (size_t i = 1; i < value.items.size(); ++i)
+    found.push_back(platform::df_description_from_sl(value.items[i]).name);
   return found;
 }
 

@@ -48,7 +48,8 @@ std::string navigate_content(const acl::AgentId& actor, const std::string& task)
 NavigateAction parse_navigate(const acl::AclMessage& request);
 
 /// A request to the DF to register `description` (fipa-sl, FIPA-Agent-Management).
-acl::AclMessage df_register_request(const acl::AgentId& df, const platform::DfAgentDescription& description);
+acl::AclMessage df_register_request(const acl::AgentId& df,
+                                    const platform::DfAgentDescription& description);
 /// A request to the DF to search for agents offering a service of `service_type`.
 acl::AclMessage df_search_request(const acl::AgentId& df, const std::string& service_type);
 /// The agents named in the DF's answer `((result <action> (sequence <df-agent-description>…)))`;

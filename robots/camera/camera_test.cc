@@ -27,7 +27,8 @@ CameraFrame two_robots(std::uint32_t sequence, sim::SimTime t) {
 
 TEST(FrameCodec, LegacyDatagramLayout) {
   CameraFrame f;
-  f.robots = {{1, DetectionStatus::kDetected, 7.4, 399.6, 0, 0}, {0, DetectionStatus::kDetected, 100, 300, 0, 0}};
+  f.robots = {{1, DetectionStatus::kDetected, 7.4, 399.6, 0, 0},
+              {0, DetectionStatus::kDetected, 100, 300, 0, 0}};
   const Bytes d = encode_legacy(f);
   ASSERT_EQ(d.size(), 23u);
   EXPECT_EQ(std::string(d.begin(), d.end()), "G:0100,0300 R:0007,0400");
@@ -105,9 +106,10 @@ TEST(FeedReceiver, DropsOutOfOrderStaleAndCountsMalformed) {
   };
   clock.advance(milliseconds(1000));
   EXPECT_TRUE(send_and_poll(encode_binary(two_robots(5, clock.now()))));
-  EXPECT_FALSE(send_and_poll(encode_binary(two_robots(4, clock.now()))));          // out of order
-  EXPECT_FALSE(send_and_poll(encode_binary(two_robots(5, clock.now()))));          // repeated
-  EXPECT_FALSE(send_and_poll(encode_binary(two_robots(6, clock.now() - milliseconds(300)))));  // stale
+  EXPECT_FALSE(send_and_poll(encode_binary(two_robots(4, clock.now()))));  // out of order
+  EXPECT_FALSE(send_and_poll(encode_binary(two_robots(5, clock.now()))));  // repeated
+  EXPECT_FALSE(
+      send_and_poll(encode_binary(two_robots(6, clock.now() - milliseconds(300)))));  // stale
   const std::string garbage = "hello camera";
   EXPECT_FALSE(send_and_poll(Bytes(garbage.begin(), garbage.end())));
   Bytes v9 = encode_binary(two_robots(7, clock.now()));
@@ -188,7 +190,8 @@ TEST(SimulatedCamera, NoiseStatisticsAndDeterminism) {
   EXPECT_NEAR(mean, 0.0, 0.15);
   EXPECT_NEAR(stddev, 2.0, 0.12);
   EXPECT_NEAR(static_cast<double>(missed) / frames.size(), 0.05, 0.015);
-  EXPECT_GT(late_overtaken, 0) << "jitter larger than a third of the frame interval reorders frames";
+  EXPECT_GT(late_overtaken, 0)
+      << "jitter larger than a third of the frame interval reorders frames";
   EXPECT_EQ(std::get<0>(run(42)), frames);
   EXPECT_NE(std::get<0>(run(43)), frames);
 }

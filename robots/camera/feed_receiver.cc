@@ -27,22 +27,32 @@ bool CameraFeedReceiver::process(std::span<const std::uint8_t> datagram) {
       frame.sequence = ++legacy_sequence_;
       frame.capture_time_ns = now.count();
     } else {
-      throw FrameError(FrameFault::kGarbage, "camera datagram of " + std::to_string(datagram.size()) +
-                                                 " bytes is neither the legacy (23 bytes) nor the binary format");
+      throw FrameError(FrameFault::kGarbage,
+                       "camera datagram of " + std::to_string(datagram.size()) +
+                           " bytes is neither the legacy (23 bytes) nor the binary format");
     }
   } catch (const FrameError& e) {
     last_error_ = e.what();
     switch (e.fault()) {
-      case FrameFault::kGarbage: ++stats_.garbage; break;
-      case FrameFault::kWrongLength: ++stats_.wrong_length; break;
-      case FrameFault::kBadVersion: ++stats_.bad_version; break;
-      case FrameFault::kBadField: ++stats_.bad_field; break;
+      case FrameFault::kGarbage:
+        ++stats_.garbage;
+        break;
+      case FrameFault::kWrongLength:
+        ++stats_.wrong_length;
+        break;
+      case FrameFault::kBadVersion:
+        ++stats_.bad_version;
+        break;
+      case FrameFault::kBadField:
+        ++stats_.bad_field;
+        break;
     }
     return false;
   }
   // Serial-number order (RFC 1982), so the sequence may wrap around. Legacy frames carry no
   // sequence number: they are taken in arrival order.
-  if (!legacy && last_sequence_ && static_cast<std::int32_t>(frame.sequence - *last_sequence_) <= 0) {
+  if (!legacy && last_sequence_ &&
+      static_cast<std::int32_t>(frame.sequence - *last_sequence_) <= 0) {
     ++stats_.out_of_order;
     return false;
   }

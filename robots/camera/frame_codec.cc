@@ -20,26 +20,33 @@ std::uint64_t get(std::span<const std::uint8_t> in, std::size_t offset, int byte
   return v;
 }
 
-void put_float(Bytes& out, double value) { put(out, std::bit_cast<std::uint32_t>(static_cast<float>(value)), 4); }
+void put_float(Bytes& out, double value) {
+  put(out, std::bit_cast<std::uint32_t>(static_cast<float>(value)), 4);
+}
 double get_float(std::span<const std::uint8_t> in, std::size_t offset) {
   return std::bit_cast<float>(static_cast<std::uint32_t>(get(in, offset, 4)));
 }
 
 std::string legacy_field(const RobotObservation* r) {
   if (r == nullptr || !r->detected()) return "eeee,eeee";
-  auto clamp = [](double v) { return static_cast<int>(std::lround(std::fmin(9999.0, std::fmax(0.0, v)))); };
+  auto clamp = [](double v) {
+    return static_cast<int>(std::lround(std::fmin(9999.0, std::fmax(0.0, v))));
+  };
   char text[16];
   std::snprintf(text, sizeof text, "%04d,%04d", clamp(r->x), clamp(r->y));
   return text;
 }
 
-RobotObservation parse_legacy_field(std::span<const std::uint8_t> d, std::size_t offset, std::uint16_t id) {
-  const std::string field(d.begin() + static_cast<std::ptrdiff_t>(offset), d.begin() + static_cast<std::ptrdiff_t>(offset + 9));
+RobotObservation parse_legacy_field(std::span<const std::uint8_t> d, std::size_t offset,
+                                    std::uint16_t id) {
+  const std::string field(d.begin() + static_cast<std::ptrdiff_t>(offset),
+                          d.begin() + static_cast<std::ptrdiff_t>(offset + 9));
   RobotObservation r;
   r.id = id;
   if (field[4] != ',') {
-    throw FrameError(FrameFault::kBadField, "legacy camera datagram: field at byte " + std::to_string(offset) +
-                                                " is '" + field + "', not xxxx,yyyy");
+    throw FrameError(FrameFault::kBadField, "legacy camera datagram: field at byte " +
+                                                std::to_string(offset) + " is '" + field +
+                                                "', not xxxx,yyyy");
   }
   const std::string xs = field.substr(0, 4), ys = field.substr(5, 4);
   if (xs == "eeee" || ys == "eeee") {
@@ -48,8 +55,9 @@ RobotObservation parse_legacy_field(std::span<const std::uint8_t> d, std::size_t
   }
   for (char c : xs + ys) {
     if (c < '0' || c > '9') {
-      throw FrameError(FrameFault::kBadField, "legacy camera datagram: field at byte " + std::to_string(offset) +
-                                                  " is '" + field + "', not 4-digit numbers or eeee");
+      throw FrameError(FrameFault::kBadField, "legacy camera datagram: field at byte " +
+                                                  std::to_string(offset) + " is '" + field +
+                                                  "', not 4-digit numbers or eeee");
     }
   }
   r.x = std::stoi(xs);
@@ -70,8 +78,9 @@ Bytes encode_legacy(const CameraFrame& frame) {
 
 CameraFrame decode_legacy(std::span<const std::uint8_t> datagram) {
   if (datagram.size() != kLegacySize) {
-    throw FrameError(FrameFault::kWrongLength, "legacy camera datagram has " + std::to_string(datagram.size()) +
-                                                   " bytes, not 23");
+    throw FrameError(
+        FrameFault::kWrongLength,
+        "legacy camera datagram has " + std::to_string(datagram.size()) + " bytes, not 23");
   }
   CameraFrame frame;
   frame.robots.push_back(parse_legacy_field(datagram, kLegacyFirstField, 0));
@@ -84,8 +93,9 @@ bool has_binary_magic(std::span<const std::uint8_t> d) {
 }
 
 Bytes encode_binary(const CameraFrame& frame) {
-  core::require(frame.robots.size() <= kMaxRobots, "camera frame with " + std::to_string(frame.robots.size()) +
-                                                       " robots is too large", "at most 1000");
+  core::require(frame.robots.size() <= kMaxRobots,
+                "camera frame with " + std::to_string(frame.robots.size()) + " robots is too large",
+                "at most 1000");
   Bytes out(kMagic, kMagic + 4);
   out.reserve(kBinaryHeaderSize + kBinaryRobotSize * frame.robots.size());
   put(out, kBinaryVersion, 1);
@@ -106,20 +116,23 @@ Bytes encode_binary(const CameraFrame& frame) {
 }
 
 CameraFrame decode_binary(std::span<const std::uint8_t> d) {
-  if (!has_binary_magic(d)) throw FrameError(FrameFault::kGarbage, "camera datagram does not start with the magic CRCM");
+  if (!has_binary_magic(d))
+    throw FrameError(FrameFault::kGarbage, "camera datagram does not start with the magic CRCM");
   if (d.size() < kBinaryHeaderSize) {
     throw FrameError(FrameFault::kWrongLength, "camera datagram of " + std::to_string(d.size()) +
                                                    " bytes is shorter than the 20-byte header");
   }
   if (d[4] != kBinaryVersion) {
-    throw FrameError(FrameFault::kBadVersion, "camera datagram has format version " + std::to_string(d[4]) +
+    throw FrameError(FrameFault::kBadVersion, "camera datagram has format version " +
+                                                  std::to_string(d[4]) +
                                                   "; this receiver reads version 1");
   }
   const std::size_t count = get(d, 6, 2);
   const std::size_t want = kBinaryHeaderSize + kBinaryRobotSize * count;
   if (d.size() != want) {
-    throw FrameError(FrameFault::kWrongLength, "camera datagram of " + std::to_string(d.size()) + " bytes for " +
-                                                   std::to_string(count) + " robots; expected " + std::to_string(want));
+    throw FrameError(FrameFault::kWrongLength, "camera datagram of " + std::to_string(d.size()) +
+                                                   " bytes for " + std::to_string(count) +
+                                                   " robots; expected " + std::to_string(want));
   }
   CameraFrame frame;
   frame.sequence = static_cast<std::uint32_t>(get(d, 8, 4));
@@ -129,16 +142,19 @@ CameraFrame decode_binary(std::span<const std::uint8_t> d) {
     RobotObservation r;
     r.id = static_cast<std::uint16_t>(get(d, o, 2));
     if (d[o + 2] > 1) {
-      throw FrameError(FrameFault::kBadField, "camera datagram: robot " + std::to_string(r.id) + " has status " +
-                                                  std::to_string(d[o + 2]) + " (0 detected, 1 not detected)");
+      throw FrameError(FrameFault::kBadField, "camera datagram: robot " + std::to_string(r.id) +
+                                                  " has status " + std::to_string(d[o + 2]) +
+                                                  " (0 detected, 1 not detected)");
     }
     r.status = static_cast<DetectionStatus>(d[o + 2]);
     r.x = get_float(d, o + 4);
     r.y = get_float(d, o + 8);
     r.heading = get_float(d, o + 12);
     r.uncertainty = get_float(d, o + 16);
-    if (r.detected() && !(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.heading) && std::isfinite(r.uncertainty))) {
-      throw FrameError(FrameFault::kBadField, "camera datagram: robot " + std::to_string(r.id) + " has a non-finite field");
+    if (r.detected() && !(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.heading) &&
+                          std::isfinite(r.uncertainty))) {
+      throw FrameError(FrameFault::kBadField, "camera datagram: robot " + std::to_string(r.id) +
+                                                  " has a non-finite field");
     }
     frame.robots.push_back(r);
   }

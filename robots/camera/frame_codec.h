@@ -45,9 +45,9 @@ enum class DetectionStatus : std::uint8_t { kDetected = 0, kNotDetected = 1 };
 struct RobotObservation {
   std::uint16_t id = 0;
   DetectionStatus status = DetectionStatus::kDetected;
-  double x = 0.0, y = 0.0;    ///< arena units
-  double heading = 0.0;       ///< degrees, Sphero convention (robots/sim/geometry.h)
-  double uncertainty = 0.0;   ///< 1-σ position error, arena units
+  double x = 0.0, y = 0.0;   ///< arena units
+  double heading = 0.0;      ///< degrees, Sphero convention (robots/sim/geometry.h)
+  double uncertainty = 0.0;  ///< 1-σ position error, arena units
   bool detected() const { return status == DetectionStatus::kDetected; }
   bool operator==(const RobotObservation&) const = default;
 };

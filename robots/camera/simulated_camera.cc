@@ -38,14 +38,19 @@ CameraNoise CameraNoise::high() {
 }
 
 SimulatedCamera::SimulatedCamera(sim::RobotSimulator& simulator, SimulatedCameraConfig config)
-    : simulator_(simulator), config_(std::move(config)), rng_(core::Rng::stream(config_.seed, "camera")) {
+    : simulator_(simulator),
+      config_(std::move(config)),
+      rng_(core::Rng::stream(config_.seed, "camera")) {
   core::require(config_.frame_interval.count() > 0, "camera frame interval must be positive");
   const CameraNoise& n = config_.noise;
-  for (double p : {n.drop_probability, n.burst_start, n.burst_end, n.miss_probability, n.swap_probability}) {
-    core::require(p >= 0.0 && p <= 1.0, "camera noise probability " + std::to_string(p) + " is outside 0..1");
+  for (double p :
+       {n.drop_probability, n.burst_start, n.burst_end, n.miss_probability, n.swap_probability}) {
+    core::require(p >= 0.0 && p <= 1.0,
+                  "camera noise probability " + std::to_string(p) + " is outside 0..1");
   }
   core::require(n.position_stddev >= 0 && n.heading_stddev >= 0 && n.latency.count() >= 0 &&
-                    n.latency_jitter.count() >= 0, "camera noise magnitudes must not be negative");
+                    n.latency_jitter.count() >= 0,
+                "camera noise magnitudes must not be negative");
 }
 
 std::optional<TimedFrame> SimulatedCamera::capture(sim::SimTime t) {
@@ -55,7 +60,9 @@ std::optional<TimedFrame> SimulatedCamera::capture(sim::SimTime t) {
   // Every random draw happens whatever the outcome, so one seed gives one sequence of events.
   in_burst_ = in_burst_ ? !rng_.bernoulli(n.burst_end) : rng_.bernoulli(n.burst_start);
   const bool dropped = rng_.bernoulli(n.drop_probability) || in_burst_;
-  const double jitter = n.latency_jitter.count() > 0 ? rng_.normal(0.0, static_cast<double>(n.latency_jitter.count())) : 0.0;
+  const double jitter = n.latency_jitter.count() > 0
+                            ? rng_.normal(0.0, static_cast<double>(n.latency_jitter.count()))
+                            : 0.0;
 
   const int count = simulator_.robot_count();
   std::vector<sim::RobotState> states;
@@ -75,8 +82,9 @@ std::optional<TimedFrame> SimulatedCamera::capture(sim::SimTime t) {
     const sim::RobotState& s = states[static_cast<std::size_t>(i)];
     const int who = identity[static_cast<std::size_t>(i)];
     RobotObservation r;
-    r.id = static_cast<std::size_t>(who) < config_.ids.size() ? config_.ids[static_cast<std::size_t>(who)]
-                                                               : static_cast<std::uint16_t>(who);
+    r.id = static_cast<std::size_t>(who) < config_.ids.size()
+               ? config_.ids[static_cast<std::size_t>(who)]
+               : static_cast<std::uint16_t>(who);
     const double dx = n.position_stddev > 0 ? rng_.normal(0.0, n.position_stddev) : 0.0;
     const double dy = n.position_stddev > 0 ? rng_.normal(0.0, n.position_stddev) : 0.0;
     const double dh = n.heading_stddev > 0 ? rng_.normal(0.0, n.heading_stddev) : 0.0;
@@ -85,7 +93,8 @@ std::optional<TimedFrame> SimulatedCamera::capture(sim::SimTime t) {
     if (!missed) {
       r.x = s.position.x + dx;
       r.y = s.position.y + dy;
-      const double moving_heading = s.velocity.norm() > 1e-9 ? sim::heading_of(s.velocity) : s.heading;
+      const double moving_heading =
+          s.velocity.norm() > 1e-9 ? sim::heading_of(s.velocity) : s.heading;
       r.heading = std::fmod(moving_heading + dh + 360.0, 360.0);
       r.uncertainty = n.position_stddev;
     }
@@ -95,7 +104,8 @@ std::optional<TimedFrame> SimulatedCamera::capture(sim::SimTime t) {
     ++dropped_;
     return std::nullopt;
   }
-  const auto delay = std::max<std::int64_t>(0, n.latency.count() + static_cast<std::int64_t>(jitter));
+  const auto delay =
+      std::max<std::int64_t>(0, n.latency.count() + static_cast<std::int64_t>(jitter));
   return TimedFrame{t + sim::SimTime(delay), std::move(frame)};
 }
 
@@ -104,8 +114,9 @@ std::vector<CameraFrame> SimulatedCamera::run_until(sim::SimTime t) {
     if (auto f = capture(next_capture_)) in_flight_.push_back(std::move(*f));
     next_capture_ += config_.frame_interval;
   }
-  std::stable_sort(in_flight_.begin(), in_flight_.end(),
-                   [](const TimedFrame& a, const TimedFrame& b) { return a.deliver_at < b.deliver_at; });
+  std::stable_sort(
+      in_flight_.begin(), in_flight_.end(),
+      [](const TimedFrame& a, const TimedFrame& b) { return a.deliver_at < b.deliver_at; });
   std::vector<CameraFrame> due;
   auto it = in_flight_.begin();
   for (; it != in_flight_.end() && it->deliver_at <= t; ++it) due.push_back(std::move(it->frame));
@@ -113,7 +124,8 @@ std::vector<CameraFrame> SimulatedCamera::run_until(sim::SimTime t) {
   return due;
 }
 
-CameraBroadcaster::CameraBroadcaster(SimulatedCamera& camera, const std::string& address, std::uint16_t port, bool legacy)
+CameraBroadcaster::CameraBroadcaster(SimulatedCamera& camera, const std::string& address,
+                                     std::uint16_t port, bool legacy)
     : camera_(camera), sender_(address, port), legacy_(legacy) {}
 
 std::size_t CameraBroadcaster::run_until(sim::SimTime t) {

@@ -81,7 +81,8 @@ class SimulatedCamera {
 /// Sends a simulated camera's frames as UDP datagrams (binary or legacy) when they are due.
 class CameraBroadcaster {
  public:
-  CameraBroadcaster(SimulatedCamera& camera, const std::string& address, std::uint16_t port, bool legacy = false);
+  CameraBroadcaster(SimulatedCamera& camera, const std::string& address, std::uint16_t port,
+                    bool legacy = false);
   /// Sends every frame delivered up to `t`; returns how many were sent.
   std::size_t run_until(sim::SimTime t);
 

@@ -27,7 +27,8 @@ std::string system_error(const std::string& what) { return what + ": " + std::st
 
 }  // namespace
 
-UdpSender::UdpSender(const std::string& address, std::uint16_t port) : address_(address), port_(port) {
+UdpSender::UdpSender(const std::string& address, std::uint16_t port)
+    : address_(address), port_(port) {
   make_address(address, port);  // validates
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   core::require(fd_ >= 0, system_error("cannot open a UDP socket"));
@@ -45,9 +46,11 @@ UdpSender::~UdpSender() {
 
 void UdpSender::send(std::span<const std::uint8_t> datagram) {
   const sockaddr_in to = make_address(address_, port_);
-  const ssize_t n = ::sendto(fd_, datagram.data(), datagram.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
-  core::require(n == static_cast<ssize_t>(datagram.size()),
-                system_error("cannot send a camera datagram to " + address_ + ":" + std::to_string(port_)));
+  const ssize_t n = ::sendto(fd_, datagram.data(), datagram.size(), 0,
+                             reinterpret_cast<const sockaddr*>(&to), sizeof to);
+  core::require(
+      n == static_cast<ssize_t>(datagram.size()),
+      system_error("cannot send a camera datagram to " + address_ + ":" + std::to_string(port_)));
 }
 
 UdpReceiver::UdpReceiver(std::uint16_t port, const std::string& bind_address) {
@@ -58,7 +61,8 @@ UdpReceiver::UdpReceiver(std::uint16_t port, const std::string& bind_address) {
   ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
   ::setsockopt(fd_, SOL_SOCKET, SO_REUSEPORT, &on, sizeof on);
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&at), sizeof at) != 0) {
-    const std::string message = system_error("cannot bind UDP " + bind_address + ":" + std::to_string(port));
+    const std::string message =
+        system_error("cannot bind UDP " + bind_address + ":" + std::to_string(port));
     ::close(fd_);
     throw core::Error(message, "is another program using the port without SO_REUSEPORT?");
   }

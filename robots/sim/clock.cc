@@ -38,7 +38,8 @@ void VirtualClock::advance_to(SimTime t) {
   }
 }
 
-ScaledSteadyClock::ScaledSteadyClock(double speed) : ScaledSteadyClock(speed, std::chrono::steady_clock::now()) {}
+ScaledSteadyClock::ScaledSteadyClock(double speed)
+    : ScaledSteadyClock(speed, std::chrono::steady_clock::now()) {}
 
 ScaledSteadyClock::ScaledSteadyClock(double speed, std::chrono::steady_clock::time_point start)
     : start_(start), speed_(speed) {
@@ -47,11 +48,13 @@ ScaledSteadyClock::ScaledSteadyClock(double speed, std::chrono::steady_clock::ti
 
 SimTime ScaledSteadyClock::now() const {
   const auto real = std::chrono::steady_clock::now() - start_;
-  return SimTime(static_cast<std::int64_t>(static_cast<double>(std::chrono::nanoseconds(real).count()) * speed_));
+  return SimTime(static_cast<std::int64_t>(
+      static_cast<double>(std::chrono::nanoseconds(real).count()) * speed_));
 }
 
 void ScaledSteadyClock::sleep_until(SimTime t) {
-  const auto real = std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(t.count()) / speed_));
+  const auto real =
+      std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(t.count()) / speed_));
   std::this_thread::sleep_until(start_ + real);
 }
 

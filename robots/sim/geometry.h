@@ -26,16 +26,22 @@ struct Vec2 {
 inline constexpr std::array<int, 4> kActionHeadings = {0, 90, 180, 270};
 
 /// The heading of `action` (0..3); other actions wrap modulo 4.
-inline int heading_for_action(int action) { return kActionHeadings[static_cast<std::size_t>(((action % 4) + 4) % 4)]; }
+inline int heading_for_action(int action) {
+  return kActionHeadings[static_cast<std::size_t>(((action % 4) + 4) % 4)];
+}
 
 /// The unit vector of a Sphero heading in arena coordinates; exact for multiples of 90°.
 inline Vec2 heading_direction(int heading_degrees) {
   const int h = ((heading_degrees % 360) + 360) % 360;
   switch (h) {
-    case 0: return {1.0, 0.0};
-    case 90: return {0.0, 1.0};
-    case 180: return {-1.0, 0.0};
-    case 270: return {0.0, -1.0};
+    case 0:
+      return {1.0, 0.0};
+    case 90:
+      return {0.0, 1.0};
+    case 180:
+      return {-1.0, 0.0};
+    case 270:
+      return {0.0, -1.0};
     default: {
       const double r = h * (3.14159265358979323846 / 180.0);
       return {std::cos(r), std::sin(r)};

@@ -36,10 +36,12 @@ double RobotSimulator::reference_displacement(const SimulatorConfig& config, dou
   return r.position.norm();
 }
 
-RobotSimulator::RobotSimulator(const SimulatorConfig& config, const std::vector<Vec2>& starts) : config_(config) {
+RobotSimulator::RobotSimulator(const SimulatorConfig& config, const std::vector<Vec2>& starts)
+    : config_(config) {
   core::require(config_.width > 0 && config_.height > 0, "simulator arena size must be positive");
   core::require(config_.radius > 0, "simulator robot radius must be positive");
-  core::require(config_.acceleration > 0 && config_.friction > 0, "simulator acceleration and friction must be positive");
+  core::require(config_.acceleration > 0 && config_.friction > 0,
+                "simulator acceleration and friction must be positive");
   core::require(config_.step.count() > 0, "simulator step must be positive");
   core::require(config_.speed_scale >= 0, "simulator speed scale must not be negative");
   if (config_.speed_scale == 0.0) {
@@ -48,9 +50,11 @@ RobotSimulator::RobotSimulator(const SimulatorConfig& config, const std::vector<
                   "simulator calibration needs a positive reference speed, distance and duration");
     // The displacement grows with the scale: bisect for the reference distance.
     double lo = 0.0, hi = 1.0;
-    for (int i = 0; i < 60 && reference_displacement(config_, hi) < config_.reference_distance; ++i) hi *= 2;
+    for (int i = 0; i < 60 && reference_displacement(config_, hi) < config_.reference_distance; ++i)
+      hi *= 2;
     core::require(reference_displacement(config_, hi) >= config_.reference_distance,
-                  "simulator cannot be calibrated", "raise the acceleration or the reference duration");
+                  "simulator cannot be calibrated",
+                  "raise the acceleration or the reference duration");
     for (int i = 0; i < 60; ++i) {
       const double mid = 0.5 * (lo + hi);
       (reference_displacement(config_, mid) < config_.reference_distance ? lo : hi) = mid;
@@ -62,8 +66,10 @@ RobotSimulator::RobotSimulator(const SimulatorConfig& config, const std::vector<
 
 int RobotSimulator::add_robot(Vec2 position) {
   std::lock_guard lock(mutex_);
-  core::require(position.x >= 0 && position.x <= config_.width && position.y >= 0 && position.y <= config_.height,
-                "robot start (" + std::to_string(position.x) + ", " + std::to_string(position.y) + ") is outside the arena");
+  core::require(position.x >= 0 && position.x <= config_.width && position.y >= 0 &&
+                    position.y <= config_.height,
+                "robot start (" + std::to_string(position.x) + ", " + std::to_string(position.y) +
+                    ") is outside the arena");
   for (const auto& r : robots_) {
     core::require((r.position - position).norm() >= 2 * config_.radius,
                   "robot start (" + std::to_string(position.x) + ", " + std::to_string(position.y) +
@@ -82,7 +88,8 @@ int RobotSimulator::robot_count() const {
 
 void RobotSimulator::check_index(int robot) const {
   core::require(robot >= 0 && robot < static_cast<int>(robots_.size()),
-                "no simulated robot " + std::to_string(robot), "there are " + std::to_string(robots_.size()));
+                "no simulated robot " + std::to_string(robot),
+                "there are " + std::to_string(robots_.size()));
 }
 
 void RobotSimulator::step_locked() {
@@ -91,9 +98,11 @@ void RobotSimulator::step_locked() {
     integrate(config_, r, dt);
     // Walls: the centre stays inside; the velocity into the wall is lost.
     if (r.position.x < 0) r.position.x = 0, r.velocity.x = std::max(0.0, r.velocity.x);
-    if (r.position.x > config_.width) r.position.x = config_.width, r.velocity.x = std::min(0.0, r.velocity.x);
+    if (r.position.x > config_.width)
+      r.position.x = config_.width, r.velocity.x = std::min(0.0, r.velocity.x);
     if (r.position.y < 0) r.position.y = 0, r.velocity.y = std::max(0.0, r.velocity.y);
-    if (r.position.y > config_.height) r.position.y = config_.height, r.velocity.y = std::min(0.0, r.velocity.y);
+    if (r.position.y > config_.height)
+      r.position.y = config_.height, r.velocity.y = std::min(0.0, r.velocity.y);
   }
   time_ += config_.step;
   const double contact = 2 * config_.radius;
@@ -143,7 +152,8 @@ void RobotSimulator::roll(int robot, int speed, int heading, SimTime at) {
   advance_to(at);
   std::lock_guard lock(mutex_);
   check_index(robot);
-  core::require(speed >= 0 && speed <= 255, "roll speed " + std::to_string(speed) + " is out of range 0..255");
+  core::require(speed >= 0 && speed <= 255,
+                "roll speed " + std::to_string(speed) + " is out of range 0..255");
   RobotState& r = robots_[static_cast<std::size_t>(robot)];
   r.speed = speed;
   r.heading = heading;

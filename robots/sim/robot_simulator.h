@@ -24,12 +24,13 @@ namespace coral::robots::sim {
 /// Physical constants of the simulation, in arena units and seconds.
 struct SimulatorConfig {
   double width = 400.0, height = 400.0;  ///< robot centres stay in [0, width] × [0, height]
-  double radius = 5.0;          ///< robots touch at a distance of 10, the arena's collision distance
-  double acceleration = 4000.0; ///< units/s² towards the commanded velocity while rolling
-  double friction = 4000.0;     ///< units/s² of deceleration when stopped
-  double speed_scale = 0.0;     ///< units/s per Sphero speed unit; 0 = calibrate (below)
+  double radius = 5.0;  ///< robots touch at a distance of 10, the arena's collision distance
+  double acceleration = 4000.0;  ///< units/s² towards the commanded velocity while rolling
+  double friction = 4000.0;      ///< units/s² of deceleration when stopped
+  double speed_scale = 0.0;      ///< units/s per Sphero speed unit; 0 = calibrate (below)
   SimTime step = milliseconds(1);
-  /// Calibration: roll(reference_speed) for reference_duration, then stop, moves reference_distance.
+  /// Calibration: roll(reference_speed) for reference_duration, then stop, moves
+  /// reference_distance.
   int reference_speed = 20;
   SimTime reference_duration = milliseconds(50);
   double reference_distance = 4.0;
@@ -38,17 +39,17 @@ struct SimulatorConfig {
 /// One robot's state.
 struct RobotState {
   Vec2 position, velocity;
-  int speed = 0;       ///< commanded Sphero speed (0..255)
-  int heading = 0;     ///< commanded heading (degrees)
+  int speed = 0;    ///< commanded Sphero speed (0..255)
+  int heading = 0;  ///< commanded heading (degrees)
   bool rolling = false;
 };
 
 /// Two robots that touched (the start of a contact; a lasting contact is reported once).
 struct Contact {
   SimTime time{0};
-  int first = 0, second = 0;  ///< robot indices, first < second
-  Vec2 point;                 ///< midpoint between the centres
-  double closing_speed = 0.0; ///< relative speed along the line of centres (units/s)
+  int first = 0, second = 0;   ///< robot indices, first < second
+  Vec2 point;                  ///< midpoint between the centres
+  double closing_speed = 0.0;  ///< relative speed along the line of centres (units/s)
 };
 
 /// The simulated robots.

@@ -62,7 +62,7 @@ class BleSpheroLink : public SpheroLink {
   BleConfig config_;
   std::unique_ptr<sdbus::IConnection> connection_;
   std::unique_ptr<sdbus::IProxy> device_;
-  std::map<std::string, std::string> paths_;                      // "a1" → object path
+  std::map<std::string, std::string> paths_;                       // "a1" → object path
   std::map<std::string, std::unique_ptr<sdbus::IProxy>> proxies_;  // "a1" → proxy
   mutable std::mutex mutex_;
   std::condition_variable arrived_;

@@ -23,16 +23,20 @@ constexpr const char* kDevice = "org.bluez.Device1";
 
 PrivateBus::PrivateBus() {
   char pattern[] = "/tmp/coral-dbus-XXXXXX";
-  core::require(::mkdtemp(pattern) != nullptr, "cannot create a temporary folder for the private D-Bus bus");
+  core::require(::mkdtemp(pattern) != nullptr,
+                "cannot create a temporary folder for the private D-Bus bus");
   directory_ = pattern;
   const std::string socket = directory_ + "/bus";
   {
     std::ofstream conf(directory_ + "/bus.conf");
     conf << "<!DOCTYPE busconfig PUBLIC \"-//freedesktop//DTD D-Bus Bus Configuration 1.0//EN\"\n"
             " \"http://www.freedesktop.org/standards/dbus/1.0/busconfig.dtd\">\n"
-            "<busconfig>\n  <type>session</type>\n  <listen>unix:path=" << socket << "</listen>\n"
+            "<busconfig>\n  <type>session</type>\n  <listen>unix:path="
+         << socket
+         << "</listen>\n"
             "  <auth>EXTERNAL</auth>\n"
-            "  <policy context=\"default\">\n    <allow send_destination=\"*\" eavesdrop=\"true\"/>\n"
+            "  <policy context=\"default\">\n    <allow send_destination=\"*\" "
+            "eavesdrop=\"true\"/>\n"
             "    <allow eavesdrop=\"true\"/>\n    <allow own=\"*\"/>\n  </policy>\n</busconfig>\n";
   }
   int fds[2];
@@ -42,8 +46,8 @@ PrivateBus::PrivateBus() {
   pid_ = ::fork();
   if (pid_ == 0) {
     ::close(fds[0]);
-    ::execlp("dbus-daemon", "dbus-daemon", config_arg.c_str(), "--nofork", "--nosyslog", print_arg.c_str(),
-             static_cast<char*>(nullptr));
+    ::execlp("dbus-daemon", "dbus-daemon", config_arg.c_str(), "--nofork", "--nosyslog",
+             print_arg.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(fds[1]);
@@ -93,23 +97,33 @@ FakeBluezSprk::FakeBluezSprk(const std::string& bus_address, const std::string& 
     }
     device_->emitPropertiesChangedSignal(kDevice, {"Connected", "ServicesResolved"});
   });
-  device_->registerProperty("Connected").onInterface(kDevice).withGetter([this] { return connected(); });
-  device_->registerProperty("ServicesResolved").onInterface(kDevice).withGetter([this] { return connected(); });
+  device_->registerProperty("Connected").onInterface(kDevice).withGetter([this] {
+    return connected();
+  });
+  device_->registerProperty("ServicesResolved").onInterface(kDevice).withGetter([this] {
+    return connected();
+  });
   device_->finishRegistration();
 
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const std::string xx = ids[i];
-    auto object = sdbus::createObject(*connection_, device_path_ + "/service000c/char" + std::to_string(i));
-    object->registerMethod("WriteValue").onInterface(kCharacteristic).implementedAs(
-        [this, xx](const std::vector<std::uint8_t>& value, const std::map<std::string, sdbus::Variant>&) {
-          on_write(xx, value);
-        });
+    auto object =
+        sdbus::createObject(*connection_, device_path_ + "/service000c/char" + std::to_string(i));
+    object->registerMethod("WriteValue")
+        .onInterface(kCharacteristic)
+        .implementedAs(
+            [this, xx](const std::vector<std::uint8_t>& value,
+                       const std::map<std::string, sdbus::Variant>&) { on_write(xx, value); });
     object->registerMethod("StartNotify").onInterface(kCharacteristic).implementedAs([this, xx] {
-      if (xx != "a6") throw sdbus::Error("org.bluez.Error.NotSupported", "characteristic " + xx + " does not notify");
+      if (xx != "a6")
+        throw sdbus::Error("org.bluez.Error.NotSupported",
+                           "characteristic " + xx + " does not notify");
       std::lock_guard lock(mutex_);
       notifying_ = true;
     });
-    object->registerProperty("UUID").onInterface(kCharacteristic).withGetter([xx] { return sprk_characteristic_uuid(xx); });
+    object->registerProperty("UUID").onInterface(kCharacteristic).withGetter([xx] {
+      return sprk_characteristic_uuid(xx);
+    });
     object->registerProperty("Value").onInterface(kCharacteristic).withGetter([this] {
       std::lock_guard lock(mutex_);
       return response_value_;
@@ -127,13 +141,14 @@ void FakeBluezSprk::on_write(const std::string& xx, const std::vector<std::uint8
   {
     std::lock_guard lock(mutex_);
     if (!connected_) throw sdbus::Error("org.bluez.Error.NotConnected", "not connected");
-    if (value.size() > 20) throw sdbus::Error("org.bluez.Error.InvalidValueLength", "more than 20 bytes");
+    if (value.size() > 20)
+      throw sdbus::Error("org.bluez.Error.InvalidValueLength", "more than 20 bytes");
     writes_.push_back({xx, value});
     // The SPRK+ listens to commands only once unlocked: anti-DoS, TX power, wake, in this order.
     if (writes_.size() == 3 && writes_[0].characteristic == "bd" &&
-        writes_[0].value == std::vector<std::uint8_t>{'0', '1', '1', 'i', '3'} && writes_[1].characteristic == "b2" &&
-        writes_[1].value == std::vector<std::uint8_t>{7} && writes_[2].characteristic == "bf" &&
-        writes_[2].value == std::vector<std::uint8_t>{1}) {
+        writes_[0].value == std::vector<std::uint8_t>{'0', '1', '1', 'i', '3'} &&
+        writes_[1].characteristic == "b2" && writes_[1].value == std::vector<std::uint8_t>{7} &&
+        writes_[2].characteristic == "bf" && writes_[2].value == std::vector<std::uint8_t>{1}) {
       unlocked_ = true;
     }
     if (xx != "a1" || !unlocked_ || !notifying_) return;
@@ -148,8 +163,9 @@ void FakeBluezSprk::notify(const std::vector<std::uint8_t>& packet) {
   for (std::size_t i = 0; i < packet.size(); i += 20) {
     {
       std::lock_guard lock(mutex_);
-      response_value_.assign(packet.begin() + static_cast<std::ptrdiff_t>(i),
-                             packet.begin() + static_cast<std::ptrdiff_t>(std::min(packet.size(), i + 20)));
+      response_value_.assign(
+          packet.begin() + static_cast<std::ptrdiff_t>(i),
+          packet.begin() + static_cast<std::ptrdiff_t>(std::min(packet.size(), i + 20)));
     }
     for (auto& [xx, object] : characteristics_) {
       if (xx == "a6") object->emitPropertiesChangedSignal(kCharacteristic, {"Value"});

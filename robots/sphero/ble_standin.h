@@ -42,7 +42,8 @@ struct GattWrite {
 /// BlueZ with one SPRK+ at /org/bluez/hci0/dev_<address>.
 class FakeBluezSprk {
  public:
-  FakeBluezSprk(const std::string& bus_address, const std::string& device_address = "C4_2E_5A_7B_11_22");
+  FakeBluezSprk(const std::string& bus_address,
+                const std::string& device_address = "C4_2E_5A_7B_11_22");
   ~FakeBluezSprk();
   const std::string& device_path() const { return device_path_; }
   /// Every write, in order.

@@ -58,24 +58,40 @@ const std::map<std::string, Spec>& specs() {
   static const std::map<std::string, Spec> table = {
       {"ping", {"ping", 0, 0, [](auto&) { return ping(); }}},
       {"version", {"version", 0, 0, [](auto&) { return version(); }}},
-      {"roll", {"roll SPEED HEADING [STATE]", 2, 3,
-                [](const std::vector<int>& a) {
-                  return roll(a[0], a[1], static_cast<RollState>(a.size() > 2 ? u8(a[2], "roll state", 0, 2) : 1));
-                }}},
+      {"roll",
+       {"roll SPEED HEADING [STATE]", 2, 3,
+        [](const std::vector<int>& a) {
+          return roll(a[0], a[1],
+                      static_cast<RollState>(a.size() > 2 ? u8(a[2], "roll state", 0, 2) : 1));
+        }}},
       {"stop", {"stop", 0, 0, [](auto&) { return stop(); }}},
-      {"heading", {"heading DEG", 1, 1, [](const std::vector<int>& a) { return set_heading(a[0]); }}},
-      {"rgb", {"rgb R G B [FLAG]", 3, 4,
-               [](const std::vector<int>& a) { return set_rgb_led(a[0], a[1], a[2], a.size() > 3 ? a[3] : 1); }}},
-      {"backled", {"backled B", 1, 1, [](const std::vector<int>& a) { return set_back_led(a[0]); }}},
-      {"stabilization", {"stabilization 0|1", 1, 1,
-                         [](const std::vector<int>& a) { return set_stabilization(u8(a[0], "stabilization", 0, 1) == 1); }}},
-      {"rotation-rate", {"rotation-rate R", 1, 1, [](const std::vector<int>& a) { return set_rotation_rate(a[0]); }}},
-      {"raw-motors", {"raw-motors LMODE LPOWER RMODE RPOWER", 4, 4,
-                      [](const std::vector<int>& a) { return set_raw_motors(a[0], a[1], a[2], a[3]); }}},
-      {"inactivity-timeout", {"inactivity-timeout S", 1, 1,
-                              [](const std::vector<int>& a) { return set_inactivity_timeout(a[0]); }}},
+      {"heading",
+       {"heading DEG", 1, 1, [](const std::vector<int>& a) { return set_heading(a[0]); }}},
+      {"rgb",
+       {"rgb R G B [FLAG]", 3, 4,
+        [](const std::vector<int>& a) {
+          return set_rgb_led(a[0], a[1], a[2], a.size() > 3 ? a[3] : 1);
+        }}},
+      {"backled",
+       {"backled B", 1, 1, [](const std::vector<int>& a) { return set_back_led(a[0]); }}},
+      {"stabilization",
+       {"stabilization 0|1", 1, 1,
+        [](const std::vector<int>& a) {
+          return set_stabilization(u8(a[0], "stabilization", 0, 1) == 1);
+        }}},
+      {"rotation-rate",
+       {"rotation-rate R", 1, 1,
+        [](const std::vector<int>& a) { return set_rotation_rate(a[0]); }}},
+      {"raw-motors",
+       {"raw-motors LMODE LPOWER RMODE RPOWER", 4, 4,
+        [](const std::vector<int>& a) { return set_raw_motors(a[0], a[1], a[2], a[3]); }}},
+      {"inactivity-timeout",
+       {"inactivity-timeout S", 1, 1,
+        [](const std::vector<int>& a) { return set_inactivity_timeout(a[0]); }}},
       {"power-state", {"power-state", 0, 0, [](auto&) { return get_power_state(); }}},
-      {"sleep", {"sleep WAKE MACRO LINE", 3, 3, [](const std::vector<int>& a) { return sleep(a[0], a[1], a[2]); }}},
+      {"sleep",
+       {"sleep WAKE MACRO LINE", 3, 3,
+        [](const std::vector<int>& a) { return sleep(a[0], a[1], a[2]); }}},
   };
   return table;
 }
@@ -103,7 +119,8 @@ Command set_heading(int degrees) {
 Command set_rgb_led(int red, int green, int blue, int flag) {
   const std::uint8_t f = u8(flag, "LED flag", 0, 1);
   return make(kDeviceSphero, sphero_cid::kSetRgbLed,
-              {u8(red, "red"), u8(green, "green"), u8(blue, "blue"), static_cast<std::uint8_t>(f == 0 ? 1 : f)});
+              {u8(red, "red"), u8(green, "green"), u8(blue, "blue"),
+               static_cast<std::uint8_t>(f == 0 ? 1 : f)});
 }
 
 Command set_back_led(int brightness) {
@@ -111,7 +128,8 @@ Command set_back_led(int brightness) {
 }
 
 Command set_stabilization(bool on) {
-  return make(kDeviceSphero, sphero_cid::kSetStabilization, {static_cast<std::uint8_t>(on ? 1 : 0)});
+  return make(kDeviceSphero, sphero_cid::kSetStabilization,
+              {static_cast<std::uint8_t>(on ? 1 : 0)});
 }
 
 Command set_rotation_rate(int rate) {
@@ -149,13 +167,15 @@ Command raw(std::uint8_t did, std::uint8_t cid, Bytes data) {
 
 Command command_from_words(const std::string& name, const std::vector<std::string>& args) {
   if (name == "raw") {
-    core::require(args.size() >= 2, "sphero raw needs DID and CID", "raw DID CID [DATA…], all hex bytes");
+    core::require(args.size() >= 2, "sphero raw needs DID and CID",
+                  "raw DID CID [DATA…], all hex bytes");
     Bytes bytes;
     for (const auto& a : args) {
       const Bytes b = from_hex(a);
       bytes.insert(bytes.end(), b.begin(), b.end());
     }
-    core::require(bytes.size() >= 2, "sphero raw needs DID and CID", "raw DID CID [DATA…], all hex bytes");
+    core::require(bytes.size() >= 2, "sphero raw needs DID and CID",
+                  "raw DID CID [DATA…], all hex bytes");
     return raw(bytes[0], bytes[1], Bytes(bytes.begin() + 2, bytes.end()));
   }
   const auto it = specs().find(name);
@@ -165,8 +185,9 @@ Command command_from_words(const std::string& name, const std::vector<std::strin
   const Spec& spec = it->second;
   core::require(args.size() >= spec.min_args && args.size() <= spec.max_args,
                 "sphero " + name + " takes " +
-                    (spec.min_args == spec.max_args ? std::to_string(spec.min_args)
-                                                    : std::to_string(spec.min_args) + " to " + std::to_string(spec.max_args)) +
+                    (spec.min_args == spec.max_args
+                         ? std::to_string(spec.min_args)
+                         : std::to_string(spec.min_args) + " to " + std::to_string(spec.max_args)) +
                     " argument(s), got " + std::to_string(args.size()),
                 "usage: " + spec.usage);
   std::vector<int> values;

@@ -44,7 +44,13 @@ inline constexpr std::uint8_t kSetRawMotors = 0x33;
 enum class RollState : std::uint8_t { kStop = 0, kGo = 1, kFastTurn = 2 };
 
 /// Raw motor modes.
-enum class MotorMode : std::uint8_t { kOff = 0, kForward = 1, kReverse = 2, kBrake = 3, kIgnore = 4 };
+enum class MotorMode : std::uint8_t {
+  kOff = 0,
+  kForward = 1,
+  kReverse = 2,
+  kBrake = 3,
+  kIgnore = 4
+};
 
 /// 00/01: ping.
 Command ping();

@@ -20,11 +20,11 @@ ResponseKind response_kind_from_name(const std::string& name);
 
 /// A collision reported by asynchronous message 0x07 (16 data bytes).
 struct CollisionReport {
-  int x = 0, y = 0, z = 0;        ///< impact acceleration components (signed 16 bit)
-  int axis = 0;                   ///< bit 0: x axis, bit 1: y axis
+  int x = 0, y = 0, z = 0;  ///< impact acceleration components (signed 16 bit)
+  int axis = 0;             ///< bit 0: x axis, bit 1: y axis
   int x_magnitude = 0, y_magnitude = 0;
-  int speed = 0;                  ///< speed at impact (0..255)
-  std::uint32_t timestamp_ms = 0; ///< robot clock
+  int speed = 0;                   ///< speed at impact (0..255)
+  std::uint32_t timestamp_ms = 0;  ///< robot clock
 };
 
 /// The data of a collision message; throws `core::Error` if it is not 16 bytes.

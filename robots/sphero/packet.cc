@@ -47,19 +47,22 @@ Bytes encode(const Command& command) {
   core::require(command.sop2 >= 0xFC,
                 "Sphero command SOP2 " + hex_byte(command.sop2) + " is not a command SOP2",
                 "use 0xFC..0xFF: bit 0 asks for an answer, bit 1 resets the inactivity timer");
-  core::require(command.data.size() <= kMaxCommandData,
-                "Sphero command data of " + std::to_string(command.data.size()) + " bytes is too long",
-                "at most 254 bytes");
-  const Bytes packet_head = {kSop1, command.sop2, command.did, command.cid, command.seq,
-                             static_cast<std::uint8_t>(command.data.size() + 1)};
+  core::require(
+      command.data.size() <= kMaxCommandData,
+      "Sphero command data of " + std::to_string(command.data.size()) + " bytes is too long",
+      "at most 254 bytes");
+  const Bytes packet_head = {kSop1,       command.sop2,
+                             command.did, command.cid,
+                             command.seq, static_cast<std::uint8_t>(command.data.size() + 1)};
   Bytes packet = assemble(packet_head, command.data);
   packet.push_back(checksum(std::span(packet).subspan(2)));
   return packet;
 }
 
 Bytes encode(const Response& response) {
-  core::require(response.data.size() <= kMaxCommandData,
-                "Sphero response data of " + std::to_string(response.data.size()) + " bytes is too long");
+  core::require(
+      response.data.size() <= kMaxCommandData,
+      "Sphero response data of " + std::to_string(response.data.size()) + " bytes is too long");
   const Bytes packet_head = {kSop1, kSop2Response, response.mrsp, response.seq,
                              static_cast<std::uint8_t>(response.data.size() + 1)};
   Bytes packet = assemble(packet_head, response.data);
@@ -68,8 +71,9 @@ Bytes encode(const Response& response) {
 }
 
 Bytes encode(const AsyncMessage& message) {
-  core::require(message.data.size() <= 0xFFFE,
-                "Sphero asynchronous data of " + std::to_string(message.data.size()) + " bytes is too long");
+  core::require(
+      message.data.size() <= 0xFFFE,
+      "Sphero asynchronous data of " + std::to_string(message.data.size()) + " bytes is too long");
   const std::size_t dlen = message.data.size() + 1;
   const Bytes packet_head = {kSop1, kSop2Async, message.id, static_cast<std::uint8_t>(dlen >> 8),
                              static_cast<std::uint8_t>(dlen & 0xFF)};
@@ -129,7 +133,7 @@ Message decode_message(std::span<const std::uint8_t> packet) {
     return AsyncMessage{packet[2], Bytes(packet.begin() + 5, packet.end() - 1)};
   }
   throw core::Error("Sphero " + describe(packet) + ": SOP2 " + hex_byte(packet[1]) +
-                        " is neither a response (0xFF) nor an asynchronous message (0xFE)");
+                    " is neither a response (0xFF) nor an asynchronous message (0xFE)");
 }
 
 std::string to_hex(std::span<const std::uint8_t> bytes) {
@@ -174,42 +178,73 @@ Bytes from_hex(const std::string& text) {
 
 std::string response_code_name(std::uint8_t mrsp) {
   switch (mrsp) {
-    case 0x00: return "OK";
-    case 0x01: return "EGEN";
-    case 0x02: return "ECHKSUM";
-    case 0x03: return "EFRAG";
-    case 0x04: return "EBAD_CMD";
-    case 0x05: return "EUNSUPP";
-    case 0x06: return "EBAD_MSG";
-    case 0x07: return "EPARAM";
-    case 0x08: return "EEXEC";
-    case 0x09: return "EBAD_DID";
-    case 0x0A: return "MEM_BUSY";
-    case 0x0B: return "BAD_PASSWORD";
-    case 0x31: return "POWER_NOGOOD";
-    case 0x32: return "PAGE_ILLEGAL";
-    case 0x33: return "FLASH_FAIL";
-    case 0x34: return "MA_CORRUPT";
-    case 0x35: return "MSG_TIMEOUT";
-    default: return "unknown";
+    case 0x00:
+      return "OK";
+    case 0x01:
+      return "EGEN";
+    case 0x02:
+      return "ECHKSUM";
+    case 0x03:
+      return "EFRAG";
+    case 0x04:
+      return "EBAD_CMD";
+    case 0x05:
+      return "EUNSUPP";
+    case 0x06:
+      return "EBAD_MSG";
+    case 0x07:
+      return "EPARAM";
+    case 0x08:
+      return "EEXEC";
+    case 0x09:
+      return "EBAD_DID";
+    case 0x0A:
+      return "MEM_BUSY";
+    case 0x0B:
+      return "BAD_PASSWORD";
+    case 0x31:
+      return "POWER_NOGOOD";
+    case 0x32:
+      return "PAGE_ILLEGAL";
+    case 0x33:
+      return "FLASH_FAIL";
+    case 0x34:
+      return "MA_CORRUPT";
+    case 0x35:
+      return "MSG_TIMEOUT";
+    default:
+      return "unknown";
   }
 }
 
 std::string async_id_name(std::uint8_t id) {
   switch (id) {
-    case 0x01: return "power notification";
-    case 0x02: return "level 1 diagnostic";
-    case 0x03: return "sensor data streaming";
-    case 0x04: return "config block contents";
-    case 0x05: return "pre-sleep warning";
-    case 0x06: return "macro markers";
-    case 0x07: return "collision detected";
-    case 0x08: return "orbBasic print";
-    case 0x09: return "orbBasic error (ASCII)";
-    case 0x0A: return "orbBasic error (binary)";
-    case 0x0B: return "self level result";
-    case 0x0C: return "gyro axis limit exceeded";
-    default: return "unknown";
+    case 0x01:
+      return "power notification";
+    case 0x02:
+      return "level 1 diagnostic";
+    case 0x03:
+      return "sensor data streaming";
+    case 0x04:
+      return "config block contents";
+    case 0x05:
+      return "pre-sleep warning";
+    case 0x06:
+      return "macro markers";
+    case 0x07:
+      return "collision detected";
+    case 0x08:
+      return "orbBasic print";
+    case 0x09:
+      return "orbBasic error (ASCII)";
+    case 0x0A:
+      return "orbBasic error (binary)";
+    case 0x0B:
+      return "self level result";
+    case 0x0C:
+      return "gyro axis limit exceeded";
+    default:
+      return "unknown";
   }
 }
 

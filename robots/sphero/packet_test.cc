@@ -14,7 +14,9 @@
 namespace coral::robots::sphero {
 namespace {
 
-core::Json golden() { return core::read_json_file(std::string(CORAL_DATA_DIR) + "/sphero_golden.json"); }
+core::Json golden() {
+  return core::read_json_file(std::string(CORAL_DATA_DIR) + "/sphero_golden.json");
+}
 
 // The coral builder for one SDK call of the golden file, e.g. "roll(100, 90)".
 Command command_for_call(const std::string& call) {
@@ -27,12 +29,15 @@ Command command_for_call(const std::string& call) {
   std::stringstream list(m[2].str());
   for (std::string a; std::getline(list, a, ',');) {
     a.erase(0, a.find_first_not_of(' '));
-    if (!a.empty() && a[0] == '\'') color = a.substr(1, a.size() - 2);
-    else if (!a.empty()) args.push_back(std::stoi(a, nullptr, 0));
+    if (!a.empty() && a[0] == '\'')
+      color = a.substr(1, a.size() - 2);
+    else if (!a.empty())
+      args.push_back(std::stoi(a, nullptr, 0));
   }
   if (name == "ping") return ping();
   if (name == "version") return version();
-  if (name == "roll") return args.size() > 2 ? roll(args[0], args[1], RollState(args[2])) : roll(args[0], args[1]);
+  if (name == "roll")
+    return args.size() > 2 ? roll(args[0], args[1], RollState(args[2])) : roll(args[0], args[1]);
   if (name == "stop") return stop();
   if (name == "setHeading") return set_heading(args[0]);
   if (name == "color" && color == "red") return set_rgb_led(255, 0, 0, 0);  // the SDK's flag 0 → 1
@@ -108,11 +113,13 @@ TEST(SpheroCodec, MalformedResponsesAreRejectedWithReason) {
 
 TEST(SpheroCodec, ParserReassemblesAndCountsMalformed) {
   const Bytes ok = encode(Response{0, 7, {0xAA}});
-  const Bytes async = encode(AsyncMessage{0x07, collision_data({1, -2, 3, 1, 40, -50, 20, 123456})});
+  const Bytes async =
+      encode(AsyncMessage{0x07, collision_data({1, -2, 3, 1, 40, -50, 20, 123456})});
   Bytes bad = encode(Response{0, 8, {}});
   bad.back() ^= 0x55;
   Bytes stream = {0x00, 0x13};  // noise before the first packet
-  for (const Bytes* p : std::vector<const Bytes*>{&ok, &bad, &async}) stream.insert(stream.end(), p->begin(), p->end());
+  for (const Bytes* p : std::vector<const Bytes*>{&ok, &bad, &async})
+    stream.insert(stream.end(), p->begin(), p->end());
   MessageParser parser;
   std::vector<Message> got;
   for (std::size_t i = 0; i < stream.size(); i += 5) {  // pieces of 5 bytes, as BLE notifications

@@ -6,11 +6,15 @@
 
 namespace coral::robots::sphero {
 
-SimulatedSpheroLink::SimulatedSpheroLink(sim::RobotSimulator& simulator, int robot, sim::Clock& clock,
-                                         SimulatedLinkConfig config)
-    : SpheroLink(clock, config.link), simulator_(simulator), robot_(robot), config_(config),
+SimulatedSpheroLink::SimulatedSpheroLink(sim::RobotSimulator& simulator, int robot,
+                                         sim::Clock& clock, SimulatedLinkConfig config)
+    : SpheroLink(clock, config.link),
+      simulator_(simulator),
+      robot_(robot),
+      config_(config),
       alive_(std::make_shared<bool>(true)) {
-  core::require(robot >= 0 && robot < simulator.robot_count(), "no simulated robot " + std::to_string(robot));
+  core::require(robot >= 0 && robot < simulator.robot_count(),
+                "no simulated robot " + std::to_string(robot));
   if (config_.report_collisions) {
     // The simulator keeps its listeners; `alive_` turns this one off when the link goes away.
     std::weak_ptr<bool> alive = alive_;
@@ -18,7 +22,8 @@ SimulatedSpheroLink::SimulatedSpheroLink(sim::RobotSimulator& simulator, int rob
       if (alive.expired() || (c.first != robot_ && c.second != robot_)) return;
       CollisionReport report;
       report.axis = 0x03;
-      report.speed = static_cast<int>(std::min(255.0, c.closing_speed / std::max(1e-9, simulator_.speed_scale())));
+      report.speed = static_cast<int>(
+          std::min(255.0, c.closing_speed / std::max(1e-9, simulator_.speed_scale())));
       report.timestamp_ms = static_cast<std::uint32_t>(c.time.count() / 1000000);
       push(AsyncMessage{0x07, collision_data(report)});
     });

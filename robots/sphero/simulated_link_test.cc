@@ -30,7 +30,8 @@ TEST(SimulatedLink, AnswersLikeASprkPlus) {
   link.send(quiet);
   EXPECT_FALSE(link.receive(milliseconds(100)).has_value());
   EXPECT_THROW(link.request(quiet), core::Error);
-  EXPECT_EQ(link.received_commands().size(), 5u) << "a request that wants no answer is refused before it is sent";
+  EXPECT_EQ(link.received_commands().size(), 5u)
+      << "a request that wants no answer is refused before it is sent";
 }
 
 TEST(SimulatedLink, PacesCommandsAndSplitsWrites) {

@@ -35,8 +35,10 @@ std::optional<Message> SpheroLink::receive(sim::SimTime timeout) {
 }
 
 Response SpheroLink::request(Command command, sim::SimTime timeout) {
-  core::require(command.wants_answer(), "Sphero request with SOP2 " + std::to_string(command.sop2) +
-                                            " asks for no response", "set SOP2 bit 0 (e.g. 0xFF)");
+  core::require(
+      command.wants_answer(),
+      "Sphero request with SOP2 " + std::to_string(command.sop2) + " asks for no response",
+      "set SOP2 bit 0 (e.g. 0xFF)");
   const std::uint8_t did = command.did, cid = command.cid;
   const std::uint8_t seq = send(std::move(command));
   const sim::SimTime deadline = clock_.now() + timeout;

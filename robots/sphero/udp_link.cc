@@ -6,8 +6,8 @@
 
 namespace coral::robots::sphero {
 
-UdpSpheroLink::UdpSpheroLink(const std::string& host, std::uint16_t command_port, std::uint16_t reply_port,
-                             sim::Clock& clock, LinkConfig config)
+UdpSpheroLink::UdpSpheroLink(const std::string& host, std::uint16_t command_port,
+                             std::uint16_t reply_port, sim::Clock& clock, LinkConfig config)
     : SpheroLink(clock, config), sender_(host, command_port), receiver_(reply_port, "127.0.0.1") {}
 
 void UdpSpheroLink::write(std::span<const std::uint8_t> piece) { sender_.send(piece); }
@@ -35,8 +35,8 @@ std::size_t UdpSpheroLink::malformed() const {
   return parser_.malformed();
 }
 
-UdpRobotServer::UdpRobotServer(SimulatedSpheroLink& link, std::uint16_t command_port, const std::string& reply_host,
-                               std::uint16_t reply_port)
+UdpRobotServer::UdpRobotServer(SimulatedSpheroLink& link, std::uint16_t command_port,
+                               const std::string& reply_host, std::uint16_t reply_port)
     : link_(link), receiver_(command_port, "127.0.0.1"), sender_(reply_host, reply_port) {
   commands_ = std::thread([this] {
     while (!stop_.load()) {

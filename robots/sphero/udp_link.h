@@ -45,8 +45,8 @@ class UdpSpheroLink : public SpheroLink {
 class UdpRobotServer {
  public:
   /// Serves `link` on `command_port` (0: any free port), replying to `reply_host`:`reply_port`.
-  UdpRobotServer(SimulatedSpheroLink& link, std::uint16_t command_port, const std::string& reply_host,
-                 std::uint16_t reply_port);
+  UdpRobotServer(SimulatedSpheroLink& link, std::uint16_t command_port,
+                 const std::string& reply_host, std::uint16_t reply_port);
   ~UdpRobotServer();
   UdpRobotServer(const UdpRobotServer&) = delete;
   UdpRobotServer& operator=(const UdpRobotServer&) = delete;

@@ -39,28 +39,32 @@ class XmlReader {
   }
   bool starts(std::string_view s) const { return in_.substr(pos_, s.size()) == s; }
   void skip_space() {
-    while (pos_ < in_.size() && (in_[pos_] == ' ' || in_[pos_] == '\n' || in_[pos_] == '\r' ||
-                                 in_[pos_] == '\t'))
+    while (pos_ < in_.size() &&
+           (in_[pos_] == ' ' || in_[pos_] == '\n' || in_[pos_] == '\r' || in_[pos_] == '\t'))
       ++pos_;
   }
   void skip_until(std::string_view end) {
     size_t at = in_.find(end, pos_);
-    if (at == std::string_view::npos) fail("unterminated \"" + std::string(in_.substr(pos_, 4)) + "\"");
+    if (at == std::string_view::npos)
+      fail("unterminated \"" + std::string(in_.substr(pos_, 4)) + "\"");
     pos_ = at + end.size();
   }
   void skip_misc() {
     for (;;) {
       skip_space();
-      if (starts("<?")) skip_until("?>");
-      else if (starts("<!--")) skip_until("-->");
-      else return;
+      if (starts("<?"))
+        skip_until("?>");
+      else if (starts("<!--"))
+        skip_until("-->");
+      else
+        return;
     }
   }
   std::string name() {
     size_t start = pos_;
-    while (pos_ < in_.size() && (std::isalnum(static_cast<unsigned char>(in_[pos_])) ||
-                                 in_[pos_] == '-' || in_[pos_] == '_' || in_[pos_] == ':' ||
-                                 in_[pos_] == '.'))
+    while (pos_ < in_.size() &&
+           (std::isalnum(static_cast<unsigned char>(in_[pos_])) || in_[pos_] == '-' ||
+            in_[pos_] == '_' || in_[pos_] == ':' || in_[pos_] == '.'))
       ++pos_;
     if (pos_ == start) fail("expected a name");
     return std::string(in_.substr(start, pos_ - start));
@@ -71,12 +75,18 @@ class XmlReader {
         size_t semi = in_.find(';', pos_);
         if (semi == std::string_view::npos || semi - pos_ > 8) fail("bad entity");
         std::string_view e = in_.substr(pos_ + 1, semi - pos_ - 1);
-        if (e == "lt") out += '<';
-        else if (e == "gt") out += '>';
-        else if (e == "amp") out += '&';
-        else if (e == "quot") out += '"';
-        else if (e == "apos") out += '\'';
-        else fail("unknown entity &" + std::string(e) + ";");
+        if (e == "lt")
+          out += '<';
+        else if (e == "gt")
+          out += '>';
+        else if (e == "amp")
+          out += '&';
+        else if (e == "quot")
+          out += '"';
+        else if (e == "apos")
+          out += '\'';
+        else
+          fail("unknown entity &" + std::string(e) + ";");
         pos_ = semi + 1;
       } else {
         out += in_[pos_++];
@@ -103,7 +113,8 @@ class XmlReader {
       if (!starts("=")) fail("expected '=' after an attribute name");
       ++pos_;
       skip_space();
-      if (pos_ >= in_.size() || (in_[pos_] != '"' && in_[pos_] != '\'')) fail("expected a quoted value");
+      if (pos_ >= in_.size() || (in_[pos_] != '"' && in_[pos_] != '\''))
+        fail("expected a quoted value");
       char quote = in_[pos_++];
       std::string ignored;
       text_into(ignored, quote);
@@ -174,11 +185,20 @@ std::string escape(std::string_view s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -215,7 +235,8 @@ std::string envelope_to_xml(const Envelope& e) {
   }
   if (!e.comments.empty()) out += "<comments>" + escape(e.comments) + "</comments>";
   out += "<acl-representation>" + escape(e.acl_representation) + "</acl-representation>";
-  if (e.payload_length) out += "<payload-length>" + std::to_string(*e.payload_length) + "</payload-length>";
+  if (e.payload_length)
+    out += "<payload-length>" + std::to_string(*e.payload_length) + "</payload-length>";
   if (!e.payload_encoding.empty())
     out += "<payload-encoding>" + escape(e.payload_encoding) + "</payload-encoding>";
   if (!e.date.empty()) out += "<date>" + escape(e.date) + "</date>";
@@ -238,16 +259,22 @@ Envelope parse_envelope(std::string_view xml) {
     if (params.name != "params") continue;
     any_params = true;
     for (const auto& slot : params.children) {  // Later params override earlier ones.
-      if (slot.name == "to") e.to = aids_in(slot);
+      if (slot.name == "to")
+        e.to = aids_in(slot);
       else if (slot.name == "from") {
         auto aids = aids_in(slot);
         if (aids.size() != 1) throw core::Error("envelope XML: <from> needs one agent-identifier");
         e.from = aids.front();
-      } else if (slot.name == "comments") e.comments = slot.text;
-      else if (slot.name == "acl-representation") e.acl_representation = trim(slot.text);
-      else if (slot.name == "payload-encoding") e.payload_encoding = trim(slot.text);
-      else if (slot.name == "date") e.date = trim(slot.text);
-      else if (slot.name == "intended-receiver") e.intended_receivers = aids_in(slot);
+      } else if (slot.name == "comments")
+        e.comments = slot.text;
+      else if (slot.name == "acl-representation")
+        e.acl_representation = trim(slot.text);
+      else if (slot.name == "payload-encoding")
+        e.payload_encoding = trim(slot.text);
+      else if (slot.name == "date")
+        e.date = trim(slot.text);
+      else if (slot.name == "intended-receiver")
+        e.intended_receivers = aids_in(slot);
       else if (slot.name == "payload-length") {
         std::string t = trim(slot.text);
         size_t n = 0;
@@ -260,8 +287,7 @@ Envelope parse_envelope(std::string_view xml) {
   }
   if (!any_params) throw core::Error("envelope XML: <envelope> has no <params>");
   if (e.to.empty()) throw core::Error("envelope XML: no receiver in <to>");
-  if (e.acl_representation.empty())
-    throw core::Error("envelope XML: no <acl-representation>");
+  if (e.acl_representation.empty()) throw core::Error("envelope XML: no <acl-representation>");
   return e;
 }
 

@@ -129,8 +129,8 @@ class HttpMtp::Sender : public platform::MessageTransport {
   }
 
   void report_failure(const Job& job, const std::string& reason) {
-    spdlog::warn("http: {} for {}: {}", acl::to_string(job.message.performative),
-                 job.receiver.name, reason);
+    spdlog::warn("http: {} for {}: {}", acl::to_string(job.message.performative), job.receiver.name,
+                 reason);
     const auto& sender = job.message.sender;
     if (sender && platform_.find_agent(sender->name))  // Only our own agents hear from our AMS.
       platform_.send_failure(job.message, job.receiver, reason);

@@ -27,8 +27,7 @@ size_t after_line(std::string_view s, size_t from) {
 std::string boundary_of(std::string_view content_type) {
   std::string type = lower(content_type);
   if (type.find("multipart/mixed") == std::string::npos)
-    throw core::Error("Content-Type \"" + std::string(content_type) +
-                      "\" is not multipart/mixed");
+    throw core::Error("Content-Type \"" + std::string(content_type) + "\" is not multipart/mixed");
   size_t at = type.find("boundary=");
   if (at == std::string::npos)
     throw core::Error("Content-Type \"" + std::string(content_type) + "\" has no boundary");
@@ -85,7 +84,8 @@ MultipartBody parse_multipart(std::string_view boundary, std::string_view body) 
     if (next == std::string_view::npos)
       throw core::Error("multipart body: part " + std::to_string(parts.size() + 1) +
                         " is not closed by \"" + dash + "\"");
-    size_t end = next > 0 && body[next - 1] == '\r' ? next - 1 : next;  // The CRLF belongs to the delimiter.
+    size_t end =
+        next > 0 && body[next - 1] == '\r' ? next - 1 : next;  // The CRLF belongs to the delimiter.
     parts.push_back(body.substr(line_end, end - std::min(end, line_end)));
     pos = next + 1;
     if (parts.size() > 16) throw core::Error("multipart body: more than 16 parts");
@@ -103,8 +103,14 @@ MultipartBody parse_multipart(std::string_view boundary, std::string_view body) 
       split = lf;
       skip = 2;
     }
-    if (part.rfind("\r\n", 0) == 0) { split = 0; skip = 2; }  // No headers at all.
-    else if (part.rfind('\n', 0) == 0) { split = 0; skip = 1; }
+    if (part.rfind("\r\n", 0) == 0) {
+      split = 0;
+      skip = 2;
+    }  // No headers at all.
+    else if (part.rfind('\n', 0) == 0) {
+      split = 0;
+      skip = 1;
+    }
     if (split == std::string_view::npos)
       throw core::Error("multipart body: part " + std::to_string(i + 1) +
                         " has no blank line after its headers");

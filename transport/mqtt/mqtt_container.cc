@@ -51,7 +51,8 @@ std::string tls_diagnosis(const MqttOptions& o) {
   std::string port = colon == std::string::npos ? "8883" : rest.substr(colon + 1);
   addrinfo hints{}, *found = nullptr;
   hints.ai_socktype = SOCK_STREAM;
-  if (::getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found) return "cannot resolve " + host;
+  if (::getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found)
+    return "cannot resolve " + host;
   int fd = ::socket(found->ai_family, found->ai_socktype, found->ai_protocol);
   bool connected = fd >= 0 && ::connect(fd, found->ai_addr, found->ai_addrlen) == 0;
   ::freeaddrinfo(found);
@@ -66,7 +67,8 @@ std::string tls_diagnosis(const MqttOptions& o) {
     why = "cannot read the CA certificates " + o.ca_file;
   if (why.empty() && !o.cert_file.empty() &&
       (SSL_CTX_use_certificate_chain_file(ctx, o.cert_file.c_str()) != 1 ||
-       SSL_CTX_use_PrivateKey_file(ctx, (o.key_file.empty() ? o.cert_file : o.key_file).c_str(), SSL_FILETYPE_PEM) != 1))
+       SSL_CTX_use_PrivateKey_file(ctx, (o.key_file.empty() ? o.cert_file : o.key_file).c_str(),
+                                   SSL_FILETYPE_PEM) != 1))
     why = "cannot use the client certificate " + o.cert_file + " and its key";
   if (why.empty()) {
     SSL_CTX_set_verify(ctx, SSL_VERIFY_PEER, nullptr);
@@ -74,7 +76,8 @@ std::string tls_diagnosis(const MqttOptions& o) {
     SSL_set_fd(ssl, fd);
     in6_addr ip6;
     in_addr ip4;
-    bool is_ip = ::inet_pton(AF_INET, host.c_str(), &ip4) == 1 || ::inet_pton(AF_INET6, host.c_str(), &ip6) == 1;
+    bool is_ip = ::inet_pton(AF_INET, host.c_str(), &ip4) == 1 ||
+                 ::inet_pton(AF_INET6, host.c_str(), &ip6) == 1;
     if (is_ip)
       X509_VERIFY_PARAM_set1_ip_asc(SSL_get0_param(ssl), host.c_str());
     else {
@@ -120,11 +123,10 @@ void enable_tcp_nodelay(int broker_port) {
     sockaddr_storage peer{};
     socklen_t length = sizeof peer;
     if (::getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &length) != 0) continue;
-    int port = peer.ss_family == AF_INET
-                   ? ntohs(reinterpret_cast<sockaddr_in*>(&peer)->sin_port)
-                   : peer.ss_family == AF_INET6
-                         ? ntohs(reinterpret_cast<sockaddr_in6*>(&peer)->sin6_port)
-                         : -1;
+    int port = peer.ss_family == AF_INET ? ntohs(reinterpret_cast<sockaddr_in*>(&peer)->sin_port)
+               : peer.ss_family == AF_INET6
+                   ? ntohs(reinterpret_cast<sockaddr_in6*>(&peer)->sin6_port)
+                   : -1;
     if (port != broker_port) continue;
     int one = 1;
     ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
@@ -137,7 +139,6 @@ int port_of(const std::string& url) {
   int port = colon == std::string::npos ? 0 : std::atoi(url.c_str() + colon + 1);
   return port > 0 ? port : (url.rfind("ssl://", 0) == 0 ? 8883 : 1883);
 }
-
 
 MqttContainer::MqttContainer(platform::Platform& platform, MqttOptions options)
     : platform_(platform),
@@ -222,7 +223,7 @@ void MqttContainer::start() {
   auto keep_alive = std::max<long>(2, options_.death_timeout.count() * 2 / 3000);
   connect.set_keep_alive_interval(static_cast<int>(keep_alive));
   connect.set_connect_timeout(std::chrono::duration_cast<std::chrono::seconds>(
-                                  std::max(options_.connect_timeout, std::chrono::milliseconds(1000))));
+      std::max(options_.connect_timeout, std::chrono::milliseconds(1000))));
   connect.set_automatic_reconnect(1, 1);
   connect.set_max_inflight(65535);
   ContainerStatus will_status{false, incarnation_, {}};
@@ -256,9 +257,9 @@ void MqttContainer::start() {
         ->wait_for(options_.connect_timeout);
     client_->subscribe(status_filter(platform_name_), kQos)->wait_for(options_.connect_timeout);
   } catch (const ::mqtt::exception& e) {
-    std::string reason = e.get_reason_code() != 0 ? ::mqtt::exception::reason_code_str(
-                                                        e.get_reason_code())
-                                                  : e.what();
+    std::string reason = e.get_reason_code() != 0
+                             ? ::mqtt::exception::reason_code_str(e.get_reason_code())
+                             : e.what();
     if (options_.url.rfind("ssl://", 0) == 0) {
       std::string tls = tls_diagnosis(options_);
       if (!tls.empty()) reason += " (TLS: " + tls + ")";
@@ -277,12 +278,12 @@ void MqttContainer::start() {
   });
   if (!ok) {
     if (!echoed_)
-      throw core::Error(where + ": the container's announcement was not echoed",
-                        "is the user allowed to publish and subscribe on coral/" + platform_name_ +
-                            "/#?");
-    throw core::Error("platform " + platform_name_ + " has no main container online at " +
-                          options_.url,
-                      "start `coral platform main --mqtt URL --name " + platform_name_ + "` first");
+      throw core::Error(
+          where + ": the container's announcement was not echoed",
+          "is the user allowed to publish and subscribe on coral/" + platform_name_ + "/#?");
+    throw core::Error(
+        "platform " + platform_name_ + " has no main container online at " + options_.url,
+        "start `coral platform main --mqtt URL --name " + platform_name_ + "` first");
   }
   lock.unlock();
   watcher_ = std::thread([this] { watch_local_agents(); });
@@ -300,8 +301,8 @@ void MqttContainer::stop() {
   drain_outboxes(std::chrono::seconds(2));
   try {
     ContainerStatus gone{false, incarnation_, {}};
-    client_->publish(status_topic(platform_name_, options_.container), encode_status(gone), kQos,
-                     true)
+    client_
+        ->publish(status_topic(platform_name_, options_.container), encode_status(gone), kQos, true)
         ->wait_for(std::chrono::seconds(2));
     client_->disconnect()->wait_for(std::chrono::seconds(2));
   } catch (const std::exception& e) {

@@ -159,8 +159,8 @@ class MqttContainer : public platform::MessageTransport,
   std::condition_variable cv_;
   bool echoed_ = false;
   bool stopping_ = false;
-  std::map<std::string, Remote> remotes_;            // container → status
-  std::map<std::string, std::string> agent_home_;    // agent full name → container
+  std::map<std::string, Remote> remotes_;          // container → status
+  std::map<std::string, std::string> agent_home_;  // agent full name → container
   std::set<std::string> published_agents_;
   std::map<std::string, platform::Container*> proxy_containers_;  // main only
   // Main only: containers whose last will arrived, with the time it did. They are declared dead
@@ -174,7 +174,8 @@ class MqttContainer : public platform::MessageTransport,
   std::condition_variable out_cv_;
   std::map<std::string, std::unique_ptr<Outbox>> outboxes_;  // container → its outbox
   std::thread watcher_;
-  std::atomic<std::uint64_t> rejected_{0}, malformed_{0}, sent_frames_{0}, sent_payloads_{0}, refused_{0};
+  std::atomic<std::uint64_t> rejected_{0}, malformed_{0}, sent_frames_{0}, sent_payloads_{0},
+      refused_{0};
 };
 
 }  // namespace coral::transport::mqtt

@@ -74,27 +74,28 @@ void MqttContainer::on_status(const std::string& container, std::string_view pay
       if (options_.main)
         pending_deaths_[container] = {status.incarnation, std::chrono::steady_clock::now()};
     } else {
-    remote.online = true;
-    remote.incarnation = status.incarnation;
-    remote.agents.clear();
-    for (auto& agent : status.agents) {
-      auto [it, inserted] = agent_home_.try_emplace(agent, container);
-      if (!inserted && it->second != container) {
-        auto other = remotes_.find(it->second);
-        if (other != remotes_.end() && other->second.online && other->second.agents.count(agent)) {
-          spdlog::warn("mqtt: container {} claims agent {}, hosted by {}; ignored", container,
-                       agent, it->second);
-          continue;
+      remote.online = true;
+      remote.incarnation = status.incarnation;
+      remote.agents.clear();
+      for (auto& agent : status.agents) {
+        auto [it, inserted] = agent_home_.try_emplace(agent, container);
+        if (!inserted && it->second != container) {
+          auto other = remotes_.find(it->second);
+          if (other != remotes_.end() && other->second.online &&
+              other->second.agents.count(agent)) {
+            spdlog::warn("mqtt: container {} claims agent {}, hosted by {}; ignored", container,
+                         agent, it->second);
+            continue;
+          }
+          it->second = container;
         }
-        it->second = container;
+        remote.agents.insert(agent);
       }
-      remote.agents.insert(agent);
-    }
-    for (const auto& agent : before.agents)
-      if (!remote.agents.count(agent)) {
-        auto it = agent_home_.find(agent);
-        if (it != agent_home_.end() && it->second == container) agent_home_.erase(it);
-      }
+      for (const auto& agent : before.agents)
+        if (!remote.agents.count(agent)) {
+          auto it = agent_home_.find(agent);
+          if (it != agent_home_.end() && it->second == container) agent_home_.erase(it);
+        }
     }
     after = remote;
   }
@@ -167,7 +168,8 @@ void MqttContainer::deregister_agents(const std::string& container,
   }
   // Deletion runs on the agents' workers; wait for it, so that once the caller reports the
   // container gone the AMS no longer lists its agents.
-  for (const auto& agent : deleted) agent->wait_for_state(platform::AgentState::kDeleted, std::chrono::seconds(2));
+  for (const auto& agent : deleted)
+    agent->wait_for_state(platform::AgentState::kDeleted, std::chrono::seconds(2));
 }
 
 void MqttContainer::on_payload(const std::string& source, std::string_view payload) {
@@ -253,12 +255,13 @@ void MqttContainer::carry_out_order(const acl::AclMessage& message) {
     platform::ManagementAction parsed = platform::parse_management_action(message);
     verb = parsed.verb;
     const acl::SlExpression& act = parsed.act();
-    const acl::SlExpression* target =
-        verb == "kill-agent" ? act.slot("agent")
-        : verb == "modify" && act.items.size() > 1 ? act.items[1].slot("name")
-                                                   : nullptr;
+    const acl::SlExpression* target = verb == "kill-agent" ? act.slot("agent")
+                                      : verb == "modify" && act.items.size() > 1
+                                          ? act.items[1].slot("name")
+                                          : nullptr;
     if (!target) throw core::Error("no agent named");
-    name = target->is_atom() ? platform_.full_name(target->text) : acl::agent_id_from_sl(*target).name;
+    name =
+        target->is_atom() ? platform_.full_name(target->text) : acl::agent_id_from_sl(*target).name;
     if (verb == "modify") {
       const acl::SlExpression* s = act.items[1].slot("state");
       state = s ? s->text : "";
@@ -344,17 +347,20 @@ bool MqttContainer::publish_frame(const std::string& container, const acl::AclMe
     if (box->in_flight) {  // Queue behind the publish awaiting its PUBACK.
       if (box->queued_bytes + frame.size() > options_.max_queued_bytes) {
         if (!box->refusing)
-          spdlog::warn("mqtt: {} bytes already wait for container {} (broker away?); refusing messages for it",
-                       box->queued_bytes, container);
+          spdlog::warn(
+              "mqtt: {} bytes already wait for container {} (broker away?); refusing messages for "
+              "it",
+              box->queued_bytes, container);
         box->refusing = true;
         refused_.fetch_add(1);
         if (why)
-          *why = std::to_string(box->queued_bytes) + " bytes already wait for container " + container +
-                 " (the broker has not acknowledged them)";
+          *why = std::to_string(box->queued_bytes) + " bytes already wait for container " +
+                 container + " (the broker has not acknowledged them)";
         return false;
       }
       box->queued_bytes += frame.size();
-      if (box->queued.empty() || box->queued.back().payload.size() + frame.size() > options_.batch_bytes) {
+      if (box->queued.empty() ||
+          box->queued.back().payload.size() + frame.size() > options_.batch_bytes) {
         box->queued.push_back({std::move(frame), 1});
       } else {
         box->queued.back().payload += frame;
@@ -417,8 +423,8 @@ void MqttContainer::drain_outboxes(std::chrono::milliseconds timeout) {
       if (box->in_flight) return false;
     return true;
   });
-  if (!drained) spdlog::warn("mqtt: frames still unacknowledged when container {} left",
-                             options_.container);
+  if (!drained)
+    spdlog::warn("mqtt: frames still unacknowledged when container {} left", options_.container);
 }
 
 }  // namespace coral::transport::mqtt

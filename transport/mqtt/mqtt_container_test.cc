@@ -14,9 +14,9 @@
 namespace coral::transport::mqtt {
 namespace {
 
+using platform::testing::collect_into;
 using platform::testing::Inbox;
 using platform::testing::LambdaAgent;
-using platform::testing::collect_into;
 using namespace std::chrono_literals;
 
 struct Site {
@@ -42,7 +42,8 @@ Tweak tls(std::string ca_file, std::string cert_file = "", std::string key_file 
   };
 }
 
-Site make_site(const std::string& url, const std::string& container, bool main, const Tweak& tweak = {}) {
+Site make_site(const std::string& url, const std::string& container, bool main,
+               const Tweak& tweak = {}) {
   platform::PlatformOptions po;
   po.name = "P";
   po.management_agents = main;
@@ -61,8 +62,8 @@ Site make_site(const std::string& url, const std::string& container, bool main, 
 }
 
 /// A started peripheral container with one agent that collects what it receives in `inbox`.
-Site joined(const std::string& url, const std::string& container, const std::string& agent, Inbox& inbox,
-            const Tweak& tweak = {}) {
+Site joined(const std::string& url, const std::string& container, const std::string& agent,
+            Inbox& inbox, const Tweak& tweak = {}) {
   Site site = make_site(url, container, false, tweak);
   site.platform->main_container().create_agent<LambdaAgent>(agent, collect_into(inbox));
   site.link->start();
@@ -178,7 +179,8 @@ TEST(MqttContainer, FullOutboxRefusesAndNothingAcceptedIsLost) {
   main.link->start();
   Inbox received, bounced;
   Site c1 = joined(broker.url(), "c1", "sink", received);
-  Site c2 = joined(broker.url(), "c2", "source", bounced, [](MqttOptions& o) { o.max_queued_bytes = 3000; });
+  Site c2 = joined(broker.url(), "c2", "source", bounced,
+                   [](MqttOptions& o) { o.max_queued_bytes = 3000; });
   ASSERT_TRUE(eventually([&] { return knows(c2, "c1"); }));
   broker.stop();
   acl::AclMessage inform(acl::Performative::kInform);
@@ -198,11 +200,13 @@ TEST(MqttContainer, FullOutboxRefusesAndNothingAcceptedIsLost) {
   ASSERT_TRUE(received.wait_for(accepted, 30s)) << received.messages().size() << " of " << accepted;
   auto messages = received.messages();
   ASSERT_EQ(messages.size(), accepted);
-  for (std::size_t i = 0; i < messages.size(); ++i) EXPECT_EQ(messages[i].content, std::to_string(i));
+  for (std::size_t i = 0; i < messages.size(); ++i)
+    EXPECT_EQ(messages[i].content, std::to_string(i));
   auto failures = bounced.messages();
   EXPECT_EQ(failures.size(), count - accepted);
   EXPECT_EQ(failures[0].performative, acl::Performative::kFailure);
-  EXPECT_NE(failures[0].content.find("bytes already wait for container"), std::string::npos) << failures[0].content;
+  EXPECT_NE(failures[0].content.find("bytes already wait for container"), std::string::npos)
+      << failures[0].content;
 }
 
 // The main container reaches agents of other containers through proxies; a message a proxy
@@ -230,8 +234,10 @@ TEST(MqttContainer, AProxysFailedForwardReachesItsSender) {
   const acl::AclMessage failure = bounced.messages()[0];
   EXPECT_EQ(failure.performative, acl::Performative::kFailure);
   EXPECT_EQ(failure.in_reply_to, "w1");
-  EXPECT_NE(failure.content.find("cannot forward to container c1"), std::string::npos) << failure.content;
-  EXPECT_NE(failure.content.find("bytes already wait for container c1"), std::string::npos) << failure.content;
+  EXPECT_NE(failure.content.find("cannot forward to container c1"), std::string::npos)
+      << failure.content;
+  EXPECT_NE(failure.content.find("bytes already wait for container c1"), std::string::npos)
+      << failure.content;
   // What was accepted arrives once the broker is back; every message is accounted for.
   broker.start();
   const auto accepted = 100 - main.link->refused_count();
@@ -254,12 +260,12 @@ TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
   co.set_mqtt_version(MQTTVERSION_5);
   rogue.connect(co)->wait();
   acl::AclMessage forged = ping_request("bob@P");
-  rogue.publish(inbox_topic("P", "Main-Container", "c2"), encode_frame(forged, {"ping@P"}), 1, false)
+  rogue
+      .publish(inbox_topic("P", "Main-Container", "c2"), encode_frame(forged, {"ping@P"}), 1, false)
       ->wait();
   rogue.publish(inbox_topic("P", "Main-Container", "c2"), std::string("garbage"), 1, false)->wait();
-  EXPECT_TRUE(eventually([&] {
-    return main.link->rejected_count() >= 1 && main.link->malformed_count() >= 1;
-  }));
+  EXPECT_TRUE(eventually(
+      [&] { return main.link->rejected_count() >= 1 && main.link->malformed_count() >= 1; }));
   rogue.disconnect()->wait();
   // The ping agent never answered the forged request.
   peripheral.platform->send(ping_request("bob@P", "real"));
@@ -296,8 +302,8 @@ TEST(MqttContainer, AmsOrdersReachAgentsInOtherContainers) {
   main.link->start();
   Site c1 = make_site(broker.url(), "c1", false);
   Inbox alice_inbox;
-  auto alice = c1.platform->main_container().create_agent<LambdaAgent>("alice",
-                                                                       collect_into(alice_inbox));
+  auto alice =
+      c1.platform->main_container().create_agent<LambdaAgent>("alice", collect_into(alice_inbox));
   c1.link->start();
   Inbox inbox;
   Site c2 = joined(broker.url(), "c2", "bob", inbox);

@@ -53,10 +53,12 @@ DecodedPayload decode_payload(std::string_view payload) {
   }
   size_t at = 0;
   for (int index = 1; at < payload.size(); ++index) {
-    std::string where = "MQTT frame " + std::to_string(index) + " (byte " + std::to_string(at) + ")";
+    std::string where =
+        "MQTT frame " + std::to_string(index) + " (byte " + std::to_string(at) + ")";
     size_t newline = payload.find('\n', at);
     if (newline == std::string_view::npos) {
-      result.errors.push_back(where + ": no envelope line (expected \"CORAL/2 <length> <receiver>…\\n\")");
+      result.errors.push_back(where +
+                              ": no envelope line (expected \"CORAL/2 <length> <receiver>…\\n\")");
       break;
     }
     auto words = split_words(payload.substr(at, newline - at));
@@ -156,8 +158,8 @@ ContainerStatus decode_status(std::string_view payload) {
                       std::string(payload.substr(0, 80)) + "\"");
   ContainerStatus status;
   status.online = words[0] == "online";
-  auto [ptr, ec] = std::from_chars(words[1].data(), words[1].data() + words[1].size(),
-                                   status.incarnation);
+  auto [ptr, ec] =
+      std::from_chars(words[1].data(), words[1].data() + words[1].size(), status.incarnation);
   if (ec != std::errc() || ptr != words[1].data() + words[1].size())
     throw core::Error("MQTT status: incarnation \"" + std::string(words[1]) + "\" is not a number");
   for (size_t i = 2; i < words.size(); ++i) status.agents.emplace_back(words[i]);

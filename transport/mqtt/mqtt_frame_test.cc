@@ -30,7 +30,8 @@ TEST(MqttFrame, RoundTripKeepsMessageAndReceivers) {
 
 TEST(MqttFrame, BatchDecodesInOrder) {
   std::string payload;
-  for (int i = 0; i < 5; ++i) append_frame(sample("n" + std::to_string(i)), {"b@P", "c@P"}, payload);
+  for (int i = 0; i < 5; ++i)
+    append_frame(sample("n" + std::to_string(i)), {"b@P", "c@P"}, payload);
   DecodedPayload decoded = decode_payload(payload);
   EXPECT_TRUE(decoded.errors.empty());
   ASSERT_EQ(decoded.frames.size(), 5u);
@@ -96,7 +97,8 @@ TEST(MqttTopics, LayoutAndSafety) {
   EXPECT_EQ(status_topic("P", "c1"), "coral/P/status/c1");
   EXPECT_EQ(last_level("coral/P/status/c1"), "c1");
   EXPECT_TRUE(is_topic_safe("robot-1.a_b"));
-  for (std::string bad : {"", "a/b", "a+", "#", "a b", "a@b"}) EXPECT_FALSE(is_topic_safe(bad)) << bad;
+  for (std::string bad : {"", "a/b", "a+", "#", "a b", "a@b"})
+    EXPECT_FALSE(is_topic_safe(bad)) << bad;
   EXPECT_THROW(require_topic_safe("a/b", "container name"), core::Error);
 }
 

@@ -18,13 +18,16 @@ struct HttpPlatform {
 
   /// The platform `name` with one scheduler thread, its ACC at endpoint.url().
   explicit HttpPlatform(const std::string& name)
-      : endpoint{"127.0.0.1", free_port()}, platform(options(name, endpoint)), mtp(platform, endpoint) {
+      : endpoint{"127.0.0.1", free_port()},
+        platform(options(name, endpoint)),
+        mtp(platform, endpoint) {
     mtp.start();
     platform.add_transport(mtp.transport());
   }
 
  private:
-  static platform::PlatformOptions options(const std::string& name, const http_mtp::Endpoint& endpoint) {
+  static platform::PlatformOptions options(const std::string& name,
+                                           const http_mtp::Endpoint& endpoint) {
     platform::PlatformOptions o;
     o.name = name;
     o.addresses = {endpoint.url()};

@@ -1,8 +1,8 @@
 #include "transport/testing/mosquitto_broker.h"
 
 #include <arpa/inet.h>
-#include <pwd.h>
 #include <netinet/in.h>
+#include <pwd.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -30,8 +30,8 @@ bool accepts_connections(int port) {
 }
 
 void run(const std::string& command, const std::string& what) {
-  core::require(std::system((command + " >/dev/null 2>&1").c_str()) == 0, what + " failed: " + command,
-                "install openssl with scripts/setup");
+  core::require(std::system((command + " >/dev/null 2>&1").c_str()) == 0,
+                what + " failed: " + command, "install openssl with scripts/setup");
 }
 
 // A CA, a server certificate for 127.0.0.1/localhost and a client certificate signed by it, and
@@ -39,7 +39,9 @@ void run(const std::string& command, const std::string& what) {
 void make_certificates(const std::string& dir) {
   const std::string ssl = "openssl ";
   for (const char* ca : {"ca", "other-ca"})
-    run(ssl + "req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 -subj /CN=coral-test-" +
+    run(ssl +
+            "req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 -subj "
+            "/CN=coral-test-" +
             ca + " -keyout " + dir + "/" + ca + ".key -out " + dir + "/" + ca + ".crt",
         "making the test CA");
   {
@@ -84,14 +86,16 @@ MosquittoBroker::MosquittoBroker(BrokerOptions options) : options_(std::move(opt
   if (me) config << "user " << me->pw_name << "\n";
   config << "listener " << port_ << " 127.0.0.1\n"
          << "persistence true\npersistence_location " << directory_ << "/\n"
-         << "set_tcp_nodelay true\nautosave_interval 0\nmax_queued_messages 0\nmax_inflight_messages 0\n"
+         << "set_tcp_nodelay true\nautosave_interval 0\nmax_queued_messages "
+            "0\nmax_inflight_messages 0\n"
          << "log_dest file " << directory_ << "/mosquitto.log\n";
   if (options_.users.empty()) {
     config << "allow_anonymous true\n";
   } else {
     config << "allow_anonymous false\npassword_file " << directory_ << "/passwords\n";
     std::ofstream passwords(directory_ + "/passwords");
-    for (const auto& [user, password] : options_.users) passwords << user << ":" << password << "\n";
+    for (const auto& [user, password] : options_.users)
+      passwords << user << ":" << password << "\n";
     passwords.close();
     std::string command = "mosquitto_passwd -U " + directory_ + "/passwords";
     core::require(std::system(command.c_str()) == 0, "mosquitto_passwd failed");
