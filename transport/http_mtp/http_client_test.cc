@@ -94,8 +94,8 @@ TEST(HttpResponseReader, MalformedAnswersAreNamed) {
 // ---- JADE's client → coral's ACC ----
 
 TEST(HttpWire, JadesClientReachesTheAccAndReadsEveryAnswer) {
+  Inbox inbox;  // Outlives the platform whose agent fills it.
   testing::HttpPlatform foreign("Foreign");
-  Inbox inbox;
   foreign.platform.create_agent<LambdaAgent>("cpp", collect_into(inbox));
   auto capture =
       testing::read_jade_capture(std::string(CORAL_DATA_DIR) + "/jade_http_mtp_inform.txt");
@@ -150,8 +150,8 @@ bool sent_reaches(const HttpMtp& mtp, std::uint64_t n, std::chrono::milliseconds
 
 TEST(HttpWire, CoralReachesJadesServerWithoutWaitingForABody) {
   JadeLikeServer jade;
+  Inbox inbox;  // Outlives the platform whose agent fills it.
   testing::HttpPlatform coral("A");
-  Inbox inbox;
   auto sender = coral.platform.create_agent<LambdaAgent>("client", collect_into(inbox));
   const int n = 20;
   for (int i = 0; i < n; ++i) {
@@ -183,8 +183,8 @@ TEST(HttpWire, CoralReachesJadesServerWithoutWaitingForABody) {
 
 TEST(HttpWire, AFailedForwardReachesItsSender) {
   const int dead_port = testing::free_port();
+  Inbox inbox;  // Outlives the platform whose agent fills it.
   testing::HttpPlatform coral("A");
-  Inbox inbox;
   auto sender = coral.platform.create_agent<LambdaAgent>("client", collect_into(inbox));
   acl::AclMessage request(acl::Performative::kRequest);
   request.sender = sender->aid();
