@@ -98,7 +98,7 @@ class HttpMtp::Sender : public platform::MessageTransport {
       post.body = encode(*job, boundary_counter_.fetch_add(1) + 1, post.headers);
       post.ordering_key = (job->message.sender ? job->message.sender->name : std::string()) + '\n' +
                           job->receiver.name;
-      client_.post(std::move(post), [this, job, address](const HttpOutcome& outcome) {
+      client_.post(std::move(post), [this, job](const HttpOutcome& outcome) {
         if (outcome.delivered) {
           ++sent_;
           return;
@@ -145,10 +145,11 @@ class HttpMtp::Sender : public platform::MessageTransport {
 
 // ---- receiving ----
 
-HttpMtp::HttpMtp(platform::Platform& platform, Endpoint endpoint, HttpClientOptions client)
+HttpMtp::HttpMtp(platform::Platform& platform, Endpoint endpoint, HttpMtpOptions options)
     : platform_(platform),
       endpoint_(std::move(endpoint)),
-      sender_(std::make_shared<Sender>(platform, client)) {}
+      options_(options),
+      sender_(std::make_shared<Sender>(platform, options.client)) {}
 
 HttpMtp::~HttpMtp() { stop(); }
 
@@ -198,9 +199,10 @@ AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view
 void HttpMtp::start() {
   server_ = std::make_unique<httplib::Server>();
   server_->set_keep_alive_max_count(1000000);
-  // An idle kept-alive connection is closed after 1 s: cpp-httplib's stop() waits out this time
-  // for each open one (5 s made every `coral acl send` linger); peers reconnect when they need to.
-  server_->set_keep_alive_timeout(1);
+  // An idle kept-alive connection is closed after options_.idle_keep_alive (1 s by default):
+  // cpp-httplib's stop() waits out this time for each open one (5 s made every `coral acl send`
+  // linger); peers reconnect when they need to.
+  server_->set_keep_alive_timeout(options_.idle_keep_alive.count());
   server_->set_tcp_nodelay(true);
   server_->set_payload_max_length(64 << 20);
   // The origin form (`POST /acc`) and the absolute form JADE's client sends

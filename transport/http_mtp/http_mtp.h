@@ -47,10 +47,19 @@ struct AccResponse {
   std::string message;
 };
 
+/// Knobs of the HTTP MTP.
+struct HttpMtpOptions {
+  /// The sender's.
+  HttpClientOptions client;
+  /// The ACC closes a kept-alive connection idle this long (whole seconds; 0 = at once, as a
+  /// one-shot platform wants: cpp-httplib's stop() waits this out for each open connection).
+  std::chrono::seconds idle_keep_alive{1};
+};
+
 /// The HTTP MTP of one platform: ACC server and sender.
 class HttpMtp {
  public:
-  HttpMtp(platform::Platform& platform, Endpoint endpoint, HttpClientOptions client = {});
+  HttpMtp(platform::Platform& platform, Endpoint endpoint, HttpMtpOptions options = {});
   /// Stops the server and the sender.
   ~HttpMtp();
   HttpMtp(const HttpMtp&) = delete;
@@ -76,6 +85,7 @@ class HttpMtp {
   class Sender;
   platform::Platform& platform_;
   Endpoint endpoint_;
+  HttpMtpOptions options_;
   std::unique_ptr<httplib::Server> server_;
   std::thread server_thread_;
   std::shared_ptr<Sender> sender_;
