@@ -5,11 +5,25 @@
 #include <condition_variable>
 #include <functional>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include "platform/agent.h"
 
 namespace coral::platform::testing {
+
+/// Polls `condition` (every 5 ms) until it holds or `timeout` passes; for states that have no
+/// event to wait on (a counter of another thread, a remote container's view). A deadline, never a
+/// sleep as synchronization.
+inline bool eventually(const std::function<bool()>& condition,
+                       std::chrono::milliseconds timeout = std::chrono::seconds(10)) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
 
 /// Counts events and lets a test wait (with a timeout, never a sleep) until enough happened.
 class Counter {

@@ -38,20 +38,14 @@ fi
 javac -cp "$cp" -d "$work/classes" "$here/tools/jade/Pinger.java" "$here/tools/jade/WriteAcl.java"
 cp=$cp:$work/classes
 free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])'; }
-boot() {  # boot ID AGENTS: a JADE main container on free ports; prints its ACC URL
-  local imtp mtp; imtp=$(free_port); mtp=$(free_port)
-  java -cp "$cp" jade.Boot -host 127.0.0.1 -local-host 127.0.0.1 -port "$imtp" \
+boot() {  # boot ID ACC_URL AGENTS: a JADE main container on 127.0.0.1 (IMTP on a free port)
+  exec java -cp "$cp" jade.Boot -host 127.0.0.1 -local-host 127.0.0.1 -port "$(free_port)" \
     -jade_imtp_leap_JICP_JICPServer_acceptlocalhostonly true -platform-id "$1" \
-    -mtps "jade.mtp.http.MessageTransportProtocol(http://127.0.0.1:$mtp/acc)" \
-    -jade_core_messaging_MessageManager_enablemultipledelivery false -agents "$2"
+    -mtps "jade.mtp.http.MessageTransportProtocol($2)" \
+    -jade_core_messaging_MessageManager_enablemultipledelivery false -agents "$3"
 }
 jade_url=http://127.0.0.1:$(free_port)/acc
-imtp=$(free_port)
-java -cp "$cp" jade.Boot -host 127.0.0.1 -local-host 127.0.0.1 -port "$imtp" \
-  -jade_imtp_leap_JICP_JICPServer_acceptlocalhostonly true -platform-id jadeplat \
-  -mtps "jade.mtp.http.MessageTransportProtocol($jade_url)" \
-  -jade_core_messaging_MessageManager_enablemultipledelivery false \
-  -agents 'ping:examples.PingAgent.PingAgent' > "$work/jade.log" 2>&1 &
+boot jadeplat "$jade_url" 'ping:examples.PingAgent.PingAgent' > "$work/jade.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 1 120); do grep -q "is ready" "$work/jade.log" && break; sleep 0.5; done
 grep -q "is ready" "$work/jade.log" || { cat "$work/jade.log" >&2; echo "JADE did not start" >&2; exit 1; }
@@ -76,7 +70,7 @@ java -cp "$cp" WriteAcl > "$work/jade_string_acl.txt"
 if cmp -s "$work/jade_string_acl.txt" "$here/data/jade_string_acl.txt"; then echo "identical"; else echo "differs"; fi
 
 pinger() {  # pinger TARGET URL INFLIGHT: JADE's side, a fresh platform "other"
-  boot other "pinger:Pinger($1,$2,$count,$3)" 2>"$work/pinger.err" | grep -a '^{' || { tail "$work/pinger.err" >&2; return 1; }
+  boot other "http://127.0.0.1:$(free_port)/acc" "pinger:Pinger($1,$2,$count,$3)" 2>"$work/pinger.err" | grep -a '^{' || { tail "$work/pinger.err" >&2; return 1; }
 }
 echo "== request→inform round trips, $count pings (p50/p99 in µs)"
 for inflight in 1 4; do

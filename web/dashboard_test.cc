@@ -17,22 +17,14 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "platform/test_util.h"
 #include "web/showcase_scene.h"
 
 namespace coral::web {
 namespace {
 
 using namespace std::chrono_literals;
-
-/// Polls `condition` until it holds or `deadline` passes.
-bool eventually(const std::function<bool()>& condition, std::chrono::milliseconds deadline = 10s) {
-  auto end = std::chrono::steady_clock::now() + deadline;
-  while (std::chrono::steady_clock::now() < end) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return condition();
-}
+using platform::testing::eventually;
 
 /// Opens a TCP connection to 127.0.0.1:port and sends `request`; returns the socket.
 int connect_and_send(int port, const std::string& request) {

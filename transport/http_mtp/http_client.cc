@@ -261,8 +261,6 @@ std::string request_bytes(const HttpPost& r) {
   return out;
 }
 
-std::string describe_errno(int e) { return std::strerror(e); }
-
 }  // namespace
 
 struct HttpClient::Loop {
@@ -327,10 +325,10 @@ struct HttpClient::Loop {
   }
 
   // The connection broke: retry its request once if a kept-alive connection was closed by the
-  // peer before it answered, else fail it; then drop the connection.
-  void connection_failed(Peer& p, Connection& c, const std::string& why) {
+  // peer before it answered (not when it timed out), else fail it; then drop the connection.
+  void connection_failed(Peer& p, Connection& c, const std::string& why, bool timed_out = false) {
     std::unique_ptr<Job> job = std::move(c.job);
-    bool retry = job && c.reused && !c.got_bytes && !job->retried;
+    bool retry = job && !timed_out && c.reused && !c.got_bytes && !job->retried;
     close_connection(p, c);
     if (!job) return;
     release_key(p, *job);
@@ -342,7 +340,9 @@ struct HttpClient::Loop {
     finish(std::move(job), {false, 0, "cannot reach " + url_of(p) + ": " + why});
   }
 
-  bool open_connection(Peer& p, Connection& c) {
+  // Starts connecting; a failure fails the connection's request at once (a new connection is
+  // never retried, so the peer's queue is left as it is).
+  void open_connection(Peer& p, Connection& c) {
     addrinfo hints{};
     hints.ai_family = AF_UNSPEC;
     hints.ai_socktype = SOCK_STREAM;
@@ -352,14 +352,14 @@ struct HttpClient::Loop {
     int rc = ::getaddrinfo(p.host.c_str(), port.c_str(), &hints, &found);
     if (rc != 0) {
       connection_failed(p, c, std::string("unknown host (") + ::gai_strerror(rc) + ")");
-      return false;
+      return;
     }
     int fd = ::socket(found->ai_family, found->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC,
                       found->ai_protocol);
     if (fd < 0) {
       ::freeaddrinfo(found);
-      connection_failed(p, c, describe_errno(errno));
-      return false;
+      connection_failed(p, c, std::strerror(errno));
+      return;
     }
     int one = 1;
     ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
@@ -369,12 +369,11 @@ struct HttpClient::Loop {
     c.fd = fd;
     ++opened;
     if (rc != 0 && err != EINPROGRESS) {
-      connection_failed(p, c, describe_errno(err));
-      return false;
+      connection_failed(p, c, std::strerror(err));
+      return;
     }
     c.state = rc == 0 ? ConnState::kWriting : ConnState::kConnecting;
     c.deadline = Clock::now() + (rc == 0 ? options.response_timeout : options.connect_timeout);
-    return true;
   }
 
   void start_request(Connection& c, std::unique_ptr<Job> job) {
@@ -410,7 +409,7 @@ struct HttpClient::Loop {
       p.connections.push_back(std::make_unique<Connection>());
       Connection& c = *p.connections.back();
       start_request(c, std::move(job));
-      if (!open_connection(p, c)) it = p.queue.begin();  // A retry may have been queued.
+      open_connection(p, c);
     }
   }
 
@@ -419,7 +418,7 @@ struct HttpClient::Loop {
       int err = 0;
       socklen_t len = sizeof err;
       ::getsockopt(c.fd, SOL_SOCKET, SO_ERROR, &err, &len);
-      if (err != 0) return connection_failed(p, c, describe_errno(err));
+      if (err != 0) return connection_failed(p, c, std::strerror(err));
       c.state = ConnState::kWriting;
       c.deadline = Clock::now() + options.response_timeout;
     }
@@ -430,7 +429,7 @@ struct HttpClient::Loop {
       if (n < 0) {
         if (errno == EAGAIN || errno == EWOULDBLOCK) return;
         if (errno == EINTR) continue;
-        return connection_failed(p, c, describe_errno(errno));
+        return connection_failed(p, c, std::strerror(errno));
       }
       c.written += static_cast<std::size_t>(n);
     }
@@ -446,7 +445,7 @@ struct HttpClient::Loop {
       if (n < 0) {
         if (errno == EAGAIN || errno == EWOULDBLOCK) break;
         if (errno == EINTR) continue;
-        return connection_failed(p, c, describe_errno(errno));
+        return connection_failed(p, c, std::strerror(errno));
       }
       if (n == 0) {  // EOF.
         if (!c.job) return close_connection(p, c);
@@ -508,9 +507,9 @@ struct HttpClient::Loop {
             "no connection within " + std::to_string(options.connect_timeout.count()) + " ms");
       case ConnState::kWriting:
       case ConnState::kReading:
-        c.reused = false;  // Timed out, not closed by the peer: no retry.
         return connection_failed(
-            p, c, "no answer within " + std::to_string(options.response_timeout.count()) + " ms");
+            p, c, "no answer within " + std::to_string(options.response_timeout.count()) + " ms",
+            true);
       case ConnState::kIdle:
         return close_connection(p, c);
     }

@@ -92,8 +92,6 @@ class HttpResponseReader {
   State end_of_stream();
   const HttpResponseHead& head() const { return head_; }
   const std::string& error() const { return error_; }
-  /// True once any byte of a response was consumed.
-  bool started() const { return started_; }
   /// Ready for the next response on the same connection.
   void reset();
 

@@ -137,17 +137,6 @@ TEST(HttpWire, JadesClientReachesTheAccAndReadsEveryAnswer) {
 
 // ---- coral → JADE's server ----
 
-// Waits (bounded) until `mtp` counts `n` messages answered with 2xx.
-bool sent_reaches(const HttpMtp& mtp, std::uint64_t n, std::chrono::milliseconds timeout) {
-  auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (mtp.sent_count() < n)
-    if (std::chrono::steady_clock::now() > deadline)
-      return false;
-    else
-      std::this_thread::yield();
-  return true;
-}
-
 TEST(HttpWire, CoralReachesJadesServerWithoutWaitingForABody) {
   JadeLikeServer jade;
   Inbox inbox;  // Outlives the platform whose agent fills it.
@@ -164,7 +153,8 @@ TEST(HttpWire, CoralReachesJadesServerWithoutWaitingForABody) {
   // JADE's answers carry no Content-Length: were coral waiting for a body, this would take
   // its response time-out (10 s) per message.
   ASSERT_TRUE(jade.wait_for_requests(n, 5s)) << jade.requests().size() << " of " << n;
-  ASSERT_TRUE(sent_reaches(coral.mtp, n, 5s)) << coral.mtp.sent_count();
+  ASSERT_TRUE(platform::testing::eventually([&] { return coral.mtp.sent_count() == n; }, 5s))
+      << coral.mtp.sent_count();
   EXPECT_LE(jade.connections(), 4);  // Kept alive and reused.
   auto requests = jade.requests();
   for (int i = 0; i < n; ++i) {

@@ -12,7 +12,7 @@
 /// every address of its receiver without a 2xx gets the sender the AMS failure of SC00023,
 /// naming why.
 
-#include <map>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <thread>

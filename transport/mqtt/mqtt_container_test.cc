@@ -15,6 +15,7 @@ namespace coral::transport::mqtt {
 namespace {
 
 using platform::testing::collect_into;
+using platform::testing::eventually;
 using platform::testing::Inbox;
 using platform::testing::LambdaAgent;
 using namespace std::chrono_literals;
@@ -84,16 +85,6 @@ acl::AclMessage ping_request(const std::string& sender, const std::string& conve
 bool knows(const Site& site, const std::string& container) {
   auto names = site.link->online_containers();
   return std::find(names.begin(), names.end(), container) != names.end();
-}
-
-template <class F>
-bool eventually(F condition, std::chrono::milliseconds timeout = 10s) {
-  auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!condition()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(5ms);  // Polling a condition, with a deadline.
-  }
-  return true;
 }
 
 TEST(MqttContainer, RequestAcrossContainersAndDeregistrationOnLeave) {

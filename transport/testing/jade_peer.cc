@@ -36,7 +36,7 @@ void write_all(int fd, const std::string& bytes) {
   }
 }
 
-// Reads into `buffer` until it holds `want` bytes or a line; false on EOF, error or stop.
+// Appends what one read brings to `buffer`; false on EOF, error, stop, or 30 s of silence.
 bool fill(int fd, int stop_fd, std::string& buffer) {
   pollfd fds[2] = {{fd, POLLIN, 0}, {stop_fd, POLLIN, 0}};
   if (::poll(fds, stop_fd >= 0 ? 2 : 1, 30000) <= 0) return false;
