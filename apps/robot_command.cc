@@ -17,7 +17,9 @@
 #include "apps/output.h"
 #include "core/error.h"
 #include "platform/platform.h"
+#include "robots/agents/feed_pump.h"
 #include "robots/agents/mission_content.h"
+#include "robots/agents/platform_time.h"
 #include "robots/agents/robot_agent.h"
 #include "robots/camera/feed_receiver.h"
 #include "robots/sphero/udp_link.h"
@@ -57,7 +59,9 @@ void run_robot(const RobotArgs& a) {
       a.clock_start_ns >= 0
           ? std::chrono::steady_clock::time_point(std::chrono::nanoseconds(a.clock_start_ns))
           : std::chrono::steady_clock::now();
-  robots::sim::ScaledSteadyClock clock(a.speed, start);
+  // The platform's clock is the robot's time; the link and the feed read it too.
+  auto platform_clock = std::make_shared<platform::ScaledClock>(a.speed, start);
+  robots::agents::PlatformSimClock clock(*platform_clock);
   robots::agents::RobotAgentConfig rc;
   rc.robot_index = a.robot;
   rc.seed = a.seed;
@@ -73,8 +77,9 @@ void run_robot(const RobotArgs& a) {
   platform::PlatformOptions po;
   po.name = a.platform;
   po.management_agents = false;
-  po.scheduler.threads = 1;  // the agent drives one action at a time, as on the robot's computer
+  po.scheduler.threads = 1;  // one robot agent: its timed steps need no second worker
   po.scheduler.spin = std::chrono::microseconds(0);
+  po.clock = platform_clock;
   platform::Platform platform(po);
   transport::mqtt::MqttOptions mo;
   mo.url = a.mqtt;
@@ -96,12 +101,16 @@ void run_robot(const RobotArgs& a) {
                robots::agents::to_string(e.state) + (e.detail.empty() ? "" : " " + e.detail));
   };
   mqtt->start();  // the main container first knows the container, then the agent (its status)
-  auto agent = platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, link, feed,
-                                                                 clock, nullptr, observer);
+  auto agent =
+      platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, link, feed, observer);
+  robots::agents::FeedPump pump(feed, *platform_clock);  // the camera frames, as events
+  pump.subscribe([agent] { agent->frame_arrived(); });
+  pump.start();
   print_line("ready robot " + std::to_string(a.robot) + " container " + name);
   std::string line;
   while (std::getline(std::cin, line) && line != "quit") {
   }
+  pump.stop();
   const auto stats = agent->statistics();
   print_line("stats actions " + std::to_string(stats.actions) + " stale_stops " +
              std::to_string(stats.stale_stops) + " collisions " + std::to_string(stats.collisions) +

@@ -23,7 +23,7 @@ namespace {
 using namespace coral;
 using platform::Agent;
 using platform::Behaviour;
-using platform::Clock;
+using Clock = std::chrono::steady_clock;
 
 // Shared results of one run.
 struct Run {

@@ -25,6 +25,7 @@
 #include "platform/platform.h"
 #include "transport/http_mtp/http_mtp.h"
 #include "transport/mqtt/mqtt_container.h"
+#include "transport/mqtt/socket_options.h"
 #include "transport/ping_agent.h"
 #include "transport/testing/http_platform.h"
 #include "transport/testing/mosquitto_broker.h"

@@ -1,6 +1,7 @@
 #include "platform/agent.h"
 
 #include <algorithm>
+#include <typeinfo>
 
 #include <spdlog/spdlog.h>
 
@@ -135,6 +136,8 @@ void Agent::set_state(AgentState state) {
   state_cv_.notify_all();
 }
 
+Clock& Agent::clock() const { return scheduler_->clock(); }
+
 std::uint64_t Agent::schedule_timer(Behaviour* behaviour, Clock::time_point deadline) {
   std::uint64_t token = ++next_timer_token_;
   timers_[token] = behaviour;
@@ -247,6 +250,9 @@ bool Agent::run_behaviours() {
     Behaviour* behaviour = behaviours_[i].get();
     if (!behaviour->is_runnable()) continue;
     bool finished;
+    const auto bound = scheduler_->options().slow_step;
+    const auto started =
+        bound.count() ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     try {
       behaviour->run_action();
       finished = behaviour->done();
@@ -255,6 +261,7 @@ bool Agent::run_behaviours() {
       spdlog::error("agent {}: a behaviour failed and was removed: {}", aid_.name, e.what());
       finished = true;
     }
+    if (bound.count()) report_slow_step(*behaviour, std::chrono::steady_clock::now() - started);
     if (finished) {
       to_remove_.push_back(behaviour);
     }
@@ -281,6 +288,17 @@ bool Agent::run_behaviours() {
   if (delete_now) return true;
   return std::any_of(behaviours_.begin(), behaviours_.end(),
                      [](const auto& b) { return b->is_runnable(); });
+}
+
+void Agent::report_slow_step(const Behaviour& behaviour, std::chrono::nanoseconds took) {
+  const auto bound = scheduler_->options().slow_step;
+  if (took <= bound) return;
+  scheduler_->count_slow_step();
+  spdlog::warn(
+      "agent {}: a behaviour ({}) ran {:.1f} ms in one step, over the bound of {:.1f} ms: a "
+      "behaviour must not sleep or block its worker; wait with block(timeout) instead",
+      aid_.name, typeid(behaviour).name(), std::chrono::duration<double, std::milli>(took).count(),
+      std::chrono::duration<double, std::milli>(bound).count());
 }
 
 void Agent::finish_deletion() {

@@ -52,6 +52,8 @@ class Agent : public std::enable_shared_from_this<Agent> {
   Platform& platform() const { return *platform_; }
   /// The container that runs this agent.
   Container& container() const { return *container_; }
+  /// The platform's clock (valid once the agent is started).
+  Clock& clock() const;
 
   // ---- for the agent's own code (setup, behaviours, take_down) ----
 
@@ -114,6 +116,7 @@ class Agent : public std::enable_shared_from_this<Agent> {
   bool run_step();
   void process_events();
   bool run_behaviours();
+  void report_slow_step(const Behaviour& behaviour, std::chrono::nanoseconds took);
   void finish_deletion();
   void set_state(AgentState state);
 

@@ -26,7 +26,7 @@ AclMessage message_to(const acl::AgentId& receiver, Performative p, std::string 
 
 TEST(Agent, SetupRunsAndMessagesArrive) {
   Inbox inbox;
-  Platform platform(PlatformOptions{"test", {}, {2}});
+  Platform platform(testing::options("test", 2));
   auto receiver = platform.create_agent<LambdaAgent>("receiver", testing::collect_into(inbox));
   EXPECT_EQ(receiver->aid().name, "receiver@test");
   auto sender = platform.create_agent<LambdaAgent>("sender", [](Agent& a) {
@@ -40,8 +40,24 @@ TEST(Agent, SetupRunsAndMessagesArrive) {
   EXPECT_TRUE(receiver->wait_for_state(AgentState::kWaiting, std::chrono::seconds(5)));
 }
 
+TEST(Platform, ARemovedMessageObserverIsNotCalledAgain) {
+  Inbox inbox;
+  Platform platform(testing::options("test", 2));
+  auto receiver = platform.create_agent<LambdaAgent>("receiver", testing::collect_into(inbox));
+  std::atomic<int> first{0}, second{0};
+  const auto a = platform.add_message_observer([&](const AclMessage&) { ++first; });
+  platform.add_message_observer([&](const AclMessage&) { ++second; });
+  platform.send(message_to(receiver->aid(), Performative::kInform, "one"));
+  platform.remove_message_observer(a);
+  platform.send(message_to(receiver->aid(), Performative::kInform, "two"));
+  ASSERT_TRUE(inbox.wait_for(2));
+  EXPECT_EQ(first.load(), 1);
+  EXPECT_EQ(second.load(), 2);
+  platform.remove_message_observer(a);  // again: ignored
+}
+
 TEST(Agent, NamesAreUnique) {
-  Platform platform(PlatformOptions{"test", {}, {1}});
+  Platform platform(testing::options("test", 1));
   platform.create_agent<LambdaAgent>("a", nullptr);
   EXPECT_THROW(platform.create_agent<LambdaAgent>("a", nullptr), core::Error);
   EXPECT_THROW(platform.create_agent<LambdaAgent>("ams", nullptr), core::Error);
@@ -53,7 +69,7 @@ TEST(Agent, ReceiveMatchesTemplatesAndLeavesTheRest) {
   Inbox informs;
   Counter all_sent;
   Counter checked;
-  Platform platform(PlatformOptions{"test", {}, {2}});
+  Platform platform(testing::options("test", 2));
   auto agent = platform.create_agent<LambdaAgent>("picky", [&](Agent& a) {
     a.add_behaviour(std::make_unique<LambdaCyclic>([&, &a = a](Behaviour& self) {
       auto m = a.receive(acl::MessageTemplate::match_performative(Performative::kInform) &&
@@ -91,7 +107,7 @@ TEST(Agent, ReceiveMatchesTemplatesAndLeavesTheRest) {
 
 TEST(Agent, UnknownReceiverGetsTheAmsFailure) {
   Inbox inbox;
-  Platform platform(PlatformOptions{"test", {}, {2}});
+  Platform platform(testing::options("test", 2));
   auto sender = platform.create_agent<LambdaAgent>("lonely", [&](Agent& a) {
     testing::collect_into(inbox)(a);
     AclMessage m = message_to(acl::AgentId("nobody@test"), Performative::kRequest, "hi");
@@ -122,7 +138,7 @@ TEST(Agent, UnknownReceiverGetsTheAmsFailure) {
 TEST(Agent, LifeCycleSuspendResumeDelete) {
   Inbox inbox;
   Counter taken_down;
-  Platform platform(PlatformOptions{"test", {}, {2}});
+  Platform platform(testing::options("test", 2));
   auto agent = platform.create_agent<LambdaAgent>("cycler", testing::collect_into(inbox),
                                                   [&](Agent&) { taken_down.add(); });
   ASSERT_TRUE(agent->wait_for_state(AgentState::kWaiting, std::chrono::seconds(5)));
@@ -147,7 +163,7 @@ TEST(Agent, LifeCycleSuspendResumeDelete) {
 
 TEST(Agent, DescriptionAndAgentTypes) {
   Counter started;
-  Platform platform(PlatformOptions{"desc", {"http://localhost:7778/acc"}, {1}});
+  Platform platform(testing::options("desc", 1, {"http://localhost:7778/acc"}));
   PlatformDescription d = platform.description();
   EXPECT_EQ(d.name, "desc");
   EXPECT_EQ(d.agent_count, 2u);  // ams and df
@@ -168,7 +184,7 @@ TEST(Agent, DescriptionAndAgentTypes) {
 TEST(Agent, TenThousandAgentsExchangeMessages) {
   Counter received;
   Counter ready;
-  Platform platform(PlatformOptions{"big", {}, {2}});
+  Platform platform(testing::options("big", 2));
   const int n = 10000;
   std::vector<std::shared_ptr<Agent>> agents;
   agents.reserve(n);

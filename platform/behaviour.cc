@@ -10,7 +10,9 @@ void Behaviour::block() {
   timer_token_ = 0;
 }
 
-void Behaviour::block(Clock::duration timeout) { block_until(Clock::now() + timeout); }
+Clock::time_point Behaviour::now() const { return agent_->clock().now(); }
+
+void Behaviour::block(Clock::duration timeout) { block_until(now() + timeout); }
 
 void Behaviour::block_until(Clock::time_point deadline) {
   runnable_ = false;
@@ -40,16 +42,16 @@ void Behaviour::run_action() {
   action();
 }
 
-void TickerBehaviour::on_start() { next_ = Clock::now() + period_; }
+void TickerBehaviour::on_start() { next_ = now() + period_; }
 
 void TickerBehaviour::action() {
-  auto now = Clock::now();
-  if (now >= next_) {
+  const auto t = now();
+  if (t >= next_) {
     ++ticks_;
     on_tick();
     // Keep the schedule (no drift); skip missed ticks rather than bursting.
     next_ += period_;
-    if (next_ <= now) next_ = now + period_;
+    if (next_ <= t) next_ = t + period_;
   }
   if (!stopped_) block_until(next_);
 }
@@ -60,10 +62,10 @@ void TickerBehaviour::reset() {
   stopped_ = false;
 }
 
-void WakerBehaviour::on_start() { wake_at_ = Clock::now() + delay_; }
+void WakerBehaviour::on_start() { wake_at_ = now() + delay_; }
 
 void WakerBehaviour::action() {
-  if (Clock::now() >= wake_at_) {
+  if (now() >= wake_at_) {
     woken_ = true;
     on_wake();
   } else {

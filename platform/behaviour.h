@@ -9,13 +9,12 @@
 #include <cstdint>
 #include <functional>
 
+#include "platform/clock.h"
+
 namespace coral::platform {
 
 class Agent;
 class CompositeBehaviour;
-
-/// Clock of every timer and deadline in the platform.
-using Clock = std::chrono::steady_clock;
 
 /// Base class of all behaviours. Only the agent's own thread touches a behaviour.
 class Behaviour {
@@ -38,7 +37,9 @@ class Behaviour {
 
   /// Stops running this behaviour until a message arrives for the agent or restart() is called.
   void block();
-  /// Like block(), and also wakes it after `timeout`.
+  /// The platform clock's time (valid once the behaviour has been added to a started agent).
+  Clock::time_point now() const;
+  /// Like block(), and also wakes it after `timeout` on the platform's clock.
   void block(Clock::duration timeout);
   /// Like block(), and also wakes it at `deadline`.
   void block_until(Clock::time_point deadline);

@@ -60,13 +60,13 @@ class Delayed : public WakerBehaviour {
 TEST(Behaviour, TickerTicksOnScheduleUntilStopped) {
   Counter ticks;
   Counter checked;
-  Platform platform(PlatformOptions{"t", {}, {2}});
-  Clock::time_point start = Clock::now(), third;
+  Platform platform(testing::options("t", 2));
+  Clock::time_point start = platform.clock().now(), third;
   struct Ticker : TickerBehaviour {
     Ticker(Counter& c, Clock::time_point& t) : TickerBehaviour(10ms), count(c), third(t) {}
     void on_tick() override {
       if (tick_count() == 3) {
-        third = Clock::now();
+        third = now();
         stop();
       }
       count.add();
@@ -89,20 +89,20 @@ TEST(Behaviour, TickerTicksOnScheduleUntilStopped) {
 
 TEST(Behaviour, WakersFireInDeadlineOrder) {
   Trace trace;
-  Platform platform(PlatformOptions{"t", {}, {2}});
-  auto start = Clock::now();
+  Platform platform(testing::options("t", 2));
+  auto start = platform.clock().now();
   platform.create_agent<LambdaAgent>("waker", [&](Agent& a) {
     a.add_behaviour(std::make_unique<Delayed>(trace, "late", 40ms));
     a.add_behaviour(std::make_unique<Delayed>(trace, "early", 10ms));
   });
   ASSERT_TRUE(trace.count.wait_for(2));
-  EXPECT_GE(Clock::now() - start, 40ms);
+  EXPECT_GE(platform.clock().now() - start, 40ms);
   EXPECT_EQ(trace.get(), (std::vector<std::string>{"early", "late"}));
 }
 
 TEST(Behaviour, SequentialRunsChildrenInOrderAcrossTimers) {
   Trace trace;
-  Platform platform(PlatformOptions{"t", {}, {2}});
+  Platform platform(testing::options("t", 2));
   platform.create_agent<LambdaAgent>("seq", [&](Agent& a) {
     auto seq = std::make_unique<SequentialBehaviour>();
     seq->add_sub_behaviour(std::make_unique<Step>(trace, "one"));
@@ -119,7 +119,7 @@ TEST(Behaviour, SequentialRunsChildrenInOrderAcrossTimers) {
 
 TEST(Behaviour, ParallelEndsWhenAnyOrAll) {
   Trace trace;
-  Platform platform(PlatformOptions{"t", {}, {2}});
+  Platform platform(testing::options("t", 2));
   platform.create_agent<LambdaAgent>("par", [&](Agent& a) {
     auto any = std::make_unique<ParallelBehaviour>(ParallelBehaviour::Termination::kWhenAny);
     any->add_sub_behaviour(std::make_unique<Delayed>(trace, "any-fast", 5ms));
@@ -139,7 +139,7 @@ TEST(Behaviour, ParallelEndsWhenAnyOrAll) {
 
 TEST(Behaviour, FsmFollowsExitCodes) {
   Trace trace;
-  Platform platform(PlatformOptions{"t", {}, {2}});
+  Platform platform(testing::options("t", 2));
   // start -> (1) loop -> (0 twice via counter) ... -> done
   struct Loop : OneShotBehaviour {
     explicit Loop(Trace& t) : trace(t) {}
@@ -169,7 +169,7 @@ TEST(Behaviour, FsmFollowsExitCodes) {
 
 TEST(Behaviour, BlockedBehaviourWakesOnMessageOrTimeoutAndCostsNothingMeanwhile) {
   Counter runs, timeouts, messages;
-  Platform platform(PlatformOptions{"t", {}, {2}});
+  Platform platform(testing::options("t", 2));
   auto agent = platform.create_agent<LambdaAgent>("waiter", [&](Agent& a) {
     a.add_behaviour(std::make_unique<LambdaCyclic>([&, &a = a](Behaviour& self) {
       runs.add();
@@ -195,7 +195,7 @@ TEST(Behaviour, BlockedBehaviourWakesOnMessageOrTimeoutAndCostsNothingMeanwhile)
 
 TEST(Behaviour, ReceiverGetsTheMatchingMessageOrTimesOut) {
   Trace trace;
-  Platform platform(PlatformOptions{"t", {}, {2}});
+  Platform platform(testing::options("t", 2));
   auto agent = platform.create_agent<LambdaAgent>("rx", [&](Agent& a) {
     auto seq = std::make_unique<SequentialBehaviour>();
     seq->add_sub_behaviour(std::make_unique<ReceiverBehaviour>(

@@ -6,7 +6,7 @@
 namespace coral::platform {
 
 Container::Container(Platform& platform, std::string name, SchedulerOptions options)
-    : platform_(platform), name_(std::move(name)), scheduler_(options) {}
+    : platform_(platform), name_(std::move(name)), scheduler_(options, platform.shared_clock()) {}
 
 Container::~Container() {
   scheduler_.stop();

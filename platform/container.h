@@ -19,6 +19,9 @@ namespace coral::platform {
 
 class Platform;
 
+/// The name of the main container (AMS and DF), as in JADE.
+inline constexpr const char* kMainContainerName = "Main-Container";
+
 /// A group of agents with its own scheduler.
 class Container {
  public:

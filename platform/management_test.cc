@@ -4,7 +4,9 @@
 
 #include "acl/sl_expression.h"
 #include "acl/string_codec.h"
+#include "core/error.h"
 #include "platform/agent_management.h"
+#include "platform/ams_orders.h"
 #include "platform/platform.h"
 #include "platform/test_util.h"
 
@@ -133,7 +135,7 @@ AclMessage management_request(Platform& platform, const acl::AgentId& to, const 
 TEST(DfAgent, RegisterSearchAndSubscribeOverAcl) {
   Inbox subscriber_inbox;
   Inbox inbox;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   acl::AgentId df = platform.df_aid();
   // A subscriber for cameras.
   DfAgentDescription camera_tpl;
@@ -185,7 +187,7 @@ TEST(DfAgent, RegisterSearchAndSubscribeOverAcl) {
 
 TEST(DfAgent, MalformedContentIsNotUnderstood) {
   Inbox inbox;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   AclMessage bad(Performative::kRequest);
   bad.receivers = {platform.df_aid()};
   bad.content = "((action (agent-identifier :name df@p) (register (df-agent-description)";
@@ -205,7 +207,7 @@ TEST(DfAgent, MalformedContentIsNotUnderstood) {
 TEST(AmsAgent, SearchDescribeSuspendAndKillOverAcl) {
   Inbox inbox;
   Inbox second;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   acl::AgentId ams = platform.ams_aid();
   auto target = platform.create_agent<LambdaAgent>("target", nullptr);
   ASSERT_TRUE(target->wait_for_state(AgentState::kWaiting, 5s));
@@ -248,7 +250,7 @@ TEST(AmsAgent, SearchDescribeSuspendAndKillOverAcl) {
 
 TEST(Platform, DeliverEncodedParsesOrThrows) {
   Inbox inbox;
-  Platform platform(PlatformOptions{"p", {}, {1}});
+  Platform platform(testing::options("p", 1));
   auto receiver = client(platform, "in", inbox, {});
   platform.deliver_encoded(
       "(INFORM :sender (agent-identifier :name x@remote) :receiver (set (agent-identifier :name "
@@ -256,6 +258,45 @@ TEST(Platform, DeliverEncodedParsesOrThrows) {
   ASSERT_TRUE(inbox.wait_for(1));
   EXPECT_EQ(inbox.messages()[0].content, "hi");
   EXPECT_THROW(platform.deliver_encoded("(inform :receiver (set"), acl::ParseError);
+}
+
+// The AMS's orders for an agent another container hosts: written as the SC00023 request, read
+// back, carried out on the hosting platform; a bad order is named.
+TEST(AmsOrders, RoundTripAndCarryOut) {
+  Platform platform(testing::options("p", 2));
+  Inbox inbox;
+  auto agent = platform.create_agent<LambdaAgent>("worker", testing::collect_into(inbox));
+  for (AmsOrder order : {AmsOrder::kKill, AmsOrder::kSuspend, AmsOrder::kResume}) {
+    const AclMessage request = ams_order_request(platform, order, agent->aid().name);
+    EXPECT_EQ(request.sender->name, "ams@p");
+    EXPECT_EQ(request.protocol, "fipa-request");
+    EXPECT_EQ(request.ontology, kAgentManagementOntology);
+    // Through the string codec, as a transport carries it.
+    const AclMessage carried = acl::parse_message(acl::serialize_message(request));
+    const ParsedAmsOrder parsed = parse_ams_order(platform, carried);
+    EXPECT_EQ(parsed.order, order) << to_string(order);
+    EXPECT_EQ(parsed.agent, "worker@p");
+  }
+  EXPECT_EQ(
+      carry_out_ams_order(platform, ams_order_request(platform, AmsOrder::kSuspend, "worker@p")),
+      "the AMS ordered suspend for worker@p");
+  EXPECT_TRUE(agent->wait_for_state(AgentState::kSuspended, 5s));
+  carry_out_ams_order(platform, ams_order_request(platform, AmsOrder::kResume, "worker@p"));
+  EXPECT_TRUE(agent->wait_for_state(AgentState::kWaiting, 5s));
+  try {
+    carry_out_ams_order(platform, ams_order_request(platform, AmsOrder::kKill, "ghost@p"));
+    ADD_FAILURE() << "an order for an agent not hosted here was carried out";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("ghost@p"), std::string::npos) << e.what();
+  }
+  AclMessage odd = ams_order_request(platform, AmsOrder::kSuspend, "worker@p");
+  odd.content.replace(odd.content.find("suspended"), 9, "dancing");
+  try {
+    parse_ams_order(platform, odd);
+    ADD_FAILURE() << "a modify to the state dancing was accepted";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("dancing"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

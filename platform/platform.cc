@@ -17,7 +17,8 @@ Platform::Platform(PlatformOptions options) : options_(std::move(options)) {
   core::require(
       !options_.name.empty() && options_.name.find_first_of(" \t\r\n()\"@") == std::string::npos,
       "platform name \"" + options_.name + "\" is not valid");
-  containers_.push_back(std::make_unique<Container>(*this, "Main-Container", options_.scheduler));
+  if (!options_.clock) options_.clock = std::make_shared<SteadyClock>();
+  containers_.push_back(std::make_unique<Container>(*this, kMainContainerName, options_.scheduler));
   if (options_.management_agents) {
     main_container().create_agent<AmsAgent>("ams");
     main_container().create_agent<DfAgent>("df");
@@ -143,17 +144,26 @@ void Platform::add_transport(std::shared_ptr<MessageTransport> transport) {
   transports_.push_back(std::move(transport));
 }
 
-void Platform::add_message_observer(std::function<void(const acl::AclMessage&)> observer) {
+Platform::ObserverId Platform::add_message_observer(
+    std::function<void(const acl::AclMessage&)> observer) {
   std::unique_lock lock(observers_mutex_);
-  observers_.push_back(std::move(observer));
+  const ObserverId id = ++next_observer_;
+  observers_.emplace_back(id, std::move(observer));
   has_observers_.store(true, std::memory_order_release);
+  return id;
+}
+
+void Platform::remove_message_observer(ObserverId id) {
+  std::unique_lock lock(observers_mutex_);  // waits for observers running now
+  std::erase_if(observers_, [id](const auto& entry) { return entry.first == id; });
+  has_observers_.store(!observers_.empty(), std::memory_order_release);
 }
 
 void Platform::send(acl::AclMessage message) {
   routed_.fetch_add(1, std::memory_order_relaxed);
   if (has_observers_.load(std::memory_order_acquire)) {
     std::shared_lock lock(observers_mutex_);
-    for (const auto& observer : observers_) observer(message);
+    for (const auto& [id, observer] : observers_) observer(message);
   }
   if (message.receivers.size() == 1) {
     const acl::AgentId& receiver = message.receivers.front();

@@ -31,6 +31,8 @@ struct PlatformOptions {
   std::vector<std::string> addresses;
   /// Scheduler of the main container.
   SchedulerOptions scheduler;
+  /// The clock of every container's timers (platform/clock.h); nullptr = real time.
+  std::shared_ptr<Clock> clock;
   /// Creates the AMS and the DF in the main container. False in the process of a peripheral
   /// container on another host (transport/mqtt): those agents live in the main container's
   /// process and are reached through a transport.
@@ -63,6 +65,10 @@ class Platform {
 
   /// The platform name.
   const std::string& name() const { return options_.name; }
+  /// The clock of every timer on this platform.
+  Clock& clock() const { return *options_.clock; }
+  /// The same, shared (for parts that outlive a container, e.g. a camera on the platform's time).
+  const std::shared_ptr<Clock>& shared_clock() const { return options_.clock; }
   /// The container hosting the AMS and the DF.
   Container& main_container() { return *containers_.front(); }
   /// Adds a peripheral container with its own scheduler.
@@ -120,10 +126,14 @@ class Platform {
   /// Delivers a message that a transport received, encoded in the SC00070 string form;
   /// throws acl::ParseError if it is malformed.
   void deliver_encoded(std::string_view text);
+  /// Identifies a message observer (for remove_message_observer).
+  using ObserverId = std::uint64_t;
   /// Calls `observer` with every message the MTS routes (before delivery, on the sender's
-  /// thread; keep it short and thread-safe). For sniffers and timelines; observers stay for
-  /// the platform's life.
-  void add_message_observer(std::function<void(const acl::AclMessage&)> observer);
+  /// thread; keep it short and thread-safe). For sniffers, timelines and dashboards.
+  ObserverId add_message_observer(std::function<void(const acl::AclMessage&)> observer);
+  /// Removes an observer; once this returns it is not running and is never called again. Not
+  /// from inside an observer. Unknown ids are ignored.
+  void remove_message_observer(ObserverId id);
   /// Sends the sender of `original` the AMS's failure of SC00023, `((action <sender>
   /// (ACLMessage)) (MTS-error <receiver> (internal-error "<reason>")))`, in reply to it: what the
   /// MTS does for a receiver it cannot reach, and what a transport or proxy does when a message
@@ -148,7 +158,8 @@ class Platform {
   std::vector<std::shared_ptr<MessageTransport>> transports_;
   std::atomic<std::uint64_t> routed_{0};
   mutable std::shared_mutex observers_mutex_;
-  std::vector<std::function<void(const acl::AclMessage&)>> observers_;
+  std::vector<std::pair<ObserverId, std::function<void(const acl::AclMessage&)>>> observers_;
+  ObserverId next_observer_ = 0;
   std::atomic<bool> has_observers_{false};
   std::mutex containers_mutex_;
   std::vector<std::unique_ptr<Container>> containers_;

@@ -10,7 +10,7 @@ void ReceiverBehaviour::action() {
     handler_(std::move(message));
     return;
   }
-  if (Clock::now() >= deadline_) {
+  if (now() >= deadline_) {
     finished_ = true;
     handler_(std::nullopt);
     return;

@@ -21,7 +21,7 @@ class ReceiverBehaviour : public Behaviour {
   ReceiverBehaviour(acl::MessageTemplate tpl, Clock::duration timeout, Handler handler)
       : template_(std::move(tpl)), timeout_(timeout), handler_(std::move(handler)) {}
 
-  void on_start() override { deadline_ = Clock::now() + timeout_; }
+  void on_start() override { deadline_ = now() + timeout_; }
   void action() override;
   bool done() override { return finished_; }
   void reset() override {

@@ -4,11 +4,11 @@
 
 namespace coral::platform {
 
-Scheduler::Scheduler(SchedulerOptions options) : options_(options) {
+Scheduler::Scheduler(SchedulerOptions options, std::shared_ptr<Clock> clock)
+    : options_(options), clock_(clock ? std::move(clock) : std::make_shared<SteadyClock>()) {
   size_t threads =
       options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency());
   for (size_t i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
-  timer_thread_ = std::thread([this] { run_timers(); });
 }
 
 Scheduler::~Scheduler() { stop(); }
@@ -20,43 +20,46 @@ void Scheduler::stop() {
     stopping_ = true;
   }
   ready_cv_.notify_all();
-  {
-    std::lock_guard lock(timer_mutex_);
-    timers_stopping_ = true;
-  }
-  timer_cv_.notify_all();
+  clock_->cancel(this);
   for (auto& w : workers_) {
     if (w.joinable()) w.join();
   }
   workers_.clear();
-  if (timer_thread_.joinable()) timer_thread_.join();
   std::deque<std::shared_ptr<Agent>> left;
   {
     std::lock_guard lock(mutex_);
     left.swap(ready_);
+    ready_count_.store(0, std::memory_order_release);
   }
-  std::lock_guard lock(timer_mutex_);
-  while (!timers_.empty()) timers_.pop();
+  // Agents that will not run again no longer hold the clock.
+  for (size_t i = 0; i < left.size(); ++i) clock_->release();
 }
 
 void Scheduler::enqueue(std::shared_ptr<Agent> agent) {
+  clock_->hold();
+  if (!push(std::move(agent))) clock_->release();
+}
+
+bool Scheduler::push(std::shared_ptr<Agent> agent) {
   bool wake;
   {
     std::lock_guard lock(mutex_);
-    if (stopping_) return;
+    if (stopping_) return false;
     ready_.push_back(std::move(agent));
     ready_count_.store(ready_.size(), std::memory_order_release);
     wake = sleeping_ > 0;
   }
   if (wake) ready_cv_.notify_one();
+  return true;
 }
 
 void Scheduler::work() {
+  using Steady = std::chrono::steady_clock;
   for (;;) {
     std::shared_ptr<Agent> agent;
     // Poll briefly before sleeping: a reply often arrives within microseconds.
-    auto spin_until = Clock::now() + options_.spin;
-    while (ready_count_.load(std::memory_order_acquire) == 0 && Clock::now() < spin_until) {
+    auto spin_until = Steady::now() + options_.spin;
+    while (ready_count_.load(std::memory_order_acquire) == 0 && Steady::now() < spin_until) {
 #if defined(__x86_64__) || defined(__i386__)
       __builtin_ia32_pause();
 #endif
@@ -74,9 +77,13 @@ void Scheduler::work() {
     // Run this agent, and keep running it while it stays ready and nobody else waits.
     for (;;) {
       bool again = agent->run_step();
-      if (!again) break;
+      if (!again) {
+        agent.reset();
+        clock_->release();  // may move virtual time and fire timers on this thread
+        break;
+      }
       if (ready_count_.load(std::memory_order_acquire) != 0) {
-        enqueue(std::move(agent));
+        if (!push(std::move(agent))) clock_->release();
         break;
       }
     }
@@ -85,35 +92,9 @@ void Scheduler::work() {
 
 void Scheduler::add_timer(Clock::time_point deadline, std::weak_ptr<Agent> agent,
                           std::uint64_t token) {
-  bool earliest;
-  {
-    std::lock_guard lock(timer_mutex_);
-    if (timers_stopping_) return;
-    earliest = timers_.empty() || deadline < timers_.top().deadline;
-    timers_.push(Timer{deadline, token, std::move(agent)});
-  }
-  if (earliest) timer_cv_.notify_one();
-}
-
-void Scheduler::run_timers() {
-  std::unique_lock lock(timer_mutex_);
-  for (;;) {
-    if (timers_stopping_) return;
-    if (timers_.empty()) {
-      timer_cv_.wait(lock);
-      continue;
-    }
-    auto deadline = timers_.top().deadline;
-    if (Clock::now() < deadline) {
-      timer_cv_.wait_until(lock, deadline);
-      continue;
-    }
-    Timer timer = timers_.top();
-    timers_.pop();
-    lock.unlock();
-    if (auto agent = timer.agent.lock()) agent->timer_fired(timer.token);
-    lock.lock();
-  }
+  clock_->call_at(deadline, this, [agent = std::move(agent), token] {
+    if (auto a = agent.lock()) a->timer_fired(token);
+  });
 }
 
 }  // namespace coral::platform

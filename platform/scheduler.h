@@ -1,8 +1,10 @@
 #pragma once
 /// \file
 /// The cooperative, event-driven scheduler: a pool of worker threads runs agents that are
-/// ready (have a message, a fired timer or a runnable behaviour); one timer thread turns
-/// deadlines into wake-ups. An agent that waits is in no queue and costs no CPU.
+/// ready (have a message, a fired timer or a runnable behaviour); the platform's clock turns
+/// deadlines into wake-ups. An agent that waits is in no queue and costs no CPU. Every agent
+/// that is queued or running holds the clock, so virtual time stands still while any agent has
+/// work (platform/clock.h).
 
 #include <atomic>
 #include <condition_variable>
@@ -10,11 +12,11 @@
 #include <deque>
 #include <memory>
 #include <mutex>
-#include <queue>
 #include <thread>
 #include <vector>
 
 #include "platform/behaviour.h"
+#include "platform/clock.h"
 
 namespace coral::platform {
 
@@ -27,39 +29,52 @@ struct SchedulerOptions {
   /// How long an idle worker polls for new work before it sleeps (lowers wake-up latency at
   /// the price of that much CPU after each burst of work; 0 sleeps at once).
   std::chrono::microseconds spin{50};
+  /// A behaviour whose one step runs longer than this (real time) is reported: logged, naming
+  /// the agent and the behaviour, and counted (slow_steps()). A behaviour must never sleep or
+  /// block; this finds the ones that do. On by default in debug builds; 0 = off.
+#ifdef NDEBUG
+  std::chrono::microseconds slow_step{0};
+#else
+  std::chrono::microseconds slow_step{std::chrono::milliseconds(100)};
+#endif
 };
 
 /// Runs ready agents on a thread pool.
 class Scheduler {
  public:
-  explicit Scheduler(SchedulerOptions options = {});
+  /// Timers run on `clock` (nullptr: a SteadyClock of its own).
+  explicit Scheduler(SchedulerOptions options = {}, std::shared_ptr<Clock> clock = nullptr);
   /// Stops the threads (agents still queued are not run again).
   ~Scheduler();
   Scheduler(const Scheduler&) = delete;
   Scheduler& operator=(const Scheduler&) = delete;
 
-  /// Queues an agent to run (called by Agent::wake when it becomes ready).
+  /// Queues an agent to run (called by Agent::wake when it becomes ready); it holds the clock
+  /// until it is idle again.
   void enqueue(std::shared_ptr<Agent> agent);
-  /// Asks the timer thread to call agent->timer_fired(token) at `deadline` (unless the agent
-  /// is gone by then).
+  /// Asks the clock to call agent->timer_fired(token) at `deadline` (unless the agent is gone
+  /// by then, or this scheduler stopped).
   void add_timer(Clock::time_point deadline, std::weak_ptr<Agent> agent, std::uint64_t token);
-  /// Stops the workers and the timer thread; idempotent.
+  /// Stops the workers and drops this scheduler's timers; idempotent.
   void stop();
   /// Number of worker threads.
   size_t thread_count() const { return workers_.size(); }
+  /// The clock of every timer.
+  Clock& clock() const { return *clock_; }
+  const SchedulerOptions& options() const { return options_; }
+  /// Behaviour steps reported as longer than options().slow_step.
+  std::uint64_t slow_steps() const { return slow_steps_.load(std::memory_order_relaxed); }
+  /// Counts a slow step (Agent calls it).
+  void count_slow_step() { slow_steps_.fetch_add(1, std::memory_order_relaxed); }
 
  private:
   void work();
-  void run_timers();
-
-  struct Timer {
-    Clock::time_point deadline;
-    std::uint64_t token;
-    std::weak_ptr<Agent> agent;
-    bool operator>(const Timer& other) const { return deadline > other.deadline; }
-  };
+  // Queues an agent that is already counted as holding the clock; false when stopping.
+  bool push(std::shared_ptr<Agent> agent);
 
   SchedulerOptions options_;
+  std::shared_ptr<Clock> clock_;
+  std::atomic<std::uint64_t> slow_steps_{0};
   std::mutex mutex_;
   std::condition_variable ready_cv_;
   std::deque<std::shared_ptr<Agent>> ready_;
@@ -67,12 +82,6 @@ class Scheduler {
   size_t sleeping_ = 0;
   bool stopping_ = false;
   std::vector<std::thread> workers_;
-
-  std::mutex timer_mutex_;
-  std::condition_variable timer_cv_;
-  std::priority_queue<Timer, std::vector<Timer>, std::greater<Timer>> timers_;
-  bool timers_stopping_ = false;
-  std::thread timer_thread_;
 };
 
 }  // namespace coral::platform

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "platform/agent.h"
+#include "platform/platform.h"
 
 namespace coral::platform::testing {
 
@@ -23,6 +24,16 @@ inline bool eventually(const std::function<bool()>& condition,
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return true;
+}
+
+/// Options of a test platform: its name, worker threads and addresses (real time).
+inline PlatformOptions options(std::string name, size_t threads,
+                               std::vector<std::string> addresses = {}) {
+  PlatformOptions o;
+  o.name = std::move(name);
+  o.scheduler.threads = threads;
+  o.addresses = std::move(addresses);
+  return o;
 }
 
 /// Counts events and lets a test wait (with a timeout, never a sleep) until enough happened.

@@ -6,7 +6,8 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(coral_transport
     ping_agent.cc
-    mqtt/mqtt_frame.cc mqtt/mqtt_container.cc mqtt/mqtt_container_routing.cc
+    mqtt/mqtt_frame.cc mqtt/mqtt_container.cc mqtt/mqtt_container_routing.cc mqtt/socket_options.cc
+    mqtt/tls_diagnosis.cc
     mqtt/remote_agent_proxy.cc
     http_mtp/envelope.cc http_mtp/multipart.cc http_mtp/http_client.cc http_mtp/http_mtp.cc
     http_mtp/send_once.cc)

@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <httplib.h>
@@ -70,13 +71,11 @@ struct Dashboard::State {
   MessageLog messages;
   std::atomic<int> streams{0};
   std::atomic<bool> stopped{false};
-  /// Bumped by attach/detach; an observer of an older attachment does nothing. Atomic, so the
-  /// observer (on a sender's thread, inside the MTS) never takes `mutex`.
-  std::atomic<std::uint64_t> attach_generation{0};
 
   std::mutex mutex;  // guards what follows
   std::condition_variable wake;
   platform::Platform* platform = nullptr;
+  platform::Platform::ObserverId observer = 0;  // on `platform`, while attached
   std::string last_platform_view;
   std::optional<nlohmann::json> arena;
   std::map<std::string, std::vector<std::pair<double, double>>> trails;
@@ -315,26 +314,32 @@ std::string Dashboard::url() const {
 }
 
 void Dashboard::attach(platform::Platform& platform) {
-  std::uint64_t generation;
+  detach();
+  std::weak_ptr<State> weak = state_;
+  const auto observer = platform.add_message_observer([weak](const acl::AclMessage& message) {
+    auto state = weak.lock();
+    if (!state || state->stopped) return;
+    state->events.publish("message", state->messages.record(message));
+  });
   {
     std::lock_guard lock(state_->mutex);
     state_->platform = &platform;
+    state_->observer = observer;
     state_->last_platform_view.clear();
-    generation = ++state_->attach_generation;
   }
   state_->wake.notify_all();
-  std::weak_ptr<State> weak = state_;
-  platform.add_message_observer([weak, generation](const acl::AclMessage& message) {
-    auto state = weak.lock();
-    if (!state || state->stopped || state->attach_generation.load() != generation) return;
-    state->events.publish("message", state->messages.record(message));
-  });
 }
 
 void Dashboard::detach() {
-  std::lock_guard lock(state_->mutex);
-  state_->platform = nullptr;
-  ++state_->attach_generation;
+  platform::Platform* platform;
+  platform::Platform::ObserverId observer;
+  {
+    std::lock_guard lock(state_->mutex);
+    platform = std::exchange(state_->platform, nullptr);
+    observer = std::exchange(state_->observer, 0);
+  }
+  // Outside the lock: removing waits for a running observer, which may publish.
+  if (platform) platform->remove_message_observer(observer);
 }
 
 void Dashboard::publish_arena(const ArenaSnapshot& snapshot) {

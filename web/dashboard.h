@@ -73,7 +73,7 @@ class Dashboard {
   /// view. The platform must outlive the dashboard, or detach() must be called first. One
   /// platform at a time; attaching another replaces it.
   void attach(platform::Platform& platform);
-  /// Stops reading the attached platform (its observer then does nothing).
+  /// Stops reading the attached platform: its message observer is removed from it.
   void detach();
   /// Shows a new frame of the arena; cheap enough to call on every camera frame.
   void publish_arena(const ArenaSnapshot& snapshot);

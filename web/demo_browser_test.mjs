@@ -43,9 +43,11 @@ try {
   check(lifelines.includes('broker') && lifelines.some((l) => l.startsWith('robot')), 'lifelines ' + lifelines);
   await page.selectOption('#filter-conversation', '');
 
-  // The platform view: the main container and one container per robot agent; the DF holds the
-  // broker's and the robots' services (SPEC §6.1).
-  await page.waitForFunction(() => document.querySelectorAll('#containers > li').length === 3, null, { timeout: DEADLINE });
+  // The platform view: the main container and the robots' container, which hosts both robot
+  // agents; the DF holds the broker's and the robots' services (SPEC §6.1).
+  await page.waitForFunction(() => document.querySelectorAll('#containers > li').length === 2, null, { timeout: DEADLINE });
+  const robotsContainer = await page.$$eval('#containers > li', (lis) => lis.map((li) => li.textContent).find((t) => t.includes('robots')) || '');
+  check(robotsContainer.includes('robot0') && robotsContainer.includes('robot1'), 'robots container ' + robotsContainer);
   const dfTypes = await page.$$eval('#df tbody tr td:nth-child(3)', (tds) => tds.map((td) => td.textContent));
   check(dfTypes.includes('broker') && dfTypes.filter((t) => t === 'robot').length === 2, 'DF types ' + dfTypes);
   // The learning curves of the two MAAC trainings the demo just ran (its run folders).

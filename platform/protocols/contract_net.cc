@@ -32,8 +32,8 @@ void ContractNetInitiator::send_cfps() {
   if (cfp_.reply_by) {
     has_deadline_ = true;
     auto when = cfp_.reply_by->to_time_point();
-    deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                   when - std::chrono::system_clock::now());
+    deadline_ = now() + std::chrono::duration_cast<Clock::duration>(
+                            when - std::chrono::system_clock::now());
   }
   size_t index = 0;
   for (const auto& receiver : cfp_.receivers) {
@@ -125,7 +125,7 @@ void ContractNetInitiator::action() {
   if (!proposals_closed_) {
     bool all = true;
     for (const auto& [name, answered] : answered_) all &= answered;
-    if (!all && has_deadline_ && Clock::now() >= deadline_) {
+    if (!all && has_deadline_ && now() >= deadline_) {
       handle_timeout();
       all = true;
     }

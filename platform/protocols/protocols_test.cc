@@ -100,7 +100,7 @@ void start_initiator(Platform& platform, AclMessage request, Log& log,
 
 TEST(Request, AgreeThenInform) {
   Log log;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   start_robot(platform, "robot");
   start_initiator(platform, request_to(platform, {"robot"}, "(move north)"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
@@ -110,7 +110,7 @@ TEST(Request, AgreeThenInform) {
 
 TEST(Request, InformWithoutAgreeCountsAsResponseAndResult) {
   Log log;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   start_robot(platform, "robot");
   start_initiator(platform, request_to(platform, {"robot"}, "(report)"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
@@ -120,7 +120,7 @@ TEST(Request, InformWithoutAgreeCountsAsResponseAndResult) {
 
 TEST(Request, RefuseEndsTheConversation) {
   Log log;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   start_robot(platform, "robot");
   start_initiator(platform, request_to(platform, {"robot"}, "(fly)"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
@@ -129,7 +129,7 @@ TEST(Request, RefuseEndsTheConversation) {
 
 TEST(Request, MalformedContentIsNotUnderstood) {
   Log log;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   start_robot(platform, "robot");
   start_initiator(platform, request_to(platform, {"robot"}, "(move (north"), log);
   ASSERT_TRUE(log.finished.wait_for(1));
@@ -143,7 +143,7 @@ TEST(Request, MalformedContentIsNotUnderstood) {
 
 TEST(Request, SeveralReceiversAndAnUnknownOne) {
   Log log;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   start_robot(platform, "r1");
   start_robot(platform, "r2");
   start_initiator(platform, request_to(platform, {"r1", "ghost", "r2"}, "(move west)"), log);
@@ -157,24 +157,24 @@ TEST(Request, SeveralReceiversAndAnUnknownOne) {
 
 TEST(Request, ReplyByDeadlineTimesOut) {
   Log log;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   // A receiver that never answers.
   platform.create_agent<LambdaAgent>("silent", [](Agent& a) {
     a.add_behaviour(std::make_unique<LambdaCyclic>([](Behaviour& self) { self.block(); }));
   });
   AclMessage request = request_to(platform, {"silent"}, "(move)");
   request.reply_by = acl::DateTime::from_time_point(std::chrono::system_clock::now() + 30ms);
-  auto start = Clock::now();
+  auto start = platform.clock().now();
   start_initiator(platform, request, log);
   ASSERT_TRUE(log.finished.wait_for(1));
-  EXPECT_GE(Clock::now() - start, 25ms);
+  EXPECT_GE(platform.clock().now() - start, 25ms);
   EXPECT_EQ(log.get(), (std::vector<std::string>{"timeout", "responses:0", "results:0"}));
 }
 
 TEST(Request, CancelAPendingRequest) {
   Log log;
   Counter agreed;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   start_robot(platform, "robot");
   RequestInitiator* initiator = nullptr;
   auto handlers = logging(log);
@@ -195,7 +195,7 @@ TEST(Request, CancelAPendingRequest) {
 TEST(ContractNet, BestProposalWinsAndLateOnesAreIgnored) {
   Counter rejected;
   Log log;
-  Platform platform(PlatformOptions{"p", {}, {2}});
+  Platform platform(testing::options("p", 2));
   for (int cost : {7, 3, 5}) {
     platform.create_agent<LambdaAgent>(
         "bidder" + std::to_string(cost), [cost, &rejected](Agent& a) {

@@ -22,8 +22,8 @@ void RequestInitiator::send_requests() {
   if (request_.reply_by) {
     has_deadline_ = true;
     auto when = request_.reply_by->to_time_point();
-    deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                   when - std::chrono::system_clock::now());
+    deadline_ = now() + std::chrono::duration_cast<Clock::duration>(
+                            when - std::chrono::system_clock::now());
   }
   size_t index = 0;
   for (const auto& receiver : request_.receivers) {
@@ -100,7 +100,7 @@ void RequestInitiator::check_progress() {
   if (!responses_reported_) {
     bool all_answered = true;
     for (const auto& peer : peers_) all_answered &= peer.step != Step::kWaitingResponse;
-    bool expired = has_deadline_ && Clock::now() >= deadline_;
+    bool expired = has_deadline_ && now() >= deadline_;
     if (!all_answered && expired) {
       handle_timeout();
       // Receivers that never answered are dropped from the conversation.

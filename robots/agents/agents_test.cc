@@ -1,6 +1,6 @@
 // The robot and broker agents of SPEC §6.1 on the simulated robots and camera: the mission
-// content language, the lock-step clock, and whole missions with real agents, ACL messages and
-// UDP camera datagrams — in lock-step virtual time, so faster than real time.
+// content language and whole missions with real agents, ACL messages and UDP camera datagrams —
+// in the platform's virtual time, so faster than real time.
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,9 @@
 #include <sstream>
 #include <thread>
 
+#include <filesystem>
 #include "platform/protocols/request_responder.h"
-#include "robots/agents/lockstep_clock.h"
+
 #include "robots/agents/mission.h"
 #include "robots/agents/mission_content.h"
 #include "robots/camera/udp.h"
@@ -59,37 +60,6 @@ TEST(MissionContent, NavigateRoundTripAndErrors) {
   EXPECT_THROW(parse_navigate(request), platform::NotUnderstood);
   request.content = "((action (agent-identifier :name robot0@coral) (navigate))";
   EXPECT_THROW(parse_navigate(request), platform::NotUnderstood);
-}
-
-TEST(LockstepClock, TimeMovesOnlyWhenEveryDriverSleeps) {
-  LockstepClock clock;
-  std::vector<std::pair<int, sim::SimTime>> wakes;
-  std::mutex mutex;
-  std::atomic<int> joined{0};
-  auto driver = [&](int id, sim::SimTime step) {
-    clock.join();
-    ++joined;
-    while (joined.load() < 2) std::this_thread::yield();  // both are drivers before time moves
-    for (int k = 0; k < 5; ++k) {
-      clock.sleep_for(step);
-      std::lock_guard lock(mutex);
-      wakes.push_back({id, clock.now()});
-    }
-    clock.leave();
-  };
-  std::thread a(driver, 0, sim::milliseconds(10)), b(driver, 1, sim::milliseconds(25));
-  a.join();
-  b.join();
-  // Each driver woke exactly at its own deadlines: time never ran past a sleeper.
-  std::vector<sim::SimTime> a_times, b_times;
-  for (auto [id, t] : wakes) (id == 0 ? a_times : b_times).push_back(t);
-  ASSERT_EQ(a_times.size(), 5u);
-  ASSERT_EQ(b_times.size(), 5u);
-  for (int k = 0; k < 5; ++k) {
-    EXPECT_EQ(a_times[static_cast<std::size_t>(k)], sim::milliseconds(10.0 * (k + 1)));
-    EXPECT_EQ(b_times[static_cast<std::size_t>(k)], sim::milliseconds(25.0 * (k + 1)));
-  }
-  EXPECT_EQ(clock.now(), sim::milliseconds(125));
 }
 
 MissionConfig virtual_time(std::uint64_t seed) {
@@ -189,6 +159,43 @@ TEST(Mission, SeventeenRobotsAllActAndTooManyAreRefused) {
   }
 }
 
+// Threads of this process now (Linux).
+int thread_count() {
+  int n = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/task"))
+    ++n;
+  return n;
+}
+
+// A robot agent costs no thread: 2 robots and 16 robots run on the same number of threads (the
+// containers' workers, the feed's reader), and every robot agent acts.
+TEST(Mission, TheThreadCountDoesNotGrowWithTheRobots) {
+  auto untrained = [](int robots, double y) {
+    std::vector<policy::XY> goals;
+    for (int i = 0; i < robots; ++i) goals.push_back({24.0 + 22.0 * i, y});
+    policy::TeamFeatures features(policy::TeamFeatureSet::kLocal, goals, 400 * std::sqrt(2.0),
+                                  22.0);
+    return policy::TeamPolicy("untrained", features, policy::ActionRule::kSoftmax, false);
+  };
+  std::vector<int> most;
+  for (int robots : {2, 16}) {
+    auto config = virtual_time(7);
+    config.robots = robots;
+    config.robot.task_limit = sim::milliseconds(5000);  // untrained: ends by the time limit
+    std::atomic<int> peak{0}, frames{0};
+    config.on_frame = [&](std::uint16_t) {
+      peak = std::max(peak.load(), thread_count());
+      ++frames;
+    };
+    const auto result = run_mission(untrained(robots, 150), untrained(robots, 380), config);
+    ASSERT_GT(frames.load(), 10);
+    ASSERT_EQ(result.robot_statistics.size(), static_cast<std::size_t>(robots));
+    for (const auto& s : result.robot_statistics) EXPECT_GT(s.actions, 0u);
+    most.push_back(peak.load());
+  }
+  EXPECT_EQ(most[0], most[1]) << "threads with 2 robots: " << most[0] << ", with 16: " << most[1];
+}
+
 TEST(Mission, MalformedDatagramsAreCountedAndIgnored) {
   auto config = virtual_time(2);
   std::atomic<int> sent{0};
@@ -214,7 +221,7 @@ TEST(Mission, MalformedDatagramsAreCountedAndIgnored) {
                               << result.frames_captured;
   EXPECT_EQ(sent.load(), 200);
   for (const auto& s : result.feed_statistics) {
-    EXPECT_EQ(s.malformed(), 200u);  // every robot agent's receiver saw each and counted it
+    EXPECT_EQ(s.malformed(), 200u);  // the robots' feed saw each and counted it
     EXPECT_GT(s.accepted, 100u);
   }
 }

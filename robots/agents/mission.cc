@@ -3,15 +3,14 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdlib>
-#include <future>
 #include <memory>
 #include <mutex>
-#include <thread>
 
 #include "core/error.h"
 #include "platform/platform.h"
-#include "robots/agents/lockstep_clock.h"
+#include "robots/agents/feed_pump.h"
 #include "robots/agents/mission_content.h"
+#include "robots/agents/platform_time.h"
 #include "robots/camera/feed_receiver.h"
 #include "robots/sphero/simulated_link.h"
 #include "robots/sphero/udp_link.h"
@@ -43,10 +42,12 @@ std::vector<sim::Vec2> goal_points(const policy::TeamPolicy& team) {
   return out;
 }
 
-}  // namespace
+std::uint64_t robot_seed(std::uint64_t mission_seed, int robot) {
+  return mission_seed * 1000003ULL + static_cast<std::uint64_t>(robot) + 1;
+}
 
-MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
-                          const MissionConfig& config) {
+void check(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+           const MissionConfig& config) {
   const int n = config.robots;
   if (n < 1 || n > kMaxMissionRobots)
     throw core::Error("mission: robots must be 1.." + std::to_string(kMaxMissionRobots) + ", not " +
@@ -57,206 +58,312 @@ MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::Tea
                       " robots, the mission has " + std::to_string(n));
   }
   if (config.speed < 0) throw core::Error("mission: speed must be > 0 (or 0 for virtual time)");
-  const bool remote = static_cast<bool>(config.start_remote_robots);
-  if (remote && config.speed == 0)
+  if (config.start_remote_robots && config.speed == 0)
     throw core::Error(
         "mission: robot agents in other processes need real time (speed > 0), not virtual time");
-  MissionResult result;
-  result.landmarks = goal_points(landmarks);
-  result.stations = goal_points(stations);
-  const auto wall_start = std::chrono::steady_clock::now();
-
-  // Time, robots, camera.
-  std::unique_ptr<sim::Clock> clock;
-  LockstepClock* lockstep = nullptr;
-  if (config.speed == 0) {
-    auto l = std::make_unique<LockstepClock>();
-    lockstep = l.get();
-    clock = std::move(l);
-  } else {
-    clock = std::make_unique<sim::ScaledSteadyClock>(config.speed);
-  }
-  std::vector<sim::Vec2> starts = config.starts.empty() ? result.stations : config.starts;
-  if (static_cast<int>(starts.size()) != n)
-    throw core::Error("mission: " + std::to_string(starts.size()) + " starts for " +
+  if (!config.starts.empty() && static_cast<int>(config.starts.size()) != n)
+    throw core::Error("mission: " + std::to_string(config.starts.size()) + " starts for " +
                       std::to_string(n) + " robots");
-  sim::RobotSimulator simulator({}, starts);
-  camera::SimulatedCameraConfig camera_config;
-  camera_config.noise = config.noise;
-  camera_config.seed = config.seed;
-  camera::SimulatedCamera camera(simulator, camera_config);
+}
 
-  std::vector<std::unique_ptr<camera::CameraFeedReceiver>> feeds;
-  camera::FeedReceiverConfig feed_config;
-  feed_config.port = 0;
-  for (int i = 0; i < (remote ? 1 : n); ++i) {  // remote: one receiver holds the port
-    feeds.push_back(std::make_unique<camera::CameraFeedReceiver>(*clock, feed_config));
-    feed_config.port = feeds.front()->port();  // every robot agent listens on the same port
+// What the mission records as it runs: the timeline and each robot agent's latest state.
+class Timeline {
+ public:
+  Timeline(const MissionConfig& config, const platform::Clock& clock, int robots)
+      : config_(config), clock_(clock), states_(static_cast<std::size_t>(robots), "IDLE") {}
+
+  void add(std::string kind, std::string text) {
+    TimelineEntry e{seconds(clock_.now().time_since_epoch()), std::move(kind), std::move(text)};
+    std::lock_guard lock(mutex_);
+    if (config_.on_entry) config_.on_entry(e);
+    entries_.push_back(std::move(e));
   }
-  const std::uint16_t port = feeds.front()->port();
-  camera::CameraBroadcaster broadcaster(camera, camera::kLocalBroadcast, port);
+  void robot_event(const RobotEvent& e) {
+    add("state",
+        e.agent + "  " + to_string(e.state) + (e.detail.empty() ? "" : "  (" + e.detail + ")"));
+    if (e.agent.rfind("robot", 0) != 0) return;
+    const int index = std::atoi(e.agent.c_str() + 5);
+    std::lock_guard lock(mutex_);
+    if (index >= 0 && index < static_cast<int>(states_.size()))
+      states_[static_cast<std::size_t>(index)] = to_string(e.state);
+  }
+  std::vector<std::string> states() const {
+    std::lock_guard lock(mutex_);
+    return states_;
+  }
+  std::vector<TimelineEntry> take() {
+    std::lock_guard lock(mutex_);
+    return std::move(entries_);
+  }
 
-  std::vector<std::unique_ptr<sphero::SimulatedSpheroLink>> links;
-  sphero::SimulatedLinkConfig link_config;
-  link_config.link.command_interval = config.robot.roll_time;  // roll for 50 ms, then stop
-  for (int i = 0; i < n; ++i)
-    links.push_back(
-        std::make_unique<sphero::SimulatedSpheroLink>(simulator, i, *clock, link_config));
-  // Remote robot agents reach their links over UDP.
-  RemoteRobotEndpoints endpoints;
-  std::vector<std::unique_ptr<sphero::UdpRobotServer>> servers;
-  if (remote) {
-    endpoints.camera_port = port;
-    endpoints.speed = config.speed;
-    endpoints.clock_start = static_cast<sim::ScaledSteadyClock&>(*clock).start();
-    for (int i = 0; i < n; ++i) {
-      const std::uint16_t reply_port =
-          camera::free_udp_port();  // the robot agent's link listens there
-      servers.push_back(std::make_unique<sphero::UdpRobotServer>(
-          *links[static_cast<std::size_t>(i)], 0, "127.0.0.1", reply_port));
-      endpoints.command_ports.push_back(servers.back()->command_port());
+ private:
+  static double seconds(platform::Clock::duration d) { return sim::seconds(d); }
+  const MissionConfig& config_;
+  const platform::Clock& clock_;
+  mutable std::mutex mutex_;
+  std::vector<TimelineEntry> entries_;
+  std::vector<std::string> states_;
+};
+
+// The simulated robots and their Sphero links (served over UDP for robot agents elsewhere).
+class Arena {
+ public:
+  Arena(const MissionConfig& config, std::vector<sim::Vec2> starts, sim::Clock& clock)
+      : simulator_({}, std::move(starts)) {
+    sphero::SimulatedLinkConfig link_config;
+    link_config.link.command_interval = config.robot.roll_time;  // roll for 50 ms, then stop
+    for (int i = 0; i < config.robots; ++i)
+      links_.push_back(
+          std::make_unique<sphero::SimulatedSpheroLink>(simulator_, i, clock, link_config));
+  }
+  sim::RobotSimulator& simulator() { return simulator_; }
+  sphero::SimulatedSpheroLink& link(int i) { return *links_[static_cast<std::size_t>(i)]; }
+  int robots() const { return static_cast<int>(links_.size()); }
+  // Serves each link over UDP; fills the endpoints' ports.
+  void serve(RemoteRobotEndpoints& endpoints) {
+    for (int i = 0; i < robots(); ++i) {
+      const std::uint16_t reply_port = camera::free_udp_port();  // the agent's link listens there
+      servers_.push_back(
+          std::make_unique<sphero::UdpRobotServer>(link(i), 0, "127.0.0.1", reply_port));
+      endpoints.command_ports.push_back(servers_.back()->command_port());
       endpoints.reply_ports.push_back(reply_port);
-      endpoints.seeds.push_back(config.seed * 1000003ULL + static_cast<std::uint64_t>(i) + 1);
     }
   }
 
-  // Timeline.
-  std::mutex timeline_mutex;
-  auto add_entry = [&](std::string kind, std::string text) {
-    TimelineEntry e{sim::seconds(clock->now()), std::move(kind), std::move(text)};
-    std::lock_guard lock(timeline_mutex);
-    if (config.on_entry) config.on_entry(e);
-    result.timeline.push_back(std::move(e));
-  };
+ private:
+  sim::RobotSimulator simulator_;
+  std::vector<std::unique_ptr<sphero::SimulatedSpheroLink>> links_;
+  std::vector<std::unique_ptr<sphero::UdpRobotServer>> servers_;
+};
 
-  // Each robot agent's latest state, for snapshots.
-  std::mutex states_mutex;
-  std::vector<std::string> states(static_cast<std::size_t>(n), "IDLE");
+// The simulated camera on the platform's clock: at every capture time a timer broadcasts the
+// frames over UDP to the feed, records the true positions and hands the hooks a snapshot. The feed
+// (one receiver for every robot agent of this process) is read by the pump.
+class Camera {
+ public:
+  Camera(const MissionConfig& config, Arena& arena, platform::Clock& clock, sim::Clock& sim_clock,
+         const Timeline& timeline, std::vector<sim::Vec2> landmarks,
+         std::vector<sim::Vec2> stations)
+      : config_(config),
+        arena_(arena),
+        clock_(clock),
+        timeline_(timeline),
+        camera_(arena.simulator(), camera_config(config)),
+        feed_(sim_clock,
+              camera::FeedReceiverConfig{0, camera::FeedFormat::kAuto, sim::milliseconds(250)}),
+        broadcaster_(camera_, camera::kLocalBroadcast, feed_.port()),
+        pump_(feed_, clock),
+        trajectories_(static_cast<std::size_t>(arena.robots())),
+        landmarks_(std::move(landmarks)),
+        stations_(std::move(stations)) {}
+  ~Camera() { stop(); }
 
-  // The mission's end.
-  std::mutex done_mutex;
-  std::condition_variable done_cv;
-  bool done = false;
+  camera::CameraFeedReceiver& feed() { return feed_; }
+  FeedPump& pump() { return pump_; }
+  std::uint16_t port() const { return feed_.port(); }
+  void start() {
+    pump_.start();
+    schedule();
+  }
+  void stop() {
+    stopped_.store(true);  // a capture running now sets no next one
+    clock_.cancel(this);
+    pump_.stop();
+  }
+  void collect(MissionResult& result) {
+    std::lock_guard lock(mutex_);
+    result.trajectories = trajectories_;
+    result.frames_captured = camera_.captured();
+    result.frames_dropped = camera_.dropped();
+    result.feed_statistics = {feed_.statistics()};
+  }
 
-  // Camera thread: capture, broadcast, record the true positions.
-  std::atomic<bool> stop{false};
-  result.trajectories.assign(static_cast<std::size_t>(n), {});
-  std::promise<void> following;
-  std::thread camera_thread([&] {
-    std::size_t sent = 0;
-    if (lockstep) lockstep->follow();
-    following.set_value();
-    while (!stop.load()) {
-      clock->sleep_until(camera.next_capture());
-      if (stop.load()) break;
-      sent += broadcaster.run_until(clock->now());
-      if (lockstep) {
-        // Virtual time must not run ahead of the datagrams: wait (real time, bounded) until every
-        // robot agent's receiver has taken the frames sent so far.
-        const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(1000);
-        for (const auto& feed : feeds) {
-          while (std::chrono::steady_clock::now() < give_up) {
-            const auto st = feed->statistics();
-            if (st.accepted + st.out_of_order + st.stale >= sent) break;
-            std::this_thread::yield();
-          }
-        }
-      }
-      for (int i = 0; i < n; ++i)
-        result.trajectories[static_cast<std::size_t>(i)].push_back(simulator.state(i).position);
-      if (config.on_frame) config.on_frame(port);
-      if (config.on_snapshot) {
-        MissionSnapshot snapshot;
-        snapshot.time = sim::seconds(clock->now());
-        for (int i = 0; i < n; ++i) {
-          snapshot.positions.push_back(simulator.state(i).position);
-          snapshot.headings.push_back(simulator.state(i).heading);
-        }
-        {
-          std::lock_guard lock(states_mutex);
-          snapshot.states = states;
-        }
-        snapshot.landmarks = result.landmarks;
-        snapshot.stations = result.stations;
-        config.on_snapshot(snapshot);
-      }
+ private:
+  static camera::SimulatedCameraConfig camera_config(const MissionConfig& config) {
+    camera::SimulatedCameraConfig c;
+    c.noise = config.noise;
+    c.seed = config.seed;
+    return c;
+  }
+  void schedule() {
+    if (stopped_.load()) return;
+    clock_.call_at(platform::Clock::time_point(camera_.next_capture()), this,
+                   [this] { capture(); });
+  }
+  void capture() {
+    const sim::SimTime now = clock_.now().time_since_epoch();
+    {
+      std::lock_guard lock(mutex_);
+      sent_ += broadcaster_.run_until(now);
+      pump_.sent(sent_);  // virtual time waits until the feed has these frames
+      for (int i = 0; i < arena_.robots(); ++i)
+        trajectories_[static_cast<std::size_t>(i)].push_back(arena_.simulator().state(i).position);
     }
-    if (lockstep) lockstep->unfollow();
-  });
-
-  // However the mission ends (a hook may throw: a broker that is not there), the camera stops.
-  struct CameraStop {
-    std::atomic<bool>& stop;
-    LockstepClock* lockstep;
-    std::thread& thread;
-    ~CameraStop() {
-      stop.store(true);
-      if (lockstep) lockstep->shutdown();
-      if (thread.joinable()) thread.join();
-    }
-  } camera_stop{stop, lockstep, camera_thread};
-  following.get_future().wait();  // virtual time must not move before the camera follows it
-  std::vector<std::shared_ptr<RobotAgent>> robots;
-  {
-    platform::Platform platform;
-    platform.add_message_observer([&](const acl::AclMessage& m) { add_entry("acl", describe(m)); });
-    if (config.on_platform_start) config.on_platform_start(platform);
-    auto observer = [&](const RobotEvent& e) {
-      add_entry("state", e.agent + "  " + to_string(e.state) +
-                             (e.detail.empty() ? "" : "  (" + e.detail + ")"));
-      if (e.agent.rfind("robot", 0) == 0) {
-        const int index = std::atoi(e.agent.c_str() + 5);
-        std::lock_guard lock(states_mutex);
-        if (index >= 0 && index < n) states[static_cast<std::size_t>(index)] = to_string(e.state);
+    if (config_.on_frame) config_.on_frame(port());
+    if (config_.on_snapshot) {
+      MissionSnapshot snapshot;
+      snapshot.time = sim::seconds(now);
+      for (int i = 0; i < arena_.robots(); ++i) {
+        snapshot.positions.push_back(arena_.simulator().state(i).position);
+        snapshot.headings.push_back(arena_.simulator().state(i).heading);
       }
-    };
-    std::map<std::string, policy::TeamPolicy> policies;
-    policies.emplace(kLandmarksTask, landmarks);
-    policies.emplace(kStationsTask, stations);
-    if (remote) config.start_remote_robots(endpoints, observer);
-    for (int i = 0; i < (remote ? 0 : n); ++i) {
-      platform::SchedulerOptions one_worker;
-      one_worker.threads = 1;
-      auto& container =
-          platform.create_container("robot" + std::to_string(i) + "-container", one_worker);
-      RobotAgentConfig rc = config.robot;
+      snapshot.states = timeline_.states();
+      snapshot.landmarks = landmarks_;
+      snapshot.stations = stations_;
+      config_.on_snapshot(snapshot);
+    }
+    schedule();
+  }
+
+  const MissionConfig& config_;
+  Arena& arena_;
+  platform::Clock& clock_;
+  const Timeline& timeline_;
+  camera::SimulatedCamera camera_;
+  camera::CameraFeedReceiver feed_;
+  camera::CameraBroadcaster broadcaster_;
+  FeedPump pump_;
+  std::mutex mutex_;
+  std::atomic<bool> stopped_{false};
+  std::size_t sent_ = 0;
+  std::vector<std::vector<sim::Vec2>> trajectories_;
+  std::vector<sim::Vec2> landmarks_, stations_;
+};
+
+// The broker's verdict, awaited with the wall-time limit.
+class Verdict {
+ public:
+  void set(const MissionOutcome& outcome) {
+    std::lock_guard lock(mutex_);
+    outcome_ = outcome;
+    done_ = true;
+    cv_.notify_all();
+  }
+  MissionOutcome wait(std::chrono::milliseconds limit) {
+    std::unique_lock lock(mutex_);
+    if (!cv_.wait_for(lock, limit, [&] { return done_; }))
+      return {false, "the mission did not end within the wall-time limit", {}};
+    return outcome_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  MissionOutcome outcome_;
+};
+
+}  // namespace
+
+// The mission from its parts: the clock, the arena, the camera, the platform with the robots'
+// container and the broker.
+class Mission {
+ public:
+  Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+          const MissionConfig& config)
+      : config_(config),
+        clock_(platform::make_clock(config.speed)),
+        sim_clock_(*clock_),
+        landmarks_(goal_points(landmarks)),
+        stations_(goal_points(stations)),
+        timeline_(config, *clock_, config.robots),
+        arena_(config, config.starts.empty() ? stations_ : config.starts, sim_clock_),
+        camera_(config, arena_, *clock_, sim_clock_, timeline_, landmarks_, stations_) {
+    policies_.emplace(kLandmarksTask, landmarks);
+    policies_.emplace(kStationsTask, stations);
+  }
+
+  MissionResult run() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    MissionResult result;
+    result.landmarks = landmarks_;
+    result.stations = stations_;
+    {
+      // Nothing moves virtual time until every part is in place.
+      std::optional<platform::ClockHold> starting(std::in_place, *clock_);
+      platform::PlatformOptions options;
+      options.clock = clock_;
+      platform::Platform platform(options);
+      platform.add_message_observer(
+          [this](const acl::AclMessage& m) { timeline_.add("acl", describe(m)); });
+      if (config_.on_platform_start) config_.on_platform_start(platform);
+      auto report = [this](const RobotEvent& e) { timeline_.robot_event(e); };
+      std::vector<std::shared_ptr<RobotAgent>> robots;
+      if (config_.start_remote_robots) {
+        config_.start_remote_robots(remote_endpoints(), report);
+      } else {
+        robots = start_robots(platform, report);
+      }
+      camera_.start();
+      BrokerConfig bc = config_.broker;
+      bc.robots = config_.robots;
+      platform.create_agent<BrokerAgent>("broker", bc,
+                                         [this](const MissionOutcome& o) { verdict_.set(o); });
+      starting.reset();
+
+      result.outcome = verdict_.wait(config_.wall_limit);
+      result.sim_seconds = sim::seconds(clock_->now().time_since_epoch());
+      result.messages = platform.messages_routed();
+      for (const auto& robot : robots) result.robot_statistics.push_back(robot->statistics());
+      camera_.stop();
+      if (config_.on_platform_end) config_.on_platform_end(platform);
+    }
+    camera_.collect(result);
+    result.timeline = timeline_.take();
+    result.contacts = arena_.simulator().contacts();
+    result.success = result.outcome.success && result.contacts.empty();
+    result.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return result;
+  }
+
+ private:
+  // Every robot agent in one container: they cost no thread of their own.
+  std::vector<std::shared_ptr<RobotAgent>> start_robots(
+      platform::Platform& platform, const std::function<void(const RobotEvent&)>& report) {
+    platform::SchedulerOptions workers;
+    workers.threads = config_.robot_workers;
+    auto& container = platform.create_container("robots", workers);
+    std::vector<std::shared_ptr<RobotAgent>> robots;
+    for (int i = 0; i < config_.robots; ++i) {
+      RobotAgentConfig rc = config_.robot;
       rc.robot_index = i;
-      rc.seed = config.seed * 1000003ULL + static_cast<std::uint64_t>(i) + 1;
+      rc.seed = robot_seed(config_.seed, i);
       robots.push_back(container.create_agent<RobotAgent>(
-          "robot" + std::to_string(i), rc, policies, *links[static_cast<std::size_t>(i)],
-          *feeds[static_cast<std::size_t>(i)], *clock, lockstep, observer));
+          "robot" + std::to_string(i), rc, policies_, arena_.link(i), camera_.feed(), report));
+      std::weak_ptr<RobotAgent> robot = robots.back();
+      camera_.pump().subscribe([robot] {
+        if (auto r = robot.lock()) r->frame_arrived();
+      });
     }
-    BrokerConfig bc = config.broker;
-    bc.robots = n;
-    platform.create_agent<BrokerAgent>("broker", bc, [&](const MissionOutcome& outcome) {
-      std::lock_guard lock(done_mutex);
-      result.outcome = outcome;
-      done = true;
-      done_cv.notify_all();
-    });
-
-    std::unique_lock lock(done_mutex);
-    if (!done_cv.wait_for(lock, config.wall_limit, [&] { return done; })) {
-      result.outcome = {false, "the mission did not end within the wall-time limit", {}};
-    }
-    lock.unlock();
-    result.sim_seconds = sim::seconds(clock->now());
-    result.messages = platform.messages_routed();
-    for (std::size_t i = 0; i < robots.size(); ++i)
-      result.robot_statistics.push_back(robots[i]->statistics());
-    for (const auto& feed : feeds) result.feed_statistics.push_back(feed->statistics());
-    stop.store(true);
-    if (lockstep) lockstep->shutdown();  // release every sleeper before the agents go
-    camera_thread.join();
-    if (config.on_platform_end) config.on_platform_end(platform);
+    return robots;
   }
-  result.contacts = simulator.contacts();
-  result.frames_captured = camera.captured();
-  result.frames_dropped = camera.dropped();
-  result.success = result.outcome.success && result.contacts.empty();
-  result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return result;
+
+  RemoteRobotEndpoints remote_endpoints() {
+    RemoteRobotEndpoints endpoints;
+    endpoints.camera_port = camera_.port();
+    endpoints.speed = config_.speed;
+    endpoints.clock_start = static_cast<platform::ScaledClock&>(*clock_).start();
+    arena_.serve(endpoints);
+    for (int i = 0; i < config_.robots; ++i) endpoints.seeds.push_back(robot_seed(config_.seed, i));
+    return endpoints;
+  }
+
+  const MissionConfig& config_;
+  std::shared_ptr<platform::Clock> clock_;
+  PlatformSimClock sim_clock_;
+  std::vector<sim::Vec2> landmarks_, stations_;
+  std::map<std::string, policy::TeamPolicy> policies_;
+  Timeline timeline_;
+  Arena arena_;
+  Camera camera_;
+  Verdict verdict_;
+};
+
+MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+                          const MissionConfig& config) {
+  check(landmarks, stations, config);
+  return Mission(landmarks, stations, config).run();
 }
 
 }  // namespace coral::robots::agents

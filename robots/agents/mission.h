@@ -1,15 +1,18 @@
 #pragma once
 /// \file
-/// The whole scenario of SPEC §6 in one process, as `coral demo` and the tests run it: the
-/// platform with the broker in the main container, one container per robot agent, the
-/// simulated robots (one simulated Sphero link each), and the simulated camera broadcasting
-/// over real UDP on loopback to one feed receiver per robot agent. Time is either a scaled
-/// steady clock (1 = real time) or, with speed 0, the lock-step virtual clock: the same agents
-/// and messages, as fast as the CPU allows.
+/// The whole scenario of SPEC §6 in one process, as `coral demo` and the tests run it, built from
+/// parts (mission.cc): the platform clock; the arena (the simulated robots, one simulated Sphero
+/// link each); the camera, a timer on the platform clock that broadcasts each frame over real UDP
+/// on loopback to one feed receiver, whose one reader thread (FeedPump) hands every robot agent
+/// the frame as an event; the platform with the broker in the main container and every robot
+/// agent in one "robots" container. No part has a thread per robot: the threads are the two
+/// containers' workers, the clock's timer thread (none in virtual time) and the feed's reader.
+/// Time is a scaled steady clock (1 = real time) or, with speed 0, the platform's virtual clock
+/// (platform/clock.h): the same agents and messages, as fast as the CPU allows.
 ///
 /// Reproducibility: the camera noise, the starts and each robot's action sampling are seeded,
-/// but the agents run on their own threads, so the order in which two robots act and see camera
-/// frames can differ between runs with the same seed (in real time as in lock step).
+/// but the agents share worker threads, so the order in which two robots act and see camera
+/// frames can differ between runs with the same seed (in real time as in virtual time).
 
 #include <chrono>
 #include <cstdint>
@@ -53,7 +56,7 @@ struct RemoteRobotEndpoints {
   std::vector<std::uint64_t> seeds;                   ///< robot k's action-sampling seed
 };
 
-/// The most robots a mission runs (each robot agent has a container of its own here).
+/// The most robots a mission runs (the arena and the camera frame's format allow this many).
 inline constexpr int kMaxMissionRobots = 64;
 
 /// Settings of a mission run.
@@ -67,15 +70,17 @@ struct MissionConfig {
   std::chrono::milliseconds wall_limit{600000};
   /// Template of every robot agent's settings (robot_index and seed are set per robot).
   RobotAgentConfig robot;
+  /// Worker threads of the "robots" container, shared by every robot agent (however many).
+  std::size_t robot_workers = 2;
   BrokerConfig broker;
   /// Where the robots start; empty = the stations (robot k at station k).
   std::vector<sim::Vec2> starts;
   /// Called for each timeline entry as it happens (from agent threads; serialised).
   std::function<void(const TimelineEntry&)> on_entry;
-  /// Called on the camera thread after each frame was broadcast, with the feed's UDP port
-  /// (tests inject datagrams there).
+  /// Called by the camera's timer after each frame was broadcast, with the feed's UDP port
+  /// (tests inject datagrams there). Keep it short: it runs on the clock's timer.
   std::function<void(std::uint16_t port)> on_frame;
-  /// Called on the camera thread after each frame with the arena as it is (live views).
+  /// Called by the camera's timer after each frame with the arena as it is (live views).
   std::function<void(const MissionSnapshot&)> on_snapshot;
   /// Called once the platform exists, before any agent starts, and once before it ends (e.g.
   /// to attach a dashboard, and to detach it).

@@ -36,14 +36,12 @@ const char* to_string(RobotState state) {
 
 RobotAgent::RobotAgent(const RobotAgentConfig& config,
                        std::map<std::string, policy::TeamPolicy> policies, sphero::SpheroLink& link,
-                       camera::CameraFeedReceiver& feed, sim::Clock& clock, LockstepClock* lockstep,
+                       camera::CameraFeedReceiver& feed,
                        std::function<void(const RobotEvent&)> observer)
     : config_(config),
       policies_(std::move(policies)),
       link_(link),
       feed_(feed),
-      clock_(clock),
-      lockstep_(lockstep),
       observer_(std::move(observer)),
       rng_(config_.seed) {
   for (const char* task : {kLandmarksTask, kStationsTask}) {
@@ -61,6 +59,18 @@ RobotAgent::RobotAgent(const RobotAgentConfig& config,
         "robot agent: the landmarks and stations policies drive different numbers of robots");
   }
   actions_.resize(static_cast<std::size_t>(policies_.at(kLandmarksTask).num_agents()));
+  positions_.resize(actions_.size());
+}
+
+sim::SimTime RobotAgent::now() const { return clock().now().time_since_epoch(); }
+
+void RobotAgent::frame_arrived() {
+  post([this] {
+    if (awaiting_frame_ && driver_ != nullptr) {
+      awaiting_frame_ = false;
+      driver_->restart();
+    }
+  });
 }
 
 RobotStatistics RobotAgent::statistics() const {
@@ -80,9 +90,6 @@ void RobotAgent::setup() {
   service.properties = {{"robot-index", std::to_string(config_.robot_index)}};
   description.services.push_back(service);
   send(df_register_request(platform().df_aid(), description));
-  feed_thread_ = std::thread([this] {
-    while (!stop_feed_.load()) feed_.poll(std::chrono::milliseconds(20));
-  });
 
   // The DF's answers to the registration (a failure is logged; the broker will not find us).
   const auto df = platform().df_aid();
@@ -110,14 +117,6 @@ void RobotAgent::setup() {
 
 void RobotAgent::take_down() {
   if (state_.load() != RobotState::kIdle) link_.send(sphero::stop());
-  if (lockstep_) lockstep_->leave();
-  stop_feed_.store(true);
-  if (feed_thread_.joinable()) feed_thread_.join();
-}
-
-RobotAgent::~RobotAgent() {
-  stop_feed_.store(true);
-  if (feed_thread_.joinable()) feed_thread_.join();
 }
 
 platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessage& request) {
@@ -133,7 +132,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
       return refuse(std::string("the robot is in state ") + to_string(state));
     landmarks_request_ = request;
     task_ = kLandmarksTask;
-    task_started_ = last_fresh_ = clock_.now();
+    task_started_ = last_fresh_ = now();
     covered_since_ = sim::SimTime(-1);
     last_failure_.clear();
     enter(RobotState::kToLocation, "task landmarks");
@@ -143,7 +142,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
     if (state == RobotState::kInform) {
       // Holding the landmark since it informed: the whole team is done, go back.
       task_ = kStationsTask;
-      task_started_ = last_fresh_ = clock_.now();
+      task_started_ = last_fresh_ = now();
       enter(RobotState::kToStation, "task stations");
     } else if (state == RobotState::kIdle) {
       if (!last_failure_.empty()) {
@@ -156,7 +155,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
         return failure;
       }
       task_ = kStationsTask;
-      task_started_ = last_fresh_ = clock_.now();
+      task_started_ = last_fresh_ = now();
       enter(RobotState::kToStation, "task stations");
     }
   }
@@ -168,14 +167,8 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
 
 void RobotAgent::enter(RobotState state, const std::string& detail) {
   state_.store(state);
-  if (lockstep_) {
-    if (state == RobotState::kIdle || state == RobotState::kInform) {  // waiting for a message
-      lockstep_->leave();
-    } else {
-      lockstep_->join();
-    }
-  }
-  if (observer_) observer_({local_name(), state, clock_.now(), detail});
+  step_ = Step::kLook;
+  if (observer_) observer_({local_name(), state, now(), detail});
 }
 
 void RobotAgent::answer(std::optional<acl::AclMessage>& request, acl::Performative performative,
@@ -245,26 +238,50 @@ bool RobotAgent::check_collision() {
   return collided;
 }
 
-void RobotAgent::act_once(const std::vector<policy::XY>& positions, const std::string& task) {
+void RobotAgent::roll(const std::vector<policy::XY>& positions, const std::string& task,
+                      sim::SimTime now) {
   const auto& team = policies_.at(task);
   team.act(positions, rng_, config_.greedy, actions_);  // Sized for the team in the constructor.
   const int heading =
       sim::heading_for_action(actions_[static_cast<std::size_t>(config_.robot_index)]);
-  const sim::SimTime start = clock_.now();
   link_.send(sphero::roll(config_.roll_speed, heading));
-  clock_.sleep_until(start + config_.roll_time);
-  link_.send(sphero::stop());
-  last_stop_ = clock_.now();
-  clock_.sleep_for(config_.settle_time);
+  step_ = Step::kRolling;
+  step_until_ = now + config_.roll_time;
   std::lock_guard lock(stats_mutex_);
   ++stats_.actions;
 }
 
+void RobotAgent::wait_for_frame(platform::Behaviour& behaviour, sim::SimTime timeout) {
+  awaiting_frame_ = true;  // a frame event (frame_arrived) ends the wait early
+  behaviour.block(timeout);
+}
+
 void RobotAgent::drive_step(platform::Behaviour& behaviour) {
+  const sim::SimTime t = now();
+  if (state_.load() == RobotState::kIdle) return behaviour.block();
+  // A command goes out only when the link's pacing lets it go at once (send() never waits).
+  if (t < link_.next_send())
+    return behaviour.block_until(platform::Clock::time_point(link_.next_send()));
+  // One action: roll (sent by look), stop after roll_time, look again after settle_time. A
+  // message or a frame may run this behaviour early; the steps keep their times.
+  if (step_ == Step::kRolling || step_ == Step::kSettling) {
+    if (t < step_until_) return behaviour.block_until(platform::Clock::time_point(step_until_));
+    if (step_ == Step::kRolling) {
+      link_.send(sphero::stop());
+      last_stop_ = t;
+      step_ = Step::kSettling;
+      step_until_ = t + config_.settle_time;
+      return behaviour.block_until(platform::Clock::time_point(step_until_));
+    }
+    step_ = Step::kLook;
+  }
+  look(behaviour, t);
+}
+
+void RobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
   const RobotState state = state_.load();
-  if (state == RobotState::kIdle) return behaviour.block();
+  awaiting_frame_ = false;
   if (check_collision()) return finish_with_failure("collision", "the robot reported a collision");
-  const sim::SimTime now = clock_.now();
   if (now - task_started_ > config_.task_limit)
     return finish_with_failure("timeout", "task " + task_ + " took too long");
   if (state == RobotState::kInform) {
@@ -274,12 +291,12 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
     answer(landmarks_request_, acl::Performative::kInform);
     return behaviour.block();
   }
-  std::vector<policy::XY> positions;
+  std::vector<policy::XY>& positions = positions_;
   const Fixes fixes = read_positions(positions);
   if (fixes == Fixes::kOld) {
     if (now - last_fresh_ > config_.stale_limit)
       return finish_with_failure("stale-camera", "no new camera frame");
-    return clock_.sleep_for(config_.stale_pause / 4);
+    return wait_for_frame(behaviour, config_.stale_pause / 4);
   }
   if (fixes == Fixes::kStale) {
     if (!stopped_for_stale_) {
@@ -290,7 +307,7 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
     }
     if (now - last_fresh_ > config_.stale_limit)
       return finish_with_failure("stale-camera", "no fresh camera fix");
-    return clock_.sleep_for(config_.stale_pause);
+    return wait_for_frame(behaviour, config_.stale_pause);
   }
   stopped_for_stale_ = false;
   last_fresh_ = now;
@@ -307,7 +324,7 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
       if (now - uncovered_since_ >= config_.wait_time)
         return enter(RobotState::kToLocation, "a landmark was left");
     }
-    return clock_.sleep_for(config_.stale_pause);
+    return behaviour.block(config_.stale_pause);
   }
   if (goals_covered(positions, task_, config_.success_distance)) {
     if (state == RobotState::kToLocation) {
@@ -318,7 +335,8 @@ void RobotAgent::drive_step(platform::Behaviour& behaviour) {
     enter(RobotState::kIdle, "back at the stations");
     return answer(stations_request_, acl::Performative::kInform);
   }
-  act_once(positions, task_);
+  roll(positions, task_, now);
+  behaviour.block_until(platform::Clock::time_point(step_until_));
 }
 
 }  // namespace coral::robots::agents

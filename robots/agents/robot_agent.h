@@ -16,23 +16,22 @@
 /// finish. A collision reported by the robot ends the task with `failure`; a stale camera fix
 /// stops the robot until the feed is fresh again.
 ///
-/// The agent reads its feed receiver on a thread of its own (started in setup, joined in
-/// take_down), so positions are current whenever it looks. Driving blocks the agent's worker for
-/// one action at a time (about 100 ms of robot time), as an agent on a robot's own computer would:
-/// give each robot agent its own container with one worker thread. ACL messages are handled between
-/// two actions.
+/// The agent never blocks its worker: one action is a timed sequence of steps on the platform
+/// clock (roll, then stop after roll_time, then look again after settle_time), each a return from
+/// its behaviour with block_until(). Camera frames reach it as events (frame_arrived(), which a
+/// FeedPump calls), Sphero replies are read without waiting at each step, and a command is only
+/// sent once the link's pacing allows it. So a robot agent costs no thread: any number of them
+/// share one container and its workers, in real, scaled or virtual time alike.
 
 #include <functional>
 #include <map>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "core/rng.h"
 #include "platform/agent.h"
 #include "platform/protocols/request_responder.h"
 #include "policy/team_policy.h"
-#include "robots/agents/lockstep_clock.h"
 #include "robots/camera/feed_receiver.h"
 #include "robots/sphero/sphero_link.h"
 
@@ -82,19 +81,18 @@ struct RobotStatistics {
 class RobotAgent : public platform::Agent {
  public:
   /// `policies` maps "landmarks" and "stations" to team policies whose agent count is the number
-  /// of robots; the link, feed and clock must outlive the agent. `lockstep`, when given, is the
-  /// clock itself in virtual-time runs: the agent drives it while it is not idle.
+  /// of robots; the link and feed must outlive the agent and run on the platform's clock (see
+  /// PlatformSimClock). Time is the platform clock's.
   RobotAgent(const RobotAgentConfig& config, std::map<std::string, policy::TeamPolicy> policies,
-             sphero::SpheroLink& link, camera::CameraFeedReceiver& feed, sim::Clock& clock,
-             LockstepClock* lockstep = nullptr,
+             sphero::SpheroLink& link, camera::CameraFeedReceiver& feed,
              std::function<void(const RobotEvent&)> observer = {});
-
-  ~RobotAgent() override;
 
   /// The current state (thread-safe).
   RobotState robot_state() const { return state_.load(); }
   /// Counters (thread-safe).
   RobotStatistics statistics() const;
+  /// A camera datagram arrived at the feed (thread-safe; posts an event to the agent).
+  void frame_arrived();
 
  protected:
   void setup() override;
@@ -104,11 +102,14 @@ class RobotAgent : public platform::Agent {
   class Responder;
   platform::RequestResponder::Response on_request(const acl::AclMessage& request);
   void drive_step(platform::Behaviour& behaviour);
+  void look(platform::Behaviour& behaviour, sim::SimTime now);
+  void wait_for_frame(platform::Behaviour& behaviour, sim::SimTime timeout);
+  sim::SimTime now() const;
   enum class Fixes { kReady, kStale, kOld };
   Fixes read_positions(std::vector<policy::XY>& positions);
   bool goals_covered(const std::vector<policy::XY>& positions, const std::string& task,
                      double distance) const;
-  void act_once(const std::vector<policy::XY>& positions, const std::string& task);
+  void roll(const std::vector<policy::XY>& positions, const std::string& task, sim::SimTime now);
   bool check_collision();
   void enter(RobotState state, const std::string& detail = "");
   void finish_with_failure(const std::string& proposition, const std::string& detail);
@@ -119,8 +120,6 @@ class RobotAgent : public platform::Agent {
   std::map<std::string, policy::TeamPolicy> policies_;
   sphero::SpheroLink& link_;
   camera::CameraFeedReceiver& feed_;
-  sim::Clock& clock_;
-  LockstepClock* lockstep_;
   std::function<void(const RobotEvent&)> observer_;
   core::Rng rng_;
   std::vector<int> actions_;  // every robot's action of one step, as many as the team has
@@ -133,8 +132,13 @@ class RobotAgent : public platform::Agent {
   sim::SimTime task_started_{0}, covered_since_{-1}, uncovered_since_{-1}, last_fresh_{0},
       last_stop_{-1};
   bool stopped_for_stale_ = false;
-  std::atomic<bool> stop_feed_{false};
-  std::thread feed_thread_;  // reads the camera datagrams as they come
+  // One action's timed steps: kLook decides (and may roll), kRolling stops the robot at
+  // step_until_, kSettling looks again at step_until_.
+  enum class Step { kLook, kRolling, kSettling };
+  Step step_ = Step::kLook;
+  sim::SimTime step_until_{0};
+  bool awaiting_frame_ = false;        // the driver waits for a newer camera frame
+  std::vector<policy::XY> positions_;  // every robot's position of one look (sized for the team)
   mutable std::mutex stats_mutex_;
   RobotStatistics stats_;
 };

@@ -22,6 +22,11 @@ std::uint8_t SpheroLink::send(Command command) {
   return command.seq;
 }
 
+sim::SimTime SpheroLink::next_send() const {
+  std::lock_guard lock(send_mutex_);
+  return last_send_ ? *last_send_ + config_.command_interval : sim::SimTime(0);
+}
+
 std::optional<Message> SpheroLink::receive(sim::SimTime timeout) {
   {
     std::lock_guard lock(stash_mutex_);

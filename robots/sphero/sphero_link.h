@@ -42,6 +42,9 @@ class SpheroLink {
   /// a timeout, or when `command` does not ask for a response (SOP2 bit 0).
   Response request(Command command, sim::SimTime timeout = sim::milliseconds(1000));
 
+  /// The earliest time at which send() does not wait for the command interval (a caller that
+  /// must not block waits until then by other means, e.g. a timed behaviour).
+  sim::SimTime next_send() const;
   /// The clock the link paces itself by.
   sim::Clock& clock() const { return clock_; }
   const LinkConfig& config() const { return config_; }
@@ -57,7 +60,7 @@ class SpheroLink {
  private:
   sim::Clock& clock_;
   LinkConfig config_;
-  std::mutex send_mutex_;
+  mutable std::mutex send_mutex_;
   std::uint8_t next_seq_ = 0;
   std::optional<sim::SimTime> last_send_;
   std::mutex stash_mutex_;

@@ -24,7 +24,7 @@ class SendOnceAgent : public platform::Agent {
     const std::string conversation = message_.conversation_id;
     const std::string reply_with = message_.reply_with;
     send(message_);
-    const auto deadline = platform::Clock::now() + timeout_;
+    const auto deadline = clock().now() + timeout_;
     add_behaviour(std::make_unique<platform::LambdaCyclic>(
         [this, conversation, reply_with, deadline](platform::Behaviour& b) {
           if (answered_) return b.block();
@@ -32,7 +32,7 @@ class SendOnceAgent : public platform::Agent {
             if (m->conversation_id == conversation || m->in_reply_to == reply_with)
               return answer(std::move(*m));
           }
-          if (platform::Clock::now() >= deadline) return answer(std::nullopt);
+          if (b.now() >= deadline) return answer(std::nullopt);
           b.block_until(deadline);
         }));
   }

@@ -1,32 +1,22 @@
 #include "transport/mqtt/mqtt_container.h"
 
-#include <arpa/inet.h>
-#include <dirent.h>
-#include <netdb.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <cstdlib>
 #include <random>
 
 #include <mqtt/async_client.h>
-#include <openssl/err.h>
-#include <openssl/ssl.h>
-#include <openssl/x509v3.h>
 #include <spdlog/spdlog.h>
 
 #include "core/error.h"
 #include "transport/mqtt/mqtt_outbox.h"
 #include "transport/mqtt/remote_agent_proxy.h"
+#include "transport/mqtt/socket_options.h"
+#include "transport/mqtt/tls_diagnosis.h"
 
 namespace coral::transport::mqtt {
 namespace {
 
-constexpr int kQos = 1;
 constexpr int kSessionExpirySeconds = 3600;
-const std::string kMainContainer = "Main-Container";
+const std::string kMainContainer = platform::kMainContainerName;
 
 std::string broker_url(std::string url) {
   if (url.rfind("mqtt://", 0) == 0) url = "tcp://" + url.substr(7);
@@ -42,97 +32,7 @@ std::uint64_t random_incarnation() {
   return (static_cast<std::uint64_t>(device()) << 32 | device()) & 0x7fffffffffffffffULL;
 }
 
-// Why a TLS connection to the broker fails, found by a handshake of our own with the same CA,
-// client certificate and host-name check ("" when it succeeds: the refusal is not TLS's).
-std::string tls_diagnosis(const MqttOptions& o) {
-  std::string rest = o.url.substr(6);  // after ssl://
-  size_t colon = rest.rfind(':');
-  std::string host = colon == std::string::npos ? rest : rest.substr(0, colon);
-  std::string port = colon == std::string::npos ? "8883" : rest.substr(colon + 1);
-  addrinfo hints{}, *found = nullptr;
-  hints.ai_socktype = SOCK_STREAM;
-  if (::getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found)
-    return "cannot resolve " + host;
-  int fd = ::socket(found->ai_family, found->ai_socktype, found->ai_protocol);
-  bool connected = fd >= 0 && ::connect(fd, found->ai_addr, found->ai_addrlen) == 0;
-  ::freeaddrinfo(found);
-  if (!connected) {
-    if (fd >= 0) ::close(fd);
-    return "";
-  }
-  std::string why;
-  SSL_CTX* ctx = SSL_CTX_new(TLS_client_method());
-  if (!o.ca_file.empty() ? SSL_CTX_load_verify_locations(ctx, o.ca_file.c_str(), nullptr) != 1
-                         : SSL_CTX_set_default_verify_paths(ctx) != 1)
-    why = "cannot read the CA certificates " + o.ca_file;
-  if (why.empty() && !o.cert_file.empty() &&
-      (SSL_CTX_use_certificate_chain_file(ctx, o.cert_file.c_str()) != 1 ||
-       SSL_CTX_use_PrivateKey_file(ctx, (o.key_file.empty() ? o.cert_file : o.key_file).c_str(),
-                                   SSL_FILETYPE_PEM) != 1))
-    why = "cannot use the client certificate " + o.cert_file + " and its key";
-  if (why.empty()) {
-    SSL_CTX_set_verify(ctx, SSL_VERIFY_PEER, nullptr);
-    SSL* ssl = SSL_new(ctx);
-    SSL_set_fd(ssl, fd);
-    in6_addr ip6;
-    in_addr ip4;
-    bool is_ip = ::inet_pton(AF_INET, host.c_str(), &ip4) == 1 ||
-                 ::inet_pton(AF_INET6, host.c_str(), &ip6) == 1;
-    if (is_ip)
-      X509_VERIFY_PARAM_set1_ip_asc(SSL_get0_param(ssl), host.c_str());
-    else {
-      SSL_set1_host(ssl, host.c_str());
-      SSL_set_tlsext_host_name(ssl, host.c_str());
-    }
-    if (SSL_connect(ssl) != 1) {
-      long verify = SSL_get_verify_result(ssl);
-      if (verify != X509_V_OK) {
-        why = std::string("certificate verify failed: ") + X509_verify_cert_error_string(verify);
-      } else {
-        char text[256];
-        ERR_error_string_n(ERR_get_error(), text, sizeof text);
-        why = text;
-      }
-    } else {
-      // The handshake passes; a broker that wants a client certificate says so only after it.
-      char probe;
-      if (SSL_read(ssl, &probe, 1) <= 0 && ERR_peek_error() != 0) {
-        char text[256];
-        ERR_error_string_n(ERR_get_error(), text, sizeof text);
-        why = text;
-      }
-    }
-    SSL_free(ssl);
-  }
-  SSL_CTX_free(ctx);
-  ERR_clear_error();
-  ::close(fd);
-  return why;
-}
-
 }  // namespace
-
-// Nagle's algorithm with delayed ACKs turns every small MQTT packet into a 40 ms wait on
-// loopback.
-void enable_tcp_nodelay(int broker_port) {
-  DIR* fds = ::opendir("/proc/self/fd");
-  if (!fds) return;
-  while (dirent* entry = ::readdir(fds)) {
-    int fd = std::atoi(entry->d_name);
-    if (fd <= 2) continue;
-    sockaddr_storage peer{};
-    socklen_t length = sizeof peer;
-    if (::getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &length) != 0) continue;
-    int port = peer.ss_family == AF_INET ? ntohs(reinterpret_cast<sockaddr_in*>(&peer)->sin_port)
-               : peer.ss_family == AF_INET6
-                   ? ntohs(reinterpret_cast<sockaddr_in6*>(&peer)->sin6_port)
-                   : -1;
-    if (port != broker_port) continue;
-    int one = 1;
-    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-  }
-  ::closedir(fds);
-}
 
 int port_of(const std::string& url) {
   size_t colon = url.rfind(':');
@@ -261,7 +161,8 @@ void MqttContainer::start() {
                              ? ::mqtt::exception::reason_code_str(e.get_reason_code())
                              : e.what();
     if (options_.url.rfind("ssl://", 0) == 0) {
-      std::string tls = tls_diagnosis(options_);
+      std::string tls =
+          tls_diagnosis({options_.url, options_.ca_file, options_.cert_file, options_.key_file});
       if (!tls.empty()) reason += " (TLS: " + tls + ")";
     }
     client_.reset();  // No reconnecting in the background after a refusal.
@@ -341,11 +242,22 @@ void MqttContainer::publish_status() {
 void MqttContainer::watch_local_agents() {
   auto period = std::max(options_.death_timeout / 4, std::chrono::milliseconds(50));
   std::unique_lock lock(mutex_);
-  while (!cv_.wait_for(lock, period, [&] { return stopping_; })) {
-    bool changed = local_agents() != published_agents_;
+  auto next_look = std::chrono::steady_clock::now();
+  while (!stopping_) {
+    cv_.wait_until(lock, next_look, [&] { return stopping_ || !deregistrations_.empty(); });
+    if (stopping_) break;
+    auto leaving = std::move(deregistrations_);
+    deregistrations_.clear();
+    const bool look = std::chrono::steady_clock::now() >= next_look;
+    const bool changed = look && local_agents() != published_agents_;
     lock.unlock();
+    for (const auto& [container, agents] : leaving) {
+      deregister_agents(container, agents);
+      event("container " + container + " no longer hosts " + join_names(agents) + ": deregistered");
+    }
     if (changed) publish_status();
-    if (options_.main) declare_deaths();
+    if (look && options_.main) declare_deaths();
+    if (look) next_look = std::chrono::steady_clock::now() + period;
     lock.lock();
   }
 }
@@ -381,9 +293,7 @@ void MqttContainer::declare_deaths() {
   }
   for (const auto& [container, agents] : dead) {
     deregister_agents(container, agents);
-    std::string names;
-    for (const auto& n : agents) names += (names.empty() ? "" : " ") + n;
-    event("container " + container + " left: deregistered " + (names.empty() ? "-" : names));
+    event("container " + container + " left: deregistered " + join_names(agents));
   }
 }
 

@@ -32,6 +32,7 @@
 #include <thread>
 #include <vector>
 
+#include "platform/ams_orders.h"
 #include "platform/message_transport.h"
 #include "platform/platform.h"
 #include "transport/mqtt/mqtt_frame.h"
@@ -48,7 +49,7 @@ struct MqttOptions {
   /// Broker URL: tcp://host:port, or ssl://host:port for TLS (mqtts:// is accepted too).
   std::string url = "tcp://127.0.0.1:1883";
   /// This container's name (the main container is always "Main-Container").
-  std::string container = "Main-Container";
+  std::string container = platform::kMainContainerName;
   /// True for the main container's process.
   bool main = false;
   /// Broker authentication (empty user: none).
@@ -73,9 +74,8 @@ struct MqttOptions {
   std::size_t max_queued_bytes = 64 * 1024 * 1024;
 };
 
-/// Sets TCP_NODELAY on this process's TCP sockets whose peer is `broker_port` (Paho neither
-/// sets it nor exposes its socket; without it each small packet waits for a delayed ACK).
-void enable_tcp_nodelay(int broker_port);
+/// "a b c" for a set of names, "-" for none (event lines).
+std::string join_names(const std::set<std::string>& names);
 /// The port of a broker URL; 1883 (tcp://) or 8883 (ssl://) when it names none.
 int port_of(const std::string& url);
 
@@ -107,10 +107,9 @@ class MqttContainer : public platform::MessageTransport,
   /// false, with the reason in `why` when given, if it was refused.
   bool publish_frame(const std::string& container, const acl::AclMessage& message,
                      const std::string& receiver, std::string* why = nullptr);
-  /// Main container: passes the AMS's order ("kill-agent", "suspend" or "resume") for `agent`
-  /// to the container that hosts it, as a FIPA-Agent-Management request from the AMS to the
-  /// AMS (kill-agent, or modify with :state), which that container carries out.
-  bool publish_order(const std::string& container, const std::string& order,
+  /// Main container: carries the AMS's order for `agent` to the container that hosts it
+  /// (platform/ams_orders.h: the request, and its carrying out there, are the platform's).
+  bool publish_order(const std::string& container, platform::AmsOrder order,
                      const std::string& agent);
 
   /// Frames dropped because their sender is not hosted by the publishing container.
@@ -163,6 +162,8 @@ class MqttContainer : public platform::MessageTransport,
   std::map<std::string, std::string> agent_home_;  // agent full name → container
   std::set<std::string> published_agents_;
   std::map<std::string, platform::Container*> proxy_containers_;  // main only
+  // Main only: agents that left a live container, for the watcher to deregister.
+  std::vector<std::pair<std::string, std::set<std::string>>> deregistrations_;
   // Main only: containers whose last will arrived, with the time it did. They are declared dead
   // once the main container has been connected for death_timeout since then (a broker that
   // restarts publishes every will, and the containers come back within that time).

@@ -5,7 +5,7 @@
 
 #include "acl/sl_expression.h"
 #include "core/error.h"
-#include "platform/agent_management.h"
+#include "platform/ams_orders.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "transport/mqtt/mqtt_outbox.h"
 #include "transport/mqtt/remote_agent_proxy.h"
@@ -13,14 +13,7 @@
 namespace coral::transport::mqtt {
 namespace {
 
-constexpr int kQos = 1;
-const std::string kMainContainer = "Main-Container";
-
-std::string join(const std::set<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : " ") + n;
-  return out.empty() ? "-" : out;
-}
+const std::string kMainContainer = platform::kMainContainerName;
 
 }  // namespace
 
@@ -117,8 +110,10 @@ void MqttContainer::apply_remote(const std::string& container, const Remote& bef
     if (!before.agents.count(a)) added.insert(a);
   if (!after.online) return;  // Declared dead later by declare_deaths().
   if (!gone.empty()) {
-    deregister_agents(container, gone);
-    event("container " + container + " no longer hosts " + join(gone) + ": deregistered");
+    // Deregistering waits for the proxies' deletion: the watcher does it, never Paho's thread.
+    std::lock_guard lock(mutex_);
+    deregistrations_.emplace_back(container, std::move(gone));
+    cv_.notify_all();
   }
   if (added.empty()) return;
   platform::Container* host = nullptr;
@@ -147,7 +142,7 @@ void MqttContainer::apply_remote(const std::string& container, const Remote& bef
       spdlog::warn("mqtt: agent {} of container {}: {}", name, container, e.what());
     }
   }
-  event("container " + container + " joined: " + join(after.agents));
+  event("container " + container + " joined: " + join_names(after.agents));
 }
 
 void MqttContainer::deregister_agents(const std::string& container,
@@ -170,6 +165,12 @@ void MqttContainer::deregister_agents(const std::string& container,
   // container gone the AMS no longer lists its agents.
   for (const auto& agent : deleted)
     agent->wait_for_state(platform::AgentState::kDeleted, std::chrono::seconds(2));
+}
+
+std::string join_names(const std::set<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : " ") + n;
+  return out.empty() ? "-" : out;
 }
 
 void MqttContainer::on_payload(const std::string& source, std::string_view payload) {
@@ -224,70 +225,26 @@ void MqttContainer::on_frame(const std::string& source, const Frame& frame) {
   }
 }
 
-bool MqttContainer::publish_order(const std::string& container, const std::string& order,
+bool MqttContainer::publish_order(const std::string& container, platform::AmsOrder order,
                                   const std::string& agent) {
-  using acl::SlExpression;
-  acl::AgentId ams(platform_.full_name("ams"));
-  SlExpression target = acl::agent_id_to_sl(acl::AgentId(agent));
-  SlExpression act;
-  if (order == "kill-agent") {
-    act = SlExpression::list({SlExpression::word("kill-agent")});
-    act.add_slot("agent", target);
-  } else {
-    SlExpression description = SlExpression::list({SlExpression::word("ams-agent-description")});
-    description.add_slot("name", target);
-    description.add_slot("state", SlExpression::word(order == "suspend" ? "suspended" : "active"));
-    act = SlExpression::list({SlExpression::word("modify"), description});
-  }
-  acl::AclMessage request(acl::Performative::kRequest);
-  request.sender = ams;
-  request.receivers = {ams};
-  request.language = platform::kSlLanguage;
-  request.ontology = platform::kAgentManagementOntology;
-  request.protocol = "fipa-request";
-  request.content = platform::action_content(ams, act);
-  return publish_frame(container, request, ams.name);
+  return publish_frame(container, platform::ams_order_request(platform_, order, agent),
+                       platform_.full_name("ams"));
 }
 
 void MqttContainer::carry_out_order(const acl::AclMessage& message) {
-  std::string verb, name, state;
+  platform::ParsedAmsOrder order;
   try {
-    platform::ManagementAction parsed = platform::parse_management_action(message);
-    verb = parsed.verb;
-    const acl::SlExpression& act = parsed.act();
-    const acl::SlExpression* target = verb == "kill-agent" ? act.slot("agent")
-                                      : verb == "modify" && act.items.size() > 1
-                                          ? act.items[1].slot("name")
-                                          : nullptr;
-    if (!target) throw core::Error("no agent named");
-    name =
-        target->is_atom() ? platform_.full_name(target->text) : acl::agent_id_from_sl(*target).name;
-    if (verb == "modify") {
-      const acl::SlExpression* s = act.items[1].slot("state");
-      state = s ? s->text : "";
-    }
+    order = platform::parse_ams_order(platform_, message);
   } catch (const std::exception& e) {
     malformed_.fetch_add(1);
     spdlog::warn("mqtt: an order of the AMS not understood: {}", e.what());
     return;
   }
-  auto agent = platform_.find_agent(name);
-  if (!agent) {
-    spdlog::warn("mqtt: the AMS ordered {} for {}, which container {} does not host", verb, name,
-                 options_.container);
-    return;
+  try {
+    event(platform::carry_out_ams_order(platform_, order));
+  } catch (const core::Error& e) {
+    spdlog::warn("mqtt: container {}: {}", options_.container, e.what());
   }
-  if (verb == "kill-agent") {
-    agent->kill();
-  } else if (verb == "modify" && state == "suspended") {
-    agent->suspend();
-  } else if (verb == "modify" && state == "active") {
-    agent->resume();
-  } else {
-    spdlog::warn("mqtt: the AMS ordered {} {} for {}; not supported", verb, state, name);
-    return;
-  }
-  event("the AMS ordered " + (verb == "modify" ? state : verb) + " for " + name);
 }
 
 bool MqttContainer::can_reach(const acl::AgentId& receiver) const {

@@ -323,7 +323,7 @@ TEST(MqttContainer, AmsOrdersReachAgentsInOtherContainers) {
   EXPECT_EQ(c1.platform->find_agent("alice"), nullptr);
   EXPECT_TRUE(eventually([&] { return main.platform->find_agent("alice") == nullptr; }));
   // An order for an agent c1 does not host, or one that is not an order, changes nothing.
-  EXPECT_TRUE(main.link->publish_order("c1", "kill-agent", "nobody@P"));
+  EXPECT_TRUE(main.link->publish_order("c1", platform::AmsOrder::kKill, "nobody@P"));
   EXPECT_EQ(c1.link->malformed_count(), 0u);
 }
 

@@ -22,6 +22,9 @@
 
 namespace coral::transport::mqtt {
 
+/// Every publish and subscription (frames and statuses) is QoS 1: at least once, in order.
+inline constexpr int kQos = 1;
+
 /// The frame magic that starts every message payload.
 inline constexpr std::string_view kFrameMagic = "CORAL/2";
 

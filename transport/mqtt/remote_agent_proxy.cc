@@ -38,23 +38,23 @@ class ForwardBehaviour : public platform::CyclicBehaviour {
 
 }  // namespace
 
-void RemoteAgentProxy::forward(const std::string& order) {
+void RemoteAgentProxy::forward(platform::AmsOrder order) {
   auto link = link_.lock();
   if (!link || !link->publish_order(container_, order, aid().name))
-    spdlog::warn("mqtt: could not pass the order {} for {} to container {}", order, aid().name,
-                 container_);
+    spdlog::warn("mqtt: could not pass the order {} for {} to container {}",
+                 platform::to_string(order), aid().name, container_);
 }
 
-void RemoteAgentProxy::kill() { forward("kill-agent"); }
+void RemoteAgentProxy::kill() { forward(platform::AmsOrder::kKill); }
 
 void RemoteAgentProxy::suspend() {
   do_suspend();  // Messages wait here meanwhile, as they would in a suspended agent's queue.
-  forward("suspend");
+  forward(platform::AmsOrder::kSuspend);
 }
 
 void RemoteAgentProxy::resume() {
   do_activate();
-  forward("resume");
+  forward(platform::AmsOrder::kResume);
 }
 
 void RemoteAgentProxy::setup() {

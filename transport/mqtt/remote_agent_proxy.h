@@ -10,6 +10,7 @@
 #include <string>
 
 #include "platform/agent.h"
+#include "platform/ams_orders.h"
 
 namespace coral::transport::mqtt {
 
@@ -30,7 +31,7 @@ class RemoteAgentProxy : public platform::Agent {
   void setup() override;
 
  private:
-  void forward(const std::string& order);
+  void forward(platform::AmsOrder order);
 
   std::weak_ptr<MqttContainer> link_;
   std::string container_;
