@@ -38,3 +38,8 @@ add_library(coral_robot_agents
 target_link_libraries(coral_robot_agents PUBLIC coral_robots coral_platform coral_policy_team)
 coral_app_link(coral_robot_agents)
 coral_test(robot_agents_test SOURCES agents/agents_test.cc LIBS coral_robot_agents)
+
+# Fleet benchmark (bench/mission_bench.cc): the mission with many robot agents in virtual time.
+add_executable(mission_bench ${PROJECT_SOURCE_DIR}/bench/mission_bench.cc)
+target_link_libraries(mission_bench PRIVATE coral_robot_agents)
+set_target_properties(mission_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

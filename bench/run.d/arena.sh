@@ -27,8 +27,8 @@ print(f"| {c['task']} | {cns:.0f} | {n['ns_per_step']:.0f} | {n['ns_per_step'] /
 PY
 done
 echo
-echo "Whole mission (broker + 2 robot agents in their containers, simulated Spheros, camera over UDP),"
-echo "lock-step virtual time (\`coral demo --speed 0\`), landmarks then stations:"
+echo "Whole mission (broker + 2 robot agents in the robots container, simulated Spheros, camera over UDP),"
+echo "virtual time (\`coral demo --speed 0\`), landmarks then stations:"
 echo
 echo "| noise | seed | result | simulated s | wall s | sim / wall | ACL messages | actions |"
 echo "|---|---:|---|---:|---:|---:|---:|---:|"

@@ -64,7 +64,7 @@ struct MissionConfig {
   int robots = 2;
   camera::CameraNoise noise = camera::CameraNoise::none();
   std::uint64_t seed = 0;
-  /// Simulated time relative to real time (1 = real time); 0 = lock-step virtual time.
+  /// Simulated time relative to real time (1 = real time); 0 = the platform's virtual time.
   double speed = 1.0;
   /// Give up (mission failed) after this much wall time.
   std::chrono::milliseconds wall_limit{600000};
