@@ -5,7 +5,9 @@
 namespace coral::platform {
 
 Scheduler::Scheduler(SchedulerOptions options, std::shared_ptr<Clock> clock)
-    : options_(options), clock_(clock ? std::move(clock) : std::make_shared<SteadyClock>()) {
+    : options_(options),
+      clock_(clock ? std::move(clock) : std::make_shared<SteadyClock>()),
+      virtual_(clock_->is_virtual()) {
   size_t threads =
       options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency());
   for (size_t i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
@@ -32,12 +34,12 @@ void Scheduler::stop() {
     ready_count_.store(0, std::memory_order_release);
   }
   // Agents that will not run again no longer hold the clock.
-  for (size_t i = 0; i < left.size(); ++i) clock_->release();
+  for (size_t i = 0; i < left.size(); ++i) release_clock();
 }
 
 void Scheduler::enqueue(std::shared_ptr<Agent> agent) {
-  clock_->hold();
-  if (!push(std::move(agent))) clock_->release();
+  hold_clock();
+  if (!push(std::move(agent))) release_clock();
 }
 
 bool Scheduler::push(std::shared_ptr<Agent> agent) {
@@ -79,11 +81,11 @@ void Scheduler::work() {
       bool again = agent->run_step();
       if (!again) {
         agent.reset();
-        clock_->release();  // may move virtual time and fire timers on this thread
+        release_clock();  // may move virtual time and fire timers on this thread
         break;
       }
       if (ready_count_.load(std::memory_order_acquire) != 0) {
-        if (!push(std::move(agent))) clock_->release();
+        if (!push(std::move(agent))) release_clock();
         break;
       }
     }

@@ -71,9 +71,17 @@ class Scheduler {
   void work();
   // Queues an agent that is already counted as holding the clock; false when stopping.
   bool push(std::shared_ptr<Agent> agent);
+  // Only virtual time counts holds (a real clock's are no-ops: skip the calls on the hot path).
+  void hold_clock() {
+    if (virtual_) clock_->hold();
+  }
+  void release_clock() {
+    if (virtual_) clock_->release();
+  }
 
   SchedulerOptions options_;
   std::shared_ptr<Clock> clock_;
+  bool virtual_;
   std::atomic<std::uint64_t> slow_steps_{0};
   std::mutex mutex_;
   std::condition_variable ready_cv_;

@@ -11,14 +11,6 @@ using acl::AclMessage;
 using acl::MessageTemplate;
 using acl::Performative;
 
-namespace {
-
-std::string key_of(const AclMessage& m) {
-  return (m.sender ? m.sender->name : std::string()) + " " + m.conversation_id;
-}
-
-}  // namespace
-
 ContractNetInitiator::ContractNetInitiator(AclMessage cfp, Handlers handlers)
     : cfp_(std::move(cfp)), handlers_(std::move(handlers)) {
   cfp_.performative = Performative::kCfp;
@@ -177,7 +169,7 @@ void ContractNetResponder::action() {
     block();
     return;
   }
-  std::string key = key_of(*m);
+  std::string key = conversation_key(*m);
   if (m->performative == Performative::kCfp) {
     AclMessage reply;
     try {

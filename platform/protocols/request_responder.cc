@@ -11,11 +11,11 @@ using acl::AclMessage;
 using acl::MessageTemplate;
 using acl::Performative;
 
-namespace {
-
-std::string key_of(const AclMessage& m) {
+std::string conversation_key(const AclMessage& m) {
   return (m.sender ? m.sender->name : std::string()) + " " + m.conversation_id;
 }
+
+namespace {
 
 std::string reason_content(const std::string& why) {
   return acl::SlExpression::list({acl::SlExpression::word("error"), acl::SlExpression::string(why)})
@@ -69,7 +69,7 @@ void RequestResponder::reply(const AclMessage& request, AclMessage answer) {
 }
 
 void RequestResponder::send_result(const AclMessage& request, AclMessage result) {
-  pending_.erase(key_of(request));
+  pending_.erase(conversation_key(request));
   reply(request, std::move(result));
 }
 
@@ -87,7 +87,7 @@ void RequestResponder::serve(const AclMessage& request) {
     if (result) {
       reply(request, std::move(*result));
     } else {
-      pending_[key_of(request)] = request;
+      pending_[conversation_key(request)] = request;
     }
   } catch (const NotUnderstood& e) {
     AclMessage nu = request.create_reply(Performative::kNotUnderstood);
@@ -110,7 +110,7 @@ void RequestResponder::action() {
   bool worked = false;
   while (auto cancel = agent().receive(cancel_template_)) {
     worked = true;
-    auto it = pending_.find(key_of(*cancel));
+    auto it = pending_.find(conversation_key(*cancel));
     if (it == pending_.end()) {
       AclMessage failure = cancel->create_reply(Performative::kFailure);
       failure.content =

@@ -20,6 +20,9 @@
 
 namespace coral::platform {
 
+/// "<sender> <conversation-id>": what tells one conversation of an initiator from another.
+std::string conversation_key(const acl::AclMessage& message);
+
 /// Thrown by a handler to answer not-understood with this reason.
 class NotUnderstood : public core::Error {
  public:

@@ -196,6 +196,25 @@ TEST(Mission, TheThreadCountDoesNotGrowWithTheRobots) {
   EXPECT_EQ(most[0], most[1]) << "threads with 2 robots: " << most[0] << ", with 16: " << most[1];
 }
 
+// A running mission ends at cancel() (a dashboard's showcase stops this way), in real time.
+TEST(Mission, CancelEndsARunningMission) {
+  MissionConfig config;
+  config.speed = 1;
+  config.wall_limit = std::chrono::milliseconds(60000);
+  Mission* running = nullptr;
+  std::atomic<int> frames{0};
+  config.on_frame = [&](std::uint16_t) {
+    if (++frames == 5) running->cancel();
+  };
+  Mission mission(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
+  running = &mission;
+  const auto result = mission.run();
+  EXPECT_FALSE(result.success);
+  EXPECT_EQ(result.outcome.detail, "the mission was cancelled");
+  EXPECT_LT(result.wall_seconds, 30.0);
+  EXPECT_THROW(mission.run(), core::Error);  // once
+}
+
 TEST(Mission, MalformedDatagramsAreCountedAndIgnored) {
   auto config = virtual_time(2);
   std::atomic<int> sent{0};

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "core/error.h"
 #include "platform/platform.h"
@@ -239,6 +240,7 @@ class Verdict {
     done_ = true;
     cv_.notify_all();
   }
+  void cancel() { set({false, "the mission was cancelled", {}}); }
   MissionOutcome wait(std::chrono::milliseconds limit) {
     std::unique_lock lock(mutex_);
     if (!cv_.wait_for(lock, limit, [&] { return done_; }))
@@ -257,21 +259,23 @@ class Verdict {
 
 // The mission from its parts: the clock, the arena, the camera, the platform with the robots'
 // container and the broker.
-class Mission {
+class Mission::Parts {
  public:
-  Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
-          const MissionConfig& config)
-      : config_(config),
-        clock_(platform::make_clock(config.speed)),
+  Parts(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+        MissionConfig config)
+      : config_(std::move(config)),
+        clock_(platform::make_clock(config_.speed)),
         sim_clock_(*clock_),
         landmarks_(goal_points(landmarks)),
         stations_(goal_points(stations)),
-        timeline_(config, *clock_, config.robots),
-        arena_(config, config.starts.empty() ? stations_ : config.starts, sim_clock_),
-        camera_(config, arena_, *clock_, sim_clock_, timeline_, landmarks_, stations_) {
+        timeline_(config_, *clock_, config_.robots),
+        arena_(config_, config_.starts.empty() ? stations_ : config_.starts, sim_clock_),
+        camera_(config_, arena_, *clock_, sim_clock_, timeline_, landmarks_, stations_) {
     policies_.emplace(kLandmarksTask, landmarks);
     policies_.emplace(kStationsTask, stations);
   }
+
+  void cancel() { verdict_.cancel(); }
 
   MissionResult run() {
     const auto wall_start = std::chrono::steady_clock::now();
@@ -349,7 +353,7 @@ class Mission {
     return endpoints;
   }
 
-  const MissionConfig& config_;
+  const MissionConfig config_;
   std::shared_ptr<platform::Clock> clock_;
   PlatformSimClock sim_clock_;
   std::vector<sim::Vec2> landmarks_, stations_;
@@ -360,9 +364,24 @@ class Mission {
   Verdict verdict_;
 };
 
+Mission::Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+                 MissionConfig config) {
+  check(landmarks, stations, config);
+  parts_ = std::make_unique<Parts>(landmarks, stations, std::move(config));
+}
+
+Mission::~Mission() = default;
+
+MissionResult Mission::run() {
+  if (ran_.exchange(true))
+    throw core::Error("mission: run() was called twice", "make a new Mission");
+  return parts_->run();
+}
+
+void Mission::cancel() { parts_->cancel(); }
+
 MissionResult run_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
                           const MissionConfig& config) {
-  check(landmarks, stations, config);
   return Mission(landmarks, stations, config).run();
 }
 

@@ -14,9 +14,11 @@
 /// but the agents share worker threads, so the order in which two robots act and see camera
 /// frames can differ between runs with the same seed (in real time as in virtual time).
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -108,6 +110,29 @@ struct MissionResult {
   std::uint32_t frames_captured = 0, frames_dropped = 0;
   std::size_t messages = 0;  ///< ACL messages routed
   double sim_seconds = 0.0, wall_seconds = 0.0;
+};
+
+/// One run of the mission, from its parts (mission.cc: the clock, the arena, the camera, the
+/// platform with the broker and the robots' container).
+class Mission {
+ public:
+  /// Makes the parts; throws core::Error for an inconsistent configuration (the policies must
+  /// drive `config.robots` robots).
+  Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+          MissionConfig config);
+  ~Mission();
+  Mission(const Mission&) = delete;
+  Mission& operator=(const Mission&) = delete;
+
+  /// Runs the mission until the broker's verdict, the wall-time limit or cancel(); once.
+  MissionResult run();
+  /// Ends a running mission soon, as failed ("cancelled"); thread-safe.
+  void cancel();
+
+ private:
+  class Parts;
+  std::unique_ptr<Parts> parts_;
+  std::atomic<bool> ran_{false};
 };
 
 /// Runs the mission with these two policies (same number of robots as `config.robots`);
