@@ -9,7 +9,11 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <condition_variable>
 #include <functional>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -17,14 +21,99 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "platform/container.h"
+#include "platform/protocols/request_initiator.h"
+#include "platform/protocols/request_responder.h"
 #include "platform/test_util.h"
-#include "web/showcase_scene.h"
 
 namespace coral::web {
 namespace {
 
 using namespace std::chrono_literals;
 using platform::testing::eventually;
+
+/// A small live scene for the dashboard: a dispatcher in the main container sends a worker in
+/// container "workers" a fipa-request every 50 ms, which it agrees to and informs of; the DF
+/// holds both; frames of three robots on circles go to the dashboard every `frame_period`.
+class Scene {
+ public:
+  Scene(platform::Platform& platform, Dashboard& dashboard, std::chrono::milliseconds frame_period)
+      : frames_([this, &dashboard, frame_period] { publish(dashboard, frame_period); }) {
+    platform::SchedulerOptions one;
+    one.threads = 1;
+    auto& workers = platform.create_container("workers", one);
+    worker_ =
+        workers.create_agent<platform::testing::LambdaAgent>("worker", [](platform::Agent& a) {
+          register_service(a, "worker");
+          platform::RequestResponder::Handlers h;
+          h.request = [](const acl::AclMessage& r) -> platform::RequestResponder::Response {
+            return r.create_reply(acl::Performative::kAgree);
+          };
+          h.result = [](const acl::AclMessage& r, const acl::AclMessage*) {
+            acl::AclMessage inform = r.create_reply(acl::Performative::kInform);
+            inform.content = "((done " + r.content + "))";
+            return std::optional<acl::AclMessage>(inform);
+          };
+          a.add_behaviour(std::make_unique<platform::RequestResponder>(h));
+        });
+    dispatcher_ =
+        platform.create_agent<platform::testing::LambdaAgent>("dispatcher", [](platform::Agent& a) {
+          register_service(a, "dispatcher");
+          a.add_behaviour(std::make_unique<platform::LambdaCyclic>([&a](platform::Behaviour& self) {
+            acl::AclMessage request(acl::Performative::kRequest);
+            request.receivers = {a.platform().make_aid("worker")};
+            request.protocol = platform::kFipaRequest;
+            request.conversation_id = a.new_conversation_id();
+            request.content = "(go-to goal-1)";
+            a.add_behaviour(std::make_unique<platform::RequestInitiator>(request));
+            self.block(50ms);
+          }));
+        });
+  }
+  ~Scene() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    frames_.join();
+  }
+
+ private:
+  static void register_service(platform::Agent& a, const std::string& type) {
+    platform::DfAgentDescription d;
+    d.name = a.aid();
+    platform::ServiceDescription service;
+    service.name = a.local_name();
+    service.type = type;
+    d.services = {service};
+    a.platform().df().register_agent(d);
+  }
+  void publish(Dashboard& dashboard, std::chrono::milliseconds period) {
+    std::unique_lock lock(mutex_);
+    for (int frame = 0; !stopping_; ++frame) {
+      ArenaSnapshot snapshot;
+      snapshot.title = "test scene";
+      for (int r = 0; r < 3; ++r) {
+        ArenaRobot robot;
+        robot.id = "robot-" + std::to_string(r + 1);
+        robot.x = 200 + 50 * std::cos(0.1 * frame + r);
+        robot.y = 200 + 50 * std::sin(0.1 * frame + r);
+        snapshot.robots.push_back(robot);
+      }
+      lock.unlock();
+      dashboard.publish_arena(snapshot);
+      lock.lock();
+      wake_.wait_for(lock, period, [this] { return stopping_; });
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::shared_ptr<platform::Agent> worker_, dispatcher_;
+  std::thread frames_;
+};
 
 /// Opens a TCP connection to 127.0.0.1:port and sends `request`; returns the socket.
 int connect_and_send(int port, const std::string& request) {
@@ -98,16 +187,11 @@ TEST(Dashboard, RefusesAnAddressItCannotBind) {
   EXPECT_THROW(Dashboard("127.0.0.1", 70000), core::Error);
 }
 
-TEST(Dashboard, SniffsTheShowcaseRequestAgreeInformAndShowsThePlatform) {
+TEST(Dashboard, SniffsARequestAgreeInformAndShowsThePlatform) {
   platform::Platform platform;
   Dashboard dashboard("127.0.0.1", 0);
   dashboard.attach(platform);
-  ShowcaseOptions options;
-  options.request_period = 100ms;
-  options.frame_period = 50ms;
-  options.speed = 40;
-  ShowcaseScene scene(
-      platform, [&](const ArenaSnapshot& frame) { dashboard.publish_arena(frame); }, options);
+  Scene scene(platform, dashboard, 50ms);
   httplib::Client client("127.0.0.1", dashboard.port());
   std::string conversation;
   ASSERT_TRUE(eventually([&] {
@@ -124,13 +208,13 @@ TEST(Dashboard, SniffsTheShowcaseRequestAgreeInformAndShowsThePlatform) {
   std::vector<std::string> acts;
   for (const auto& row : rows) acts.push_back(row["performative"]);
   EXPECT_EQ(acts, (std::vector<std::string>{"request", "agree", "inform"}));
-  EXPECT_EQ(rows[0]["sender"], "showcase-dispatcher@coral");
+  EXPECT_EQ(rows[0]["sender"], "dispatcher@coral");
   EXPECT_EQ(rows[0]["protocol"], "fipa-request");
 
   auto view = nlohmann::json::parse(client.Get("/api/platform")->body);
   EXPECT_EQ(view["name"], "coral");
-  EXPECT_EQ(view["containers"].size(), 4u);  // main + one per robot
-  EXPECT_EQ(view["df"].size(), 4u);          // dispatcher + 3 robots
+  EXPECT_EQ(view["containers"].size(), 2u);  // main + workers
+  EXPECT_EQ(view["df"].size(), 2u);          // dispatcher + worker
   auto arena = nlohmann::json::parse(client.Get("/api/arena")->body);
   EXPECT_EQ(arena["snapshot"]["robots"].size(), 3u);
   EXPECT_FALSE(arena["trails"]["robot-1"].empty());
@@ -143,10 +227,7 @@ TEST(Dashboard, SurvivesClientsThatDisconnectMidStream) {
   options.keepalive = 100ms;
   Dashboard dashboard("127.0.0.1", 0, options);
   dashboard.attach(platform);
-  ShowcaseOptions scene_options;
-  scene_options.frame_period = 20ms;
-  ShowcaseScene scene(
-      platform, [&](const ArenaSnapshot& frame) { dashboard.publish_arena(frame); }, scene_options);
+  Scene scene(platform, dashboard, 20ms);
   // Many more clients than stream slots, each leaving after its first arena event: each slot
   // must be given back, or later clients would get 503.
   for (int i = 0; i < 12; ++i) {
