@@ -12,8 +12,10 @@
 #include <filesystem>
 #include "platform/protocols/request_responder.h"
 
+#include "platform/test_util.h"
 #include "robots/agents/mission.h"
 #include "robots/agents/mission_content.h"
+#include "robots/agents/showcase.h"
 #include "robots/camera/udp.h"
 
 namespace coral::robots::agents {
@@ -213,6 +215,27 @@ TEST(Mission, CancelEndsARunningMission) {
   EXPECT_EQ(result.outcome.detail, "the mission was cancelled");
   EXPECT_LT(result.wall_seconds, 30.0);
   EXPECT_THROW(mission.run(), core::Error);  // once
+}
+
+// The showcase runs one mission after another, each on a fresh platform the hooks see, and stops
+// at once when destroyed mid-mission.
+TEST(Showcase, RunsMissionsOneAfterAnotherAndStopsWhenDestroyed) {
+  MissionConfig config;
+  config.speed = 25;  // scaled real time: a mission of ~20 simulated seconds in under a second
+  std::atomic<int> starts{0}, ends{0};
+  config.on_platform_start = [&](platform::Platform&) { ++starts; };
+  config.on_platform_end = [&](platform::Platform&) { ++ends; };
+  {
+    Showcase showcase(table_policy(kLandmarksTask), table_policy(kStationsTask), config);
+    ASSERT_TRUE(platform::testing::eventually([&] { return showcase.runs() >= 2; },
+                                              std::chrono::seconds(60)));
+    EXPECT_GE(showcase.successes(), 1);
+  }
+  EXPECT_GE(starts.load(), 2);
+  EXPECT_EQ(starts.load(), ends.load());  // the running one was cancelled and wound down
+  config.robots = 3;                      // the policies drive 2
+  EXPECT_THROW(Showcase(table_policy(kLandmarksTask), table_policy(kStationsTask), config),
+               core::Error);
 }
 
 TEST(Mission, MalformedDatagramsAreCountedAndIgnored) {
