@@ -1,15 +1,26 @@
+# The units the subcommands share (every apps/*.cc that is neither a subcommand, main.cc nor a
+# test): a library, so that their tests link them too.
+file(GLOB coral_apps_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER coral_apps_sources EXCLUDE REGEX "(main|_test|_command)\\.cc$")
+add_library(coral_apps STATIC ${coral_apps_sources})
+# Libraries the commands need; a module appends itself with coral_app_link(<target>).
+get_property(coral_app_libraries GLOBAL PROPERTY CORAL_APP_LIBRARIES)
+target_link_libraries(coral_apps PUBLIC coral_core CLI11::CLI11 ${coral_app_libraries})
+
 # The coral binary: main.cc plus every *_command.cc (each registers its subcommand).
-file(GLOB coral_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER coral_command_sources EXCLUDE REGEX "(main|_test)\\.cc$")
+file(GLOB coral_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cc)
 foreach(skipped ${CORAL_SKIP_MODULES})
   list(FILTER coral_command_sources EXCLUDE REGEX "/${skipped}_[a-z_]*\\.cc$")
 endforeach()
 add_executable(coral main.cc ${coral_command_sources})
-target_link_libraries(coral PRIVATE coral_core CLI11::CLI11)
-# Libraries the commands need; a module appends itself with coral_app_link(<target>).
-get_property(coral_app_libraries GLOBAL PROPERTY CORAL_APP_LIBRARIES)
-target_link_libraries(coral PRIVATE ${coral_app_libraries})
+target_link_libraries(coral PRIVATE coral_apps)
 set_target_properties(coral PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Unit tests of the shared units.
+file(GLOB coral_apps_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+if(coral_apps_tests)
+  coral_test(apps_test SOURCES ${coral_apps_tests} LIBS coral_apps)
+endif()
 
 # CLI tests: every apps/*_cli_test.py runs the built binary (python3 unittest), one ctest each.
 file(GLOB coral_cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_cli_test.py)

@@ -16,7 +16,7 @@
 #include "acl/acl_json.h"
 #include "acl/string_codec.h"
 #include "apps/command.h"
-#include "apps/host_port.h"
+#include "apps/endpoint_options.h"
 #include "core/error.h"
 #include "transport/http_mtp/send_once.h"
 
@@ -68,8 +68,8 @@ void run_send(const SendArgs& a) {
   message.conversation_id = a.conversation;
   if (!(a.timeout > 0)) throw CLI::ValidationError("--timeout", "must be positive");
   transport::http_mtp::SendOnceOptions options;
-  const auto [host, port] = parse_host_port(a.http, "--http");
-  options.endpoint = {host, port};
+  const auto endpoint = core::parse_host_port(a.http);  // checked by --http
+  options.endpoint = {endpoint.host, endpoint.port};
   options.timeout = std::chrono::milliseconds(static_cast<long long>(a.timeout * 1000));
   const auto result = transport::http_mtp::send_once(std::move(message), options);
   if (!result.reply)
@@ -104,7 +104,8 @@ void setup_acl_send(CLI::App& root) {
   send->add_option("--conversation-id", a->conversation, "conversation id (default: made up)");
   send->add_option("--http", a->http,
                    "where this temporary platform's ACC listens for the reply (default "
-                   "127.0.0.1:0, any free port)");
+                   "127.0.0.1:0, any free port)")
+      ->check(host_port_check());
   send->add_option("--timeout", a->timeout, "seconds to wait for the reply (default 10)");
   send->add_flag("--json", a->json, "print the reply as one line of JSON");
   send->callback([a] { run_send(*a); });

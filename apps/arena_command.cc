@@ -13,6 +13,7 @@
 #include "apps/marl_common.h"
 #include "envs/arena/arena.h"
 #include "policy/policy_file.h"
+#include "policy/team_policy_file.h"
 
 namespace coral::apps {
 namespace {
@@ -88,17 +89,9 @@ struct EvalOptions {
 
 void run_eval(const EvalOptions& o) {
   const auto document = policy::read_policy_file(o.policy);
-  if (document.kind != policy::kTeamLinearKind) {
-    throw core::Error(
-        o.policy + ": policies of kind \"" + document.kind + "\" cannot drive the arena",
-        "use a policy from coral arena train or coral arena import-table");
-  }
+  policy::require_team_policy(document);  // before its arena: a gridworld's is no arena
   const auto env = envs::CoverageConfig::from_json(document.env_config);
-  auto team = policy::TeamPolicy::from_json(document.body, document.source);
-  if (team.num_agents() != env.num_agents) {
-    throw core::Error(o.policy + ": the policy drives " + std::to_string(team.num_agents()) +
-                      " robots, its arena has " + std::to_string(env.num_agents));
-  }
+  const auto team = policy::team_policy_from_document(document, env.num_agents);
   envs::CoverageWorld world(env);
   const auto e = algos::marl::evaluate_team(world, team, o.episodes, o.seed, o.greedy);
   const core::Json out = {{"episodes", e.episodes},

@@ -16,11 +16,11 @@
 #include "algos/marl/marl.h"
 #include "apps/child_process.h"
 #include "apps/command.h"
-#include "apps/host_port.h"
+#include "apps/endpoint_options.h"
 #include "apps/marl_common.h"
 #include "core/error.h"
 #include "envs/arena/arena.h"
-#include "policy/policy_file.h"
+#include "policy/team_policy_file.h"
 #include "robots/agents/mission.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "viz/figure.h"
@@ -69,14 +69,7 @@ policy::TeamPolicy train_policy(const std::string& task, const DemoOptions& o) {
 }
 
 policy::TeamPolicy load_policy(const std::string& path, const std::string& task, int robots) {
-  auto team = read_team_policy(
-      path, "the robots",
-      "use a policy from coral arena train --task " + task + " or coral arena import-table");
-  if (team.num_agents() != robots) {
-    throw core::Error(path + ": the policy drives " + std::to_string(team.num_agents()) +
-                          " robots, the demo has " + std::to_string(robots),
-                      "pass --robots " + std::to_string(team.num_agents()));
-  }
+  auto team = policy::read_team_policy_file(path, robots);
   std::printf("  %-9s %s (%s)\n", task.c_str(), path.c_str(), team.algo().c_str());
   return team;
 }
@@ -222,8 +215,8 @@ void run_demo(const DemoOptions& o) {
   // arena view its camera frames.
   std::unique_ptr<web::Dashboard> dashboard;
   if (!o.web.empty()) {
-    const auto [host, port] = parse_host_port(o.web, "--web");
-    dashboard = std::make_unique<web::Dashboard>(host, port);
+    const auto endpoint = core::parse_host_port(o.web);  // checked by --web
+    dashboard = std::make_unique<web::Dashboard>(endpoint.host, endpoint.port);
     std::printf("dashboard %s\n", dashboard->url().c_str());
     std::fflush(stdout);
   }
@@ -391,13 +384,15 @@ void setup_demo(CLI::App& root) {
   demo->add_option("--out", o->out, "folder for the trajectory picture (default ./demo)");
   demo->add_option("--web", o->web,
                    "serve the dashboard (arena, sniffer, platform) at http://HOST:PORT/ (PORT 0: "
-                   "any free port)");
+                   "any free port)")
+      ->check(host_port_check());
   demo->add_option("--linger", o->linger,
                    "with --web: keep serving this many seconds after the mission (default 0)")
       ->check(CLI::Range(0.0, 86400.0));
   demo->add_option("--mqtt", o->mqtt,
                    "run each robot agent's container as a process of its own (coral robot), linked "
-                   "through this MQTT v5 broker");
+                   "through this MQTT v5 broker")
+      ->check(broker_url_check());
   demo->add_flag("--quiet", o->quiet, "print no timeline, only the result");
   demo->callback([o] { run_demo(*o); });
 }

@@ -118,13 +118,4 @@ void draw_fig_3_2(
   viz::write_line_chart(chart, path);
 }
 
-policy::TeamPolicy read_team_policy(const std::string& path, const std::string& what,
-                                    const std::string& hint) {
-  const auto document = policy::read_policy_file(path);
-  if (document.kind != policy::kTeamLinearKind)
-    throw core::Error(path + ": a policy of kind \"" + document.kind + "\" cannot drive " + what,
-                      hint);
-  return policy::TeamPolicy::from_json(document.body, document.source);
-}
-
 }  // namespace coral::apps

@@ -21,11 +21,6 @@ void write_marl_run_folder(const std::filesystem::path& dir, const std::string& 
                            const algos::marl::MarlConfig& config, const envs::CoverageConfig& env,
                            const algos::marl::MarlResult& result, double seconds);
 
-/// Reads a team policy file (kind "team-linear"); throws `core::Error` naming the file when it is
-/// of another kind ("… cannot drive `what`", with `hint`) or malformed.
-policy::TeamPolicy read_team_policy(const std::string& path, const std::string& what,
-                                    const std::string& hint);
-
 /// blocks.csv: block,mean,std,success_rate.
 void write_blocks_csv(const std::filesystem::path& path,
                       const std::vector<algos::marl::BlockStats>& blocks);

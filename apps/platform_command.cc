@@ -18,12 +18,13 @@
 
 #include <cerrno>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "apps/command.h"
-#include "apps/host_port.h"
+#include "apps/endpoint_options.h"
 #include "apps/output.h"
 #include "core/error.h"
 #include "platform/platform.h"
@@ -179,10 +180,6 @@ void serve(platform::Platform& platform, const std::string& cli_name, double req
 }
 
 transport::mqtt::MqttOptions mqtt_options(const PlatformArgs& a, bool main) {
-  if (a.mqtt.rfind("tcp://", 0) != 0 && a.mqtt.rfind("ssl://", 0) != 0 &&
-      a.mqtt.rfind("mqtt://", 0) != 0 && a.mqtt.rfind("mqtts://", 0) != 0)
-    throw CLI::ValidationError("--mqtt",
-                               "\"" + a.mqtt + "\" is not tcp://HOST:PORT or ssl://HOST:PORT");
   transport::mqtt::MqttOptions o;
   o.url = a.mqtt;
   o.main = main;
@@ -217,19 +214,17 @@ void run_main(const PlatformArgs& a) {
   // takes CPU from Paho's threads and the broker: no spin when the containers talk over MQTT
   // (p50 round trip 217 → 108 µs in bench/transport_bench).
   if (!a.mqtt.empty()) po.scheduler.spin = std::chrono::microseconds(0);
+  std::optional<transport::http_mtp::Endpoint> acc;
   if (!a.http.empty()) {
-    try {
-      po.addresses.push_back(transport::http_mtp::parse_endpoint(a.http).url());
-    } catch (const core::Error& e) {
-      throw CLI::ValidationError("--http", e.what());
-    }
+    const auto endpoint = core::parse_host_port(a.http, 1);  // checked by --http
+    acc = transport::http_mtp::Endpoint{endpoint.host, endpoint.port};
+    po.addresses.push_back(acc->url());
   }
   platform::Platform platform(po);
   platform.create_agent<transport::PingAgent>("ping");
   start_agents(platform, a.agents);
-  if (!a.http.empty()) {
-    http = std::make_unique<transport::http_mtp::HttpMtp>(
-        platform, transport::http_mtp::parse_endpoint(a.http));
+  if (acc) {
+    http = std::make_unique<transport::http_mtp::HttpMtp>(platform, *acc);
     http->start();
     platform.add_transport(http->transport());
   }
@@ -241,8 +236,8 @@ void run_main(const PlatformArgs& a) {
   }
   std::unique_ptr<web::Dashboard> dashboard;  // after the platform: destroyed first
   if (!a.web.empty()) {
-    const auto [host, port] = parse_host_port(a.web, "--web");
-    dashboard = std::make_unique<web::Dashboard>(host, port);
+    const auto endpoint = core::parse_host_port(a.web);  // checked by --web
+    dashboard = std::make_unique<web::Dashboard>(endpoint.host, endpoint.port);
     dashboard->attach(platform);
     print_line("dashboard " + dashboard->url());
   }
@@ -306,17 +301,22 @@ void setup_platform(CLI::App& root) {
                               "Run an agent platform whose containers live in several processes");
   auto args = std::make_shared<PlatformArgs>();
   auto* main = group.add_subcommand("main", "Run the main container (AMS, DF, ping agent)");
-  main->add_option("--mqtt", args->mqtt, "MQTT v5 broker URL, e.g. tcp://127.0.0.1:1883");
+  main->add_option("--mqtt", args->mqtt, "MQTT v5 broker URL, e.g. tcp://127.0.0.1:1883")
+      ->check(broker_url_check());
   main->add_option("--name", args->name, "platform name (default coral)");
-  main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc");
+  main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc")
+      ->check(host_port_check(1));
   main->add_option("--web", args->web,
-                   "serve the dashboard (platform view, message sniffer) at http://HOST:PORT/");
+                   "serve the dashboard (platform view, message sniffer) at http://HOST:PORT/")
+      ->check(host_port_check());
   add_common(*main, *args);
   main->callback([args] { run_main(*args); });
 
   auto join_args = std::make_shared<PlatformArgs>();
   auto* join = group.add_subcommand("join", "Run a peripheral container of a platform");
-  join->add_option("--mqtt", join_args->mqtt, "MQTT v5 broker URL")->required();
+  join->add_option("--mqtt", join_args->mqtt, "MQTT v5 broker URL")
+      ->required()
+      ->check(broker_url_check());
   join->add_option("--platform", join_args->name, "the platform to join")->required();
   join->add_option("--container", join_args->container, "this container's name")->required();
   add_common(*join, *join_args);

@@ -12,11 +12,11 @@
 #include <iostream>
 
 #include "apps/command.h"
-#include "apps/host_port.h"
-#include "apps/marl_common.h"
+#include "apps/endpoint_options.h"
 #include "apps/output.h"
 #include "core/error.h"
 #include "platform/platform.h"
+#include "policy/team_policy_file.h"
 #include "robots/agents/mission_content.h"
 #include "robots/agents/robot_agent.h"
 #include "robots/camera/feed_receiver.h"
@@ -37,21 +37,19 @@ struct RobotArgs {
   std::uint64_t seed = 1;
 };
 
-policy::TeamPolicy load_team(const std::string& path) {
-  return read_team_policy(path, "a robot",
-                          "use a policy from coral arena train or coral arena import-table");
-}
-
 void run_robot(const RobotArgs& a) {
+  // Both policies drive the same team (the stations one is checked against the landmarks one).
+  auto landmarks = policy::read_team_policy_file(a.policy_landmarks, std::nullopt);
+  const int team = landmarks.num_agents();
   std::map<std::string, policy::TeamPolicy> policies;
-  policies.emplace(robots::agents::kLandmarksTask, load_team(a.policy_landmarks));
-  policies.emplace(robots::agents::kStationsTask, load_team(a.policy_stations));
-  for (const auto& [task, team] : policies)
-    if (a.robot >= team.num_agents())
-      throw CLI::ValidationError(
-          "--robot", "the " + task + " policy drives " + std::to_string(team.num_agents()) +
-                         " robots; there is no robot " + std::to_string(a.robot));
-  const auto [host, port] = parse_host_port(a.sphero_udp, "--sphero-udp");
+  policies.emplace(robots::agents::kStationsTask,
+                   policy::read_team_policy_file(a.policy_stations, team));
+  policies.emplace(robots::agents::kLandmarksTask, std::move(landmarks));
+  if (a.robot >= team)
+    throw CLI::ValidationError("--robot", "the policies drive " + std::to_string(team) +
+                                              " robots; there is no robot " +
+                                              std::to_string(a.robot));
+  const auto sphero = core::parse_host_port(a.sphero_udp, 1);  // checked by --sphero-udp
 
   const auto start =
       a.clock_start_ns >= 0
@@ -63,7 +61,7 @@ void run_robot(const RobotArgs& a) {
   rc.seed = a.seed;
   robots::sphero::LinkConfig link_config;
   link_config.command_interval = rc.roll_time;  // roll for 50 ms, then stop, as in the mission
-  robots::sphero::UdpSpheroLink link(host, static_cast<std::uint16_t>(port),
+  robots::sphero::UdpSpheroLink link(sphero.host, static_cast<std::uint16_t>(sphero.port),
                                      static_cast<std::uint16_t>(a.reply_port), clock, link_config);
   robots::camera::FeedReceiverConfig feed_config;
   feed_config.port = static_cast<std::uint16_t>(a.camera_port);
@@ -113,7 +111,9 @@ void setup_robot(CLI::App& root) {
   auto a = std::make_shared<RobotArgs>();
   CLI::App* robot = root.add_subcommand(
       "robot", "one robot agent in its own container, joined to a platform over MQTT");
-  robot->add_option("--mqtt", a->mqtt, "MQTT v5 broker URL of the platform")->required();
+  robot->add_option("--mqtt", a->mqtt, "MQTT v5 broker URL of the platform")
+      ->required()
+      ->check(broker_url_check());
   robot->add_option("--platform", a->platform, "the platform to join (default coral)");
   robot
       ->add_option("--robot", a->robot,
@@ -129,7 +129,8 @@ void setup_robot(CLI::App& root) {
   robot
       ->add_option("--sphero-udp", a->sphero_udp,
                    "HOST:PORT of the Sphero link carried over UDP (a simulated robot)")
-      ->required();
+      ->required()
+      ->check(host_port_check(1));
   robot
       ->add_option("--reply-port", a->reply_port,
                    "UDP port for the robot's answers (default: any free port)")

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "apps/command.h"
-#include "apps/host_port.h"
+#include "apps/endpoint_options.h"
 #include "core/error.h"
 #include "platform/platform.h"
 #include "web/dashboard.h"
@@ -31,10 +31,8 @@ struct WebArgs {
   double duration = 0;
 };
 
-/// Splits "HOST:PORT"; throws CLI::ValidationError naming the option.
-
 void run_web(const WebArgs& args) {
-  auto [host, port] = parse_host_port(args.web, "--web");
+  const auto endpoint = core::parse_host_port(args.web);  // checked by --web
   if (args.robots < 1 || args.robots > 6) throw CLI::ValidationError("--robots", "must be 1 to 6");
   if (args.duration < 0) throw CLI::ValidationError("--duration", "must not be negative");
 
@@ -46,7 +44,7 @@ void run_web(const WebArgs& args) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   platform::Platform platform;  // outlives the dashboard and the scene
-  web::Dashboard dashboard(host, port);
+  web::Dashboard dashboard(endpoint.host, endpoint.port);
   for (const auto& folder : args.runs) {
     try {
       dashboard.add_run_folder(folder);
@@ -85,7 +83,8 @@ void setup_web(CLI::App& root) {
                                       "Serve the dashboard (arena, message sniffer, platform, "
                                       "learning curves) for a live platform");
   web->add_option("--web", args->web, "HOST:PORT to serve on (PORT 0 = any free port)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(host_port_check());
   web->add_option("--runs", args->runs, "Run folders whose learning curves to show");
   web->add_flag("--showcase", args->showcase,
                 "Run the showcase scene: agents exchanging fipa-request and moving robots");
