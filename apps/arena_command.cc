@@ -1,6 +1,5 @@
 // coral arena train|eval|import-table: the benchmark arena of thesis §5.1 (SPEC §4).
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -18,10 +17,6 @@
 namespace coral::apps {
 namespace {
 
-envs::CoverageConfig arena_config(const std::string& task, int robots) {
-  return envs::arena_for(envs::arena_task_from_name(task), robots);
-}
-
 struct TrainOptions {
   std::string task, algo = "maac", out;
   int robots = 2, episodes = 5000;
@@ -30,26 +25,11 @@ struct TrainOptions {
 };
 
 void run_train(const TrainOptions& o) {
-  const auto env = arena_config(o.task, o.robots);
-  algos::marl::MarlConfig config;
-  config.method = algos::marl::marl_method_from_name(o.algo);
-  config.episodes = o.episodes;
-  config.seed = o.seed;
-  config.features =
-      o.robots == 2 ? policy::TeamFeatureSet::kBearings : policy::TeamFeatureSet::kLocal;
-  if (config.method == algos::marl::MarlMethod::kCentralizedQ && o.robots > 2) {
-    throw CLI::ValidationError("--robots",
-                               "centralized Q is limited to two robots; use maac or hq");
-  }
-  config.gamma = 1.0;  // SPEC §4
-  envs::CoverageWorld world(env);
-  const auto start = std::chrono::steady_clock::now();
-  const auto result = algos::marl::train_marl(world, config);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_marl_run_folder(o.out, "arena train", config, env, result, seconds);
-  envs::CoverageWorld eval_world(env);
-  const auto eval = algos::marl::evaluate_team(eval_world, result.policy, 200, o.seed + 1, false);
+  const auto training = train_arena_team(o.task, o.robots, marl_methods().at(o.algo), o.episodes,
+                                         o.seed, RunFolder(o.out));
+  const auto& result = training.result;
+  const auto& eval = training.evaluation;
+  const double seconds = training.seconds;
   const auto blocks = algos::marl::block_statistics({result.episodes}, 200);
   if (o.json) {
     std::cout << core::Json{{"task", o.task},
@@ -152,7 +132,7 @@ void run_import(const ImportOptions& o) {
                         " rows of weights, expected 41 (1 + 4 actions × 10 features)");
     }
   }
-  const auto env = arena_config(o.task, 2);
+  const auto env = envs::arena_for(envs::arena_task_from_name(o.task), 2);
   envs::CoverageWorld world(env);
   algos::marl::MarlConfig config;
   config.features = policy::TeamFeatureSet::kBearings;
@@ -181,8 +161,7 @@ void setup_arena(CLI::App& root) {
       ->check(CLI::IsMember({"landmarks", "stations"}));
   train->add_option("--robots", t->robots, "robots (default 2, the thesis')")
       ->check(CLI::Range(1, 16));
-  train->add_option("--algo", t->algo, "maac (default), hq or cq")
-      ->check(CLI::IsMember({"cq", "hq", "maac"}));
+  train->add_option("--algo", t->algo, "maac (default), hq or cq")->check(marl_methods().check());
   train->add_option("--episodes", t->episodes, "training episodes (default 5000)")
       ->check(CLI::PositiveNumber);
   train->add_option("--seed", t->seed, "seed (default 0)");

@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "algos/marl/marl.h"
@@ -18,8 +17,11 @@
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
 #include "apps/marl_common.h"
+#include "apps/mqtt_link.h"
+#include "apps/registry.h"
+#include "apps/robot_protocol.h"
+#include "apps/run_folder.h"
 #include "core/error.h"
-#include "envs/arena/arena.h"
 #include "policy/team_policy_file.h"
 #include "robots/agents/mission.h"
 #include "transport/mqtt/mqtt_container.h"
@@ -39,169 +41,18 @@ struct DemoOptions {
   bool quiet = false;
 };
 
-envs::CoverageConfig demo_arena(const std::string& task, int robots) {
-  return envs::arena_for(envs::arena_task_from_name(task), robots);
+/// The camera noises of --noise.
+const Registry<robots::camera::CameraNoise (*)()>& camera_noises() {
+  using robots::camera::CameraNoise;
+  static const Registry<CameraNoise (*)()> noises("camera noise",
+                                                  {{"none", "", &CameraNoise::none},
+                                                   {"low", "", &CameraNoise::low},
+                                                   {"high", "", &CameraNoise::high}});
+  return noises;
 }
 
-policy::TeamPolicy train_policy(const std::string& task, const DemoOptions& o) {
-  const auto env = demo_arena(task, o.robots);
-  algos::marl::MarlConfig config;
-  config.method = algos::marl::MarlMethod::kActorCritic;
-  config.episodes = o.episodes;
-  config.seed = o.seed;
-  config.gamma = 1.0;  // SPEC §4
-  config.features =
-      o.robots == 2 ? policy::TeamFeatureSet::kBearings : policy::TeamFeatureSet::kLocal;
-  envs::CoverageWorld world(env);
-  const auto start = std::chrono::steady_clock::now();
-  auto result = algos::marl::train_marl(world, config);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // The run folder (policy, metrics, the learning curve the dashboard shows).
-  write_marl_run_folder(std::filesystem::path(o.out) / ("train-" + task), "arena train", config,
-                        env, result, seconds);
-  envs::CoverageWorld eval_world(env);
-  const auto eval = algos::marl::evaluate_team(eval_world, result.policy, 200, o.seed + 1, false);
-  std::printf("  %-9s MAAC, %d episodes, seed %llu: %.2f s; 200 random starts: success %.1f %%\n",
-              task.c_str(), o.episodes, static_cast<unsigned long long>(o.seed), seconds,
-              100 * eval.success_rate);
-  return std::move(result.policy);
-}
-
-policy::TeamPolicy load_policy(const std::string& path, const std::string& task, int robots) {
-  auto team = policy::read_team_policy_file(path, robots);
-  std::printf("  %-9s %s (%s)\n", task.c_str(), path.c_str(), team.algo().c_str());
-  return team;
-}
-
-robots::agents::RobotState robot_state_named(const std::string& name) {
-  using robots::agents::RobotState;
-  for (RobotState s : {RobotState::kIdle, RobotState::kToLocation, RobotState::kWait,
-                       RobotState::kInform, RobotState::kToStation})
-    if (name == robots::agents::to_string(s)) return s;
-  throw core::Error("unknown robot state \"" + name + "\"");
-}
-
-/// `--mqtt`: the main container (broker agent, AMS, DF) in this process, linked through the MQTT
-/// broker to one `coral robot` process per robot agent; the simulated robots stay here and each
-/// robot process drives its own over the Sphero link carried by UDP.
-class RobotProcesses {
- public:
-  RobotProcesses(std::string url, std::string landmarks, std::string stations)
-      : url_(std::move(url)), landmarks_(std::move(landmarks)), stations_(std::move(stations)) {}
-  ~RobotProcesses() { stop(); }  // the children's reader threads use the members below
-
-  void attach(platform::Platform& platform) {
-    transport::mqtt::MqttOptions mo;
-    mo.url = url_;
-    mo.main = true;
-    link_ = std::make_shared<transport::mqtt::MqttContainer>(platform, mo);
-    link_->set_event_handler([](const std::string& line) {
-      std::printf("          mqtt   %s\n", line.c_str());
-      std::fflush(stdout);
-    });
-    link_->start();
-    platform_ = platform.name();
-  }
-
-  void start(const robots::agents::RemoteRobotEndpoints& e,
-             const std::function<void(const robots::agents::RobotEvent&)>& report) {
-    const long long start_ns =
-        std::chrono::duration_cast<std::chrono::nanoseconds>(e.clock_start.time_since_epoch())
-            .count();
-    for (std::size_t k = 0; k < e.command_ports.size(); ++k) {
-      std::vector<std::string> args = {"robot",
-                                       "--mqtt",
-                                       url_,
-                                       "--platform",
-                                       platform_,
-                                       "--robot",
-                                       std::to_string(k),
-                                       "--policy-landmarks",
-                                       landmarks_,
-                                       "--policy-stations",
-                                       stations_,
-                                       "--sphero-udp",
-                                       "127.0.0.1:" + std::to_string(e.command_ports[k]),
-                                       "--reply-port",
-                                       std::to_string(e.reply_ports[k]),
-                                       "--camera-port",
-                                       std::to_string(e.camera_port),
-                                       "--speed",
-                                       std::to_string(e.speed),
-                                       "--clock-start",
-                                       std::to_string(start_ns),
-                                       "--seed",
-                                       std::to_string(e.seeds[k])};
-      children_.push_back(std::make_unique<ChildProcess>(
-          args, [this, report](const std::string& line) { on_line(line, report); },
-          [this] {
-            std::lock_guard lock(mutex_);
-            ++ended_;
-            ready_cv_.notify_all();
-          }));
-    }
-    std::unique_lock lock(mutex_);
-    if (!ready_cv_.wait_for(lock, std::chrono::seconds(30),
-                            [&] { return ready_ == children_.size() || ended_ > 0; }) ||
-        ended_ > 0)
-      throw core::Error("only " + std::to_string(ready_) + " of " +
-                        std::to_string(children_.size()) + " robot processes joined through " +
-                        url_ + (ended_ ? " (one exited; see its error above)" : " within 30 s"));
-  }
-
-  /// The robot processes' counters (each prints them when it leaves).
-  std::size_t actions() const { return actions_; }
-  std::size_t stale_stops() const { return stale_stops_; }
-  std::size_t malformed() const { return malformed_; }
-
-  void stop() {
-    for (auto& child : children_) child->stop();
-    children_.clear();
-    if (link_) link_->stop();
-  }
-
- private:
-  void on_line(const std::string& line,
-               const std::function<void(const robots::agents::RobotEvent&)>& report) {
-    if (line.rfind("ready ", 0) == 0) {
-      std::lock_guard lock(mutex_);
-      ++ready_;
-      ready_cv_.notify_all();
-      return;
-    }
-    std::istringstream in(line);
-    if (line.rfind("stats ", 0) == 0) {
-      std::string word, k1, k2, k3, k4;
-      std::size_t actions = 0, stale = 0, collisions = 0, malformed = 0;
-      if (in >> word >> k1 >> actions >> k2 >> stale >> k3 >> collisions >> k4 >> malformed) {
-        std::lock_guard lock(mutex_);
-        actions_ += actions, stale_stops_ += stale, malformed_ += malformed;
-      }
-      return;
-    }
-    std::string word, agent, state;
-    double t = 0;
-    if (!(in >> word >> t >> agent >> state) || word != "state") return;
-    std::string detail;
-    std::getline(in >> std::ws, detail);
-    try {
-      report({agent, robot_state_named(state), robots::sim::milliseconds(t * 1000), detail});
-    } catch (const core::Error&) {
-      // A line the robot process printed for people, not a state.
-    }
-  }
-
-  std::string url_, landmarks_, stations_, platform_;
-  std::shared_ptr<transport::mqtt::MqttContainer> link_;
-  std::vector<std::unique_ptr<ChildProcess>> children_;
-  std::mutex mutex_;
-  std::condition_variable ready_cv_;
-  std::size_t ready_ = 0, ended_ = 0;
-  std::size_t actions_ = 0, stale_stops_ = 0, malformed_ = 0;
-};
-
-void run_demo(const DemoOptions& o) {
+/// The options that depend on one another (exit status 2).
+void check_options(const DemoOptions& o) {
   if (!o.mqtt.empty() && o.speed == 0) {
     throw CLI::ValidationError(
         "--mqtt", "robot agents in other processes run in real time: give --speed > 0, not 0");
@@ -210,109 +61,249 @@ void run_demo(const DemoOptions& o) {
     throw CLI::ValidationError("--policy-landmarks",
                                "give both --policy-landmarks and --policy-stations, or neither");
   }
-  const std::filesystem::path picture = std::filesystem::path(o.out) / "mission.png";
-  // The dashboard (issue 8): the platform view and sniffer follow the mission's platform, the
-  // arena view its camera frames.
-  std::unique_ptr<web::Dashboard> dashboard;
-  if (!o.web.empty()) {
-    const auto endpoint = core::parse_host_port(o.web);  // checked by --web
-    dashboard = std::make_unique<web::Dashboard>(endpoint.host, endpoint.port);
-    std::printf("dashboard %s\n", dashboard->url().c_str());
-    std::fflush(stdout);
+}
+
+/// The run folder of the training of `task` in the demo's folder.
+std::string training_folder(const std::string& task) { return "train-" + task; }
+
+/// The policy of `task`: read from `path`, or (no path) trained with MAAC as `coral arena train`
+/// trains it, into the run folder train-TASK/ of `folder` (the dashboard shows its curve).
+policy::TeamPolicy task_policy(const std::string& task, const std::string& path,
+                               const DemoOptions& o, const RunFolder& folder) {
+  if (!path.empty()) {
+    auto team = policy::read_team_policy_file(path, o.robots);
+    std::printf("  %-9s %s (%s)\n", task.c_str(), path.c_str(), team.algo().c_str());
+    return team;
+  }
+  auto training = train_arena_team(task, o.robots, algos::marl::MarlMethod::kActorCritic,
+                                   o.episodes, o.seed, folder.folder(training_folder(task)));
+  std::printf("  %-9s MAAC, %d episodes, seed %llu: %.2f s; 200 random starts: success %.1f %%\n",
+              task.c_str(), o.episodes, static_cast<unsigned long long>(o.seed), training.seconds,
+              100 * training.evaluation.success_rate);
+  return std::move(training.result.policy);
+}
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
+/// `--mqtt`: the main container (broker agent, AMS, DF) in this process, linked through the MQTT
+/// broker to one `coral robot` process per robot agent; the simulated robots stay here and each
+/// robot process drives its own over the Sphero link carried by UDP. The processes speak
+/// apps/robot_protocol.h; a line that is not of it is an error (`check`).
+class RobotProcesses {
+ public:
+  using Report = std::function<void(const robots::agents::RobotEvent&)>;
+
+  RobotProcesses(std::string url, std::string landmarks, std::string stations)
+      : url_(std::move(url)), landmarks_(std::move(landmarks)), stations_(std::move(stations)) {}
+  ~RobotProcesses() { stop(); }  // the children's reader threads use the members below
+
+  void attach(platform::Platform& platform) {
+    BrokerArgs broker;
+    broker.url = url_;
+    link_ = make_link(platform, main_link_options(broker), "--mqtt", [](const std::string& line) {
+      std::printf("          mqtt   %s\n", line.c_str());
+      std::fflush(stdout);
+    });
+    link_->start();
+    platform_ = platform.name();
   }
 
-  std::printf("== Policies\n");
-  auto landmarks = o.policy_landmarks.empty()
-                       ? train_policy("landmarks", o)
-                       : load_policy(o.policy_landmarks, "landmarks", o.robots);
-  auto stations = o.policy_stations.empty() ? train_policy("stations", o)
-                                            : load_policy(o.policy_stations, "stations", o.robots);
-  if (dashboard && o.policy_landmarks.empty()) {
-    for (const char* task : {"landmarks", "stations"})
-      dashboard->add_run_folder(std::filesystem::path(o.out) / (std::string("train-") + task));
+  /// Starts one `coral robot` per robot and waits until each is ready; throws core::Error if one
+  /// exits, says what is not of the protocol, or is not ready within 30 s.
+  void start(const robots::agents::RemoteRobotEndpoints& e, const Report& report) {
+    for (std::size_t k = 0; k < e.command_ports.size(); ++k) {
+      children_.push_back(std::make_unique<ChildProcess>(
+          robot_args(e, k),
+          [this, k, report](const std::string& line) { on_line(k, line, report); },
+          [this] {
+            std::lock_guard lock(mutex_);
+            ++ended_;
+            ready_cv_.notify_all();
+          }));
+    }
+    std::unique_lock lock(mutex_);
+    const bool all_ready = ready_cv_.wait_for(lock, std::chrono::seconds(30), [&] {
+      return ready_ == children_.size() || ended_ > 0 || !error_.empty();
+    });
+    if (!error_.empty()) throw core::Error(error_);
+    if (!all_ready || ended_ > 0)
+      throw core::Error("only " + std::to_string(ready_) + " of " +
+                        std::to_string(children_.size()) + " robot processes joined through " +
+                        url_ + (ended_ ? " (one exited; see its error above)" : " within 30 s"));
   }
 
+  /// Throws core::Error naming the robot and the line when a robot process printed a line that
+  /// is not of the protocol.
+  void check() {
+    std::lock_guard lock(mutex_);
+    if (!error_.empty()) throw core::Error(error_);
+  }
+
+  /// The robot processes' counters (each prints them when it leaves).
+  std::size_t actions() const { return totals_.actions; }
+  std::size_t stale_stops() const { return totals_.stale_stops; }
+  std::size_t malformed() const { return totals_.malformed; }
+
+  void stop() {
+    for (auto& child : children_) child->stop();
+    children_.clear();
+    if (link_) link_->stop();
+  }
+
+ private:
+  std::vector<std::string> robot_args(const robots::agents::RemoteRobotEndpoints& e,
+                                      std::size_t k) const {
+    const long long start_ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(e.clock_start.time_since_epoch())
+            .count();
+    return {"robot",
+            "--mqtt",
+            url_,
+            "--platform",
+            platform_,
+            "--robot",
+            std::to_string(k),
+            "--policy-landmarks",
+            landmarks_,
+            "--policy-stations",
+            stations_,
+            "--sphero-udp",
+            "127.0.0.1:" + std::to_string(e.command_ports[k]),
+            "--reply-port",
+            std::to_string(e.reply_ports[k]),
+            "--camera-port",
+            std::to_string(e.camera_port),
+            "--speed",
+            std::to_string(e.speed),
+            "--clock-start",
+            std::to_string(start_ns),
+            "--seed",
+            std::to_string(e.seeds[k])};
+  }
+
+  void on_line(std::size_t robot, const std::string& line, const Report& report) {
+    const std::string who = "robot" + std::to_string(robot) + "'s process (coral robot)";
+    robot_protocol::Message message;
+    try {
+      message = robot_protocol::parse_line(line);
+    } catch (const core::Error& e) {
+      fail(who + ": " + e.what());
+      return;
+    }
+    std::visit(Overloaded{[&](const robot_protocol::Ready& m) {
+                            if (m.robot != static_cast<int>(robot))
+                              return fail(who + " says it is robot " + std::to_string(m.robot));
+                            std::lock_guard lock(mutex_);
+                            ++ready_;
+                            ready_cv_.notify_all();
+                          },
+                          [&](const robot_protocol::State& m) {
+                            report({m.agent, m.state, m.time, m.detail});
+                          },
+                          [&](const robot_protocol::Stats& m) {
+                            std::lock_guard lock(mutex_);
+                            totals_.actions += m.actions;
+                            totals_.stale_stops += m.stale_stops;
+                            totals_.malformed += m.malformed;
+                          }},
+               message);
+  }
+
+  /// Keeps the first protocol error (start and check throw it).
+  void fail(const std::string& why) {
+    std::lock_guard lock(mutex_);
+    if (error_.empty()) error_ = why;
+    ready_cv_.notify_all();
+  }
+
+  std::string url_, landmarks_, stations_, platform_;
+  std::shared_ptr<transport::mqtt::MqttContainer> link_;
+  std::vector<std::unique_ptr<ChildProcess>> children_;
+  std::mutex mutex_;
+  std::condition_variable ready_cv_;
+  std::size_t ready_ = 0, ended_ = 0;
+  robot_protocol::Stats totals_;
+  std::string error_;
+};
+
+/// The dashboard's view of the arena at one camera frame.
+web::ArenaSnapshot arena_frame(const robots::agents::MissionSnapshot& s) {
+  web::ArenaSnapshot frame;
+  bool returning = false;
+  for (const auto& state : s.states) returning = returning || state == "TO_STATION";
+  frame.title = std::string("coral demo: ") +
+                (returning ? "back to the stations" : "to the landmarks") +
+                ", t = " + std::to_string(static_cast<int>(s.time)) + " s";
+  frame.bounds = {0, 0, 400, 400};
+  auto add_goals = [&](const std::vector<robots::sim::Vec2>& goals, const std::string& name) {
+    for (std::size_t k = 0; k < goals.size(); ++k) {
+      bool covered = false;  // SPEC §4: a robot within distance < 5
+      for (const auto& p : s.positions)
+        covered = covered || std::hypot(p.x - goals[k].x, p.y - goals[k].y) < 5;
+      frame.goals.push_back({.id = name + "-" + std::to_string(k + 1),
+                             .x = goals[k].x,
+                             .y = goals[k].y,
+                             .radius = 5,
+                             .covered = covered});
+    }
+  };
+  add_goals(s.landmarks, "landmark");
+  add_goals(s.stations, "station");
+  for (std::size_t r = 0; r < s.positions.size(); ++r) {
+    frame.robots.push_back({.id = "robot" + std::to_string(r),
+                            .x = s.positions[r].x,
+                            .y = s.positions[r].y,
+                            .heading_degrees = static_cast<double>(s.headings[r]),
+                            .state = s.states[r],
+                            .agent = "robot" + std::to_string(r) + "@coral",
+                            .color = ""});
+  }
+  return frame;
+}
+
+/// The mission's settings from the options, with the dashboard and the robot processes (either
+/// may be null) hooked to the platform's start and end.
+robots::agents::MissionConfig mission_config(const DemoOptions& o, web::Dashboard* dashboard,
+                                             RobotProcesses* processes) {
   robots::agents::MissionConfig config;
-  std::unique_ptr<RobotProcesses> processes;
-  if (!o.mqtt.empty()) {
-    auto policy_path = [&](const std::string& given, const std::string& task) {
-      return std::filesystem::absolute(given.empty() ? std::filesystem::path(o.out) /
-                                                           ("train-" + task) / "policy.json"
-                                                     : std::filesystem::path(given))
-          .string();
+  if (processes) {
+    config.start_remote_robots = [processes](const robots::agents::RemoteRobotEndpoints& e,
+                                             const RobotProcesses::Report& report) {
+      processes->start(e, report);
     };
-    processes =
-        std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
-                                         policy_path(o.policy_stations, "stations"));
-    config.start_remote_robots =
-        [&](const robots::agents::RemoteRobotEndpoints& e,
-            const std::function<void(const robots::agents::RobotEvent&)>& report) {
-          processes->start(e, report);
-        };
   }
-  config.on_platform_start = [&](platform::Platform& p) {
+  config.on_platform_start = [=](platform::Platform& p) {
     if (processes) processes->attach(p);
     if (dashboard) dashboard->attach(p);
   };
-  config.on_platform_end = [&](platform::Platform&) {
+  config.on_platform_end = [=](platform::Platform&) {
     if (dashboard) dashboard->detach();
     if (processes) processes->stop();
   };
   if (dashboard) {
-    config.on_snapshot = [&](const robots::agents::MissionSnapshot& s) {
-      web::ArenaSnapshot frame;
-      bool returning = false;
-      for (const auto& state : s.states) returning = returning || state == "TO_STATION";
-      frame.title = std::string("coral demo: ") +
-                    (returning ? "back to the stations" : "to the landmarks") +
-                    ", t = " + std::to_string(static_cast<int>(s.time)) + " s";
-      frame.bounds = {0, 0, 400, 400};
-      auto add_goals = [&](const std::vector<robots::sim::Vec2>& goals, const std::string& name) {
-        for (std::size_t k = 0; k < goals.size(); ++k) {
-          bool covered = false;  // SPEC §4: a robot within distance < 5
-          for (const auto& p : s.positions)
-            covered = covered || std::hypot(p.x - goals[k].x, p.y - goals[k].y) < 5;
-          frame.goals.push_back({.id = name + "-" + std::to_string(k + 1),
-                                 .x = goals[k].x,
-                                 .y = goals[k].y,
-                                 .radius = 5,
-                                 .covered = covered});
-        }
-      };
-      add_goals(s.landmarks, "landmark");
-      add_goals(s.stations, "station");
-      for (std::size_t r = 0; r < s.positions.size(); ++r) {
-        frame.robots.push_back({.id = "robot" + std::to_string(r),
-                                .x = s.positions[r].x,
-                                .y = s.positions[r].y,
-                                .heading_degrees = static_cast<double>(s.headings[r]),
-                                .state = s.states[r],
-                                .agent = "robot" + std::to_string(r) + "@coral",
-                                .color = ""});
-      }
-      dashboard->publish_arena(frame);
+    config.on_snapshot = [dashboard](const robots::agents::MissionSnapshot& s) {
+      dashboard->publish_arena(arena_frame(s));
     };
   }
   config.robots = o.robots;
   config.seed = o.seed;
   config.speed = o.speed;
-  config.noise = o.noise == "low"    ? robots::camera::CameraNoise::low()
-                 : o.noise == "high" ? robots::camera::CameraNoise::high()
-                                     : robots::camera::CameraNoise::none();
+  config.noise = camera_noises().at(o.noise)();
   if (!o.quiet) {
     config.on_entry = [](const robots::agents::TimelineEntry& e) {
       std::printf("%9.3f s  %-5s  %s\n", e.time, e.kind.c_str(), e.text.c_str());
       std::fflush(stdout);
     };
   }
-  std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s%s\n", o.robots,
-              o.noise.c_str(), static_cast<unsigned long long>(o.seed),
-              o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
-              o.mqtt.empty()
-                  ? ""
-                  : (", robot containers in their own processes through " + o.mqtt).c_str());
-  const auto result = robots::agents::run_mission(landmarks, stations, config);
+  return config;
+}
 
+/// Draws the robots' trajectories, the landmarks and the stations to `picture`.
+void draw_mission(const std::filesystem::path& picture, const DemoOptions& o,
+                  const robots::agents::MissionResult& result) {
   viz::TrajectoryFigure figure;
   figure.title = std::string("coral demo: ") + std::to_string(o.robots) + " robots, noise " +
                  o.noise + ", " + (result.success ? "mission succeeded" : "mission FAILED");
@@ -328,9 +319,12 @@ void run_demo(const DemoOptions& o) {
     return out;
   };
   figure.goals = {{"landmark", points(result.landmarks)}, {"station", points(result.stations)}};
-  std::filesystem::create_directories(o.out);
   viz::render_trajectories(picture, figure);
+}
 
+/// Prints the outcome and the counters (the robot processes' too, with --mqtt).
+void print_result(const robots::agents::MissionResult& result, const RobotProcesses* processes,
+                  const std::filesystem::path& picture) {
   std::size_t malformed = 0, stale_stops = 0, actions = 0;
   for (const auto& s : result.feed_statistics) malformed += s.malformed();
   for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops, actions += s.actions;
@@ -347,6 +341,54 @@ void run_demo(const DemoOptions& o) {
       result.sim_seconds, result.wall_seconds, result.messages, actions, result.frames_captured,
       result.frames_dropped, stale_stops, malformed, result.contacts.size(),
       picture.string().c_str());
+}
+
+void run_demo(const DemoOptions& o) {
+  check_options(o);
+  const RunFolder folder(o.out);
+  const auto picture = folder.file("mission.png");
+  // The dashboard (issue 8): the platform view and sniffer follow the mission's platform, the
+  // arena view its camera frames.
+  std::unique_ptr<web::Dashboard> dashboard;
+  if (!o.web.empty()) {
+    const auto endpoint = core::parse_host_port(o.web);  // checked by --web
+    dashboard = std::make_unique<web::Dashboard>(endpoint.host, endpoint.port);
+    std::printf("dashboard %s\n", dashboard->url().c_str());
+    std::fflush(stdout);
+  }
+
+  std::printf("== Policies\n");
+  const auto landmarks = task_policy("landmarks", o.policy_landmarks, o, folder);
+  const auto stations = task_policy("stations", o.policy_stations, o, folder);
+  if (dashboard && o.policy_landmarks.empty()) {
+    for (const char* task : {"landmarks", "stations"})
+      dashboard->add_run_folder(folder.file(training_folder(task)));
+  }
+
+  std::unique_ptr<RobotProcesses> processes;
+  if (!o.mqtt.empty()) {
+    auto policy_path = [&](const std::string& given, const std::string& task) {
+      return std::filesystem::absolute(given.empty()
+                                           ? folder.file(training_folder(task)) / RunFolder::kPolicy
+                                           : std::filesystem::path(given))
+          .string();
+    };
+    processes =
+        std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
+                                         policy_path(o.policy_stations, "stations"));
+  }
+  std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s%s\n", o.robots,
+              o.noise.c_str(), static_cast<unsigned long long>(o.seed),
+              o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
+              o.mqtt.empty()
+                  ? ""
+                  : (", robot containers in their own processes through " + o.mqtt).c_str());
+  const auto result = robots::agents::run_mission(
+      landmarks, stations, mission_config(o, dashboard.get(), processes.get()));
+  if (processes) processes->check();
+
+  draw_mission(picture, o, result);
+  print_result(result, processes.get(), picture);
   if (dashboard && o.linger > 0) {
     std::printf("the dashboard stays at %s for %.0f s\n", dashboard->url().c_str(), o.linger);
     std::fflush(stdout);
@@ -366,7 +408,7 @@ void setup_demo(CLI::App& root) {
   demo->add_option("--robots", o->robots, "robots (default 2, the thesis')")
       ->check(CLI::Range(1, 8));
   demo->add_option("--noise", o->noise, "camera noise: none (default), low or high")
-      ->check(CLI::IsMember({"none", "low", "high"}));
+      ->check(camera_noises().check());
   demo->add_option("--seed", o->seed,
                    "seed of training, camera noise and action sampling (default 0)");
   demo->add_option(

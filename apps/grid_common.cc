@@ -183,13 +183,4 @@ void check_plot_option(const std::string& path) {
   }
 }
 
-void make_run_folder(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    throw core::Error("--out " + dir.string() + " is a file, not a folder");
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::Error("cannot create the run folder " + dir.string() + ": " + ec.message());
-}
-
 }  // namespace coral::apps

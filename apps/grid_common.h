@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Helpers shared by the `coral grid ...` commands: printing value windows and arrow maps,
-/// drawing the heat map, and the run folder.
+/// drawing the heat map and the histogram, running a policy file.
 
 #include <filesystem>
 #include <iosfwd>
@@ -63,9 +63,5 @@ void draw_steps_histogram(const std::filesystem::path& path, const GridPolicyRun
 
 /// Checks a --plot argument's extension up front; throws CLI::ValidationError (exit status 2).
 void check_plot_option(const std::string& path);
-
-/// Creates the run folder `dir` (and its parents); throws `core::Error` if that fails or if it
-/// is an existing file.
-void make_run_folder(const std::filesystem::path& dir);
 
 }  // namespace coral::apps

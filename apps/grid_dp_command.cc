@@ -7,6 +7,7 @@
 #include "algos/dp/grid_value_iteration.h"
 #include "apps/command.h"
 #include "apps/grid_common.h"
+#include "apps/registry.h"
 #include "viz/heatmap.h"
 
 namespace coral::apps {
@@ -22,42 +23,81 @@ struct DpOptions {
   bool json = false;
 };
 
+/// One method's run: the values, the settings it ran with, the title of its figure.
+struct DpRun {
+  algos::dp::DpResult result;
+  double gamma = 0.0, theta = 0.0;
+  std::string title;
+};
+
+/// `Config` with the options' gamma, theta and sweep (the config's defaults otherwise).
+template <class Config>
+Config dp_config(const DpOptions& o, algos::dp::Sweep sweep, DpRun& run) {
+  Config c;
+  c.gamma = run.gamma = o.gamma.value_or(c.gamma);
+  c.theta = run.theta = o.theta.value_or(c.theta);
+  c.sweep = sweep;
+  return c;
+}
+
+DpRun run_evaluation(const DpOptions& o, const envs::GridWorld& world, algos::dp::Sweep sweep) {
+  DpRun run;
+  const auto c = dp_config<algos::dp::EvaluationConfig>(o, sweep, run);
+  run.result = algos::dp::evaluate_policy(
+      envs::GridWorldModel(world), algos::dp::StochasticPolicy::uniform(world.num_states(), 4), c);
+  run.title = "Random policy evaluation (Figs 2.3/2.4)";
+  return run;
+}
+
+DpRun run_policy_iteration(const DpOptions& o, const envs::GridWorld& world,
+                           algos::dp::Sweep sweep) {
+  DpRun run;
+  auto c = dp_config<algos::dp::PolicyIterationConfig>(o, sweep, run);
+  c.thesis_quirk = o.thesis_quirk;
+  run.result = algos::dp::policy_iteration(envs::GridWorldModel(world), c);
+  run.title = o.thesis_quirk ? "Policy iteration, thesis quirk (Fig 2.5)" : "Policy iteration";
+  return run;
+}
+
+DpRun run_value_iteration(const DpOptions& o, const envs::GridWorld& world,
+                          algos::dp::Sweep sweep) {
+  DpRun run;
+  run.result = algos::dp::grid_value_iteration(
+      world, dp_config<algos::dp::ValueIterationConfig>(o, sweep, run));
+  run.title = "Value iteration";
+  return run;
+}
+
+/// A method of `coral grid dp`.
+struct DpMethod {
+  DpRun (*run)(const DpOptions&, const envs::GridWorld&, algos::dp::Sweep) = nullptr;
+  int decimals = 2;           ///< decimals of the printed windows by default (the thesis')
+  bool improvements = false;  ///< policy iteration: it counts improvements, takes --thesis-quirk
+};
+
+const Registry<DpMethod>& dp_methods() {
+  static const Registry<DpMethod> methods(
+      "method", {{"evaluate", "the random policy", {&run_evaluation, 1, false}},
+                 {"policy-iteration", "", {&run_policy_iteration, 2, true}},
+                 {"value-iteration", "", {&run_value_iteration, 2, false}}});
+  return methods;
+}
+
+const Registry<algos::dp::Sweep>& sweeps() {
+  static const Registry<algos::dp::Sweep> sweeps(
+      "sweep", {{"in-place", "Gauss-Seidel, the thesis'", algos::dp::Sweep::kInPlace},
+                {"synchronous", "", algos::dp::Sweep::kSynchronous}});
+  return sweeps;
+}
+
 void run_dp(const DpOptions& o) {
-  if (o.thesis_quirk && o.method != "policy-iteration") {
+  const DpMethod& method = dp_methods().at(o.method);
+  if (o.thesis_quirk && !method.improvements) {
     throw CLI::ValidationError("--thesis-quirk", "applies only to --method policy-iteration");
   }
   if (!o.plot.empty()) check_plot_option(o.plot);
   const envs::GridWorld world;
-  const envs::GridWorldModel model(world);
-  const auto sweep =
-      o.sweep == "in-place" ? algos::dp::Sweep::kInPlace : algos::dp::Sweep::kSynchronous;
-  algos::dp::DpResult result;
-  double gamma, theta;
-  std::string title;
-  if (o.method == "evaluate") {
-    algos::dp::EvaluationConfig c;
-    c.gamma = gamma = o.gamma.value_or(c.gamma);
-    c.theta = theta = o.theta.value_or(c.theta);
-    c.sweep = sweep;
-    result = algos::dp::evaluate_policy(
-        model, algos::dp::StochasticPolicy::uniform(world.num_states(), 4), c);
-    title = "Random policy evaluation (Figs 2.3/2.4)";
-  } else if (o.method == "policy-iteration") {
-    algos::dp::PolicyIterationConfig c;
-    c.gamma = gamma = o.gamma.value_or(c.gamma);
-    c.theta = theta = o.theta.value_or(c.theta);
-    c.sweep = sweep;
-    c.thesis_quirk = o.thesis_quirk;
-    result = algos::dp::policy_iteration(model, c);
-    title = o.thesis_quirk ? "Policy iteration, thesis quirk (Fig 2.5)" : "Policy iteration";
-  } else {
-    algos::dp::ValueIterationConfig c;
-    c.gamma = gamma = o.gamma.value_or(c.gamma);
-    c.theta = theta = o.theta.value_or(c.theta);
-    c.sweep = sweep;
-    result = algos::dp::grid_value_iteration(world, c);
-    title = "Value iteration";
-  }
+  const auto [result, gamma, theta, title] = method.run(o, world, sweeps().at(o.sweep));
   char subtitle[96];
   std::snprintf(subtitle, sizeof subtitle, " (gamma %g, theta %g, %d sweeps)", gamma, theta,
                 result.sweeps);
@@ -77,13 +117,13 @@ void run_dp(const DpOptions& o) {
                       {"value_at_start", result.values[world.start_state()]},
                       {"goal_window", value_window_json(world, result.values, goal)},
                       {"obstacle_window", value_window_json(world, result.values, obstacle)}};
-    if (o.method == "policy-iteration") out["improvements"] = result.improvements;
+    if (method.improvements) out["improvements"] = result.improvements;
     std::cout << out.dump() << "\n";
     return;
   }
-  const int decimals = o.decimals.value_or(o.method == "evaluate" ? 1 : 2);
+  const int decimals = o.decimals.value_or(method.decimals);
   std::cout << title << subtitle << "\n";
-  if (o.method == "policy-iteration") {
+  if (method.improvements) {
     std::cout << "policy improvements: " << result.improvements
               << ", evaluation sweeps: " << result.sweeps << "\n";
   } else {
@@ -103,10 +143,9 @@ void setup_grid_dp(CLI::App& root) {
   auto options = std::make_shared<DpOptions>();
   CLI::App* dp = grid.add_subcommand(
       "dp", "dynamic programming: evaluation, policy iteration, value iteration");
-  dp->add_option("--method", options->method,
-                 "evaluate (the random policy), policy-iteration or value-iteration")
+  dp->add_option("--method", options->method, dp_methods().described_text())
       ->required()
-      ->check(CLI::IsMember({"evaluate", "policy-iteration", "value-iteration"}));
+      ->check(dp_methods().check());
   dp->add_option("--gamma", options->gamma, "discount (default: 1.0 for evaluate, 0.9 otherwise)")
       ->check(CLI::Range(0.0, 1.0));
   dp->add_option(
@@ -115,8 +154,7 @@ void setup_grid_dp(CLI::App& root) {
       ->check(CLI::PositiveNumber);
   dp->add_flag("--thesis-quirk", options->thesis_quirk,
                "reproduce the thesis' policy iteration (Fig 2.5), not the correct one");
-  dp->add_option("--sweep", options->sweep, "in-place (Gauss-Seidel, the thesis') or synchronous")
-      ->check(CLI::IsMember({"in-place", "synchronous"}));
+  dp->add_option("--sweep", options->sweep, sweeps().described_text())->check(sweeps().check());
   dp->add_option("--csv", options->csv,
                  "write the whole grid of values (row i per line, column j per field)");
   dp->add_option("--plot", options->plot,

@@ -35,7 +35,7 @@ struct MarlOptions {
 void run_marl(const MarlOptions& o) {
   if (!o.plot.empty()) check_plot_option(o.plot);
   algos::marl::MarlConfig base;
-  base.method = algos::marl::marl_method_from_name(o.algo);
+  base.method = marl_methods().at(o.algo);
   base.episodes = o.episodes;
   base.features = o.features.empty()
                       ? (o.agents == 2 && o.size == 30 ? policy::TeamFeatureSet::kBearings
@@ -60,8 +60,7 @@ void run_marl(const MarlOptions& o) {
                                               ? envs::thesis_multigrid()
                                               : envs::multigrid(o.agents, o.size, o.size);
 
-  make_run_folder(o.out);
-  const std::filesystem::path dir(o.out);
+  const RunFolder folder(o.out);
   std::vector<algos::marl::MarlResult> results(
       o.seeds, algos::marl::MarlResult{
                    policy::TeamPolicy(
@@ -82,8 +81,8 @@ void run_marl(const MarlOptions& o) {
         results[k] = algos::marl::train_marl(world, config);
         seconds[k] =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        write_marl_run_folder(dir / ("seed-" + std::to_string(config.seed)), "marl train", config,
-                              env_config, results[k], seconds[k]);
+        write_marl_run_folder(folder.folder("seed-" + std::to_string(config.seed)), "marl train",
+                              config, env_config, results[k], seconds[k]);
       } catch (const std::exception& e) {
         errors[k] = e.what();
       }
@@ -108,7 +107,7 @@ void run_marl(const MarlOptions& o) {
   }
   for (double s : seconds) total_seconds += s;
   const auto blocks = algos::marl::block_statistics(runs, 200);
-  write_blocks_csv(dir / "blocks.csv", blocks);
+  write_blocks_csv(folder.file(RunFolder::kBlocks), blocks);
   if (!o.plot.empty()) draw_fig_3_2(o.plot, {{o.algo, blocks}}, o.agents);
   const auto& last = blocks.back();
   if (o.json) {
@@ -146,11 +145,9 @@ void setup_marl(CLI::App& root) {
   auto o = std::make_shared<MarlOptions>();
   CLI::App* train =
       marl.add_subcommand("train", "train cq, hq or maac over several seeds; Fig 3.2's statistics");
-  train
-      ->add_option("--algo", o->algo,
-                   "cq (centralized Q), hq (hysteretic Q) or maac (multi-agent actor-critic)")
+  train->add_option("--algo", o->algo, marl_methods().described_text())
       ->required()
-      ->check(CLI::IsMember({"cq", "hq", "maac"}));
+      ->check(marl_methods().check());
   train->add_option("--episodes", o->episodes, "episodes per seed (default 5000)")
       ->check(CLI::PositiveNumber);
   train->add_option("--seeds", o->seeds, "number of seeds (runs), default 1")

@@ -1,40 +1,48 @@
 #include "apps/marl_common.h"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <ostream>
 #include <sstream>
 
-#include "apps/grid_common.h"
+#include <CLI/CLI.hpp>
+
+#include "envs/arena/arena.h"
 #include "policy/policy_file.h"
 #include "viz/line_chart.h"
 
 namespace coral::apps {
 
-void write_marl_run_folder(const std::filesystem::path& dir, const std::string& command,
+const Registry<algos::marl::MarlMethod>& marl_methods() {
+  using algos::marl::MarlMethod;
+  static const Registry<MarlMethod> methods(
+      "method", {{"cq", "centralized Q", MarlMethod::kCentralizedQ},
+                 {"hq", "hysteretic Q", MarlMethod::kHystereticQ},
+                 {"maac", "multi-agent actor-critic", MarlMethod::kActorCritic}});
+  return methods;
+}
+
+void write_marl_run_folder(const RunFolder& folder, const std::string& command,
                            const algos::marl::MarlConfig& config, const envs::CoverageConfig& env,
                            const algos::marl::MarlResult& result, double seconds) {
-  make_run_folder(dir);
-  const core::Json env_json = {{"name", env.name}, {"config", env.to_json()}};
-  core::write_json_file(dir / "config.json",
-                        {{"command", command}, {"learner", config.to_json()}, {"env", env_json}});
+  folder.write_config(command, config.to_json(), env.name, env.to_json());
   std::string text = "episode,steps,return,outcome\n";
   char buf[96];
   for (const auto& e : result.episodes) {
     std::snprintf(buf, sizeof buf, "%d,%d,%.17g,%d\n", e.episode, e.steps, e.ret, e.outcome);
     text += buf;
   }
-  core::write_text_file(dir / "metrics.csv", text);
+  folder.write_metrics(text);
   policy::PolicyDocument document;
   document.kind = policy::kTeamLinearKind;
   document.env_name = env.name;
   document.env_config = env.to_json();
   document.learner_config = config.to_json();
   document.body = result.policy.to_json();
-  policy::write_policy_file(dir / "policy.json", document);
+  folder.write_policy(document);
   const auto blocks = algos::marl::block_statistics({result.episodes}, 200);
-  core::write_json_file(
-      dir / "summary.json",
+  folder.write_summary(
       {{"algo", algos::marl::marl_method_name(config.method)},
        {"seed", config.seed},
        {"episodes", result.episodes.size()},
@@ -45,6 +53,32 @@ void write_marl_run_folder(const std::filesystem::path& dir, const std::string& 
         {{"mean", blocks.back().mean},
          {"std", blocks.back().std},
          {"success_rate", blocks.back().success_rate}}}});
+}
+
+ArenaTraining train_arena_team(const std::string& task, int robots, algos::marl::MarlMethod method,
+                               int episodes, std::uint64_t seed, const RunFolder& folder) {
+  if (method == algos::marl::MarlMethod::kCentralizedQ && robots > 2) {
+    throw CLI::ValidationError("--robots",
+                               "centralized Q is limited to two robots; use maac or hq");
+  }
+  const auto env = envs::arena_for(envs::arena_task_from_name(task), robots);
+  algos::marl::MarlConfig config;
+  config.method = method;
+  config.episodes = episodes;
+  config.seed = seed;
+  config.features =
+      robots == 2 ? policy::TeamFeatureSet::kBearings : policy::TeamFeatureSet::kLocal;
+  config.gamma = 1.0;  // SPEC §4
+  envs::CoverageWorld world(env);
+  const auto start = std::chrono::steady_clock::now();
+  auto result = algos::marl::train_marl(world, config);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_marl_run_folder(folder, "arena train", config, env, result, seconds);
+  envs::CoverageWorld eval_world(env);
+  const auto evaluation =
+      algos::marl::evaluate_team(eval_world, result.policy, 200, seed + 1, false);
+  return {env, config, std::move(result), seconds, evaluation};
 }
 
 void write_blocks_csv(const std::filesystem::path& path,

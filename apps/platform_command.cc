@@ -25,7 +25,9 @@
 
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
+#include "apps/mqtt_link.h"
 #include "apps/output.h"
+#include "apps/registry.h"
 #include "core/error.h"
 #include "platform/platform.h"
 #include "platform/protocols/request_initiator.h"
@@ -40,9 +42,9 @@ namespace {
 
 struct PlatformArgs {
   std::string web;
-  std::string mqtt, name = "coral", http, container, user, password, ca_file, cert_file, key_file;
+  std::string name = "coral", http, container;
+  BrokerArgs broker;
   std::vector<std::string> agents;
-  double death_timeout = 2.0;
   double request_timeout = 5.0;
   size_t threads = 2;
 };
@@ -67,10 +69,16 @@ class EchoAgent : public platform::Agent {
 /// The agent that runs the requests typed on stdin.
 class CliAgent : public platform::Agent {};
 
-std::shared_ptr<platform::Agent> make_agent(const std::string& type) {
-  if (type == "echo") return std::make_shared<EchoAgent>();
-  if (type == "ping") return std::make_shared<transport::PingAgent>();
-  throw CLI::ValidationError("--agent", "unknown agent type \"" + type + "\" (echo or ping)");
+/// The agent types of --agent NAME[:TYPE].
+const Registry<std::shared_ptr<platform::Agent> (*)()>& agent_types() {
+  static const Registry<std::shared_ptr<platform::Agent> (*)()> types(
+      "agent type",
+      {{"echo", "answers every fipa-request with inform, its content echoed",
+        [] { return std::shared_ptr<platform::Agent>(std::make_shared<EchoAgent>()); }},
+       {"ping", "JADE's PingAgent", [] {
+          return std::shared_ptr<platform::Agent>(std::make_shared<transport::PingAgent>());
+        }}});
+  return types;
 }
 
 void start_agents(platform::Platform& platform, const std::vector<std::string>& specs) {
@@ -79,9 +87,8 @@ void start_agents(platform::Platform& platform, const std::vector<std::string>& 
     std::string name = spec.substr(0, colon);
     std::string type = colon == std::string::npos ? "echo" : spec.substr(colon + 1);
     if (name.empty()) throw CLI::ValidationError("--agent", "\"" + spec + "\" has no name");
-    auto agent = make_agent(type);
     try {
-      platform.main_container().start_agent(name, agent);
+      platform.main_container().start_agent(name, agent_types().at(type)());
     } catch (const core::Error& e) {
       throw CLI::ValidationError("--agent", e.what());
     }
@@ -179,20 +186,6 @@ void serve(platform::Platform& platform, const std::string& cli_name, double req
   ::close(signals);
 }
 
-transport::mqtt::MqttOptions mqtt_options(const PlatformArgs& a, bool main) {
-  transport::mqtt::MqttOptions o;
-  o.url = a.mqtt;
-  o.main = main;
-  o.container = main ? "Main-Container" : a.container;
-  o.user = a.user;
-  o.password = a.password;
-  o.ca_file = a.ca_file;
-  o.cert_file = a.cert_file;
-  o.key_file = a.key_file;
-  o.death_timeout = std::chrono::milliseconds(static_cast<long>(a.death_timeout * 1000));
-  return o;
-}
-
 void block_signals() {
   // Before any thread starts, so that no thread takes SIGINT/SIGTERM: serve() reads them from a
   // signalfd.
@@ -203,17 +196,31 @@ void block_signals() {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
 }
 
-void run_main(const PlatformArgs& a) {
-  if (a.death_timeout <= 0) throw CLI::ValidationError("--death-timeout", "must be positive");
+/// What main and join do before their platform exists: the checks, the signals, its options.
+platform::PlatformOptions prepare(const PlatformArgs& a) {
+  if (a.broker.death_timeout <= 0)
+    throw CLI::ValidationError("--death-timeout", "must be positive");
   block_signals();
-  std::unique_ptr<transport::http_mtp::HttpMtp> http;
   platform::PlatformOptions po;
   po.name = a.name;
   po.scheduler.threads = a.threads;
   // Across containers a reply takes longer than the workers' idle spin (50 µs), which then only
   // takes CPU from Paho's threads and the broker: no spin when the containers talk over MQTT
   // (p50 round trip 217 → 108 µs in bench/transport_bench).
-  if (!a.mqtt.empty()) po.scheduler.spin = std::chrono::microseconds(0);
+  if (!a.broker.url.empty()) po.scheduler.spin = std::chrono::microseconds(0);
+  return po;
+}
+
+/// The MQTT link of this process's container, printing its events as "event …" lines.
+std::shared_ptr<transport::mqtt::MqttContainer> open_link(
+    platform::Platform& platform, const transport::mqtt::MqttOptions& options,
+    const std::string& option) {
+  return make_link(platform, options, option,
+                   [](const std::string& line) { print_line("event " + line); });
+}
+
+void run_main(const PlatformArgs& a) {
+  auto po = prepare(a);
   std::optional<transport::http_mtp::Endpoint> acc;
   if (!a.http.empty()) {
     const auto endpoint = core::parse_host_port(a.http, 1);  // checked by --http
@@ -223,15 +230,15 @@ void run_main(const PlatformArgs& a) {
   platform::Platform platform(po);
   platform.create_agent<transport::PingAgent>("ping");
   start_agents(platform, a.agents);
+  std::unique_ptr<transport::http_mtp::HttpMtp> http;
   if (acc) {
     http = std::make_unique<transport::http_mtp::HttpMtp>(platform, *acc);
     http->start();
     platform.add_transport(http->transport());
   }
   std::shared_ptr<transport::mqtt::MqttContainer> link;
-  if (!a.mqtt.empty()) {
-    link = std::make_shared<transport::mqtt::MqttContainer>(platform, mqtt_options(a, true));
-    link->set_event_handler([](const std::string& line) { print_line("event " + line); });
+  if (!a.broker.url.empty()) {
+    link = open_link(platform, main_link_options(a.broker), "--mqtt");
     link->start();
   }
   std::unique_ptr<web::Dashboard> dashboard;  // after the platform: destroyed first
@@ -250,26 +257,13 @@ void run_main(const PlatformArgs& a) {
 }
 
 void run_join(const PlatformArgs& a) {
-  if (a.death_timeout <= 0) throw CLI::ValidationError("--death-timeout", "must be positive");
-  block_signals();
-  platform::PlatformOptions po;
-  po.name = a.name;
-  po.scheduler.threads = a.threads;
-  // Across containers a reply takes longer than the workers' idle spin (50 µs), which then only
-  // takes CPU from Paho's threads and the broker: no spin when the containers talk over MQTT
-  // (p50 round trip 217 → 108 µs in bench/transport_bench).
-  if (!a.mqtt.empty()) po.scheduler.spin = std::chrono::microseconds(0);
+  auto po = prepare(a);
   po.management_agents = false;
   platform::Platform platform(po);
-  std::shared_ptr<transport::mqtt::MqttContainer> link;
-  try {
-    link = std::make_shared<transport::mqtt::MqttContainer>(platform, mqtt_options(a, false));
-  } catch (const core::Error& e) {
-    throw CLI::ValidationError("--container", e.what());
-  }
+  const auto link =
+      open_link(platform, peripheral_link_options(a.broker, a.container), "--container");
   platform.add_transport(link);
   start_agents(platform, a.agents);
-  link->set_event_handler([](const std::string& line) { print_line("event " + line); });
   link->start();
   print_line("ready platform " + a.name + " container " + a.container);
   serve(platform, "cli-" + a.container, a.request_timeout);
@@ -277,16 +271,11 @@ void run_join(const PlatformArgs& a) {
 }
 
 void add_common(CLI::App& app, PlatformArgs& a) {
-  app.add_option("--agent", a.agents, "start an agent NAME[:TYPE], TYPE echo (default) or ping");
-  app.add_option("--user", a.user, "broker user name");
-  app.add_option("--password", a.password, "broker password");
-  app.add_option("--ca-file", a.ca_file, "TLS: CA certificates (PEM) to trust (ssl:// URL)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--cert-file", a.cert_file, "TLS: client certificate (PEM)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--key-file", a.key_file, "TLS: client private key (PEM)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--death-timeout", a.death_timeout,
+  app.add_option(
+      "--agent", a.agents,
+      "start an agent NAME[:TYPE], TYPE " + agent_types().names_text() + " (default echo)");
+  add_broker_credentials(app, a.broker, true);
+  app.add_option("--death-timeout", a.broker.death_timeout,
                  "seconds from a container's last will until its agents are deregistered "
                  "(default 2; keep-alive: this / 1.5, at least 2)");
   app.add_option("--request-timeout", a.request_timeout,
@@ -301,7 +290,7 @@ void setup_platform(CLI::App& root) {
                               "Run an agent platform whose containers live in several processes");
   auto args = std::make_shared<PlatformArgs>();
   auto* main = group.add_subcommand("main", "Run the main container (AMS, DF, ping agent)");
-  main->add_option("--mqtt", args->mqtt, "MQTT v5 broker URL, e.g. tcp://127.0.0.1:1883")
+  main->add_option("--mqtt", args->broker.url, "MQTT v5 broker URL, e.g. tcp://127.0.0.1:1883")
       ->check(broker_url_check());
   main->add_option("--name", args->name, "platform name (default coral)");
   main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc")
@@ -314,7 +303,7 @@ void setup_platform(CLI::App& root) {
 
   auto join_args = std::make_shared<PlatformArgs>();
   auto* join = group.add_subcommand("join", "Run a peripheral container of a platform");
-  join->add_option("--mqtt", join_args->mqtt, "MQTT v5 broker URL")
+  join->add_option("--mqtt", join_args->broker.url, "MQTT v5 broker URL")
       ->required()
       ->check(broker_url_check());
   join->add_option("--platform", join_args->name, "the platform to join")->required();

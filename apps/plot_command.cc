@@ -16,6 +16,7 @@
 #include "apps/command.h"
 #include "apps/grid_common.h"
 #include "apps/marl_common.h"
+#include "apps/run_folder.h"
 #include "policy/policy_file.h"
 
 namespace coral::apps {
@@ -31,26 +32,27 @@ struct PlotOptions {
 };
 
 std::string command_of(const fs::path& dir) {
-  const auto config = core::read_json_file(dir / "config.json");
-  return core::get_field_or<std::string>(config, "command", (dir / "config.json").string(), "");
+  const auto config = core::read_json_file(dir / RunFolder::kConfig);
+  return core::get_field_or<std::string>(config, "command", (dir / RunFolder::kConfig).string(),
+                                         "");
 }
 
 /// Blocks of a multi-agent folder: blocks.csv of `coral marl train`, or one seed's metrics.csv.
 std::vector<algos::marl::BlockStats> blocks_of(const fs::path& dir) {
-  if (fs::exists(dir / "blocks.csv")) return read_blocks_csv(dir / "blocks.csv");
-  std::ifstream in(dir / "metrics.csv");
+  if (fs::exists(dir / RunFolder::kBlocks)) return read_blocks_csv(dir / RunFolder::kBlocks);
+  std::ifstream in(dir / RunFolder::kMetrics);
   if (!in) throw core::Error(dir.string() + " has neither blocks.csv nor metrics.csv");
   std::string line;
   std::getline(in, line);
   if (line != "episode,steps,return,outcome") {
-    throw core::Error((dir / "metrics.csv").string() +
+    throw core::Error((dir / RunFolder::kMetrics).string() +
                       " is not a multi-agent metrics file (header \"" + line + "\")");
   }
   std::vector<algos::marl::MarlEpisode> episodes;
   for (int number = 2; std::getline(in, line); ++number) {
     algos::marl::MarlEpisode e;
     if (std::sscanf(line.c_str(), "%d,%d,%lf,%d", &e.episode, &e.steps, &e.ret, &e.outcome) != 4) {
-      throw core::Error((dir / "metrics.csv").string() + ":" + std::to_string(number) +
+      throw core::Error((dir / RunFolder::kMetrics).string() + ":" + std::to_string(number) +
                         ": malformed row");
     }
     episodes.push_back(e);
@@ -60,7 +62,7 @@ std::vector<algos::marl::BlockStats> blocks_of(const fs::path& dir) {
 
 /// The name of a multi-agent folder's curve: its method, from its (first seed's) config.
 std::string curve_name(const fs::path& dir) {
-  for (const auto& candidate : {dir / "config.json", dir / "seed-0" / "config.json"}) {
+  for (const auto& candidate : {dir / RunFolder::kConfig, dir / "seed-0" / RunFolder::kConfig}) {
     if (fs::exists(candidate)) {
       const auto config = core::read_json_file(candidate);
       if (config.contains("learner") && config["learner"].contains("algo")) {
@@ -69,8 +71,8 @@ std::string curve_name(const fs::path& dir) {
     }
   }
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.is_directory() && fs::exists(entry.path() / "config.json")) {
-      const auto config = core::read_json_file(entry.path() / "config.json");
+    if (entry.is_directory() && fs::exists(entry.path() / RunFolder::kConfig)) {
+      const auto config = core::read_json_file(entry.path() / RunFolder::kConfig);
       if (config.contains("learner") && config["learner"].contains("algo")) {
         return config["learner"]["algo"].get<std::string>();
       }
@@ -80,8 +82,8 @@ std::string curve_name(const fs::path& dir) {
 }
 
 bool is_multi_agent(const fs::path& dir) {
-  if (fs::exists(dir / "blocks.csv")) return true;
-  if (!fs::exists(dir / "config.json")) return false;
+  if (fs::exists(dir / RunFolder::kBlocks)) return true;
+  if (!fs::exists(dir / RunFolder::kConfig)) return false;
   const auto command = command_of(dir);
   return command == "marl train" || command == "arena train";
 }
@@ -113,7 +115,7 @@ void run_plot(const PlotOptions& o) {
   const fs::path dir = o.runs.front();
   if (command_of(dir) != "grid learn")
     throw core::Error(dir.string() + " is not a run folder of coral grid learn");
-  const auto document = policy::read_policy_file(dir / "policy.json");
+  const auto document = policy::read_policy_file(dir / RunFolder::kPolicy);
   if (document.kind == "tabular") {
     const auto tabular = policy::TabularPolicy::from_json(document.body, document.source);
     const envs::GridWorld world(envs::GridWorldConfig::from_json(document.env_config));
@@ -133,7 +135,8 @@ void run_plot(const PlotOptions& o) {
     std::cout << "value map with the greedy policy written to " << o.out << "\n";
     return;
   }
-  const auto run = evaluate_grid_policy_file((dir / "policy.json").string(), o.episodes, o.seed);
+  const auto run =
+      evaluate_grid_policy_file((dir / RunFolder::kPolicy).string(), o.episodes, o.seed);
   draw_steps_histogram(o.out, run);
   std::cout << "histogram of steps to the goal over " << o.episodes << " episodes written to "
             << o.out << "\n";

@@ -5,15 +5,17 @@
 //   coral robot --mqtt URL --robot K --policy-landmarks F --policy-stations F --sphero-udp
 //   HOST:PORT
 // `coral demo --mqtt` starts one per robot, with the Sphero link carried over UDP to its simulator.
-// Prints "ready robot K container robotK" once joined, "state <t> robotK <STATE> [detail]" on
-// each change, and its counters ("stats actions …") when it leaves: when stdin closes or on "quit".
+// Speaks apps/robot_protocol.h on stdout: "ready" once joined, "state" on each change of its
+// agent, and its counters ("stats") when it leaves: when stdin closes or on "quit".
 
 #include <cstdio>
 #include <iostream>
 
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
+#include "apps/mqtt_link.h"
 #include "apps/output.h"
+#include "apps/robot_protocol.h"
 #include "core/error.h"
 #include "platform/platform.h"
 #include "policy/team_policy_file.h"
@@ -27,8 +29,8 @@ namespace coral::apps {
 namespace {
 
 struct RobotArgs {
-  std::string mqtt, platform = "coral", user, password, ca_file, policy_landmarks, policy_stations,
-                    sphero_udp;
+  BrokerArgs broker;
+  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp;
   int robot = 0;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
@@ -37,11 +39,14 @@ struct RobotArgs {
   std::uint64_t seed = 1;
 };
 
-void run_robot(const RobotArgs& a) {
-  // Both policies drive the same team (the stations one is checked against the landmarks one).
+using Policies = std::map<std::string, policy::TeamPolicy>;
+
+/// The two task policies; both drive the same team (the stations one is checked against the
+/// landmarks one), and robot --robot is one of it.
+Policies read_policies(const RobotArgs& a) {
   auto landmarks = policy::read_team_policy_file(a.policy_landmarks, std::nullopt);
   const int team = landmarks.num_agents();
-  std::map<std::string, policy::TeamPolicy> policies;
+  Policies policies;
   policies.emplace(robots::agents::kStationsTask,
                    policy::read_team_policy_file(a.policy_stations, team));
   policies.emplace(robots::agents::kLandmarksTask, std::move(landmarks));
@@ -49,61 +54,70 @@ void run_robot(const RobotArgs& a) {
     throw CLI::ValidationError("--robot", "the policies drive " + std::to_string(team) +
                                               " robots; there is no robot " +
                                               std::to_string(a.robot));
-  const auto sphero = core::parse_host_port(a.sphero_udp, 1);  // checked by --sphero-udp
+  return policies;
+}
 
+/// What the robot agent drives and reads: its clock, its Sphero link (over UDP) and its camera
+/// feed. Made before the platform, so that they outlive the agent.
+struct RobotParts {
+  std::unique_ptr<robots::sim::ScaledSteadyClock> clock;
+  std::unique_ptr<robots::sphero::UdpSpheroLink> link;
+  std::unique_ptr<robots::camera::CameraFeedReceiver> feed;
+};
+
+/// All of the robot agent's construction: its parts (into `parts`) and the agent itself, `name`
+/// on `platform`, reporting its state changes to `observer`.
+std::shared_ptr<robots::agents::RobotAgent> start_robot_agent(
+    const RobotArgs& a, const Policies& policies, const std::string& name,
+    platform::Platform& platform, RobotParts& parts,
+    std::function<void(const robots::agents::RobotEvent&)> observer) {
+  const auto sphero = core::parse_host_port(a.sphero_udp, 1);  // checked by --sphero-udp
   const auto start =
       a.clock_start_ns >= 0
           ? std::chrono::steady_clock::time_point(std::chrono::nanoseconds(a.clock_start_ns))
           : std::chrono::steady_clock::now();
-  robots::sim::ScaledSteadyClock clock(a.speed, start);
+  parts.clock = std::make_unique<robots::sim::ScaledSteadyClock>(a.speed, start);
   robots::agents::RobotAgentConfig rc;
   rc.robot_index = a.robot;
   rc.seed = a.seed;
   robots::sphero::LinkConfig link_config;
   link_config.command_interval = rc.roll_time;  // roll for 50 ms, then stop, as in the mission
-  robots::sphero::UdpSpheroLink link(sphero.host, static_cast<std::uint16_t>(sphero.port),
-                                     static_cast<std::uint16_t>(a.reply_port), clock, link_config);
+  parts.link = std::make_unique<robots::sphero::UdpSpheroLink>(
+      sphero.host, static_cast<std::uint16_t>(sphero.port),
+      static_cast<std::uint16_t>(a.reply_port), *parts.clock, link_config);
   robots::camera::FeedReceiverConfig feed_config;
   feed_config.port = static_cast<std::uint16_t>(a.camera_port);
-  robots::camera::CameraFeedReceiver feed(clock, feed_config);
+  parts.feed = std::make_unique<robots::camera::CameraFeedReceiver>(*parts.clock, feed_config);
+  return platform.create_agent<robots::agents::RobotAgent>(
+      name, rc, policies, *parts.link, *parts.feed, *parts.clock, nullptr, std::move(observer));
+}
 
+void run_robot(const RobotArgs& a) {
+  const Policies policies = read_policies(a);
   const std::string name = "robot" + std::to_string(a.robot);
+  RobotParts parts;  // before the platform: outlives the agent
   platform::PlatformOptions po;
   po.name = a.platform;
   po.management_agents = false;
   po.scheduler.threads = 1;  // the agent drives one action at a time, as on the robot's computer
   po.scheduler.spin = std::chrono::microseconds(0);
   platform::Platform platform(po);
-  transport::mqtt::MqttOptions mo;
-  mo.url = a.mqtt;
-  mo.container = name;
-  mo.user = a.user;
-  mo.password = a.password;
-  mo.ca_file = a.ca_file;
-  std::shared_ptr<transport::mqtt::MqttContainer> mqtt;
-  try {
-    mqtt = std::make_shared<transport::mqtt::MqttContainer>(platform, mo);
-  } catch (const core::Error& e) {
-    throw CLI::ValidationError("--mqtt", e.what());
-  }
+  const auto mqtt = make_link(platform, peripheral_link_options(a.broker, name), "--mqtt");
   platform.add_transport(mqtt);
-  auto observer = [](const robots::agents::RobotEvent& e) {
-    char t[32];
-    std::snprintf(t, sizeof t, "%.3f", robots::sim::seconds(e.time));
-    print_line("state " + std::string(t) + " " + e.agent + " " +
-               robots::agents::to_string(e.state) + (e.detail.empty() ? "" : " " + e.detail));
-  };
   mqtt->start();  // the main container first knows the container, then the agent (its status)
-  auto agent = platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, link, feed,
-                                                                 clock, nullptr, observer);
-  print_line("ready robot " + std::to_string(a.robot) + " container " + name);
+  auto agent = start_robot_agent(
+      a, policies, name, platform, parts, [](const robots::agents::RobotEvent& e) {
+        print_line(robot_protocol::to_json_line(robot_protocol::State{
+            e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time),
+            e.detail}));
+      });
+  print_line(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
   std::string line;
   while (std::getline(std::cin, line) && line != "quit") {
   }
   const auto stats = agent->statistics();
-  print_line("stats actions " + std::to_string(stats.actions) + " stale_stops " +
-             std::to_string(stats.stale_stops) + " collisions " + std::to_string(stats.collisions) +
-             " malformed " + std::to_string(feed.statistics().malformed()));
+  print_line(robot_protocol::to_json_line(robot_protocol::Stats{
+      stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed()}));
   mqtt->stop();
 }
 
@@ -111,7 +125,7 @@ void setup_robot(CLI::App& root) {
   auto a = std::make_shared<RobotArgs>();
   CLI::App* robot = root.add_subcommand(
       "robot", "one robot agent in its own container, joined to a platform over MQTT");
-  robot->add_option("--mqtt", a->mqtt, "MQTT v5 broker URL of the platform")
+  robot->add_option("--mqtt", a->broker.url, "MQTT v5 broker URL of the platform")
       ->required()
       ->check(broker_url_check());
   robot->add_option("--platform", a->platform, "the platform to join (default coral)");
@@ -142,10 +156,7 @@ void setup_robot(CLI::App& root) {
   robot->add_option("--clock-start", a->clock_start_ns,
                     "simulated time 0, in steady-clock nanoseconds (default: now)");
   robot->add_option("--seed", a->seed, "seed of the action sampling (default 1)");
-  robot->add_option("--user", a->user, "broker user name");
-  robot->add_option("--password", a->password, "broker password");
-  robot->add_option("--ca-file", a->ca_file, "TLS: CA certificates (PEM) to trust (ssl:// URL)")
-      ->check(CLI::ExistingFile);
+  add_broker_credentials(*robot, a->broker, false);
   robot->callback([a] { run_robot(*a); });
 }
 

@@ -1,0 +1,94 @@
+#include "apps/robot_protocol.h"
+
+#include "apps/registry.h"
+#include "core/error.h"
+#include "core/json.h"
+
+namespace coral::apps::robot_protocol {
+namespace {
+
+using robots::agents::RobotState;
+
+/// Where a field's error points: "the message" (the line is named by parse_line).
+const std::string kContext = "the message";
+
+RobotState state_named(const std::string& name) {
+  for (RobotState s : {RobotState::kIdle, RobotState::kToLocation, RobotState::kWait,
+                       RobotState::kInform, RobotState::kToStation})
+    if (name == robots::agents::to_string(s)) return s;
+  throw core::Error("unknown robot state \"" + name + "\"",
+                    "IDLE, TO_LOCATION, WAIT, INFORM or TO_STATION");
+}
+
+Message read_ready(const core::Json& j) {
+  return Ready{core::get_field<int>(j, "robot", kContext),
+               core::get_field<std::string>(j, "container", kContext)};
+}
+
+Message read_state(const core::Json& j) {
+  return State{core::get_field<std::string>(j, "agent", kContext),
+               state_named(core::get_field<std::string>(j, "state", kContext)),
+               std::chrono::nanoseconds(core::get_field<std::int64_t>(j, "time_ns", kContext)),
+               core::get_field_or<std::string>(j, "detail", kContext, "")};
+}
+
+Message read_stats(const core::Json& j) {
+  return Stats{core::get_field<std::size_t>(j, "actions", kContext),
+               core::get_field<std::size_t>(j, "stale_stops", kContext),
+               core::get_field<std::size_t>(j, "collisions", kContext),
+               core::get_field<std::size_t>(j, "malformed", kContext)};
+}
+
+/// The message kinds and their readers.
+const Registry<Message (*)(const core::Json&)>& kinds() {
+  static const Registry<Message (*)(const core::Json&)> table(
+      "kind", {{"ready", "joined", &read_ready},
+               {"state", "a state change", &read_state},
+               {"stats", "the counters", &read_stats}});
+  return table;
+}
+
+core::Json to_json(const Ready& m) {
+  return {{"kind", "ready"}, {"robot", m.robot}, {"container", m.container}};
+}
+
+core::Json to_json(const State& m) {
+  return {{"kind", "state"},
+          {"agent", m.agent},
+          {"state", robots::agents::to_string(m.state)},
+          {"time_ns", static_cast<std::int64_t>(m.time.count())},
+          {"detail", m.detail}};
+}
+
+core::Json to_json(const Stats& m) {
+  return {{"kind", "stats"},
+          {"actions", m.actions},
+          {"stale_stops", m.stale_stops},
+          {"collisions", m.collisions},
+          {"malformed", m.malformed}};
+}
+
+}  // namespace
+
+std::string to_json_line(const Message& message) {
+  return std::visit([](const auto& m) { return to_json(m).dump(); }, message);
+}
+
+Message parse_line(const std::string& line) {
+  const std::string what = "a robot process printed \"" + line + "\"";
+  core::Json j;
+  try {
+    j = core::Json::parse(line);
+  } catch (const core::Json::parse_error& e) {
+    throw core::Error(what + ": not JSON (" + e.what() + ")",
+                      "every line of a robot process is one JSON message");
+  }
+  try {
+    if (!j.is_object()) throw core::Error("not a JSON object");
+    return kinds().at(core::get_field<std::string>(j, "kind", kContext))(j);
+  } catch (const core::Error& e) {
+    throw core::Error(what + ": " + e.what());
+  }
+}
+
+}  // namespace coral::apps::robot_protocol
