@@ -6,10 +6,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
 #include <thread>
 
 #include "algos/marl/marl.h"
@@ -83,15 +81,10 @@ policy::TeamPolicy task_policy(const std::string& task, const std::string& path,
   return std::move(training.result.policy);
 }
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-
 /// `--mqtt`: the main container (broker agent, AMS, DF) in this process, linked through the MQTT
 /// broker to one `coral robot` process per robot agent; the simulated robots stay here and each
 /// robot process drives its own over the Sphero link carried by UDP. The processes speak
-/// apps/robot_protocol.h; a line that is not of it is an error (`check`).
+/// apps/robot_protocol.h; a line that is not of it is an error (`start`, `check`).
 class RobotProcesses {
  public:
   using Report = std::function<void(const robots::agents::RobotEvent&)>;
@@ -114,38 +107,27 @@ class RobotProcesses {
   /// Starts one `coral robot` per robot and waits until each is ready; throws core::Error if one
   /// exits, says what is not of the protocol, or is not ready within 30 s.
   void start(const robots::agents::RemoteRobotEndpoints& e, const Report& report) {
+    reader_ = std::make_unique<robot_protocol::Reader>([report](const robot_protocol::State& m) {
+      report({m.agent, m.state, m.time, m.detail});
+    });
     for (std::size_t k = 0; k < e.command_ports.size(); ++k) {
       children_.push_back(std::make_unique<ChildProcess>(
-          robot_args(e, k),
-          [this, k, report](const std::string& line) { on_line(k, line, report); },
-          [this] {
-            std::lock_guard lock(mutex_);
-            ++ended_;
-            ready_cv_.notify_all();
-          }));
+          robot_args(e, k), [this, k](const std::string& line) { reader_->take(k, line); },
+          [this, k] { reader_->ended(k); }));
     }
-    std::unique_lock lock(mutex_);
-    const bool all_ready = ready_cv_.wait_for(lock, std::chrono::seconds(30), [&] {
-      return ready_ == children_.size() || ended_ > 0 || !error_.empty();
-    });
-    if (!error_.empty()) throw core::Error(error_);
-    if (!all_ready || ended_ > 0)
-      throw core::Error("only " + std::to_string(ready_) + " of " +
-                        std::to_string(children_.size()) + " robot processes joined through " +
-                        url_ + (ended_ ? " (one exited; see its error above)" : " within 30 s"));
+    reader_->wait_ready(children_.size(), std::chrono::seconds(30), url_);
   }
 
   /// Throws core::Error naming the robot and the line when a robot process printed a line that
   /// is not of the protocol.
-  void check() {
-    std::lock_guard lock(mutex_);
-    if (!error_.empty()) throw core::Error(error_);
+  void check() const {
+    if (reader_) reader_->check();
   }
 
   /// The robot processes' counters (each prints them when it leaves).
-  std::size_t actions() const { return totals_.actions; }
-  std::size_t stale_stops() const { return totals_.stale_stops; }
-  std::size_t malformed() const { return totals_.malformed; }
+  robot_protocol::Stats totals() const {
+    return reader_ ? reader_->totals() : robot_protocol::Stats{};
+  }
 
   void stop() {
     for (auto& child : children_) child->stop();
@@ -184,49 +166,10 @@ class RobotProcesses {
             std::to_string(e.seeds[k])};
   }
 
-  void on_line(std::size_t robot, const std::string& line, const Report& report) {
-    const std::string who = "robot" + std::to_string(robot) + "'s process (coral robot)";
-    robot_protocol::Message message;
-    try {
-      message = robot_protocol::parse_line(line);
-    } catch (const core::Error& e) {
-      fail(who + ": " + e.what());
-      return;
-    }
-    std::visit(Overloaded{[&](const robot_protocol::Ready& m) {
-                            if (m.robot != static_cast<int>(robot))
-                              return fail(who + " says it is robot " + std::to_string(m.robot));
-                            std::lock_guard lock(mutex_);
-                            ++ready_;
-                            ready_cv_.notify_all();
-                          },
-                          [&](const robot_protocol::State& m) {
-                            report({m.agent, m.state, m.time, m.detail});
-                          },
-                          [&](const robot_protocol::Stats& m) {
-                            std::lock_guard lock(mutex_);
-                            totals_.actions += m.actions;
-                            totals_.stale_stops += m.stale_stops;
-                            totals_.malformed += m.malformed;
-                          }},
-               message);
-  }
-
-  /// Keeps the first protocol error (start and check throw it).
-  void fail(const std::string& why) {
-    std::lock_guard lock(mutex_);
-    if (error_.empty()) error_ = why;
-    ready_cv_.notify_all();
-  }
-
   std::string url_, landmarks_, stations_, platform_;
   std::shared_ptr<transport::mqtt::MqttContainer> link_;
+  std::unique_ptr<robot_protocol::Reader> reader_;  // before the children: their threads use it
   std::vector<std::unique_ptr<ChildProcess>> children_;
-  std::mutex mutex_;
-  std::condition_variable ready_cv_;
-  std::size_t ready_ = 0, ended_ = 0;
-  robot_protocol::Stats totals_;
-  std::string error_;
 };
 
 /// The dashboard's view of the arena at one camera frame.
@@ -329,8 +272,8 @@ void print_result(const robots::agents::MissionResult& result, const RobotProces
   for (const auto& s : result.feed_statistics) malformed += s.malformed();
   for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops, actions += s.actions;
   if (processes) {  // the robot agents ran in their own processes
-    actions += processes->actions(), stale_stops += processes->stale_stops(),
-        malformed += processes->malformed();
+    const auto totals = processes->totals();
+    actions += totals.actions, stale_stops += totals.stale_stops, malformed += totals.malformed;
   }
   std::printf("== Result\n%s: %s\n", result.success ? "mission succeeded" : "mission FAILED",
               result.outcome.detail.c_str());

@@ -91,4 +91,77 @@ Message parse_line(const std::string& line) {
   }
 }
 
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
+void Reader::take(std::size_t robot, const std::string& line) {
+  const std::string who = "robot" + std::to_string(robot) + "'s process (coral robot)";
+  Message message;
+  try {
+    message = parse_line(line);
+  } catch (const core::Error& e) {
+    fail(who + ": " + e.what());
+    return;
+  }
+  std::visit(Overloaded{[&](const Ready& m) {
+                          if (m.robot != static_cast<int>(robot))
+                            return fail(who + " says it is robot " + std::to_string(m.robot));
+                          std::lock_guard lock(mutex_);
+                          ++ready_;
+                          changed_.notify_all();
+                        },
+                        [&](const State& m) {
+                          if (on_state_) on_state_(m);
+                        },
+                        [&](const Stats& m) {
+                          std::lock_guard lock(mutex_);
+                          totals_.actions += m.actions;
+                          totals_.stale_stops += m.stale_stops;
+                          totals_.collisions += m.collisions;
+                          totals_.malformed += m.malformed;
+                        }},
+             message);
+}
+
+void Reader::ended(std::size_t) {
+  std::lock_guard lock(mutex_);
+  ++ended_;
+  changed_.notify_all();
+}
+
+void Reader::wait_ready(std::size_t robots, std::chrono::milliseconds timeout,
+                        const std::string& broker) {
+  std::unique_lock lock(mutex_);
+  const bool done = changed_.wait_for(
+      lock, timeout, [&] { return ready_ >= robots || ended_ > 0 || !error_.empty(); });
+  if (!error_.empty()) throw core::Error(error_);
+  if (!done || ended_ > 0)
+    throw core::Error(
+        "only " + std::to_string(ready_) + " of " + std::to_string(robots) +
+        " robot processes joined through " + broker +
+        (ended_ ? " (one exited; see its error above)"
+                : " within " +
+                      std::to_string(
+                          std::chrono::duration_cast<std::chrono::seconds>(timeout).count()) +
+                      " s"));
+}
+
+void Reader::check() const {
+  std::lock_guard lock(mutex_);
+  if (!error_.empty()) throw core::Error(error_);
+}
+
+Stats Reader::totals() const {
+  std::lock_guard lock(mutex_);
+  return totals_;
+}
+
+void Reader::fail(const std::string& why) {
+  std::lock_guard lock(mutex_);
+  if (error_.empty()) error_ = why;
+  changed_.notify_all();
+}
+
 }  // namespace coral::apps::robot_protocol

@@ -1,5 +1,8 @@
 #include "apps/robot_protocol.h"
 
+#include <functional>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -68,6 +71,65 @@ TEST(RobotProtocol, AMissingOrMistypedFieldIsNamed) {
   EXPECT_NE(error_of(R"({"kind":"state","agent":"robot0","state":"DANCING","time_ns":1})")
                 .find("unknown robot state \"DANCING\""),
             std::string::npos);
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const core::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+constexpr std::chrono::milliseconds kLong{60000};  // never reached when the reader is right
+
+TEST(RobotProtocolReader, CountsTheReadyAndSumsTheCounters) {
+  std::vector<State> states;
+  Reader reader([&](const State& s) { states.push_back(s); });
+  reader.take(0, to_json_line(Ready{0, "robot0"}));
+  EXPECT_NE(error_of([&] {
+              reader.wait_ready(2, std::chrono::milliseconds(0), "tcp://b:1");
+            }).find("only 1 of 2 robot processes joined through tcp://b:1"),
+            std::string::npos);
+  reader.take(1, to_json_line(Ready{1, "robot1"}));
+  EXPECT_NO_THROW(reader.wait_ready(2, kLong, "tcp://b:1"));
+  const State wait{"robot1", RobotState::kWait, std::chrono::seconds(3), ""};
+  reader.take(1, to_json_line(wait));
+  reader.take(0, to_json_line(Stats{10, 1, 0, 2}));
+  reader.take(1, to_json_line(Stats{5, 0, 1, 3}));
+  ASSERT_EQ(states.size(), 1u);
+  EXPECT_EQ(states[0], wait);
+  EXPECT_EQ(reader.totals(), (Stats{15, 1, 1, 5}));
+  EXPECT_NO_THROW(reader.check());
+}
+
+TEST(RobotProtocolReader, ALineNotOfTheProtocolIsAnErrorNamingTheRobotAndTheLine) {
+  Reader reader({});
+  reader.take(0, to_json_line(Ready{0, "robot0"}));
+  reader.take(1, "state 1.5 robot1 WAIT");
+  reader.take(1, "a second bad line");  // the first error is the one reported
+  const auto waited = error_of([&] { reader.wait_ready(2, kLong, "tcp://b:1"); });
+  EXPECT_NE(waited.find("robot1's process (coral robot): a robot process printed \"state 1.5 "
+                        "robot1 WAIT\": not JSON"),
+            std::string::npos)
+      << waited;
+  EXPECT_EQ(error_of([&] { reader.check(); }), waited);
+}
+
+TEST(RobotProtocolReader, AReadyOfAnotherRobotIsAnError) {
+  Reader reader({});
+  reader.take(1, to_json_line(Ready{0, "robot0"}));
+  EXPECT_EQ(error_of([&] { reader.check(); }), "robot1's process (coral robot) says it is robot 0");
+}
+
+TEST(RobotProtocolReader, AProcessThatEndsStopsTheWait) {
+  Reader reader({});
+  reader.take(0, to_json_line(Ready{0, "robot0"}));
+  reader.ended(1);
+  EXPECT_NE(error_of([&] { reader.wait_ready(2, kLong, "tcp://b:1"); }).find("one exited"),
+            std::string::npos);
+  EXPECT_NO_THROW(reader.check());  // not a protocol error: the process said why on stderr
 }
 
 }  // namespace
