@@ -119,33 +119,61 @@ void run_request(platform::Agent& cli, const std::string& target, const std::str
   cli.add_behaviour(std::make_unique<platform::RequestInitiator>(request, h));
 }
 
-// One stdin command; false for quit.
-bool run_command(platform::Platform& platform, const std::shared_ptr<platform::Agent>& cli,
-                 const std::string& line, int& number, double request_timeout) {
+/// What the stdin commands work on.
+struct Console {
+  platform::Platform& platform;
+  std::shared_ptr<platform::Agent> cli;  ///< the agent that sends the requests
+  double request_timeout;
+  int requests = 0;  ///< numbers the "result" lines
+};
+
+/// A stdin command: reads its arguments from `words`; false: leave the platform.
+using StdinCommand = bool (*)(Console& console, std::istream& words);
+
+bool request_command(Console& console, std::istream& words) {
+  std::string target, content;
+  words >> target;
+  std::getline(words >> std::ws, content);
+  if (target.empty()) {
+    print_line("error request needs AGENT CONTENT");
+    return true;
+  }
+  const int n = ++console.requests;
+  console.cli->post([cli = console.cli, target, content, n, timeout = console.request_timeout] {
+    run_request(*cli, target, content, n, timeout);
+  });
+  return true;
+}
+
+bool agents_command(Console& console, std::istream&) {
+  std::string out = "agents";
+  for (const auto& d : console.platform.search_agents())
+    out += " " + d.name.name + ":" + d.container;
+  print_line(out);
+  return true;
+}
+
+const Registry<StdinCommand>& stdin_commands() {
+  static const Registry<StdinCommand> commands(
+      "command", {{"request", "AGENT CONTENT: a fipa-request", &request_command},
+                  {"agents", "the white pages of this process", &agents_command},
+                  {"quit", "leave the platform", [](Console&, std::istream&) { return false; }}});
+  return commands;
+}
+
+// One stdin command line; false for quit.
+bool run_command(Console& console, const std::string& line) {
   std::istringstream words(line);
   std::string command;
-  words >> command;
-  if (command == "quit") return false;
-  if (command == "agents") {
-    std::string out = "agents";
-    for (const auto& d : platform.search_agents()) out += " " + d.name.name + ":" + d.container;
-    print_line(out);
-  } else if (command == "request") {
-    std::string target, content;
-    words >> target;
-    std::getline(words >> std::ws, content);
-    if (target.empty()) {
-      print_line("error request needs AGENT CONTENT");
-      return true;
-    }
-    const int n = ++number;
-    cli->post([cli, target, content, n, request_timeout] {
-      run_request(*cli, target, content, n, request_timeout);
-    });
-  } else if (!command.empty()) {
-    print_line("error unknown command \"" + command + "\" (request, agents, quit)");
+  if (!(words >> command)) return true;
+  StdinCommand run = nullptr;
+  try {
+    run = stdin_commands().at(command);
+  } catch (const core::Error& e) {
+    print_line(std::string("error ") + e.what());
+    return true;
   }
-  return true;
+  return run(console, words);
 }
 
 // Serves until `quit` on stdin, SIGINT or SIGTERM, on the calling thread: it polls stdin and a
@@ -161,7 +189,7 @@ void serve(platform::Platform& platform, const std::string& cli_name, double req
   if (signals < 0) throw core::Error("coral platform: signalfd failed");
   std::string buffer;
   bool input_open = true;
-  int number = 0;
+  Console console{platform, cli, request_timeout, 0};
   for (;;) {
     pollfd fds[2] = {{signals, POLLIN, 0}, {input_open ? STDIN_FILENO : -1, POLLIN, 0}};
     if (::poll(fds, 2, -1) < 0 && errno != EINTR) break;
@@ -179,7 +207,7 @@ void serve(platform::Platform& platform, const std::string& cli_name, double req
     while (!quit && (nl = buffer.find('\n')) != std::string::npos) {
       const std::string line = buffer.substr(0, nl);
       buffer.erase(0, nl + 1);
-      quit = !run_command(platform, cli, line, number, request_timeout);
+      quit = !run_command(console, line);
     }
     if (quit) break;
   }
