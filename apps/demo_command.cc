@@ -115,7 +115,12 @@ class RobotProcesses {
           robot_args(e, k), [this, k](const std::string& line) { reader_->take(k, line); },
           [this, k] { reader_->ended(k); }));
     }
-    reader_->wait_ready(children_.size(), std::chrono::seconds(30), url_);
+    try {
+      reader_->wait_ready(children_.size(), std::chrono::seconds(30), url_);
+    } catch (const core::Error&) {
+      stop_children();  // now: their reader threads report into the mission, which unwinds
+      throw;
+    }
   }
 
   /// Throws core::Error naming the robot and the line when a robot process printed a line that
@@ -130,12 +135,16 @@ class RobotProcesses {
   }
 
   void stop() {
-    for (auto& child : children_) child->stop();
-    children_.clear();
+    stop_children();
     if (link_) link_->stop();
   }
 
  private:
+  void stop_children() {
+    for (auto& child : children_) child->stop();
+    children_.clear();
+  }
+
   std::vector<std::string> robot_args(const robots::agents::RemoteRobotEndpoints& e,
                                       std::size_t k) const {
     const long long start_ns =

@@ -58,7 +58,8 @@ Policies read_policies(const RobotArgs& a) {
 }
 
 /// What the robot agent drives and reads: its clock, its Sphero link (over UDP) and its camera
-/// feed. Made before the platform, so that they outlive the agent.
+/// feed. Declared before the platform, so that they outlive the agent; made, with the agent, by
+/// start_robot_agent.
 struct RobotParts {
   std::unique_ptr<robots::sim::ScaledSteadyClock> clock;
   std::unique_ptr<robots::sphero::UdpSpheroLink> link;
