@@ -5,18 +5,20 @@
 //   coral robot --mqtt URL --robot K --policy-landmarks F --policy-stations F --sphero-udp
 //   HOST:PORT
 // `coral demo --mqtt` starts one per robot, with the Sphero link carried over UDP to its simulator.
-// Prints "ready robot K container robotK" once joined, "state <t> robotK <STATE> [detail]" on
-// each change, and its counters ("stats actions …") when it leaves: when stdin closes or on "quit".
+// Speaks apps/robot_protocol.h on stdout: "ready" once joined, "state" on each change of its
+// agent, and its counters ("stats") when it leaves: when stdin closes or on "quit".
 
 #include <cstdio>
 #include <iostream>
 
 #include "apps/command.h"
-#include "apps/host_port.h"
-#include "apps/marl_common.h"
+#include "apps/endpoint_options.h"
+#include "apps/mqtt_link.h"
 #include "apps/output.h"
+#include "apps/robot_protocol.h"
 #include "core/error.h"
 #include "platform/platform.h"
+#include "policy/team_policy_file.h"
 #include "robots/agents/feed_pump.h"
 #include "robots/agents/mission_content.h"
 #include "robots/agents/platform_time.h"
@@ -29,8 +31,8 @@ namespace coral::apps {
 namespace {
 
 struct RobotArgs {
-  std::string mqtt, platform = "coral", user, password, ca_file, policy_landmarks, policy_stations,
-                    sphero_udp;
+  BrokerArgs broker;
+  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp;
   int robot = 0;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
@@ -39,82 +41,111 @@ struct RobotArgs {
   std::uint64_t seed = 1;
 };
 
-policy::TeamPolicy load_team(const std::string& path) {
-  return read_team_policy(path, "a robot",
-                          "use a policy from coral arena train or coral arena import-table");
+using Policies = std::map<std::string, policy::TeamPolicy>;
+
+/// The two task policies; both drive the same team (the stations one is checked against the
+/// landmarks one), and robot --robot is one of it.
+Policies read_policies(const RobotArgs& a) {
+  auto landmarks = policy::read_team_policy_file(a.policy_landmarks, std::nullopt);
+  const int team = landmarks.num_agents();
+  Policies policies;
+  policies.emplace(robots::agents::kStationsTask,
+                   policy::read_team_policy_file(a.policy_stations, team));
+  policies.emplace(robots::agents::kLandmarksTask, std::move(landmarks));
+  if (a.robot >= team)
+    throw CLI::ValidationError("--robot", "the policies drive " + std::to_string(team) +
+                                              " robots; there is no robot " +
+                                              std::to_string(a.robot));
+  return policies;
 }
 
-void run_robot(const RobotArgs& a) {
-  std::map<std::string, policy::TeamPolicy> policies;
-  policies.emplace(robots::agents::kLandmarksTask, load_team(a.policy_landmarks));
-  policies.emplace(robots::agents::kStationsTask, load_team(a.policy_stations));
-  for (const auto& [task, team] : policies)
-    if (a.robot >= team.num_agents())
-      throw CLI::ValidationError(
-          "--robot", "the " + task + " policy drives " + std::to_string(team.num_agents()) +
-                         " robots; there is no robot " + std::to_string(a.robot));
-  const auto [host, port] = parse_host_port(a.sphero_udp, "--sphero-udp");
+/// What the robot agent drives and reads: the platform's clock (the robot's time, which the link
+/// and the feed read too), its Sphero link (over UDP), its camera feed and the feed's reader that
+/// hands it the frames as events. Declared before the platform, so that they outlive the agent;
+/// the clock is made first (the platform runs on it), the rest with the agent by
+/// start_robot_agent.
+struct RobotParts {
+  std::shared_ptr<platform::ScaledClock> platform_clock;
+  std::unique_ptr<robots::agents::PlatformSimClock> clock;
+  std::unique_ptr<robots::sphero::UdpSpheroLink> link;
+  std::unique_ptr<robots::camera::CameraFeedReceiver> feed;
+  std::unique_ptr<robots::agents::FeedPump> pump;
+};
 
+/// The robot's time: `--speed` times real time from `--clock-start` (the demo's), or from now.
+void make_clock(const RobotArgs& a, RobotParts& parts) {
   const auto start =
       a.clock_start_ns >= 0
           ? std::chrono::steady_clock::time_point(std::chrono::nanoseconds(a.clock_start_ns))
           : std::chrono::steady_clock::now();
-  // The platform's clock is the robot's time; the link and the feed read it too.
-  auto platform_clock = std::make_shared<platform::ScaledClock>(a.speed, start);
-  robots::agents::PlatformSimClock clock(*platform_clock);
+  parts.platform_clock = std::make_shared<platform::ScaledClock>(a.speed, start);
+  parts.clock = std::make_unique<robots::agents::PlatformSimClock>(*parts.platform_clock);
+}
+
+/// All of the robot agent's construction: its link, feed and feed reader (into `parts`) and the
+/// agent itself, `name` on `platform`, reporting its state changes to `observer`.
+std::shared_ptr<robots::agents::RobotAgent> start_robot_agent(
+    const RobotArgs& a, const Policies& policies, const std::string& name,
+    platform::Platform& platform, RobotParts& parts,
+    std::function<void(const robots::agents::RobotEvent&)> observer) {
+  const auto sphero = core::parse_host_port(a.sphero_udp, 1);  // checked by --sphero-udp
   robots::agents::RobotAgentConfig rc;
   rc.robot_index = a.robot;
   rc.seed = a.seed;
   robots::sphero::LinkConfig link_config;
   link_config.command_interval = rc.roll_time;  // roll for 50 ms, then stop, as in the mission
-  robots::sphero::UdpSpheroLink link(host, static_cast<std::uint16_t>(port),
-                                     static_cast<std::uint16_t>(a.reply_port), clock, link_config);
+  parts.link = std::make_unique<robots::sphero::UdpSpheroLink>(
+      sphero.host, static_cast<std::uint16_t>(sphero.port),
+      static_cast<std::uint16_t>(a.reply_port), *parts.clock, link_config);
   robots::camera::FeedReceiverConfig feed_config;
   feed_config.port = static_cast<std::uint16_t>(a.camera_port);
-  robots::camera::CameraFeedReceiver feed(clock, feed_config);
+  parts.feed = std::make_unique<robots::camera::CameraFeedReceiver>(*parts.clock, feed_config);
+  auto agent = platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, *parts.link,
+                                                                 *parts.feed, std::move(observer));
+  parts.pump = std::make_unique<robots::agents::FeedPump>(*parts.feed, *parts.platform_clock);
+  parts.pump->subscribe([robot = std::weak_ptr(agent)] {
+    if (auto r = robot.lock()) r->frame_arrived();
+  });
+  parts.pump->start();
+  return agent;
+}
 
+void run_robot(const RobotArgs& a) {
+  const Policies policies = read_policies(a);
   const std::string name = "robot" + std::to_string(a.robot);
+  RobotParts parts;  // before the platform: outlives the agent
+  make_clock(a, parts);
   platform::PlatformOptions po;
   po.name = a.platform;
   po.management_agents = false;
   po.scheduler.threads = 1;  // one robot agent: its timed steps need no second worker
   po.scheduler.spin = std::chrono::microseconds(0);
-  po.clock = platform_clock;
+  po.clock = parts.platform_clock;
   platform::Platform platform(po);
-  transport::mqtt::MqttOptions mo;
-  mo.url = a.mqtt;
-  mo.container = name;
-  mo.user = a.user;
-  mo.password = a.password;
-  mo.ca_file = a.ca_file;
-  std::shared_ptr<transport::mqtt::MqttContainer> mqtt;
-  try {
-    mqtt = std::make_shared<transport::mqtt::MqttContainer>(platform, mo);
-  } catch (const core::Error& e) {
-    throw CLI::ValidationError("--mqtt", e.what());
-  }
+  // However this ends, the feed's reader stops before the platform (and its agent) go.
+  struct PumpStop {
+    RobotParts& parts;
+    ~PumpStop() {
+      if (parts.pump) parts.pump->stop();
+    }
+  } pump_stop{parts};
+  const auto mqtt = make_link(platform, peripheral_link_options(a.broker, name), "--mqtt");
   platform.add_transport(mqtt);
-  auto observer = [](const robots::agents::RobotEvent& e) {
-    char t[32];
-    std::snprintf(t, sizeof t, "%.3f", robots::sim::seconds(e.time));
-    print_line("state " + std::string(t) + " " + e.agent + " " +
-               robots::agents::to_string(e.state) + (e.detail.empty() ? "" : " " + e.detail));
-  };
   mqtt->start();  // the main container first knows the container, then the agent (its status)
-  auto agent =
-      platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, link, feed, observer);
-  robots::agents::FeedPump pump(feed, *platform_clock);  // the camera frames, as events
-  pump.subscribe([agent] { agent->frame_arrived(); });
-  pump.start();
-  print_line("ready robot " + std::to_string(a.robot) + " container " + name);
+  auto agent = start_robot_agent(
+      a, policies, name, platform, parts, [](const robots::agents::RobotEvent& e) {
+        print_line(robot_protocol::to_json_line(robot_protocol::State{
+            e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time),
+            e.detail}));
+      });
+  print_line(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
   std::string line;
   while (std::getline(std::cin, line) && line != "quit") {
   }
-  pump.stop();
+  parts.pump->stop();
   const auto stats = agent->statistics();
-  print_line("stats actions " + std::to_string(stats.actions) + " stale_stops " +
-             std::to_string(stats.stale_stops) + " collisions " + std::to_string(stats.collisions) +
-             " malformed " + std::to_string(feed.statistics().malformed()));
+  print_line(robot_protocol::to_json_line(robot_protocol::Stats{
+      stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed()}));
   mqtt->stop();
 }
 
@@ -122,7 +153,9 @@ void setup_robot(CLI::App& root) {
   auto a = std::make_shared<RobotArgs>();
   CLI::App* robot = root.add_subcommand(
       "robot", "one robot agent in its own container, joined to a platform over MQTT");
-  robot->add_option("--mqtt", a->mqtt, "MQTT v5 broker URL of the platform")->required();
+  robot->add_option("--mqtt", a->broker.url, "MQTT v5 broker URL of the platform")
+      ->required()
+      ->check(broker_url_check());
   robot->add_option("--platform", a->platform, "the platform to join (default coral)");
   robot
       ->add_option("--robot", a->robot,
@@ -138,7 +171,8 @@ void setup_robot(CLI::App& root) {
   robot
       ->add_option("--sphero-udp", a->sphero_udp,
                    "HOST:PORT of the Sphero link carried over UDP (a simulated robot)")
-      ->required();
+      ->required()
+      ->check(host_port_check(1));
   robot
       ->add_option("--reply-port", a->reply_port,
                    "UDP port for the robot's answers (default: any free port)")
@@ -150,10 +184,7 @@ void setup_robot(CLI::App& root) {
   robot->add_option("--clock-start", a->clock_start_ns,
                     "simulated time 0, in steady-clock nanoseconds (default: now)");
   robot->add_option("--seed", a->seed, "seed of the action sampling (default 1)");
-  robot->add_option("--user", a->user, "broker user name");
-  robot->add_option("--password", a->password, "broker password");
-  robot->add_option("--ca-file", a->ca_file, "TLS: CA certificates (PEM) to trust (ssl:// URL)")
-      ->check(CLI::ExistingFile);
+  add_broker_credentials(*robot, a->broker, false);
   robot->callback([a] { run_robot(*a); });
 }
 
