@@ -7,6 +7,7 @@
 #include <charconv>
 
 #include "acl/string_codec.h"
+#include "core/endpoint.h"
 #include "core/error.h"
 #include "transport/http_mtp/http_client.h"
 #include "transport/http_mtp/multipart.h"
@@ -16,17 +17,8 @@ namespace coral::transport::http_mtp {
 std::string Endpoint::url() const { return "http://" + host + ":" + std::to_string(port) + "/acc"; }
 
 Endpoint parse_endpoint(std::string_view text) {
-  size_t colon = text.rfind(':');
-  int port = 0;
-  if (colon != std::string_view::npos && colon > 0) {
-    auto digits = text.substr(colon + 1);
-    auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), port);
-    if (ec != std::errc() || p != digits.data() + digits.size()) port = 0;
-  }
-  if (port < 1 || port > 65535)
-    throw core::Error("--http \"" + std::string(text) + "\" is not HOST:PORT",
-                      "e.g. 127.0.0.1:7778");
-  return {std::string(text.substr(0, colon)), port};
+  core::HostPort hp = core::parse_host_port(text, 1);
+  return {std::move(hp.host), hp.port};
 }
 
 std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url) {

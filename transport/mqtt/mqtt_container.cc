@@ -6,6 +6,7 @@
 #include <mqtt/async_client.h>
 #include <spdlog/spdlog.h>
 
+#include "core/endpoint.h"
 #include "core/error.h"
 #include "transport/mqtt/mqtt_outbox.h"
 #include "transport/mqtt/remote_agent_proxy.h"
@@ -18,14 +19,6 @@ namespace {
 constexpr int kSessionExpirySeconds = 3600;
 const std::string kMainContainer = platform::kMainContainerName;
 
-std::string broker_url(std::string url) {
-  if (url.rfind("mqtt://", 0) == 0) url = "tcp://" + url.substr(7);
-  if (url.rfind("mqtts://", 0) == 0) url = "ssl://" + url.substr(8);
-  if (url.rfind("tcp://", 0) != 0 && url.rfind("ssl://", 0) != 0)
-    throw core::Error("--mqtt URL \"" + url + "\" is not valid",
-                      "use tcp://host:port or ssl://host:port");
-  return url;
-}
 
 std::uint64_t random_incarnation() {
   std::random_device device;
@@ -34,18 +27,14 @@ std::uint64_t random_incarnation() {
 
 }  // namespace
 
-int port_of(const std::string& url) {
-  size_t colon = url.rfind(':');
-  int port = colon == std::string::npos ? 0 : std::atoi(url.c_str() + colon + 1);
-  return port > 0 ? port : (url.rfind("ssl://", 0) == 0 ? 8883 : 1883);
-}
+int port_of(const std::string& url) { return core::parse_broker_url(url).port; }
 
 MqttContainer::MqttContainer(platform::Platform& platform, MqttOptions options)
     : platform_(platform),
       options_(std::move(options)),
       platform_name_(platform.name()),
       incarnation_(random_incarnation()) {
-  options_.url = broker_url(options_.url);
+  options_.url = core::parse_broker_url(options_.url).url();  // tcp:// or ssl://
   require_topic_safe(platform_name_, "platform name");
   require_topic_safe(options_.container, "container name");
   if (options_.main && options_.container != kMainContainer)

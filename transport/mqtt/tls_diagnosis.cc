@@ -10,15 +10,16 @@
 #include <openssl/ssl.h>
 #include <openssl/x509v3.h>
 
+#include "core/endpoint.h"
+
 namespace coral::transport::mqtt {
 
 // Why a TLS connection to the broker fails, found by a handshake of our own with the same CA,
 // client certificate and host-name check ("" when it succeeds: the refusal is not TLS's).
 std::string tls_diagnosis(const TlsSettings& o) {
-  std::string rest = o.url.substr(6);  // after ssl://
-  size_t colon = rest.rfind(':');
-  std::string host = colon == std::string::npos ? rest : rest.substr(0, colon);
-  std::string port = colon == std::string::npos ? "8883" : rest.substr(colon + 1);
+  const core::BrokerUrl broker = core::parse_broker_url(o.url);
+  const std::string& host = broker.host;
+  const std::string port = std::to_string(broker.port);
   addrinfo hints{}, *found = nullptr;
   hints.ai_socktype = SOCK_STREAM;
   if (::getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found)

@@ -9,7 +9,7 @@
 
 namespace coral::transport::mqtt {
 
-/// What the diagnosis needs: the broker URL (ssl://host[:port], port 8883 by default) and the
+/// What the diagnosis needs: the broker URL (ssl://host[:port], core/endpoint.h) and the
 /// PEM files of the connection.
 struct TlsSettings {
   std::string url;
