@@ -1,24 +1,30 @@
 // coral web: the dashboard (web/dashboard.h) for a live platform in this process.
 //   coral web --web HOST:PORT [--runs DIR]... [--showcase] [--robots N] [--duration SECONDS]
 // Prints "dashboard http://HOST:PORT/" once it serves (the real port when PORT is 0), then serves
-// until SIGINT or SIGTERM (or for --duration seconds). --showcase runs the showcase scene
-// (web/showcase_scene.h): real agents exchanging fipa-request/agree/inform and moving robots;
-// it is a scene for looking at the dashboard, not the mission of `coral demo`.
+// until SIGINT or SIGTERM (or for --duration seconds). --showcase runs the mission of `coral demo`
+// over and over (robots/agents/showcase.h), with MAAC policies for --robots N robots trained
+// first: the broker and the robot agents talking FIPA-ACL through the DF, the simulated robots and
+// the camera, each mission on a fresh platform the dashboard follows.
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "apps/arena_view.h"
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
+#include "apps/marl_common.h"
+#include "apps/run_folder.h"
 #include "core/error.h"
 #include "platform/platform.h"
+#include "robots/agents/showcase.h"
 #include "web/dashboard.h"
-#include "web/showcase_scene.h"
 
 namespace coral::apps {
 namespace {
@@ -28,8 +34,37 @@ struct WebArgs {
   std::vector<std::string> runs;
   bool showcase = false;
   int robots = 3;
+  double speed = 1;
   double duration = 0;
 };
+
+/// The showcase's policies: MAAC, 5000 episodes per task, for `robots` robots, trained into
+/// `folder` (whose run folders the dashboard shows as learning curves).
+std::pair<policy::TeamPolicy, policy::TeamPolicy> showcase_policies(int robots,
+                                                                    const RunFolder& folder) {
+  auto train = [&](const std::string& task) {
+    return std::move(train_arena_team(task, robots, algos::marl::MarlMethod::kActorCritic, 5000, 0,
+                                      folder.folder("train-" + task))
+                         .result.policy);
+  };
+  auto landmarks = train("landmarks");
+  return {std::move(landmarks), train("stations")};
+}
+
+/// The showcase's missions, in real time (times `speed`), hooked to the dashboard: each mission's
+/// platform while it runs, `idle` in between.
+robots::agents::MissionConfig showcase_config(const WebArgs& args, web::Dashboard& dashboard,
+                                              platform::Platform& idle) {
+  robots::agents::MissionConfig config;
+  config.robots = args.robots;
+  config.speed = args.speed;
+  config.on_platform_start = [&dashboard](platform::Platform& p) { dashboard.attach(p); };
+  config.on_platform_end = [&dashboard, &idle](platform::Platform&) { dashboard.attach(idle); };
+  config.on_snapshot = [&dashboard](const robots::agents::MissionSnapshot& s) {
+    dashboard.publish_arena(arena_frame(s, "coral web --showcase"));
+  };
+  return config;
+}
 
 void run_web(const WebArgs& args) {
   const auto endpoint = core::parse_host_port(args.web);  // checked by --web
@@ -53,13 +88,18 @@ void run_web(const WebArgs& args) {
     }
   }
   dashboard.attach(platform);
-  std::unique_ptr<web::ShowcaseScene> scene;
+  std::unique_ptr<robots::agents::Showcase> showcase;
+  std::unique_ptr<RunFolder> training;
+  std::filesystem::path training_dir;
   if (args.showcase) {
-    web::ShowcaseOptions options;
-    options.robots = args.robots;
-    scene = std::make_unique<web::ShowcaseScene>(
-        platform, [&dashboard](const web::ArenaSnapshot& frame) { dashboard.publish_arena(frame); },
-        options);
+    training_dir =
+        std::filesystem::temp_directory_path() / ("coral-showcase-" + std::to_string(::getpid()));
+    training = std::make_unique<RunFolder>(training_dir);
+    auto [landmarks, stations] = showcase_policies(args.robots, *training);
+    for (const char* task : {"landmarks", "stations"})
+      dashboard.add_run_folder(training->file(std::string("train-") + task));
+    showcase = std::make_unique<robots::agents::Showcase>(
+        std::move(landmarks), std::move(stations), showcase_config(args, dashboard, platform));
   }
   std::cout << "dashboard " << dashboard.url() << std::endl;
 
@@ -72,8 +112,9 @@ void run_web(const WebArgs& args) {
     int signal_number = 0;
     sigwait(&stop_signals, &signal_number);
   }
-  scene.reset();
+  showcase.reset();  // cancels the running mission; the dashboard shows `platform` again
   dashboard.stop();
+  if (!training_dir.empty()) std::filesystem::remove_all(training_dir);
   std::cout << "stopped" << std::endl;
 }
 
@@ -87,8 +128,11 @@ void setup_web(CLI::App& root) {
       ->check(host_port_check());
   web->add_option("--runs", args->runs, "Run folders whose learning curves to show");
   web->add_flag("--showcase", args->showcase,
-                "Run the showcase scene: agents exchanging fipa-request and moving robots");
-  web->add_option("--robots", args->robots, "Robots of the showcase scene (1 to 6)")
+                "Run the mission of coral demo over and over (policies trained first)");
+  web->add_option("--robots", args->robots, "Robots of the showcase (1 to 6)")
+      ->capture_default_str();
+  web->add_option("--speed", args->speed, "Showcase time relative to real time")
+      ->check(CLI::Range(0.01, 100.0))
       ->capture_default_str();
   web->add_option("--duration", args->duration,
                   "Stop after this many seconds (0 = at SIGINT/SIGTERM)")

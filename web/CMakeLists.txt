@@ -1,5 +1,5 @@
 # web: the dashboard server (arena live view, message sniffer, platform view, learning curves),
-# the page embedded into the binary at build time, and the showcase scene of `coral web`.
+# the page embedded into the binary at build time.
 pkg_check_modules(WEB_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # The page's files (web/page/*) become byte arrays in a generated source, so `coral` needs no
@@ -16,7 +16,7 @@ add_custom_command(
 
 add_library(coral_web
     dashboard.cc event_stream.cc message_log.cc arena_snapshot.cc platform_view.cc
-    run_curves.cc showcase_scene.cc ${coral_web_assets_cc})
+    run_curves.cc ${coral_web_assets_cc})
 target_link_libraries(coral_web PUBLIC coral_platform coral_acl coral_core
                       PRIVATE PkgConfig::WEB_HTTPLIB)
 coral_app_link(coral_web)

@@ -56,19 +56,21 @@ try {
   const acts = await page.$$eval('#sequence g.msg', (gs) => gs.map((g) => g.dataset.performative));
   check(acts.join(' ') === 'request agree inform', 'filtered sniffer shows ' + acts.join(' '));
   // Filtering by a robot agent keeps only messages it sent or received.
-  const agentOption = await page.$$eval('#filter-agent option', (os) => os.map((o) => o.value).find((v) => v.startsWith('showcase-robot')));
+  const agentOption = await page.$$eval('#filter-agent option', (os) => os.map((o) => o.value).find((v) => v.startsWith('robot')));
   await page.selectOption('#filter-conversation', '');
   await page.selectOption('#filter-agent', agentOption);
   const lifelines = await page.$$eval('#sequence g.head text', (ts) => ts.map((t) => t.textContent));
-  check(lifelines.length === 2 && lifelines.includes(agentOption.split('@')[0]), 'agent filter shows lifelines ' + lifelines);
+  const agent = agentOption.split('@')[0];
+  check(lifelines.includes(agent) && lifelines.length >= 2 && !lifelines.some((l) => l.startsWith('robot') && l !== agent),
+    'agent filter shows lifelines ' + lifelines);
   await page.selectOption('#filter-agent', '');
 
-  // The platform view: main container + one per robot, DF entries with their types.
-  await page.waitForFunction(() => document.querySelectorAll('#containers > li').length === 4, null, { timeout: DEADLINE });
+  // The platform view: the main container and the robots' container, DF entries with their types.
+  await page.waitForFunction(() => document.querySelectorAll('#containers > li').length === 2, null, { timeout: DEADLINE });
   const dfTypes = await page.$$eval('#df tbody tr td:nth-child(3)', (tds) => tds.map((td) => td.textContent));
-  check(dfTypes.filter((t) => t === 'showcase-robot').length === 3, 'DF types ' + dfTypes);
-  // The learning curves: one line per run folder.
-  await page.waitForFunction(() => document.querySelectorAll('#curves polyline.curve').length === 2, null, { timeout: DEADLINE });
+  check(dfTypes.filter((t) => t === 'robot').length === 3 && dfTypes.includes('broker'), 'DF types ' + dfTypes);
+  // The learning curves: one line per run folder (the two given, the showcase's two trainings).
+  await page.waitForFunction(() => document.querySelectorAll('#curves polyline.curve').length === 4, null, { timeout: DEADLINE });
 
   // A bad query parameter, asked by the browser: 400 with a message.
   const bad = await page.evaluate(async () => { const r = await fetch('/api/messages?limit=abc'); return [r.status, await r.text()]; });

@@ -19,7 +19,6 @@ namespace {
 constexpr int kSessionExpirySeconds = 3600;
 const std::string kMainContainer = platform::kMainContainerName;
 
-
 std::uint64_t random_incarnation() {
   std::random_device device;
   return (static_cast<std::uint64_t>(device()) << 32 | device()) & 0x7fffffffffffffffULL;
