@@ -85,6 +85,16 @@ struct EpisodeRecord {
 
 using EpisodeCallback = std::function<void(const EpisodeRecord&)>;
 
+/// Ends an episode of `steps` steps: the record takes them, the result's total adds them, the
+/// result keeps the record and `on_episode` (when set) is told.
+template <class Result, class Record, class Callback>
+void finish_episode(Result& result, Record& record, int steps, const Callback& on_episode) {
+  record.steps = steps;
+  result.total_steps += static_cast<std::uint64_t>(record.steps);
+  result.episodes.push_back(record);
+  if (on_episode) on_episode(record);
+}
+
 /// What a tabular learner returns.
 struct TabularResult {
   ActionValueTable values;

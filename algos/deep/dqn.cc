@@ -174,10 +174,7 @@ DqnResult train_dqn(envs::GridWorld& world, const DqnConfig& config,
     if (learner.replay().full()) {
       for (int n = 0; n < config.updates_per_episode; ++n) learner.update();
     }
-    record.steps = world.steps();
-    result.total_steps += static_cast<std::uint64_t>(record.steps);
-    result.episodes.push_back(record);
-    if (on_episode) on_episode(record);
+    finish_episode(result, record, world.steps(), on_episode);
   }
   result.updates = learner.updates();
   result.network = std::move(learner.network());

@@ -43,10 +43,7 @@ ActorCriticResult train_actor_critic(envs::GridWorld& world, const ActorCriticCo
       if (step.done()) break;
       state = step.observation;
     }
-    record.steps = world.steps();
-    result.total_steps += static_cast<std::uint64_t>(record.steps);
-    result.episodes.push_back(record);
-    if (on_episode) on_episode(record);
+    finish_episode(result, record, world.steps(), on_episode);
   }
   return result;
 }

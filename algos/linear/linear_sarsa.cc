@@ -42,10 +42,7 @@ LinearSarsaResult train_linear_sarsa(envs::GridWorld& world, const LinearSarsaCo
       phi = next_phi;
       action = next_action;
     }
-    record.steps = world.steps();
-    result.total_steps += static_cast<std::uint64_t>(record.steps);
-    result.episodes.push_back(record);
-    if (on_episode) on_episode(record);
+    finish_episode(result, record, world.steps(), on_episode);
   }
   return result;
 }

@@ -104,10 +104,7 @@ TabularResult train_monte_carlo(E& env, MonteCarloMethod method, const MonteCarl
         w /= v.behaviour_probability;
       }
     }
-    record.steps = env.steps();
-    result.total_steps += static_cast<std::uint64_t>(record.steps);
-    result.episodes.push_back(record);
-    if (on_episode) on_episode(record);
+    finish_episode(result, record, env.steps(), on_episode);
   }
   return result;
 }

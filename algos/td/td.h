@@ -68,10 +68,7 @@ TabularResult train_td(E& env, TdMethod method, const TdConfig& config,
       state = next;
       action = method == TdMethod::kSarsa ? next_action : policy.choose(table, state, rng);
     }
-    record.steps = env.steps();
-    result.total_steps += static_cast<std::uint64_t>(record.steps);
-    result.episodes.push_back(record);
-    if (on_episode) on_episode(record);
+    finish_episode(result, record, env.steps(), on_episode);
   }
   return result;
 }
