@@ -20,11 +20,17 @@ std::optional<Message> UdpSpheroLink::receive_message(sim::SimTime timeout) {
       if (auto m = parser_.next()) return m;
     }
     const sim::SimTime left = deadline - clock().now();
-    if (left <= sim::SimTime(0)) return std::nullopt;
-    // The datagram wait is in real time; a scaled clock makes it shorter, never longer.
-    auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(left);
-    auto datagram = receiver_.receive(std::max(wait, std::chrono::milliseconds(1)));
-    if (!datagram) continue;
+    // The datagram wait is in real time; a scaled clock makes it shorter, never longer. With no
+    // time left the socket is still read once, without waiting (receive(0) drains what came).
+    const auto wait = left > sim::SimTime(0)
+                          ? std::max(std::chrono::duration_cast<std::chrono::milliseconds>(left),
+                                     std::chrono::milliseconds(1))
+                          : std::chrono::milliseconds(0);
+    auto datagram = receiver_.receive(wait);
+    if (!datagram) {
+      if (left <= sim::SimTime(0)) return std::nullopt;
+      continue;
+    }
     std::lock_guard lock(mutex_);
     parser_.feed(*datagram);
   }

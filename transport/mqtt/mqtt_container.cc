@@ -222,6 +222,10 @@ void MqttContainer::publish_status() {
   try {
     client_->publish(status_topic(platform_name_, options_.container), encode_status(status), kQos,
                      true);
+    // Only now may this container send as these agents: a frame queued before the status that
+    // names its sender would reach the main container first and be rejected.
+    std::lock_guard lock(mutex_);
+    announced_agents_ = agents;
   } catch (const std::exception& e) {
     spdlog::warn("mqtt: publishing the status of {}: {}", options_.container, e.what());
   }
