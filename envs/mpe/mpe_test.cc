@@ -1,0 +1,91 @@
+// MPE simple_spread_v3 against the two episodes recorded from MPE2 (data/mpe/): from the recorded
+// initial state and actions, every observation (float32), reward, collision count, truncation
+// and the state after every step must be the same number, bit for bit.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/json.h"
+#include "envs/mpe/simple_spread.h"
+
+namespace coral::envs::mpe {
+namespace {
+
+std::vector<Vec2> points(const core::Json& rows) {
+  std::vector<Vec2> out;
+  for (const auto& r : rows) out.push_back({r[0].get<double>(), r[1].get<double>()});
+  return out;
+}
+
+void expect_state(const std::vector<Vec2>& got, const core::Json& want, const std::string& what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].x, want[i][0].get<double>()) << what << " " << i << ".x";
+    EXPECT_EQ(got[i].y, want[i][1].get<double>()) << what << " " << i << ".y";
+  }
+}
+
+void expect_observations(const SimpleSpread& env, const core::Json& want, const std::string& what) {
+  std::vector<float> obs(static_cast<std::size_t>(env.observation_size()));
+  for (int i = 0; i < env.num_agents(); ++i) {
+    env.observe(i, obs);
+    const auto& row = want[static_cast<std::size_t>(i)];
+    ASSERT_EQ(row.size(), obs.size()) << what;
+    for (std::size_t k = 0; k < obs.size(); ++k)
+      EXPECT_EQ(obs[k], static_cast<float>(row[k].get<double>()))
+          << what << " agent " << i << " [" << k << "]";
+  }
+}
+
+void replay(const std::string& file) {
+  const core::Json ref = core::read_json_file(std::string(CORAL_DATA_DIR) + "/mpe/" + file);
+  const auto& params = ref["params"];
+  SpreadConfig config;
+  config.agents = params["N"].get<int>();
+  config.local_ratio = params["local_ratio"].get<double>();
+  config.max_cycles = params["max_cycles"].get<int>();
+  config.continuous_actions = params["continuous_actions"].get<bool>();
+  SimpleSpread env(config);
+  const auto& init = ref["initial_state"];
+  env.set_state(points(init["agent_pos"]), points(init["agent_vel"]), points(init["landmark_pos"]));
+  expect_observations(env, ref["reset_obs"], "reset");
+  ASSERT_EQ(ref["steps"].size(), 25u);
+  for (const auto& step : ref["steps"]) {
+    const std::string what = file + " step " + std::to_string(step["t"].get<int>());
+    if (config.continuous_actions) {
+      std::vector<float> actions;
+      for (const auto& a : step["actions"])
+        for (const auto& v : a) actions.push_back(static_cast<float>(v.get<double>()));
+      env.step_continuous(actions);
+    } else {
+      std::vector<int> actions;
+      for (const auto& a : step["actions"]) actions.push_back(a.get<int>());
+      env.step(actions);
+    }
+    expect_state(env.last_u(), step["u"], what + " u");
+    expect_observations(env, step["obs"], what);
+    for (int i = 0; i < env.num_agents(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      EXPECT_EQ(env.rewards()[k], step["rewards"][k].get<double>()) << what << " reward " << i;
+      EXPECT_EQ(env.collisions()[k], step["collisions"][k].get<int>())
+          << what << " collisions " << i;
+      EXPECT_EQ(env.truncated(), step["truncations"][k].get<bool>()) << what << " truncation " << i;
+      EXPECT_FALSE(step["terminations"][k].get<bool>());
+    }
+    expect_state(env.agent_pos(), step["state_after"]["agent_pos"], what + " agent_pos");
+    expect_state(env.agent_vel(), step["state_after"]["agent_vel"], what + " agent_vel");
+  }
+  EXPECT_TRUE(env.truncated());
+}
+
+TEST(SimpleSpread, ReproducesTheRecordedDiscreteEpisodeBitForBit) {
+  replay("spread_N3_seed0.json");
+}
+
+TEST(SimpleSpread, ReproducesTheRecordedContinuousEpisodeBitForBit) {
+  replay("spread_N3_seed0_continuous.json");
+}
+
+}  // namespace
+}  // namespace coral::envs::mpe
