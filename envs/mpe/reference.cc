@@ -1,0 +1,114 @@
+#include "envs/mpe/reference.h"
+
+#include "core/error.h"
+#include "envs/mpe/simple_spread.h"
+
+namespace coral::envs::mpe {
+
+namespace {
+
+std::vector<Vec2> points(const core::Json& object, const std::string& key, std::size_t n,
+                         const std::string& context) {
+  const auto rows = core::get_field<core::Json>(object, key, context);
+  const std::string where = context + "." + key;
+  if (!rows.is_array() || rows.size() != n)
+    throw core::Error(where + " must hold " + std::to_string(n) + " [x, y] pairs");
+  std::vector<Vec2> out;
+  for (const auto& r : rows) {
+    if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+      throw core::Error(where + " must hold [x, y] pairs of numbers");
+    out.push_back({r[0].get<double>(), r[1].get<double>()});
+  }
+  return out;
+}
+
+core::Json pairs(const std::vector<Vec2>& v) {
+  core::Json out = core::Json::array();
+  for (const auto& p : v) out.push_back({p.x, p.y});
+  return out;
+}
+
+core::Json observations(const SimpleSpread& env) {
+  core::Json out = core::Json::array();
+  std::vector<float> obs(static_cast<std::size_t>(env.observation_size()));
+  for (int i = 0; i < env.num_agents(); ++i) {
+    env.observe(i, obs);
+    core::Json row = core::Json::array();
+    for (float x : obs) row.push_back(static_cast<double>(x));
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+}  // namespace
+
+core::Json replay_reference(const core::Json& reference, const std::string& context) {
+  const auto params = core::get_field<core::Json>(reference, "params", context);
+  const std::string pc = context + ".params";
+  SpreadConfig config;
+  config.agents = core::get_field<int>(params, "N", pc);
+  config.local_ratio = core::get_field_or<double>(params, "local_ratio", pc, 0.5);
+  config.max_cycles = core::get_field_or<int>(params, "max_cycles", pc, 25);
+  config.continuous_actions = core::get_field_or<bool>(params, "continuous_actions", pc, false);
+  if (config.agents < 1 || config.agents > 1000)
+    throw core::Error(pc + ".N must be 1 to 1000, not " + std::to_string(config.agents));
+  SimpleSpread env(config);
+  const auto n = static_cast<std::size_t>(config.agents);
+  const auto init = core::get_field<core::Json>(reference, "initial_state", context);
+  const std::string ic = context + ".initial_state";
+  env.set_state(points(init, "agent_pos", n, ic), points(init, "agent_vel", n, ic),
+                points(init, "landmark_pos", n, ic));
+  core::Json out;
+  out["params"] = params;
+  out["initial_state"] = init;
+  out["reset_obs"] = observations(env);
+  out["steps"] = core::Json::array();
+  const auto steps = core::get_field<core::Json>(reference, "steps", context);
+  if (!steps.is_array()) throw core::Error(context + ".steps must be an array");
+  std::vector<int> discrete(n);
+  std::vector<float> continuous(5 * n);
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const std::string sc = context + ".steps[" + std::to_string(s) + "]";
+    if (env.truncated())
+      throw core::Error(sc + " comes after the episode's last step (max_cycles " +
+                        std::to_string(config.max_cycles) + ")");
+    const auto actions = core::get_field<core::Json>(steps[s], "actions", sc);
+    if (!actions.is_array() || actions.size() != n)
+      throw core::Error(sc + ".actions must hold one action per agent (" + std::to_string(n) + ")");
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = actions[i];
+      if (config.continuous_actions) {
+        if (!a.is_array() || a.size() != 5)
+          throw core::Error(sc + ".actions[" + std::to_string(i) + "] must be 5 numbers");
+        for (std::size_t k = 0; k < 5; ++k) {
+          if (!a[k].is_number()) throw core::Error(sc + ".actions must hold numbers");
+          continuous[5 * i + k] = static_cast<float>(a[k].get<double>());
+        }
+      } else {
+        if (!a.is_number_integer() || a.get<int>() < 0 || a.get<int>() > 4)
+          throw core::Error(sc + ".actions[" + std::to_string(i) + "] must be an integer 0..4");
+        discrete[i] = a.get<int>();
+      }
+    }
+    if (config.continuous_actions) {
+      env.step_continuous(continuous);
+    } else {
+      env.step(discrete);
+    }
+    core::Json step;
+    step["t"] = env.steps();
+    step["actions"] = actions;
+    step["u"] = pairs(env.last_u());
+    step["obs"] = observations(env);
+    step["rewards"] = env.rewards();
+    step["collisions"] = env.collisions();
+    step["terminations"] = std::vector<bool>(n, false);
+    step["truncations"] = std::vector<bool>(n, env.truncated());
+    step["state_after"] = {{"agent_pos", pairs(env.agent_pos())},
+                           {"agent_vel", pairs(env.agent_vel())}};
+    out["steps"].push_back(std::move(step));
+  }
+  return out;
+}
+
+}  // namespace coral::envs::mpe
