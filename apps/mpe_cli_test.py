@@ -60,6 +60,26 @@ class MpeReplay(unittest.TestCase):
             self.assertEqual(r.returncode, 1)
             self.assertIn("garbage.json", r.stderr)
 
+    def test_play_reports_returns_beside_mpe2s_and_the_same_for_the_same_seed(self):
+        # MPE2's figures (N = 3): random -26.8, no-op -25.5 (a sample of MPE2's own resets).
+        results = {}
+        for policy, mpe2 in (("random", -26.8), ("noop", -25.5)):
+            line = coral("mpe", "play", "--agents", "3", "--policy", policy, "--episodes", "4000",
+                         "--seed", "1", "--json").stdout
+            result = json.loads(line)
+            self.assertEqual(result["episodes"], 4000)
+            self.assertLess(abs(result["mean_return"] - mpe2), 2.0, (policy, result))
+            self.assertGreaterEqual(result["occupied"], 0.0)
+            self.assertLess(result["occupied"], 0.1, (policy, result))
+            results[policy] = result
+            again = coral("mpe", "play", "--agents", "3", "--policy", policy, "--episodes", "4000",
+                          "--seed", "1", "--json").stdout
+            self.assertEqual(again, line)
+        self.assertLess(results["random"]["mean_return"], results["noop"]["mean_return"])
+        r = coral("mpe", "play", "--policy", "greedy", check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("greedy", r.stderr)
+
     def test_wrong_arguments_exit_2(self):
         for args in (["mpe", "replay"], ["mpe", "replay", "/no/such/file.json", "--out", "x.json"],
                      ["mpe", "replay", os.path.join(DATA, "mpe", "spread_N3_seed0.json")]):

@@ -1,5 +1,5 @@
 add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigrid/multigrid.cc
-                       arena/arena.cc mpe/simple_spread.cc mpe/reference.cc)
+                       arena/arena.cc mpe/simple_spread.cc mpe/reference.cc mpe/play.cc)
 target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
 # MPE is reproduced bit for bit: no fused multiply-add and no fast-math in its unit, whatever
 # the flags elsewhere (MPE2 evaluates every product and sum separately).

@@ -1,0 +1,40 @@
+#include "envs/mpe/play.h"
+
+#include <cmath>
+#include <vector>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace coral::envs::mpe {
+
+PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int episodes,
+                std::uint64_t seed) {
+  core::require(episodes >= 1, "mpe play: episodes must be at least 1");
+  SimpleSpread env(config);
+  core::Rng seeds(seed);
+  std::vector<int> actions(static_cast<std::size_t>(config.agents));
+  double total = 0.0;
+  long long occupied = 0;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset(seeds.next());
+    while (!env.truncated()) {
+      policy(env, actions);
+      env.step(actions);
+      for (double r : env.rewards()) total += r;
+    }
+    for (const auto& l : env.landmark_pos()) {
+      double nearest = 1e300;
+      for (const auto& p : env.agent_pos())
+        nearest = std::min(nearest, std::hypot(p.x - l.x, p.y - l.y));
+      occupied += nearest < 0.1;
+    }
+  }
+  PlayResult result;
+  result.episodes = episodes;
+  result.mean_return = total / (static_cast<double>(episodes) * config.agents);
+  result.occupied = static_cast<double>(occupied) / (static_cast<double>(episodes) * config.agents);
+  return result;
+}
+
+}  // namespace coral::envs::mpe

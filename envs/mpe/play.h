@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// Episodes of simple_spread with a given policy, and what the field reports of them: the mean
+/// per-agent return over the episode (25 steps) and the share of landmarks occupied at its end
+/// (the closest agent within 0.1).
+
+#include <cstdint>
+#include <functional>
+#include <span>
+
+#include "envs/mpe/simple_spread.h"
+
+namespace coral::envs::mpe {
+
+/// What `play` measured.
+struct PlayResult {
+  int episodes = 0;
+  double mean_return = 0.0;  ///< per agent, per episode
+  double occupied = 0.0;     ///< landmarks occupied at the end, 0..1
+};
+
+/// Chooses every agent's discrete action (0..4) for the state `env` is in.
+using DiscretePolicy = std::function<void(const SimpleSpread& env, std::span<int> actions)>;
+
+/// Plays `episodes` episodes, episode k reset with a seed drawn from `seed`.
+PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int episodes,
+                std::uint64_t seed);
+
+}  // namespace coral::envs::mpe
