@@ -3,7 +3,8 @@ add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigr
 target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
 # MPE is reproduced bit for bit: no fused multiply-add and no fast-math in its unit, whatever
 # the flags elsewhere (MPE2 evaluates every product and sum separately).
-set_source_files_properties(mpe/simple_spread.cc PROPERTIES COMPILE_OPTIONS
+# (The test computes reference values by the formulas too: the same for it.)
+set_source_files_properties(mpe/simple_spread.cc mpe/mpe_test.cc PROPERTIES COMPILE_OPTIONS
                             "-ffp-contract=off;-fno-fast-math")
 
 coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)

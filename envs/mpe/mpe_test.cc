@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+
+#include "core/error.h"
 
 #include "core/json.h"
 #include "envs/mpe/simple_spread.h"
@@ -77,6 +80,42 @@ void replay(const std::string& file) {
     expect_state(env.agent_vel(), step["state_after"]["agent_vel"], what + " agent_vel");
   }
   EXPECT_TRUE(env.truncated());
+}
+
+// Two agents 0.2 apart (overlapping: sizes 0.15 each), at rest, no action: one step gives each the
+// contact force of MPE.md — f = ((100·delta)/d)·softplus(−(d − 0.3)/k)·k, k = 1e-3 — as velocity
+// f·dt, equal and opposite, positions unchanged (integration uses the old velocity); both count
+// one collision, and the rewards are global·0.5 − 1·0.5.
+TEST(SimpleSpread, TwoOverlappingAgentsPushEachOtherApartByTheFormula) {
+  SpreadConfig config;
+  config.agents = 2;
+  SimpleSpread env(config);
+  const std::vector<Vec2> pos = {{0.1, 0.0}, {-0.1, 0.0}}, vel = {{0, 0}, {0, 0}},
+                          landmarks = {{0.5, 0.5}, {-0.5, -0.5}};
+  env.set_state(pos, vel, landmarks);
+  env.step(std::vector<int>{0, 0});
+  const double d = 0.2, k = 1e-3;
+  const double y = -(d - 0.3) / k;  // 100 > 0
+  const double pen = (y + std::log1p(std::exp(-y))) * k;
+  const double f = ((100.0 * 0.2) / d) * pen;  // delta = p_0 − p_1 = (0.2, 0)
+  EXPECT_DOUBLE_EQ(pen, 0.1 + std::log1p(std::exp(-100.0)) * k);
+  EXPECT_EQ(env.agent_vel()[0].x, f * 0.1);
+  EXPECT_EQ(env.agent_vel()[1].x, (-f) * 0.1);
+  EXPECT_EQ(env.agent_vel()[0].y, 0.0);
+  EXPECT_EQ(env.agent_pos()[0].x, 0.1);
+  EXPECT_EQ(env.agent_pos()[1].x, -0.1);
+  EXPECT_EQ(env.collisions(), (std::vector<int>{1, 1}));
+  const double to_first = std::hypot(0.1 - 0.5, 0.0 - 0.5), to_second = std::hypot(-0.1 + 0.5, 0.5);
+  const double global = -to_first - to_second;
+  EXPECT_DOUBLE_EQ(env.rewards()[0], global * 0.5 - 0.5);
+  EXPECT_EQ(env.rewards()[0], env.rewards()[1]);
+  // A second step moves them apart with that velocity.
+  env.step(std::vector<int>{0, 0});
+  EXPECT_GT(env.agent_pos()[0].x, 0.1);
+  EXPECT_LT(env.agent_pos()[1].x, -0.1);
+  // Bad actions are named.
+  EXPECT_THROW(env.step(std::vector<int>{0, 5}), core::Error);
+  EXPECT_THROW(env.step(std::vector<int>{0}), core::Error);
 }
 
 TEST(SimpleSpread, ReproducesTheRecordedDiscreteEpisodeBitForBit) {
