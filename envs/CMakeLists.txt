@@ -1,5 +1,5 @@
 add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigrid/multigrid.cc
-                       arena/arena.cc mpe/simple_spread.cc mpe/reference.cc mpe/play.cc)
+                       arena/arena.cc mpe/simple_spread.cc mpe/reference.cc mpe/play.cc mpe/spread_env.cc)
 target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
 # MPE is reproduced bit for bit: no fused multiply-add and no fast-math in its unit, whatever
 # the flags elsewhere (MPE2 evaluates every product and sum separately).
@@ -9,4 +9,4 @@ set_source_files_properties(mpe/simple_spread.cc mpe/mpe_test.cc PROPERTIES COMP
 
 coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(coverage_world_test SOURCES coverage/coverage_world_test.cc LIBS coral_envs coral_rl_conformance)
-coral_test(mpe_test SOURCES mpe/mpe_test.cc LIBS coral_envs)
+coral_test(mpe_test SOURCES mpe/mpe_test.cc LIBS coral_envs coral_rl_conformance)

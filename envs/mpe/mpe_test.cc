@@ -11,6 +11,8 @@
 
 #include "core/json.h"
 #include "envs/mpe/simple_spread.h"
+#include "envs/mpe/spread_env.h"
+#include "rl/parallel_conformance.h"
 
 namespace coral::envs::mpe {
 namespace {
@@ -116,6 +118,18 @@ TEST(SimpleSpread, TwoOverlappingAgentsPushEachOtherApartByTheFormula) {
   // Bad actions are named.
   EXPECT_THROW(env.step(std::vector<int>{0, 5}), core::Error);
   EXPECT_THROW(env.step(std::vector<int>{0}), core::Error);
+}
+
+TEST(SpreadEnv, PassesConformance) {
+  auto encode = [](const std::vector<float>& obs, std::vector<double>& trace) {
+    trace.insert(trace.end(), obs.begin(), obs.end());
+  };
+  for (int agents : {1, 3, 8}) {
+    SpreadConfig config;
+    config.agents = agents;
+    EXPECT_TRUE(rl::check_parallel_env_conformance([&] { return SpreadEnv(config); }, encode))
+        << agents << " agents";
+  }
 }
 
 TEST(SimpleSpread, ReproducesTheRecordedDiscreteEpisodeBitForBit) {
