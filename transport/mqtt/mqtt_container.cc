@@ -216,16 +216,15 @@ void MqttContainer::publish_status() {
   {
     std::lock_guard lock(mutex_);
     agents = local_agents();
-    published_agents_ = agents;
   }
   status.agents.assign(agents.begin(), agents.end());
   try {
     client_->publish(status_topic(platform_name_, options_.container), encode_status(status), kQos,
                      true);
-    // Only now may this container send as these agents: a frame queued before the status that
-    // names its sender would reach the main container first and be rejected.
+    // Published only once handed to the client: send() waits for a status that names the sender,
+    // since a frame queued before it would reach the main container first and be rejected.
     std::lock_guard lock(mutex_);
-    announced_agents_ = agents;
+    published_agents_ = agents;
   } catch (const std::exception& e) {
     spdlog::warn("mqtt: publishing the status of {}: {}", options_.container, e.what());
   }

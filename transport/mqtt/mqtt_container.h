@@ -160,10 +160,8 @@ class MqttContainer : public platform::MessageTransport,
   bool stopping_ = false;
   std::map<std::string, Remote> remotes_;          // container → status
   std::map<std::string, std::string> agent_home_;  // agent full name → container
+  // The agents of the last status handed to the client (publish_status).
   std::set<std::string> published_agents_;
-  // The agents of the last status handed to the client (publish_status): frames from others
-  // wait for a status that names them.
-  std::set<std::string> announced_agents_;
   std::map<std::string, platform::Container*> proxy_containers_;  // main only
   // Main only: agents that left a live container, for the watcher to deregister.
   std::vector<std::pair<std::string, std::set<std::string>>> deregistrations_;

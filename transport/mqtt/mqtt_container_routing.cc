@@ -269,7 +269,7 @@ platform::DeliveryResult MqttContainer::send(const acl::AclMessage& message,
   std::string name = platform_.full_name(receiver.name);
   {
     std::lock_guard lock(mutex_);
-    announce = !announced_agents_.count(sender);
+    announce = !published_agents_.count(sender);
     auto it = agent_home_.find(name);
     if (it != agent_home_.end()) {
       auto remote = remotes_.find(it->second);
