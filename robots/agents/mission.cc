@@ -47,8 +47,10 @@ std::uint64_t robot_seed(std::uint64_t mission_seed, int robot) {
   return mission_seed * 1000003ULL + static_cast<std::uint64_t>(robot) + 1;
 }
 
-void check(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
-           const MissionConfig& config) {
+}  // namespace
+
+void check_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+                   const MissionConfig& config) {
   const int n = config.robots;
   if (n < 1 || n > kMaxMissionRobots)
     throw core::Error("mission: robots must be 1.." + std::to_string(kMaxMissionRobots) + ", not " +
@@ -66,6 +68,8 @@ void check(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& statio
     throw core::Error("mission: " + std::to_string(config.starts.size()) + " starts for " +
                       std::to_string(n) + " robots");
 }
+
+namespace {
 
 // What the mission records as it runs: the timeline and each robot agent's latest state.
 class Timeline {
@@ -366,7 +370,7 @@ class Mission::Parts {
 
 Mission::Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
                  MissionConfig config) {
-  check(landmarks, stations, config);
+  check_mission(landmarks, stations, config);
   parts_ = std::make_unique<Parts>(landmarks, stations, std::move(config));
 }
 

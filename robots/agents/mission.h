@@ -112,6 +112,11 @@ struct MissionResult {
   double sim_seconds = 0.0, wall_seconds = 0.0;
 };
 
+/// Throws core::Error for a configuration no mission accepts (robots 1..kMaxMissionRobots, the
+/// policies driving config.robots robots, a speed ≥ 0, remote robot agents only in real time).
+void check_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+                   const MissionConfig& config);
+
 /// One run of the mission, from its parts (mission.cc: the clock, the arena, the camera, the
 /// platform with the broker and the robots' container).
 class Mission {

@@ -6,7 +6,7 @@ namespace coral::robots::agents {
 
 Showcase::Showcase(policy::TeamPolicy landmarks, policy::TeamPolicy stations, MissionConfig config)
     : landmarks_(std::move(landmarks)), stations_(std::move(stations)), config_(std::move(config)) {
-  Mission check(landmarks_, stations_, config_);  // throws now for a configuration of no use
+  check_mission(landmarks_, stations_, config_);  // throws now for a configuration of no use
   thread_ = std::thread([this] { loop(); });
 }
 
