@@ -63,7 +63,6 @@ void check_options(const DemoOptions& o) {
 }
 
 /// The run folder of the training of `task` in the demo's folder.
-std::string training_folder(const std::string& task) { return "train-" + task; }
 
 /// The policy of `task`: read from `path`, or (no path) trained with MAAC as `coral arena train`
 /// trains it, into the run folder train-TASK/ of `folder` (the dashboard shows its curve).

@@ -36,6 +36,9 @@ struct ArenaTraining {
   algos::marl::TeamEvaluation evaluation;
 };
 
+/// The run folder of a task's training inside a command's folder: "train-TASK".
+inline std::string training_folder(const std::string& task) { return "train-" + task; }
+
 /// `coral arena train` and the demo's training: `method` learns the arena task `task`
 /// ("landmarks" or "stations") for `robots` robots (SPEC §4: γ = 1; the thesis' bearings features
 /// for two robots, the local ones otherwise), writes the run folder `folder` (command "arena

@@ -44,7 +44,7 @@ std::pair<policy::TeamPolicy, policy::TeamPolicy> showcase_policies(int robots,
                                                                     const RunFolder& folder) {
   auto train = [&](const std::string& task) {
     return std::move(train_arena_team(task, robots, algos::marl::MarlMethod::kActorCritic, 5000, 0,
-                                      folder.folder("train-" + task))
+                                      folder.folder(training_folder(task)))
                          .result.policy);
   };
   auto landmarks = train("landmarks");
@@ -97,7 +97,7 @@ void run_web(const WebArgs& args) {
     training = std::make_unique<RunFolder>(training_dir);
     auto [landmarks, stations] = showcase_policies(args.robots, *training);
     for (const char* task : {"landmarks", "stations"})
-      dashboard.add_run_folder(training->file(std::string("train-") + task));
+      dashboard.add_run_folder(training->file(training_folder(task)));
     showcase = std::make_unique<robots::agents::Showcase>(
         std::move(landmarks), std::move(stations), showcase_config(args, dashboard, platform));
   }

@@ -30,10 +30,7 @@ void FeedPump::stop() {
   if (release) clock_.release();
 }
 
-std::size_t FeedPump::frames_taken() const {
-  const auto s = feed_.statistics();
-  return s.accepted + s.out_of_order + s.stale;  // frames; garbage datagrams are none
-}
+std::size_t FeedPump::frames_taken() const { return feed_.statistics().frames(); }
 
 void FeedPump::sent(std::size_t total) {
   if (!clock_.is_virtual()) return;
@@ -68,7 +65,7 @@ void FeedPump::settle(bool timed_out) {
 void FeedPump::run() {
   auto datagrams = [this] {
     const auto s = feed_.statistics();
-    return s.accepted + s.out_of_order + s.stale + s.malformed();
+    return s.frames() + s.malformed();
   };
   while (!stopping_.load()) {
     const std::size_t before = datagrams();

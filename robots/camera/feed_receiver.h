@@ -38,6 +38,8 @@ struct FeedStatistics {
   std::size_t bad_version = 0;
   std::size_t bad_field = 0;
   std::size_t malformed() const { return garbage + wrong_length + bad_version + bad_field; }
+  /// Datagrams that were frames (whatever became of them).
+  std::size_t frames() const { return accepted + out_of_order + stale; }
 };
 
 /// A robot's latest detected position.
