@@ -3,7 +3,9 @@
 //     params, initial_state, steps[].actions, the format of data/mpe/) from its initial state and
 //     writes the same structure with coral's numbers (shortest round-trip text);
 //   coral mpe play --agents N --policy random|noop [--episodes K] [--seed S] [--json]   the mean
-//     per-agent return and the share of landmarks occupied at the end (envs/mpe/play.h).
+//     per-agent return and the share of landmarks occupied at the end (envs/mpe/play.h);
+//   coral mpe bench --agents N [--envs E] [--steps S] [--threads T] [--json]   steps per second
+//     of a batch of E environments on T threads (envs/mpe/speed.h).
 
 #include <cstdio>
 
@@ -13,6 +15,8 @@
 #include "core/rng.h"
 #include "envs/mpe/play.h"
 #include "envs/mpe/reference.h"
+#include "envs/mpe/simple_spread.h"
+#include "envs/mpe/speed.h"
 
 namespace coral::apps {
 namespace {
@@ -43,11 +47,11 @@ void run_play(const PlayArgs& a) {
   core::Rng rng(a.seed ^ 0x9e3779b97f4a7c15ULL);  // the actions' own stream
   envs::mpe::DiscretePolicy policy;
   if (a.policy == "random") {
-    policy = [&rng](const envs::mpe::SimpleSpread&, std::span<int> actions) {
+    policy = [&rng](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = rng.uniform_int(0, 4);
     };
   } else {
-    policy = [](const envs::mpe::SimpleSpread&, std::span<int> actions) {
+    policy = [](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = 0;
     };
   }
@@ -65,6 +69,40 @@ void run_play(const PlayArgs& a) {
         "simple_spread, %d agents, policy %s, %d episodes: mean per-agent return %.2f, "
         "landmarks occupied at the end %.1f %%\n",
         a.agents, a.policy.c_str(), result.episodes, result.mean_return, 100 * result.occupied);
+  }
+}
+
+struct BenchArgs {
+  int agents = 3;
+  int envs = 1;
+  long long steps = 0;  // 0: 500 000 environment steps in all
+  int threads = 1;
+  std::uint64_t seed = 0;
+  bool json = false;
+};
+
+void run_bench(const BenchArgs& a) {
+  envs::mpe::SpreadConfig config;
+  config.agents = a.agents;
+  const long long steps = a.steps > 0 ? a.steps : (500000 + a.envs - 1) / a.envs;
+  const auto r =
+      envs::mpe::measure_speed(envs::mpe::simple_spread(config), a.envs, a.threads, steps, a.seed);
+  if (a.json) {
+    const core::Json line = {{"scenario", "simple_spread_v3"},
+                             {"agents", r.agents},
+                             {"envs", r.envs},
+                             {"threads", r.threads},
+                             {"steps", r.steps},
+                             {"seconds", r.seconds},
+                             {"env_steps_per_s", r.env_steps_per_s},
+                             {"agent_steps_per_s", r.agent_steps_per_s}};
+    std::printf("%s\n", line.dump().c_str());
+  } else {
+    std::printf(
+        "simple_spread, %d agents, %d environments on %d thread(s): %.0f environment steps/s, "
+        "%.0f agent steps/s (%.3f µs per agent step; %lld batch steps in %.2f s)\n",
+        r.agents, r.envs, r.threads, r.env_steps_per_s, r.agent_steps_per_s,
+        1e6 / r.agent_steps_per_s, r.steps, r.seconds);
   }
 }
 
@@ -91,6 +129,22 @@ void setup_mpe(CLI::App& root) {
   play->add_option("--seed", p->seed, "seed of the resets and the random actions, default 0");
   play->add_flag("--json", p->json, "print one JSON line");
   play->callback([p] { run_play(*p); });
+
+  auto b = std::make_shared<BenchArgs>();
+  CLI::App* bench = mpe.add_subcommand(
+      "bench", "steps per second of a batch of environments with random actions");
+  bench->add_option("--agents", b->agents, "agents (and landmarks), default 3")
+      ->check(CLI::Range(1, 1000));
+  bench->add_option("--envs", b->envs, "environments stepped together, default 1")
+      ->check(CLI::Range(1, 1000000));
+  bench
+      ->add_option("--steps", b->steps,
+                   "batch steps to time, default 500 000 environment steps in all")
+      ->check(CLI::Range(1LL, 1000000000LL));
+  bench->add_option("--threads", b->threads, "threads, default 1")->check(CLI::Range(1, 1024));
+  bench->add_option("--seed", b->seed, "seed of the resets and the actions, default 0");
+  bench->add_flag("--json", b->json, "print one JSON line");
+  bench->callback([b] { run_bench(*b); });
 }
 
 CORAL_REGISTER_COMMAND("mpe", setup_mpe);

@@ -5,13 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "core/error.h"
 
 #include "core/json.h"
+#include "core/rng.h"
 #include "envs/mpe/simple_spread.h"
 #include "envs/mpe/spread_env.h"
+#include "envs/mpe/world.h"
 #include "rl/parallel_conformance.h"
 
 namespace coral::envs::mpe {
@@ -23,15 +26,18 @@ std::vector<Vec2> points(const core::Json& rows) {
   return out;
 }
 
-void expect_state(const std::vector<Vec2>& got, const core::Json& want, const std::string& what) {
-  ASSERT_EQ(got.size(), want.size()) << what;
-  for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_EQ(got[i].x, want[i][0].get<double>()) << what << " " << i << ".x";
-    EXPECT_EQ(got[i].y, want[i][1].get<double>()) << what << " " << i << ".y";
+template <class Get>
+void expect_state(int n, Get got, const core::Json& want, const std::string& what) {
+  ASSERT_EQ(static_cast<std::size_t>(n), want.size()) << what;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 v = got(i);
+    const auto& w = want[static_cast<std::size_t>(i)];
+    EXPECT_EQ(v.x, w[0].get<double>()) << what << " " << i << ".x";
+    EXPECT_EQ(v.y, w[1].get<double>()) << what << " " << i << ".y";
   }
 }
 
-void expect_observations(const SimpleSpread& env, const core::Json& want, const std::string& what) {
+void expect_observations(const Env& env, const core::Json& want, const std::string& what) {
   std::vector<float> obs(static_cast<std::size_t>(env.observation_size()));
   for (int i = 0; i < env.num_agents(); ++i) {
     env.observe(i, obs);
@@ -51,7 +57,7 @@ void replay(const std::string& file) {
   config.local_ratio = params["local_ratio"].get<double>();
   config.max_cycles = params["max_cycles"].get<int>();
   config.continuous_actions = params["continuous_actions"].get<bool>();
-  SimpleSpread env(config);
+  Env env(simple_spread(config));
   const auto& init = ref["initial_state"];
   env.set_state(points(init["agent_pos"]), points(init["agent_vel"]), points(init["landmark_pos"]));
   expect_observations(env, ref["reset_obs"], "reset");
@@ -68,18 +74,23 @@ void replay(const std::string& file) {
       for (const auto& a : step["actions"]) actions.push_back(a.get<int>());
       env.step(actions);
     }
-    expect_state(env.last_u(), step["u"], what + " u");
+    const int n = env.num_agents();
+    expect_state(
+        n, [&](int i) { return env.action_force(i); }, step["u"], what + " u");
     expect_observations(env, step["obs"], what);
     for (int i = 0; i < env.num_agents(); ++i) {
       const auto k = static_cast<std::size_t>(i);
       EXPECT_EQ(env.rewards()[k], step["rewards"][k].get<double>()) << what << " reward " << i;
-      EXPECT_EQ(env.collisions()[k], step["collisions"][k].get<int>())
-          << what << " collisions " << i;
+      EXPECT_EQ(env.collisions(i), step["collisions"][k].get<int>()) << what << " collisions " << i;
       EXPECT_EQ(env.truncated(), step["truncations"][k].get<bool>()) << what << " truncation " << i;
       EXPECT_FALSE(step["terminations"][k].get<bool>());
     }
-    expect_state(env.agent_pos(), step["state_after"]["agent_pos"], what + " agent_pos");
-    expect_state(env.agent_vel(), step["state_after"]["agent_vel"], what + " agent_vel");
+    expect_state(
+        n, [&](int i) { return env.position(i); }, step["state_after"]["agent_pos"],
+        what + " agent_pos");
+    expect_state(
+        n, [&](int i) { return env.velocity(i); }, step["state_after"]["agent_vel"],
+        what + " agent_vel");
   }
   EXPECT_TRUE(env.truncated());
 }
@@ -91,7 +102,7 @@ void replay(const std::string& file) {
 TEST(SimpleSpread, TwoOverlappingAgentsPushEachOtherApartByTheFormula) {
   SpreadConfig config;
   config.agents = 2;
-  SimpleSpread env(config);
+  Env env(simple_spread(config));
   const std::vector<Vec2> pos = {{0.1, 0.0}, {-0.1, 0.0}}, vel = {{0, 0}, {0, 0}},
                           landmarks = {{0.5, 0.5}, {-0.5, -0.5}};
   env.set_state(pos, vel, landmarks);
@@ -101,23 +112,74 @@ TEST(SimpleSpread, TwoOverlappingAgentsPushEachOtherApartByTheFormula) {
   const double pen = (y + std::log1p(std::exp(-y))) * k;
   const double f = ((100.0 * 0.2) / d) * pen;  // delta = p_0 − p_1 = (0.2, 0)
   EXPECT_DOUBLE_EQ(pen, 0.1 + std::log1p(std::exp(-100.0)) * k);
-  EXPECT_EQ(env.agent_vel()[0].x, f * 0.1);
-  EXPECT_EQ(env.agent_vel()[1].x, (-f) * 0.1);
-  EXPECT_EQ(env.agent_vel()[0].y, 0.0);
-  EXPECT_EQ(env.agent_pos()[0].x, 0.1);
-  EXPECT_EQ(env.agent_pos()[1].x, -0.1);
-  EXPECT_EQ(env.collisions(), (std::vector<int>{1, 1}));
+  EXPECT_EQ(env.velocity(0).x, f * 0.1);
+  EXPECT_EQ(env.velocity(1).x, (-f) * 0.1);
+  EXPECT_EQ(env.velocity(0).y, 0.0);
+  EXPECT_EQ(env.position(0).x, 0.1);
+  EXPECT_EQ(env.position(1).x, -0.1);
+  EXPECT_EQ(env.collisions(0), 1);
+  EXPECT_EQ(env.collisions(1), 1);
   const double to_first = std::hypot(0.1 - 0.5, 0.0 - 0.5), to_second = std::hypot(-0.1 + 0.5, 0.5);
   const double global = -to_first - to_second;
   EXPECT_DOUBLE_EQ(env.rewards()[0], global * 0.5 - 0.5);
   EXPECT_EQ(env.rewards()[0], env.rewards()[1]);
   // A second step moves them apart with that velocity.
   env.step(std::vector<int>{0, 0});
-  EXPECT_GT(env.agent_pos()[0].x, 0.1);
-  EXPECT_LT(env.agent_pos()[1].x, -0.1);
+  EXPECT_GT(env.position(0).x, 0.1);
+  EXPECT_LT(env.position(1).x, -0.1);
   // Bad actions are named.
   EXPECT_THROW(env.step(std::vector<int>{0, 5}), core::Error);
   EXPECT_THROW(env.step(std::vector<int>{0}), core::Error);
+}
+
+// The contact penetration's shortcuts (exp(y) = 0 below −746; log1p(x) = x below 2^-54) give
+// the bits of numpy's logaddexp(0, y) everywhere, across and at the switch points.
+TEST(World, PenetrationEqualsTheFullSoftplusBitForBit) {
+  auto full = [](double y) {
+    const double softplus = y < 0   ? std::log1p(std::exp(y))
+                            : y > 0 ? y + std::log1p(std::exp(-y))
+                                    : std::log(2.0);
+    return softplus * 1e-3;
+  };
+  core::Rng rng(5);
+  std::vector<double> ys = {-746.0, -745.9, -745.13, -745.2, -38.0,   -37.9, -37.43,
+                            -37.5,  0.0,    -0.0,    1e-300, -1e-300, 700.0};
+  for (double edge : {-746.0, -38.0})
+    for (double y = edge, k = 0; k < 50; ++k) {
+      ys.push_back(y);
+      ys.push_back(-y - 2 * edge);
+      y = std::nextafter(y, 0.0);
+    }
+  for (int k = 0; k < 200000; ++k) ys.push_back(rng.uniform(-800.0, 60.0));
+  for (double y : ys) {
+    const double got = penetration(y, 1e-3), want = full(y);
+    EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0) << "y = " << y;
+  }
+}
+
+// The reward counts a collision as |p_k − p_i|² below a threshold; Scenario::collisions uses the
+// square root as MPE2 does. With local_ratio 1 the reward is −collisions: the two must agree at
+// every distance around 0.3, ulp by ulp.
+TEST(SimpleSpread, CollisionThresholdOnSquaresEqualsTheSquareRootTest) {
+  SpreadConfig config;
+  config.agents = 2;
+  config.local_ratio = 1.0;
+  Env env(simple_spread(config));
+  int colliding = 0;
+  for (double gap = 0.3, k = 0; k < 400; ++k) {
+    for (double x : {gap, std::nextafter(0.6, 0.0) - (0.6 - gap)}) {
+      const std::vector<Vec2> pos = {{x, 0.0}, {0.0, 0.0}}, vel = {{0, 0}, {0, 0}},
+                              landmarks = {{5, 5}, {-5, -5}};
+      env.set_state(pos, vel, landmarks);
+      env.step(std::vector<int>{0, 0});  // the first step moves nobody
+      EXPECT_EQ(env.rewards()[0], -1.0 * env.collisions(0)) << "x = " << x;
+      colliding += env.collisions(0);
+    }
+    gap = k < 200 ? std::nextafter(gap, 0.0) : std::nextafter(gap, 1.0);
+    if (k == 199) gap = 0.3;
+  }
+  EXPECT_GT(colliding, 100);  // both sides of the threshold were tried
+  EXPECT_LT(colliding, 700);
 }
 
 TEST(SpreadEnv, PassesConformance) {

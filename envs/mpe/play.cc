@@ -11,7 +11,7 @@ namespace coral::envs::mpe {
 PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int episodes,
                 std::uint64_t seed) {
   core::require(episodes >= 1, "mpe play: episodes must be at least 1");
-  SimpleSpread env(config);
+  Env env(simple_spread(config));
   core::Rng seeds(seed);
   std::vector<int> actions(static_cast<std::size_t>(config.agents));
   double total = 0.0;
@@ -23,10 +23,13 @@ PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int ep
       env.step(actions);
       for (double r : env.rewards()) total += r;
     }
-    for (const auto& l : env.landmark_pos()) {
+    for (int j = 0; j < config.agents; ++j) {
+      const Vec2 l = env.position(config.agents + j);
       double nearest = 1e300;
-      for (const auto& p : env.agent_pos())
+      for (int i = 0; i < config.agents; ++i) {
+        const Vec2 p = env.position(i);
         nearest = std::min(nearest, std::hypot(p.x - l.x, p.y - l.y));
+      }
       occupied += nearest < 0.1;
     }
   }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <span>
 
+#include "envs/mpe/env.h"
 #include "envs/mpe/simple_spread.h"
 
 namespace coral::envs::mpe {
@@ -20,7 +21,7 @@ struct PlayResult {
 };
 
 /// Chooses every agent's discrete action (0..4) for the state `env` is in.
-using DiscretePolicy = std::function<void(const SimpleSpread& env, std::span<int> actions)>;
+using DiscretePolicy = std::function<void(const Env& env, std::span<int> actions)>;
 
 /// Plays `episodes` episodes, episode k reset with a seed drawn from `seed`.
 PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int episodes,

@@ -1,6 +1,7 @@
 #include "envs/mpe/reference.h"
 
 #include "core/error.h"
+#include "envs/mpe/env.h"
 #include "envs/mpe/simple_spread.h"
 
 namespace coral::envs::mpe {
@@ -22,13 +23,18 @@ std::vector<Vec2> points(const core::Json& object, const std::string& key, std::
   return out;
 }
 
-core::Json pairs(const std::vector<Vec2>& v) {
+// n [x, y] pairs of get(i).
+template <class Get>
+core::Json pairs(int n, Get get) {
   core::Json out = core::Json::array();
-  for (const auto& p : v) out.push_back({p.x, p.y});
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = get(i);
+    out.push_back({p.x, p.y});
+  }
   return out;
 }
 
-core::Json observations(const SimpleSpread& env) {
+core::Json observations(const Env& env) {
   core::Json out = core::Json::array();
   std::vector<float> obs(static_cast<std::size_t>(env.observation_size()));
   for (int i = 0; i < env.num_agents(); ++i) {
@@ -52,7 +58,7 @@ core::Json replay_reference(const core::Json& reference, const std::string& cont
   config.continuous_actions = core::get_field_or<bool>(params, "continuous_actions", pc, false);
   if (config.agents < 1 || config.agents > 1000)
     throw core::Error(pc + ".N must be 1 to 1000, not " + std::to_string(config.agents));
-  SimpleSpread env(config);
+  Env env(simple_spread(config));
   const auto n = static_cast<std::size_t>(config.agents);
   const auto init = core::get_field<core::Json>(reference, "initial_state", context);
   const std::string ic = context + ".initial_state";
@@ -98,14 +104,17 @@ core::Json replay_reference(const core::Json& reference, const std::string& cont
     core::Json step;
     step["t"] = env.steps();
     step["actions"] = actions;
-    step["u"] = pairs(env.last_u());
+    const int agents = config.agents;
+    step["u"] = pairs(agents, [&](int i) { return env.action_force(i); });
     step["obs"] = observations(env);
     step["rewards"] = env.rewards();
-    step["collisions"] = env.collisions();
+    std::vector<int> collisions;
+    for (int i = 0; i < agents; ++i) collisions.push_back(env.collisions(i));
+    step["collisions"] = collisions;
     step["terminations"] = std::vector<bool>(n, false);
     step["truncations"] = std::vector<bool>(n, env.truncated());
-    step["state_after"] = {{"agent_pos", pairs(env.agent_pos())},
-                           {"agent_vel", pairs(env.agent_vel())}};
+    step["state_after"] = {{"agent_pos", pairs(agents, [&](int i) { return env.position(i); })},
+                           {"agent_vel", pairs(agents, [&](int i) { return env.velocity(i); })}};
     out["steps"].push_back(std::move(step));
   }
   return out;

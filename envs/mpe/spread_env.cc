@@ -6,7 +6,7 @@
 
 namespace coral::envs::mpe {
 
-SpreadEnv::SpreadEnv(SpreadConfig config) : env_(config) {
+SpreadEnv::SpreadEnv(SpreadConfig config) : env_(simple_spread(config)) {
   const auto n = static_cast<std::size_t>(env_.num_agents());
   const auto size = n * static_cast<std::size_t>(env_.observation_size());
   reset_observation_.assign(size, 0.0f);
@@ -14,12 +14,6 @@ SpreadEnv::SpreadEnv(SpreadConfig config) : env_(config) {
   step_.rewards.assign(n, 0.0);
   step_.terminated.assign(n, 0);
   step_.truncated.assign(n, 0);
-}
-
-void SpreadEnv::observe_all(Observation& out) const {
-  const auto size = static_cast<std::size_t>(env_.observation_size());
-  for (int i = 0; i < env_.num_agents(); ++i)
-    env_.observe(i, std::span<float>(out).subspan(static_cast<std::size_t>(i) * size, size));
 }
 
 const SpreadEnv::Observation& SpreadEnv::reset(std::uint64_t seed) {
@@ -31,13 +25,13 @@ const SpreadEnv::Observation& SpreadEnv::reset() {
   // Episode k of a seed starts from the k-th number of the seed's stream.
   next_seed_ = core::Rng(next_seed_).next();
   env_.reset(next_seed_);
-  observe_all(reset_observation_);
+  env_.observe_all(reset_observation_);
   return reset_observation_;
 }
 
 const rl::ParallelStep<SpreadEnv::Observation>& SpreadEnv::step(std::span<const int> actions) {
   env_.step(actions);
-  observe_all(step_.observation);
+  env_.observe_all(step_.observation);
   for (std::size_t i = 0; i < step_.rewards.size(); ++i) {
     step_.rewards[i] = env_.rewards()[i];
     step_.truncated[i] = env_.truncated();

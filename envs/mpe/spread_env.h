@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "envs/mpe/env.h"
 #include "envs/mpe/simple_spread.h"
 #include "rl/parallel_env.h"
 #include "rl/spaces.h"
@@ -28,13 +29,11 @@ class SpreadEnv {
   rl::DiscreteSpace action_space(int /*agent*/) const { return {5}; }
   bool contains(const Observation& observation) const;
   int steps() const { return env_.steps(); }
-  int max_steps() const { return env_.config().max_cycles; }
-  const SimpleSpread& world() const { return env_; }
+  int max_steps() const { return env_.scenario().max_cycles(); }
+  const Env& world() const { return env_; }
 
  private:
-  void observe_all(Observation& out) const;
-
-  SimpleSpread env_;
+  Env env_;
   std::uint64_t next_seed_ = 0;
   Observation reset_observation_;
   rl::ParallelStep<Observation> step_;

@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// A fixed set of threads that run one function in parts: `run(fn)` calls fn(p) for every part
+/// p in [0, threads()), part 0 on the calling thread and part p on worker p, and returns when all
+/// are done. For data-parallel loops whose parts touch disjoint data (a batch of environments cut
+/// into contiguous ranges), so results do not depend on the thread count as long as each part's
+/// work does not depend on how the work is cut. Workers sleep on a futex between runs (C++20
+/// atomic wait); one run costs a wake-up, not a thread start.
+
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+namespace coral::core {
+
+class WorkerPool {
+ public:
+  /// `threads` ≥ 1 in all, the caller included (threads − 1 workers are started).
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  int threads() const { return threads_; }
+  /// Runs fn(0) … fn(threads() − 1) at once and waits for all; rethrows the first part's
+  /// exception (in part order) after every part has finished. Not reentrant. Allocates nothing:
+  /// `fn` is called through a reference to it.
+  template <class F>
+  void run(F&& fn) {
+    using Fn = std::remove_reference_t<F>;
+    run_parts([](void* f, int part) { (*static_cast<Fn*>(f))(part); },
+              const_cast<void*>(static_cast<const void*>(&fn)));
+  }
+
+  /// [begin, end) of part p when n items are cut into `parts` contiguous ranges.
+  static std::pair<int, int> range(int n, int parts, int p) {
+    const auto begin = static_cast<int>(static_cast<std::int64_t>(n) * p / parts);
+    const auto end = static_cast<int>(static_cast<std::int64_t>(n) * (p + 1) / parts);
+    return {begin, end};
+  }
+
+ private:
+  void run_parts(void (*call)(void*, int), void* fn);
+  void work(int part);
+
+  int threads_;
+  std::vector<std::thread> workers_;
+  std::vector<std::exception_ptr> errors_;
+  void (*call_)(void*, int) = nullptr;
+  void* fn_ = nullptr;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace coral::core

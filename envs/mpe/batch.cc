@@ -1,0 +1,135 @@
+#include "envs/mpe/batch.h"
+
+#include <algorithm>
+#include <string>
+
+#include "core/error.h"
+
+namespace coral::envs::mpe {
+
+namespace {
+
+int pool_size(int threads, int envs) {
+  core::require(threads >= 1 && threads <= 1024,
+                "mpe batch: threads must be 1 to 1024, not " + std::to_string(threads));
+  return std::min(threads, envs);  // a thread without an environment would only wait
+}
+
+}  // namespace
+
+Batch::Batch(std::shared_ptr<const Scenario> scenario, int envs, std::uint64_t seed, int threads)
+    : scenario_(std::move(scenario)),
+      worlds_(scenario_->world(), envs),
+      pool_(pool_size(threads, envs)) {
+  seeds_.reserve(static_cast<std::size_t>(envs));
+  for (int e = 0; e < envs; ++e)
+    seeds_.push_back(core::Rng::stream(seed, "mpe.batch", static_cast<std::uint64_t>(e)));
+  steps_.assign(static_cast<std::size_t>(envs), 0);
+  episodes_.assign(static_cast<std::size_t>(envs), 0);
+}
+
+std::vector<std::uint64_t> Batch::episode_seeds(std::uint64_t seed, int e, int count) {
+  core::Rng stream = core::Rng::stream(seed, "mpe.batch", static_cast<std::uint64_t>(e));
+  std::vector<std::uint64_t> out;
+  for (int k = 0; k < count; ++k) out.push_back(stream.next());
+  return out;
+}
+
+std::size_t Batch::observation_count() const {
+  return static_cast<std::size_t>(envs()) * static_cast<std::size_t>(agents()) *
+         static_cast<std::size_t>(observation_size());
+}
+
+void Batch::begin_episode(int e) {
+  const auto k = static_cast<std::size_t>(e);
+  core::Rng rng(seeds_[k].next());
+  for (int m = 0; m < worlds_.entities(); ++m) worlds_.set_velocity(e, m, {});
+  scenario_->reset(worlds_, e, rng);
+  steps_[k] = 0;
+  ++episodes_[k];
+}
+
+void Batch::reset(std::span<float> observations) {
+  core::require(observations.size() == observation_count(),
+                "mpe batch: the observation buffer needs " + std::to_string(observation_count()) +
+                    " floats, not " + std::to_string(observations.size()));
+  const auto per_env =
+      static_cast<std::size_t>(agents()) * static_cast<std::size_t>(observation_size());
+  pool_.run([&](int part) {
+    const auto [begin, end] = core::WorkerPool::range(envs(), pool_.threads(), part);
+    for (int e = begin; e < end; ++e) {
+      begin_episode(e);
+      scenario_->observe(worlds_, e, observations.data() + per_env * static_cast<std::size_t>(e));
+    }
+  });
+}
+
+void Batch::check_output(const BatchOutput& out) const {
+  const auto flags = static_cast<std::size_t>(envs()) * static_cast<std::size_t>(agents());
+  auto need = [](std::size_t got, std::size_t want, const char* what) {
+    if (got != want)
+      throw core::Error("mpe batch: the " + std::string(what) + " buffer needs " +
+                        std::to_string(want) + " numbers, not " + std::to_string(got));
+  };
+  need(out.observations.size(), observation_count(), "observation");
+  need(out.rewards.size(), flags, "reward");
+  need(out.terminations.size(), flags, "termination");
+  need(out.truncations.size(), flags, "truncation");
+  if (!out.final_observations.empty())
+    need(out.final_observations.size(), observation_count(), "final observation");
+}
+
+void Batch::step(std::span<const int> actions, const BatchOutput& out) {
+  const auto flags = static_cast<std::size_t>(envs()) * static_cast<std::size_t>(agents());
+  if (actions.size() != flags)  // (a message built only when it is needed: no allocation)
+    throw core::Error("mpe batch: " + std::to_string(flags) +
+                      " discrete actions (envs × agents), not " + std::to_string(actions.size()));
+  check_output(out);
+  check_discrete(actions, agents());
+  pool_.run([&](int part) {
+    const auto [begin, end] = core::WorkerPool::range(envs(), pool_.threads(), part);
+    step_range(begin, end, actions.data(), nullptr, out);
+  });
+}
+
+void Batch::step_continuous(std::span<const float> actions, const BatchOutput& out) {
+  const auto count = 5 * static_cast<std::size_t>(envs()) * static_cast<std::size_t>(agents());
+  if (actions.size() != count)
+    throw core::Error("mpe batch: " + std::to_string(count) +
+                      " continuous action values (envs × agents × 5), not " +
+                      std::to_string(actions.size()));
+  check_output(out);
+  pool_.run([&](int part) {
+    const auto [begin, end] = core::WorkerPool::range(envs(), pool_.threads(), part);
+    step_range(begin, end, nullptr, actions.data(), out);
+  });
+}
+
+void Batch::step_range(int begin, int end, const int* discrete, const float* continuous,
+                       const BatchOutput& out) {
+  const auto n = static_cast<std::size_t>(agents());
+  const auto per_env = n * static_cast<std::size_t>(observation_size());
+  const int max_cycles = scenario_->max_cycles();
+  for (int e = begin; e < end; ++e) {
+    const auto k = static_cast<std::size_t>(e);
+    if (discrete != nullptr) {
+      worlds_.set_discrete(e, discrete + n * k);
+    } else {
+      worlds_.set_continuous(e, continuous + 5 * n * k);
+    }
+    worlds_.step(e);
+    scenario_->reward(worlds_, e, out.rewards.data() + n * k);
+    const bool ended = ++steps_[k] >= max_cycles;
+    std::fill_n(out.terminations.data() + n * k, n, std::uint8_t{0});
+    std::fill_n(out.truncations.data() + n * k, n, static_cast<std::uint8_t>(ended));
+    float* obs = out.observations.data() + per_env * k;
+    if (ended) {
+      if (!out.final_observations.empty())
+        scenario_->observe(worlds_, e, out.final_observations.data() + per_env * k);
+      begin_episode(e);
+    }
+    scenario_->observe(worlds_, e, obs);
+  }
+}
+
+}  // namespace coral::envs::mpe

@@ -1,0 +1,86 @@
+#pragma once
+/// \file
+/// E environments of one MPE scenario stepped together: the vectorized environment that learners
+/// consume (the field's VMAS/JaxMARL role, here on CPU threads).
+///
+/// - Storage is the world's structure of arrays (world.h); `step` writes observations, rewards
+///   and flags into caller-owned buffers and allocates nothing.
+/// - Layout: observations [env][agent][observation_size()] float32, rewards [env][agent] float64
+///   (MPE2's numbers), terminations and truncations [env][agent] bytes (0/1; a numpy bool view).
+///   Discrete actions [env][agent] int, continuous [env][agent][5] float32.
+/// - Auto-reset, in the same step: when environment e's episode ends, its rewards and flags are
+///   the final step's, its final observation goes to `final_observations` (when given) and
+///   `observations` holds the first observation of its next episode. MPE2 ends every episode at
+///   max_cycles, so with one reset all environments end together.
+/// - Seeds: environment e draws its episodes' seeds from its own stream,
+///   core::Rng::stream(seed, "mpe.batch", e) — episode k is reset from the k-th number of it —
+///   so its episodes are the same whatever E's cut into threads and equal those of an Env reset
+///   with the same numbers (episode_seeds).
+/// - Threads: the environments are cut into `threads` contiguous ranges, one per thread of a
+///   core::WorkerPool; environments are independent, so the numbers do not depend on the count.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/rng.h"
+#include "core/worker_pool.h"
+#include "envs/mpe/scenario.h"
+
+namespace coral::envs::mpe {
+
+/// Where `Batch::step` writes (sizes as the layout above; final_observations may be empty).
+struct BatchOutput {
+  std::span<float> observations;
+  std::span<double> rewards;
+  std::span<std::uint8_t> terminations;
+  std::span<std::uint8_t> truncations;
+  std::span<float> final_observations = {};
+};
+
+class Batch {
+ public:
+  /// Throws core::Error for envs < 1 or threads outside 1..1024.
+  Batch(std::shared_ptr<const Scenario> scenario, int envs, std::uint64_t seed, int threads = 1);
+
+  const Scenario& scenario() const { return *scenario_; }
+  int envs() const { return worlds_.count(); }
+  int agents() const { return scenario_->agents(); }
+  int observation_size() const { return scenario_->observation_size(); }
+  int threads() const { return pool_.threads(); }
+  /// Numbers in the observation buffer (envs × agents × observation_size()).
+  std::size_t observation_count() const;
+
+  /// A new episode in every environment (its next seed); writes the first observations.
+  void reset(std::span<float> observations);
+  /// One step of every environment with discrete actions (envs × agents); throws core::Error
+  /// naming the environment and agent for an action outside 0..4, before anything moves.
+  void step(std::span<const int> actions, const BatchOutput& out);
+  /// One step with continuous actions (envs × agents × 5).
+  void step_continuous(std::span<const float> actions, const BatchOutput& out);
+
+  /// Steps of environment e's current episode.
+  int steps(int e) const { return steps_[static_cast<std::size_t>(e)]; }
+  /// Episodes environment e has started.
+  std::uint64_t episodes(int e) const { return episodes_[static_cast<std::size_t>(e)]; }
+  const Worlds& worlds() const { return worlds_; }
+
+  /// The first `count` episode seeds of environment e of a batch seeded with `seed`.
+  static std::vector<std::uint64_t> episode_seeds(std::uint64_t seed, int e, int count);
+
+ private:
+  void check_output(const BatchOutput& out) const;
+  void begin_episode(int e);
+  void step_range(int begin, int end, const int* discrete, const float* continuous,
+                  const BatchOutput& out);
+
+  std::shared_ptr<const Scenario> scenario_;
+  Worlds worlds_;
+  std::vector<core::Rng> seeds_;
+  std::vector<int> steps_;
+  std::vector<std::uint64_t> episodes_;
+  core::WorkerPool pool_;
+};
+
+}  // namespace coral::envs::mpe

@@ -1,0 +1,184 @@
+// The batch (batch.h) against single environments: environment e of a batch equals an Env reset
+// with the batch's episode seeds and given the same actions, number for number through
+// auto-resets; the numbers do not depend on the thread count; a step allocates nothing; bad
+// actions and buffers are named and move nothing.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <vector>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "envs/mpe/batch.h"
+#include "envs/mpe/env.h"
+#include "envs/mpe/simple_spread.h"
+
+// Counts the allocations of this test binary (the no-allocation test reads the difference).
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+[[gnu::noinline]] void* operator new(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+// Not inlined: GCC would otherwise see free() called on what a new-expression returned.
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace coral::envs::mpe {
+namespace {
+
+struct Buffers {
+  std::vector<float> obs, final_obs;
+  std::vector<double> rewards;
+  std::vector<std::uint8_t> terminations, truncations;
+  explicit Buffers(const Batch& batch)
+      : obs(batch.observation_count()),
+        final_obs(batch.observation_count()),
+        rewards(static_cast<std::size_t>(batch.envs() * batch.agents())),
+        terminations(rewards.size()),
+        truncations(rewards.size()) {}
+  BatchOutput out() { return {obs, rewards, terminations, truncations, final_obs}; }
+};
+
+// Plays `steps` steps of a batch with actions from `seed`'s stream and checks every env against
+// a single Env; returns the concatenated outputs (for comparisons across thread counts).
+std::vector<double> play_and_check(const SpreadConfig& config, int envs, int threads, int steps,
+                                   std::uint64_t seed) {
+  auto scenario = simple_spread(config);
+  Batch batch(scenario, envs, seed, threads);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  const int n = config.agents;
+  const auto per_env = static_cast<std::size_t>(n * 6 * n);
+  std::vector<Env> singles;
+  std::vector<std::vector<std::uint64_t>> seeds;
+  for (int e = 0; e < envs; ++e) {
+    singles.emplace_back(scenario);
+    seeds.push_back(Batch::episode_seeds(seed, e, steps / config.max_cycles + 2));
+    singles.back().reset(seeds.back()[0]);
+  }
+  std::vector<int> episode(static_cast<std::size_t>(envs), 0);
+  std::vector<float> single_obs(per_env);
+  auto expect_obs = [&](const float* got, const Env& env, const std::string& what) {
+    env.observe_all(single_obs);
+    EXPECT_EQ(std::memcmp(got, single_obs.data(), per_env * sizeof(float)), 0) << what;
+  };
+  for (int e = 0; e < envs; ++e)
+    expect_obs(b.obs.data() + per_env * static_cast<std::size_t>(e),
+               singles[static_cast<std::size_t>(e)], "reset " + std::to_string(e));
+  core::Rng rng = core::Rng::stream(seed, "test.actions");
+  std::vector<int> discrete(static_cast<std::size_t>(envs * n));
+  std::vector<float> continuous(static_cast<std::size_t>(envs * n * 5));
+  std::vector<double> trace;
+  for (int t = 0; t < steps; ++t) {
+    if (config.continuous_actions) {
+      for (float& a : continuous) a = static_cast<float>(rng.uniform(-0.2, 1.2));
+      batch.step_continuous(continuous, b.out());
+    } else {
+      for (int& a : discrete) a = rng.uniform_int(0, 4);
+      batch.step(discrete, b.out());
+    }
+    for (int e = 0; e < envs; ++e) {
+      const auto k = static_cast<std::size_t>(e);
+      Env& env = singles[k];
+      const std::string what = "env " + std::to_string(e) + " step " + std::to_string(t);
+      if (config.continuous_actions) {
+        env.step_continuous(std::span<const float>(continuous).subspan(5 * n * k, 5 * n));
+      } else {
+        env.step(std::span<const int>(discrete).subspan(n * k, n));
+      }
+      for (int i = 0; i < n; ++i) {
+        const auto f = n * k + static_cast<std::size_t>(i);
+        EXPECT_EQ(b.rewards[f], env.rewards()[static_cast<std::size_t>(i)]) << what;
+        EXPECT_EQ(b.truncations[f], env.truncated() ? 1 : 0) << what;
+        EXPECT_EQ(b.terminations[f], 0) << what;
+      }
+      if (env.truncated()) {
+        expect_obs(b.final_obs.data() + per_env * k, env, what + " final");
+        env.reset(seeds[k][static_cast<std::size_t>(++episode[k])]);
+      }
+      expect_obs(b.obs.data() + per_env * k, env, what);
+      EXPECT_EQ(batch.steps(e), env.steps()) << what;
+    }
+    trace.insert(trace.end(), b.obs.begin(), b.obs.end());
+    trace.insert(trace.end(), b.rewards.begin(), b.rewards.end());
+  }
+  for (int e = 0; e < envs; ++e)
+    EXPECT_EQ(batch.episodes(e),
+              static_cast<std::uint64_t>(episode[static_cast<std::size_t>(e)] + 1));
+  return trace;
+}
+
+TEST(Batch, EachEnvironmentEqualsASingleEnvThroughAutoResetsWhateverTheThreadCount) {
+  SpreadConfig config;
+  config.agents = 3;
+  const auto one = play_and_check(config, 7, 1, 60, 42);
+  EXPECT_EQ(play_and_check(config, 7, 2, 60, 42), one);
+  EXPECT_EQ(play_and_check(config, 7, 3, 60, 42), one);
+  EXPECT_NE(play_and_check(config, 7, 1, 60, 43), one);  // another seed, other episodes
+}
+
+TEST(Batch, ContinuousActionsAndOtherSizesEqualSingleEnvsToo) {
+  SpreadConfig config;
+  config.agents = 5;
+  config.continuous_actions = true;
+  config.max_cycles = 10;
+  config.local_ratio = 0.25;
+  EXPECT_EQ(play_and_check(config, 5, 2, 23, 7), play_and_check(config, 5, 1, 23, 7));
+  SpreadConfig one_agent;
+  one_agent.agents = 1;
+  play_and_check(one_agent, 3, 2, 30, 1);
+}
+
+TEST(Batch, AStepAllocatesNothing) {
+  SpreadConfig config;
+  config.agents = 8;
+  Batch batch(simple_spread(config), 64, 3, 2);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  std::vector<int> actions(static_cast<std::size_t>(64 * 8), 2);
+  batch.step(actions, b.out());  // warm
+  const long before = allocations.load();
+  for (int t = 0; t < 100; ++t) batch.step(actions, b.out());  // four auto-resets included
+  EXPECT_EQ(allocations.load() - before, 0);
+}
+
+TEST(Batch, BadActionsAndBuffersAreNamedAndMoveNothing) {
+  Batch batch(simple_spread({}), 4, 0, 2);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  std::vector<int> actions(12, 1);
+  batch.step(actions, b.out());
+  batch.step(actions, b.out());
+  const std::vector<float> before = b.obs;
+  const Vec2 p = batch.worlds().position(2, 1);
+  actions[2 * 3 + 1] = 5;
+  try {
+    batch.step(actions, b.out());
+    FAIL() << "action 5 accepted";
+  } catch (const core::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("agent 1 in environment 2"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(batch.worlds().position(2, 1).x, p.x);
+  EXPECT_EQ(batch.steps(0), 2);
+  EXPECT_EQ(b.obs, before);
+  actions[7] = 0;
+  EXPECT_THROW(batch.step(std::span<const int>(actions).first(11), b.out()), core::Error);
+  std::vector<float> small(10);
+  EXPECT_THROW(batch.reset(small), core::Error);
+  BatchOutput out = b.out();
+  out.rewards = out.rewards.first(3);
+  EXPECT_THROW(batch.step(actions, out), core::Error);
+  EXPECT_THROW(Batch(simple_spread({}), 4, 0, 0), core::Error);
+  EXPECT_THROW(Batch(simple_spread({}), 0, 0, 1), core::Error);
+}
+
+}  // namespace
+}  // namespace coral::envs::mpe
