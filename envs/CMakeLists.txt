@@ -1,12 +1,15 @@
+set(CORAL_MPE_SOURCES mpe/world.cc mpe/env.cc mpe/batch.cc mpe/simple_spread.cc mpe/reference.cc
+                      mpe/play.cc mpe/spread_env.cc mpe/speed.cc)
 add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigrid/multigrid.cc
-                       arena/arena.cc mpe/simple_spread.cc mpe/reference.cc mpe/play.cc mpe/spread_env.cc)
+                       arena/arena.cc ${CORAL_MPE_SOURCES})
 target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
 # MPE is reproduced bit for bit: no fused multiply-add and no fast-math in its unit, whatever
 # the flags elsewhere (MPE2 evaluates every product and sum separately).
-# (The test computes reference values by the formulas too: the same for it.)
-set_source_files_properties(mpe/simple_spread.cc mpe/mpe_test.cc PROPERTIES COMPILE_OPTIONS
-                            "-ffp-contract=off;-fno-fast-math")
+# (The test computes reference values by the formulas too: the same for it.) -fno-math-errno
+# changes no number (errno is not read) but lets sqrt be one instruction, vectorized.
+set_source_files_properties(${CORAL_MPE_SOURCES} mpe/mpe_test.cc mpe/batch_test.cc PROPERTIES COMPILE_OPTIONS
+                            "-ffp-contract=off;-fno-fast-math;-fno-math-errno")
 
 coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(coverage_world_test SOURCES coverage/coverage_world_test.cc LIBS coral_envs coral_rl_conformance)
-coral_test(mpe_test SOURCES mpe/mpe_test.cc LIBS coral_envs coral_rl_conformance)
+coral_test(mpe_test SOURCES mpe/mpe_test.cc mpe/batch_test.cc LIBS coral_envs coral_rl_conformance)
