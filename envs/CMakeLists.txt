@@ -1,5 +1,5 @@
 set(CORAL_MPE_SOURCES mpe/world.cc mpe/env.cc mpe/batch.cc mpe/simple_spread.cc mpe/reference.cc
-                      mpe/play.cc mpe/spread_env.cc mpe/speed.cc)
+                      mpe/play.cc mpe/spread_env.cc mpe/speed.cc mpe/simple.cc)
 add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigrid/multigrid.cc
                        arena/arena.cc ${CORAL_MPE_SOURCES})
 target_link_libraries(coral_envs PUBLIC coral_rl coral_core)

@@ -29,9 +29,9 @@ Actions: np.random.default_rng(1000 + seed), integers(0, 5) or random(5, float32
 local_ratio 1.0 shows the sign of a zero reward: MPE2's local term is `rew = 0; rew -= 1.0 * hit`
 for each other agent (so +0.0 without collisions) and its global term global · (1 − 1.0) is −0.0.
 
---scenario simple records simple_v3 (one agent, one landmark; params without local_ratio) for
-seeds 0..K-1 and each action kind. coral mpe replay knows simple_spread only, so these are
-recorded and, unless --no-replay, replayed with a warning that mismatches are expected.
+--scenario simple records simple_v3 (one agent, one landmark; params without local_ratio; the
+file's "env" is "simple_v3", which coral mpe replay reads to pick the scenario) for seeds 0..K-1
+and each action kind.
 
 --reference FILE re-records a reference file from its params, seed and action_rng and checks that
 the recording is byte-for-byte the file (the versions field excepted if the peer's differ).
@@ -394,9 +394,6 @@ def main():
             ok = check_reference(peer, path) and ok
     work = args.out_dir or tempfile.mkdtemp(prefix="mpe2-check-")
     os.makedirs(work, exist_ok=True)
-    if args.scenario == "simple" and not args.no_replay:
-        print("warning: coral mpe replay implements simple_spread_v3 only; it reads a simple_v3 "
-              "file as simple_spread with N=1 and local_ratio 0.5, so mismatches are expected")
     total = equal = 0
     numbers = 0
     absent_all = set()

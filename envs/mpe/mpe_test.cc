@@ -12,6 +12,7 @@
 
 #include "core/json.h"
 #include "core/rng.h"
+#include "envs/mpe/reference.h"
 #include "envs/mpe/simple_spread.h"
 #include "envs/mpe/spread_env.h"
 #include "envs/mpe/world.h"
@@ -182,6 +183,19 @@ TEST(SimpleSpread, CollisionThresholdOnSquaresEqualsTheSquareRootTest) {
   EXPECT_LT(colliding, 700);
 }
 
+// MPE2's local term counts down from the integer 0, so with local_ratio 1 an agent without a
+// collision gets +0.0 (global · 0 is −0.0, and −0.0 + +0.0 = +0.0); −0.0 would differ in its bits.
+TEST(SimpleSpread, AZeroRewardHasMpe2sSign) {
+  SpreadConfig config;
+  config.agents = 1;
+  config.local_ratio = 1.0;
+  Env env(simple_spread(config));
+  env.reset(1);
+  env.step(std::vector<int>{0});
+  EXPECT_EQ(env.rewards()[0], 0.0);
+  EXPECT_FALSE(std::signbit(env.rewards()[0]));
+}
+
 TEST(SpreadEnv, PassesConformance) {
   auto encode = [](const std::vector<float>& obs, std::vector<double>& trace) {
     trace.insert(trace.end(), obs.begin(), obs.end());
@@ -192,6 +206,94 @@ TEST(SpreadEnv, PassesConformance) {
     EXPECT_TRUE(rl::check_parallel_env_conformance([&] { return SpreadEnv(config); }, encode))
         << agents << " agents";
   }
+}
+
+// Every number of `want` equals the one at the same place in `got`, bit for bit (so −0.0 ≠ 0.0);
+// strings and booleans equal. Returns the count of numbers compared.
+long compare_json(const core::Json& want, const core::Json& got, const std::string& where) {
+  if (want.is_number()) {
+    EXPECT_TRUE(got.is_number()) << where;
+    if (!got.is_number()) return 0;
+    if (want.is_number_integer()) {
+      EXPECT_EQ(want.get<long long>(), got.get<long long>()) << where;
+    } else {
+      const double w = want.get<double>(), g = got.get<double>();
+      EXPECT_EQ(std::memcmp(&w, &g, sizeof w), 0) << where << ": MPE2 " << w << ", coral " << g;
+    }
+    return 1;
+  }
+  if (want.is_array()) {
+    EXPECT_TRUE(got.is_array() && got.size() == want.size()) << where;
+    if (!got.is_array() || got.size() != want.size()) return 0;
+    long n = 0;
+    for (std::size_t k = 0; k < want.size(); ++k)
+      n += compare_json(want[k], got[k], where + "[" + std::to_string(k) + "]");
+    return n;
+  }
+  if (want.is_object()) {
+    long n = 0;
+    for (const auto& [key, value] : want.items()) {
+      EXPECT_TRUE(got.contains(key)) << where << "." << key;
+      if (got.contains(key)) n += compare_json(value, got[key], where + "." + key);
+    }
+    return n;
+  }
+  EXPECT_EQ(want, got) << where;
+  return 0;
+}
+
+// `coral mpe replay`'s module on every episode recorded from MPE2 in data/mpe (data/README.md):
+// simple_spread_v3 with N = 3, 5, 8, discrete and continuous actions, local_ratio 0.5, 0 and 1
+// (the sign of a zero reward), a crowded start (contact forces, collisions), and simple_v3.
+TEST(Replay, EveryRecordedEpisodeIsReproducedNumberForNumber) {
+  const std::vector<std::string> files = {
+      "spread_N3_seed0.json", "spread_N3_seed0_continuous.json", "spread_N5_seed2_lr1.json",
+      "spread_N8_seed1_continuous_crowded.json", "simple_seed1.json"};
+  for (const auto& file : files) {
+    const core::Json ref = core::read_json_file(std::string(CORAL_DATA_DIR) + "/mpe/" + file);
+    const core::Json got = replay_reference(ref, file);
+    long numbers = compare_json(ref["reset_obs"], got["reset_obs"], file + " reset_obs");
+    ASSERT_EQ(got["steps"].size(), ref["steps"].size()) << file;
+    for (std::size_t t = 0; t < ref["steps"].size(); ++t) {
+      for (const char* key : {"t", "u", "obs", "rewards", "collisions", "terminations",
+                              "truncations", "agents_alive_after", "state_after"}) {
+        numbers += compare_json(ref["steps"][t][key], got["steps"][t][key],
+                                file + " step " + std::to_string(t) + " " + key);
+      }
+    }
+    const long per_step = 1 + 2 * 2 * ref["agents"].size() +
+                          ref["reset_obs"].size() * ref["reset_obs"][0].size() +
+                          2 * ref["agents"].size() + 2 * ref["agents"].size();
+    EXPECT_EQ(numbers, static_cast<long>(ref["reset_obs"].size() * ref["reset_obs"][0].size()) +
+                           per_step * static_cast<long>(ref["steps"].size()))
+        << file << ": every number was compared";
+  }
+}
+
+TEST(Replay, BadFilesNameTheField) {
+  const core::Json ref =
+      core::read_json_file(std::string(CORAL_DATA_DIR) + "/mpe/simple_seed1.json");
+  auto message = [](const core::Json& bad) {
+    try {
+      replay_reference(bad, "ep.json");
+    } catch (const core::Error& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  core::Json bad = ref;
+  bad["env"] = "simple_tag_v3";
+  EXPECT_NE(message(bad).find("ep.json.env"), std::string::npos) << message(bad);
+  bad = ref;
+  bad["initial_state"]["agent_pos"] = {{0.1}};
+  EXPECT_NE(message(bad).find("ep.json.initial_state.agent_pos"), std::string::npos)
+      << message(bad);
+  bad = ref;
+  bad["steps"][3]["actions"] = {7};
+  EXPECT_NE(message(bad).find("ep.json.steps[3].actions[0]"), std::string::npos) << message(bad);
+  bad = ref;
+  bad.erase("params");
+  EXPECT_NE(message(bad).find("params"), std::string::npos) << message(bad);
 }
 
 TEST(SimpleSpread, ReproducesTheRecordedDiscreteEpisodeBitForBit) {

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "envs/mpe/env.h"
+#include "envs/mpe/simple.h"
 #include "envs/mpe/simple_spread.h"
 
 namespace coral::envs::mpe {
@@ -51,44 +52,65 @@ core::Json observations(const Env& env) {
 core::Json replay_reference(const core::Json& reference, const std::string& context) {
   const auto params = core::get_field<core::Json>(reference, "params", context);
   const std::string pc = context + ".params";
-  SpreadConfig config;
-  config.agents = core::get_field<int>(params, "N", pc);
-  config.local_ratio = core::get_field_or<double>(params, "local_ratio", pc, 0.5);
-  config.max_cycles = core::get_field_or<int>(params, "max_cycles", pc, 25);
-  config.continuous_actions = core::get_field_or<bool>(params, "continuous_actions", pc, false);
-  if (config.agents < 1 || config.agents > 1000)
-    throw core::Error(pc + ".N must be 1 to 1000, not " + std::to_string(config.agents));
-  Env env(simple_spread(config));
-  const auto n = static_cast<std::size_t>(config.agents);
+  const auto name = core::get_field_or<std::string>(reference, "env", context, "simple_spread_v3");
+  const int max_cycles = core::get_field_or<int>(params, "max_cycles", pc, 25);
+  const bool continuous = core::get_field_or<bool>(params, "continuous_actions", pc, false);
+  if (max_cycles < 1 || max_cycles > 1'000'000)
+    throw core::Error(pc + ".max_cycles must be 1 to 1000000, not " + std::to_string(max_cycles));
+  std::shared_ptr<const Scenario> scenario;
+  if (name == "simple_spread_v3") {
+    SpreadConfig config;
+    config.agents = core::get_field<int>(params, "N", pc);
+    config.local_ratio = core::get_field_or<double>(params, "local_ratio", pc, 0.5);
+    config.max_cycles = max_cycles;
+    config.continuous_actions = continuous;
+    if (config.agents < 1 || config.agents > 1000)
+      throw core::Error(pc + ".N must be 1 to 1000, not " + std::to_string(config.agents));
+    if (!(config.local_ratio >= 0 && config.local_ratio <= 1))
+      throw core::Error(pc + ".local_ratio must lie in [0, 1]");
+    scenario = simple_spread(config);
+  } else if (name == "simple_v3") {
+    scenario = simple({max_cycles, continuous});
+  } else {
+    throw core::Error(context + ".env is \"" + name + "\"",
+                      "coral replays simple_spread_v3 and simple_v3");
+  }
+  Env env(scenario);
+  const auto n = static_cast<std::size_t>(env.num_agents());
+  const auto others = static_cast<std::size_t>(env.world().entities()) - n;
   const auto init = core::get_field<core::Json>(reference, "initial_state", context);
   const std::string ic = context + ".initial_state";
   env.set_state(points(init, "agent_pos", n, ic), points(init, "agent_vel", n, ic),
-                points(init, "landmark_pos", n, ic));
+                points(init, "landmark_pos", others, ic));
+  std::vector<std::string> agents;
+  for (std::size_t i = 0; i < n; ++i) agents.push_back("agent_" + std::to_string(i));
   core::Json out;
+  out["env"] = name;
   out["params"] = params;
+  out["agents"] = agents;
   out["initial_state"] = init;
   out["reset_obs"] = observations(env);
   out["steps"] = core::Json::array();
   const auto steps = core::get_field<core::Json>(reference, "steps", context);
   if (!steps.is_array()) throw core::Error(context + ".steps must be an array");
   std::vector<int> discrete(n);
-  std::vector<float> continuous(5 * n);
+  std::vector<float> values(5 * n);
   for (std::size_t s = 0; s < steps.size(); ++s) {
     const std::string sc = context + ".steps[" + std::to_string(s) + "]";
     if (env.truncated())
       throw core::Error(sc + " comes after the episode's last step (max_cycles " +
-                        std::to_string(config.max_cycles) + ")");
+                        std::to_string(max_cycles) + ")");
     const auto actions = core::get_field<core::Json>(steps[s], "actions", sc);
     if (!actions.is_array() || actions.size() != n)
       throw core::Error(sc + ".actions must hold one action per agent (" + std::to_string(n) + ")");
     for (std::size_t i = 0; i < n; ++i) {
       const auto& a = actions[i];
-      if (config.continuous_actions) {
+      if (continuous) {
         if (!a.is_array() || a.size() != 5)
           throw core::Error(sc + ".actions[" + std::to_string(i) + "] must be 5 numbers");
         for (std::size_t k = 0; k < 5; ++k) {
           if (!a[k].is_number()) throw core::Error(sc + ".actions must hold numbers");
-          continuous[5 * i + k] = static_cast<float>(a[k].get<double>());
+          values[5 * i + k] = static_cast<float>(a[k].get<double>());
         }
       } else {
         if (!a.is_number_integer() || a.get<int>() < 0 || a.get<int>() > 4)
@@ -96,25 +118,27 @@ core::Json replay_reference(const core::Json& reference, const std::string& cont
         discrete[i] = a.get<int>();
       }
     }
-    if (config.continuous_actions) {
-      env.step_continuous(continuous);
+    if (continuous) {
+      env.step_continuous(values);
     } else {
       env.step(discrete);
     }
     core::Json step;
     step["t"] = env.steps();
     step["actions"] = actions;
-    const int agents = config.agents;
-    step["u"] = pairs(agents, [&](int i) { return env.action_force(i); });
+    const int count = env.num_agents();
+    step["u"] = pairs(count, [&](int i) { return env.action_force(i); });
     step["obs"] = observations(env);
     step["rewards"] = env.rewards();
     std::vector<int> collisions;
-    for (int i = 0; i < agents; ++i) collisions.push_back(env.collisions(i));
+    for (int i = 0; i < count; ++i) collisions.push_back(env.collisions(i));
     step["collisions"] = collisions;
     step["terminations"] = std::vector<bool>(n, false);
     step["truncations"] = std::vector<bool>(n, env.truncated());
-    step["state_after"] = {{"agent_pos", pairs(agents, [&](int i) { return env.position(i); })},
-                           {"agent_vel", pairs(agents, [&](int i) { return env.velocity(i); })}};
+    // The parallel API removes every agent at truncation.
+    step["agents_alive_after"] = env.truncated() ? std::vector<std::string>() : agents;
+    step["state_after"] = {{"agent_pos", pairs(count, [&](int i) { return env.position(i); })},
+                           {"agent_vel", pairs(count, [&](int i) { return env.velocity(i); })}};
     out["steps"].push_back(std::move(step));
   }
   return out;

@@ -119,7 +119,10 @@ void SpreadScenario::reward(const Worlds& worlds, int e, double* out) const {
   }
   const double lambda = config_.local_ratio;
   for (int i = 0; i < n; ++i) {
-    const double local = -1.0 * h[i];
+    // MPE2 counts down from the integer 0 (rew = 0; rew -= 1.0 * hit): +0.0 without a hit,
+    // which decides the sign of a zero reward when local_ratio is 1. (Written as a branch:
+    // GCC folds `g + (0.0 - h)·λ` into `g − h·λ`, which is −0.0 there.)
+    const double local = h[i] == 0 ? 0.0 : -static_cast<double>(h[i]);
     out[i] = global * (1 - lambda) + local * lambda;
   }
 }

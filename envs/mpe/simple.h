@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// MPE's `simple_v3` (mpe2 1.1.0, `simple/simple.py`), the one-agent warm-up: one agent (size
+/// 0.05, mass 1, moves, does not collide) and one landmark (does not move or collide); no
+/// communication (dim_c 0). Reset: agent then landmark uniform in [−1, 1)². Observation (4
+/// float32): own velocity, landmark − own position. Reward: −|p − l|² (no square root, no local
+/// ratio). 25 steps, then truncation. Physics as world.h (no contact: nothing collides).
+
+#include <memory>
+
+#include "envs/mpe/scenario.h"
+
+namespace coral::envs::mpe {
+
+struct SimpleConfig {
+  int max_cycles = 25;
+  bool continuous_actions = false;
+};
+
+class SimpleScenario final : public Scenario {
+ public:
+  /// Throws core::Error for max_cycles < 1.
+  explicit SimpleScenario(SimpleConfig config);
+
+  std::string name() const override { return "simple_v3"; }
+  const WorldSpec& world() const override { return world_; }
+  int observation_size() const override { return 4; }
+  int max_cycles() const override { return config_.max_cycles; }
+  bool continuous_actions() const override { return config_.continuous_actions; }
+  void reset(Worlds& worlds, int e, core::Rng& rng) const override;
+  void observe(const Worlds& worlds, int e, float* out) const override;
+  void reward(const Worlds& worlds, int e, double* out) const override;
+
+ private:
+  SimpleConfig config_;
+  WorldSpec world_;
+};
+
+std::shared_ptr<const SimpleScenario> simple(SimpleConfig config = {});
+
+}  // namespace coral::envs::mpe

@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// The policy-file body of a shared actor (kind "shared-actor"): one network that every agent of
+/// a team runs on its own observation (parameter sharing, as MAPPO/IPPO train it; Yu et al.
+/// 2022) — decentralized execution, any number of agents:
+///
+///     "shared-actor": {"observation_size": 18, "num_actions": 5, "action_rule": "greedy",
+///                      "layout": {"sizes": [18, 64, 64, 5], "hidden": "tanh",
+///                                 "output": "identity"},
+///                      "layers": [{"weights": [row-major], "biases": [...]}, ...]}
+///
+/// The network's outputs are the logits of a categorical distribution over the actions;
+/// "action_rule" is "greedy" (the most probable action, the first on ties) or "sample" (drawn
+/// from softmax(logits)). The envelope's "env" names what the observation is (e.g.
+/// {"name": "simple_spread_v3", "config": {"N": 3, ...}}). Reading names the file and the field.
+
+#include <span>
+#include <string>
+
+#include "core/json.h"
+#include "core/rng.h"
+#include "policy/mlp.h"
+#include "policy/policy_file.h"
+
+namespace coral::policy {
+
+inline constexpr const char* kSharedActorKind = "shared-actor";
+
+class SharedActorPolicy {
+ public:
+  enum class Rule { kGreedy, kSample };
+
+  SharedActorPolicy() = default;
+  /// A network whose input is the observation and whose outputs are the action logits.
+  SharedActorPolicy(Mlp network, Rule rule);
+
+  int observation_size() const { return network_.input_size(); }
+  int num_actions() const { return network_.output_size(); }
+  Rule rule() const { return rule_; }
+  const Mlp& network() const { return network_; }
+
+  /// The action for one agent's observation (observation_size() numbers); `rng` is drawn from
+  /// only by the "sample" rule. Allocates nothing.
+  int act(std::span<const float> observation, core::Rng& rng);
+  /// The logits of the last `act`.
+  const Eigen::VectorXd& logits() const { return network_.output(); }
+
+  core::Json to_json() const;
+  /// Throws core::Error naming `source` and the field when the body is wrong.
+  static SharedActorPolicy from_json(const core::Json& body, const std::string& source);
+
+ private:
+  Mlp network_{{1, 1}, Activation::kIdentity};
+  Rule rule_ = Rule::kGreedy;
+  Eigen::VectorXd input_ = Eigen::VectorXd::Zero(1);
+};
+
+/// Reads a policy file of kind "shared-actor" (throws core::Error naming the file for another
+/// kind or a bad body).
+SharedActorPolicy read_shared_actor(const PolicyDocument& document);
+
+}  // namespace coral::policy

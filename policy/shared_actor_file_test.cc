@@ -1,0 +1,88 @@
+// The shared-actor policy kind: greedy and sampled actions from the logits, a file round trip
+// that acts the same, and bodies with the wrong sizes, rule or kind named.
+
+#include "policy/shared_actor_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/error.h"
+
+namespace coral::policy {
+namespace {
+
+// One linear layer: logits = W·obs + b with obs of 2 numbers and 3 actions.
+SharedActorPolicy linear(SharedActorPolicy::Rule rule) {
+  Mlp network({2, 3}, Activation::kIdentity);
+  network.weight(0) << 1, 0, 0, 1, -1, -1;
+  network.bias(0) << 0, 0, 0.5;
+  return SharedActorPolicy(std::move(network), rule);
+}
+
+TEST(SharedActor, GreedyTakesTheLargestLogitAndSampleFollowsTheSoftmax) {
+  auto greedy = linear(SharedActorPolicy::Rule::kGreedy);
+  core::Rng rng(1);
+  EXPECT_EQ(greedy.act(std::vector<float>{2, 1}, rng), 0);
+  EXPECT_EQ(greedy.act(std::vector<float>{1, 2}, rng), 1);
+  EXPECT_EQ(greedy.act(std::vector<float>{-1, -1}, rng), 2);
+  EXPECT_EQ(greedy.act(std::vector<float>{1, 1}, rng), 0);  // a tie goes to the first
+  auto sample = linear(SharedActorPolicy::Rule::kSample);
+  std::vector<int> counts(3, 0);
+  const int draws = 60000;
+  for (int k = 0; k < draws; ++k)
+    ++counts[static_cast<std::size_t>(sample.act(std::vector<float>{0, 1}, rng))];
+  // logits (0, 1, −0.5): softmax 0.2312, 0.6285, 0.1402
+  const double z = 1 + std::exp(1.0) + std::exp(-0.5);
+  EXPECT_NEAR(counts[0] / double(draws), 1 / z, 0.01);
+  EXPECT_NEAR(counts[1] / double(draws), std::exp(1.0) / z, 0.01);
+  EXPECT_NEAR(counts[2] / double(draws), std::exp(-0.5) / z, 0.01);
+  EXPECT_THROW(greedy.act(std::vector<float>{1, 2, 3}, rng), core::Error);
+}
+
+TEST(SharedActor, AFileRoundTripActsTheSame) {
+  auto policy = linear(SharedActorPolicy::Rule::kSample);
+  PolicyDocument document;
+  document.kind = kSharedActorKind;
+  document.env_name = "simple_spread_v3";
+  document.body = policy.to_json();
+  const auto back = read_shared_actor(policy_from_json(to_json(document), "actor.json"));
+  EXPECT_EQ(back.rule(), SharedActorPolicy::Rule::kSample);
+  EXPECT_EQ(back.observation_size(), 2);
+  EXPECT_EQ(back.num_actions(), 3);
+  EXPECT_EQ(back.network().weight(0), policy.network().weight(0));
+  EXPECT_EQ(back.network().bias(0), policy.network().bias(0));
+}
+
+TEST(SharedActor, BadBodiesAreNamed) {
+  const core::Json good = linear(SharedActorPolicy::Rule::kGreedy).to_json();
+  auto message = [](const core::Json& body) {
+    try {
+      SharedActorPolicy::from_json(body, "actor.json");
+    } catch (const core::Error& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  core::Json body = good;
+  body["observation_size"] = 3;
+  EXPECT_NE(message(body).find("actor.json.policy.observation_size is 3"), std::string::npos)
+      << message(body);
+  body = good;
+  body["num_actions"] = 5;
+  EXPECT_NE(message(body).find("num_actions is 5"), std::string::npos) << message(body);
+  body = good;
+  body["action_rule"] = "epsilon";
+  EXPECT_NE(message(body).find("action_rule"), std::string::npos) << message(body);
+  body = good;
+  body["layers"][0]["biases"] = {0, 1};
+  EXPECT_NE(message(body).find("biases"), std::string::npos) << message(body);
+  PolicyDocument document;
+  document.kind = "tabular";
+  document.source = "table.json";
+  EXPECT_THROW(read_shared_actor(document), core::Error);
+}
+
+}  // namespace
+}  // namespace coral::policy
