@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""End-to-end tests of `coral mpe replay`: both episodes recorded from MPE2 (data/mpe/) replayed
-by the binary give the same numbers, every one; a broken file is named with its field; wrong
-arguments exit 2. argv: CORAL_BINARY DATA_DIR."""
+"""End-to-end tests of `coral mpe`: every episode recorded from MPE2 (data/mpe/) replayed by the
+binary gives the same numbers, every one; a broken file is named with its field; `play` with
+random, no-op and shared-actor policy files; `bench` prints its JSON line; wrong arguments exit
+2. argv: CORAL_BINARY DATA_DIR."""
 import json
 import os
 import sys
@@ -21,23 +22,48 @@ def save(path, value):
         json.dump(value, f)
 
 
-FIELDS = ("u", "obs", "rewards", "collisions", "terminations", "truncations", "state_after")
+FIELDS = ("u", "obs", "rewards", "collisions", "terminations", "truncations",
+          "agents_alive_after", "state_after")
+EPISODES = ("spread_N3_seed0.json", "spread_N3_seed0_continuous.json", "spread_N5_seed2_lr1.json",
+            "spread_N8_seed1_continuous_crowded.json", "simple_seed1.json")
+
+
+def same_bits(a, b):
+    """Equal JSON values, floats compared with their sign (so -0.0 differs from 0.0)."""
+    if isinstance(a, float) or isinstance(b, float):
+        return isinstance(a, float) and isinstance(b, float) and a.hex() == b.hex()
+    if isinstance(a, list):
+        return isinstance(b, list) and len(a) == len(b) and all(map(same_bits, a, b))
+    if isinstance(a, dict):
+        return isinstance(b, dict) and a.keys() <= b.keys() and all(same_bits(a[k], b[k]) for k in a)
+    return a == b
+
+
+def shared_actor(path, n, weights, biases, rule="greedy"):
+    """A one-layer shared actor (logits = W·obs + b) for simple_spread with n agents."""
+    save(path, {"format": "coral-policy", "version": 1, "kind": "shared-actor",
+                "env": {"name": "simple_spread_v3", "config": {"N": n}}, "config": {},
+                "policy": {"observation_size": 6 * n, "num_actions": 5, "action_rule": rule,
+                           "layout": {"sizes": [6 * n, 5], "hidden": "tanh", "output": "identity"},
+                           "layers": [{"weights": weights, "biases": biases}]}})
 
 
 class MpeReplay(unittest.TestCase):
     def test_recorded_episodes_are_reproduced_number_for_number(self):
         with tempfile.TemporaryDirectory() as tmp:
-            for name in ("spread_N3_seed0.json", "spread_N3_seed0_continuous.json"):
+            for name in EPISODES:
                 reference = os.path.join(DATA, "mpe", name)
                 out = os.path.join(tmp, name)
                 self.assertIn("replayed 25 steps", coral("mpe", "replay", reference, "--out", out).stdout)
                 want, got = load(reference), load(out)
-                self.assertEqual(got["reset_obs"], want["reset_obs"], name)
+                self.assertEqual(got["env"], want["env"])
+                self.assertEqual(got["agents"], want["agents"])
+                self.assertTrue(same_bits(want["reset_obs"], got["reset_obs"]), name)
                 self.assertEqual(len(got["steps"]), 25)
                 for w, g in zip(want["steps"], got["steps"]):
                     self.assertEqual(g["t"], w["t"])
                     for field in FIELDS:
-                        self.assertEqual(g[field], w[field], f"{name} step {w['t']} {field}")
+                        self.assertTrue(same_bits(w[field], g[field]), f"{name} step {w['t']} {field}")
 
     def test_a_broken_file_is_named_with_its_field(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -79,6 +105,56 @@ class MpeReplay(unittest.TestCase):
         r = coral("mpe", "play", "--policy", "greedy", check=False)
         self.assertEqual(r.returncode, 2)
         self.assertIn("greedy", r.stderr)
+
+    def test_play_runs_a_shared_actor_file_on_every_agents_own_observation(self):
+        n, size = 3, 18
+        with tempfile.TemporaryDirectory() as tmp:
+            # Logits favouring action 0 everywhere: the no-op policy, number for number.
+            still = os.path.join(tmp, "still.json")
+            shared_actor(still, n, [0.0] * (5 * size), [1, 0, 0, 0, 0])
+            args = ("--agents", "3", "--episodes", "500", "--seed", "4", "--json")
+            noop = json.loads(coral("mpe", "play", "--policy", "noop", *args).stdout)
+            from_file = json.loads(coral("mpe", "play", "--policy", still, *args).stdout)
+            self.assertEqual(from_file["mean_return"], noop["mean_return"])
+            self.assertEqual(from_file["occupied"], noop["occupied"])
+            # Towards landmark 0 (observation numbers 4 and 5 are its offset): more landmarks
+            # are reached than by standing still, so the file's weights are what acts.
+            w = [0.0] * (5 * size)
+            w[1 * size + 4], w[2 * size + 4], w[3 * size + 5], w[4 * size + 5] = -1, 1, -1, 1
+            seek = os.path.join(tmp, "seek.json")
+            shared_actor(seek, n, w, [0, 0, 0, 0, 0])
+            seeking = json.loads(coral("mpe", "play", "--policy", seek, *args).stdout)
+            self.assertGreater(seeking["occupied"], noop["occupied"] + 0.01, (seeking, noop))
+            # A policy for 3 agents played with 4, a corrupt file, another kind: named, exit 1.
+            r = coral("mpe", "play", "--agents", "4", "--policy", seek, check=False)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("observation_size is 18", r.stderr)
+            broken = load(seek)
+            broken["policy"]["layers"][0]["biases"] = [0, 0]
+            save(seek, broken)
+            r = coral("mpe", "play", "--policy", seek, check=False)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("biases", r.stderr)
+            broken["kind"] = "tabular"
+            save(seek, broken)
+            r = coral("mpe", "play", "--policy", seek, check=False)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("shared-actor", r.stderr)
+
+    def test_bench_prints_one_json_line_of_steps_per_second(self):
+        for threads in ("1", "2"):
+            line = coral("mpe", "bench", "--agents", "4", "--envs", "6", "--steps", "200",
+                         "--threads", threads, "--json").stdout
+            result = json.loads(line)
+            self.assertEqual((result["agents"], result["envs"], result["threads"], result["steps"]),
+                             (4, 6, int(threads), 200))
+            self.assertGreater(result["env_steps_per_s"], 0)
+            self.assertAlmostEqual(result["agent_steps_per_s"], 4 * result["env_steps_per_s"],
+                                   delta=1e-6 * result["agent_steps_per_s"])
+        for args in (["--agents", "0"], ["--envs", "0"], ["--threads", "0"], ["--steps", "x"],
+                     ["--agents", "3", "--bogus"]):
+            r = coral("mpe", "bench", *args, check=False)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
 
     def test_wrong_arguments_exit_2(self):
         for args in (["mpe", "replay"], ["mpe", "replay", "/no/such/file.json", "--out", "x.json"],

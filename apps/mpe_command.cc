@@ -2,7 +2,8 @@
 //   coral mpe replay FILE.json --out OUT.json   plays a reference episode (envs/mpe/reference.h:
 //     params, initial_state, steps[].actions, the format of data/mpe/) from its initial state and
 //     writes the same structure with coral's numbers (shortest round-trip text);
-//   coral mpe play --agents N --policy random|noop [--episodes K] [--seed S] [--json]   the mean
+//   coral mpe play --agents N --policy random|noop|FILE [--episodes K] [--seed S] [--json]   the
+//   mean
 //     per-agent return and the share of landmarks occupied at the end (envs/mpe/play.h);
 //   coral mpe bench --agents N [--envs E] [--steps S] [--threads T] [--json]   steps per second
 //     of a batch of E environments on T threads (envs/mpe/speed.h).
@@ -17,6 +18,8 @@
 #include "envs/mpe/reference.h"
 #include "envs/mpe/simple_spread.h"
 #include "envs/mpe/speed.h"
+#include "policy/policy_file.h"
+#include "policy/shared_actor_file.h"
 
 namespace coral::apps {
 namespace {
@@ -41,6 +44,29 @@ struct PlayArgs {
   bool json = false;
 };
 
+// Every agent runs the shared actor on its own observation (decentralized execution).
+envs::mpe::DiscretePolicy file_policy(const std::string& path,
+                                      const envs::mpe::SpreadConfig& config, core::Rng& rng) {
+  const auto document = policy::read_policy_file(path);
+  auto actor = std::make_shared<policy::SharedActorPolicy>(policy::read_shared_actor(document));
+  if (!document.env_name.empty() && document.env_name != "simple_spread_v3")
+    throw core::Error(path + ": env.name is \"" + document.env_name + "\", not simple_spread_v3");
+  if (actor->observation_size() != 6 * config.agents || actor->num_actions() != 5)
+    throw core::Error(path + ": policy.observation_size is " +
+                          std::to_string(actor->observation_size()) + " and num_actions " +
+                          std::to_string(actor->num_actions()) + "; simple_spread with " +
+                          std::to_string(config.agents) + " agents observes " +
+                          std::to_string(6 * config.agents) + " numbers and has 5 actions",
+                      "play with the --agents the policy was trained for");
+  auto obs = std::make_shared<std::vector<float>>(static_cast<std::size_t>(6 * config.agents));
+  return [actor, obs, &rng](const envs::mpe::Env& env, std::span<int> actions) {
+    for (int i = 0; i < env.num_agents(); ++i) {
+      env.observe(i, *obs);
+      actions[static_cast<std::size_t>(i)] = actor->act(*obs, rng);
+    }
+  };
+}
+
 void run_play(const PlayArgs& a) {
   envs::mpe::SpreadConfig config;
   config.agents = a.agents;
@@ -50,10 +76,12 @@ void run_play(const PlayArgs& a) {
     policy = [&rng](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = rng.uniform_int(0, 4);
     };
-  } else {
+  } else if (a.policy == "noop") {
     policy = [](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = 0;
     };
+  } else {
+    policy = file_policy(a.policy, config, rng);
   }
   const auto result = envs::mpe::play(config, policy, a.episodes, a.seed);
   if (a.json) {
@@ -122,8 +150,9 @@ void setup_mpe(CLI::App& root) {
       "play", "episodes with a fixed policy: mean per-agent return, landmarks occupied");
   play->add_option("--agents", p->agents, "agents (and landmarks), default 3")
       ->check(CLI::Range(1, 1000));
-  play->add_option("--policy", p->policy, "random (uniform actions) or noop")
-      ->check(CLI::IsMember({"random", "noop"}));
+  play->add_option("--policy", p->policy,
+                   "random (uniform actions), noop, or a shared-actor policy file")
+      ->check(CLI::IsMember({"random", "noop"}) | CLI::ExistingFile);
   play->add_option("--episodes", p->episodes, "episodes, default 1000")
       ->check(CLI::Range(1, 100000000));
   play->add_option("--seed", p->seed, "seed of the resets and the random actions, default 0");

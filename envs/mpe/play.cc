@@ -9,7 +9,7 @@
 namespace coral::envs::mpe {
 
 PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int episodes,
-                std::uint64_t seed) {
+                std::uint64_t seed, EpisodeTrace* trace) {
   core::require(episodes >= 1, "mpe play: episodes must be at least 1");
   Env env(simple_spread(config));
   core::Rng seeds(seed);
@@ -18,11 +18,27 @@ PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int ep
   long long occupied = 0;
   for (int e = 0; e < episodes; ++e) {
     env.reset(seeds.next());
+    const bool record = trace != nullptr && e == 0;
+    double episode_return = 0.0;
+    auto snapshot = [&] {
+      std::vector<Vec2> frame;
+      for (int i = 0; i < config.agents; ++i) frame.push_back(env.position(i));
+      trace->agents.push_back(std::move(frame));
+      trace->returns.push_back(episode_return / config.agents);
+    };
+    if (record) {
+      *trace = {};
+      for (int j = 0; j < config.agents; ++j)
+        trace->landmarks.push_back(env.position(config.agents + j));
+      snapshot();
+    }
     while (!env.truncated()) {
       policy(env, actions);
       env.step(actions);
-      for (double r : env.rewards()) total += r;
+      for (double r : env.rewards()) episode_return += r;
+      if (record) snapshot();
     }
+    total += episode_return;
     for (int j = 0; j < config.agents; ++j) {
       const Vec2 l = env.position(config.agents + j);
       double nearest = 1e300;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <vector>
 
 #include "envs/mpe/env.h"
 #include "envs/mpe/simple_spread.h"
@@ -23,8 +24,17 @@ struct PlayResult {
 /// Chooses every agent's discrete action (0..4) for the state `env` is in.
 using DiscretePolicy = std::function<void(const Env& env, std::span<int> actions)>;
 
-/// Plays `episodes` episodes, episode k reset with a seed drawn from `seed`.
+/// The first episode of a `play`, for drawing it: the agents' positions after the reset and
+/// after every step, the landmarks, the team's return (per agent) so far at each of them.
+struct EpisodeTrace {
+  std::vector<std::vector<Vec2>> agents;  ///< per frame (reset, then each step), per agent
+  std::vector<Vec2> landmarks;
+  std::vector<double> returns;  ///< per frame, the mean per-agent return so far
+};
+
+/// Plays `episodes` episodes, episode k reset with a seed drawn from `seed`; records the first
+/// one into `trace` when given.
 PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int episodes,
-                std::uint64_t seed);
+                std::uint64_t seed, EpisodeTrace* trace = nullptr);
 
 }  // namespace coral::envs::mpe
