@@ -7,8 +7,14 @@ target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
 # the flags elsewhere (MPE2 evaluates every product and sum separately).
 # (The test computes reference values by the formulas too: the same for it.) -fno-math-errno
 # changes no number (errno is not read) but lets sqrt be one instruction, vectorized.
+set(CORAL_MPE_EXACT "-ffp-contract=off;-fno-fast-math;-fno-math-errno")
 set_source_files_properties(${CORAL_MPE_SOURCES} mpe/mpe_test.cc mpe/batch_test.cc PROPERTIES COMPILE_OPTIONS
-                            "-ffp-contract=off;-fno-fast-math;-fno-math-errno")
+                            "${CORAL_MPE_EXACT}")
+# The units that compute the world's numbers, compiled with hostile flags before their own.
+add_test(NAME mpe_exact_fp
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_exact_fp.py ${CMAKE_CXX_COMPILER}
+                 ${PROJECT_SOURCE_DIR} "${CORAL_MPE_EXACT}" envs/mpe/world.cc envs/mpe/simple_spread.cc
+                 envs/mpe/simple.cc)
 
 coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(coverage_world_test SOURCES coverage/coverage_world_test.cc LIBS coral_envs coral_rl_conformance)

@@ -1,4 +1,5 @@
 #include "envs/mpe/simple.h"
+#include "envs/mpe/exact_fp.h"
 
 #include "core/error.h"
 

@@ -1,4 +1,5 @@
 #include "envs/mpe/simple_spread.h"
+#include "envs/mpe/exact_fp.h"
 
 #include <algorithm>
 #include <cmath>
