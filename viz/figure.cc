@@ -10,14 +10,12 @@
 
 namespace coral::viz {
 
-namespace {
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
-}  // namespace
 
 void check_picture_path(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);

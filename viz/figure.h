@@ -11,6 +11,9 @@
 
 namespace coral::viz {
 
+/// The extension of `path` in lower case, with its dot (".png"); empty if it has none.
+std::string lower_extension(const std::filesystem::path& path);
+
 /// Checks that `path` names a format the figures support (.png, .svg); throws `core::Error`.
 void check_picture_path(const std::filesystem::path& path);
 
