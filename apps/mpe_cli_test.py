@@ -48,6 +48,32 @@ def shared_actor(path, n, weights, biases, rule="greedy"):
                            "layers": [{"weights": weights, "biases": biases}]}})
 
 
+def gif_images(path):
+    """(width, height, number of images) of a GIF file, read block by block."""
+    with open(path, "rb") as f:
+        data = f.read()
+    assert data[:6] == b"GIF89a", data[:6]
+    width, height, flags = data[6] | data[7] << 8, data[8] | data[9] << 8, data[10]
+    at = 13 + (3 << ((flags & 7) + 1) if flags & 0x80 else 0)
+
+    def skip_sub_blocks(at):
+        while data[at]:
+            at += data[at] + 1
+        return at + 1
+    images = 0
+    while data[at] != 0x3B:
+        if data[at] == 0x21:  # extension: label, then sub-blocks
+            at = skip_sub_blocks(at + 2)
+        elif data[at] == 0x2C:  # image: descriptor, local table, LZW code size, sub-blocks
+            local = data[at + 9]
+            at += 10 + (3 << ((local & 7) + 1) if local & 0x80 else 0)
+            at = skip_sub_blocks(at + 1)
+            images += 1
+        else:
+            raise AssertionError(f"block 0x{data[at]:02x} at {at}")
+    return width, height, images
+
+
 class MpeReplay(unittest.TestCase):
     def test_recorded_episodes_are_reproduced_number_for_number(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -140,6 +166,28 @@ class MpeReplay(unittest.TestCase):
             r = coral("mpe", "play", "--policy", seek, check=False)
             self.assertEqual(r.returncode, 1)
             self.assertIn("shared-actor", r.stderr)
+
+    def test_play_draws_its_first_episode_as_a_gif_and_a_still(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            gif, png, svg = (os.path.join(tmp, "episode." + e) for e in ("gif", "png", "svg"))
+            line = coral("mpe", "play", "--agents", "4", "--policy", "random", "--episodes", "3",
+                         "--seed", "9", "--json", "--gif", gif, "--png", png).stdout
+            self.assertEqual(json.loads(line)["episodes"], 3)
+            self.assertEqual(gif_images(gif), (480, 480, 26))  # the reset and 25 steps
+            with open(png, "rb") as f:
+                head = f.read(24)
+            self.assertEqual(head[:8], b"\x89PNG\r\n\x1a\n")
+            self.assertEqual((int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")),
+                             (480, 480))
+            coral("mpe", "play", "--episodes", "1", "--png", svg)
+            with open(svg) as f:
+                self.assertIn("<svg", f.read(400))
+            for args in (["--gif", png], ["--png", gif]):
+                r = coral("mpe", "play", *args, check=False)
+                self.assertEqual(r.returncode, 2, (args, r.stderr))
+            r = coral("mpe", "play", "--episodes", "1", "--gif", "/no/such/dir/e.gif", check=False)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("/no/such/dir/e.gif", r.stderr)
 
     def test_bench_prints_one_json_line_of_steps_per_second(self):
         for threads in ("1", "2"):

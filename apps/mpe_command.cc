@@ -9,6 +9,7 @@
 //     of a batch of E environments on T threads (envs/mpe/speed.h).
 
 #include <cstdio>
+#include <filesystem>
 
 #include "apps/command.h"
 #include "core/error.h"
@@ -20,6 +21,8 @@
 #include "envs/mpe/speed.h"
 #include "policy/policy_file.h"
 #include "policy/shared_actor_file.h"
+#include "viz/figure.h"
+#include "viz/particles.h"
 
 namespace coral::apps {
 namespace {
@@ -42,7 +45,34 @@ struct PlayArgs {
   int episodes = 1000;
   std::uint64_t seed = 0;
   bool json = false;
+  std::string gif, png;  // the first episode drawn
 };
+
+// The first episode of a play as viz draws it.
+viz::ParticleEpisode episode_picture(const envs::mpe::EpisodeTrace& trace, const PlayArgs& a) {
+  viz::ParticleEpisode picture;
+  picture.title = "simple_spread, N = " + std::to_string(a.agents) + ", policy " +
+                  std::filesystem::path(a.policy).filename().string() + ", seed " +
+                  std::to_string(a.seed);
+  for (const auto& frame : trace.agents) {
+    std::vector<viz::ParticleEpisode::Point> points;
+    for (const auto& p : frame) points.emplace_back(p.x, p.y);
+    picture.frames.push_back(std::move(points));
+  }
+  for (const auto& l : trace.landmarks) picture.landmarks.emplace_back(l.x, l.y);
+  const int steps = static_cast<int>(trace.agents.size()) - 1;
+  for (int t = 0; t <= steps; ++t) {
+    char caption[96];
+    std::snprintf(caption, sizeof caption, "t = %d / %d   return %.2f", t, steps,
+                  trace.returns[static_cast<std::size_t>(t)]);
+    picture.captions.emplace_back(caption);
+  }
+  char caption[96];
+  std::snprintf(caption, sizeof caption, "mean per-agent return %.2f over %d steps",
+                trace.returns.back(), steps);
+  picture.caption = caption;
+  return picture;
+}
 
 // Every agent runs the shared actor on its own observation (decentralized execution).
 envs::mpe::DiscretePolicy file_policy(const std::string& path,
@@ -83,7 +113,14 @@ void run_play(const PlayArgs& a) {
   } else {
     policy = file_policy(a.policy, config, rng);
   }
-  const auto result = envs::mpe::play(config, policy, a.episodes, a.seed);
+  const bool draw = !a.gif.empty() || !a.png.empty();
+  envs::mpe::EpisodeTrace trace;
+  const auto result = envs::mpe::play(config, policy, a.episodes, a.seed, draw ? &trace : nullptr);
+  if (draw) {
+    const auto picture = episode_picture(trace, a);
+    for (const auto& path : {a.gif, a.png})
+      if (!path.empty()) viz::render_episode(path, picture);
+  }
   if (a.json) {
     core::Json line = {{"agents", a.agents},
                        {"policy", a.policy},
@@ -157,6 +194,15 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(1, 100000000));
   play->add_option("--seed", p->seed, "seed of the resets and the random actions, default 0");
   play->add_flag("--json", p->json, "print one JSON line");
+  play->add_option("--gif", p->gif, "draw the first episode as an animated GIF")
+      ->check([](const std::string& path) {
+        return viz::lower_extension(path) == ".gif" ? std::string() : "--gif wants a .gif file";
+      });
+  play->add_option("--png", p->png, "draw the first episode's trails as a still (.png or .svg)")
+      ->check([](const std::string& path) {
+        const auto ext = viz::lower_extension(path);
+        return ext == ".png" || ext == ".svg" ? std::string() : "--png wants a .png or .svg file";
+      });
   play->callback([p] { run_play(*p); });
 
   auto b = std::make_shared<BenchArgs>();
