@@ -1,8 +1,37 @@
 #include "core/worker_pool.h"
 
+#include <chrono>
+
 #include "core/error.h"
 
 namespace coral::core {
+
+namespace {
+
+// Spins a while before sleeping on the futex: back-to-back runs (a batch stepped in a loop) then
+// hand over in about a microsecond instead of a wake-up's tens. The bound is in time, not in
+// spins: a pause instruction lasts from a few to a hundred cycles depending on the processor.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+// Spins, then sleeps counted in `sleepers`, so that a notifier makes the futex system call only
+// when someone sleeps (seq_cst on both sides: either the sleeper sees the new value or the
+// notifier sees the sleeper).
+template <class T>
+void wait_while_equal(const std::atomic<T>& value, T old, std::atomic<int>& sleepers) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (int k = 1;; ++k) {
+    if (value.load(std::memory_order_acquire) != old) return;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+    if (k % 64 == 0 && std::chrono::steady_clock::now() >= until) break;
+  }
+  sleepers.fetch_add(1);
+  value.wait(old);
+  sleepers.fetch_sub(1);
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) : threads_(threads) {
   require(threads >= 1 && threads <= 1024,
@@ -22,7 +51,7 @@ WorkerPool::~WorkerPool() {
 void WorkerPool::work(int part) {
   std::uint64_t seen = 0;
   for (;;) {
-    generation_.wait(seen);
+    wait_while_equal(generation_, seen, sleeping_workers_);
     const std::uint64_t now = generation_.load();
     if (now == seen) continue;  // spurious wake-up
     seen = now;
@@ -32,7 +61,7 @@ void WorkerPool::work(int part) {
     } catch (...) {
       errors_[static_cast<std::size_t>(part)] = std::current_exception();
     }
-    if (pending_.fetch_sub(1) == 1) pending_.notify_one();
+    if (pending_.fetch_sub(1) == 1 && caller_sleeps_.load() > 0) pending_.notify_one();
   }
 }
 
@@ -45,13 +74,14 @@ void WorkerPool::run_parts(void (*call)(void*, int), void* fn) {
   fn_ = fn;
   pending_.store(threads_ - 1);
   generation_.fetch_add(1);
-  generation_.notify_all();
+  if (sleeping_workers_.load() > 0) generation_.notify_all();
   try {
     call(fn, 0);
   } catch (...) {
     errors_[0] = std::current_exception();
   }
-  for (int p = pending_.load(); p != 0; p = pending_.load()) pending_.wait(p);
+  for (int p = pending_.load(); p != 0; p = pending_.load())
+    wait_while_equal(pending_, p, caller_sleeps_);
   call_ = nullptr;
   fn_ = nullptr;
   for (auto& error : errors_) {

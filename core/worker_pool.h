@@ -4,8 +4,8 @@
 /// p in [0, threads()), part 0 on the calling thread and part p on worker p, and returns when all
 /// are done. For data-parallel loops whose parts touch disjoint data (a batch of environments cut
 /// into contiguous ranges), so results do not depend on the thread count as long as each part's
-/// work does not depend on how the work is cut. Workers sleep on a futex between runs (C++20
-/// atomic wait); one run costs a wake-up, not a thread start.
+/// work does not depend on how the work is cut. Between runs a worker spins briefly (200 µs),
+/// then sleeps on a futex (C++20 atomic wait); one run costs a hand-over, not a thread start.
 
 #include <atomic>
 #include <cstdint>
@@ -54,6 +54,7 @@ class WorkerPool {
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<int> pending_{0};
   std::atomic<bool> stop_{false};
+  std::atomic<int> sleeping_workers_{0}, caller_sleeps_{0};  // threads in a futex wait
 };
 
 }  // namespace coral::core

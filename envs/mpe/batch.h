@@ -16,9 +16,11 @@
 ///   core::Rng::stream(seed, "mpe.batch", e) — episode k is reset from the k-th number of it —
 ///   so its episodes are the same whatever E's cut into threads and equal those of an Env reset
 ///   with the same numbers (episode_seeds).
-/// - Threads: the environments are cut into `threads` contiguous ranges, one per thread of a
-///   core::WorkerPool; environments are independent, so the numbers do not depend on the count.
+/// - Threads: the environments are stepped in chunks handed out to the threads of a
+///   core::WorkerPool as they come free; environments are independent (and own their cache
+///   lines, world.h), so the numbers do not depend on the count.
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -71,6 +73,8 @@ class Batch {
 
  private:
   void check_output(const BatchOutput& out) const;
+  template <class F>
+  void for_each_chunk(F&& fn);
   void begin_episode(int e);
   void step_range(int begin, int end, const int* discrete, const float* continuous,
                   const BatchOutput& out);
@@ -81,6 +85,7 @@ class Batch {
   std::vector<int> steps_;
   std::vector<std::uint64_t> episodes_;
   core::WorkerPool pool_;
+  std::atomic<int> next_chunk_{0};
 };
 
 }  // namespace coral::envs::mpe

@@ -55,11 +55,14 @@ Worlds::Worlds(WorldSpec spec, int count) : spec_(std::move(spec)), count_(count
       if (eb.movable) pushed_[static_cast<std::size_t>(b)] = 1;
     }
   }
-  const auto n = static_cast<std::size_t>(count_) * static_cast<std::size_t>(entities_);
-  const auto u = static_cast<std::size_t>(count_) * static_cast<std::size_t>(spec_.agents);
-  for (auto* v : {&px_, &py_, &vx_, &vy_, &fx_, &fy_}) v->assign(n, 0.0);
-  ux_.assign(u, 0.0);
-  uy_.assign(u, 0.0);
+  auto whole_lines = [](int n) { return (static_cast<std::size_t>(n) + 7) / 8 * 8; };
+  stride_ = whole_lines(entities_);
+  agent_stride_ = whole_lines(spec_.agents);
+  const auto n = static_cast<std::size_t>(count_) * stride_;
+  const auto u = static_cast<std::size_t>(count_) * agent_stride_;
+  for (auto* v : {&px_, &py_, &vx_, &vy_, &fx_, &fy_}) v->assign(n);
+  ux_.assign(u);
+  uy_.assign(u);
 }
 
 void Worlds::set_position(int e, int m, Vec2 p) {
@@ -73,8 +76,7 @@ void Worlds::set_velocity(int e, int m, Vec2 v) {
 }
 
 Vec2 Worlds::action_force(int e, int i) const {
-  const auto k = static_cast<std::size_t>(e) * static_cast<std::size_t>(spec_.agents) +
-                 static_cast<std::size_t>(i);
+  const auto k = agent_index(e, i);
   return {ux_[k], uy_[k]};
 }
 
@@ -82,7 +84,7 @@ void Worlds::set_discrete(int e, const int* actions) {
   // MPE2: u = zeros; u[0] = −1 / +1 or u[1] = −1 / +1; u *= sensitivity.
   static constexpr double kX[5] = {0.0, -1.0, +1.0, 0.0, 0.0};
   static constexpr double kY[5] = {0.0, 0.0, 0.0, -1.0, +1.0};
-  const auto base = static_cast<std::size_t>(e) * static_cast<std::size_t>(spec_.agents);
+  const auto base = agent_index(e, 0);
   for (int i = 0; i < spec_.agents; ++i) {
     const double accel = spec_.entities[static_cast<std::size_t>(i)].accel;
     const int a = actions[i];
@@ -92,7 +94,7 @@ void Worlds::set_discrete(int e, const int* actions) {
 }
 
 void Worlds::set_continuous(int e, const float* actions) {
-  const auto base = static_cast<std::size_t>(e) * static_cast<std::size_t>(spec_.agents);
+  const auto base = agent_index(e, 0);
   for (int i = 0; i < spec_.agents; ++i) {
     float a[5];
     for (int k = 0; k < 5; ++k) a[k] = std::clamp(actions[5 * i + k], 0.0f, 1.0f);
@@ -112,10 +114,8 @@ void Worlds::step(int e) {
   double* vy = vy_.data() + base;
   double* fx = fx_.data() + base;
   double* fy = fy_.data() + base;
-  const double* ux =
-      ux_.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(spec_.agents);
-  const double* uy =
-      uy_.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(spec_.agents);
+  const double* ux = ux_.data() + agent_index(e, 0);
+  const double* uy = uy_.data() + agent_index(e, 0);
   const int agents = spec_.agents;
   for (int m = 0; m < entities_; ++m) {
     fx[m] = m < agents ? ux[m] : 0.0;

@@ -14,8 +14,10 @@
 /// (dt 0.1, damping 0.25).
 ///
 /// Storage is a structure of arrays: positions, velocities and forces are separate arrays of
-/// doubles, entity m of world e at index e·M + m; the actions' u at e·A + i. Worlds are
-/// independent, so different threads may step different worlds at once.
+/// doubles, entity m of world e at index e·S + m, with S = M rounded up to a whole 64-byte cache
+/// line (8 doubles) and every array starting on a line; the actions' u likewise per agent.
+/// Worlds are independent, and no two share a cache line, so different threads may step
+/// different worlds at once without contending for memory (no false sharing at the seams).
 ///
 /// Bit for bit: float64 state and no fused multiply-add; world.cc and the scenarios are compiled
 /// with -ffp-contract=off -fno-fast-math whatever the flags elsewhere (envs/CMakeLists.txt).
@@ -87,9 +89,29 @@ class Worlds {
 
  private:
   std::size_t index(int e, int m) const {
-    return static_cast<std::size_t>(e) * static_cast<std::size_t>(entities_) +
-           static_cast<std::size_t>(m);
+    return static_cast<std::size_t>(e) * stride_ + static_cast<std::size_t>(m);
   }
+  std::size_t agent_index(int e, int i) const {
+    return static_cast<std::size_t>(e) * agent_stride_ + static_cast<std::size_t>(i);
+  }
+
+  /// Doubles starting on a 64-byte line.
+  class Lines {
+   public:
+    void assign(std::size_t n) {
+      storage_.assign(n + 8, 0.0);
+      const auto misaligned = reinterpret_cast<std::uintptr_t>(storage_.data()) % 64;
+      offset_ = misaligned == 0 ? 0 : (64 - misaligned) / sizeof(double);
+    }
+    double* data() { return storage_.data() + offset_; }
+    const double* data() const { return storage_.data() + offset_; }
+    double& operator[](std::size_t k) { return data()[k]; }
+    double operator[](std::size_t k) const { return data()[k]; }
+
+   private:
+    std::vector<double> storage_;
+    std::size_t offset_ = 0;
+  };
 
   struct Pair {
     int a = 0, b = 0;
@@ -99,9 +121,10 @@ class Worlds {
 
   WorldSpec spec_;
   int count_ = 0, entities_ = 0;
-  std::vector<Pair> pairs_;           // colliding pairs, in MPE's loop order
-  std::vector<std::uint8_t> pushed_;  // per entity: gets a force each step (integrates F)
-  std::vector<double> px_, py_, vx_, vy_, fx_, fy_, ux_, uy_;
+  std::size_t stride_ = 0, agent_stride_ = 0;  // doubles per world, whole cache lines
+  std::vector<Pair> pairs_;                    // colliding pairs, in MPE's loop order
+  std::vector<std::uint8_t> pushed_;           // per entity: gets a force each step (integrates F)
+  Lines px_, py_, vx_, vy_, fx_, fy_, ux_, uy_;
 };
 
 /// Throws core::Error naming the world, the agent and the value when a discrete action is not
