@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""The table of bench/run.d/mpe.sh: reads lines "KIND JSON" (KIND mpe2, one, many or two) on
-stdin, keeps each kind's best run and prints one markdown row per runner for N = argv[1]."""
+"""The table of bench/run.d/mpe.sh: reads lines "KIND JSON" (KIND mpe2, or ENVS:THREADS for a
+coral run) on stdin, keeps each kind's best run and prints one markdown row per runner for
+N = argv[1]."""
 import json
 import sys
 
@@ -29,7 +30,9 @@ if mpe2:
     row("MPE2 (Python)", mpe2)
 else:
     print(f"| {n} | MPE2 (Python) | 1 | 1 | skipped | skipped | – | |")
-row("coral", best["one"])
-row("coral", best["many"])
-scaling = best["two"]["agent_steps_per_s"] / best["many"]["agent_steps_per_s"]
-row("coral", best["two"], f"{scaling:.2f}×")
+for kind in sorted((k for k in best if k != "mpe2"), key=lambda k: tuple(map(int, k.split(":")))):
+    envs, threads = kind.split(":")
+    scaling = ""
+    if threads != "1" and f"{envs}:1" in best:
+        scaling = f"{best[kind]['agent_steps_per_s'] / best[envs + ':1']['agent_steps_per_s']:.2f}×"
+    row("coral", best[kind], scaling)

@@ -65,6 +65,15 @@ void WorkerPool::work(int part) {
   }
 }
 
+void WorkerPool::prepare_claims(int chunks) {
+  if (chunks > claim_capacity_) {
+    claims_ = std::make_unique<Claim[]>(static_cast<std::size_t>(chunks));
+    claim_capacity_ = chunks;
+  }
+  for (int c = 0; c < chunks; ++c)
+    claims_[static_cast<std::size_t>(c)].taken.store(false, std::memory_order_relaxed);
+}
+
 void WorkerPool::run_parts(void (*call)(void*, int), void* fn) {
   if (threads_ == 1) {
     call(fn, 0);

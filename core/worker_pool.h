@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <thread>
 #include <type_traits>
 #include <vector>
@@ -35,6 +36,31 @@ class WorkerPool {
               const_cast<void*>(static_cast<const void*>(&fn)));
   }
 
+  /// Calls fn(c) once for every chunk c in [0, chunks), in parallel. Thread p first takes the
+  /// chunks of its own contiguous share (range(chunks, threads(), p)) front to back, so the
+  /// same thread touches the same data run after run; a thread done with its share then takes
+  /// the others' remaining chunks from their back ends, so one slowed by others on the machine
+  /// holds nobody up. Each chunk is claimed by one thread (an atomic flag on a cache line of
+  /// its own). Allocates only when `chunks` exceeds every earlier call's.
+  template <class F>
+  void for_each_chunk(int chunks, F&& fn) {
+    if (threads_ == 1) {
+      for (int c = 0; c < chunks; ++c) fn(c);
+      return;
+    }
+    prepare_claims(chunks);
+    run([&](int part) {
+      const auto [begin, end] = range(chunks, threads_, part);
+      for (int c = begin; c < end; ++c)
+        if (claim(c)) fn(c);
+      for (int k = 1; k < threads_; ++k) {
+        const auto [first, last] = range(chunks, threads_, (part + k) % threads_);
+        for (int c = last - 1; c >= first; --c)
+          if (claim(c)) fn(c);
+      }
+    });
+  }
+
   /// [begin, end) of part p when n items are cut into `parts` contiguous ranges.
   static std::pair<int, int> range(int n, int parts, int p) {
     const auto begin = static_cast<int>(static_cast<std::int64_t>(n) * p / parts);
@@ -44,6 +70,11 @@ class WorkerPool {
 
  private:
   void run_parts(void (*call)(void*, int), void* fn);
+  void prepare_claims(int chunks);
+  bool claim(int chunk) {
+    return !claims_[static_cast<std::size_t>(chunk)].taken.exchange(true,
+                                                                    std::memory_order_acq_rel);
+  }
   void work(int part);
 
   int threads_;
@@ -55,6 +86,11 @@ class WorkerPool {
   std::atomic<int> pending_{0};
   std::atomic<bool> stop_{false};
   std::atomic<int> sleeping_workers_{0}, caller_sleeps_{0};  // threads in a futex wait
+  struct alignas(64) Claim {
+    std::atomic<bool> taken{false};
+  };
+  std::unique_ptr<Claim[]> claims_;
+  int claim_capacity_ = 0;
 };
 
 }  // namespace coral::core

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -39,6 +40,20 @@ TEST(WorkerPool, RangesCutTheItemsIntoContiguousPartsWithoutGapOrOverlap) {
         next = end;
       }
       EXPECT_EQ(next, n);
+    }
+  }
+}
+
+TEST(WorkerPool, EveryChunkRunsExactlyOnceWhateverTheThreadsAndTheChunkCount) {
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    for (int chunks : {0, 1, 5, 64, 7, 200}) {  // growing, shrinking and growing again
+      std::vector<std::atomic<int>> runs(static_cast<std::size_t>(chunks));
+      for (int round = 0; round < 50; ++round)
+        pool.for_each_chunk(chunks, [&](int c) { runs[static_cast<std::size_t>(c)].fetch_add(1); });
+      for (int c = 0; c < chunks; ++c)
+        EXPECT_EQ(runs[static_cast<std::size_t>(c)].load(), 50)
+            << threads << " " << chunks << " " << c;
     }
   }
 }

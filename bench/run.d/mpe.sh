@@ -3,8 +3,8 @@
 #   bash bench/run.d/mpe.sh BUILD [MPE2_PYTHONPATH]
 # At N = 3 and N = 8, side by side in one run: MPE2 itself (bench/mpe2_speed.py: parallel_env,
 # max_cycles 25, random discrete actions, Debian's /usr/bin/python3 on one core) and
-# `coral mpe bench --agents N --json` with 1 env on 1 thread, 256 envs on 1 thread and 256 envs
-# on 2 threads: agent-steps per second, coral / MPE2, and 2 threads / 1 thread (256 envs).
+# `coral mpe bench --agents N --json` with 1 env on 1 thread, and 256 and 1024 envs on 1 and 2
+# threads: agent-steps per second, coral / MPE2, and 2 threads / 1 thread.
 # Each runner is measured REPEATS times (default 3), interleaved, and its best run is kept: the
 # machines are shared, and the best run is the one least disturbed by others.
 # MPE2 runs only when a PYTHONPATH reaching MPE2's, PettingZoo's and Gymnasium's sources is given
@@ -30,9 +30,13 @@ for n in 3 8; do
     if [ -n "$mpe2_path" ]; then
       runs+=("mpe2 $(PYTHONPATH="$mpe2_path" /usr/bin/python3 "$here/mpe2_speed.py" "$n" "$seconds")")
     fi
-    runs+=("one $("$build/coral" mpe bench --agents "$n" --envs 1 --threads 1 --steps 2000000 --json)")
-    runs+=("many $("$build/coral" mpe bench --agents "$n" --envs 256 --threads 1 --steps 10000 --json)")
-    runs+=("two $("$build/coral" mpe bench --agents "$n" --envs 256 --threads 2 --steps 10000 --json)")
+    runs+=("1:1 $("$build/coral" mpe bench --agents "$n" --envs 1 --threads 1 --steps 2000000 --json)")
+    for envs in 256 1024; do
+      for threads in 1 2; do
+        runs+=("$envs:$threads $("$build/coral" mpe bench --agents "$n" --envs "$envs" \
+          --threads "$threads" --steps $((2560000 / envs)) --json)")
+      done
+    done
   done
   printf '%s\n' "${runs[@]}" | python3 "$here/mpe_table.py" "$n"
 done

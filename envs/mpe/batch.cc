@@ -70,17 +70,13 @@ void Batch::for_each_chunk(F&& fn) {
     fn(0, envs());
     return;
   }
-  // Chunks of at least 8 environments handed out in order, about 8 per thread: a thread slowed
-  // by others on the machine takes fewer (measured: 1.50–1.73× on two threads against 1.53–1.62×
-  // for fixed halves). Which thread steps an environment changes no number.
-  const int chunk = std::max(8, envs() / (pool_.threads() * 8));
+  // Chunks of at least 16 environments, about 4 per thread, each thread first stepping its own
+  // share (the same environments step after step, in its cache) and then helping with the
+  // others' (core::WorkerPool::for_each_chunk). Which thread steps an environment changes no
+  // number.
+  const int chunk = std::max(16, envs() / (pool_.threads() * 4));
   const int chunks = (envs() + chunk - 1) / chunk;
-  next_chunk_.store(0, std::memory_order_relaxed);
-  pool_.run([&](int) {
-    for (int c = next_chunk_.fetch_add(1, std::memory_order_relaxed); c < chunks;
-         c = next_chunk_.fetch_add(1, std::memory_order_relaxed))
-      fn(c * chunk, std::min(envs(), (c + 1) * chunk));
-  });
+  pool_.for_each_chunk(chunks, [&](int c) { fn(c * chunk, std::min(envs(), (c + 1) * chunk)); });
 }
 
 void Batch::check_output(const BatchOutput& out) const {

@@ -20,7 +20,6 @@
 ///   core::WorkerPool as they come free; environments are independent (and own their cache
 ///   lines, world.h), so the numbers do not depend on the count.
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -85,7 +84,6 @@ class Batch {
   std::vector<int> steps_;
   std::vector<std::uint64_t> episodes_;
   core::WorkerPool pool_;
-  std::atomic<int> next_chunk_{0};
 };
 
 }  // namespace coral::envs::mpe
