@@ -22,3 +22,10 @@ add_library(coral_algos_marl marl/marl.cc)
 target_link_libraries(coral_algos_marl PUBLIC coral_envs coral_policy_team)
 coral_app_link(coral_algos_marl)
 coral_test(marl_test SOURCES marl/marl_test.cc LIBS coral_algos_marl)
+
+# MAPPO and IPPO (issue 15): PPO's pieces and the trainer on the MPE batch.
+add_library(coral_algos_ppo marl/ppo.cc marl/dense_net.cc marl/mappo.cc)
+target_link_libraries(coral_algos_ppo PUBLIC coral_envs coral_policy_approx)
+coral_app_link(coral_algos_ppo)
+coral_test(ppo_test SOURCES marl/ppo_test.cc marl/dense_net_test.cc marl/mappo_test.cc
+           LIBS coral_algos_ppo)

@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "algos/marl/mappo.h"
 #include "apps/command.h"
+#include "apps/run_folder.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "core/rng.h"
@@ -171,6 +173,71 @@ void run_bench(const BenchArgs& a) {
   }
 }
 
+struct TrainArgs {
+  std::string algo = "mappo";
+  int agents = 3;
+  long long steps = 2'000'000;
+  int envs = 128;
+  int epochs = 10;
+  int threads = 1;
+  std::uint64_t seed = 0;
+  std::string out;
+  bool json = false;
+};
+
+core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
+  return {{"N", c.agents},
+          {"local_ratio", c.local_ratio},
+          {"max_cycles", c.max_cycles},
+          {"continuous_actions", c.continuous_actions}};
+}
+
+void run_train(const TrainArgs& a) {
+  algos::marl::MappoConfig config;
+  config.variant = algos::marl::ppo_variant_from_name(a.algo);
+  config.env.agents = a.agents;
+  config.env_steps = a.steps;
+  config.envs = a.envs;
+  config.epochs = a.epochs;
+  config.threads = a.threads;
+  config.seed = a.seed;
+  const RunFolder folder(a.out);
+  folder.write_config("coral mpe train", config.to_json(), "simple_spread_v3",
+                      spread_env_json(config.env));
+  std::string csv = "update,env_steps,mean_return,occupied,entropy,seconds\n";
+  const auto result = algos::marl::train_mappo(config, [&](const algos::marl::MappoUpdate& u) {
+    char row[160];
+    std::snprintf(row, sizeof row, "%d,%lld,%.6f,%.6f,%.6f,%.3f\n", u.update, u.env_steps,
+                  u.mean_return, u.occupied, u.entropy, u.seconds);
+    csv += row;
+    if (!a.json && (u.update % 20 == 0 || u.update == 1))
+      std::printf("update %d, %lld steps: mean per-agent return %.2f, occupied %.1f %%, %.0f s\n",
+                  u.update, u.env_steps, u.mean_return, 100 * u.occupied, u.seconds);
+  });
+  folder.write_metrics(csv);
+  policy::PolicyDocument document;
+  document.kind = policy::kSharedActorKind;
+  document.env_name = "simple_spread_v3";
+  document.env_config = spread_env_json(config.env);
+  document.learner_config = config.to_json();
+  document.body = result.actor.to_json();
+  const auto policy_path = folder.write_policy(document);
+  const auto& last = result.updates.back();
+  const core::Json summary = {{"updates", last.update},
+                              {"env_steps", last.env_steps},
+                              {"final_mean_return", last.mean_return},
+                              {"final_occupied", last.occupied},
+                              {"seconds", last.seconds},
+                              {"rollout_seconds", last.rollout_seconds},
+                              {"update_seconds", last.update_seconds}};
+  folder.write_summary(summary);
+  if (a.json) {
+    std::printf("%s\n", summary.dump().c_str());
+  } else {
+    std::printf("policy written to %s\n", policy_path.string().c_str());
+  }
+}
+
 void setup_mpe(CLI::App& root) {
   CLI::App& mpe = command_group(root, "mpe", "MPE's cooperative navigation, simple_spread_v3");
   auto a = std::make_shared<ReplayArgs>();
@@ -220,6 +287,41 @@ void setup_mpe(CLI::App& root) {
   bench->add_option("--seed", b->seed, "seed of the resets and the actions, default 0");
   bench->add_flag("--json", b->json, "print one JSON line");
   bench->callback([b] { run_bench(*b); });
+
+  auto ev = std::make_shared<PlayArgs>();
+  ev->episodes = 200;
+  CLI::App* eval = mpe.add_subcommand(
+      "eval", "a trained shared actor, every agent on its own observation (decentralized)");
+  eval->add_option("--policy", ev->policy, "the policy file (DIR/policy.json of mpe train)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  eval->add_option("--agents", ev->agents, "agents (and landmarks), default 3")
+      ->check(CLI::Range(1, 1000));
+  eval->add_option("--episodes", ev->episodes, "episodes, default 200")
+      ->check(CLI::Range(1, 100000000));
+  eval->add_option("--seed", ev->seed, "seed of the resets, default 0");
+  eval->add_flag("--json", ev->json, "print one JSON line");
+  eval->callback([ev] { run_play(*ev); });
+
+  auto tr = std::make_shared<TrainArgs>();
+  CLI::App* train = mpe.add_subcommand(
+      "train", "MAPPO or IPPO with a shared actor on a batch of environments (algos/marl/mappo.h)");
+  train->add_option("--algo", tr->algo, "mappo (centralized critic) or ippo")
+      ->check(CLI::IsMember({"mappo", "ippo"}));
+  train->add_option("--agents", tr->agents, "agents (and landmarks), default 3")
+      ->check(CLI::Range(1, 64));
+  train->add_option("--steps", tr->steps, "environment steps in all, default 2 000 000")
+      ->check(CLI::Range(1LL, 10'000'000'000LL));
+  train->add_option("--envs", tr->envs, "rollout environments, default 128")
+      ->check(CLI::Range(1, 65536));
+  train->add_option("--epochs", tr->epochs, "PPO epochs per rollout, default 10")
+      ->check(CLI::Range(1, 1000));
+  train->add_option("--threads", tr->threads, "threads stepping the environments, default 1")
+      ->check(CLI::Range(1, 1024));
+  train->add_option("--seed", tr->seed, "seed, default 0");
+  train->add_option("--out", tr->out, "the run folder")->required();
+  train->add_flag("--json", tr->json, "print the summary as one JSON line");
+  train->callback([tr] { run_train(*tr); });
 }
 
 CORAL_REGISTER_COMMAND("mpe", setup_mpe);

@@ -1,0 +1,262 @@
+#include "algos/marl/mappo.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "algos/marl/ppo.h"
+#include "core/error.h"
+#include "core/rng.h"
+#include "envs/mpe/batch.h"
+
+namespace coral::algos::marl {
+
+PpoVariant ppo_variant_from_name(const std::string& name) {
+  if (name == "mappo") return PpoVariant::kMappo;
+  if (name == "ippo") return PpoVariant::kIppo;
+  throw core::Error("unknown algorithm \"" + name + "\"", "use mappo or ippo");
+}
+
+std::string ppo_variant_name(PpoVariant variant) {
+  return variant == PpoVariant::kMappo ? "mappo" : "ippo";
+}
+
+core::Json MappoConfig::to_json() const {
+  return {{"algo", ppo_variant_name(variant)},
+          {"env_steps", env_steps},
+          {"envs", envs},
+          {"episode_length", env.max_cycles},
+          {"epochs", epochs},
+          {"minibatches", minibatches},
+          {"actor_lr", actor_lr},
+          {"critic_lr", critic_lr},
+          {"clip", clip},
+          {"value_clip", value_clip},
+          {"entropy", entropy},
+          {"gamma", gamma},
+          {"lambda", lambda},
+          {"huber_delta", huber_delta},
+          {"max_grad_norm", max_grad_norm},
+          {"hidden", hidden},
+          {"layers", layers},
+          {"activation", "relu"},
+          {"value_norm", value_norm},
+          {"critic", variant == PpoVariant::kMappo ? "global state" : "own observation"},
+          {"seed", seed},
+          {"threads", threads}};
+}
+
+namespace {
+
+std::vector<int> layer_sizes(int inputs, int hidden, int layers, int outputs) {
+  std::vector<int> sizes = {inputs};
+  for (int l = 0; l < layers; ++l) sizes.push_back(hidden);
+  sizes.push_back(outputs);
+  return sizes;
+}
+
+}  // namespace
+
+MappoResult train_mappo(const MappoConfig& config,
+                        const std::function<void(const MappoUpdate&)>& on_update) {
+  core::require(config.envs >= 1, "mappo: envs must be at least 1");
+  core::require(config.epochs >= 1 && config.minibatches >= 1,
+                "mappo: epochs and minibatches must be at least 1");
+  core::require(config.layers >= 1 && config.hidden >= 1, "mappo: at least one hidden layer");
+  core::require(!config.env.continuous_actions, "mappo: simple_spread with discrete actions");
+  const auto started = std::chrono::steady_clock::now();
+  const int n = config.env.agents, obs_size = 6 * n, actions = 5;
+  const int steps = config.env.max_cycles;  // one episode per environment per rollout
+  const bool central = config.variant == PpoVariant::kMappo;
+  const int critic_in = central ? n * obs_size : obs_size;
+  const int e_count = config.envs, samples = e_count * n, total = steps * samples;
+  core::require(
+      total % config.minibatches == 0,
+      "mappo: the minibatches must divide the rollout's " + std::to_string(total) + " samples");
+
+  envs::mpe::Batch batch(envs::mpe::simple_spread(config.env), e_count,
+                         core::Rng::stream(config.seed, "mappo.envs").next(), config.threads);
+  DenseNet actor(layer_sizes(obs_size, config.hidden, config.layers, actions),
+                 policy::Activation::kRelu);
+  DenseNet critic(layer_sizes(critic_in, config.hidden, config.layers, 1),
+                  policy::Activation::kRelu);
+  core::Rng init = core::Rng::stream(config.seed, "mappo.init");
+  actor.initialize(init, std::sqrt(2.0f), 0.01f);
+  critic.initialize(init, std::sqrt(2.0f), 1.0f);
+  std::vector<core::Rng> action_rngs;
+  for (int e = 0; e < e_count; ++e)
+    action_rngs.push_back(
+        core::Rng::stream(config.seed, "mappo.actions", static_cast<std::uint64_t>(e)));
+  core::Rng shuffle = core::Rng::stream(config.seed, "mappo.minibatches");
+  ValueNorm norm;
+
+  // Rollout storage, sample k = t·samples + e·n + i; observations as columns.
+  Eigen::MatrixXf obs_buf(obs_size, total), state_buf(critic_in, total);
+  std::vector<int> act_buf(static_cast<std::size_t>(total));
+  std::vector<float> logp_buf(static_cast<std::size_t>(total)),
+      value_buf(static_cast<std::size_t>(total + samples)),
+      reward_buf(static_cast<std::size_t>(total)), adv_buf(static_cast<std::size_t>(total)),
+      ret_buf(static_cast<std::size_t>(total)), old_value_buf(static_cast<std::size_t>(total));
+  std::vector<std::uint8_t> end_buf(static_cast<std::size_t>(total));
+  std::vector<float> obs(batch.observation_count()), final_obs(batch.observation_count());
+  std::vector<double> rewards(static_cast<std::size_t>(samples));
+  std::vector<std::uint8_t> terminations(static_cast<std::size_t>(samples)),
+      truncations(static_cast<std::size_t>(samples));
+  std::vector<int> step_actions(static_cast<std::size_t>(samples));
+  const envs::mpe::BatchOutput out{obs, rewards, terminations, truncations, final_obs};
+  Eigen::MatrixXf state_now(critic_in, samples);
+  std::vector<float> probs(actions), dlogp(actions), dent(actions);
+  std::vector<int> order(static_cast<std::size_t>(total));
+  const int mb = total / config.minibatches;
+  Eigen::MatrixXf mb_obs(obs_size, mb), mb_state(critic_in, mb), grad_logits(actions, mb),
+      grad_value(1, mb);
+
+  auto fill_state = [&](const float* o, Eigen::MatrixXf& dst) {
+    if (central) {
+      for (int e = 0; e < e_count; ++e) {
+        const Eigen::Map<const Eigen::VectorXf> joint(
+            o + static_cast<std::ptrdiff_t>(e) * n * obs_size, n * obs_size);
+        for (int i = 0; i < n; ++i) dst.col(e * n + i) = joint;
+      }
+    } else {
+      dst = Eigen::Map<const Eigen::MatrixXf>(o, obs_size, samples);
+    }
+  };
+
+  MappoResult result;
+  batch.reset(obs);
+  long long done_steps = 0;
+  double rollout_seconds = 0, update_seconds = 0;
+  const long long per_update = static_cast<long long>(steps) * e_count;
+  const int updates = static_cast<int>(std::max<long long>(1, config.env_steps / per_update));
+  for (int u = 1; u <= updates; ++u) {
+    const auto rollout_start = std::chrono::steady_clock::now();
+    double return_sum = 0, entropy_sum = 0;
+    long long occupied = 0;
+    for (int t = 0; t < steps; ++t) {
+      const auto base = static_cast<Eigen::Index>(t) * samples;
+      const Eigen::Map<const Eigen::MatrixXf> now(obs.data(), obs_size, samples);
+      obs_buf.middleCols(base, samples) = now;
+      fill_state(obs.data(), state_now);
+      state_buf.middleCols(base, samples) = state_now;
+      const Eigen::MatrixXf& logits = actor.forward(now);
+      for (int k = 0; k < samples; ++k) {
+        const std::span<const float> z(logits.col(k).data(), static_cast<std::size_t>(actions));
+        categorical(z, 0, probs, {}, {});
+        core::Rng& rng = action_rngs[static_cast<std::size_t>(k / n)];
+        float draw = static_cast<float>(rng.uniform());
+        int a = actions - 1;
+        for (int c = 0; c < actions; ++c) {
+          draw -= probs[static_cast<std::size_t>(c)];
+          if (draw < 0) {
+            a = c;
+            break;
+          }
+        }
+        const auto terms = categorical(z, a, probs, {}, {});
+        step_actions[static_cast<std::size_t>(k)] = a;
+        act_buf[static_cast<std::size_t>(base + k)] = a;
+        logp_buf[static_cast<std::size_t>(base + k)] = terms.logp;
+        entropy_sum += terms.entropy;
+      }
+      const Eigen::MatrixXf& v = critic.forward(state_now);
+      for (int k = 0; k < samples; ++k) {
+        old_value_buf[static_cast<std::size_t>(base + k)] = v(0, k);
+        value_buf[static_cast<std::size_t>(base + k)] =
+            config.value_norm ? norm.denormalize(v(0, k)) : v(0, k);
+      }
+      batch.step(step_actions, out);
+      for (int k = 0; k < samples; ++k) {
+        reward_buf[static_cast<std::size_t>(base + k)] =
+            static_cast<float>(rewards[static_cast<std::size_t>(k)]);
+        end_buf[static_cast<std::size_t>(base + k)] =
+            truncations[static_cast<std::size_t>(k)] | terminations[static_cast<std::size_t>(k)];
+        return_sum += rewards[static_cast<std::size_t>(k)];
+      }
+      if (t + 1 == steps) {  // the episodes' ends: landmarks covered in the final observations
+        for (int e = 0; e < e_count; ++e) {
+          const float* f = final_obs.data() + static_cast<std::ptrdiff_t>(e) * n * obs_size;
+          for (int j = 0; j < n; ++j) {
+            float nearest = 1e30f;
+            for (int i = 0; i < n; ++i) {
+              const float* o = f + static_cast<std::ptrdiff_t>(i) * obs_size + 4 + 2 * j;
+              nearest = std::min(nearest, std::sqrt(o[0] * o[0] + o[1] * o[1]));
+            }
+            occupied += nearest < 0.1f;
+          }
+        }
+      }
+    }
+    std::fill(value_buf.begin() + total, value_buf.end(), 0.0f);  // after an end: never used
+    gae(steps, samples, reward_buf, value_buf, end_buf, config.gamma, config.lambda, adv_buf,
+        ret_buf);
+    done_steps += per_update;
+    const auto update_start = std::chrono::steady_clock::now();
+    rollout_seconds += std::chrono::duration<double>(update_start - rollout_start).count();
+
+    if (config.value_norm) norm.update(ret_buf);
+    double adv_mean = 0, adv_sq = 0;
+    for (float a : adv_buf) adv_mean += a;
+    adv_mean /= total;
+    for (float a : adv_buf) adv_sq += (a - adv_mean) * (a - adv_mean);
+    const float adv_std = static_cast<float>(std::sqrt(adv_sq / total));
+    for (float& a : adv_buf) a = static_cast<float>((a - adv_mean) / (adv_std + 1e-5f));
+
+    std::iota(order.begin(), order.end(), 0);
+    for (int epoch = 0; epoch < config.epochs; ++epoch) {
+      for (int k = total - 1; k > 0; --k)
+        std::swap(order[static_cast<std::size_t>(k)],
+                  order[shuffle.below(static_cast<std::uint64_t>(k) + 1)]);
+      for (int m = 0; m < config.minibatches; ++m) {
+        const int* idx = order.data() + static_cast<std::ptrdiff_t>(m) * mb;
+        for (int c = 0; c < mb; ++c) {
+          mb_obs.col(c) = obs_buf.col(idx[c]);
+          mb_state.col(c) = state_buf.col(idx[c]);
+        }
+        const Eigen::MatrixXf& logits = actor.forward(mb_obs);
+        const float inv = 1.0f / static_cast<float>(mb);
+        for (int c = 0; c < mb; ++c) {
+          const auto k = static_cast<std::size_t>(idx[c]);
+          const std::span<const float> z(logits.col(c).data(), static_cast<std::size_t>(actions));
+          const auto terms = categorical(z, act_buf[k], probs, dlogp, dent);
+          const Surrogate s = clipped_surrogate(terms.logp, logp_buf[k], adv_buf[k], config.clip);
+          for (int a = 0; a < actions; ++a)
+            grad_logits(a, c) = (s.dloss_dlogp * dlogp[static_cast<std::size_t>(a)] -
+                                 config.entropy * dent[static_cast<std::size_t>(a)]) *
+                                inv;
+        }
+        actor.backward(grad_logits);
+        actor.adam_step(config.actor_lr, config.max_grad_norm);
+        const Eigen::MatrixXf& values = critic.forward(mb_state);
+        for (int c = 0; c < mb; ++c) {
+          const auto k = static_cast<std::size_t>(idx[c]);
+          const float target = config.value_norm ? norm.normalize(ret_buf[k]) : ret_buf[k];
+          const Huber h = clipped_value_loss(values(0, c), old_value_buf[k], target,
+                                             config.value_clip, config.huber_delta);
+          grad_value(0, c) = h.derivative * inv;
+        }
+        critic.backward(grad_value);
+        critic.adam_step(config.critic_lr, config.max_grad_norm);
+      }
+    }
+    const auto end = std::chrono::steady_clock::now();
+    update_seconds += std::chrono::duration<double>(end - update_start).count();
+    MappoUpdate record;
+    record.update = u;
+    record.env_steps = done_steps;
+    record.mean_return = return_sum / samples;
+    record.occupied = static_cast<double>(occupied) / (static_cast<double>(e_count) * n);
+    record.entropy = entropy_sum / total;
+    record.seconds = std::chrono::duration<double>(end - started).count();
+    record.rollout_seconds = rollout_seconds;
+    record.update_seconds = update_seconds;
+    result.updates.push_back(record);
+    if (on_update) on_update(record);
+  }
+  result.actor =
+      policy::SharedActorPolicy(actor.to_mlp(), policy::SharedActorPolicy::Rule::kGreedy);
+  return result;
+}
+
+}  // namespace coral::algos::marl

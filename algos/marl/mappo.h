@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// MAPPO and IPPO on MPE's simple_spread (Yu et al. 2022, "The Surprising Effectiveness of PPO
+/// in Cooperative Multi-Agent Games"): one actor shared by every agent (parameter sharing; an MLP
+/// on the agent's own observation, categorical over the 5 actions), trained with PPO's clipped
+/// surrogate and an entropy bonus on rollouts of a batch of environments (envs/mpe/batch.h).
+/// The critic: MAPPO's is centralized, on the global state (every agent's observation,
+/// concatenated, as MAPPO's MPE "share_obs"); IPPO's sees the agent's own observation. Values are
+/// learned on normalized targets (ValueNorm) with the clipped Huber loss; GAE(λ); advantages
+/// normalized over the batch; Adam; gradient norms clipped.
+///
+/// Defaults are the MAPPO paper's for MPE (its Table of MPE hyperparameters and the authors'
+/// train_mpe scripts): 128 rollout environments × 25 steps, 10 epochs of 1 minibatch, learning
+/// rates 7e-4 (actor and critic), clip 0.2, entropy 0.01, γ 0.99, λ 0.95, Huber δ 10, gradient
+/// norm 10, 64 ReLU units in 2 hidden layers, Adam ε 1e-5, orthogonal initialization (gain √2,
+/// 0.01 for the logits). Departures, named: an MLP where the paper's MPE runs use a recurrent
+/// policy, no LayerNorm of the inputs, and no bootstrap at the 25-step end of an episode (MAPPO's
+/// default too: the time limit is treated as an end).
+///
+/// Reproducible: actions are drawn from a stream per environment and minibatches from one
+/// stream, so the same seed gives the same run whatever `threads`.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "algos/marl/dense_net.h"
+#include "core/json.h"
+#include "envs/mpe/simple_spread.h"
+#include "policy/shared_actor_file.h"
+
+namespace coral::algos::marl {
+
+enum class PpoVariant { kMappo, kIppo };
+/// "mappo" or "ippo"; throws core::Error naming the alternatives.
+PpoVariant ppo_variant_from_name(const std::string& name);
+std::string ppo_variant_name(PpoVariant variant);
+
+struct MappoConfig {
+  PpoVariant variant = PpoVariant::kMappo;
+  envs::mpe::SpreadConfig env;
+  long long env_steps = 2'000'000;  ///< environment steps in all (each steps every agent)
+  int envs = 128;                   ///< rollout environments
+  int epochs = 10;
+  int minibatches = 1;
+  float actor_lr = 7e-4f;
+  float critic_lr = 7e-4f;
+  float clip = 0.2f;
+  float value_clip = 0.2f;
+  float entropy = 0.01f;
+  float gamma = 0.99f;
+  float lambda = 0.95f;
+  float huber_delta = 10.0f;
+  float max_grad_norm = 10.0f;
+  int hidden = 64;
+  int layers = 2;
+  bool value_norm = true;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  core::Json to_json() const;
+};
+
+/// One update's numbers (one rollout of every environment's episode, then the epochs).
+struct MappoUpdate {
+  int update = 0;                                  ///< 1-based
+  long long env_steps = 0;                         ///< so far
+  double mean_return = 0;                          ///< per agent, over the rollout's episodes
+  double occupied = 0;                             ///< landmarks occupied at the episodes' ends
+  double entropy = 0;                              ///< mean policy entropy in the rollout
+  double seconds = 0;                              ///< wall time so far
+  double rollout_seconds = 0, update_seconds = 0;  ///< where the time went so far
+};
+
+struct MappoResult {
+  policy::SharedActorPolicy actor;
+  std::vector<MappoUpdate> updates;
+};
+
+/// Trains; `on_update` (may be empty) sees every update as it ends.
+MappoResult train_mappo(const MappoConfig& config,
+                        const std::function<void(const MappoUpdate&)>& on_update = {});
+
+}  // namespace coral::algos::marl

@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// The pieces of PPO (Schulman et al. 2017, "Proximal Policy Optimization Algorithms") as MAPPO
+/// and IPPO use them (Yu et al. 2022, "The Surprising Effectiveness of PPO in Cooperative
+/// Multi-Agent Games"):
+///  - generalized advantage estimation, GAE(λ) (Schulman et al. 2016);
+///  - the clipped surrogate objective and its derivative with respect to the log-probability;
+///  - a categorical policy's log-probability and entropy with their gradients in the logits;
+///  - the clipped Huber value loss on normalized targets and value normalization (MAPPO's
+///    ValueNorm: debiased running mean and mean square with β = 0.99999).
+/// Each is a small function on spans, checked against hand computations and finite differences
+/// (ppo_test); the trainer (mappo.h) puts them together.
+
+#include <cstdint>
+#include <span>
+
+namespace coral::algos::marl {
+
+/// GAE over `steps` steps of `streams` parallel streams, every array laid out [t][stream]:
+///   δ_t = r_t + γ·m_t·V_{t+1} − V_t,   A_t = δ_t + γ·λ·m_t·A_{t+1},   R_t = A_t + V_t,
+/// with m_t = 0 where step t ended its stream's episode (nothing is carried across an end) and
+/// 1 otherwise. `values` has steps + 1 rows, the last the value after the rollout's last step.
+void gae(int steps, int streams, std::span<const float> rewards, std::span<const float> values,
+         std::span<const std::uint8_t> ends, float gamma, float lambda, std::span<float> advantages,
+         std::span<float> returns);
+
+/// The clipped surrogate for one sample, as a loss to minimize:
+///   L = −min(ρ·A, clip(ρ, 1 − ε, 1 + ε)·A),   ρ = exp(log π − log π_old).
+struct Surrogate {
+  float loss = 0;
+  float dloss_dlogp = 0;  ///< ∂L/∂log π: −ρ·A where the unclipped term is the one taken, else 0
+  bool clipped = false;  ///< the clipped term was the smaller (the gradient is 0)
+};
+Surrogate clipped_surrogate(float logp, float old_logp, float advantage, float clip);
+
+/// A categorical distribution over logits z: log-probability of `action`, entropy, and their
+/// gradients in z (∂log p_a/∂z_k = [k = a] − p_k; ∂H/∂z_k = −p_k·(log p_k + H)), written into
+/// `dlogp` and `dentropy` (sizes of z; may be empty). `probabilities` (size of z) is written too.
+struct CategoricalTerms {
+  float logp = 0;
+  float entropy = 0;
+};
+CategoricalTerms categorical(std::span<const float> logits, int action,
+                             std::span<float> probabilities, std::span<float> dlogp,
+                             std::span<float> dentropy);
+
+/// Huber loss with threshold δ and its derivative in the error e: e²/2 inside |e| ≤ δ, else
+/// δ·(|e| − δ/2).
+struct Huber {
+  float loss = 0;
+  float derivative = 0;
+};
+Huber huber(float error, float delta);
+
+/// MAPPO's value loss for one sample: the target and value normalized, the value clipped to
+/// within `clip` of the old one, the larger of the two Huber losses taken (PPO's value clipping;
+/// clip ≤ 0 turns it off). Returns the loss and ∂loss/∂value.
+Huber clipped_value_loss(float value, float old_value, float target, float clip, float delta);
+
+/// Running normalization of value targets (MAPPO's ValueNorm): debiased exponential averages of
+/// the mean and the mean square with weight β per batch; the variance is floored at 1e-2.
+class ValueNorm {
+ public:
+  explicit ValueNorm(double beta = 0.99999) : beta_(beta) {}
+  /// Folds in a batch of targets.
+  void update(std::span<const float> targets);
+  double mean() const;
+  double variance() const;
+  float normalize(float x) const;
+  float denormalize(float y) const;
+  /// The state, for a run folder or a test.
+  double running_mean() const { return mean_; }
+  double running_mean_square() const { return mean_square_; }
+  double debiasing() const { return debias_; }
+
+ private:
+  double beta_;
+  double mean_ = 0, mean_square_ = 0, debias_ = 0;
+};
+
+}  // namespace coral::algos::marl
