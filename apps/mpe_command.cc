@@ -204,11 +204,12 @@ void run_train(const TrainArgs& a) {
   const RunFolder folder(a.out);
   folder.write_config("coral mpe train", config.to_json(), "simple_spread_v3",
                       spread_env_json(config.env));
-  std::string csv = "update,env_steps,mean_return,occupied,entropy,seconds\n";
+  // metrics.csv and policy.json are the same whatever --threads (timings go to summary.json).
+  std::string csv = "update,env_steps,mean_return,occupied,entropy\n";
   const auto result = algos::marl::train_mappo(config, [&](const algos::marl::MappoUpdate& u) {
     char row[160];
-    std::snprintf(row, sizeof row, "%d,%lld,%.6f,%.6f,%.6f,%.3f\n", u.update, u.env_steps,
-                  u.mean_return, u.occupied, u.entropy, u.seconds);
+    std::snprintf(row, sizeof row, "%d,%lld,%.17g,%.17g,%.17g\n", u.update, u.env_steps,
+                  u.mean_return, u.occupied, u.entropy);
     csv += row;
     if (!a.json && (u.update % 20 == 0 || u.update == 1))
       std::printf("update %d, %lld steps: mean per-agent return %.2f, occupied %.1f %%, %.0f s\n",
@@ -220,6 +221,7 @@ void run_train(const TrainArgs& a) {
   document.env_name = "simple_spread_v3";
   document.env_config = spread_env_json(config.env);
   document.learner_config = config.to_json();
+  document.learner_config.erase("threads");  // not part of what was learned
   document.body = result.actor.to_json();
   const auto policy_path = folder.write_policy(document);
   const auto& last = result.updates.back();

@@ -120,6 +120,20 @@ void DenseNet::zero_gradients() {
   }
 }
 
+void DenseNet::copy_parameters_from(const DenseNet& other) {
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    layers_[l].w = other.layers_[l].w;
+    layers_[l].b = other.layers_[l].b;
+  }
+}
+
+void DenseNet::add_gradients_from(const DenseNet& other) {
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    layers_[l].gw += other.layers_[l].gw;
+    layers_[l].gb += other.layers_[l].gb;
+  }
+}
+
 policy::Mlp DenseNet::to_mlp() const {
   policy::Mlp mlp(sizes_, hidden_, policy::Activation::kIdentity);
   for (std::size_t l = 0; l < layers_.size(); ++l) {

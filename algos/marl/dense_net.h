@@ -40,6 +40,10 @@ class DenseNet {
   /// clipping), then clears them.
   void adam_step(float learning_rate, float max_norm, float epsilon = 1e-5f);
   void zero_gradients();
+  /// Copies the weights and biases of `other` (same sizes): a replica for a shard of a batch.
+  void copy_parameters_from(const DenseNet& other);
+  /// Adds `other`'s gradients (same sizes) to this network's.
+  void add_gradients_from(const DenseNet& other);
 
   /// The network as a policy::Mlp (doubles), for the policy file.
   policy::Mlp to_mlp() const;

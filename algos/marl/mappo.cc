@@ -8,6 +8,7 @@
 #include "algos/marl/ppo.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/worker_pool.h"
 #include "envs/mpe/batch.h"
 
 namespace coral::algos::marl {
@@ -48,6 +49,9 @@ core::Json MappoConfig::to_json() const {
 }
 
 namespace {
+
+// The minibatch's fixed cut for the gradient (independent of the thread count).
+constexpr int kShards = 4;
 
 std::vector<int> layer_sizes(int inputs, int hidden, int layers, int outputs) {
   std::vector<int> sizes = {inputs};
@@ -106,11 +110,23 @@ MappoResult train_mappo(const MappoConfig& config,
   std::vector<int> step_actions(static_cast<std::size_t>(samples));
   const envs::mpe::BatchOutput out{obs, rewards, terminations, truncations, final_obs};
   Eigen::MatrixXf state_now(critic_in, samples);
-  std::vector<float> probs(actions), dlogp(actions), dent(actions);
+  std::vector<float> probs(actions);
   std::vector<int> order(static_cast<std::size_t>(total));
   const int mb = total / config.minibatches;
-  Eigen::MatrixXf mb_obs(obs_size, mb), mb_state(critic_in, mb), grad_logits(actions, mb),
-      grad_value(1, mb);
+  struct Shard {
+    DenseNet actor, critic;
+    Eigen::MatrixXf obs, state, grad_logits, grad_value;
+    std::vector<float> probs, dlogp, dent;
+  };
+  std::vector<Shard> shards;
+  for (int k = 0; k < kShards; ++k) {
+    const int width = mb / kShards + 1;
+    shards.push_back({actor, critic, Eigen::MatrixXf(obs_size, width),
+                      Eigen::MatrixXf(critic_in, width), Eigen::MatrixXf(actions, width),
+                      Eigen::MatrixXf(1, width), std::vector<float>(actions),
+                      std::vector<float>(actions), std::vector<float>(actions)});
+  }
+  core::WorkerPool update_pool(config.threads);
 
   auto fill_state = [&](const float* o, Eigen::MatrixXf& dst) {
     if (central) {
@@ -210,33 +226,48 @@ MappoResult train_mappo(const MappoConfig& config,
                   order[shuffle.below(static_cast<std::uint64_t>(k) + 1)]);
       for (int m = 0; m < config.minibatches; ++m) {
         const int* idx = order.data() + static_cast<std::ptrdiff_t>(m) * mb;
-        for (int c = 0; c < mb; ++c) {
-          mb_obs.col(c) = obs_buf.col(idx[c]);
-          mb_state.col(c) = state_buf.col(idx[c]);
-        }
-        const Eigen::MatrixXf& logits = actor.forward(mb_obs);
         const float inv = 1.0f / static_cast<float>(mb);
-        for (int c = 0; c < mb; ++c) {
-          const auto k = static_cast<std::size_t>(idx[c]);
-          const std::span<const float> z(logits.col(c).data(), static_cast<std::size_t>(actions));
-          const auto terms = categorical(z, act_buf[k], probs, dlogp, dent);
-          const Surrogate s = clipped_surrogate(terms.logp, logp_buf[k], adv_buf[k], config.clip);
-          for (int a = 0; a < actions; ++a)
-            grad_logits(a, c) = (s.dloss_dlogp * dlogp[static_cast<std::size_t>(a)] -
-                                 config.entropy * dent[static_cast<std::size_t>(a)]) *
-                                inv;
+        // The minibatch in kShards fixed column ranges, each on replicas of the networks, run
+        // on the threads; their gradients are summed in shard order, so the step is the same
+        // whatever the thread count.
+        update_pool.for_each_chunk(kShards, [&](int shard) {
+          Shard& sh = shards[static_cast<std::size_t>(shard)];
+          const int first = shard * mb / kShards, count = (shard + 1) * mb / kShards - first;
+          for (int c = 0; c < count; ++c) {
+            sh.obs.col(c) = obs_buf.col(idx[first + c]);
+            sh.state.col(c) = state_buf.col(idx[first + c]);
+          }
+          sh.actor.copy_parameters_from(actor);
+          sh.critic.copy_parameters_from(critic);
+          const Eigen::MatrixXf& logits = sh.actor.forward(sh.obs.leftCols(count));
+          for (int c = 0; c < count; ++c) {
+            const auto k = static_cast<std::size_t>(idx[first + c]);
+            const std::span<const float> z(logits.col(c).data(), static_cast<std::size_t>(actions));
+            const auto terms = categorical(z, act_buf[k], sh.probs, sh.dlogp, sh.dent);
+            const Surrogate s = clipped_surrogate(terms.logp, logp_buf[k], adv_buf[k], config.clip);
+            for (int a = 0; a < actions; ++a)
+              sh.grad_logits(a, c) = (s.dloss_dlogp * sh.dlogp[static_cast<std::size_t>(a)] -
+                                      config.entropy * sh.dent[static_cast<std::size_t>(a)]) *
+                                     inv;
+          }
+          sh.actor.backward(sh.grad_logits.leftCols(count));
+          const Eigen::MatrixXf& values = sh.critic.forward(sh.state.leftCols(count));
+          for (int c = 0; c < count; ++c) {
+            const auto k = static_cast<std::size_t>(idx[first + c]);
+            const float target = config.value_norm ? norm.normalize(ret_buf[k]) : ret_buf[k];
+            const Huber h = clipped_value_loss(values(0, c), old_value_buf[k], target,
+                                               config.value_clip, config.huber_delta);
+            sh.grad_value(0, c) = h.derivative * inv;
+          }
+          sh.critic.backward(sh.grad_value.leftCols(count));
+        });
+        for (auto& sh : shards) {
+          actor.add_gradients_from(sh.actor);
+          critic.add_gradients_from(sh.critic);
+          sh.actor.zero_gradients();
+          sh.critic.zero_gradients();
         }
-        actor.backward(grad_logits);
         actor.adam_step(config.actor_lr, config.max_grad_norm);
-        const Eigen::MatrixXf& values = critic.forward(mb_state);
-        for (int c = 0; c < mb; ++c) {
-          const auto k = static_cast<std::size_t>(idx[c]);
-          const float target = config.value_norm ? norm.normalize(ret_buf[k]) : ret_buf[k];
-          const Huber h = clipped_value_loss(values(0, c), old_value_buf[k], target,
-                                             config.value_clip, config.huber_delta);
-          grad_value(0, c) = h.derivative * inv;
-        }
-        critic.backward(grad_value);
         critic.adam_step(config.critic_lr, config.max_grad_norm);
       }
     }
