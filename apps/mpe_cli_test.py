@@ -189,6 +189,39 @@ class MpeReplay(unittest.TestCase):
             self.assertEqual(r.returncode, 1)
             self.assertIn("/no/such/dir/e.gif", r.stderr)
 
+    def test_train_writes_a_run_folder_whose_policy_eval_and_play_run(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            runs = {}
+            for threads in ("1", "2"):
+                out = os.path.join(tmp, "run" + threads)
+                summary = json.loads(coral("mpe", "train", "--algo", "ippo", "--agents", "2",
+                                           "--steps", "2000", "--envs", "8", "--epochs", "2",
+                                           "--threads", threads, "--seed", "3", "--out", out,
+                                           "--json").stdout)
+                self.assertEqual(summary["env_steps"], 2000)
+                self.assertEqual(sorted(os.listdir(out)),
+                                 ["config.json", "metrics.csv", "policy.json", "summary.json"])
+                with open(os.path.join(out, "metrics.csv")) as f:
+                    rows = f.read().splitlines()
+                self.assertEqual(rows[0], "update,env_steps,mean_return,occupied,entropy")
+                self.assertEqual(len(rows), 1 + 10)  # 2000 steps / (8 envs × 25 steps)
+                with open(os.path.join(out, "policy.json")) as f:
+                    runs[threads] = (f.read(), rows)
+                self.assertEqual(load(os.path.join(out, "policy.json"))["kind"], "shared-actor")
+            self.assertEqual(runs["1"], runs["2"])  # the same run whatever --threads
+            policy = os.path.join(tmp, "run1", "policy.json")
+            line = json.loads(coral("mpe", "eval", "--policy", policy, "--agents", "2",
+                                    "--episodes", "50", "--seed", "1", "--json").stdout)
+            self.assertEqual(line["episodes"], 50)
+            played = json.loads(coral("mpe", "play", "--policy", policy, "--agents", "2",
+                                      "--episodes", "50", "--seed", "1", "--json").stdout)
+            self.assertEqual(played["mean_return"], line["mean_return"])
+            for args in (["--algo", "qmix"], ["--agents", "0"], ["--steps", "0"]):
+                r = coral("mpe", "train", "--out", os.path.join(tmp, "x"), *args, check=False)
+                self.assertEqual(r.returncode, 2, (args, r.stderr))
+            r = coral("mpe", "eval", "--policy", "/no/such.json", check=False)
+            self.assertEqual(r.returncode, 2)
+
     def test_bench_prints_one_json_line_of_steps_per_second(self):
         for threads in ("1", "2"):
             line = coral("mpe", "bench", "--agents", "4", "--envs", "6", "--steps", "200",

@@ -211,9 +211,11 @@ void run_train(const TrainArgs& a) {
     std::snprintf(row, sizeof row, "%d,%lld,%.17g,%.17g,%.17g\n", u.update, u.env_steps,
                   u.mean_return, u.occupied, u.entropy);
     csv += row;
-    if (!a.json && (u.update % 20 == 0 || u.update == 1))
+    if (!a.json && (u.update % 20 == 0 || u.update == 1)) {
       std::printf("update %d, %lld steps: mean per-agent return %.2f, occupied %.1f %%, %.0f s\n",
                   u.update, u.env_steps, u.mean_return, 100 * u.occupied, u.seconds);
+      std::fflush(stdout);
+    }
   });
   folder.write_metrics(csv);
   policy::PolicyDocument document;
