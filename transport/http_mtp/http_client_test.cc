@@ -172,7 +172,10 @@ TEST(HttpWire, CoralReachesJadesServerWithoutWaitingForABody) {
 }
 
 TEST(HttpWire, AFailedForwardReachesItsSender) {
-  const int dead_port = testing::free_port();
+  // Held, so that the platform's own ACC cannot be given the same port (the message would then
+  // come back to it, over and over, instead of failing).
+  const testing::RefusingPort refusing;
+  const int dead_port = refusing.port();
   Inbox inbox;  // Outlives the platform whose agent fills it.
   testing::HttpPlatform coral("A");
   auto sender = coral.platform.create_agent<LambdaAgent>("client", collect_into(inbox));
@@ -298,7 +301,8 @@ TEST(HttpWire, ManySendersAtOnceKeepTheirOwnOrder) {
 TEST(HttpWire, NothingListeningIsNamed) {
   HttpClient client;
   Result r;
-  const int port = testing::free_port();
+  const testing::RefusingPort refusing;
+  const int port = refusing.port();
   client.post(post_to(port, "x"), r.callback());
   ASSERT_EQ(r.future.wait_for(5s), std::future_status::ready);
   HttpOutcome o = r.future.get();

@@ -75,6 +75,21 @@ int free_port() {
   return ntohs(address.sin_port);
 }
 
+RefusingPort::RefusingPort() : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  core::require(fd_ >= 0 && ::bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0,
+                "no free TCP port on 127.0.0.1");
+  socklen_t length = sizeof address;
+  ::getsockname(fd_, reinterpret_cast<sockaddr*>(&address), &length);
+  port_ = ntohs(address.sin_port);
+}
+
+RefusingPort::~RefusingPort() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 MosquittoBroker::MosquittoBroker(BrokerOptions options) : options_(std::move(options)) {
   char pattern[] = "/tmp/coral-mosquitto-XXXXXX";
   core::require(::mkdtemp(pattern) != nullptr, "cannot create a temporary directory");

@@ -61,4 +61,20 @@ class MosquittoBroker {
 /// A TCP port on 127.0.0.1 that was free a moment ago.
 int free_port();
 
+/// A TCP port on 127.0.0.1 bound, but not listening, for as long as this lives: a connection to
+/// it is refused, and no other socket of the run can be given it meanwhile (a port from
+/// free_port() can be handed to the next server that asks, even the test's own).
+class RefusingPort {
+ public:
+  RefusingPort();
+  ~RefusingPort();
+  RefusingPort(const RefusingPort&) = delete;
+  RefusingPort& operator=(const RefusingPort&) = delete;
+  int port() const { return port_; }
+
+ private:
+  int fd_ = -1;
+  int port_ = 0;
+};
+
 }  // namespace coral::transport::testing
