@@ -10,8 +10,8 @@ import json
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mpe2_speed import install_pygame_stand_in  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from mpe2_check import install_pygame_stand_in  # noqa: E402
 
 
 def main():

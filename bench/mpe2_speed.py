@@ -21,34 +21,12 @@ pygame (rendering only) is replaced by a stand-in when it cannot be imported: MP
 off-screen Surface and a Font once in the constructor and draws nothing without render().
 """
 import json
+import os
 import sys
 import time
-import types
 
-
-def install_pygame_stand_in():
-    try:
-        import pygame  # noqa: F401
-        return
-    except ImportError:
-        pass
-
-    class Surface:
-        def __init__(self, size, *args, **kwargs):
-            self._size = tuple(size)
-
-        def get_size(self):
-            return self._size
-
-    stand_in = types.ModuleType("pygame")
-    stand_in.Surface = Surface
-    stand_in.quit = lambda: None
-    freetype = types.ModuleType("pygame.freetype")
-    freetype.init = lambda: None
-    freetype.Font = lambda *args, **kwargs: None
-    stand_in.freetype = freetype
-    sys.modules["pygame"] = stand_in
-    sys.modules["pygame.freetype"] = freetype
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from mpe2_check import install_pygame_stand_in  # noqa: E402  (the one stand-in, shared)
 
 
 def run(n, seconds, actions="predrawn"):

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace coral::algos::marl {
 namespace {
@@ -31,28 +32,23 @@ TEST(DenseNet, GradientsMatchFiniteDifferences) {
     net.forward(x);
     net.backward(c);
     const float h = 1e-3f;  // small beside the pre-activations, so no ReLU kink is crossed
+    // Moves one parameter both ways and compares the slope with its gradient.
+    auto check = [&](float& parameter, float gradient, const std::string& what) {
+      const float keep = parameter;
+      parameter = keep + h;
+      const double up = loss(net, x, c);
+      parameter = keep - h;
+      const double down = loss(net, x, c);
+      parameter = keep;
+      EXPECT_NEAR(gradient, (up - down) / (2 * h), 5e-3) << what;
+    };
     for (int l = 0; l < 3; ++l) {
-      for (Eigen::Index k = 0; k < net.weight(l).size(); k += 3) {
-        float& w = net.weight(l).data()[k];
-        const float keep = w;
-        w = keep + h;
-        const double up = loss(net, x, c);
-        w = keep - h;
-        const double down = loss(net, x, c);
-        w = keep;
-        EXPECT_NEAR(net.weight_gradient(l).data()[k], (up - down) / (2 * h), 5e-3)
-            << "layer " << l << " weight " << k;
-      }
-      for (Eigen::Index k = 0; k < net.bias(l).size(); ++k) {
-        float& b = net.bias(l)[k];
-        const float keep = b;
-        b = keep + h;
-        const double up = loss(net, x, c);
-        b = keep - h;
-        const double down = loss(net, x, c);
-        b = keep;
-        EXPECT_NEAR(net.bias_gradient(l)[k], (up - down) / (2 * h), 5e-3) << "layer " << l;
-      }
+      for (Eigen::Index k = 0; k < net.weight(l).size(); k += 3)
+        check(net.weight(l).data()[k], net.weight_gradient(l).data()[k],
+              "layer " + std::to_string(l) + " weight " + std::to_string(k));
+      for (Eigen::Index k = 0; k < net.bias(l).size(); ++k)
+        check(net.bias(l)[k], net.bias_gradient(l)[k],
+              "layer " + std::to_string(l) + " bias " + std::to_string(k));
     }
   }
 }
