@@ -90,12 +90,12 @@ envs::mpe::DiscretePolicy file_policy(const std::string& path,
                           std::to_string(config.agents) + " agents observes " +
                           std::to_string(6 * config.agents) + " numbers and has 5 actions",
                       "play with the --agents the policy was trained for");
-  auto obs = std::make_shared<std::vector<float>>(static_cast<std::size_t>(6 * config.agents));
-  return [actor, obs, &rng](const envs::mpe::Env& env, std::span<int> actions) {
-    for (int i = 0; i < env.num_agents(); ++i) {
-      env.observe(i, *obs);
-      actions[static_cast<std::size_t>(i)] = actor->act(*obs, rng);
-    }
+  const auto size = static_cast<std::size_t>(6 * config.agents);
+  auto obs = std::make_shared<std::vector<float>>(size * static_cast<std::size_t>(config.agents));
+  return [actor, obs, size, &rng](const envs::mpe::Env& env, std::span<int> actions) {
+    env.observe_all(*obs);  // every agent's at once, then each acts on its own
+    for (std::size_t i = 0; i < actions.size(); ++i)
+      actions[i] = actor->act(std::span<const float>(*obs).subspan(i * size, size), rng);
   };
 }
 

@@ -95,21 +95,26 @@ MappoResult train_mappo(const MappoConfig& config,
   core::Rng shuffle = core::Rng::stream(config.seed, "mappo.minibatches");
   ValueNorm norm;
 
-  // Rollout storage, sample k = t·samples + e·n + i; observations as columns.
-  Eigen::MatrixXf obs_buf(obs_size, total), state_buf(critic_in, total);
+  // Rollout storage, sample k = t·samples + e·n + i; observations as columns. An environment's
+  // n columns are its agents' observations one after the other, so MAPPO's global state of
+  // sample k is those n·obs_size numbers read as one column (joint_state): nothing is copied.
+  Eigen::MatrixXf obs_buf(obs_size, total);
+  auto joint_state = [&](int k) {
+    return Eigen::Map<const Eigen::VectorXf>(obs_buf.col(k - k % n).data(), n * obs_size);
+  };
   std::vector<int> act_buf(static_cast<std::size_t>(total));
+  // value_buf's last row (after the rollout's last step) stays 0: every episode ends there.
   std::vector<float> logp_buf(static_cast<std::size_t>(total)),
       value_buf(static_cast<std::size_t>(total + samples)),
       reward_buf(static_cast<std::size_t>(total)), adv_buf(static_cast<std::size_t>(total)),
       ret_buf(static_cast<std::size_t>(total)), old_value_buf(static_cast<std::size_t>(total));
   std::vector<std::uint8_t> end_buf(static_cast<std::size_t>(total));
-  std::vector<float> obs(batch.observation_count()), final_obs(batch.observation_count());
-  std::vector<double> rewards(static_cast<std::size_t>(samples));
-  std::vector<std::uint8_t> terminations(static_cast<std::size_t>(samples)),
-      truncations(static_cast<std::size_t>(samples));
+  envs::mpe::BatchBuffers buffers(batch);
+  const std::vector<float>& obs = buffers.observations;
+  const std::vector<float>& final_obs = buffers.final_observations;
+  const std::vector<double>& rewards = buffers.rewards;
   std::vector<int> step_actions(static_cast<std::size_t>(samples));
-  const envs::mpe::BatchOutput out{obs, rewards, terminations, truncations, final_obs};
-  Eigen::MatrixXf state_now(critic_in, samples);
+  const envs::mpe::BatchOutput out = buffers.output();
   std::vector<float> probs(actions);
   std::vector<int> order(static_cast<std::size_t>(total));
   const int mb = total / config.minibatches;
@@ -122,26 +127,15 @@ MappoResult train_mappo(const MappoConfig& config,
   for (int k = 0; k < kShards; ++k) {
     const int width = mb / kShards + 1;
     shards.push_back({actor, critic, Eigen::MatrixXf(obs_size, width),
-                      Eigen::MatrixXf(critic_in, width), Eigen::MatrixXf(actions, width),
-                      Eigen::MatrixXf(1, width), std::vector<float>(actions),
-                      std::vector<float>(actions), std::vector<float>(actions)});
+                      Eigen::MatrixXf(central ? critic_in : 0, width),
+                      Eigen::MatrixXf(actions, width), Eigen::MatrixXf(1, width),
+                      std::vector<float>(actions), std::vector<float>(actions),
+                      std::vector<float>(actions)});
   }
   core::WorkerPool update_pool(config.threads);
 
-  auto fill_state = [&](const float* o, Eigen::MatrixXf& dst) {
-    if (central) {
-      for (int e = 0; e < e_count; ++e) {
-        const Eigen::Map<const Eigen::VectorXf> joint(
-            o + static_cast<std::ptrdiff_t>(e) * n * obs_size, n * obs_size);
-        for (int i = 0; i < n; ++i) dst.col(e * n + i) = joint;
-      }
-    } else {
-      dst = Eigen::Map<const Eigen::MatrixXf>(o, obs_size, samples);
-    }
-  };
-
   MappoResult result;
-  batch.reset(obs);
+  batch.reset(buffers.observations);
   long long done_steps = 0;
   double rollout_seconds = 0, update_seconds = 0;
   const long long per_update = static_cast<long long>(steps) * e_count;
@@ -154,12 +148,10 @@ MappoResult train_mappo(const MappoConfig& config,
       const auto base = static_cast<Eigen::Index>(t) * samples;
       const Eigen::Map<const Eigen::MatrixXf> now(obs.data(), obs_size, samples);
       obs_buf.middleCols(base, samples) = now;
-      fill_state(obs.data(), state_now);
-      state_buf.middleCols(base, samples) = state_now;
       const Eigen::MatrixXf& logits = actor.forward(now);
       for (int k = 0; k < samples; ++k) {
         const std::span<const float> z(logits.col(k).data(), static_cast<std::size_t>(actions));
-        categorical(z, 0, probs, {}, {});
+        const auto terms = categorical(z, 0, probs, {}, {});
         core::Rng& rng = action_rngs[static_cast<std::size_t>(k / n)];
         float draw = static_cast<float>(rng.uniform());
         int a = actions - 1;
@@ -170,24 +162,31 @@ MappoResult train_mappo(const MappoConfig& config,
             break;
           }
         }
-        const auto terms = categorical(z, a, probs, {}, {});
         step_actions[static_cast<std::size_t>(k)] = a;
         act_buf[static_cast<std::size_t>(base + k)] = a;
-        logp_buf[static_cast<std::size_t>(base + k)] = terms.logp;
+        logp_buf[static_cast<std::size_t>(base + k)] =
+            z[static_cast<std::size_t>(a)] - terms.log_normalizer;
         entropy_sum += terms.entropy;
       }
-      const Eigen::MatrixXf& v = critic.forward(state_now);
+      // MAPPO: one value per environment (its agents share the global state), on the joint
+      // observations read as columns; IPPO: one per agent.
+      const Eigen::MatrixXf& v =
+          central
+              ? critic.forward(Eigen::Map<const Eigen::MatrixXf>(obs.data(), n * obs_size, e_count))
+              : critic.forward(now);
       for (int k = 0; k < samples; ++k) {
-        old_value_buf[static_cast<std::size_t>(base + k)] = v(0, k);
+        const float value = v(0, central ? k / n : k);
+        old_value_buf[static_cast<std::size_t>(base + k)] = value;
         value_buf[static_cast<std::size_t>(base + k)] =
-            config.value_norm ? norm.denormalize(v(0, k)) : v(0, k);
+            config.value_norm ? norm.denormalize(value) : value;
       }
       batch.step(step_actions, out);
       for (int k = 0; k < samples; ++k) {
         reward_buf[static_cast<std::size_t>(base + k)] =
             static_cast<float>(rewards[static_cast<std::size_t>(k)]);
         end_buf[static_cast<std::size_t>(base + k)] =
-            truncations[static_cast<std::size_t>(k)] | terminations[static_cast<std::size_t>(k)];
+            buffers.truncations[static_cast<std::size_t>(k)] |
+            buffers.terminations[static_cast<std::size_t>(k)];
         return_sum += rewards[static_cast<std::size_t>(k)];
       }
       if (t + 1 == steps) {  // the episodes' ends: landmarks covered in the final observations
@@ -204,7 +203,6 @@ MappoResult train_mappo(const MappoConfig& config,
         }
       }
     }
-    std::fill(value_buf.begin() + total, value_buf.end(), 0.0f);  // after an end: never used
     gae(steps, samples, reward_buf, value_buf, end_buf, config.gamma, config.lambda, adv_buf,
         ret_buf);
     done_steps += per_update;
@@ -235,7 +233,7 @@ MappoResult train_mappo(const MappoConfig& config,
           const int first = shard * mb / kShards, count = (shard + 1) * mb / kShards - first;
           for (int c = 0; c < count; ++c) {
             sh.obs.col(c) = obs_buf.col(idx[first + c]);
-            sh.state.col(c) = state_buf.col(idx[first + c]);
+            if (central) sh.state.col(c) = joint_state(idx[first + c]);
           }
           sh.actor.copy_parameters_from(actor);
           sh.critic.copy_parameters_from(critic);
@@ -251,7 +249,9 @@ MappoResult train_mappo(const MappoConfig& config,
                                      inv;
           }
           sh.actor.backward(sh.grad_logits.leftCols(count));
-          const Eigen::MatrixXf& values = sh.critic.forward(sh.state.leftCols(count));
+          // IPPO's critic sees the agent's own observation: the actor's input.
+          const Eigen::MatrixXf& values =
+              sh.critic.forward(central ? sh.state.leftCols(count) : sh.obs.leftCols(count));
           for (int c = 0; c < count; ++c) {
             const auto k = static_cast<std::size_t>(idx[first + c]);
             const float target = config.value_norm ? norm.normalize(ret_buf[k]) : ret_buf[k];

@@ -30,14 +30,14 @@ double greedy_return(policy::SharedActorPolicy actor, int agents) {
   envs::mpe::SpreadConfig env;
   env.agents = agents;
   core::Rng rng(1);
-  std::vector<float> obs(static_cast<std::size_t>(6 * agents));
+  const auto size = static_cast<std::size_t>(6 * agents);
+  std::vector<float> obs(size * static_cast<std::size_t>(agents));
   return envs::mpe::play(
              env,
              [&](const envs::mpe::Env& e, std::span<int> actions) {
-               for (int i = 0; i < agents; ++i) {
-                 e.observe(i, obs);
-                 actions[static_cast<std::size_t>(i)] = actor.act(obs, rng);
-               }
+               e.observe_all(obs);
+               for (std::size_t i = 0; i < actions.size(); ++i)
+                 actions[i] = actor.act(std::span<const float>(obs).subspan(i * size, size), rng);
              },
              400, 77)
       .mean_return;

@@ -59,6 +59,7 @@ CategoricalTerms categorical(std::span<const float> logits, int action,
     terms.entropy -= probabilities[i] * logp;
   }
   terms.logp = logits[static_cast<std::size_t>(action)] - log_total;
+  terms.log_normalizer = log_total;
   if (!dlogp.empty())
     for (std::size_t i = 0; i < k; ++i)
       dlogp[i] = (static_cast<int>(i) == action ? 1.0f : 0.0f) - probabilities[i];

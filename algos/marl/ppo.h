@@ -39,6 +39,7 @@ Surrogate clipped_surrogate(float logp, float old_logp, float advantage, float c
 struct CategoricalTerms {
   float logp = 0;
   float entropy = 0;
+  float log_normalizer = 0;  ///< log Σ exp z: log p_a = z_a − it for every action a
 };
 CategoricalTerms categorical(std::span<const float> logits, int action,
                              std::span<float> probabilities, std::span<float> dlogp,
@@ -68,10 +69,6 @@ class ValueNorm {
   double variance() const;
   float normalize(float x) const;
   float denormalize(float y) const;
-  /// The state, for a run folder or a test.
-  double running_mean() const { return mean_; }
-  double running_mean_square() const { return mean_square_; }
-  double debiasing() const { return debias_; }
 
  private:
   double beta_;

@@ -28,6 +28,13 @@ Batch::Batch(std::shared_ptr<const Scenario> scenario, int envs, std::uint64_t s
   episodes_.assign(static_cast<std::size_t>(envs), 0);
 }
 
+BatchBuffers::BatchBuffers(const Batch& batch, bool final)
+    : observations(batch.observation_count()),
+      final_observations(final ? batch.observation_count() : 0),
+      rewards(static_cast<std::size_t>(batch.envs()) * static_cast<std::size_t>(batch.agents())),
+      terminations(rewards.size()),
+      truncations(rewards.size()) {}
+
 std::vector<std::uint64_t> Batch::episode_seeds(std::uint64_t seed, int e, int count) {
   core::Rng stream = core::Rng::stream(seed, "mpe.batch", static_cast<std::uint64_t>(e));
   std::vector<std::uint64_t> out;

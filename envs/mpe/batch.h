@@ -40,6 +40,20 @@ struct BatchOutput {
   std::span<float> final_observations = {};
 };
 
+class Batch;
+
+/// Buffers sized for a batch's outputs, and the BatchOutput over them. Without
+/// `final_observations` the batch writes no final observation at an episode's end.
+struct BatchBuffers {
+  explicit BatchBuffers(const Batch& batch, bool final_observations = true);
+  std::vector<float> observations, final_observations;
+  std::vector<double> rewards;
+  std::vector<std::uint8_t> terminations, truncations;
+  BatchOutput output() {
+    return {observations, rewards, terminations, truncations, final_observations};
+  }
+};
+
 class Batch {
  public:
   /// Throws core::Error for envs < 1 or threads outside 1..1024.

@@ -33,27 +33,14 @@ std::atomic<long> allocations{0};
 namespace coral::envs::mpe {
 namespace {
 
-struct Buffers {
-  std::vector<float> obs, final_obs;
-  std::vector<double> rewards;
-  std::vector<std::uint8_t> terminations, truncations;
-  explicit Buffers(const Batch& batch)
-      : obs(batch.observation_count()),
-        final_obs(batch.observation_count()),
-        rewards(static_cast<std::size_t>(batch.envs() * batch.agents())),
-        terminations(rewards.size()),
-        truncations(rewards.size()) {}
-  BatchOutput out() { return {obs, rewards, terminations, truncations, final_obs}; }
-};
-
 // Plays `steps` steps of a batch with actions from `seed`'s stream and checks every env against
 // a single Env; returns the concatenated outputs (for comparisons across thread counts).
 std::vector<double> play_and_check(const SpreadConfig& config, int envs, int threads, int steps,
                                    std::uint64_t seed) {
   auto scenario = simple_spread(config);
   Batch batch(scenario, envs, seed, threads);
-  Buffers b(batch);
-  batch.reset(b.obs);
+  BatchBuffers b(batch);
+  batch.reset(b.observations);
   const int n = config.agents;
   const auto per_env = static_cast<std::size_t>(n * 6 * n);
   std::vector<Env> singles;
@@ -70,7 +57,7 @@ std::vector<double> play_and_check(const SpreadConfig& config, int envs, int thr
     EXPECT_EQ(std::memcmp(got, single_obs.data(), per_env * sizeof(float)), 0) << what;
   };
   for (int e = 0; e < envs; ++e)
-    expect_obs(b.obs.data() + per_env * static_cast<std::size_t>(e),
+    expect_obs(b.observations.data() + per_env * static_cast<std::size_t>(e),
                singles[static_cast<std::size_t>(e)], "reset " + std::to_string(e));
   core::Rng rng = core::Rng::stream(seed, "test.actions");
   std::vector<int> discrete(static_cast<std::size_t>(envs * n));
@@ -79,10 +66,10 @@ std::vector<double> play_and_check(const SpreadConfig& config, int envs, int thr
   for (int t = 0; t < steps; ++t) {
     if (config.continuous_actions) {
       for (float& a : continuous) a = static_cast<float>(rng.uniform(-0.2, 1.2));
-      batch.step_continuous(continuous, b.out());
+      batch.step_continuous(continuous, b.output());
     } else {
       for (int& a : discrete) a = rng.uniform_int(0, 4);
-      batch.step(discrete, b.out());
+      batch.step(discrete, b.output());
     }
     for (int e = 0; e < envs; ++e) {
       const auto k = static_cast<std::size_t>(e);
@@ -100,13 +87,13 @@ std::vector<double> play_and_check(const SpreadConfig& config, int envs, int thr
         EXPECT_EQ(b.terminations[f], 0) << what;
       }
       if (env.truncated()) {
-        expect_obs(b.final_obs.data() + per_env * k, env, what + " final");
+        expect_obs(b.final_observations.data() + per_env * k, env, what + " final");
         env.reset(seeds[k][static_cast<std::size_t>(++episode[k])]);
       }
-      expect_obs(b.obs.data() + per_env * k, env, what);
+      expect_obs(b.observations.data() + per_env * k, env, what);
       EXPECT_EQ(batch.steps(e), env.steps()) << what;
     }
-    trace.insert(trace.end(), b.obs.begin(), b.obs.end());
+    trace.insert(trace.end(), b.observations.begin(), b.observations.end());
     trace.insert(trace.end(), b.rewards.begin(), b.rewards.end());
   }
   for (int e = 0; e < envs; ++e)
@@ -140,27 +127,27 @@ TEST(Batch, AStepAllocatesNothing) {
   SpreadConfig config;
   config.agents = 8;
   Batch batch(simple_spread(config), 64, 3, 2);
-  Buffers b(batch);
-  batch.reset(b.obs);
+  BatchBuffers b(batch);
+  batch.reset(b.observations);
   std::vector<int> actions(static_cast<std::size_t>(64 * 8), 2);
-  batch.step(actions, b.out());  // warm
+  batch.step(actions, b.output());  // warm
   const long before = allocations.load();
-  for (int t = 0; t < 100; ++t) batch.step(actions, b.out());  // four auto-resets included
+  for (int t = 0; t < 100; ++t) batch.step(actions, b.output());  // four auto-resets included
   EXPECT_EQ(allocations.load() - before, 0);
 }
 
 TEST(Batch, BadActionsAndBuffersAreNamedAndMoveNothing) {
   Batch batch(simple_spread({}), 4, 0, 2);
-  Buffers b(batch);
-  batch.reset(b.obs);
+  BatchBuffers b(batch);
+  batch.reset(b.observations);
   std::vector<int> actions(12, 1);
-  batch.step(actions, b.out());
-  batch.step(actions, b.out());
-  const std::vector<float> before = b.obs;
+  batch.step(actions, b.output());
+  batch.step(actions, b.output());
+  const std::vector<float> before = b.observations;
   const Vec2 p = batch.worlds().position(2, 1);
   actions[2 * 3 + 1] = 5;
   try {
-    batch.step(actions, b.out());
+    batch.step(actions, b.output());
     FAIL() << "action 5 accepted";
   } catch (const core::Error& error) {
     EXPECT_NE(std::string(error.what()).find("agent 1 in environment 2"), std::string::npos)
@@ -168,12 +155,12 @@ TEST(Batch, BadActionsAndBuffersAreNamedAndMoveNothing) {
   }
   EXPECT_EQ(batch.worlds().position(2, 1).x, p.x);
   EXPECT_EQ(batch.steps(0), 2);
-  EXPECT_EQ(b.obs, before);
+  EXPECT_EQ(b.observations, before);
   actions[7] = 0;
-  EXPECT_THROW(batch.step(std::span<const int>(actions).first(11), b.out()), core::Error);
+  EXPECT_THROW(batch.step(std::span<const int>(actions).first(11), b.output()), core::Error);
   std::vector<float> small(10);
   EXPECT_THROW(batch.reset(small), core::Error);
-  BatchOutput out = b.out();
+  BatchOutput out = b.output();
   out.rewards = out.rewards.first(3);
   EXPECT_THROW(batch.step(actions, out), core::Error);
   EXPECT_THROW(Batch(simple_spread({}), 4, 0, 0), core::Error);

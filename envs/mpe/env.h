@@ -37,7 +37,8 @@ class Env {
   /// One step with continuous actions, 5 per agent (a[0] ignored; clipped to [0, 1]).
   void step_continuous(std::span<const float> actions);
 
-  /// Agent i's observation into `out` (observation_size() numbers).
+  /// Agent i's observation into `out` (observation_size() numbers). The scenario computes every
+  /// agent's to give one: for all of them, call observe_all once.
   void observe(int agent, std::span<float> out) const;
   /// Every agent's observation, agent after agent (num_agents() × observation_size()).
   void observe_all(std::span<float> out) const;

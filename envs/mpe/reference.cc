@@ -37,11 +37,12 @@ core::Json pairs(int n, Get get) {
 
 core::Json observations(const Env& env) {
   core::Json out = core::Json::array();
-  std::vector<float> obs(static_cast<std::size_t>(env.observation_size()));
-  for (int i = 0; i < env.num_agents(); ++i) {
-    env.observe(i, obs);
+  const auto size = static_cast<std::size_t>(env.observation_size());
+  std::vector<float> all(size * static_cast<std::size_t>(env.num_agents()));
+  env.observe_all(all);
+  for (std::size_t first = 0; first < all.size(); first += size) {
     core::Json row = core::Json::array();
-    for (float x : obs) row.push_back(static_cast<double>(x));
+    for (std::size_t k = first; k < first + size; ++k) row.push_back(static_cast<double>(all[k]));
     out.push_back(std::move(row));
   }
   return out;

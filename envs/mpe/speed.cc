@@ -17,10 +17,8 @@ SpeedResult measure_speed(std::shared_ptr<const Scenario> scenario, int envs, in
   Batch batch(std::move(scenario), envs, seed, threads);
   const auto flags =
       static_cast<std::size_t>(batch.envs()) * static_cast<std::size_t>(batch.agents());
-  std::vector<float> obs(batch.observation_count());
-  std::vector<double> rewards(flags);
-  std::vector<std::uint8_t> terminations(flags), truncations(flags);
-  const BatchOutput out{obs, rewards, terminations, truncations};
+  BatchBuffers buffers(batch, false);
+  const BatchOutput out = buffers.output();
   constexpr std::size_t kTable = 64;
   core::Rng rng = core::Rng::stream(seed, "mpe.bench.actions");
   std::vector<int> discrete(continuous ? 0 : kTable * flags);
@@ -36,7 +34,7 @@ SpeedResult measure_speed(std::shared_ptr<const Scenario> scenario, int envs, in
       batch.step(std::span<const int>(discrete).subspan(flags * row, flags), out);
     }
   };
-  batch.reset(obs);
+  batch.reset(buffers.observations);
   for (int t = 0; t < warm; ++t) step(t);
   const auto start = std::chrono::steady_clock::now();
   for (long long t = 0; t < steps; ++t) step(t);

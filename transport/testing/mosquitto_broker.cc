@@ -62,18 +62,7 @@ void make_certificates(const std::string& dir) {
 
 }  // namespace
 
-int free_port() {
-  int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  core::require(::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0,
-                "no free TCP port on 127.0.0.1");
-  socklen_t length = sizeof address;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  ::close(fd);
-  return ntohs(address.sin_port);
-}
+int free_port() { return RefusingPort().port(); }  // bound, then released at once
 
 RefusingPort::RefusingPort() : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
   sockaddr_in address{};
