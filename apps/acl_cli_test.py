@@ -2,6 +2,7 @@
 """End-to-end tests of `coral acl ...`: runs the built binary. argv: CORAL_BINARY DATA_DIR."""
 import json
 import os
+import socket
 import subprocess
 import sys
 import unittest
@@ -107,6 +108,11 @@ class AclSend(unittest.TestCase):
         self.assertIn(b"no reply from nobody@jadeplat within 0.5 s", proc.stderr)
         self.jade.close()
         dead = self.jade.url
+        # Held bound but not listening, so nothing else (our own ACC) can be given the port.
+        held = socket.socket()
+        held.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # past TIME_WAIT, not a listener
+        held.bind(("127.0.0.1", int(dead.rsplit(":", 1)[1].split("/")[0])))
+        self.addCleanup(held.close)
         proc = coral(["acl", "send", "--to", f"ping@jadeplat,{dead}", "--content", "ping"])
         self.assertEqual(proc.returncode, 1)
         self.assertIn(b"(failure ", proc.stdout)

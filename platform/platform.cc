@@ -1,5 +1,7 @@
 #include "platform/platform.h"
 
+#include <algorithm>
+
 #include <mutex>
 
 #include <spdlog/spdlog.h>
@@ -189,10 +191,22 @@ void Platform::route(const acl::AclMessage& message, const acl::AgentId& receive
   }
   std::string reason = "Agent not found: " + name;
   bool foreign = acl::AgentId(name).platform() != options_.name;
+  // A foreign receiver is never sent to this platform's own addresses: the message would come
+  // back here and be sent again, for ever (a port of a closed peer handed to our own ACC).
+  acl::AgentId target = receiver;
+  if (foreign)
+    std::erase_if(target.addresses, [this](const std::string& address) {
+      return std::find(options_.addresses.begin(), options_.addresses.end(), address) !=
+             options_.addresses.end();
+    });
+  if (foreign && !receiver.addresses.empty() && target.addresses.empty()) {
+    send_failure(message, receiver, "its address is this platform's own, and it is not here");
+    return;
+  }
   // Same-platform receivers not in this process may live in a container on another host.
   for (const auto& transport : transports) {
-    if (!transport->can_reach(receiver)) continue;
-    DeliveryResult result = transport->send(message, receiver);
+    if (!transport->can_reach(target)) continue;
+    DeliveryResult result = transport->send(message, target);
     if (result.delivered) return;
     reason = transport->name() + ": " + result.error;
     break;
