@@ -24,8 +24,17 @@ coral_app_link(coral_algos_marl)
 coral_test(marl_test SOURCES marl/marl_test.cc LIBS coral_algos_marl)
 
 # MAPPO and IPPO (issue 15): PPO's pieces and the trainer on the MPE batch.
-add_library(coral_algos_ppo marl/ppo.cc marl/dense_net.cc marl/mappo.cc)
-target_link_libraries(coral_algos_ppo PUBLIC coral_envs coral_policy_approx)
+# PPO's matrix products go to OpenBLAS (Debian's pthread build: kernels picked at run time for the
+# processor, so one binary is fast everywhere); its own cblas.h, which has openblas_set_num_threads.
+find_path(CORAL_OPENBLAS_INCLUDE cblas.h PATH_SUFFIXES openblas-pthread openblas
+          PATHS /usr/include/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH REQUIRED)
+find_library(CORAL_OPENBLAS openblas
+             PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-pthread REQUIRED)
+add_library(coral_algos_ppo marl/ppo.cc marl/dense_net.cc marl/pooled_critic.cc marl/mappo.cc)
+target_link_libraries(coral_algos_ppo PUBLIC coral_envs coral_policy_approx
+                      PRIVATE ${CORAL_OPENBLAS})
+target_include_directories(coral_algos_ppo PRIVATE ${CORAL_OPENBLAS_INCLUDE})
 coral_app_link(coral_algos_ppo)
-coral_test(ppo_test SOURCES marl/ppo_test.cc marl/dense_net_test.cc marl/mappo_test.cc
+coral_test(ppo_test SOURCES marl/ppo_test.cc marl/dense_net_test.cc marl/pooled_critic_test.cc
+           marl/mappo_test.cc
            LIBS coral_algos_ppo)

@@ -175,10 +175,15 @@ void run_bench(const BenchArgs& a) {
 
 struct TrainArgs {
   std::string algo = "mappo";
+  std::string critic = "concat";
   int agents = 3;
   long long steps = 2'000'000;
   int envs = 128;
   int epochs = 10;
+  int minibatches = 1;
+  float lr = 7e-4f;
+  float entropy = 0.01f;
+  int hidden = 64;
   int threads = 1;
   std::uint64_t seed = 0;
   std::string out;
@@ -195,10 +200,15 @@ core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
 void run_train(const TrainArgs& a) {
   algos::marl::MappoConfig config;
   config.variant = algos::marl::ppo_variant_from_name(a.algo);
+  config.critic = algos::marl::critic_kind_from_name(a.critic);
   config.env.agents = a.agents;
   config.env_steps = a.steps;
   config.envs = a.envs;
   config.epochs = a.epochs;
+  config.minibatches = a.minibatches;
+  config.actor_lr = config.critic_lr = a.lr;
+  config.entropy = a.entropy;
+  config.hidden = a.hidden;
   config.threads = a.threads;
   config.seed = a.seed;
   const RunFolder folder(a.out);
@@ -312,6 +322,11 @@ void setup_mpe(CLI::App& root) {
       "train", "MAPPO or IPPO with a shared actor on a batch of environments (algos/marl/mappo.h)");
   train->add_option("--algo", tr->algo, "mappo (centralized critic) or ippo")
       ->check(CLI::IsMember({"mappo", "ippo"}));
+  train
+      ->add_option("--critic", tr->critic,
+                   "MAPPO's critic: concat (every observation concatenated, the paper's) or "
+                   "pooled (entities pooled: any order and count), default concat")
+      ->check(CLI::IsMember({"concat", "pooled"}));
   train->add_option("--agents", tr->agents, "agents (and landmarks), default 3")
       ->check(CLI::Range(1, 64));
   train->add_option("--steps", tr->steps, "environment steps in all, default 2 000 000")
@@ -320,6 +335,16 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(1, 65536));
   train->add_option("--epochs", tr->epochs, "PPO epochs per rollout, default 10")
       ->check(CLI::Range(1, 1000));
+  train
+      ->add_option("--minibatches", tr->minibatches,
+                   "minibatches per epoch (they must divide envs × 25 × agents), default 1")
+      ->check(CLI::Range(1, 4096));
+  train->add_option("--lr", tr->lr, "Adam's learning rate, actor and critic, default 7e-4")
+      ->check(CLI::Range(1e-6f, 1.0f));
+  train->add_option("--entropy", tr->entropy, "entropy bonus coefficient, default 0.01")
+      ->check(CLI::Range(0.0f, 10.0f));
+  train->add_option("--hidden", tr->hidden, "units per hidden layer, default 64")
+      ->check(CLI::Range(1, 4096));
   train->add_option("--threads", tr->threads, "threads stepping the environments, default 1")
       ->check(CLI::Range(1, 1024));
   train->add_option("--seed", tr->seed, "seed, default 0");

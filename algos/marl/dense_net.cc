@@ -1,12 +1,31 @@
 #include "algos/marl/dense_net.h"
 
 #include <cmath>
+#include <mutex>
 
+#include <cblas.h>
 #include <Eigen/QR>
 
 #include "core/error.h"
 
 namespace coral::algos::marl {
+
+namespace {
+
+// c (m × n) = α·op(a)·op(b) + β·c, column-major, through OpenBLAS's sgemm: it picks the
+// processor's kernels at run time (AVX-512 here), about 4× Eigen's SSE2 build on PPO's shapes
+// (bench/RESULTS.md). One BLAS thread: the caller parallelizes over fixed shards, so the sums are
+// the same whatever the thread count.
+void gemm(bool ta, bool tb, int m, int n, int k, float alpha, const float* a, long lda,
+          const float* b, long ldb, float beta, float* c, long ldc) {
+  static std::once_flag single;
+  std::call_once(single, [] { openblas_set_num_threads(1); });
+  cblas_sgemm(CblasColMajor, ta ? CblasTrans : CblasNoTrans, tb ? CblasTrans : CblasNoTrans, m, n,
+              k, alpha, a, static_cast<int>(lda), b, static_cast<int>(ldb), beta, c,
+              static_cast<int>(ldc));
+}
+
+}  // namespace
 
 DenseNet::DenseNet(std::vector<int> sizes, policy::Activation hidden)
     : sizes_(std::move(sizes)), hidden_(hidden) {
@@ -46,9 +65,13 @@ void DenseNet::initialize(core::Rng& rng, float hidden_gain, float output_gain) 
 const Eigen::MatrixXf& DenseNet::forward(const Eigen::Ref<const Eigen::MatrixXf>& inputs) {
   input_ = inputs;
   const Eigen::MatrixXf* x = &input_;
+  const auto batch = static_cast<int>(inputs.cols());
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     Layer& layer = layers_[l];
-    layer.z.noalias() = layer.w * *x;
+    const auto rows = static_cast<int>(layer.w.rows()), cols = static_cast<int>(layer.w.cols());
+    layer.z.resize(rows, batch);
+    gemm(false, false, rows, batch, cols, 1.0f, layer.w.data(), rows, x->data(), cols, 0.0f,
+         layer.z.data(), rows);
     layer.z.colwise() += layer.b;
     if (l + 1 == layers_.size()) {
       layer.a = layer.z;
@@ -69,7 +92,11 @@ void DenseNet::backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient
       layer.delta = output_gradient;
     } else {
       Layer& above = layers_[l + 1];
-      layer.delta.noalias() = above.w.transpose() * above.delta;
+      const auto rows = static_cast<int>(above.w.rows()), cols = static_cast<int>(above.w.cols());
+      const auto batch = static_cast<int>(above.delta.cols());
+      layer.delta.resize(cols, batch);
+      gemm(true, false, cols, batch, rows, 1.0f, above.w.data(), rows, above.delta.data(), rows,
+           0.0f, layer.delta.data(), cols);
       if (hidden_ == policy::Activation::kRelu) {
         layer.delta.array() *= (layer.z.array() > 0.0f).cast<float>();
       } else {
@@ -77,8 +104,18 @@ void DenseNet::backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient
       }
     }
     const Eigen::MatrixXf& below = l == 0 ? input_ : layers_[l - 1].a;
-    layer.gw.noalias() += layer.delta * below.transpose();
+    const auto rows = static_cast<int>(layer.gw.rows()), cols = static_cast<int>(layer.gw.cols());
+    gemm(false, true, rows, cols, static_cast<int>(below.cols()), 1.0f, layer.delta.data(), rows,
+         below.data(), cols, 1.0f, layer.gw.data(), rows);
     layer.gb += layer.delta.rowwise().sum();
+  }
+  if (want_input_gradient_) {
+    const Layer& first = layers_.front();
+    const auto rows = static_cast<int>(first.w.rows()), cols = static_cast<int>(first.w.cols());
+    const auto batch = static_cast<int>(first.delta.cols());
+    input_gradient_.resize(cols, batch);
+    gemm(true, false, cols, batch, rows, 1.0f, first.w.data(), rows, first.delta.data(), rows, 0.0f,
+         input_gradient_.data(), cols);
   }
 }
 
@@ -90,11 +127,10 @@ float DenseNet::gradient_norm() const {
 }
 
 void DenseNet::adam_step(float learning_rate, float max_norm, float epsilon) {
-  float scale = 1.0f;
-  if (max_norm > 0) {
-    const float norm = gradient_norm();
-    if (norm > max_norm) scale = max_norm / (norm + 1e-6f);
-  }
+  scaled_adam_step(learning_rate, clip_scale(gradient_norm(), max_norm), epsilon);
+}
+
+void DenseNet::scaled_adam_step(float learning_rate, float scale, float epsilon) {
   ++adam_steps_;
   const float beta1 = 0.9f, beta2 = 0.999f;
   const float c1 = 1.0f - static_cast<float>(std::pow(beta1, adam_steps_));

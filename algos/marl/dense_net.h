@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// A fully connected network in float32 for PPO's minibatches: inputs are columns of a matrix
-/// (features × batch), so every layer is one matrix product (Eigen). Hidden units ReLU or tanh,
+/// (features × batch), so every layer is one matrix product (OpenBLAS's sgemm, one thread per
+/// call; the rest in Eigen). Hidden units ReLU or tanh,
 /// a linear output; orthogonal initialization with a gain per layer (Saxe et al. 2014, as MAPPO
 /// initializes: √2 hidden, 0.01 for the actor's logits, 1 for the critic's value); gradients
 /// summed over the batch; gradient-norm clipping; Adam (Kingma & Ba 2015). Buffers are sized for
@@ -16,6 +17,12 @@
 #include "policy/mlp.h"
 
 namespace coral::algos::marl {
+
+/// The factor that brings a gradient of norm `norm` down to `max_norm` (1 when it is already
+/// within, or when max_norm ≤ 0: no clipping).
+inline float clip_scale(float norm, float max_norm) {
+  return max_norm > 0 && norm > max_norm ? max_norm / (norm + 1e-6f) : 1.0f;
+}
 
 class DenseNet {
  public:
@@ -34,11 +41,18 @@ class DenseNet {
   const Eigen::MatrixXf& forward(const Eigen::Ref<const Eigen::MatrixXf>& inputs);
   /// Adds the gradients of Σ_batch L for ∂L/∂outputs (outputs × batch) of the last forward.
   void backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient);
+  /// ∂L/∂inputs (inputs × batch) of the last `backward`, computed there when `want` (for a net
+  /// that feeds on another's outputs).
+  void want_input_gradient(bool want) { want_input_gradient_ = want; }
+  const Eigen::MatrixXf& input_gradient() const { return input_gradient_; }
   /// √(Σ g²) over every parameter's gradient.
   float gradient_norm() const;
   /// One Adam step with the gradients scaled so that their norm is at most `max_norm` (≤ 0: no
   /// clipping), then clears them.
   void adam_step(float learning_rate, float max_norm, float epsilon = 1e-5f);
+  /// One Adam step on the gradients times `scale` (clipping decided by the caller, for networks
+  /// clipped together), then clears them.
+  void scaled_adam_step(float learning_rate, float scale, float epsilon = 1e-5f);
   void zero_gradients();
   /// Copies the weights and biases of `other` (same sizes): a replica for a shard of a batch.
   void copy_parameters_from(const DenseNet& other);
@@ -66,7 +80,8 @@ class DenseNet {
   std::vector<int> sizes_;
   policy::Activation hidden_;
   std::vector<Layer> layers_;
-  Eigen::MatrixXf input_;
+  Eigen::MatrixXf input_, input_gradient_;
+  bool want_input_gradient_ = false;
   long long adam_steps_ = 0;
 };
 

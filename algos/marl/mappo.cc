@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "algos/marl/pooled_critic.h"
 #include "algos/marl/ppo.h"
 #include "core/error.h"
 #include "core/rng.h"
@@ -21,6 +22,16 @@ PpoVariant ppo_variant_from_name(const std::string& name) {
 
 std::string ppo_variant_name(PpoVariant variant) {
   return variant == PpoVariant::kMappo ? "mappo" : "ippo";
+}
+
+CriticKind critic_kind_from_name(const std::string& name) {
+  if (name == "concat") return CriticKind::kConcat;
+  if (name == "pooled") return CriticKind::kPooled;
+  throw core::Error("unknown critic \"" + name + "\"", "use concat or pooled");
+}
+
+std::string critic_kind_name(CriticKind kind) {
+  return kind == CriticKind::kConcat ? "concat" : "pooled";
 }
 
 core::Json MappoConfig::to_json() const {
@@ -43,7 +54,9 @@ core::Json MappoConfig::to_json() const {
           {"layers", layers},
           {"activation", "relu"},
           {"value_norm", value_norm},
-          {"critic", variant == PpoVariant::kMappo ? "global state" : "own observation"},
+          {"critic", variant == PpoVariant::kIppo    ? "own observation"
+                     : critic == CriticKind::kConcat ? "global state, concatenated"
+                                                     : "global state, entities pooled"},
           {"seed", seed},
           {"threads", threads}};
 }
@@ -60,6 +73,32 @@ std::vector<int> layer_sizes(int inputs, int hidden, int layers, int outputs) {
   return sizes;
 }
 
+// The pooled critic's inputs for agent i of an environment whose n observations (simple_spread's
+// layout: velocity, position, landmarks relative, other agents relative, communication) start at
+// `env`, into column c of own (velocity, position), columns c·n … of landmarks (relative position)
+// and c·(n − 1) … of agents (relative position, that agent's velocity).
+struct Entities {
+  Eigen::MatrixXf own, landmarks, agents;
+  Entities(int n, int width) : own(4, width), landmarks(2, width * n), agents(4, width * (n - 1)) {}
+  void fill(const float* env, int n, int i, int c) {
+    const int obs_size = 6 * n;
+    const float* o = env + static_cast<std::ptrdiff_t>(i) * obs_size;
+    for (int r = 0; r < 4; ++r) own(r, c) = o[r];
+    for (int j = 0; j < n; ++j) {
+      landmarks(0, c * n + j) = o[4 + 2 * j];
+      landmarks(1, c * n + j) = o[5 + 2 * j];
+    }
+    for (int q = 0; q < n - 1; ++q) {
+      const float* other = env + static_cast<std::ptrdiff_t>(q < i ? q : q + 1) * obs_size;
+      const int col = c * (n - 1) + q;
+      agents(0, col) = o[4 + 2 * n + 2 * q];
+      agents(1, col) = o[5 + 2 * n + 2 * q];
+      agents(2, col) = other[0];
+      agents(3, col) = other[1];
+    }
+  }
+};
+
 }  // namespace
 
 MappoResult train_mappo(const MappoConfig& config,
@@ -72,7 +111,8 @@ MappoResult train_mappo(const MappoConfig& config,
   const auto started = std::chrono::steady_clock::now();
   const int n = config.env.agents, obs_size = 6 * n, actions = 5;
   const int steps = config.env.max_cycles;  // one episode per environment per rollout
-  const bool central = config.variant == PpoVariant::kMappo;
+  const bool pooled = config.variant == PpoVariant::kMappo && config.critic == CriticKind::kPooled;
+  const bool central = config.variant == PpoVariant::kMappo && !pooled;  // one value per env
   const int critic_in = central ? n * obs_size : obs_size;
   const int e_count = config.envs, samples = e_count * n, total = steps * samples;
   core::require(
@@ -88,6 +128,9 @@ MappoResult train_mappo(const MappoConfig& config,
   core::Rng init = core::Rng::stream(config.seed, "mappo.init");
   actor.initialize(init, std::sqrt(2.0f), 0.01f);
   critic.initialize(init, std::sqrt(2.0f), 1.0f);
+  PooledCritic pooled_critic({4, 2, 4, config.hidden});
+  if (pooled) pooled_critic.initialize(init);
+  Entities rollout_entities(n, pooled ? samples : 0);
   std::vector<core::Rng> action_rngs;
   for (int e = 0; e < e_count; ++e)
     action_rngs.push_back(
@@ -120,17 +163,19 @@ MappoResult train_mappo(const MappoConfig& config,
   const int mb = total / config.minibatches;
   struct Shard {
     DenseNet actor, critic;
+    PooledCritic pooled;
     Eigen::MatrixXf obs, state, grad_logits, grad_value;
+    Entities entities;
     std::vector<float> probs, dlogp, dent;
   };
   std::vector<Shard> shards;
   for (int k = 0; k < kShards; ++k) {
     const int width = mb / kShards + 1;
-    shards.push_back({actor, critic, Eigen::MatrixXf(obs_size, width),
+    shards.push_back({actor, critic, pooled_critic, Eigen::MatrixXf(obs_size, width),
                       Eigen::MatrixXf(central ? critic_in : 0, width),
                       Eigen::MatrixXf(actions, width), Eigen::MatrixXf(1, width),
-                      std::vector<float>(actions), std::vector<float>(actions),
-                      std::vector<float>(actions)});
+                      Entities(n, pooled ? width : 0), std::vector<float>(actions),
+                      std::vector<float>(actions), std::vector<float>(actions)});
   }
   core::WorkerPool update_pool(config.threads);
 
@@ -170,8 +215,14 @@ MappoResult train_mappo(const MappoConfig& config,
       }
       // MAPPO: one value per environment (its agents share the global state), on the joint
       // observations read as columns; IPPO: one per agent.
+      if (pooled)
+        for (int k = 0; k < samples; ++k)
+          rollout_entities.fill(obs.data() + static_cast<std::ptrdiff_t>(k - k % n) * obs_size, n,
+                                k % n, k);
       const Eigen::MatrixXf& v =
-          central
+          pooled ? pooled_critic.forward(rollout_entities.own, rollout_entities.landmarks, n,
+                                         rollout_entities.agents, n - 1)
+          : central
               ? critic.forward(Eigen::Map<const Eigen::MatrixXf>(obs.data(), n * obs_size, e_count))
               : critic.forward(now);
       for (int k = 0; k < samples; ++k) {
@@ -232,11 +283,17 @@ MappoResult train_mappo(const MappoConfig& config,
           Shard& sh = shards[static_cast<std::size_t>(shard)];
           const int first = shard * mb / kShards, count = (shard + 1) * mb / kShards - first;
           for (int c = 0; c < count; ++c) {
-            sh.obs.col(c) = obs_buf.col(idx[first + c]);
-            if (central) sh.state.col(c) = joint_state(idx[first + c]);
+            const int k = idx[first + c];
+            sh.obs.col(c) = obs_buf.col(k);
+            if (central) sh.state.col(c) = joint_state(k);
+            if (pooled) sh.entities.fill(obs_buf.col(k - k % n).data(), n, k % n, c);
           }
           sh.actor.copy_parameters_from(actor);
-          sh.critic.copy_parameters_from(critic);
+          if (pooled) {
+            sh.pooled.copy_parameters_from(pooled_critic);
+          } else {
+            sh.critic.copy_parameters_from(critic);
+          }
           const Eigen::MatrixXf& logits = sh.actor.forward(sh.obs.leftCols(count));
           for (int c = 0; c < count; ++c) {
             const auto k = static_cast<std::size_t>(idx[first + c]);
@@ -251,7 +308,11 @@ MappoResult train_mappo(const MappoConfig& config,
           sh.actor.backward(sh.grad_logits.leftCols(count));
           // IPPO's critic sees the agent's own observation: the actor's input.
           const Eigen::MatrixXf& values =
-              sh.critic.forward(central ? sh.state.leftCols(count) : sh.obs.leftCols(count));
+              pooled
+                  ? sh.pooled.forward(sh.entities.own.leftCols(count),
+                                      sh.entities.landmarks.leftCols(count * n), n,
+                                      sh.entities.agents.leftCols(count * (n - 1)), n - 1)
+                  : sh.critic.forward(central ? sh.state.leftCols(count) : sh.obs.leftCols(count));
           for (int c = 0; c < count; ++c) {
             const auto k = static_cast<std::size_t>(idx[first + c]);
             const float target = config.value_norm ? norm.normalize(ret_buf[k]) : ret_buf[k];
@@ -259,16 +320,29 @@ MappoResult train_mappo(const MappoConfig& config,
                                                config.value_clip, config.huber_delta);
             sh.grad_value(0, c) = h.derivative * inv;
           }
-          sh.critic.backward(sh.grad_value.leftCols(count));
+          if (pooled) {
+            sh.pooled.backward(sh.grad_value.leftCols(count));
+          } else {
+            sh.critic.backward(sh.grad_value.leftCols(count));
+          }
         });
         for (auto& sh : shards) {
           actor.add_gradients_from(sh.actor);
-          critic.add_gradients_from(sh.critic);
           sh.actor.zero_gradients();
-          sh.critic.zero_gradients();
+          if (pooled) {
+            pooled_critic.add_gradients_from(sh.pooled);
+            sh.pooled.zero_gradients();
+          } else {
+            critic.add_gradients_from(sh.critic);
+            sh.critic.zero_gradients();
+          }
         }
         actor.adam_step(config.actor_lr, config.max_grad_norm);
-        critic.adam_step(config.critic_lr, config.max_grad_norm);
+        if (pooled) {
+          pooled_critic.adam_step(config.critic_lr, config.max_grad_norm);
+        } else {
+          critic.adam_step(config.critic_lr, config.max_grad_norm);
+        }
       }
     }
     const auto end = std::chrono::steady_clock::now();

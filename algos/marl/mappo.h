@@ -33,12 +33,21 @@
 namespace coral::algos::marl {
 
 enum class PpoVariant { kMappo, kIppo };
+/// MAPPO's centralized critic: kConcat reads the global state as every agent's observation
+/// concatenated (the MAPPO paper's MPE share_obs; one value per environment, tied to N and to
+/// the agents' order); kPooled is algos/marl/pooled_critic.h on the entities each agent sees
+/// plus the other agents' velocities (one value per agent, the same critic for any N and order).
+enum class CriticKind { kConcat, kPooled };
+/// "concat" or "pooled"; throws core::Error naming the alternatives.
+CriticKind critic_kind_from_name(const std::string& name);
+std::string critic_kind_name(CriticKind kind);
 /// "mappo" or "ippo"; throws core::Error naming the alternatives.
 PpoVariant ppo_variant_from_name(const std::string& name);
 std::string ppo_variant_name(PpoVariant variant);
 
 struct MappoConfig {
   PpoVariant variant = PpoVariant::kMappo;
+  CriticKind critic = CriticKind::kConcat;  ///< MAPPO's; IPPO's critic is on the own observation
   envs::mpe::SpreadConfig env;
   long long env_steps = 2'000'000;  ///< environment steps in all (each steps every agent)
   int envs = 128;                   ///< rollout environments

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/rng.h"
@@ -44,9 +45,14 @@ double greedy_return(policy::SharedActorPolicy actor, int agents) {
 }
 
 TEST(Mappo, TheSameSeedGivesTheSameRunWhateverTheThreadCount) {
-  for (auto variant : {PpoVariant::kMappo, PpoVariant::kIppo}) {
-    const auto one = train_mappo(small(variant, 2000, 1));
-    const auto two = train_mappo(small(variant, 2000, 2));
+  for (auto [variant, critic] : {std::pair{PpoVariant::kMappo, CriticKind::kConcat},
+                                 std::pair{PpoVariant::kMappo, CriticKind::kPooled},
+                                 std::pair{PpoVariant::kIppo, CriticKind::kConcat}}) {
+    auto config = small(variant, 2000, 1);
+    config.critic = critic;
+    const auto one = train_mappo(config);
+    config.threads = 2;
+    const auto two = train_mappo(config);
     ASSERT_EQ(one.updates.size(), two.updates.size());
     for (std::size_t u = 0; u < one.updates.size(); ++u) {
       EXPECT_EQ(one.updates[u].mean_return, two.updates[u].mean_return) << u;
@@ -54,7 +60,7 @@ TEST(Mappo, TheSameSeedGivesTheSameRunWhateverTheThreadCount) {
     }
     EXPECT_EQ(one.actor.network().weight(0), two.actor.network().weight(0));
     EXPECT_EQ(one.actor.network().bias(2), two.actor.network().bias(2));
-    auto other = small(variant, 2000, 1);
+    auto other = config;
     other.seed = 6;
     EXPECT_NE(train_mappo(other).actor.network().weight(0), one.actor.network().weight(0));
   }
