@@ -184,6 +184,7 @@ struct TrainArgs {
   float lr = 7e-4f;
   float entropy = 0.01f;
   int hidden = 64;
+  bool time_feature = false;
   int threads = 1;
   std::uint64_t seed = 0;
   std::string out;
@@ -209,6 +210,7 @@ void run_train(const TrainArgs& a) {
   config.actor_lr = config.critic_lr = a.lr;
   config.entropy = a.entropy;
   config.hidden = a.hidden;
+  config.time_feature = a.time_feature;
   config.threads = a.threads;
   config.seed = a.seed;
   const RunFolder folder(a.out);
@@ -345,6 +347,8 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(0.0f, 10.0f));
   train->add_option("--hidden", tr->hidden, "units per hidden layer, default 64")
       ->check(CLI::Range(1, 4096));
+  train->add_flag("--time-feature", tr->time_feature,
+                  "the critic also reads the elapsed fraction of the episode (off: the paper's)");
   train->add_option("--threads", tr->threads, "threads stepping the environments, default 1")
       ->check(CLI::Range(1, 1024));
   train->add_option("--seed", tr->seed, "seed, default 0");

@@ -54,6 +54,7 @@ core::Json MappoConfig::to_json() const {
           {"layers", layers},
           {"activation", "relu"},
           {"value_norm", value_norm},
+          {"time_feature", time_feature},
           {"critic", variant == PpoVariant::kIppo    ? "own observation"
                      : critic == CriticKind::kConcat ? "global state, concatenated"
                                                      : "global state, entities pooled"},
@@ -77,9 +78,11 @@ std::vector<int> layer_sizes(int inputs, int hidden, int layers, int outputs) {
 // layout: velocity, position, landmarks relative, other agents relative, communication) start at
 // `env`, into column c of own (velocity, position), columns c·n … of landmarks (relative position)
 // and c·(n − 1) … of agents (relative position, that agent's velocity).
+// With a time feature, own's fifth row is the time (set by the caller).
 struct Entities {
   Eigen::MatrixXf own, landmarks, agents;
-  Entities(int n, int width) : own(4, width), landmarks(2, width * n), agents(4, width * (n - 1)) {}
+  Entities(int n, int width, bool time)
+      : own(time ? 5 : 4, width), landmarks(2, width * n), agents(4, width * (n - 1)) {}
   void fill(const float* env, int n, int i, int c) {
     const int obs_size = 6 * n;
     const float* o = env + static_cast<std::ptrdiff_t>(i) * obs_size;
@@ -113,8 +116,14 @@ MappoResult train_mappo(const MappoConfig& config,
   const int steps = config.env.max_cycles;  // one episode per environment per rollout
   const bool pooled = config.variant == PpoVariant::kMappo && config.critic == CriticKind::kPooled;
   const bool central = config.variant == PpoVariant::kMappo && !pooled;  // one value per env
-  const int critic_in = central ? n * obs_size : obs_size;
+  // The critic's input: the global state or the own observation, then the time feature.
+  const int time_rows = config.time_feature ? 1 : 0;
+  const int critic_in = (central ? n * obs_size : obs_size) + time_rows;
+  // The critic reads its own copy of the inputs (rather than the observations in place) when
+  // they differ from the observations: a time row, or IPPO's own observation with it.
+  const bool critic_copy = central || config.time_feature;
   const int e_count = config.envs, samples = e_count * n, total = steps * samples;
+  auto time_of = [&](int k) { return static_cast<float>(k / samples) / static_cast<float>(steps); };
   core::require(
       total % config.minibatches == 0,
       "mappo: the minibatches must divide the rollout's " + std::to_string(total) + " samples");
@@ -128,9 +137,11 @@ MappoResult train_mappo(const MappoConfig& config,
   core::Rng init = core::Rng::stream(config.seed, "mappo.init");
   actor.initialize(init, std::sqrt(2.0f), 0.01f);
   critic.initialize(init, std::sqrt(2.0f), 1.0f);
-  PooledCritic pooled_critic({4, 2, 4, config.hidden});
+  PooledCritic pooled_critic({4 + time_rows, 2, 4, config.hidden});
   if (pooled) pooled_critic.initialize(init);
-  Entities rollout_entities(n, pooled ? samples : 0);
+  Entities rollout_entities(n, pooled ? samples : 0, config.time_feature);
+  Eigen::MatrixXf rollout_critic_input(critic_copy && !pooled ? critic_in : 0,
+                                       central ? e_count : samples);
   std::vector<core::Rng> action_rngs;
   for (int e = 0; e < e_count; ++e)
     action_rngs.push_back(
@@ -172,10 +183,11 @@ MappoResult train_mappo(const MappoConfig& config,
   for (int k = 0; k < kShards; ++k) {
     const int width = mb / kShards + 1;
     shards.push_back({actor, critic, pooled_critic, Eigen::MatrixXf(obs_size, width),
-                      Eigen::MatrixXf(central ? critic_in : 0, width),
+                      Eigen::MatrixXf(critic_copy && !pooled ? critic_in : 0, width),
                       Eigen::MatrixXf(actions, width), Eigen::MatrixXf(1, width),
-                      Entities(n, pooled ? width : 0), std::vector<float>(actions),
-                      std::vector<float>(actions), std::vector<float>(actions)});
+                      Entities(n, pooled ? width : 0, config.time_feature),
+                      std::vector<float>(actions), std::vector<float>(actions),
+                      std::vector<float>(actions)});
   }
   core::WorkerPool update_pool(config.threads);
 
@@ -215,16 +227,23 @@ MappoResult train_mappo(const MappoConfig& config,
       }
       // MAPPO: one value per environment (its agents share the global state), on the joint
       // observations read as columns; IPPO: one per agent.
-      if (pooled)
+      const float time = static_cast<float>(t) / static_cast<float>(steps);
+      if (pooled) {
         for (int k = 0; k < samples; ++k)
           rollout_entities.fill(obs.data() + static_cast<std::ptrdiff_t>(k - k % n) * obs_size, n,
                                 k % n, k);
+        if (config.time_feature) rollout_entities.own.row(4).setConstant(time);
+      } else if (critic_copy) {
+        const auto width = rollout_critic_input.cols();
+        rollout_critic_input.topRows(critic_in - time_rows) =
+            Eigen::Map<const Eigen::MatrixXf>(obs.data(), critic_in - time_rows, width);
+        if (config.time_feature) rollout_critic_input.bottomRows(1).setConstant(time);
+      }
       const Eigen::MatrixXf& v =
-          pooled ? pooled_critic.forward(rollout_entities.own, rollout_entities.landmarks, n,
-                                         rollout_entities.agents, n - 1)
-          : central
-              ? critic.forward(Eigen::Map<const Eigen::MatrixXf>(obs.data(), n * obs_size, e_count))
-              : critic.forward(now);
+          pooled        ? pooled_critic.forward(rollout_entities.own, rollout_entities.landmarks, n,
+                                                rollout_entities.agents, n - 1)
+          : critic_copy ? critic.forward(rollout_critic_input)
+                        : critic.forward(now);
       for (int k = 0; k < samples; ++k) {
         const float value = v(0, central ? k / n : k);
         old_value_buf[static_cast<std::size_t>(base + k)] = value;
@@ -285,8 +304,17 @@ MappoResult train_mappo(const MappoConfig& config,
           for (int c = 0; c < count; ++c) {
             const int k = idx[first + c];
             sh.obs.col(c) = obs_buf.col(k);
-            if (central) sh.state.col(c) = joint_state(k);
-            if (pooled) sh.entities.fill(obs_buf.col(k - k % n).data(), n, k % n, c);
+            if (pooled) {
+              sh.entities.fill(obs_buf.col(k - k % n).data(), n, k % n, c);
+              if (config.time_feature) sh.entities.own(4, c) = time_of(k);
+            } else if (critic_copy) {
+              if (central) {
+                sh.state.col(c).head(critic_in - time_rows) = joint_state(k);
+              } else {
+                sh.state.col(c).head(obs_size) = obs_buf.col(k);
+              }
+              if (config.time_feature) sh.state(critic_in - 1, c) = time_of(k);
+            }
           }
           sh.actor.copy_parameters_from(actor);
           if (pooled) {
@@ -308,11 +336,11 @@ MappoResult train_mappo(const MappoConfig& config,
           sh.actor.backward(sh.grad_logits.leftCols(count));
           // IPPO's critic sees the agent's own observation: the actor's input.
           const Eigen::MatrixXf& values =
-              pooled
-                  ? sh.pooled.forward(sh.entities.own.leftCols(count),
-                                      sh.entities.landmarks.leftCols(count * n), n,
-                                      sh.entities.agents.leftCols(count * (n - 1)), n - 1)
-                  : sh.critic.forward(central ? sh.state.leftCols(count) : sh.obs.leftCols(count));
+              pooled ? sh.pooled.forward(sh.entities.own.leftCols(count),
+                                         sh.entities.landmarks.leftCols(count * n), n,
+                                         sh.entities.agents.leftCols(count * (n - 1)), n - 1)
+                     : sh.critic.forward(critic_copy ? sh.state.leftCols(count)
+                                                     : sh.obs.leftCols(count));
           for (int c = 0; c < count; ++c) {
             const auto k = static_cast<std::size_t>(idx[first + c]);
             const float target = config.value_norm ? norm.normalize(ret_buf[k]) : ret_buf[k];

@@ -65,6 +65,10 @@ struct MappoConfig {
   int hidden = 64;
   int layers = 2;
   bool value_norm = true;
+  /// The critic also reads the episode's elapsed fraction t/25 (Pardo et al. 2018, "Time Limits
+  /// in Reinforcement Learning"): the 25-step end is in the returns but not in the observations,
+  /// so without it the value cannot tell how many rewards are left. Off by default (the paper's).
+  bool time_feature = false;
   std::uint64_t seed = 0;
   int threads = 1;
   core::Json to_json() const;

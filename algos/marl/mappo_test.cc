@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "core/rng.h"
@@ -45,11 +44,17 @@ double greedy_return(policy::SharedActorPolicy actor, int agents) {
 }
 
 TEST(Mappo, TheSameSeedGivesTheSameRunWhateverTheThreadCount) {
-  for (auto [variant, critic] : {std::pair{PpoVariant::kMappo, CriticKind::kConcat},
-                                 std::pair{PpoVariant::kMappo, CriticKind::kPooled},
-                                 std::pair{PpoVariant::kIppo, CriticKind::kConcat}}) {
+  struct Case {
+    PpoVariant variant;
+    CriticKind critic;
+    bool time;
+  };
+  for (auto [variant, critic, time] : {Case{PpoVariant::kMappo, CriticKind::kConcat, false},
+                                       Case{PpoVariant::kMappo, CriticKind::kPooled, true},
+                                       Case{PpoVariant::kIppo, CriticKind::kConcat, true}}) {
     auto config = small(variant, 2000, 1);
     config.critic = critic;
+    config.time_feature = time;
     const auto one = train_mappo(config);
     config.threads = 2;
     const auto two = train_mappo(config);
