@@ -17,6 +17,10 @@
 /// policy, no LayerNorm of the inputs, and no bootstrap at the 25-step end of an episode (MAPPO's
 /// default too: the time limit is treated as an end).
 ///
+/// Named options beyond the paper's settings (bench/RESULTS.md measures them): `time_feature`
+/// (the critic reads t/25), `critic = kPooled` (an order- and count-independent critic), and
+/// fewer environments per update (`envs`), which trades rollout width for more updates per step.
+///
 /// Reproducible: actions are drawn from a stream per environment and minibatches from one
 /// stream, so the same seed gives the same run whatever `threads`.
 
