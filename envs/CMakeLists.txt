@@ -1,7 +1,7 @@
 set(CORAL_MPE_SOURCES mpe/world.cc mpe/env.cc mpe/batch.cc mpe/simple_spread.cc mpe/reference.cc
                       mpe/play.cc mpe/spread_env.cc mpe/speed.cc mpe/simple.cc)
 add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigrid/multigrid.cc
-                       arena/arena.cc ${CORAL_MPE_SOURCES})
+                       arena/arena.cc fleet/fleet.cc ${CORAL_MPE_SOURCES})
 target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
 # MPE is reproduced bit for bit: no fused multiply-add and no fast-math in its unit, whatever
 # the flags elsewhere (MPE2 evaluates every product and sum separately).
@@ -18,4 +18,5 @@ add_test(NAME mpe_exact_fp
 
 coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(coverage_world_test SOURCES coverage/coverage_world_test.cc LIBS coral_envs coral_rl_conformance)
+coral_test(fleet_test SOURCES fleet/fleet_test.cc LIBS coral_envs)
 coral_test(mpe_test SOURCES mpe/mpe_test.cc mpe/batch_test.cc LIBS coral_envs coral_rl_conformance)

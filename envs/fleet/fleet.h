@@ -1,0 +1,145 @@
+#pragma once
+/// \file
+/// The arena at fleet scale (issue 15): E arenas of N robots stepped together, with goals drawn
+/// per episode, and goal-conditioned local observations of a fixed size, so that one shared
+/// network drives any N.
+///
+/// The world is the thesis' arena (thesis §5.1, SPEC §4): integer positions 1…side (400), moves
+/// of 4 units along +x, +y, −x, −y (actions 0–3, the thesis' order; a move that would leave the
+/// arena is not made), plus action 4, stay (a robot must be able to hold its goal). Robots move
+/// together. Rewards are the thesis' arena rewards, per robot: −0.1 every step; −1000 for each
+/// robot closer than 10 to another after the move (the episode ends: a collision); +100 to every
+/// robot when the task is done (the episode ends: a success); the episode is cut at max_steps.
+///
+/// Tasks:
+///  - kAny (coverage): done when every goal has a robot within < 5 of it. A robot observes its
+///    own position and the relative positions of its k nearest goals and k nearest robots.
+///  - kAssigned: each robot is told its goal (at reset, the assignment of the episode's goals
+///    that minimizes the total distance, core/assignment.h; on the platform, the broker's);
+///    done when every robot is within < 5 of its own goal. A robot observes its position, its
+///    goal relative to it, then its k nearest robots.
+/// Observation (floats, lengths divided by the side): [x, y], then for kAssigned [gx − x, gy − y],
+/// then k triples (dx, dy, 1) per goal (kAny) and per robot, nearest first (ties by index), with
+/// (0, 0, 0) where there are fewer than k.
+///
+/// Goals are drawn uniformly in [margin, side − margin]² at least goal_spacing apart; starts
+/// likewise at least start_spacing apart and not within the success distance of a goal.
+/// Optional shaping (`shaping`, off by default: the thesis' rewards): potential-based (Ng,
+/// Harada & Russell 1999), F = γ·Φ(s′) − Φ(s) with Φ = 0 at an episode's end, which leaves the
+/// optimal policies unchanged; Φ = −(0.1 / move)·(distance to the own goal) for kAssigned and
+/// −(0.1 / move)·(mean over goals of the distance to the nearest robot) for kAny, so a move
+/// straight toward the goal earns about what a step costs.
+///
+/// Reproducible: environment e draws from its own stream (seed, "fleet", e). Finished episodes
+/// restart in the same step (the observations returned are the new episode's).
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/assignment.h"
+#include "core/json.h"
+#include "core/rng.h"
+
+namespace coral::envs::fleet {
+
+enum class Task { kAny, kAssigned };
+/// "any" or "assigned"; throws core::Error naming the alternatives.
+Task task_from_name(const std::string& name);
+std::string task_name(Task task);
+
+struct FleetConfig {
+  Task task = Task::kAny;
+  int robots = 8;
+  int side = 400;
+  int move = 4;
+  int neighbours = 4;  ///< k
+  double goal_spacing = 20;
+  double start_spacing = 20;
+  double margin = 10;
+  double step_reward = -0.1;
+  double success_reward = 100;
+  double collision_reward = -1000;
+  double success_distance = 5;     ///< within < this of a goal
+  double collision_distance = 10;  ///< closer than this to another robot
+  int max_steps = 3000;
+  bool shaping = false;
+  double shaping_gamma = 0.99;
+
+  static constexpr int kActions = 5;
+  int observation_size() const {
+    return 2 + (task == Task::kAssigned ? 2 : 3 * neighbours) + 3 * neighbours;
+  }
+  /// Throws core::Error naming the field that is wrong (and why the goals or starts could not
+  /// be placed, when the arena is too crowded for the spacing).
+  void validate() const;
+  core::Json to_json() const;
+};
+
+/// How an episode ended.
+enum class Outcome : std::uint8_t { kRunning = 0, kSuccess = 1, kCollision = 2, kTimeout = 3 };
+
+/// Caller-owned buffers of one batch step.
+struct FleetStep {
+  std::span<float> observations;  ///< [env][robot][observation_size]
+  std::span<float> rewards;       ///< [env][robot]
+  std::span<std::uint8_t> ends;   ///< [env]: 1 where an episode ended in this step
+  std::span<Outcome> outcomes;    ///< [env]: how it ended (kRunning where it did not)
+  std::span<int> lengths;         ///< [env]: the ended episode's steps (0 where it did not)
+};
+
+class FleetBatch {
+ public:
+  FleetBatch(FleetConfig config, int envs, std::uint64_t seed);
+
+  const FleetConfig& config() const { return config_; }
+  int envs() const { return envs_; }
+  int robots() const { return config_.robots; }
+  int observation_size() const { return config_.observation_size(); }
+
+  /// Starts every environment's first episode; writes the observations.
+  void reset(std::span<float> observations);
+  /// One step of every environment (actions [env][robot] in 0…4); throws core::Error naming
+  /// the environment and robot of an action out of range, before anything moves.
+  void step(std::span<const int> actions, const FleetStep& out);
+
+  /// Environment e's robots' and goals' positions ([robot] x, then y), and robot i's goal
+  /// (kAssigned).
+  std::span<const int> robot_x(int e) const { return span_of(rx_, e); }
+  std::span<const int> robot_y(int e) const { return span_of(ry_, e); }
+  std::span<const int> goal_x(int e) const { return span_of(gx_, e); }
+  std::span<const int> goal_y(int e) const { return span_of(gy_, e); }
+  std::span<const int> goal_of(int e) const { return span_of(goal_of_, e); }
+  int steps(int e) const { return steps_[static_cast<std::size_t>(e)]; }
+
+  /// Places environment e's robots and goals (tests, evaluation from chosen layouts); goal_of
+  /// is recomputed for kAssigned. Writes e's observations into `observations` (its n rows).
+  void set_layout(int e, std::span<const int> xs, std::span<const int> ys,
+                  std::span<const int> goal_xs, std::span<const int> goal_ys,
+                  std::span<float> observations);
+
+ private:
+  std::span<const int> span_of(const std::vector<int>& v, int e) const {
+    return std::span<const int>(v).subspan(static_cast<std::size_t>(e) * config_.robots,
+                                           static_cast<std::size_t>(config_.robots));
+  }
+  void new_episode(int e);
+  void assign(int e);
+  void observe(int e, float* out);
+  double potential(int e) const;
+  bool done(int e) const;
+
+  FleetConfig config_;
+  int envs_;
+  std::vector<core::Rng> rngs_;
+  std::vector<int> rx_, ry_, gx_, gy_, goal_of_, steps_;
+  std::vector<double> potential_;
+  core::AssignmentSolver solver_;
+  std::vector<double> costs_;
+  std::vector<int> order_, nx_, ny_;
+  std::vector<double> dist_;
+  std::vector<std::uint8_t> hit_;
+};
+
+}  // namespace coral::envs::fleet

@@ -1,0 +1,213 @@
+// The fleet arena: observations by hand, moves and walls, collisions and successes ending an
+// episode with the thesis' rewards, the assigned goals the optimal assignment, drawn layouts that
+// keep their spacing, shaping that telescopes, and errors naming what was wrong.
+
+#include "envs/fleet/fleet.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "core/error.h"
+
+namespace coral::envs::fleet {
+namespace {
+
+struct Buffers {
+  std::vector<float> obs, rewards;
+  std::vector<std::uint8_t> ends;
+  std::vector<Outcome> outcomes;
+  std::vector<int> lengths;
+  explicit Buffers(const FleetBatch& b)
+      : obs(static_cast<std::size_t>(b.envs() * b.robots() * b.observation_size())),
+        rewards(static_cast<std::size_t>(b.envs() * b.robots())),
+        ends(static_cast<std::size_t>(b.envs())),
+        outcomes(static_cast<std::size_t>(b.envs())),
+        lengths(static_cast<std::size_t>(b.envs())) {}
+  FleetStep out() { return {obs, rewards, ends, outcomes, lengths}; }
+};
+
+FleetConfig small(Task task, int robots) {
+  FleetConfig c;
+  c.task = task;
+  c.robots = robots;
+  c.neighbours = 2;
+  return c;
+}
+
+TEST(Fleet, ObservationsAreTheNearestGoalsAndRobotsRelativeNearestFirst) {
+  FleetBatch batch(small(Task::kAny, 3), 1, 1);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  // Robots at (100,100), (140,100), (100,300); goals at (200,100), (100,120), (300,300).
+  batch.set_layout(0, std::vector{100, 140, 100}, std::vector{100, 100, 300},
+                   std::vector{200, 100, 300}, std::vector{100, 120, 300}, b.obs);
+  const int size = batch.observation_size();
+  ASSERT_EQ(size, 2 + 6 + 6);
+  const float* o = b.obs.data();  // robot 0
+  const float s = 1.0f / 400;
+  const std::vector<float> expected = {100 * s, 100 * s,
+                                       // goals: (100,120) at 20, (200,100) at 100
+                                       0, 20 * s, 1, 100 * s, 0, 1,
+                                       // robots: robot 1 at 40, robot 2 at 200
+                                       40 * s, 0, 1, 0, 200 * s, 1};
+  for (int k = 0; k < size; ++k) EXPECT_FLOAT_EQ(o[k], expected[static_cast<std::size_t>(k)]) << k;
+  // A robot with fewer than k others: one robot, k = 2 → the second triple is zeros.
+  FleetBatch one(small(Task::kAssigned, 1), 1, 1);
+  Buffers b1(one);
+  one.reset(b1.obs);
+  ASSERT_EQ(one.observation_size(), 2 + 2 + 6);
+  EXPECT_EQ(b1.obs[4], 0.0f);
+  EXPECT_EQ(b1.obs[6], 0.0f);
+  EXPECT_EQ(b1.obs[9], 0.0f);
+}
+
+TEST(Fleet, MovesAreFourUnitsWallsHoldAndStayStays) {
+  FleetBatch batch(small(Task::kAssigned, 2), 1, 3);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  batch.set_layout(0, std::vector{398, 50}, std::vector{200, 50}, std::vector{300, 100},
+                   std::vector{300, 300}, b.obs);
+  batch.step(std::vector{0, 1}, b.out());  // robot 0 would leave (402 > 400); robot 1 goes +y
+  EXPECT_EQ(batch.robot_x(0)[0], 398);
+  EXPECT_EQ(batch.robot_y(0)[1], 54);
+  batch.step(std::vector{2, 4}, b.out());  // −x; stay
+  EXPECT_EQ(batch.robot_x(0)[0], 394);
+  EXPECT_EQ(batch.robot_x(0)[1], 50);
+  EXPECT_EQ(batch.robot_y(0)[1], 54);
+  EXPECT_EQ(b.rewards[0], -0.1f);
+  EXPECT_EQ(b.ends[0], 0);
+  EXPECT_EQ(batch.steps(0), 2);
+}
+
+TEST(Fleet, ACollisionEndsTheEpisodeAndCostsTheRobotsInvolved) {
+  FleetBatch batch(small(Task::kAny, 3), 1, 4);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  // Robots 0 and 1 twelve apart on x; both step toward each other: 4 apart.
+  batch.set_layout(0, std::vector{100, 112, 300}, std::vector{100, 100, 300},
+                   std::vector{200, 200, 50}, std::vector{200, 300, 50}, b.obs);
+  batch.step(std::vector{0, 2, 4}, b.out());
+  EXPECT_EQ(b.ends[0], 1);
+  EXPECT_EQ(b.outcomes[0], Outcome::kCollision);
+  EXPECT_EQ(b.lengths[0], 1);
+  EXPECT_FLOAT_EQ(b.rewards[0], -1000.1f);
+  EXPECT_FLOAT_EQ(b.rewards[1], -1000.1f);
+  EXPECT_FLOAT_EQ(b.rewards[2], -0.1f);
+  EXPECT_EQ(batch.steps(0), 0);  // a new episode began in the same step
+}
+
+TEST(Fleet, SuccessNeedsEveryGoalCoveredOrEveryRobotOnItsOwn) {
+  for (Task task : {Task::kAny, Task::kAssigned}) {
+    FleetBatch batch(small(task, 2), 1, 5);
+    Buffers b(batch);
+    batch.reset(b.obs);
+    // Goal 0 at (104,100) next to robot 0 after +x; goal 1 at (300,304) next to robot 1 after +y.
+    batch.set_layout(0, std::vector{100, 300}, std::vector{100, 296}, std::vector{104, 300},
+                     std::vector{100, 304}, b.obs);
+    EXPECT_EQ(batch.goal_of(0)[0], task == Task::kAssigned ? 0 : -1);
+    batch.step(std::vector{0, 4}, b.out());  // only robot 0 arrives
+    EXPECT_EQ(b.ends[0], 0) << task_name(task);
+    batch.step(std::vector{4, 1}, b.out());
+    EXPECT_EQ(b.outcomes[0], Outcome::kSuccess) << task_name(task);
+    EXPECT_FLOAT_EQ(b.rewards[0], 99.9f);
+    EXPECT_EQ(b.lengths[0], 2);
+  }
+}
+
+TEST(Fleet, AssignedGoalsAreTheLeastTotalDistance) {
+  auto c = small(Task::kAssigned, 5);
+  FleetBatch batch(c, 8, 6);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  for (int e = 0; e < 8; ++e) {
+    auto x = batch.robot_x(e), y = batch.robot_y(e), gx = batch.goal_x(e), gy = batch.goal_y(e);
+    auto total = [&](const std::vector<int>& goal_of) {
+      double t = 0;
+      for (int i = 0; i < 5; ++i) {
+        const int j = goal_of[static_cast<std::size_t>(i)];
+        t += std::hypot(x[i] - gx[j], y[i] - gy[j]);
+      }
+      return t;
+    };
+    std::vector<int> perm(5);
+    std::iota(perm.begin(), perm.end(), 0);
+    double best = 1e300;
+    do best = std::min(best, total(perm));
+    while (std::next_permutation(perm.begin(), perm.end()));
+    const std::vector<int> chosen(batch.goal_of(e).begin(), batch.goal_of(e).end());
+    EXPECT_NEAR(total(chosen), best, 1e-9) << e;
+  }
+}
+
+TEST(Fleet, DrawnLayoutsKeepTheirSpacingAndFollowTheSeed) {
+  auto c = small(Task::kAny, 64);
+  FleetBatch batch(c, 4, 7), again(c, 4, 7), other(c, 4, 8);
+  Buffers b(batch), b2(again), b3(other);
+  batch.reset(b.obs);
+  again.reset(b2.obs);
+  other.reset(b3.obs);
+  EXPECT_EQ(b.obs, b2.obs);
+  EXPECT_NE(b.obs, b3.obs);
+  for (int e = 0; e < 4; ++e) {
+    auto x = batch.robot_x(e), y = batch.robot_y(e), gx = batch.goal_x(e), gy = batch.goal_y(e);
+    for (int i = 0; i < 64; ++i) {
+      EXPECT_GE(std::min({x[i], y[i], gx[i], gy[i]}), 10);
+      EXPECT_LE(std::max({x[i], y[i], gx[i], gy[i]}), 390);
+      for (int q = 0; q < i; ++q) {
+        EXPECT_GE(std::hypot(x[i] - x[q], y[i] - y[q]), 20.0);
+        EXPECT_GE(std::hypot(gx[i] - gx[q], gy[i] - gy[q]), 20.0);
+      }
+      for (int j = 0; j < 64; ++j) EXPECT_GE(std::hypot(x[i] - gx[j], y[i] - gy[j]), 5.0);
+    }
+  }
+  EXPECT_NE(std::vector<int>(batch.robot_x(0).begin(), batch.robot_x(0).end()),
+            std::vector<int>(batch.robot_x(1).begin(), batch.robot_x(1).end()));
+}
+
+TEST(Fleet, ShapingTelescopesToTheStartPotential) {
+  for (Task task : {Task::kAny, Task::kAssigned}) {
+    auto c = small(task, 2);
+    c.shaping = true;
+    c.shaping_gamma = 1.0;
+    FleetBatch batch(c, 1, 9);
+    Buffers b(batch);
+    batch.reset(b.obs);
+    // Robot 0 is 20 from goal 0 on x; robot 1 sits 20 from goal 1 on y. Five moves each.
+    batch.set_layout(0, std::vector{100, 300}, std::vector{100, 280}, std::vector{120, 300},
+                     std::vector{100, 300}, b.obs);
+    double total = 0;
+    int steps = 0;
+    for (int t = 0; t < 5 && !b.ends[0]; ++t) {
+      batch.step(std::vector{0, 1}, b.out());
+      total += b.rewards[0] - (-0.1);
+      ++steps;
+    }
+    ASSERT_EQ(b.outcomes[0], Outcome::kSuccess) << task_name(task);
+    // Σ F = Φ(end) − Φ(start) = 0 − Φ(start); Φ(start) = −(0.1/4)·20 for robot 0's own goal
+    // (assigned) or the team's mean nearest distance (20 for both goals).
+    EXPECT_NEAR(total - 100.0, 0.1 / 4 * 20, 1e-5) << task_name(task) << " steps " << steps;
+  }
+}
+
+TEST(Fleet, BadActionsAndCrowdedArenasAreRefusedWithTheReason) {
+  FleetBatch batch(small(Task::kAny, 2), 2, 1);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  try {
+    batch.step(std::vector{0, 1, 7, 0}, b.out());
+    FAIL();
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("robot 0 in environment 1"), std::string::npos)
+        << e.what();
+  }
+  auto crowded = small(Task::kAny, 400);
+  EXPECT_THROW(FleetBatch(crowded, 1, 1), core::Error);
+  EXPECT_THROW(task_from_name("some"), core::Error);
+}
+
+}  // namespace
+}  // namespace coral::envs::fleet
