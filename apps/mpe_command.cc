@@ -223,6 +223,8 @@ void run_train(const TrainArgs& a) {
     std::snprintf(row, sizeof row, "%d,%lld,%.17g,%.17g,%.17g\n", u.update, u.env_steps,
                   u.mean_return, u.occupied, u.entropy);
     csv += row;
+    // The curve so far, every 100 updates: a long run can be watched, and a stopped one keeps it.
+    if (u.update % 100 == 0) folder.write_metrics(csv);
     if (!a.json && (u.update % 20 == 0 || u.update == 1)) {
       std::printf("update %d, %lld steps: mean per-agent return %.2f, occupied %.1f %%, %.0f s\n",
                   u.update, u.env_steps, u.mean_return, 100 * u.occupied, u.seconds);
