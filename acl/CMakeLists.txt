@@ -10,7 +10,7 @@ add_library(coral_acl ${coral_acl_codec_sources} acl_json.cc)
 target_link_libraries(coral_acl PUBLIC coral_core)
 coral_app_link(coral_acl)
 
-coral_test(acl_test SOURCES string_codec_test.cc malformed_test.cc date_time_test.cc
+coral_test(acl_test SOURCES string_codec_test.cc acl_json_test.cc malformed_test.cc date_time_test.cc
            message_template_test.cc sl_expression_test.cc LIBS coral_acl)
 
 # Codec throughput benchmark (bench/acl_bench.cc); a plain executable, run by hand or bench/run.

@@ -493,4 +493,38 @@ void render_episode(const std::filesystem::path& path, const ParticleEpisode& ep
   });
 }
 
+std::vector<std::uint8_t> render_rgb(const ParticleEpisode& episode) {
+  check_episode("the rgb_array image", episode);
+  const ParticleView view(episode, episode.pixels);
+  cairo_surface_t* surface =
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, episode.pixels, episode.pixels);
+  cairo_t* cr = cairo_create(surface);
+  draw_scene(cr, episode, view, episode.frames.size() - 1, episode.caption);
+  cairo_surface_flush(surface);
+  const cairo_status_t status = cairo_status(cr);
+  std::vector<std::uint8_t> rgb;
+  if (status == CAIRO_STATUS_SUCCESS) {
+    const auto side = static_cast<std::size_t>(episode.pixels);
+    rgb.resize(side * side * 3);
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const int stride = cairo_image_surface_get_stride(surface);
+    for (std::size_t y = 0; y < side; ++y) {
+      const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
+      for (std::size_t x = 0; x < side; ++x) {  // RGB24: 0x00RRGGBB in native order
+        std::uint8_t* pixel = rgb.data() + (y * side + x) * 3;
+        pixel[0] = static_cast<std::uint8_t>(row[x] >> 16);
+        pixel[1] = static_cast<std::uint8_t>(row[x] >> 8);
+        pixel[2] = static_cast<std::uint8_t>(row[x]);
+      }
+    }
+  }
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw core::Error(std::string("cannot draw the rgb_array image: ") +
+                      cairo_status_to_string(status));
+  }
+  return rgb;
+}
+
 }  // namespace coral::viz

@@ -54,6 +54,12 @@ struct ParticleEpisode {
 /// failure to write; a GIF that fails part way is removed.
 void render_episode(const std::filesystem::path& path, const ParticleEpisode& episode);
 
+/// The still of `episode` (as render_episode draws it to a PNG) as pixels: `pixels` rows of
+/// `pixels` × (red, green, blue) bytes, top row first — the layout of an (H, W, 3) uint8 image,
+/// as Gymnasium's and PettingZoo's render() "rgb_array" returns it. Throws `core::Error` for an
+/// episode render_episode would refuse.
+std::vector<std::uint8_t> render_rgb(const ParticleEpisode& episode);
+
 /// An 8-bit sRGB colour.
 struct Rgb {
   std::uint8_t r = 0, g = 0, b = 0;

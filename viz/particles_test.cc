@@ -178,6 +178,31 @@ TEST_F(Particles, PngIsTheStillWithTheAgentsAtTheirEnds) {
   cairo_surface_destroy(png);
 }
 
+TEST_F(Particles, RgbIsThePngsPixels) {
+  ParticleEpisode e = three_agents();
+  e.pixels = 600;
+  const fs::path path = dir_ / "episode.png";
+  render_episode(path, e);
+  const std::vector<std::uint8_t> rgb = render_rgb(e);
+  ASSERT_EQ(rgb.size(), 600u * 600u * 3u);
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  const unsigned char* data = cairo_image_surface_get_data(png);
+  const int stride = cairo_image_surface_get_stride(png);
+  int different = 0;
+  for (int y = 0; y < 600; ++y) {
+    for (int x = 0; x < 600; ++x) {
+      const Rgb c = from_cairo(reinterpret_cast<const std::uint32_t*>(data + y * stride)[x]);
+      const std::uint8_t* p = rgb.data() + (static_cast<std::size_t>(y) * 600 + x) * 3;
+      different += c != Rgb{p[0], p[1], p[2]};
+    }
+  }
+  EXPECT_EQ(different, 0);
+  cairo_surface_destroy(png);
+  e.frames.clear();
+  expect_error([&] { render_rgb(e); }, {"rgb_array", "no frames"});
+}
+
 TEST_F(Particles, SvgIsWritten) {
   const fs::path path = dir_ / "episode.svg";
   render_episode(path, three_agents());

@@ -1,0 +1,426 @@
+/// \file
+/// `_coral.mpe`: MPE's simple_spread_v3 and simple_v3 (envs/mpe) for coral.mpe.
+///
+/// - `Parallel`: one environment stepped with PettingZoo's parallel-API dicts, built here in
+///   C++ so that the dict API costs one call per step: `step(actions)` takes {agent: action} and
+///   returns (observations, rewards, terminations, truncations, infos), every array and dict
+///   new (a caller may keep them, as with MPE2).
+/// - `Vector`: `mpe::Batch` of E environments whose outputs are numpy arrays over the batch's
+///   own buffers (`views()`): `step` writes them in place and returns nothing, so a step copies
+///   no observation and allocates nothing when the actions are C-contiguous int32 (discrete) or
+///   float32 (continuous); other integer or float arrays are converted into a buffer kept for it.
+
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "core/error.h"
+#include "envs/mpe/batch.h"
+#include "envs/mpe/env.h"
+#include "envs/mpe/simple.h"
+#include "envs/mpe/simple_spread.h"
+#include "python/bindings.h"
+#include "python/numpy_support.h"
+#include "viz/particles.h"
+
+namespace py = pybind11;
+
+namespace coral::python {
+namespace {
+
+namespace mpe = envs::mpe;
+
+constexpr int kContinuousActionSize = 5;
+
+// The scenario MPE2 calls `name`, with its options (simple_v3 has one agent and no local ratio).
+std::shared_ptr<const mpe::Scenario> make_scenario(const std::string& name, int agents,
+                                                   double local_ratio, int max_cycles,
+                                                   bool continuous) {
+  if (name == "simple_spread_v3") {
+    return mpe::simple_spread({agents, local_ratio, max_cycles, continuous});
+  }
+  if (name == "simple_v3") return mpe::simple({max_cycles, continuous});
+  throw core::Error("unknown MPE scenario \"" + name + "\"", "simple_spread_v3 or simple_v3");
+}
+
+std::string agent_name(int i) { return "agent_" + std::to_string(i); }
+
+// The live agents, for error messages: "agent_0, agent_1, agent_2".
+std::string name_list(int agents) {
+  std::string out;
+  for (int i = 0; i < agents; ++i) out += (i ? ", " : "") + agent_name(i);
+  return out;
+}
+
+// An (rows, 2) float64 array as points; throws ValueError naming `what` for another shape.
+std::vector<mpe::Vec2> points(const py::handle& value, std::size_t rows, const std::string& what) {
+  const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+  if (!array || array.ndim() != 2 || static_cast<std::size_t>(array.shape(0)) != rows ||
+      array.shape(1) != 2) {
+    throw py::value_error(what + " must be " + std::to_string(rows) +
+                          " (x, y) pairs, an array of " + "shape (" + std::to_string(rows) +
+                          ", 2)");
+  }
+  std::vector<mpe::Vec2> out(rows);
+  for (std::size_t k = 0; k < rows; ++k) out[k] = {array.at(k, 0), array.at(k, 1)};
+  return out;
+}
+
+class Parallel {
+ public:
+  explicit Parallel(std::shared_ptr<const mpe::Scenario> scenario)
+      : env_(std::move(scenario)),
+        agents_(env_.num_agents()),
+        size_(env_.observation_size()),
+        continuous_(env_.scenario().continuous_actions()),
+        observations_(static_cast<std::size_t>(agents_ * size_)),
+        discrete_(static_cast<std::size_t>(agents_)),
+        continuous_actions_(static_cast<std::size_t>(agents_ * kContinuousActionSize)) {
+    for (int i = 0; i < agents_; ++i) names_.emplace_back(agent_name(i));
+  }
+
+  const mpe::Env& env() const { return env_; }
+
+  py::dict reset(std::uint64_t seed) {
+    env_.reset(seed);
+    return observation_dict();
+  }
+
+  // A new episode from a given state: the agents' positions and velocities, then the other
+  // entities' (landmarks') positions.
+  py::dict set_state(const py::handle& agent_pos, const py::handle& agent_vel,
+                     const py::handle& other_pos) {
+    const auto agents = static_cast<std::size_t>(agents_);
+    const auto others = static_cast<std::size_t>(env_.world().entities() - agents_);
+    env_.set_state(points(agent_pos, agents, "agent_pos"), points(agent_vel, agents, "agent_vel"),
+                   points(other_pos, others, "landmark_pos"));
+    return observation_dict();
+  }
+
+  py::tuple step(const py::handle& actions) {
+    read_actions(actions);
+    if (continuous_) {
+      env_.step_continuous(continuous_actions_);
+    } else {
+      env_.step(discrete_);
+    }
+    py::dict rewards, terminations, truncations, infos;
+    const bool truncated = env_.truncated();
+    for (int i = 0; i < agents_; ++i) {
+      const py::str& name = names_[static_cast<std::size_t>(i)];
+      rewards[name] = py::float_(env_.rewards()[static_cast<std::size_t>(i)]);
+      terminations[name] = py::bool_(false);
+      truncations[name] = py::bool_(truncated);
+      infos[name] = py::dict();
+    }
+    return py::make_tuple(observation_dict(), rewards, terminations, truncations, infos);
+  }
+
+  py::array_t<float> observe(int agent) {
+    if (agent < 0 || agent >= agents_) throw py::key_error("no agent " + std::to_string(agent));
+    py::array_t<float> out(size_);
+    env_.observe(agent, {out.mutable_data(), static_cast<std::size_t>(size_)});
+    return out;
+  }
+
+  // The N observations concatenated (MPE2's state()).
+  py::array_t<float> state() {
+    py::array_t<float> out(static_cast<py::ssize_t>(agents_) * size_);
+    env_.observe_all({out.mutable_data(), static_cast<std::size_t>(agents_ * size_)});
+    return out;
+  }
+
+  // Every entity's position (agents first), an (M, 2) float64 array.
+  py::array_t<double> positions() const {
+    const int entities = env_.world().entities();
+    py::array_t<double> out({entities, 2});
+    auto view = out.mutable_unchecked<2>();
+    for (int m = 0; m < entities; ++m) {
+      const mpe::Vec2 p = env_.position(m);
+      view(m, 0) = p.x, view(m, 1) = p.y;
+    }
+    return out;
+  }
+
+  py::array_t<double> velocities() const {
+    py::array_t<double> out({agents_, 2});
+    auto view = out.mutable_unchecked<2>();
+    for (int i = 0; i < agents_; ++i) {
+      const mpe::Vec2 v = env_.velocity(i);
+      view(i, 0) = v.x, view(i, 1) = v.y;
+    }
+    return out;
+  }
+
+ private:
+  py::dict observation_dict() {
+    env_.observe_all(observations_);
+    py::dict out;
+    for (int i = 0; i < agents_; ++i) {
+      py::array_t<float> one(size_);
+      std::memcpy(one.mutable_data(), observations_.data() + static_cast<std::size_t>(i) * size_,
+                  sizeof(float) * static_cast<std::size_t>(size_));
+      out[names_[static_cast<std::size_t>(i)]] = std::move(one);
+    }
+    return out;
+  }
+
+  // Reads {agent: action} into discrete_ or continuous_actions_; throws KeyError for a missing
+  // or unknown agent, TypeError or ValueError for an action that is not one of the space.
+  void read_actions(const py::handle& actions) {
+    if (!PyDict_Check(actions.ptr())) {
+      throw py::type_error("step takes a dict {agent: action}, not a " +
+                           py::str(actions.get_type().attr("__name__")).cast<std::string>());
+    }
+    const auto dict = py::reinterpret_borrow<py::dict>(actions);
+    for (int i = 0; i < agents_; ++i) {
+      const py::str& name = names_[static_cast<std::size_t>(i)];
+      PyObject* value = PyDict_GetItemWithError(dict.ptr(), name.ptr());
+      if (value == nullptr) {
+        if (PyErr_Occurred()) throw py::error_already_set();
+        throw py::key_error("no action for " + agent_name(i) +
+                            ": step needs one for every live agent (" + name_list(agents_) + ")");
+      }
+      if (continuous_) {
+        read_box_action(py::handle(value), i);
+      } else {
+        discrete_[static_cast<std::size_t>(i)] = read_discrete_action(py::handle(value), i);
+      }
+    }
+    if (static_cast<int>(dict.size()) != agents_) {
+      for (const auto& [key, value] : dict) {
+        bool known = false;
+        for (const py::str& name : names_) known = known || key.equal(name);
+        if (!known) {
+          throw py::key_error("unknown agent " + py::repr(key).cast<std::string>() +
+                              ": the live agents are " + name_list(agents_));
+        }
+      }
+    }
+  }
+
+  int read_discrete_action(const py::handle& value, int agent) const {
+    const std::string whose = "the action of " + agent_name(agent);
+    const std::optional<long long> number = integer_of(value);
+    if (!number) {
+      throw py::type_error(whose + " is " + describe(value) +
+                           "; Discrete(5) actions are the ints 0 to 4");
+    }
+    if (*number < 0 || *number > 4) {
+      throw py::value_error(whose + " is " + std::to_string(*number) +
+                            ", outside Discrete(5): 0 none, 1 -x, 2 +x, 3 -y, 4 +y");
+    }
+    return static_cast<int>(*number);
+  }
+
+  void read_box_action(const py::handle& value, int agent) {
+    const std::string whose = "the action of " + agent_name(agent);
+    const py::array array =
+        real_array(value, whose, "array of 5 floats (Box(0, 1, (5,), float32))");
+    if (array.ndim() != 1 || array.shape(0) != kContinuousActionSize) {
+      throw py::value_error(whose + " has shape " + shape_text(array) +
+                            "; Box(0, 1, (5,), float32) actions have shape (5,)");
+    }
+    const auto floats =
+        py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
+    std::memcpy(
+        continuous_actions_.data() + static_cast<std::size_t>(agent) * kContinuousActionSize,
+        floats.data(), sizeof(float) * kContinuousActionSize);
+  }
+
+  mpe::Env env_;
+  int agents_, size_;
+  bool continuous_;
+  std::vector<py::str> names_;
+  std::vector<float> observations_;
+  std::vector<int> discrete_;
+  std::vector<float> continuous_actions_;
+};
+
+class Vector {
+ public:
+  Vector(std::shared_ptr<const mpe::Scenario> scenario, int envs, std::uint64_t seed, int threads)
+      : scenario_(std::move(scenario)),
+        threads_(threads),
+        batch_(std::make_unique<mpe::Batch>(scenario_, envs, seed, threads)),
+        buffers_(*batch_),
+        ended_(static_cast<std::size_t>(envs)) {}
+
+  int envs() const { return batch_->envs(); }
+  int agents() const { return batch_->agents(); }
+  int observation_size() const { return batch_->observation_size(); }
+  int threads() const { return batch_->threads(); }
+  const mpe::Batch& batch() const { return *batch_; }
+
+  // A new episode everywhere; a seed starts the environments' seed streams again from it.
+  void reset(std::optional<std::uint64_t> seed) {
+    if (seed) batch_ = std::make_unique<mpe::Batch>(scenario_, envs(), *seed, threads_);
+    batch_->reset(buffers_.observations);
+    std::fill(ended_.begin(), ended_.end(), std::uint8_t{0});
+  }
+
+  void step(const py::handle& actions) {
+    const bool continuous = scenario_->continuous_actions();
+    const std::vector<py::ssize_t> shape =
+        continuous ? std::vector<py::ssize_t>{envs(), agents(), kContinuousActionSize}
+                   : std::vector<py::ssize_t>{envs(), agents()};
+    const std::string what = continuous ? "(E, N, 5) float32 array" : "(E, N) int array";
+    const py::array array = continuous ? real_array(actions, "the actions", what)
+                                       : integer_array(actions, "the actions", what);
+    if (array.ndim() != static_cast<py::ssize_t>(shape.size()) ||
+        !std::equal(shape.begin(), shape.end(), array.shape())) {
+      throw py::value_error("the actions have shape " + shape_text(array) + "; this vector_env " +
+                            "takes an " + what + " of shape " + shape_text(shape));
+    }
+    const auto out = buffers_.output();
+    if (continuous) {
+      const float* data = contiguous_as<float>(array, float_actions_);
+      const std::span<const float> span(data, array.size());
+      py::gil_scoped_release release;
+      batch_->step_continuous(span, out);
+    } else {
+      const int* data = contiguous_as<int>(array, int_actions_);
+      const std::span<const int> span(data, array.size());
+      py::gil_scoped_release release;
+      batch_->step(span, out);
+    }
+    const auto n = static_cast<std::size_t>(agents());
+    for (std::size_t e = 0; e < ended_.size(); ++e) {
+      std::uint8_t any = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        any |= buffers_.terminations[e * n + i] | buffers_.truncations[e * n + i];
+      }
+      ended_[e] = any;
+    }
+  }
+
+  // The arrays over the buffers, each with `self` as its base (which keeps the buffers alive):
+  // observations (E, N, D) float32, rewards (E, N) float64, terminations and truncations (E, N)
+  // bool, final observations (E, N, D) float32, and which environments ended (E,) bool.
+  static py::tuple views(const py::object& self) {
+    auto& v = self.cast<Vector&>();
+    const py::ssize_t e = v.envs(), n = v.agents(), d = v.observation_size();
+    const auto flags = [&](std::vector<std::uint8_t>& data, std::vector<py::ssize_t> shape) {
+      return py::array(py::dtype("bool"), std::move(shape), {}, data.data(), self);
+    };
+    return py::make_tuple(
+        py::array_t<float>({e, n, d}, {}, v.buffers_.observations.data(), self),
+        py::array_t<double>({e, n}, {}, v.buffers_.rewards.data(), self),
+        flags(v.buffers_.terminations, {e, n}), flags(v.buffers_.truncations, {e, n}),
+        py::array_t<float>({e, n, d}, {}, v.buffers_.final_observations.data(), self),
+        flags(v.ended_, {e}));
+  }
+
+  std::uintptr_t observation_address() const {
+    return reinterpret_cast<std::uintptr_t>(buffers_.observations.data());
+  }
+
+ private:
+  std::shared_ptr<const mpe::Scenario> scenario_;
+  int threads_;
+  std::unique_ptr<mpe::Batch> batch_;
+  mpe::BatchBuffers buffers_;
+  std::vector<std::uint8_t> ended_;
+  std::vector<int> int_actions_;      // conversions of actions given in another integer type
+  std::vector<float> float_actions_;  // ... or float type
+};
+
+// The still of an episode: frames (T + 1, N, 2) agent positions, landmarks (L, 2).
+py::array_t<std::uint8_t> render_rgb(const py::handle& frames, const py::handle& landmarks,
+                                     double agent_size, double landmark_size, int pixels,
+                                     const std::string& title, const std::string& caption) {
+  const auto f = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(frames);
+  const auto l = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(landmarks);
+  if (!f || f.ndim() != 3 || f.shape(2) != 2 || !l || l.ndim() != 2 || l.shape(1) != 2) {
+    throw py::value_error("render_rgb takes frames of shape (T + 1, N, 2) and landmarks (L, 2)");
+  }
+  viz::ParticleEpisode episode;
+  episode.title = title;
+  episode.caption = caption;
+  episode.pixels = pixels;
+  episode.landmark_size = landmark_size;
+  episode.agent_sizes.assign(static_cast<std::size_t>(f.shape(1)), agent_size);
+  for (py::ssize_t t = 0; t < f.shape(0); ++t) {
+    auto& frame = episode.frames.emplace_back();
+    for (py::ssize_t i = 0; i < f.shape(1); ++i) frame.emplace_back(f.at(t, i, 0), f.at(t, i, 1));
+  }
+  for (py::ssize_t k = 0; k < l.shape(0); ++k)
+    episode.landmarks.emplace_back(l.at(k, 0), l.at(k, 1));
+  const std::vector<std::uint8_t> rgb = viz::render_rgb(episode);
+  py::array_t<std::uint8_t> out({pixels, pixels, 3});
+  std::memcpy(out.mutable_data(), rgb.data(), rgb.size());
+  return out;
+}
+
+}  // namespace
+
+void bind_mpe(py::module_& m) {
+  py::class_<Parallel>(m, "Parallel",
+                       "One MPE environment stepped with PettingZoo parallel-API dicts")
+      .def(py::init([](const std::string& scenario, int agents, double local_ratio, int max_cycles,
+                       bool continuous) {
+             return Parallel(make_scenario(scenario, agents, local_ratio, max_cycles, continuous));
+           }),
+           py::arg("scenario"), py::arg("N"), py::arg("local_ratio"), py::arg("max_cycles"),
+           py::arg("continuous_actions"))
+      .def_property_readonly("num_agents", [](const Parallel& p) { return p.env().num_agents(); })
+      .def_property_readonly("observation_size",
+                             [](const Parallel& p) { return p.env().observation_size(); })
+      .def_property_readonly("entities",
+                             [](const Parallel& p) { return p.env().world().entities(); })
+      .def_property_readonly(
+          "agent_size", [](const Parallel& p) { return p.env().world().spec().entities[0].size; })
+      .def_property_readonly("landmark_size",
+                             [](const Parallel& p) {
+                               const auto& entities = p.env().world().spec().entities;
+                               return entities.back().size;
+                             })
+      .def_property_readonly("steps", [](const Parallel& p) { return p.env().steps(); })
+      .def_property_readonly("max_cycles",
+                             [](const Parallel& p) { return p.env().scenario().max_cycles(); })
+      .def_property_readonly("truncated", [](const Parallel& p) { return p.env().truncated(); })
+      .def("reset", &Parallel::reset, py::arg("seed"), "New episode from seed; observations")
+      .def("set_state", &Parallel::set_state, py::arg("agent_pos"), py::arg("agent_vel"),
+           py::arg("landmark_pos"), "New episode from a given state; observations")
+      .def("step", &Parallel::step, py::arg("actions"),
+           "(observations, rewards, terminations, truncations, infos) of one parallel step")
+      .def("observe", &Parallel::observe, py::arg("agent"))
+      .def("state", &Parallel::state)
+      .def("positions", &Parallel::positions, "(M, 2) positions of every entity, agents first")
+      .def("velocities", &Parallel::velocities, "(N, 2) velocities of the agents")
+      .def("collisions", [](const Parallel& p, int agent) { return p.env().collisions(agent); });
+
+  py::class_<Vector>(m, "Vector", "E MPE environments stepped together into numpy views")
+      .def(py::init([](const std::string& scenario, int envs, int agents, double local_ratio,
+                       int max_cycles, bool continuous, std::uint64_t seed, int threads) {
+             return std::make_unique<Vector>(
+                 make_scenario(scenario, agents, local_ratio, max_cycles, continuous), envs, seed,
+                 threads);
+           }),
+           py::arg("scenario"), py::arg("num_envs"), py::arg("N"), py::arg("local_ratio"),
+           py::arg("max_cycles"), py::arg("continuous_actions"), py::arg("seed"),
+           py::arg("threads"))
+      .def_property_readonly("num_envs", &Vector::envs)
+      .def_property_readonly("num_agents", &Vector::agents)
+      .def_property_readonly("observation_size", &Vector::observation_size)
+      .def_property_readonly("threads", &Vector::threads)
+      .def_property_readonly("observation_address", &Vector::observation_address)
+      .def("reset", &Vector::reset, py::arg("seed") = py::none())
+      .def("step", &Vector::step, py::arg("actions"))
+      .def("views", &Vector::views)
+      .def("steps", [](const Vector& v, int e) { return v.batch().steps(e); })
+      .def("episodes", [](const Vector& v, int e) { return v.batch().episodes(e); });
+
+  m.def("episode_seeds", &mpe::Batch::episode_seeds, py::arg("seed"), py::arg("env"),
+        py::arg("count"), "The first episode seeds of environment `env` of a batch seeded so");
+  m.def("render_rgb", &render_rgb, py::arg("frames"), py::arg("landmarks"), py::arg("agent_size"),
+        py::arg("landmark_size"), py::arg("pixels"), py::arg("title") = "", py::arg("caption") = "",
+        "The still of an episode as an (H, W, 3) uint8 image");
+}
+
+}  // namespace coral::python
