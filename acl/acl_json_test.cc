@@ -31,7 +31,7 @@ TEST(AclJson, EveryJadeMessageRoundTrips) {
 
 TEST(AclJson, EveryFieldRoundTrips) {
   AclMessage m;
-  m.performative = Performative::kCallForProposal;
+  m.performative = Performative::kCfp;
   m.sender = AgentId("broker@coral", {"http://127.0.0.1:7778/acc"});
   m.sender->resolvers.push_back(AgentId("ams@coral"));
   m.sender->user_defined.emplace_back("X-team", "blue");

@@ -29,9 +29,12 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from mpe2_check import install_pygame_stand_in  # noqa: E402  (the one stand-in, shared)
 
 
-def run(n, seconds, actions="predrawn"):
+def run(n, seconds, actions="predrawn", simple_spread_v3=None):
+    """The loop; `simple_spread_v3` is the module whose parallel_env runs (MPE2's by default,
+    coral.mpe's for bench/python_bindings.py: the same loop for both)."""
     import numpy as np
-    from mpe2 import simple_spread_v3
+    if simple_spread_v3 is None:
+        from mpe2 import simple_spread_v3
 
     env = simple_spread_v3.parallel_env(N=n, max_cycles=25)
     env.reset(seed=0)

@@ -130,8 +130,7 @@ def test_options_and_arguments_are_checked():
     with pytest.raises(ValueError, match="rgb_array"):
         simple_spread_v3.parallel_env(render_mode="human")
     env = simple_spread_v3.parallel_env()
-    with pytest.raises(ValueError, match="initial_state"):
-        env.reset(options={"seedling": 1})
+    env.reset(seed=0, options={"options": 1})  # unknown options are ignored, as PettingZoo tests
     with pytest.raises(ValueError, match=r"agent_pos must be 3 \(x, y\) pairs"):
         env.reset(options={"initial_state": {"agent_pos": [[0, 0]], "agent_vel": np.zeros((3, 2)),
                                              "landmark_pos": np.zeros((3, 2))}})

@@ -42,8 +42,6 @@ class CoverageParallelEnv(_api.ParallelEnv):
         return self.action_spaces[self._checked(agent)]
 
     def reset(self, seed=None, options=None):
-        if options:
-            raise ValueError(f"{self.metadata['name']}.reset takes no options")
         if seed is not None:
             self._seeds = _api.episode_seeds(seed)
             positions = self._core.reset(int(seed))

@@ -40,8 +40,6 @@ class GridWorld(_api.Env):
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
-        if options:
-            raise ValueError("GridWorld.reset takes no options (configure the world when making it)")
         if seed is not None:
             state = self._core.reset(int(seed))
         elif not self._seeded:  # never seeded: a seed from the environment's own generator

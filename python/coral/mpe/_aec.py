@@ -111,7 +111,8 @@ class AECEnv(_api.AECEnv):
         return value
 
     def _dead_step(self, action):
-        """The step of an agent whose episode is over: removes it (PettingZoo's dead step)."""
+        """The step of an agent whose episode is over: removes it and clears the rewards
+        (PettingZoo's dead step)."""
         agent = self.agent_selection
         if action is not None:
             raise ValueError(f"{agent} is done: the only action it takes is None")
@@ -119,4 +120,5 @@ class AECEnv(_api.AECEnv):
         for table in (self.rewards, self._cumulative_rewards, self.terminations, self.truncations,
                       self.infos):
             table.pop(agent, None)
+        self.rewards = {a: 0.0 for a in self.agents}
         self.agent_selection = self.agents[0] if self.agents else None

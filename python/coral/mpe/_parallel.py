@@ -29,7 +29,8 @@ class ParallelEnv(_api.ParallelEnv):
 
     ``options={"initial_state": {"agent_pos": (N, 2), "agent_vel": (N, 2), "landmark_pos":
     (L, 2)}}`` starts the episode from that state instead of a random one (the state after
-    reset of data/mpe's reference files), so that an episode of MPE2 can be replayed exactly.
+    reset of data/mpe's reference files), so that an episode of MPE2 can be replayed exactly;
+    other options are ignored (PettingZoo's API test passes made-up ones).
     """
 
     def __init__(self, scenario, name, N, local_ratio, max_cycles, continuous_actions, render_mode):
@@ -61,13 +62,7 @@ class ParallelEnv(_api.ParallelEnv):
         return self.action_spaces[self._checked(agent)]
 
     def reset(self, seed=None, options=None):
-        start = None
-        if options:
-            unknown = set(options) - {"initial_state"}
-            if unknown:
-                raise ValueError(f"reset options {sorted(unknown)} are unknown; the one option is "
-                                 "'initial_state'")
-            start = options.get("initial_state")
+        start = (options or {}).get("initial_state")  # other options are ignored, as PettingZoo's
         if seed is not None:
             self._seeds = _api.episode_seeds(seed)
         elif self._seeds is None:

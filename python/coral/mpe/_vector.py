@@ -63,9 +63,7 @@ class VectorEnv:
 
     def reset(self, seed=None, options=None):
         """New episodes everywhere → (observations, infos). With a seed, the environments' seed
-        streams start again from it; without, they go on."""
-        if options:
-            raise ValueError("vector_env.reset takes no options")
+        streams start again from it; without, they go on. `options` are ignored."""
         self._core.reset(seed)
         self._started = True
         return self.observations, {}
