@@ -32,20 +32,28 @@ if(CORAL_TSAN)
   add_link_options(-fsanitize=thread)
 endif()
 
+# Only the Python module and the libraries it links (what `pip install .` builds through
+# pyproject.toml): no command line, no tests, so neither CLI11 nor GoogleTest is needed.
+option(CORAL_PYTHON_ONLY "Build only the Python module coral (python/)" OFF)
+
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
-
-enable_testing()
-include(GoogleTest)
+if(NOT CORAL_PYTHON_ONLY)
+  find_package(CLI11 REQUIRED)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+endif()
 
 # coral_test(NAME SOURCES... LIBS ...): one GoogleTest binary beside the code it tests.
 function(coral_test name)
+  if(CORAL_PYTHON_ONLY)
+    return()
+  endif()
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
@@ -66,6 +74,9 @@ set(CORAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 # makes the build re-configure when a module's CMakeLists.txt appears.
 file(GLOB coral_module_lists CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/*/CMakeLists.txt)
 set(CORAL_SKIP_MODULES "" CACHE STRING "Modules to leave out of this build (for partial builds)")
+if(CORAL_PYTHON_ONLY)
+  list(APPEND CORAL_SKIP_MODULES algos platform transport robots web apps bench)
+endif()
 foreach(module core rl envs policy algos viz acl platform transport robots web python apps bench)
   if(module IN_LIST CORAL_SKIP_MODULES)
     continue()

@@ -11,7 +11,13 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 # numpy is needed at run time only (pybind11 reaches its arrays through its C API at import).
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-find_package(pybind11 2.6 CONFIG REQUIRED)  # Debian's pybind11-dev; uses the Python3 found above
+# Debian's pybind11-dev, or (pip install .) the pybind11 of the build environment.
+find_package(pybind11 2.6 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -m pybind11 --cmakedir
+                  OUTPUT_VARIABLE pybind11_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+endif()
 
 # The libraries the module links are built position-independent so that they can go into a
 # shared object; without semantic interposition GCC optimizes them as it does for executables
@@ -53,6 +59,5 @@ foreach(test ${coral_python_tests})
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_${name} PROPERTIES TIMEOUT 900
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CORAL_DATA_DIR=${CORAL_DATA_DIR};CORAL_BUILD_DIR=${CMAKE_BINARY_DIR}"
-                       DEPENDS _coral)
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CORAL_DATA_DIR=${CORAL_DATA_DIR};CORAL_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()

@@ -57,6 +57,18 @@ std::string name_list(int agents) {
   return out;
 }
 
+// The (count, 2) float64 array of vector(k) for k < count.
+template <class Get>
+py::array_t<double> vectors(int count, Get vector) {
+  py::array_t<double> out({count, 2});
+  auto view = out.mutable_unchecked<2>();
+  for (int k = 0; k < count; ++k) {
+    const mpe::Vec2 v = vector(k);
+    view(k, 0) = v.x, view(k, 1) = v.y;
+  }
+  return out;
+}
+
 // An (rows, 2) float64 array as points; throws ValueError naming `what` for another shape.
 std::vector<mpe::Vec2> points(const py::handle& value, std::size_t rows, const std::string& what) {
   const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
@@ -137,24 +149,12 @@ class Parallel {
 
   // Every entity's position (agents first), an (M, 2) float64 array.
   py::array_t<double> positions() const {
-    const int entities = env_.world().entities();
-    py::array_t<double> out({entities, 2});
-    auto view = out.mutable_unchecked<2>();
-    for (int m = 0; m < entities; ++m) {
-      const mpe::Vec2 p = env_.position(m);
-      view(m, 0) = p.x, view(m, 1) = p.y;
-    }
-    return out;
+    return vectors(env_.world().entities(), [&](int m) { return env_.position(m); });
   }
 
+  // The agents' velocities, an (N, 2) float64 array.
   py::array_t<double> velocities() const {
-    py::array_t<double> out({agents_, 2});
-    auto view = out.mutable_unchecked<2>();
-    for (int i = 0; i < agents_; ++i) {
-      const mpe::Vec2 v = env_.velocity(i);
-      view(i, 0) = v.x, view(i, 1) = v.y;
-    }
-    return out;
+    return vectors(agents_, [&](int i) { return env_.velocity(i); });
   }
 
  private:

@@ -17,6 +17,7 @@ ALLOWED = {
     "transport": {"platform", "acl", "core"},
     "robots": {"platform", "acl", "policy", "core"},
     "web": {"platform", "acl", "core"},
+    "python": {"rl", "envs", "policy", "acl", "viz", "core"},
     "apps": None,  # everything
     "bench": None,
     "tools": None,
