@@ -10,6 +10,8 @@ Agent-steps per second of simple_spread_v3 at N = 3 and 8 for:
   list empties);
 - coral.mpe's vector_env at E = 1, 64 and 1024 on one thread: step() with an (E, N) int32
   array, one of 25 predrawn per episode, the outputs read in place.
+- for reference, the same batch stepped by C++ alone: `coral mpe bench --envs 1024 --threads 1`
+  (when BUILD/coral exists), so that the table shows what the Python loop costs.
 Each runner runs R times (default 3) for about S seconds (default 2), interleaved in that
 order, and its best run is kept (the machine is shared; the best run is the least disturbed).
 Prints a Markdown table with the ratios to MPE2's parallel_env (per agent-step), or JSON lines.
@@ -19,6 +21,7 @@ one of tools/mpe2_check.py).
 import argparse
 import json
 import os
+import subprocess
 import sys
 import time
 
@@ -48,6 +51,16 @@ def vector_run(simple_spread_v3, n, envs, seconds):
             "agent_steps_per_s": steps * envs * n / elapsed}
 
 
+def cpp_run(binary, n, envs, seconds):
+    """`coral mpe bench`: the batch stepped by a C++ loop (about `seconds` of steps)."""
+    steps = max(25, int(seconds * 2e7 / (n * envs)))  # ~20 M agent-steps/s on a quiet core
+    out = subprocess.run([binary, "mpe", "bench", "--agents", str(n), "--envs", str(envs),
+                          "--threads", "1", "--steps", str(steps), "--json"], check=True,
+                         capture_output=True, text=True).stdout
+    result = json.loads(out)
+    return {"agents": n, "envs": envs, "agent_steps_per_s": result["agent_steps_per_s"]}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--build", default="build", help="the build folder (its python/ has coral)")
@@ -73,6 +86,10 @@ def main():
         runners.append((n, "coral parallel_env", 1, lambda n=n: parallel_run(n, args.seconds, "predrawn", coral_spread)))
         for envs in ENVS:
             runners.append((n, "coral vector_env", envs, lambda n=n, e=envs: vector_run(coral_spread, n, e, args.seconds)))
+        binary = os.path.join(args.build, "coral")
+        if os.path.exists(binary):
+            runners.append((n, "C++ loop (coral mpe bench)", 1024,
+                            lambda n=n: cpp_run(binary, n, 1024, args.seconds)))
     best = {}
     for _ in range(args.repeats):
         for n, label, envs, function in runners:
