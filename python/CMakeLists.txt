@@ -32,7 +32,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 set(coral_python_dir ${CMAKE_BINARY_DIR}/python/coral)
-pybind11_add_module(_coral NO_EXTRAS module.cc json_convert.cc numpy_support.cc mpe_bindings.cc grid_bindings.cc
+pybind11_add_module(_coral NO_EXTRAS module.cc json_convert.cc numpy_support.cc mpe_bindings.cc mpe_vector_bindings.cc
+                    grid_bindings.cc
                     coverage_bindings.cc policy_bindings.cc acl_bindings.cc)
 target_link_libraries(_coral PRIVATE ${coral_python_libraries})
 set_target_properties(_coral PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${coral_python_dir})

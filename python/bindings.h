@@ -14,6 +14,8 @@
 namespace coral::python {
 
 void bind_mpe(pybind11::module_& m);
+/// `_coral.mpe.Vector` (called by bind_mpe).
+void bind_mpe_vector(pybind11::module_& m);
 void bind_grid(pybind11::module_& m);
 void bind_coverage(pybind11::module_& m);
 void bind_policy(pybind11::module_& m);

@@ -5,10 +5,7 @@
 ///   C++ so that the dict API costs one call per step: `step(actions)` takes {agent: action} and
 ///   returns (observations, rewards, terminations, truncations, infos), every array and dict
 ///   new (a caller may keep them, as with MPE2).
-/// - `Vector`: `mpe::Batch` of E environments whose outputs are numpy arrays over the batch's
-///   own buffers (`views()`): `step` writes them in place and returns nothing, so a step copies
-///   no observation and allocates nothing when the actions are C-contiguous int32 (discrete) or
-///   float32 (continuous); other integer or float arrays are converted into a buffer kept for it.
+/// - `Vector` (mpe_vector_bindings.cc): the batch of E environments as numpy views.
 
 #include <cstring>
 #include <optional>
@@ -19,12 +16,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "core/error.h"
 #include "envs/mpe/batch.h"
 #include "envs/mpe/env.h"
-#include "envs/mpe/simple.h"
-#include "envs/mpe/simple_spread.h"
 #include "python/bindings.h"
+#include "python/mpe_scenario.h"
 #include "python/numpy_support.h"
 #include "viz/particles.h"
 
@@ -32,21 +27,6 @@ namespace py = pybind11;
 
 namespace coral::python {
 namespace {
-
-namespace mpe = envs::mpe;
-
-constexpr int kContinuousActionSize = 5;
-
-// The scenario MPE2 calls `name`, with its options (simple_v3 has one agent and no local ratio).
-std::shared_ptr<const mpe::Scenario> make_scenario(const std::string& name, int agents,
-                                                   double local_ratio, int max_cycles,
-                                                   bool continuous) {
-  if (name == "simple_spread_v3") {
-    return mpe::simple_spread({agents, local_ratio, max_cycles, continuous});
-  }
-  if (name == "simple_v3") return mpe::simple({max_cycles, continuous});
-  throw core::Error("unknown MPE scenario \"" + name + "\"", "simple_spread_v3 or simple_v3");
-}
 
 std::string agent_name(int i) { return "agent_" + std::to_string(i); }
 
@@ -242,94 +222,6 @@ class Parallel {
   std::vector<float> continuous_actions_;
 };
 
-class Vector {
- public:
-  Vector(std::shared_ptr<const mpe::Scenario> scenario, int envs, std::uint64_t seed, int threads)
-      : scenario_(std::move(scenario)),
-        threads_(threads),
-        batch_(std::make_unique<mpe::Batch>(scenario_, envs, seed, threads)),
-        buffers_(*batch_),
-        ended_(static_cast<std::size_t>(envs)) {}
-
-  int envs() const { return batch_->envs(); }
-  int agents() const { return batch_->agents(); }
-  int observation_size() const { return batch_->observation_size(); }
-  int threads() const { return batch_->threads(); }
-  const mpe::Batch& batch() const { return *batch_; }
-
-  // A new episode everywhere; a seed starts the environments' seed streams again from it.
-  void reset(std::optional<std::uint64_t> seed) {
-    if (seed) batch_ = std::make_unique<mpe::Batch>(scenario_, envs(), *seed, threads_);
-    batch_->reset(buffers_.observations);
-    std::fill(ended_.begin(), ended_.end(), std::uint8_t{0});
-  }
-
-  void step(const py::handle& actions) {
-    const bool continuous = scenario_->continuous_actions();
-    const std::vector<py::ssize_t> shape =
-        continuous ? std::vector<py::ssize_t>{envs(), agents(), kContinuousActionSize}
-                   : std::vector<py::ssize_t>{envs(), agents()};
-    const std::string what = continuous ? "(E, N, 5) float32 array" : "(E, N) int array";
-    const py::array array = continuous ? real_array(actions, "the actions", what)
-                                       : integer_array(actions, "the actions", what);
-    if (array.ndim() != static_cast<py::ssize_t>(shape.size()) ||
-        !std::equal(shape.begin(), shape.end(), array.shape())) {
-      throw py::value_error("the actions have shape " + shape_text(array) + "; this vector_env " +
-                            "takes an " + what + " of shape " + shape_text(shape));
-    }
-    const auto out = buffers_.output();
-    if (continuous) {
-      const float* data = contiguous_as<float>(array, float_actions_);
-      const std::span<const float> span(data, array.size());
-      py::gil_scoped_release release;
-      batch_->step_continuous(span, out);
-    } else {
-      const int* data = contiguous_as<int>(array, int_actions_);
-      const std::span<const int> span(data, array.size());
-      py::gil_scoped_release release;
-      batch_->step(span, out);
-    }
-    const auto n = static_cast<std::size_t>(agents());
-    for (std::size_t e = 0; e < ended_.size(); ++e) {
-      std::uint8_t any = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        any |= buffers_.terminations[e * n + i] | buffers_.truncations[e * n + i];
-      }
-      ended_[e] = any;
-    }
-  }
-
-  // The arrays over the buffers, each with `self` as its base (which keeps the buffers alive):
-  // observations (E, N, D) float32, rewards (E, N) float64, terminations and truncations (E, N)
-  // bool, final observations (E, N, D) float32, and which environments ended (E,) bool.
-  static py::tuple views(const py::object& self) {
-    auto& v = self.cast<Vector&>();
-    const py::ssize_t e = v.envs(), n = v.agents(), d = v.observation_size();
-    const auto flags = [&](std::vector<std::uint8_t>& data, std::vector<py::ssize_t> shape) {
-      return py::array(py::dtype("bool"), std::move(shape), {}, data.data(), self);
-    };
-    return py::make_tuple(
-        py::array_t<float>({e, n, d}, {}, v.buffers_.observations.data(), self),
-        py::array_t<double>({e, n}, {}, v.buffers_.rewards.data(), self),
-        flags(v.buffers_.terminations, {e, n}), flags(v.buffers_.truncations, {e, n}),
-        py::array_t<float>({e, n, d}, {}, v.buffers_.final_observations.data(), self),
-        flags(v.ended_, {e}));
-  }
-
-  std::uintptr_t observation_address() const {
-    return reinterpret_cast<std::uintptr_t>(buffers_.observations.data());
-  }
-
- private:
-  std::shared_ptr<const mpe::Scenario> scenario_;
-  int threads_;
-  std::unique_ptr<mpe::Batch> batch_;
-  mpe::BatchBuffers buffers_;
-  std::vector<std::uint8_t> ended_;
-  std::vector<int> int_actions_;      // conversions of actions given in another integer type
-  std::vector<float> float_actions_;  // ... or float type
-};
-
 // The still of an episode: frames (T + 1, N, 2) agent positions, landmarks (L, 2).
 py::array_t<std::uint8_t> render_rgb(const py::handle& frames, const py::handle& landmarks,
                                      double agent_size, double landmark_size, int pixels,
@@ -395,27 +287,7 @@ void bind_mpe(py::module_& m) {
       .def("velocities", &Parallel::velocities, "(N, 2) velocities of the agents")
       .def("collisions", [](const Parallel& p, int agent) { return p.env().collisions(agent); });
 
-  py::class_<Vector>(m, "Vector", "E MPE environments stepped together into numpy views")
-      .def(py::init([](const std::string& scenario, int envs, int agents, double local_ratio,
-                       int max_cycles, bool continuous, std::uint64_t seed, int threads) {
-             return std::make_unique<Vector>(
-                 make_scenario(scenario, agents, local_ratio, max_cycles, continuous), envs, seed,
-                 threads);
-           }),
-           py::arg("scenario"), py::arg("num_envs"), py::arg("N"), py::arg("local_ratio"),
-           py::arg("max_cycles"), py::arg("continuous_actions"), py::arg("seed"),
-           py::arg("threads"))
-      .def_property_readonly("num_envs", &Vector::envs)
-      .def_property_readonly("num_agents", &Vector::agents)
-      .def_property_readonly("observation_size", &Vector::observation_size)
-      .def_property_readonly("threads", &Vector::threads)
-      .def_property_readonly("observation_address", &Vector::observation_address)
-      .def("reset", &Vector::reset, py::arg("seed") = py::none())
-      .def("step", &Vector::step, py::arg("actions"))
-      .def("views", &Vector::views)
-      .def("steps", [](const Vector& v, int e) { return v.batch().steps(e); })
-      .def("episodes", [](const Vector& v, int e) { return v.batch().episodes(e); });
-
+  bind_mpe_vector(m);
   m.def("episode_seeds", &mpe::Batch::episode_seeds, py::arg("seed"), py::arg("env"),
         py::arg("count"), "The first episode seeds of environment `env` of a batch seeded so");
   m.def("render_rgb", &render_rgb, py::arg("frames"), py::arg("landmarks"), py::arg("agent_size"),
