@@ -23,8 +23,12 @@ for n in 3 8; do
       "$build/coral" mpe train --algo mappo --agents "$n" --steps $((updates * 3200)) --epochs 5 \
         --threads "$threads" --seed 1 --out "$out/run" --json >"$out/coral.json"
       c=$("$py" -c 'import json,sys; s=json.load(open(sys.argv[1])); print(s["update_seconds"]/s["updates"])' "$out/coral.json")
-      t=$("$py" "$here/ppo_torch.py" --agents "$n" --epochs 5 --updates "$updates" --threads "$threads" |
-        "$py" -c 'import json,sys; print(json.loads(sys.stdin.read())["seconds_per_update"])')
+      # PyTorch's best of two set-ups: OpenBLAS's pool as wide as torch's, or one BLAS thread
+      # (on a loaded machine the two pools can fight).
+      t=$(for blas in "$threads" 1; do
+        OPENBLAS_NUM_THREADS=$blas "$py" "$here/ppo_torch.py" --agents "$n" --epochs 5 \
+          --updates "$updates" --threads "$threads"
+      done | "$py" -c 'import json,sys; print(min(json.loads(l)["seconds_per_update"] for l in sys.stdin))')
       best_coral=$("$py" -c "print(min(x for x in [$c, ${best_coral:-1e9}]))")
       best_torch=$("$py" -c "print(min(x for x in [$t, ${best_torch:-1e9}]))")
     done
