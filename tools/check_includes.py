@@ -14,9 +14,10 @@ ALLOWED = {
     "viz": {"core"},
     "acl": {"core"},
     "platform": {"acl", "core"},
-    "transport": {"platform", "acl", "core"},
+    "net": {"core"},
+    "transport": {"platform", "acl", "net", "core"},
     "robots": {"platform", "acl", "policy", "core"},
-    "web": {"platform", "acl", "core"},
+    "web": {"platform", "acl", "net", "core"},
     "apps": None,  # everything
     "bench": None,
     "tools": None,

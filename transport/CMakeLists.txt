@@ -1,5 +1,6 @@
 # transport: MQTT v5 containers on several hosts (Eclipse Paho MQTT C++ + a Mosquitto broker) and
-# the FIPA HTTP MTP with the XML envelope (cpp-httplib), plus the ping agent of every main container.
+# the FIPA HTTP MTP with the XML envelope (its ACC served by net::HttpServer), plus the ping agent of
+# every main container. cpp-httplib remains only as the tests' plain HTTP client.
 find_package(PahoMqttCpp REQUIRED)
 find_package(OpenSSL REQUIRED)  # explains a refused TLS connection to the broker
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
@@ -11,8 +12,8 @@ add_library(coral_transport
     mqtt/remote_agent_proxy.cc
     http_mtp/envelope.cc http_mtp/multipart.cc http_mtp/http_client.cc http_mtp/http_mtp.cc
     http_mtp/send_once.cc)
-target_link_libraries(coral_transport PUBLIC coral_platform coral_acl coral_core
-                      PRIVATE PahoMqttCpp::paho-mqttpp3 PkgConfig::CPP_HTTPLIB OpenSSL::SSL spdlog::spdlog)
+target_link_libraries(coral_transport PUBLIC coral_platform coral_acl coral_net coral_core
+                      PRIVATE PahoMqttCpp::paho-mqttpp3 OpenSSL::SSL spdlog::spdlog)
 coral_app_link(coral_transport)
 
 # Test helpers: a private Mosquitto broker on a free port (tests and benchmarks), HTTP peers that
@@ -22,7 +23,7 @@ target_link_libraries(coral_transport_testing PUBLIC coral_core)
 
 coral_test(transport_test SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_test.cc
            http_mtp/http_mtp_test.cc http_mtp/http_client_test.cc
-           LIBS coral_transport coral_transport_testing PahoMqttCpp::paho-mqttpp3
+           LIBS coral_transport coral_transport_testing coral_net_testing PahoMqttCpp::paho-mqttpp3
                 PkgConfig::CPP_HTTPLIB)
 
 # Benchmark (bench/transport_bench.cc): MQTT containers and HTTP MTP round trips, throughput.

@@ -1,6 +1,5 @@
 #include "transport/http_mtp/http_mtp.h"
 
-#include <httplib.h>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -188,44 +187,45 @@ AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view
   return {200, "OK"};
 }
 
-void HttpMtp::start() {
-  server_ = std::make_unique<httplib::Server>();
-  server_->set_keep_alive_max_count(1000000);
-  // An idle kept-alive connection is closed after options_.idle_keep_alive (1 s by default):
-  // cpp-httplib's stop() waits out this time for each open one (5 s made every `coral acl send`
-  // linger); peers reconnect when they need to.
-  server_->set_keep_alive_timeout(options_.idle_keep_alive.count());
-  server_->set_tcp_nodelay(true);
-  server_->set_payload_max_length(64 << 20);
+net::HttpResponse HttpMtp::serve(const net::HttpRequest& request) {
   // The origin form (`POST /acc`) and the absolute form JADE's client sends
-  // (`POST http://host:port/acc`, RFC 9112 §3.2.2); the authority of the absolute form is not
-  // checked against Host, as a platform is often reached under several names.
-  server_->Post(R"((?:[hH][tT][tT][pP]://[^/]*)?/acc)", [this](const httplib::Request& request,
-                                                               httplib::Response& response) {
-    AccResponse r = handle_post(request.get_header_value("Content-Type"), request.body);
-    if (r.status != 200) spdlog::warn("http: refused a POST to /acc: {}", r.message);
-    response.status = r.status;
-    // A body whose last line ends: JADE's client reads the answer by lines and
-    // never reads a body, so an unterminated one would be glued to the next
-    // status line on the kept-alive connection.
-    response.set_content(r.message + "\r\n", "text/plain");
-  });
-  if (endpoint_.port == 0) {  // Any free port: the address names the one bound.
-    const int port = server_->bind_to_any_port(endpoint_.host.c_str());
-    if (port <= 0)
-      throw core::Error("cannot listen on " + endpoint_.host + " (any port)", "is the host local?");
-    endpoint_.port = port;
-  } else if (!server_->bind_to_port(endpoint_.host.c_str(), endpoint_.port)) {
-    throw core::Error("cannot listen on " + endpoint_.host + ":" + std::to_string(endpoint_.port),
-                      "is the port in use?");
+  // (`POST http://host:port/acc`, RFC 9112 §3.2.2) both arrive as the path /acc; the authority of
+  // the absolute form is not checked against Host, as a platform is often reached under several
+  // names.
+  if (request.path != "/acc")
+    return net::HttpResponse::text(404, "no such path " + request.path + " (the ACC is at /acc)");
+  if (request.method != "POST") {
+    auto r = net::HttpResponse::text(405, "the ACC takes POST, not " + request.method);
+    r.headers.emplace_back("Allow", "POST");
+    return r;
   }
-  server_thread_ = std::thread([this] { server_->listen_after_bind(); });
+  AccResponse r = handle_post(request.header("Content-Type"), request.body);
+  if (r.status != 200)
+    spdlog::warn("http: refused a POST to /acc from {}: {}", request.remote, r.message);
+  // A body whose last line ends: JADE's client reads the answer by lines and never reads a body,
+  // so an unterminated one would be glued to the next status line on the kept-alive connection.
+  return net::HttpResponse::text(r.status, r.message + "\r\n");
+}
+
+void HttpMtp::start() {
+  server_ = std::make_unique<net::HttpServer>(
+      [this](const net::HttpRequest& request) { return serve(request); }, options_.server);
+  try {
+    server_->start(endpoint_.host, endpoint_.port);
+  } catch (const core::Error& e) {
+    server_.reset();
+    throw core::Error(std::string("the ACC ") + e.what());
+  }
+  endpoint_.port = server_->port();  // Port 0 asked for any free one: the address names it.
 }
 
 void HttpMtp::stop() {
   sender_->stop();
   if (server_) server_->stop();
-  if (server_thread_.joinable()) server_thread_.join();
+}
+
+net::HttpServerStatistics HttpMtp::server_statistics() const {
+  return server_ ? server_->statistics() : net::HttpServerStatistics{};
 }
 
 }  // namespace coral::transport::http_mtp

@@ -1,7 +1,9 @@
 #pragma once
 /// \file
 /// The FIPA HTTP message transport (SC00084) with the XML envelope (SC00085), interoperable
-/// with JADE: the platform's ACC listens at http://HOST:PORT/acc (cpp-httplib), answers every
+/// with JADE: the platform's ACC listens at http://HOST:PORT/acc (net::HttpServer: one event
+/// loop, bounded requests, deadlines and a connection cap, so slow or hostile clients on the
+/// network cannot silence it — an oversize request gets 413/431 on its head), answers every
 /// well-formed POST with 200 at once and delivers the message to the envelope's intended
 /// receivers (else its `to`); a malformed one gets 400 (415 for a wrong Content-Type) naming
 /// the fault. The ACC accepts the origin form (`POST /acc`) and the absolute form JADE sends
@@ -17,14 +19,11 @@
 #include <string>
 #include <thread>
 
+#include "net/http_server.h"
 #include "platform/message_transport.h"
 #include "platform/platform.h"
 #include "transport/http_mtp/envelope.h"
 #include "transport/http_mtp/http_client.h"
-
-namespace httplib {
-class Server;
-}  // namespace httplib
 
 namespace coral::transport::http_mtp {
 
@@ -51,9 +50,9 @@ struct AccResponse {
 struct HttpMtpOptions {
   /// The sender's.
   HttpClientOptions client;
-  /// The ACC closes a kept-alive connection idle this long (whole seconds; 0 = at once, as a
-  /// one-shot platform wants: cpp-httplib's stop() waits this out for each open connection).
-  std::chrono::seconds idle_keep_alive{1};
+  /// The ACC's server: limits, deadlines, connection cap (net/http_server.h). A request is at
+  /// most 16 MiB by default; JADE keeps its connections alive, so idle ones stay 15 s.
+  net::HttpServerOptions server;
 };
 
 /// The HTTP MTP of one platform: ACC server and sender.
@@ -80,14 +79,16 @@ class HttpMtp {
 
   /// Messages POSTed to peers with a 2xx answer.
   std::uint64_t sent_count() const;
+  /// The ACC server's counters (refused, timed out, evicted connections…).
+  net::HttpServerStatistics server_statistics() const;
 
  private:
   class Sender;
   platform::Platform& platform_;
   Endpoint endpoint_;
   HttpMtpOptions options_;
-  std::unique_ptr<httplib::Server> server_;
-  std::thread server_thread_;
+  net::HttpResponse serve(const net::HttpRequest& request);
+  std::unique_ptr<net::HttpServer> server_;
   std::shared_ptr<Sender> sender_;
 };
 

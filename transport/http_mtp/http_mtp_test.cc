@@ -10,6 +10,7 @@
 
 #include "acl/string_codec.h"
 #include "core/error.h"
+#include "net/testing/raw_connection.h"
 #include "platform/test_util.h"
 #include "transport/http_mtp/multipart.h"
 #include "transport/ping_agent.h"
@@ -154,6 +155,40 @@ TEST(HttpMtp, RequestBetweenTwoPlatformsAndMalformedBodies) {
   a.send(request);
   ASSERT_TRUE(inbox.wait_for(3, 10s));
   EXPECT_EQ(inbox.messages()[2].content, "pong");
+}
+
+// Issue 19: twenty half-open connections (a request line and one header, then nothing) blocked
+// cpp-httplib's ACC entirely; a valid request→inform must still come back at once, and a POST
+// announcing an absurd Content-Length is refused on its head.
+TEST(HttpMtp, HalfOpenConnectionsDoNotSilenceTheAcc) {
+  testing::HttpPlatform http_a("A"), http_b("B");
+  http_b.platform.create_agent<PingAgent>("ping");
+  Inbox inbox;
+  auto client = http_a.platform.create_agent<LambdaAgent>("client", collect_into(inbox));
+  std::vector<net::testing::RawConnection> slow;
+  for (int i = 0; i < 20; ++i) {
+    slow.emplace_back(http_b.endpoint.port);
+    ASSERT_TRUE(slow.back().send("POST /acc HTTP/1.1\r\nHost: 127.0.0.1\r\n"));
+  }
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.sender = client->aid();
+  request.receivers = {acl::AgentId("ping@B", {http_b.endpoint.url()})};
+  request.content = "ping";
+  const auto start = std::chrono::steady_clock::now();
+  http_a.platform.send(request);
+  ASSERT_TRUE(inbox.wait_for(1, 10s));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
+  EXPECT_EQ(inbox.messages()[0].content, "pong");
+
+  net::testing::RawConnection big(http_b.endpoint.port);
+  ASSERT_TRUE(
+      big.send("POST http://127.0.0.1/acc HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+               "Content-Type: multipart/mixed\r\nContent-Length: 99999999999\r\n\r\n"));
+  auto refused = big.read_response(5s);
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(net::testing::status_of(*refused), 413) << *refused;
+  EXPECT_EQ(http_b.mtp.server_statistics().refused, 1u);
+  EXPECT_GE(http_b.mtp.server_statistics().open, 20u);  // the slow ones are still there
 }
 
 TEST(HttpMtp, EndpointsAndUrls) {

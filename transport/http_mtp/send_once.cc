@@ -58,7 +58,6 @@ SendOnceResult send_once(acl::AclMessage message, const SendOnceOptions& options
   po.scheduler.threads = 1;
   platform::Platform platform(po);
   HttpMtpOptions mtp_options;
-  mtp_options.idle_keep_alive = std::chrono::seconds(0);  // One message: exit without lingering.
   HttpMtp mtp(platform, options.endpoint, mtp_options);
   mtp.start();
   platform.add_transport(mtp.transport());
