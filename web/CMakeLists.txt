@@ -1,5 +1,6 @@
 # web: the dashboard server (arena live view, message sniffer, platform view, learning curves),
 # the page embedded into the binary at build time.
+# cpp-httplib is only the tests' client: the server is net::HttpServer.
 pkg_check_modules(WEB_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # The page's files (web/page/*) become byte arrays in a generated source, so `coral` needs no
@@ -17,11 +18,11 @@ add_custom_command(
 add_library(coral_web
     dashboard.cc event_stream.cc message_log.cc arena_snapshot.cc platform_view.cc
     run_curves.cc ${coral_web_assets_cc})
-target_link_libraries(coral_web PUBLIC coral_platform coral_acl coral_core
-                      PRIVATE PkgConfig::WEB_HTTPLIB)
+target_link_libraries(coral_web PUBLIC coral_platform coral_acl coral_net coral_core)
 coral_app_link(coral_web)
 
-coral_test(web_test SOURCES dashboard_test.cc run_curves_test.cc LIBS coral_web)
+coral_test(web_test SOURCES dashboard_test.cc run_curves_test.cc
+           LIBS coral_web coral_net_testing PkgConfig::WEB_HTTPLIB)
 
 # The page in headless Chromium (playwright-core from npm, Debian's /usr/bin/chromium) against a
 # running `coral web --showcase`; the screenshot goes to build/dashboard.png.

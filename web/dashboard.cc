@@ -10,9 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include <httplib.h>
-
 #include "core/error.h"
+#include "net/http_server.h"
 #include "web/assets.h"
 #include "web/event_stream.h"
 #include "web/message_log.h"
@@ -27,9 +26,30 @@ struct BadRequest {
   std::string message;
 };
 
+/// A request's query parameters, %-decoded; a malformed query is a BadRequest.
+struct Query {
+  std::vector<std::pair<std::string, std::string>> params;
+  explicit Query(const net::HttpRequest& request) {
+    try {
+      params = net::parse_query(request.query);
+    } catch (const core::Error& e) {
+      throw BadRequest{e.what()};
+    }
+  }
+  bool has(const std::string& name) const {
+    return std::any_of(params.begin(), params.end(),
+                       [&](const auto& p) { return p.first == name; });
+  }
+  std::string value(const std::string& name) const {
+    for (const auto& [n, v] : params)
+      if (n == name) return v;
+    return {};
+  }
+};
+
 /// Rejects parameters a route does not know (a typo should not be silently ignored).
-void allow_only(const httplib::Request& request, std::initializer_list<std::string_view> known) {
-  for (const auto& [name, value] : request.params) {
+void allow_only(const Query& query, std::initializer_list<std::string_view> known) {
+  for (const auto& [name, value] : query.params) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string list;
       for (auto k : known) list += (list.empty() ? "" : ", ") + std::string(k);
@@ -40,10 +60,10 @@ void allow_only(const httplib::Request& request, std::initializer_list<std::stri
 }
 
 /// The unsigned integer parameter `name` in [min, max], or `fallback` when absent.
-std::uint64_t integer_parameter(const httplib::Request& request, const std::string& name,
-                                std::uint64_t min, std::uint64_t max, std::uint64_t fallback) {
-  if (!request.has_param(name)) return fallback;
-  std::string text = request.get_param_value(name);
+std::uint64_t integer_parameter(const Query& query, const std::string& name, std::uint64_t min,
+                                std::uint64_t max, std::uint64_t fallback) {
+  if (!query.has(name)) return fallback;
+  std::string text = query.value(name);
   bool digits = !text.empty() && text.size() <= 19 &&
                 std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
   std::uint64_t value = digits ? std::stoull(text) : 0;
@@ -54,10 +74,20 @@ std::uint64_t integer_parameter(const httplib::Request& request, const std::stri
   return value;
 }
 
-void send_json(httplib::Response& response, const nlohmann::json& body) {
-  response.set_header("Cache-Control", "no-store");
-  response.set_content(body.dump(), "application/json");
+net::HttpResponse json_response(const nlohmann::json& body) {
+  net::HttpResponse response;
+  response.content_type = "application/json";
+  response.headers.emplace_back("Cache-Control", "no-store");
+  response.body = body.dump();
+  return response;
 }
+
+/// One open event stream and how far it has read.
+struct Subscriber {
+  std::shared_ptr<net::HttpStream> stream;
+  std::uint64_t cursor = 0;
+  std::chrono::steady_clock::time_point last_write;
+};
 
 }  // namespace
 
@@ -65,12 +95,17 @@ struct Dashboard::State {
   DashboardOptions options;
   std::string host;
   int port = 0;
-  httplib::Server server;
-  std::thread server_thread;
+  std::unique_ptr<net::HttpServer> server;
   EventStream events;
   MessageLog messages;
-  std::atomic<int> streams{0};
   std::atomic<bool> stopped{false};
+  using Route = std::function<net::HttpResponse(const net::HttpRequest&, const Query&)>;
+  std::map<std::string, Route, std::less<>> routes;
+
+  std::mutex streams_mutex;  // guards subscribers
+  std::vector<Subscriber> subscribers;
+  int reserved_streams = 0;  // answered but not yet subscribed (under streams_mutex)
+  std::thread pump_thread;
 
   std::mutex mutex;  // guards what follows
   std::condition_variable wake;
@@ -141,110 +176,132 @@ struct Dashboard::State {
     }
   }
 
-  void serve_events(const httplib::Request& request, httplib::Response& response);
+  net::HttpResponse serve(const net::HttpRequest& request);
+  net::HttpResponse serve_events(const Query& query);
+  void pump_events();
   void add_routes();
 };
 
-void Dashboard::State::serve_events(const httplib::Request& request, httplib::Response& response) {
-  allow_only(request, {"after"});
-  std::uint64_t last = events.last_sequence();
-  std::uint64_t after = integer_parameter(request, "after", 0, last, last);
-  if (streams.fetch_add(1) >= options.max_streams) {
-    streams.fetch_sub(1);
-    response.status = 503;
-    response.set_content(
-        "too many event streams open (at most " + std::to_string(options.max_streams) + ")\n",
-        "text/plain");
-    return;
+net::HttpResponse Dashboard::State::serve(const net::HttpRequest& request) {
+  if (request.method != "GET" && request.method != "HEAD") {
+    auto r = net::HttpResponse::text(405, "the dashboard takes GET, not " + request.method);
+    r.headers.emplace_back("Allow", "GET, HEAD");
+    return r;
   }
-  response.set_header("Cache-Control", "no-store");
-  response.set_header("X-Accel-Buffering", "no");
-  auto cursor = std::make_shared<std::uint64_t>(after);
-  auto hello = std::make_shared<bool>(true);
-  response.set_chunked_content_provider(
-      "text/event-stream",
-      [this, cursor, hello](size_t, httplib::DataSink& sink) {
-        if (stopped || events.closed() || !sink.is_writable()) return false;
-        std::string out;
-        if (*hello) {
-          *hello = false;
-          out = "retry: 1000\n" +
-                to_sse({*cursor, "hello", nlohmann::json{{"after", *cursor}}.dump()});
-        } else {
-          std::vector<StreamEvent> batch;
-          std::uint64_t missed = events.wait_after(*cursor, batch, options.keepalive);
-          if (missed > 0)
-            out += to_sse({*cursor, "missed", nlohmann::json{{"count", missed}}.dump()});
-          for (const auto& event : batch) out += to_sse(event);
-          if (out.empty()) out = ": keep-alive\n\n";
-        }
-        if (stopped) return false;
-        return sink.write(out.data(), out.size());  // false: the client is gone
-      },
-      [this](bool) { streams.fetch_sub(1); });
+  auto route = routes.find(request.path);
+  if (route == routes.end()) return net::HttpResponse::text(404, "no such page " + request.path);
+  try {
+    Query query(request);
+    return route->second(request, query);
+  } catch (const BadRequest& bad) {
+    return net::HttpResponse::text(400, bad.message + "\n");
+  }
+}
+
+net::HttpResponse Dashboard::State::serve_events(const Query& query) {
+  allow_only(query, {"after"});
+  std::uint64_t last = events.last_sequence();
+  std::uint64_t after = integer_parameter(query, "after", 0, last, last);
+  {
+    std::lock_guard lock(streams_mutex);
+    int open = reserved_streams;
+    for (const auto& s : subscribers) open += s.stream->closed() ? 0 : 1;
+    if (open >= options.max_streams)
+      return net::HttpResponse::text(503, "too many event streams open (at most " +
+                                              std::to_string(options.max_streams) + ")\n");
+    ++reserved_streams;
+  }
+  net::HttpResponse response;
+  response.content_type = "text/event-stream";
+  response.headers = {{"Cache-Control", "no-store"}, {"X-Accel-Buffering", "no"}};
+  response.body =
+      "retry: 1000\n" + to_sse({after, "hello", nlohmann::json{{"after", after}}.dump()});
+  // On the server's loop thread: only what has been missed since `after` is written, then the
+  // pump takes the stream over.
+  response.stream = [this, after](std::shared_ptr<net::HttpStream> stream) {
+    Subscriber subscriber{std::move(stream), after, std::chrono::steady_clock::now()};
+    std::vector<StreamEvent> batch;
+    std::string out;
+    std::uint64_t missed =
+        events.wait_after(subscriber.cursor, batch, std::chrono::milliseconds(0));
+    if (missed > 0) out += to_sse({after, "missed", nlohmann::json{{"count", missed}}.dump()});
+    for (const auto& event : batch) out += to_sse(event);
+    if (!out.empty()) subscriber.stream->write(out);
+    std::lock_guard lock(streams_mutex);
+    --reserved_streams;
+    subscribers.push_back(std::move(subscriber));
+  };
+  return response;
+}
+
+/// Writes every new event to every open stream, and a comment to a stream that has been quiet
+/// for `keepalive`; drops the streams whose client went (or reads too slowly to keep up).
+void Dashboard::State::pump_events() {
+  std::uint64_t seen = events.last_sequence();
+  while (!stopped && !events.closed()) {
+    std::vector<StreamEvent> ignored;
+    events.wait_after(seen, ignored, options.keepalive);
+    const auto now = std::chrono::steady_clock::now();
+    std::lock_guard lock(streams_mutex);
+    for (auto& s : subscribers) {
+      std::vector<StreamEvent> batch;
+      std::string out;
+      const std::uint64_t before = s.cursor;
+      std::uint64_t missed = events.wait_after(s.cursor, batch, std::chrono::milliseconds(0));
+      if (missed > 0) out += to_sse({before, "missed", nlohmann::json{{"count", missed}}.dump()});
+      for (const auto& event : batch) out += to_sse(event);
+      if (out.empty() && now - s.last_write >= options.keepalive) out = ": keep-alive\n\n";
+      if (out.empty()) continue;
+      s.last_write = now;
+      s.stream->write(out);  // false: the client is gone; the stream is closed then
+    }
+    std::erase_if(subscribers, [](const Subscriber& s) { return s.stream->closed(); });
+  }
 }
 
 void Dashboard::State::add_routes() {
-  auto guarded = [](auto handler) {
-    return [handler](const httplib::Request& request, httplib::Response& response) {
-      try {
-        handler(request, response);
-      } catch (const BadRequest& bad) {
-        response.status = 400;
-        response.set_content(bad.message + "\n", "text/plain");
-      }
-    };
+  auto plain = [](auto handler) -> Route {
+    return [handler](const net::HttpRequest&, const Query& query) { return handler(query); };
   };
   for (const Asset& asset : embedded_assets()) {
-    auto serve = [asset](const httplib::Request&, httplib::Response& response) {
-      response.set_content(std::string(asset.body), std::string(asset.content_type).c_str());
+    Route serve = [asset](const net::HttpRequest&, const Query&) {
+      net::HttpResponse response;
+      response.content_type = std::string(asset.content_type);
+      response.body = std::string(asset.body);
+      return response;
     };
-    server.Get(std::string(asset.path), serve);
-    if (asset.path == "/index.html") server.Get("/", serve);
+    routes[std::string(asset.path)] = serve;
+    if (asset.path == "/index.html") routes["/"] = serve;
   }
-  server.Get("/api/platform", guarded([this](const auto& request, auto& response) {
-               allow_only(request, {});
-               send_json(response, platform_json());
-             }));
-  server.Get("/api/arena", guarded([this](const auto& request, auto& response) {
-               allow_only(request, {});
-               send_json(response, arena_json());
-             }));
-  server.Get("/api/agents", guarded([this](const auto& request, auto& response) {
-               allow_only(request, {});
-               send_json(response, messages.index());
-             }));
-  server.Get("/api/messages", guarded([this](const auto& request, auto& response) {
-               allow_only(request, {"agent", "conversation", "after", "limit"});
-               MessageFilter filter;
-               filter.agent = request.get_param_value("agent");
-               filter.conversation = request.get_param_value("conversation");
-               filter.after = integer_parameter(request, "after", 0, UINT64_MAX >> 12, 0);
-               filter.limit = integer_parameter(request, "limit", 1, 5000, 500);
-               nlohmann::json rows = messages.query(filter);
-               send_json(response, {{"messages", std::move(rows)}});
-             }));
-  server.Get("/api/runs", guarded([this](const auto& request, auto& response) {
-               allow_only(request, {"episodes_per_block"});
-               int per_block = static_cast<int>(
-                   integer_parameter(request, "episodes_per_block", 1, 1000000, 200));
-               send_json(response, runs_json(per_block));
-             }));
-  server.Get("/events", guarded([this](const auto& request, auto& response) {
-               serve_events(request, response);
-             }));
-  server.set_exception_handler(
-      [](const httplib::Request&, httplib::Response& response, const std::exception_ptr& error) {
-        std::string what = "internal error";
-        try {
-          std::rethrow_exception(error);
-        } catch (const std::exception& e) {
-          what += std::string(": ") + e.what();
-        } catch (...) {
-        }
-        response.status = 500;
-        response.set_content(what + "\n", "text/plain");
-      });
+  routes["/api/platform"] = plain([this](const Query& query) {
+    allow_only(query, {});
+    return json_response(platform_json());
+  });
+  routes["/api/arena"] = plain([this](const Query& query) {
+    allow_only(query, {});
+    return json_response(arena_json());
+  });
+  routes["/api/agents"] = plain([this](const Query& query) {
+    allow_only(query, {});
+    return json_response(messages.index());
+  });
+  routes["/api/messages"] = plain([this](const Query& query) {
+    allow_only(query, {"agent", "conversation", "after", "limit"});
+    MessageFilter filter;
+    filter.agent = query.value("agent");
+    filter.conversation = query.value("conversation");
+    filter.after = integer_parameter(query, "after", 0, UINT64_MAX >> 12, 0);
+    filter.limit = integer_parameter(query, "limit", 1, 5000, 500);
+    nlohmann::json rows = messages.query(filter);
+    return json_response({{"messages", std::move(rows)}});
+  });
+  routes["/api/runs"] = plain([this](const Query& query) {
+    allow_only(query, {"episodes_per_block"});
+    int per_block =
+        static_cast<int>(integer_parameter(query, "episodes_per_block", 1, 1000000, 200));
+    return json_response(runs_json(per_block));
+  });
+  routes["/events"] = plain([this](const Query& query) { return serve_events(query); });
 }
 
 Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options)
@@ -258,39 +315,18 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
   State& s = *state_;
   s.options = options;
   s.host = host;
-  int threads = std::max(2, options.threads);
-  s.server.new_task_queue = [threads] {
-    return new httplib::ThreadPool(static_cast<size_t>(threads));
-  };
-  s.server.set_keep_alive_timeout(2);
-  // httplib's default also sets SO_REUSEPORT, which would let a second server share the port.
-  s.server.set_socket_options([](socket_t sock) {
-    int yes = 1;
-    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  });
   s.add_routes();
-  if (port == 0) {
-    s.port = s.server.bind_to_any_port(host);
-    if (s.port < 0) s.port = 0;
-  } else {
-    s.port = s.server.bind_to_port(host, port) ? port : 0;
+  net::HttpServerOptions server_options = options.server;
+  server_options.handler_threads = std::max(1, options.threads);
+  s.server = std::make_unique<net::HttpServer>(
+      [&s](const net::HttpRequest& request) { return s.serve(request); }, server_options);
+  try {
+    s.server->start(host, port);
+  } catch (const core::Error& e) {
+    throw core::Error(std::string("the dashboard ") + e.what());
   }
-  if (s.port == 0) {
-    throw core::Error("the dashboard cannot listen on " + host + ":" + std::to_string(port),
-                      "is the address local and the port free?");
-  }
-  auto listening_ended = std::make_shared<std::atomic<bool>>(false);
-  s.server_thread = std::thread([&s, listening_ended] {
-    s.server.listen_after_bind();
-    *listening_ended = true;
-  });
-  // httplib's stop() does nothing before the accept loop runs, so a dashboard stopped at once
-  // would never stop: wait (briefly) until it runs.
-  auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (!s.server.is_running() && !*listening_ended &&
-         std::chrono::steady_clock::now() < give_up) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  s.port = s.server->port();
+  s.pump_thread = std::thread([&s] { s.pump_events(); });
   s.platform_thread = std::thread([&s] { s.watch_platform(); });
 }
 
@@ -302,8 +338,12 @@ void Dashboard::stop() {
   detach();
   s.wake.notify_all();
   s.events.close();
-  s.server.stop();
-  if (s.server_thread.joinable()) s.server_thread.join();
+  if (s.pump_thread.joinable()) s.pump_thread.join();
+  s.server->stop();
+  {
+    std::lock_guard lock(s.streams_mutex);
+    s.subscribers.clear();
+  }
   if (s.platform_thread.joinable()) s.platform_thread.join();
 }
 

@@ -24,13 +24,15 @@
 ///   /api/agents           {"agents": […], "conversations": […]} seen by the sniffer
 ///   /api/runs?episodes_per_block=N   learning curves of the run folders added
 ///   /events?after=SEQ     text/event-stream: events hello, arena, message, platform, runs
-/// A bad or unknown query parameter is answered 400 with a plain-text message.
+/// A bad or unknown query parameter is answered 400 with a plain-text message. The server is
+/// net::HttpServer: slow or hostile clients cannot hold it up, oversize requests get 413/431.
 
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
 
+#include "net/http_server.h"
 #include "platform/platform.h"
 #include "web/arena_snapshot.h"
 
@@ -38,10 +40,18 @@ namespace coral::web {
 
 /// Tunables of the dashboard server.
 struct DashboardOptions {
-  /// Threads serving HTTP; each open event stream holds one.
-  int threads = 16;
+  /// Threads answering requests (the sockets are served by one event loop; an open event
+  /// stream holds no thread).
+  int threads = 4;
   /// At most this many event streams at once; more are answered 503.
-  int max_streams = 12;
+  int max_streams = 32;
+  /// Limits, deadlines and the connection cap of the HTTP server (net/http_server.h); the
+  /// dashboard takes only GETs, so a request body is at most 64 KiB.
+  net::HttpServerOptions server = [] {
+    net::HttpServerOptions o;
+    o.limits.max_body_bytes = 64 << 10;
+    return o;
+  }();
   /// How often the platform view is re-read (an event is sent only when it changed).
   std::chrono::milliseconds platform_period{500};
   /// An event stream with nothing to say sends a comment this often (to notice gone clients).

@@ -21,6 +21,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "net/testing/raw_connection.h"
 #include "platform/container.h"
 #include "platform/protocols/request_initiator.h"
 #include "platform/protocols/request_responder.h"
@@ -179,6 +180,33 @@ TEST(Dashboard, BadQueryParametersAre400WithAMessage) {
     EXPECT_NE(response->body.find(c.says), std::string::npos) << c.path << ": " << response->body;
   }
   EXPECT_EQ(client.Get("/api/messages?limit=10&agent=x")->status, 200);
+}
+
+// Issue 19: slow or hostile clients on the lab network do not hold the dashboard up.
+TEST(Dashboard, HalfOpenConnectionsDoNotHoldItUpAndOversizeHeadsAreRefused) {
+  Dashboard dashboard("127.0.0.1", 0);
+  std::vector<net::testing::RawConnection> slow;
+  for (int i = 0; i < 20; ++i) {
+    slow.emplace_back(dashboard.port());
+    ASSERT_TRUE(slow.back().send("GET /api/platform HTTP/1.1\r\nHost: x\r\n"));
+  }
+  net::testing::RawConnection client(dashboard.port());
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(client.send("GET /api/platform HTTP/1.1\r\nHost: x\r\n\r\n"));
+  auto response = client.read_response(5s);
+  ASSERT_TRUE(response);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 1s);
+  EXPECT_EQ(net::testing::status_of(*response), 200) << *response;
+  net::testing::RawConnection big(dashboard.port());
+  ASSERT_TRUE(big.send("GET / HTTP/1.1\r\nCookie: " + std::string(40000, 'c') + "\r\n\r\n"));
+  auto refused = big.read_response(5s);
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(net::testing::status_of(*refused), 431) << refused->substr(0, 200);
+  net::testing::RawConnection post(dashboard.port());
+  ASSERT_TRUE(post.send("POST /api/platform HTTP/1.1\r\nContent-Length: 1000000\r\n\r\n"));
+  refused = post.read_response(5s);
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(net::testing::status_of(*refused), 413) << *refused;
 }
 
 TEST(Dashboard, RefusesAnAddressItCannotBind) {
