@@ -33,7 +33,8 @@ namespace {
 
 struct DemoOptions {
   int robots = 2, episodes = 5000;
-  std::string noise = "none", policy_landmarks, policy_stations, mqtt, out = "demo", web;
+  std::string noise = "none", policy_landmarks, policy_stations, mqtt, out = "demo", web,
+              camera_key;
   double linger = 0.0;
   std::uint64_t seed = 0;
   double speed = 1.0;
@@ -89,8 +90,14 @@ class RobotProcesses {
  public:
   using Report = std::function<void(const robots::agents::RobotEvent&)>;
 
-  RobotProcesses(std::string url, std::string landmarks, std::string stations)
-      : url_(std::move(url)), landmarks_(std::move(landmarks)), stations_(std::move(stations)) {}
+  /// `camera_key`: the key file each robot process verifies the camera's frames with (empty:
+  /// none).
+  RobotProcesses(std::string url, std::string landmarks, std::string stations,
+                 std::string camera_key)
+      : url_(std::move(url)),
+        landmarks_(std::move(landmarks)),
+        stations_(std::move(stations)),
+        camera_key_(std::move(camera_key)) {}
   ~RobotProcesses() { stop(); }  // the children's reader threads use the members below
 
   void attach(platform::Platform& platform) {
@@ -150,32 +157,34 @@ class RobotProcesses {
     const long long start_ns =
         std::chrono::duration_cast<std::chrono::nanoseconds>(e.clock_start.time_since_epoch())
             .count();
-    return {"robot",
-            "--mqtt",
-            url_,
-            "--platform",
-            platform_,
-            "--robot",
-            std::to_string(k),
-            "--policy-landmarks",
-            landmarks_,
-            "--policy-stations",
-            stations_,
-            "--sphero-udp",
-            "127.0.0.1:" + std::to_string(e.command_ports[k]),
-            "--reply-port",
-            std::to_string(e.reply_ports[k]),
-            "--camera-port",
-            std::to_string(e.camera_port),
-            "--speed",
-            std::to_string(e.speed),
-            "--clock-start",
-            std::to_string(start_ns),
-            "--seed",
-            std::to_string(e.seeds[k])};
+    std::vector<std::string> args = {"robot",
+                                     "--mqtt",
+                                     url_,
+                                     "--platform",
+                                     platform_,
+                                     "--robot",
+                                     std::to_string(k),
+                                     "--policy-landmarks",
+                                     landmarks_,
+                                     "--policy-stations",
+                                     stations_,
+                                     "--sphero-udp",
+                                     "127.0.0.1:" + std::to_string(e.command_ports[k]),
+                                     "--reply-port",
+                                     std::to_string(e.reply_ports[k]),
+                                     "--camera-port",
+                                     std::to_string(e.camera_port),
+                                     "--speed",
+                                     std::to_string(e.speed),
+                                     "--clock-start",
+                                     std::to_string(start_ns),
+                                     "--seed",
+                                     std::to_string(e.seeds[k])};
+    if (!camera_key_.empty()) args.insert(args.end(), {"--camera-key", camera_key_});
+    return args;
   }
 
-  std::string url_, landmarks_, stations_, platform_;
+  std::string url_, landmarks_, stations_, camera_key_, platform_;
   std::shared_ptr<transport::mqtt::MqttContainer> link_;
   std::unique_ptr<robot_protocol::Reader> reader_;  // before the children: their threads use it
   std::vector<std::unique_ptr<ChildProcess>> children_;
@@ -209,6 +218,7 @@ robots::agents::MissionConfig mission_config(const DemoOptions& o, web::Dashboar
   config.seed = o.seed;
   config.speed = o.speed;
   config.noise = camera_noises().at(o.noise)();
+  if (!o.camera_key.empty()) config.camera_key = robots::camera::CameraKey::load(o.camera_key);
   if (!o.quiet) {
     config.on_entry = [](const robots::agents::TimelineEntry& e) {
       std::printf("%9.3f s  %-5s  %s\n", e.time, e.kind.c_str(), e.text.c_str());
@@ -242,8 +252,9 @@ void draw_mission(const std::filesystem::path& picture, const DemoOptions& o,
 /// Prints the outcome and the counters (the robot processes' too, with --mqtt).
 void print_result(const robots::agents::MissionResult& result, const RobotProcesses* processes,
                   const std::filesystem::path& picture) {
-  std::size_t malformed = 0, stale_stops = 0, actions = 0;
-  for (const auto& s : result.feed_statistics) malformed += s.malformed();
+  std::size_t malformed = 0, inauthentic = 0, stale_stops = 0, actions = 0;
+  for (const auto& s : result.feed_statistics)
+    malformed += s.malformed(), inauthentic += s.inauthentic();
   for (const auto& s : result.robot_statistics) stale_stops += s.stale_stops, actions += s.actions;
   if (processes) {  // the robot agents ran in their own processes
     const auto totals = processes->totals();
@@ -254,9 +265,10 @@ void print_result(const robots::agents::MissionResult& result, const RobotProces
   std::printf(
       "simulated %.1f s in %.2f s of wall time; %zu ACL messages; %zu actions; camera frames %u "
       "(%u dropped); "
-      "%zu stale-fix stops; %zu malformed datagrams; %zu contacts\npicture: %s\n",
+      "%zu stale-fix stops; %zu malformed and %zu inauthentic datagrams; %zu contacts\npicture: "
+      "%s\n",
       result.sim_seconds, result.wall_seconds, result.messages, actions, result.frames_captured,
-      result.frames_dropped, stale_stops, malformed, result.contacts.size(),
+      result.frames_dropped, stale_stops, malformed, inauthentic, result.contacts.size(),
       picture.string().c_str());
 }
 
@@ -292,7 +304,7 @@ void run_demo(const DemoOptions& o) {
     };
     processes =
         std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
-                                         policy_path(o.policy_stations, "stations"));
+                                         policy_path(o.policy_stations, "stations"), o.camera_key);
   }
   std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s%s\n", o.robots,
               o.noise.c_str(), static_cast<unsigned long long>(o.seed),
@@ -352,6 +364,10 @@ void setup_demo(CLI::App& root) {
                    "run each robot agent's container as a process of its own (coral robot), linked "
                    "through this MQTT v5 broker")
       ->check(broker_url_check());
+  demo->add_option("--camera-key", o->camera_key,
+                   "shared key file: the camera signs its frames (HMAC-SHA256) and the robots take "
+                   "only frames that verify")
+      ->check(CLI::ExistingFile);
   demo->add_flag("--quiet", o->quiet, "print no timeline, only the result");
   demo->callback([o] { run_demo(*o); });
 }

@@ -32,7 +32,7 @@ namespace {
 
 struct RobotArgs {
   BrokerArgs broker;
-  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp;
+  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp, camera_key;
   int robot = 0;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
@@ -99,6 +99,7 @@ std::shared_ptr<robots::agents::RobotAgent> start_robot_agent(
       static_cast<std::uint16_t>(a.reply_port), *parts.clock, link_config);
   robots::camera::FeedReceiverConfig feed_config;
   feed_config.port = static_cast<std::uint16_t>(a.camera_port);
+  if (!a.camera_key.empty()) feed_config.key = robots::camera::CameraKey::load(a.camera_key);
   parts.feed = std::make_unique<robots::camera::CameraFeedReceiver>(*parts.clock, feed_config);
   auto agent = platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, *parts.link,
                                                                  *parts.feed, std::move(observer));
@@ -179,6 +180,12 @@ void setup_robot(CLI::App& root) {
       ->check(CLI::Range(0, 65535));
   robot->add_option("--camera-port", a->camera_port, "UDP port of the camera feed (default 55000)")
       ->check(CLI::Range(1, 65535));
+  robot
+      ->add_option("--camera-key", a->camera_key,
+                   "shared key file: take only camera frames authenticated with it (HMAC-SHA256); "
+                   "unsigned, forged and replayed ones are ignored and counted, and the robot "
+                   "stops when no valid fix arrives")
+      ->check(CLI::ExistingFile);
   robot->add_option("--speed", a->speed, "simulated time relative to real time (default 1)")
       ->check(CLI::Range(0.001, 1000.0));
   robot->add_option("--clock-start", a->clock_start_ns,

@@ -8,8 +8,10 @@ add_library(coral_robots
   sphero/packet.cc sphero/commands.cc sphero/describe.cc
   sphero/sphero_link.cc sphero/robot_responder.cc sphero/simulated_link.cc sphero/udp_link.cc
   sim/clock.cc sim/robot_simulator.cc
-  camera/frame_codec.cc camera/udp.cc camera/feed_receiver.cc camera/simulated_camera.cc)
-target_link_libraries(coral_robots PUBLIC coral_core)
+  camera/camera_key.cc camera/frame_codec.cc camera/udp.cc camera/feed_receiver.cc
+  camera/simulated_camera.cc)
+find_package(OpenSSL REQUIRED)  # HMAC-SHA256 of the camera key
+target_link_libraries(coral_robots PUBLIC coral_core PRIVATE OpenSSL::Crypto)
 coral_app_link(coral_robots)
 
 coral_test(sphero_test SOURCES sphero/packet_test.cc LIBS coral_robots)

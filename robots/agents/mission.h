@@ -65,6 +65,9 @@ inline constexpr int kMaxMissionRobots = 64;
 struct MissionConfig {
   int robots = 2;
   camera::CameraNoise noise = camera::CameraNoise::none();
+  /// Set: the camera signs its frames with this key and the robot agents' feed takes only
+  /// frames that verify (camera_key.h).
+  std::optional<camera::CameraKey> camera_key;
   std::uint64_t seed = 0;
   /// Simulated time relative to real time (1 = real time); 0 = the platform's virtual time.
   double speed = 1.0;

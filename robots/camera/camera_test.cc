@@ -1,9 +1,14 @@
 // Camera feed: both datagram formats, malformed input, real UDP broadcast on loopback, the
-// receiver's ordering/staleness rules, and the simulated camera's noise with a seed.
+// receiver's ordering/staleness rules, the camera key (HMAC-SHA256 frames; forged, unsigned and
+// replayed datagrams refused and counted), and the simulated camera's noise with a seed.
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "robots/camera/feed_receiver.h"
 #include "robots/camera/frame_codec.h"
@@ -138,6 +143,120 @@ TEST(FeedReceiver, DropsOutOfOrderStaleAndCountsMalformed) {
   // A legacy datagram is accepted too (stamped on arrival).
   EXPECT_TRUE(send_and_poll(encode_legacy(two_robots(0, clock.now()))));
   EXPECT_TRUE(receiver.fresh(0).has_value());
+}
+
+// ---- issue 19: a camera key ----
+
+const CameraKey& test_key() {
+  static const CameraKey key("the lab's shared camera key, 42 bytes long");
+  return key;
+}
+
+TEST(CameraKey, SignsVerifiesAndNamesABadFile) {
+  const Bytes signed_frame = encode_binary(two_robots(3, milliseconds(5)), &test_key());
+  ASSERT_EQ(signed_frame.size(), 20u + 2 * 20u + kTagSize);
+  EXPECT_EQ(signed_frame[5], kFlagAuthenticated);
+  EXPECT_EQ(decode_binary(signed_frame, &test_key()), two_robots(3, milliseconds(5)));
+  EXPECT_EQ(decode_binary(signed_frame), two_robots(3, milliseconds(5)));  // read without a key
+  auto fault_of = [](const Bytes& d, const CameraKey* key) {
+    try {
+      decode_binary(d, key);
+    } catch (const FrameError& e) {
+      return e.fault();
+    }
+    ADD_FAILURE() << "accepted";
+    return FrameFault::kGarbage;
+  };
+  Bytes tampered = signed_frame;
+  tampered[20 + 5] ^= 0x01;  // robot 0's x
+  EXPECT_EQ(fault_of(tampered, &test_key()), FrameFault::kForged);
+  Bytes bad_tag = signed_frame;
+  bad_tag[20 + 2 * 20 + 3] ^= 0x80;  // a byte of the tag
+  EXPECT_EQ(fault_of(bad_tag, &test_key()), FrameFault::kForged);
+  const CameraKey other("another key, also long enough");
+  EXPECT_EQ(fault_of(encode_binary(two_robots(3, milliseconds(5)), &other), &test_key()),
+            FrameFault::kForged);
+  EXPECT_EQ(fault_of(encode_binary(two_robots(3, milliseconds(5))), &test_key()),
+            FrameFault::kUnauthenticated);
+  Bytes stripped(signed_frame.begin(), signed_frame.end() - kTagSize);
+  EXPECT_EQ(fault_of(stripped, &test_key()), FrameFault::kWrongLength);
+  stripped[5] = 0;  // the flag cleared as well: unauthenticated
+  EXPECT_EQ(fault_of(stripped, &test_key()), FrameFault::kUnauthenticated);
+  Bytes unknown_flag = signed_frame;
+  unknown_flag[5] = 0x81;
+  EXPECT_EQ(fault_of(unknown_flag, nullptr), FrameFault::kBadField);
+
+  EXPECT_THROW(CameraKey("short"), core::Error);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("coral-key-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir / "ok.key") << "  the lab's shared camera key, 42 bytes long\n";
+    std::ofstream(dir / "short.key") << "tiny\n";
+  }
+  const CameraKey loaded = CameraKey::load(dir / "ok.key");  // white space is not the key's
+  EXPECT_EQ(decode_binary(encode_binary(two_robots(1, milliseconds(0)), &loaded), &test_key()),
+            two_robots(1, milliseconds(0)));
+  try {
+    CameraKey::load(dir / "short.key");
+    ADD_FAILURE() << "a 4-byte key was taken";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("short.key"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("too short"), std::string::npos) << e.what();
+  }
+  try {
+    CameraKey::load(dir / "missing.key");
+    ADD_FAILURE() << "a missing file was taken";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.key"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FeedReceiver, WithAKeyIgnoresAndCountsForgedUnauthenticatedAndReplayedFrames) {
+  sim::VirtualClock clock;
+  FeedReceiverConfig config;
+  config.port = 0;
+  config.max_age = milliseconds(200);
+  config.key = test_key();
+  CameraFeedReceiver receiver(clock, config);
+  UdpSender sender(kLocalBroadcast, receiver.port());
+  std::vector<std::uint16_t> stale_robots;
+  receiver.on_stale([&](std::uint16_t id) { stale_robots.push_back(id); });
+  auto send_and_poll = [&](const Bytes& d) {
+    sender.send(d);
+    return receiver.poll(2000ms);
+  };
+  clock.advance(milliseconds(1000));
+  const Bytes genuine = encode_binary(two_robots(5, clock.now()), &test_key());
+  EXPECT_TRUE(send_and_poll(genuine));
+  EXPECT_FALSE(send_and_poll(genuine));  // replayed as it was
+  EXPECT_FALSE(send_and_poll(encode_binary(two_robots(4, clock.now()), &test_key())));  // older
+  const CameraKey attacker("the attacker's guess at the key");
+  // The attacker's frames: a far later sequence number, unsigned, signed with the wrong key,
+  // legacy; none may renew a fix (nor block the camera's next frame by its sequence).
+  EXPECT_FALSE(send_and_poll(encode_binary(two_robots(1000, clock.now()))));
+  EXPECT_FALSE(send_and_poll(encode_binary(two_robots(1001, clock.now()), &attacker)));
+  EXPECT_FALSE(send_and_poll(encode_legacy(two_robots(0, clock.now()))));
+  EXPECT_TRUE(send_and_poll(encode_binary(two_robots(6, clock.now()), &test_key())));
+  FeedStatistics s = receiver.statistics();
+  EXPECT_EQ(s.accepted, 2u);
+  EXPECT_EQ(s.replayed, 2u);
+  EXPECT_EQ(s.unauthenticated, 2u);
+  EXPECT_EQ(s.forged, 1u);
+  EXPECT_EQ(s.out_of_order, 0u);
+  // Under a flood of forged frames the fix ages: the robot agent is told to stop.
+  for (int i = 0; i < 10; ++i) {
+    clock.advance(milliseconds(30));
+    Bytes forged =
+        encode_binary(two_robots(static_cast<std::uint32_t>(7 + i), clock.now()), &test_key());
+    forged[20 + 9] ^= 0x10;  // robot 0's y, moved after signing
+    EXPECT_FALSE(send_and_poll(forged));
+  }
+  EXPECT_EQ(receiver.statistics().forged, 11u);
+  EXPECT_EQ(stale_robots, std::vector<std::uint16_t>{0});
+  EXPECT_FALSE(receiver.fresh(0).has_value());
+  EXPECT_NE(receiver.last_error().find("does not verify"), std::string::npos);
 }
 
 TEST(SimulatedCamera, ZeroNoiseIsExact) {

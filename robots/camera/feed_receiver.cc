@@ -19,8 +19,13 @@ bool CameraFeedReceiver::process(std::span<const std::uint8_t> datagram) {
   bool legacy = false;
   try {
     const bool binary = has_binary_magic(datagram);
+    const CameraKey* key = config_.key ? &*config_.key : nullptr;
     if (config_.format == FeedFormat::kBinary || (config_.format == FeedFormat::kAuto && binary)) {
-      frame = decode_binary(datagram);
+      frame = decode_binary(datagram, key);
+    } else if (key && (config_.format == FeedFormat::kLegacy || datagram.size() == kLegacySize)) {
+      throw FrameError(FrameFault::kUnauthenticated,
+                       "legacy camera datagram refused: the legacy format is unauthenticated, "
+                       "and this receiver has a camera key");
     } else if (config_.format == FeedFormat::kLegacy || datagram.size() == kLegacySize) {
       frame = decode_legacy(datagram);
       legacy = true;
@@ -46,6 +51,12 @@ bool CameraFeedReceiver::process(std::span<const std::uint8_t> datagram) {
       case FrameFault::kBadField:
         ++stats_.bad_field;
         break;
+      case FrameFault::kUnauthenticated:
+        ++stats_.unauthenticated;
+        break;
+      case FrameFault::kForged:
+        ++stats_.forged;
+        break;
     }
     return false;
   }
@@ -53,7 +64,10 @@ bool CameraFeedReceiver::process(std::span<const std::uint8_t> datagram) {
   // sequence number: they are taken in arrival order.
   if (!legacy && last_sequence_ &&
       static_cast<std::int32_t>(frame.sequence - *last_sequence_) <= 0) {
-    ++stats_.out_of_order;
+    // With a key the frame is the camera's own: seen again, it is a replay.
+    ++(config_.key ? stats_.replayed : stats_.out_of_order);
+    last_error_ = "camera frame " + std::to_string(frame.sequence) + " is not after frame " +
+                  std::to_string(*last_sequence_) + (config_.key ? " (a replay)" : "");
     return false;
   }
   const sim::SimTime capture(frame.capture_time_ns);

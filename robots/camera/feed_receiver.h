@@ -4,6 +4,11 @@
 /// binary magic), drops frames that are out of order or already stale, counts every malformed
 /// datagram by kind without stopping, keeps each robot's latest fix and says when a fix is older
 /// than the limit — the robot agent must then stop its robot (SPEC §6.3).
+///
+/// With a camera key (camera_key.h) it takes only authenticated binary datagrams whose tag
+/// verifies: unauthenticated ones (legacy included), forged ones and replays (a sequence number
+/// not after the last accepted frame's) are ignored and counted, so under attack no fix is
+/// renewed, the fixes go stale, and the robot stops as for a lost camera.
 
 #include <chrono>
 #include <cstdint>
@@ -26,18 +31,25 @@ struct FeedReceiverConfig {
   std::uint16_t port = kDefaultCameraPort;  ///< 0 = any free port (tests)
   FeedFormat format = FeedFormat::kAuto;
   sim::SimTime max_age = sim::milliseconds(250);  ///< a fix older than this is stale
+  /// Set: only datagrams authenticated under this key are taken.
+  std::optional<CameraKey> key;
 };
 
 /// Counters of what the receiver did with the datagrams it got.
 struct FeedStatistics {
   std::size_t accepted = 0;
-  std::size_t out_of_order = 0;  ///< sequence not after the last accepted one
+  std::size_t out_of_order = 0;  ///< sequence not after the last accepted one (without a key)
   std::size_t stale = 0;         ///< older than max_age when it arrived
   std::size_t garbage = 0;       ///< neither format
   std::size_t wrong_length = 0;
   std::size_t bad_version = 0;
   std::size_t bad_field = 0;
+  std::size_t unauthenticated = 0;  ///< with a key: no tag, or the legacy format
+  std::size_t forged = 0;           ///< with a key: a tag that does not verify
+  std::size_t replayed = 0;         ///< with a key: authentic, but its sequence was seen
   std::size_t malformed() const { return garbage + wrong_length + bad_version + bad_field; }
+  /// Datagrams refused for want of authenticity.
+  std::size_t inauthentic() const { return unauthenticated + forged + replayed; }
   /// Datagrams that were frames (whatever became of them).
   std::size_t frames() const { return accepted + out_of_order + stale; }
 };

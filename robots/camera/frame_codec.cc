@@ -92,14 +92,14 @@ bool has_binary_magic(std::span<const std::uint8_t> d) {
   return d.size() >= 4 && std::memcmp(d.data(), kMagic, 4) == 0;
 }
 
-Bytes encode_binary(const CameraFrame& frame) {
+Bytes encode_binary(const CameraFrame& frame, const CameraKey* key) {
   core::require(frame.robots.size() <= kMaxRobots,
                 "camera frame with " + std::to_string(frame.robots.size()) + " robots is too large",
                 "at most 1000");
   Bytes out(kMagic, kMagic + 4);
   out.reserve(kBinaryHeaderSize + kBinaryRobotSize * frame.robots.size());
   put(out, kBinaryVersion, 1);
-  put(out, 0, 1);
+  put(out, key ? kFlagAuthenticated : 0, 1);
   put(out, frame.robots.size(), 2);
   put(out, frame.sequence, 4);
   put(out, static_cast<std::uint64_t>(frame.capture_time_ns), 8);
@@ -112,10 +112,14 @@ Bytes encode_binary(const CameraFrame& frame) {
     put_float(out, r.heading);
     put_float(out, r.uncertainty);
   }
+  if (key) {
+    const Tag tag = key->sign(out);
+    out.insert(out.end(), tag.begin(), tag.end());
+  }
   return out;
 }
 
-CameraFrame decode_binary(std::span<const std::uint8_t> d) {
+CameraFrame decode_binary(std::span<const std::uint8_t> d, const CameraKey* key) {
   if (!has_binary_magic(d))
     throw FrameError(FrameFault::kGarbage, "camera datagram does not start with the magic CRCM");
   if (d.size() < kBinaryHeaderSize) {
@@ -127,12 +131,30 @@ CameraFrame decode_binary(std::span<const std::uint8_t> d) {
                                                   std::to_string(d[4]) +
                                                   "; this receiver reads version 1");
   }
+  const std::uint8_t flags = d[5];
+  if ((flags & ~kFlagAuthenticated) != 0) {
+    throw FrameError(FrameFault::kBadField, "camera datagram has unknown flags " +
+                                                std::to_string(flags) +
+                                                " (only bit 0, authenticated, is defined)");
+  }
+  const bool authenticated = (flags & kFlagAuthenticated) != 0;
+  if (key && !authenticated) {
+    throw FrameError(FrameFault::kUnauthenticated,
+                     "camera datagram carries no HMAC tag, and this receiver has a camera key");
+  }
   const std::size_t count = get(d, 6, 2);
-  const std::size_t want = kBinaryHeaderSize + kBinaryRobotSize * count;
+  const std::size_t body = kBinaryHeaderSize + kBinaryRobotSize * count;
+  const std::size_t want = body + (authenticated ? kTagSize : 0);
   if (d.size() != want) {
-    throw FrameError(FrameFault::kWrongLength, "camera datagram of " + std::to_string(d.size()) +
-                                                   " bytes for " + std::to_string(count) +
-                                                   " robots; expected " + std::to_string(want));
+    throw FrameError(FrameFault::kWrongLength,
+                     "camera datagram of " + std::to_string(d.size()) + " bytes for " +
+                         std::to_string(count) + " robots; expected " + std::to_string(want) +
+                         (authenticated ? " (with its 32-byte tag)" : ""));
+  }
+  if (key && !key->verify(d.first(body), d.subspan(body))) {
+    throw FrameError(FrameFault::kForged,
+                     "camera datagram's HMAC tag does not verify under the camera key (forged, "
+                     "corrupted, or signed with another key)");
   }
   CameraFrame frame;
   frame.sequence = static_cast<std::uint32_t>(get(d, 8, 4));

@@ -4,14 +4,19 @@
 ///
 /// Legacy (the thesis' camera PC): 23 bytes of ASCII, two fields `xxxx,yyyy` (4-digit zero-padded
 /// integers, `eeee` when the robot is not detected) at byte offsets 2 and 14, green robot first.
-/// The other bytes are not interpreted; coral writes `G:xxxx,yyyy R:xxxx,yyyy`.
+/// The other bytes are not interpreted; coral writes `G:xxxx,yyyy R:xxxx,yyyy`. **The legacy
+/// format is unauthenticated**: any host on the network can send it and steer the robots; a
+/// receiver with a camera key (camera_key.h) refuses it.
 ///
 /// Binary, version 1 (coral's own, for N robots; all fields big-endian):
-///   header, 20 bytes: magic "CRCM" | version u8 = 1 | flags u8 = 0 | robot count u16 |
+///   header, 20 bytes: magic "CRCM" | version u8 = 1 | flags u8 | robot count u16 |
 ///                     frame sequence u32 | capture time i64 (ns on the camera's clock)
 ///   per robot, 20 bytes: id u16 | status u8 (0 detected, 1 not detected) | reserved u8 = 0 |
 ///                     x f32 | y f32 | heading f32 (degrees) | uncertainty f32 (1-σ, units)
-/// A datagram is exactly 20 + 20·count bytes. Decoders throw `FrameError` saying what was wrong.
+///   flags bit 0 (authenticated) set: a 32-byte HMAC-SHA256 tag follows, computed under the
+///                     camera key over every byte before it (header and robot records).
+/// Other flag bits are reserved (0). A datagram is exactly 20 + 20·count bytes, plus 32 when it
+/// is authenticated. Decoders throw `FrameError` saying what was wrong.
 
 #include <cstdint>
 #include <span>
@@ -20,13 +25,21 @@
 #include <vector>
 
 #include "core/error.h"
+#include "robots/camera/camera_key.h"
 
 namespace coral::robots::camera {
 
 using Bytes = std::vector<std::uint8_t>;
 
 /// Why a datagram was rejected (the receiver counts each kind).
-enum class FrameFault { kGarbage, kWrongLength, kBadVersion, kBadField };
+enum class FrameFault {
+  kGarbage,
+  kWrongLength,
+  kBadVersion,
+  kBadField,
+  kUnauthenticated,  ///< a key is required and the datagram carries no tag (or is legacy)
+  kForged            ///< its tag does not verify under the key
+};
 
 /// A rejected datagram: a `core::Error` with the kind of fault.
 class FrameError : public core::Error {
@@ -63,6 +76,8 @@ struct CameraFrame {
 inline constexpr std::size_t kLegacySize = 23;
 inline constexpr std::size_t kLegacyFirstField = 2, kLegacySecondField = 14;
 inline constexpr std::uint8_t kBinaryVersion = 1;
+/// Flags of the binary header.
+inline constexpr std::uint8_t kFlagAuthenticated = 0x01;
 inline constexpr std::size_t kBinaryHeaderSize = 20, kBinaryRobotSize = 20;
 inline constexpr std::size_t kMaxRobots = 1000;
 /// The thesis' camera port.
@@ -74,10 +89,13 @@ Bytes encode_legacy(const CameraFrame& frame);
 /// Robots 0 (green) and 1 of a legacy datagram (sequence and time are left 0 for the receiver).
 CameraFrame decode_legacy(std::span<const std::uint8_t> datagram);
 
-/// The binary datagram of `frame`; throws `core::Error` for more than `kMaxRobots` robots.
-Bytes encode_binary(const CameraFrame& frame);
-/// Parses a binary datagram.
-CameraFrame decode_binary(std::span<const std::uint8_t> datagram);
+/// The binary datagram of `frame`, authenticated under `key` when one is given; throws
+/// `core::Error` for more than `kMaxRobots` robots.
+Bytes encode_binary(const CameraFrame& frame, const CameraKey* key = nullptr);
+/// Parses a binary datagram. With `key`, only an authenticated datagram whose tag verifies is
+/// read (kUnauthenticated, kForged otherwise; the tag is checked before any field is read);
+/// without, an authenticated datagram is read and its tag not checked.
+CameraFrame decode_binary(std::span<const std::uint8_t> datagram, const CameraKey* key = nullptr);
 
 /// Whether `datagram` starts with the binary format's magic.
 bool has_binary_magic(std::span<const std::uint8_t> datagram);

@@ -125,12 +125,16 @@ std::vector<CameraFrame> SimulatedCamera::run_until(sim::SimTime t) {
 }
 
 CameraBroadcaster::CameraBroadcaster(SimulatedCamera& camera, const std::string& address,
-                                     std::uint16_t port, bool legacy)
-    : camera_(camera), sender_(address, port), legacy_(legacy) {}
+                                     std::uint16_t port, bool legacy, std::optional<CameraKey> key)
+    : camera_(camera), sender_(address, port), legacy_(legacy), key_(std::move(key)) {
+  core::require(!(legacy_ && key_), "the legacy camera format cannot be authenticated",
+                "use the binary format with a camera key");
+}
 
 std::size_t CameraBroadcaster::run_until(sim::SimTime t) {
   const std::vector<CameraFrame> frames = camera_.run_until(t);
-  for (const CameraFrame& f : frames) sender_.send(legacy_ ? encode_legacy(f) : encode_binary(f));
+  for (const CameraFrame& f : frames)
+    sender_.send(legacy_ ? encode_legacy(f) : encode_binary(f, key_ ? &*key_ : nullptr));
   return frames.size();
 }
 

@@ -81,8 +81,9 @@ class SimulatedCamera {
 /// Sends a simulated camera's frames as UDP datagrams (binary or legacy) when they are due.
 class CameraBroadcaster {
  public:
+  /// With `key`, binary datagrams are authenticated (the legacy format cannot be).
   CameraBroadcaster(SimulatedCamera& camera, const std::string& address, std::uint16_t port,
-                    bool legacy = false);
+                    bool legacy = false, std::optional<CameraKey> key = std::nullopt);
   /// Sends every frame delivered up to `t`; returns how many were sent.
   std::size_t run_until(sim::SimTime t);
 
@@ -90,6 +91,7 @@ class CameraBroadcaster {
   SimulatedCamera& camera_;
   UdpSender sender_;
   bool legacy_;
+  std::optional<CameraKey> key_;
 };
 
 }  // namespace coral::robots::camera
