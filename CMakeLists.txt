@@ -66,7 +66,7 @@ set(CORAL_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 # makes the build re-configure when a module's CMakeLists.txt appears.
 file(GLOB coral_module_lists CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/*/CMakeLists.txt)
 set(CORAL_SKIP_MODULES "" CACHE STRING "Modules to leave out of this build (for partial builds)")
-foreach(module core rl envs policy algos viz acl platform net transport robots web apps bench)
+foreach(module core rl envs policy algos viz acl platform net transport robots web apps bench fuzz)
   if(module IN_LIST CORAL_SKIP_MODULES)
     continue()
   endif()

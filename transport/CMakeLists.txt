@@ -10,7 +10,8 @@ add_library(coral_transport
     mqtt/mqtt_frame.cc mqtt/mqtt_container.cc mqtt/mqtt_container_routing.cc mqtt/socket_options.cc
     mqtt/tls_diagnosis.cc
     mqtt/remote_agent_proxy.cc
-    http_mtp/envelope.cc http_mtp/multipart.cc http_mtp/http_client.cc http_mtp/http_mtp.cc
+    http_mtp/envelope.cc http_mtp/multipart.cc http_mtp/acc_request.cc http_mtp/http_client.cc
+    http_mtp/http_mtp.cc
     http_mtp/send_once.cc)
 target_link_libraries(coral_transport PUBLIC coral_platform coral_acl coral_net coral_core
                       PRIVATE PahoMqttCpp::paho-mqttpp3 OpenSSL::SSL spdlog::spdlog)

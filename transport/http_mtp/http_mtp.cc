@@ -9,7 +9,6 @@
 #include "core/endpoint.h"
 #include "core/error.h"
 #include "transport/http_mtp/http_client.h"
-#include "transport/http_mtp/multipart.h"
 
 namespace coral::transport::http_mtp {
 
@@ -149,29 +148,9 @@ std::shared_ptr<platform::MessageTransport> HttpMtp::transport() { return sender
 std::uint64_t HttpMtp::sent_count() const { return sender_->sent(); }
 
 AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view body) {
-  MultipartBody parts;
-  Envelope envelope;
-  acl::AclMessage message;
-  try {
-    std::string boundary;
-    try {
-      boundary = boundary_of(content_type);
-    } catch (const core::Error& e) {
-      return {415, e.what()};
-    }
-    parts = parse_multipart(boundary, body);
-    envelope = parse_envelope(parts.envelope);
-    if (envelope.acl_representation != kStringRepresentation)
-      return {400, "acl-representation \"" + envelope.acl_representation +
-                       "\" is not supported (only fipa.acl.rep.string.std)"};
-    if (envelope.payload_length && *envelope.payload_length != parts.payload.size())
-      return {400, "payload-length " + std::to_string(*envelope.payload_length) +
-                       " does not match the " + std::to_string(parts.payload.size()) +
-                       "-byte ACL part"};
-    message = acl::parse_message(parts.payload);
-  } catch (const std::exception& e) {
-    return {400, e.what()};
-  }
+  auto read = read_acc_post(content_type, body);
+  if (auto* refusal = std::get_if<AccResponse>(&read)) return *refusal;
+  auto& [envelope, message] = std::get<AccPost>(read);
   const auto& targets =
       envelope.intended_receivers.empty() ? envelope.to : envelope.intended_receivers;
   for (const auto& target : targets) {

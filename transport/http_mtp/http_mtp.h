@@ -22,6 +22,7 @@
 #include "net/http_server.h"
 #include "platform/message_transport.h"
 #include "platform/platform.h"
+#include "transport/http_mtp/acc_request.h"
 #include "transport/http_mtp/envelope.h"
 #include "transport/http_mtp/http_client.h"
 
@@ -39,12 +40,6 @@ struct Endpoint {
 Endpoint parse_endpoint(std::string_view text);
 /// Parses an ACC URL "http://host[:port]/path"; nullopt if it is not one.
 std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url);
-
-/// The outcome of handling one POST body.
-struct AccResponse {
-  int status = 200;
-  std::string message;
-};
 
 /// Knobs of the HTTP MTP.
 struct HttpMtpOptions {
