@@ -9,6 +9,7 @@
 #include "core/endpoint.h"
 #include "core/error.h"
 #include "transport/http_mtp/http_client.h"
+#include "transport/http_mtp/multipart.h"
 
 namespace coral::transport::http_mtp {
 

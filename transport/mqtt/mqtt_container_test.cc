@@ -285,6 +285,111 @@ TEST(MqttContainer, BrokerRefusesWrongCredentials) {
   EXPECT_NO_THROW(member.link->start());
 }
 
+// Issue 19: the shipped ACL (transport/mqtt/mosquitto/coral.acl), with each container's name as
+// its user name, keeps a robot container's credentials to its own topics: it cannot publish as
+// the main container (whose frames carry the AMS's authority) or as another robot, into any
+// inbox, nor read another's inbox; what it may publish — its own lane — is checked by the
+// receiver, so a forged envelope there (a sender of another container) is dropped.
+TEST(MqttContainer, TheShippedAclKeepsARobotsCredentialsToItsOwnTopics) {
+  testing::BrokerOptions auth;
+  auth.users = {{"Main-Container", "m-pw"}, {"robot1", "r1-pw"}, {"robot2", "r2-pw"}};
+  auth.acl_file = std::string(CORAL_SOURCE_DIR) + "/transport/mqtt/mosquitto/coral.acl";
+  testing::MosquittoBroker broker(auth);
+  Site main =
+      make_site(broker.url(), "Main-Container", true, credentials("Main-Container", "m-pw"));
+  main.link->start();
+  Inbox robot2_inbox;
+  Site robot2 = joined(broker.url(), "robot2", "bob", robot2_inbox, credentials("robot2", "r2-pw"));
+  Inbox robot1_inbox;
+  Site robot1 =
+      joined(broker.url(), "robot1", "alice", robot1_inbox, credentials("robot1", "r1-pw"));
+  ASSERT_TRUE(eventually([&] { return knows(robot1, "robot2") && knows(main, "robot1"); }));
+
+  // robot1's credentials in rogue clients of their own. A publish the ACL refuses is answered
+  // "not authorized" (MQTT v5 PUBACK 0x87; Mosquitto 2.0.11 then drops the connection, so each
+  // attempt has a connection of its own).
+  int attempt = 0;
+  auto rogue_client = [&] {
+    auto client = std::make_unique<::mqtt::async_client>(
+        broker.url(), "robot1-rogue-" + std::to_string(++attempt),
+        ::mqtt::create_options(MQTTVERSION_5));
+    ::mqtt::connect_options co;
+    co.set_mqtt_version(MQTTVERSION_5);
+    co.set_user_name("robot1");
+    co.set_password("r1-pw");
+    client->connect(co)->wait();
+    return client;
+  };
+  auto publish_reason = [&](const std::string& topic, const std::string& payload) {
+    auto rogue = rogue_client();
+    try {
+      auto token = rogue->publish(topic, payload, 1, false);
+      token->wait();
+      rogue->disconnect()->wait();
+      return static_cast<int>(token->get_reason_code());
+    } catch (const ::mqtt::exception& e) {
+      return static_cast<int>(e.get_reason_code());
+    }
+  };
+  const int kNotAuthorized = ::mqtt::ReasonCode::NOT_AUTHORIZED;
+  const std::string as_main = encode_frame(ping_request("ams@P"), {"bob@P"});
+  EXPECT_EQ(publish_reason(inbox_topic("P", "Main-Container", "Main-Container"), as_main),
+            kNotAuthorized);
+  EXPECT_EQ(publish_reason(inbox_topic("P", "robot2", "Main-Container"), as_main), kNotAuthorized);
+  EXPECT_EQ(publish_reason(inbox_topic("P", "Main-Container", "robot2"),
+                           encode_frame(ping_request("bob@P"), {"ping@P"})),
+            kNotAuthorized);
+  EXPECT_EQ(publish_reason(status_topic("P", "robot2"), "gone"), kNotAuthorized);
+  EXPECT_EQ(publish_reason("coral/P/anything", "x"), kNotAuthorized);
+  // Nor may it read another's inbox: Mosquitto grants the subscription but delivers nothing the
+  // ACL does not let it read. Robot2's ping reaches the main container's inbox (its answer comes
+  // back) before the rogue's marker in its own inbox is published, so a leak would come first.
+  auto rogue = rogue_client();
+  std::mutex heard_mutex;
+  std::vector<std::string> heard;
+  std::condition_variable marker_seen;
+  rogue->set_message_callback([&](::mqtt::const_message_ptr m) {
+    std::lock_guard lock(heard_mutex);
+    heard.push_back(m->get_topic());
+    marker_seen.notify_all();
+  });
+  rogue->subscribe(inbox_filter("P", "Main-Container"), 1)->wait();
+  rogue->subscribe(inbox_filter("P", "robot1"), 1)->wait();
+  robot2.platform->send(ping_request("bob@P", "overheard?"));
+  ASSERT_TRUE(robot2_inbox.wait_for(1, 10s));
+  rogue->publish(inbox_topic("P", "robot1", "robot1"), std::string("marker"), 1, false)->wait();
+  {
+    std::unique_lock lock(heard_mutex);
+    ASSERT_TRUE(marker_seen.wait_for(lock, 10s, [&] { return !heard.empty(); }));
+    EXPECT_EQ(heard, std::vector<std::string>{inbox_topic("P", "robot1", "robot1")});
+  }
+
+  // In its own lane, a forged envelope: a request "from" robot2's bob, to the main container and
+  // to robot2 itself. The broker lets it through; the receivers drop it.
+  rogue->disconnect()->wait();
+  const auto rejected_before = main.link->rejected_count() + robot2.link->rejected_count();
+  EXPECT_EQ(publish_reason(inbox_topic("P", "Main-Container", "robot1"),
+                           encode_frame(ping_request("bob@P", "forged"), {"ping@P"})),
+            0);
+  EXPECT_EQ(publish_reason(inbox_topic("P", "robot2", "robot1"),
+                           encode_frame(ping_request("ams@P", "forged"), {"bob@P"})),
+            0);
+  EXPECT_TRUE(eventually([&] {
+    return main.link->rejected_count() + robot2.link->rejected_count() >= rejected_before + 2;
+  }));
+
+  // The containers themselves still work with these credentials: robot1's alice pings and
+  // robot2's bob pings, each through its own lane; nobody heard the forged requests.
+  robot1.platform->send(ping_request("alice@P", "real-1"));
+  robot2.platform->send(ping_request("bob@P", "real-2"));
+  ASSERT_TRUE(robot1_inbox.wait_for(1, 10s));
+  ASSERT_TRUE(robot2_inbox.wait_for(2, 10s));
+  EXPECT_EQ(robot1_inbox.messages()[0].conversation_id, "real-1");
+  ASSERT_EQ(robot2_inbox.messages().size(), 2u);
+  EXPECT_EQ(robot2_inbox.messages()[1].conversation_id, "real-2");
+  EXPECT_EQ(main.link->malformed_count(), 0u);
+}
+
 // The AMS's orders reach agents in other containers: a kill-agent request from an agent of c2
 // deletes c1's agent (and the AMS then no longer lists it); suspend and resume act on it too.
 TEST(MqttContainer, AmsOrdersReachAgentsInOtherContainers) {

@@ -93,6 +93,7 @@ MosquittoBroker::MosquittoBroker(BrokerOptions options) : options_(std::move(opt
          << "set_tcp_nodelay true\nautosave_interval 0\nmax_queued_messages "
             "0\nmax_inflight_messages 0\n"
          << "log_dest file " << directory_ << "/mosquitto.log\n";
+  if (!options_.acl_file.empty()) config << "acl_file " << options_.acl_file << "\n";
   if (options_.users.empty()) {
     config << "allow_anonymous true\n";
   } else {

@@ -17,6 +17,8 @@ namespace coral::transport::testing {
 struct BrokerOptions {
   /// User/password pairs; when given, anonymous clients are refused.
   std::vector<std::pair<std::string, std::string>> users;
+  /// An ACL file for the broker (acl_file), e.g. the shipped transport/mqtt/mosquitto/coral.acl.
+  std::string acl_file;
   /// The mosquitto executable.
   std::string executable = "mosquitto";
   /// TLS only: the fixture makes a CA, a server certificate for 127.0.0.1 and localhost, and a
