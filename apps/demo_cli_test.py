@@ -28,6 +28,32 @@ class DemoTest(unittest.TestCase):
                 self.assertIn(text, r.stdout)
             self.assertGreater(os.path.getsize(os.path.join(out, "mission.png")), 5000)
 
+    def test_camera_key_signs_and_verifies_every_frame(self):
+        """Issue 19: with --camera-key the simulated camera signs its frames and the robots take
+        only frames that verify; a key file that is too short is named."""
+        with tempfile.TemporaryDirectory() as out:
+            for task in ("landmarks", "stations"):
+                r = run("arena", "import-table", os.path.join(DATA, "table5_1.csv"), "--task", task,
+                        "--out", os.path.join(out, task + ".json"))
+                self.assertEqual(r.returncode, 0, r.stderr)
+            key = os.path.join(out, "camera.key")
+            with open(key, "w") as f:
+                f.write("a shared key for the camera and robots\n")
+            r = run("demo", "--speed", "0", "--seed", "1", "--quiet", "--out", out, "--camera-key", key,
+                    "--policy-landmarks", os.path.join(out, "landmarks.json"),
+                    "--policy-stations", os.path.join(out, "stations.json"))
+            self.assertEqual(r.returncode, 0, r.stdout[-2000:] + r.stderr)
+            self.assertIn("mission succeeded", r.stdout)
+            self.assertIn("0 malformed and 0 inauthentic datagrams", r.stdout)
+            with open(key, "w") as f:
+                f.write("short\n")
+            r = run("demo", "--speed", "0", "--quiet", "--out", out, "--camera-key", key,
+                    "--policy-landmarks", os.path.join(out, "landmarks.json"),
+                    "--policy-stations", os.path.join(out, "stations.json"))
+            self.assertEqual(r.returncode, 1, r.stdout[-2000:] + r.stderr)
+            self.assertIn("camera.key", r.stderr)
+            self.assertIn("too short", r.stderr)
+
     def test_loaded_table_policies_with_camera_noise(self):
         with tempfile.TemporaryDirectory() as out:
             for task in ("landmarks", "stations"):

@@ -5,3 +5,11 @@ target_link_libraries(grid_bench PRIVATE coral_algos)
 add_executable(dqn_bench dqn_bench.cc)
 target_link_libraries(dqn_bench PRIVATE coral_algos_approx)
 target_compile_definitions(dqn_bench PRIVATE CORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Issue 19 (bench/hostile_network_bench.cc): the ACC on net::HttpServer beside the previous
+# cpp-httplib server under slowloris, idle connections and an oversize request; the camera feed
+# with and without the key.
+pkg_check_modules(BENCH_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+add_executable(hostile_network_bench hostile_network_bench.cc)
+target_link_libraries(hostile_network_bench PRIVATE coral_transport coral_transport_testing
+                      coral_net_testing coral_robots PkgConfig::BENCH_HTTPLIB)
