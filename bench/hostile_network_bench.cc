@@ -18,6 +18,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -32,6 +33,7 @@
 #include "robots/sim/clock.h"
 #include "transport/http_mtp/http_mtp.h"
 #include "transport/ping_agent.h"
+#include "transport/testing/http_platform.h"
 #include "transport/testing/mosquitto_broker.h"
 
 namespace {
@@ -137,12 +139,12 @@ struct Latencies {
 
 // Platform A (client) and platform B (ping agent), B's ACC new or old.
 struct Pair {
+  coral::platform::testing::Inbox inbox;  // first: outlives the platform whose agent fills it
   coral::transport::testing::HttpPlatform a{"A"};
   coral::platform::Platform b;
   http_mtp::HttpMtp b_mtp;
   std::unique_ptr<OldAcc> old_acc;
   int b_port;
-  coral::platform::testing::Inbox inbox;
   std::shared_ptr<coral::platform::testing::LambdaAgent> client;
 
   static coral::platform::PlatformOptions options(int port) {
@@ -152,8 +154,7 @@ struct Pair {
     o.scheduler.threads = 1;
     return o;
   }
-  Pair(bool old, int port)
-      : b(options(port)), b_mtp(b, {"127.0.0.1", port}), b_port(port) {
+  Pair(bool old, int port) : b(options(port)), b_mtp(b, {"127.0.0.1", port}), b_port(port) {
     if (old)
       old_acc = std::make_unique<OldAcc>(b_mtp, port);
     else
@@ -170,8 +171,8 @@ struct Pair {
     for (int i = 0; i < n; ++i) {
       coral::acl::AclMessage request(coral::acl::Performative::kRequest);
       request.sender = client->aid();
-      request.receivers = {coral::acl::AgentId(
-          "ping@B", {"http://127.0.0.1:" + std::to_string(b_port) + "/acc"})};
+      request.receivers = {
+          coral::acl::AgentId("ping@B", {"http://127.0.0.1:" + std::to_string(b_port) + "/acc"})};
       request.content = "ping";
       const std::size_t before = inbox.messages().size();
       const auto start = Clock::now();
@@ -206,10 +207,11 @@ void http_part(int round_trips, int baseline_round_trips, bool baseline) {
       Slowloris attack(port, slow);
       const int n = old ? baseline_round_trips : round_trips;
       Latencies l = pair.round_trips(n, 12s);
-      std::printf("%-15s %3d slow connections: %s; slow ones reopened after the server closed "
-                  "them: %zu\n",
-                  old ? "cpp-httplib" : "net::HttpServer", slow, latency_text(l).c_str(),
-                  attack.reopened());
+      std::printf(
+          "%-15s %3d slow connections: %s; slow ones reopened after the server closed "
+          "them: %zu\n",
+          old ? "cpp-httplib" : "net::HttpServer", slow, latency_text(l).c_str(),
+          attack.reopened());
       std::fflush(stdout);
     }
   }
@@ -241,8 +243,9 @@ void http_part(int round_trips, int baseline_round_trips, bool baseline) {
     for (int i = 0; i < tries; ++i) {
       RawConnection c(port);
       const auto start = Clock::now();
-      c.send("POST /acc HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: multipart/mixed\r\n"
-             "Content-Length: 99999999999\r\n\r\n");
+      c.send(
+          "POST /acc HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: multipart/mixed\r\n"
+          "Content-Length: 99999999999\r\n\r\n");
       auto response = c.read_response(12s);
       times.push_back(ms(Clock::now() - start));
       statuses[i == 0 ? 0 : 1] = response ? coral::net::testing::status_of(*response) : 0;
@@ -262,8 +265,8 @@ camera::CameraFrame frame_of(std::uint32_t sequence, std::int64_t t, int robots)
   f.sequence = sequence;
   f.capture_time_ns = t;
   for (int i = 0; i < robots; ++i)
-    f.robots.push_back({static_cast<std::uint16_t>(i), camera::DetectionStatus::kDetected,
-                        10.0 + i, 20.0 + i, 1.0 * i, 0.5});
+    f.robots.push_back({static_cast<std::uint16_t>(i), camera::DetectionStatus::kDetected, 10.0 + i,
+                        20.0 + i, 1.0 * i, 0.5});
   return f;
 }
 
@@ -289,6 +292,24 @@ void camera_part() {
         std::abort();
     hmac_us = ms(Clock::now() - start) * 1000.0 / n;
   }
+  // The receiver's processing alone (no socket): decode, order, authenticate, keep the fixes.
+  double process_us[2] = {0, 0};
+  for (int with_key = 0; with_key < 2; ++with_key) {
+    coral::robots::sim::VirtualClock clock;
+    camera::FeedReceiverConfig config;
+    config.port = 0;
+    config.max_age = coral::robots::sim::milliseconds(1e9);
+    if (with_key) config.key = key;
+    camera::CameraFeedReceiver receiver(clock, config);
+    const auto& all = with_key ? signed_ : plain;
+    const auto start = Clock::now();
+    for (const auto& d : all)
+      if (!receiver.process(d)) std::abort();
+    process_us[with_key] = ms(Clock::now() - start) * 1000.0 / n;
+    std::printf("%-22s %8.0f datagrams/s processed (%.2f µs each: decode, order, %skeep fixes)\n",
+                with_key ? "with --camera-key" : "without a key (v1)", 1e6 / process_us[with_key],
+                process_us[with_key], with_key ? "verify the HMAC, " : "");
+  }
   // The receiver over real UDP on loopback: a sender thread and the receiver's poll loop.
   for (int with_key = 0; with_key < 2; ++with_key) {
     coral::robots::sim::VirtualClock clock;
@@ -298,43 +319,60 @@ void camera_part() {
     if (with_key) config.key = key;
     camera::CameraFeedReceiver receiver(clock, config);
     const auto& sent = with_key ? signed_ : plain;
+    // The sender sends bursts the socket buffer holds, each once the receiver took the last.
+    std::atomic<std::size_t> taken{0};
     std::atomic<bool> done{false};
     std::thread sender([&] {
       camera::UdpSender out("127.0.0.1", receiver.port());
-      for (const auto& d : sent) {
-        out.send(d);
-        // Paced to what the socket takes: no more in flight than its buffer holds.
-        while (!done && receiver.statistics().accepted + 200 < static_cast<std::size_t>(&d - &sent[0]))
-          std::this_thread::yield();
+      for (std::size_t i = 0; i < sent.size(); ++i) {
+        out.send(sent[i]);
+        if (i % 50 == 49) {  // up to 5 ms for the receiver to catch up (a lost datagram is lost)
+          const auto burst = Clock::now();
+          while (!done && taken.load() + 5 < i && Clock::now() - burst < 5ms)
+            std::this_thread::yield();
+        }
       }
     });
+    timespec cpu0{}, cpu1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
     const auto start = Clock::now();
-    while (receiver.statistics().frames() + receiver.statistics().malformed() +
-               receiver.statistics().inauthentic() <
-           static_cast<std::size_t>(n)) {
-      if (!receiver.poll(1000ms)) {
-        if (receiver.statistics().frames() == 0) continue;
-        if (Clock::now() - start > 60s) break;
-      }
+    std::size_t seen = 0;
+    while (seen < static_cast<std::size_t>(n) && Clock::now() - start < 60s) {
+      if (!receiver.poll(200ms) && seen > 0 && taken.load() == seen && done) break;
+      const auto s = receiver.statistics();
+      seen = s.frames() + s.malformed() + s.inauthentic();
+      taken = seen;
     }
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
     const double elapsed = ms(Clock::now() - start);
+    const double cpu_ms = (cpu1.tv_sec - cpu0.tv_sec) * 1e3 + (cpu1.tv_nsec - cpu0.tv_nsec) / 1e6;
     done = true;
     sender.join();
     const auto s = receiver.statistics();
-    per_datagram_us[with_key] = elapsed * 1000.0 / static_cast<double>(s.accepted);
-    std::printf("%-22s %8.0f datagrams/s verified and taken (%zu of %d; %zu refused)\n",
-                with_key ? "with --camera-key" : "without a key (v1)",
-                static_cast<double>(s.accepted) / (elapsed / 1000.0), s.accepted, n,
-                s.inauthentic() + s.malformed());
+    per_datagram_us[with_key] = cpu_ms * 1000.0 / static_cast<double>(s.accepted);
+    std::printf(
+        "%-22s %8.0f datagrams per CPU-second of the receiver (%.2f µs each; %8.0f/s "
+        "wall); %zu of %d taken, %zu refused\n",
+        with_key ? "with --camera-key" : "without a key (v1)",
+        static_cast<double>(s.accepted) / (cpu_ms / 1000.0), per_datagram_us[with_key],
+        static_cast<double>(s.accepted) / (elapsed / 1000.0), s.accepted, n,
+        s.inauthentic() + s.malformed());
   }
   const double share = hmac_us / per_datagram_us[1];
-  std::printf("HMAC-SHA256 verify alone: %.2f µs a datagram = %.1f %% of the keyed receiver's "
-              "%.2f µs (unkeyed %.2f µs; ratio keyed/unkeyed %.2f)\n",
-              hmac_us, 100.0 * share, per_datagram_us[1], per_datagram_us[0],
-              per_datagram_us[1] / per_datagram_us[0]);
-  std::printf("at 100 robots × 60 Hz (60 such datagrams a second to every receiver): HMAC %.3f "
-              "ms of CPU a second, %.4f %% of one core\n",
-              hmac_us * 60 / 1000.0, hmac_us * 60 / 1e4);
+  std::printf(
+      "keyed/unkeyed processing %.2f; the key's extra cost %.2f µs = %.1f %% of the keyed "
+      "receiver's CPU a datagram over UDP\n",
+      process_us[1] / process_us[0], process_us[1] - process_us[0],
+      100.0 * (process_us[1] - process_us[0]) / per_datagram_us[1]);
+  std::printf(
+      "HMAC-SHA256 verify alone: %.2f µs a datagram = %.1f %% of the keyed receiver's "
+      "%.2f µs of CPU (unkeyed %.2f µs; ratio keyed/unkeyed %.2f)\n",
+      hmac_us, 100.0 * share, per_datagram_us[1], per_datagram_us[0],
+      per_datagram_us[1] / per_datagram_us[0]);
+  std::printf(
+      "at 100 robots × 60 Hz (60 such datagrams a second to every receiver): HMAC %.3f "
+      "ms of CPU a second, %.4f %% of one core\n",
+      hmac_us * 60 / 1000.0, hmac_us * 60 / 1e4);
 }
 
 }  // namespace
@@ -344,11 +382,16 @@ int main(int argc, char** argv) {
   bool baseline = true, http = true, cam = true;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--round-trips" && i + 1 < argc) round_trips = std::stoi(argv[++i]);
-    else if (a == "--baseline-round-trips" && i + 1 < argc) baseline_round_trips = std::stoi(argv[++i]);
-    else if (a == "--skip-baseline") baseline = false;
-    else if (a == "--camera-only") http = false;
-    else if (a == "--http-only") cam = false;
+    if (a == "--round-trips" && i + 1 < argc)
+      round_trips = std::stoi(argv[++i]);
+    else if (a == "--baseline-round-trips" && i + 1 < argc)
+      baseline_round_trips = std::stoi(argv[++i]);
+    else if (a == "--skip-baseline")
+      baseline = false;
+    else if (a == "--camera-only")
+      http = false;
+    else if (a == "--http-only")
+      cam = false;
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 2;

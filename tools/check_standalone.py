@@ -23,6 +23,8 @@ def candidates():
         rel = path.relative_to(root)
         if any(part in SKIP_DIRS or part.startswith("build") for part in rel.parts[:-1]):
             continue
+        if rel.parts[0] == ".git":  # a worktree's .git is a file naming the main checkout
+            continue
         if path.is_file() and (path.suffix in SUFFIXES or path.name in {"Makefile", "run", "setup", "demo"}):
             yield path, rel
 
