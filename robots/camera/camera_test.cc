@@ -259,6 +259,18 @@ TEST(FeedReceiver, WithAKeyIgnoresAndCountsForgedUnauthenticatedAndReplayedFrame
   EXPECT_NE(receiver.last_error().find("does not verify"), std::string::npos);
 }
 
+TEST(FeedReceiver, AnExtremeCaptureTimeIsStaleNotAnOverflow) {  // found by camera_frame_fuzz
+  sim::VirtualClock clock;
+  FeedReceiverConfig config;
+  config.port = 0;
+  CameraFeedReceiver receiver(clock, config);
+  clock.advance(milliseconds(1000));
+  CameraFrame f = two_robots(1, sim::SimTime(0));
+  f.capture_time_ns = INT64_MIN;
+  EXPECT_FALSE(receiver.process(encode_binary(f)));
+  EXPECT_EQ(receiver.statistics().stale, 1u);
+}
+
 TEST(SimulatedCamera, ZeroNoiseIsExact) {
   sim::RobotSimulator simulator({}, {{100, 100}, {100, 300}});
   SimulatedCamera camera(simulator);

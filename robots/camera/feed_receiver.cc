@@ -71,7 +71,9 @@ bool CameraFeedReceiver::process(std::span<const std::uint8_t> datagram) {
     return false;
   }
   const sim::SimTime capture(frame.capture_time_ns);
-  if (now - capture > config_.max_age) {
+  // `capture < now - max_age`, not `now - capture > max_age`: a datagram's capture time may be
+  // anything (the fuzz target sent −2^63), and the difference would overflow.
+  if (capture < now - config_.max_age) {
     ++stats_.stale;
     return false;
   }
@@ -93,7 +95,7 @@ void CameraFeedReceiver::check_staleness() {
   {
     std::lock_guard lock(mutex_);
     for (const auto& [id, fix] : fixes_) {
-      if (now - fix.capture_time > config_.max_age && !reported_stale_[id]) {
+      if (fix.capture_time < now - config_.max_age && !reported_stale_[id]) {
         reported_stale_[id] = true;
         went_stale.push_back(id);
       }
@@ -114,7 +116,7 @@ std::optional<Fix> CameraFeedReceiver::latest(std::uint16_t robot_id) const {
 
 std::optional<Fix> CameraFeedReceiver::fresh(std::uint16_t robot_id) const {
   std::optional<Fix> fix = latest(robot_id);
-  if (fix && clock_.now() - fix->capture_time > config_.max_age) return std::nullopt;
+  if (fix && fix->capture_time < clock_.now() - config_.max_age) return std::nullopt;
   return fix;
 }
 
