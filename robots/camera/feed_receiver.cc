@@ -19,8 +19,13 @@ bool CameraFeedReceiver::process(std::span<const std::uint8_t> datagram) {
   bool legacy = false;
   try {
     const bool binary = has_binary_magic(datagram);
+    const CameraKey* key = config_.key ? &*config_.key : nullptr;
     if (config_.format == FeedFormat::kBinary || (config_.format == FeedFormat::kAuto && binary)) {
-      frame = decode_binary(datagram);
+      frame = decode_binary(datagram, key);
+    } else if (key && (config_.format == FeedFormat::kLegacy || datagram.size() == kLegacySize)) {
+      throw FrameError(FrameFault::kUnauthenticated,
+                       "legacy camera datagram refused: the legacy format is unauthenticated, "
+                       "and this receiver has a camera key");
     } else if (config_.format == FeedFormat::kLegacy || datagram.size() == kLegacySize) {
       frame = decode_legacy(datagram);
       legacy = true;
@@ -46,6 +51,12 @@ bool CameraFeedReceiver::process(std::span<const std::uint8_t> datagram) {
       case FrameFault::kBadField:
         ++stats_.bad_field;
         break;
+      case FrameFault::kUnauthenticated:
+        ++stats_.unauthenticated;
+        break;
+      case FrameFault::kForged:
+        ++stats_.forged;
+        break;
     }
     return false;
   }
@@ -53,11 +64,16 @@ bool CameraFeedReceiver::process(std::span<const std::uint8_t> datagram) {
   // sequence number: they are taken in arrival order.
   if (!legacy && last_sequence_ &&
       static_cast<std::int32_t>(frame.sequence - *last_sequence_) <= 0) {
-    ++stats_.out_of_order;
+    // With a key the frame is the camera's own: seen again, it is a replay.
+    ++(config_.key ? stats_.replayed : stats_.out_of_order);
+    last_error_ = "camera frame " + std::to_string(frame.sequence) + " is not after frame " +
+                  std::to_string(*last_sequence_) + (config_.key ? " (a replay)" : "");
     return false;
   }
   const sim::SimTime capture(frame.capture_time_ns);
-  if (now - capture > config_.max_age) {
+  // `capture < now - max_age`, not `now - capture > max_age`: a datagram's capture time may be
+  // anything (the fuzz target sent −2^63), and the difference would overflow.
+  if (capture < now - config_.max_age) {
     ++stats_.stale;
     return false;
   }
@@ -79,7 +95,7 @@ void CameraFeedReceiver::check_staleness() {
   {
     std::lock_guard lock(mutex_);
     for (const auto& [id, fix] : fixes_) {
-      if (now - fix.capture_time > config_.max_age && !reported_stale_[id]) {
+      if (fix.capture_time < now - config_.max_age && !reported_stale_[id]) {
         reported_stale_[id] = true;
         went_stale.push_back(id);
       }
@@ -100,7 +116,7 @@ std::optional<Fix> CameraFeedReceiver::latest(std::uint16_t robot_id) const {
 
 std::optional<Fix> CameraFeedReceiver::fresh(std::uint16_t robot_id) const {
   std::optional<Fix> fix = latest(robot_id);
-  if (fix && clock_.now() - fix->capture_time > config_.max_age) return std::nullopt;
+  if (fix && fix->capture_time < clock_.now() - config_.max_age) return std::nullopt;
   return fix;
 }
 
