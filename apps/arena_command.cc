@@ -6,25 +6,139 @@
 #include <iostream>
 #include <sstream>
 
+#include "algos/marl/fleet_ppo.h"
 #include "algos/marl/marl.h"
 #include "apps/command.h"
 #include "apps/grid_common.h"
 #include "apps/marl_common.h"
 #include "envs/arena/arena.h"
 #include "policy/policy_file.h"
+#include "policy/shared_actor_file.h"
 #include "policy/team_policy_file.h"
 
 namespace coral::apps {
 namespace {
 
+constexpr const char* kFleetEnvName = "fleet_arena";
+
+bool fleet_task(const std::string& task) { return task == "any" || task == "assigned"; }
+
 struct TrainOptions {
-  std::string task, algo = "maac", out;
-  int robots = 2, episodes = 5000;
+  std::string task, algo = "maac", out, curriculum;
+  int robots = 2, episodes = 5000, threads = 1, neighbours = 4, max_steps = 0, side = 400;
+  long long steps = 4'000'000;
   std::uint64_t seed = 0;
-  bool json = false;
+  bool json = false, shaping = false;
+  CLI::Option *episodes_option = nullptr, *steps_option = nullptr;
 };
 
+/// "2,4,8" → {2, 4, 8}; names the option and the entry that is not a team size.
+std::vector<int> parse_curriculum(const std::string& text) {
+  std::vector<int> sizes;
+  std::stringstream in(text);
+  std::string field;
+  while (std::getline(in, field, ',')) {
+    std::size_t used = 0;
+    int n = 0;
+    try {
+      n = std::stoi(field, &used);
+    } catch (const std::exception&) {
+      used = std::string::npos;
+    }
+    if (used != field.size() || n < 1)
+      throw CLI::ValidationError("--curriculum",
+                                 "\"" + field + "\" is not a team size (a list like 2,4,8)");
+    sizes.push_back(n);
+  }
+  return sizes;
+}
+
+// coral arena train --task any|assigned --algo mappo|ippo: algos/marl/fleet_ppo.h.
+void run_fleet_train(const TrainOptions& o) {
+  if (o.episodes_option->count() > 0)
+    throw CLI::ValidationError("--episodes", "the fleet tasks train for --steps (robot-steps)");
+  algos::marl::FleetPpoConfig config;
+  config.variant = algos::marl::ppo_variant_from_name(o.algo);
+  config.env.task = envs::fleet::task_from_name(o.task);
+  config.env.robots = o.robots;
+  config.env.side = o.side;
+  config.env.neighbours = o.neighbours;
+  if (o.max_steps > 0) config.env.max_steps = o.max_steps;
+  config.env.shaping = o.shaping;
+  if (!o.curriculum.empty()) config.curriculum = parse_curriculum(o.curriculum);
+  config.robot_steps = o.steps;
+  config.threads = o.threads;
+  config.seed = o.seed;
+  config.validate();
+  const RunFolder folder(o.out);
+  // The policy runs on the thesis' rewards whatever the training's shaping: the file's env is
+  // the task as evaluated.
+  envs::fleet::FleetConfig evaluated = config.env;
+  evaluated.shaping = false;
+  folder.write_config("coral arena train", config.to_json(), kFleetEnvName, evaluated.to_json());
+  std::string csv =
+      "update,robots,env_steps,robot_steps,episodes,success_rate,collision_rate,mean_steps,"
+      "mean_return,entropy\n";
+  const auto result =
+      algos::marl::train_fleet_ppo(config, [&](const algos::marl::FleetPpoUpdate& u) {
+        char row[256];
+        std::snprintf(row, sizeof row, "%d,%d,%lld,%lld,%d,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                      u.update, u.robots, u.env_steps, u.robot_steps, u.episodes, u.success_rate,
+                      u.collision_rate, u.mean_steps, u.mean_return, u.entropy);
+        csv += row;
+        if (u.update % 50 == 0) folder.write_metrics(csv);
+        if (!o.json && (u.update % 10 == 0 || u.update == 1)) {
+          std::printf(
+              "update %d, N = %d, %lld robot-steps: %d episodes, success %.1f %%, collision "
+              "%.1f %%, mean steps %.1f, %.0f s\n",
+              u.update, u.robots, u.robot_steps, u.episodes, 100 * u.success_rate,
+              100 * u.collision_rate, u.mean_steps, u.seconds);
+          std::fflush(stdout);
+        }
+      });
+  folder.write_metrics(csv);
+  policy::PolicyDocument document;
+  document.kind = policy::kSharedActorKind;
+  document.env_name = kFleetEnvName;
+  document.env_config = evaluated.to_json();
+  document.learner_config = config.to_json();
+  document.learner_config.erase("threads");  // not part of what was learned
+  document.body = result.actor.to_json();
+  const auto policy_path = folder.write_policy(document);
+  const auto eval = algos::marl::evaluate_fleet(result.actor, evaluated, 200, o.seed + 1);
+  const auto& last = result.updates.back();
+  const core::Json summary = {{"updates", last.update},
+                              {"env_steps", last.env_steps},
+                              {"robot_steps", last.robot_steps},
+                              {"seconds", last.seconds},
+                              {"rollout_seconds", last.rollout_seconds},
+                              {"update_seconds", last.update_seconds},
+                              {"evaluation", eval.to_json()}};
+  folder.write_summary(summary);
+  if (o.json) {
+    std::printf("%s\n", summary.dump().c_str());
+    return;
+  }
+  std::printf(
+      "200 episodes (N = %d, sampling the softmax): success %.1f %%, collision %.1f %%, timeout "
+      "%.1f %%, mean "
+      "steps %.1f\npolicy: %s\n",
+      o.robots, 100 * eval.success_rate, 100 * eval.collision_rate, 100 * eval.timeout_rate,
+      eval.mean_steps, policy_path.string().c_str());
+}
+
 void run_train(const TrainOptions& o) {
+  const bool fleet = fleet_task(o.task), ppo = o.algo == "mappo" || o.algo == "ippo";
+  if (fleet != ppo)
+    throw CLI::ValidationError("--algo", fleet ? "the fleet tasks (any, assigned) train with "
+                                                 "mappo or ippo"
+                                               : "the thesis' tasks (landmarks, stations) train "
+                                                 "with maac, hq or cq");
+  if (fleet) return run_fleet_train(o);
+  if (o.robots > 16)
+    throw CLI::ValidationError("--robots", "the thesis' tasks take 1 to 16 robots");
+  if (o.steps_option->count() > 0 || !o.curriculum.empty() || o.shaping)
+    throw CLI::ValidationError("--steps/--curriculum/--shaping", "only for --task any|assigned");
   const auto training = train_arena_team(o.task, o.robots, marl_methods().at(o.algo), o.episodes,
                                          o.seed, RunFolder(o.out));
   const auto& result = training.result;
@@ -61,14 +175,61 @@ void run_train(const TrainOptions& o) {
 }
 
 struct EvalOptions {
-  std::string policy;
-  int episodes = 200;
+  std::string policy, task;
+  int episodes = 200, robots = 0, max_steps = 0;
   std::uint64_t seed = 0;
   bool greedy = false, json = false;
 };
 
+// A shared actor of the fleet tasks, on any team size.
+void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document) {
+  auto env = envs::fleet::FleetConfig{};
+  try {
+    const auto& c = document.env_config;
+    env.task = envs::fleet::task_from_name(c.at("task").get<std::string>());
+    env.robots = c.at("robots").get<int>();
+    env.side = c.at("side").get<int>();
+    env.move = c.at("move").get<int>();
+    env.neighbours = c.at("neighbours").get<int>();
+    env.neighbour_scale = c.at("neighbour_scale").get<double>();
+    env.goal_spacing = c.at("goal_spacing").get<double>();
+    env.start_spacing = c.at("start_spacing").get<double>();
+    env.margin = c.at("margin").get<double>();
+    env.max_steps = c.at("max_steps").get<int>();
+  } catch (const core::Json::exception& error) {
+    throw core::Error(
+        o.policy + ": the env config of a fleet_arena policy is incomplete (" + error.what() + ")",
+        "write the policy with coral arena train --task any|assigned");
+  }
+  if (!o.task.empty() && envs::fleet::task_from_name(o.task) != env.task)
+    throw CLI::ValidationError(
+        "--task", o.policy + " was trained for --task " + envs::fleet::task_name(env.task));
+  if (o.robots > 0) env.robots = o.robots;
+  if (o.max_steps > 0) env.max_steps = o.max_steps;
+  env.validate();
+  const auto actor = policy::read_shared_actor(document);
+  const auto e = algos::marl::evaluate_fleet(actor, env, o.episodes, o.seed, o.greedy);
+  if (o.json) {
+    auto out = e.to_json();
+    out["robots"] = env.robots;
+    out["task"] = envs::fleet::task_name(env.task);
+    std::cout << out.dump() << "\n";
+    return;
+  }
+  std::printf(
+      "fleet arena, task %s, %d robots, %d episodes (%s): success %.1f %%, collision %.1f %%, "
+      "timeout %.1f %%, mean steps %.1f\n",
+      envs::fleet::task_name(env.task).c_str(), env.robots, e.episodes,
+      o.greedy ? "greedy" : "sampling the softmax", 100 * e.success_rate, 100 * e.collision_rate,
+      100 * e.timeout_rate, e.mean_steps);
+}
+
 void run_eval(const EvalOptions& o) {
   const auto document = policy::read_policy_file(o.policy);
+  if (document.env_name == kFleetEnvName) return run_fleet_eval(o, document);
+  if (o.robots > 0 || !o.task.empty() || o.max_steps > 0)
+    throw CLI::ValidationError("--robots/--task/--max-steps",
+                               "only for fleet policies (coral arena train --task any|assigned)");
   policy::require_team_policy(document);  // before its arena: a gridworld's is no arena
   const auto env = envs::CoverageConfig::from_json(document.env_config);
   const auto team = policy::team_policy_from_document(document, env.num_agents);
@@ -156,14 +317,37 @@ void setup_arena(CLI::App& root) {
       root, "arena", "the benchmark arena of thesis §5.1 (two Spheros, landmarks and stations)");
   auto t = std::make_shared<TrainOptions>();
   CLI::App* train = arena.add_subcommand("train", "learn a task's policy in the simulated arena");
-  train->add_option("--task", t->task, "landmarks or stations")
+  train
+      ->add_option("--task", t->task,
+                   "landmarks or stations (the thesis'), any or assigned (the fleet's: goals drawn "
+                   "per episode)")
       ->required()
-      ->check(CLI::IsMember({"landmarks", "stations"}));
-  train->add_option("--robots", t->robots, "robots (default 2, the thesis')")
-      ->check(CLI::Range(1, 16));
-  train->add_option("--algo", t->algo, "maac (default), hq or cq")->check(marl_methods().check());
-  train->add_option("--episodes", t->episodes, "training episodes (default 5000)")
+      ->check(CLI::IsMember({"landmarks", "stations", "any", "assigned"}));
+  train->add_option("--robots", t->robots, "robots (default 2, the thesis'; the fleet's up to 256)")
+      ->check(CLI::Range(1, 256));
+  train
+      ->add_option("--algo", t->algo,
+                   "maac (default), hq or cq for the thesis' tasks; mappo or ippo for the fleet's")
+      ->check(CLI::IsMember({"maac", "hq", "cq", "mappo", "ippo"}));
+  t->episodes_option =
+      train->add_option("--episodes", t->episodes, "training episodes (default 5000)")
+          ->check(CLI::PositiveNumber);
+  t->steps_option =
+      train->add_option("--steps", t->steps, "fleet: robot-steps in all (default 4000000)")
+          ->check(CLI::PositiveNumber);
+  train->add_option(
+      "--curriculum", t->curriculum,
+      "fleet: team sizes trained before --robots, e.g. 2,4 (equal shares of --steps)");
+  train->add_flag("--shaping", t->shaping,
+                  "fleet: potential-based shaping toward the goals while training");
+  train->add_option("--neighbours", t->neighbours, "fleet: k nearest goals/robots seen (default 4)")
+      ->check(CLI::Range(1, 64));
+  train->add_option("--max-steps", t->max_steps, "fleet: steps before a timeout (default 3000)")
       ->check(CLI::PositiveNumber);
+  train->add_option("--side", t->side, "fleet: the arena's side (default 400)")
+      ->check(CLI::Range(10, 100000));
+  train->add_option("--threads", t->threads, "fleet: threads of the update (default 1)")
+      ->check(CLI::Range(1, 256));
   train->add_option("--seed", t->seed, "seed (default 0)");
   train->add_option("--out", t->out, "run folder")->required();
   train->add_flag("--json", t->json, "print the result as JSON");
@@ -174,6 +358,12 @@ void setup_arena(CLI::App& root) {
   eval->add_option("--policy", e->policy, "policy file")->required();
   eval->add_option("--episodes", e->episodes, "episodes (default 200)")->check(CLI::PositiveNumber);
   eval->add_option("--seed", e->seed, "seed (default 0)");
+  eval->add_option("--robots", e->robots, "fleet policies: team size (default the training's)")
+      ->check(CLI::Range(1, 256));
+  eval->add_option("--task", e->task, "fleet policies: any or assigned (must be the policy's)")
+      ->check(CLI::IsMember({"any", "assigned"}));
+  eval->add_option("--max-steps", e->max_steps, "fleet policies: steps before a timeout")
+      ->check(CLI::PositiveNumber);
   eval->add_flag("--greedy", e->greedy, "take the most preferred action instead of sampling");
   eval->add_flag("--json", e->json, "print the result as JSON");
   eval->callback([e] { run_eval(*e); });

@@ -2,9 +2,12 @@
 command and with loaded policy files; bad options and bad policy files give clear errors."""
 import os
 import re
+import socket
+import struct
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 from mosquitto_support import Broker, free_port
@@ -113,6 +116,65 @@ class DemoTest(unittest.TestCase):
                     "--out", out)
             self.assertEqual(r.returncode, 1)
             self.assertIn("MQTT broker", r.stderr)
+
+    def test_spoofed_camera_frames_are_ignored_and_counted_by_the_robot_processes(self):
+        """Issue 19, over real UDP and MQTT: while `coral demo --mqtt --camera-key` runs, a host
+        without the key sends the robot processes legacy frames and v1 frames with a made-up tag
+        (every robot placed at a wall); the robots ignore them, the mission succeeds, and the
+        processes report what they ignored."""
+        broker = Broker()
+        try:
+            with tempfile.TemporaryDirectory() as out:
+                key = os.path.join(out, "camera.key")
+                with open(key, "w") as f:
+                    f.write("a shared key for the camera and robots\n")
+                demo = subprocess.Popen([CORAL, "demo", "--mqtt", broker.url, "--speed", "2", "--seed", "0",
+                                         "--camera-key", key, "--quiet", "--out", out],
+                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                ports, sent = set(), 0
+                legacy = b"G:0001,0001 R:0400,0400"
+                sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                seq = 1 << 30
+                while demo.poll() is None:
+                    ports |= camera_ports(demo.pid)
+                    header = b"CRCM" + struct.pack(">BBHIq", 1, 1, 2, seq, time.monotonic_ns())
+                    robots = b"".join(struct.pack(">HBBffff", i, 0, 0, 1.0, 1.0, 0.0, 1.0) for i in range(2))
+                    forged = header + robots + os.urandom(32)
+                    seq += 1
+                    for port in ports:
+                        for datagram in (legacy, forged):
+                            sock.sendto(datagram, ("127.0.0.1", port))
+                            sent += 1
+                    time.sleep(0.02)  # the attacker's pace, not a synchronization
+                stdout, stderr = demo.communicate(timeout=60)
+                sock.close()
+                self.assertEqual(demo.returncode, 0, stdout[-3000:] + stderr[-2000:])
+                self.assertTrue(ports, "no robot process with a camera port was seen")
+                self.assertGreater(sent, 20)
+                self.assertIn("mission succeeded", stdout)
+                self.assertIn("0 contacts", stdout)
+                ignored = int(re.search(r"(\d+) inauthentic datagrams", stdout).group(1))
+                self.assertGreater(ignored, 10, stdout[-2000:])
+        finally:
+            broker.close()
+
+
+def camera_ports(parent):
+    """The --camera-port of every `coral robot` child of `parent`, read from /proc."""
+    ports = set()
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                args = f.read().split(b"\0")
+        except OSError:
+            continue
+        if ppid == parent and b"--camera-port" in args:
+            ports.add(int(args[args.index(b"--camera-port") + 1]))
+    return ports
 
 
 if __name__ == "__main__":

@@ -259,6 +259,7 @@ void print_result(const robots::agents::MissionResult& result, const RobotProces
   if (processes) {  // the robot agents ran in their own processes
     const auto totals = processes->totals();
     actions += totals.actions, stale_stops += totals.stale_stops, malformed += totals.malformed;
+    inauthentic += totals.inauthentic;
   }
   std::printf("== Result\n%s: %s\n", result.success ? "mission succeeded" : "mission FAILED",
               result.outcome.detail.c_str());

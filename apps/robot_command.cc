@@ -146,7 +146,8 @@ void run_robot(const RobotArgs& a) {
   parts.pump->stop();
   const auto stats = agent->statistics();
   print_line(robot_protocol::to_json_line(robot_protocol::Stats{
-      stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed()}));
+      stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed(),
+      parts.feed->statistics().inauthentic()}));
   mqtt->stop();
 }
 

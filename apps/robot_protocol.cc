@@ -36,7 +36,8 @@ Message read_stats(const core::Json& j) {
   return Stats{core::get_field<std::size_t>(j, "actions", kContext),
                core::get_field<std::size_t>(j, "stale_stops", kContext),
                core::get_field<std::size_t>(j, "collisions", kContext),
-               core::get_field<std::size_t>(j, "malformed", kContext)};
+               core::get_field<std::size_t>(j, "malformed", kContext),
+               core::get_field<std::size_t>(j, "inauthentic", kContext)};
 }
 
 /// The message kinds and their readers.
@@ -65,7 +66,8 @@ core::Json to_json(const Stats& m) {
           {"actions", m.actions},
           {"stale_stops", m.stale_stops},
           {"collisions", m.collisions},
-          {"malformed", m.malformed}};
+          {"malformed", m.malformed},
+          {"inauthentic", m.inauthentic}};
 }
 
 }  // namespace
@@ -121,6 +123,7 @@ void Reader::take(std::size_t robot, const std::string& line) {
                           totals_.stale_stops += m.stale_stops;
                           totals_.collisions += m.collisions;
                           totals_.malformed += m.malformed;
+                          totals_.inauthentic += m.inauthentic;
                         }},
              message);
 }

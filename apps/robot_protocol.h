@@ -6,7 +6,8 @@
 ///     {"kind":"ready","robot":0,"container":"robot0"}      joined the platform, its agent runs
 ///     {"kind":"state","agent":"robot0","state":"WAIT","time_ns":1500000000,"detail":"…"}
 ///                                                           a state change (simulated time)
-///     {"kind":"stats","actions":120,"stale_stops":0,"collisions":0,"malformed":0}
+///     {"kind":"stats","actions":120,"stale_stops":0,"collisions":0,"malformed":0,
+///      "inauthentic":0}
 ///                                                           its counters, as it leaves
 ///
 /// The process prints nothing else there (its log goes to stderr), so a line that is not one of
@@ -44,6 +45,8 @@ struct State {
 struct Stats {
   std::size_t actions = 0, stale_stops = 0, collisions = 0;
   std::size_t malformed = 0;  ///< camera datagrams its feed could not read
+  /// With --camera-key: datagrams its feed ignored as unsigned, forged or replayed.
+  std::size_t inauthentic = 0;
   bool operator==(const Stats&) const = default;
 };
 

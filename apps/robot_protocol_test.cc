@@ -26,7 +26,7 @@ TEST(RobotProtocol, EveryMessageRoundTrips) {
       Ready{1, "robot1"},
       State{"robot0", RobotState::kToLocation, std::chrono::nanoseconds(1'234'567'891), "g2"},
       State{"robot1", RobotState::kToStation, std::chrono::nanoseconds(0), ""},
-      Stats{120, 3, 1, 7}};
+      Stats{120, 3, 1, 7, 4}};
   for (const auto& message : messages) {
     const std::string line = to_json_line(message);
     EXPECT_EQ(line.find('\n'), std::string::npos) << line;
@@ -65,6 +65,9 @@ TEST(RobotProtocol, AMissingOrMistypedFieldIsNamed) {
   EXPECT_NE(error_of(R"({"kind":"stats","actions":1,"stale_stops":0,"collisions":0})")
                 .find("has no field \"malformed\""),
             std::string::npos);
+  EXPECT_NE(error_of(R"({"kind":"stats","actions":1,"stale_stops":0,"collisions":0,"malformed":0})")
+                .find("has no field \"inauthentic\""),
+            std::string::npos);
   EXPECT_NE(error_of(R"({"kind":"ready","robot":"zero","container":"robot0"})")
                 .find("robot has the wrong type"),
             std::string::npos);
@@ -96,11 +99,11 @@ TEST(RobotProtocolReader, CountsTheReadyAndSumsTheCounters) {
   EXPECT_NO_THROW(reader.wait_ready(2, kLong, "tcp://b:1"));
   const State wait{"robot1", RobotState::kWait, std::chrono::seconds(3), ""};
   reader.take(1, to_json_line(wait));
-  reader.take(0, to_json_line(Stats{10, 1, 0, 2}));
-  reader.take(1, to_json_line(Stats{5, 0, 1, 3}));
+  reader.take(0, to_json_line(Stats{10, 1, 0, 2, 6}));
+  reader.take(1, to_json_line(Stats{5, 0, 1, 3, 1}));
   ASSERT_EQ(states.size(), 1u);
   EXPECT_EQ(states[0], wait);
-  EXPECT_EQ(reader.totals(), (Stats{15, 1, 1, 5}));
+  EXPECT_EQ(reader.totals(), (Stats{15, 1, 1, 5, 7}));
   EXPECT_NO_THROW(reader.check());
 }
 

@@ -25,6 +25,8 @@ void FleetConfig::validate() const {
         "side " + std::to_string(side) + ", move " + std::to_string(move),
         "a side of at least 10 and a move shorter than it");
   check(neighbours >= 1, "neighbours = " + std::to_string(neighbours), "k ≥ 1");
+  check(neighbour_scale >= 0, "neighbour_scale = " + std::to_string(neighbour_scale),
+        "a positive length, or 0 for the side");
   check(margin >= 1 && 2 * margin < side, "margin " + std::to_string(margin),
         "at least 1 and less than half the side");
   check(success_distance > 0 && collision_distance > 0, "distances must be positive",
@@ -53,6 +55,7 @@ core::Json FleetConfig::to_json() const {
           {"side", side},
           {"move", move},
           {"neighbours", neighbours},
+          {"neighbour_scale", neighbour_scale},
           {"goal_spacing", goal_spacing},
           {"start_spacing", start_spacing},
           {"margin", margin},
@@ -195,6 +198,49 @@ bool FleetBatch::done(int e) const {
   return true;
 }
 
+void FleetBatch::team_features(int e, std::span<float> out) const {
+  core::require(out.size() >= static_cast<std::size_t>(kTeamFeatures),
+                "fleet arena: team_features needs kTeamFeatures numbers");
+  const int n = config_.robots;
+  const int* x = rx_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const int* y = ry_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const int* gx = gx_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const int* gy = gy_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const int* goal_of = goal_of_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  int on_goal = 0;
+  double distance = 0;
+  for (int j = 0; j < n; ++j) {
+    double d = 0;
+    if (config_.task == Task::kAssigned) {
+      d = dist(x[j], y[j], gx[goal_of[j]], gy[goal_of[j]]);
+    } else {
+      d = 1e300;
+      for (int i = 0; i < n; ++i) d = std::min(d, dist(x[i], y[i], gx[j], gy[j]));
+    }
+    on_goal += d < config_.success_distance;
+    distance += d;
+  }
+  double closest = config_.side;
+  int crowded = 0;
+  for (int i = 0; i < n; ++i) {
+    bool near = false;
+    for (int q = 0; q < n; ++q) {
+      if (q == i) continue;
+      const double d = dist(x[i], y[i], x[q], y[q]);
+      closest = std::min(closest, d);
+      near = near || d < 2 * config_.collision_distance;
+    }
+    crowded += near;
+  }
+  const double side = config_.side;
+  out[0] = static_cast<float>(steps_[static_cast<std::size_t>(e)]) /
+           static_cast<float>(config_.max_steps);
+  out[1] = static_cast<float>(on_goal) / static_cast<float>(n);
+  out[2] = static_cast<float>(std::min(1.0, distance / n / side));
+  out[3] = static_cast<float>(std::min(1.0, closest / side));
+  out[4] = static_cast<float>(crowded) / static_cast<float>(n);
+}
+
 void FleetBatch::observe(int e, float* out) {
   const int n = config_.robots, k = config_.neighbours;
   const int* x = rx_.data() + static_cast<std::ptrdiff_t>(e) * n;
@@ -204,7 +250,10 @@ void FleetBatch::observe(int e, float* out) {
   const int* goal_of = goal_of_.data() + static_cast<std::ptrdiff_t>(e) * n;
   const float inv = 1.0f / static_cast<float>(config_.side);
   // The k nearest of `count` points (excluding `skip`), nearest first, ties by index.
-  auto nearest = [&](const int* px, const int* py, int count, int skip, int i, float*& o) {
+  const bool local = config_.neighbour_scale > 0;
+  const float robot_inv = local ? static_cast<float>(1.0 / config_.neighbour_scale) : inv;
+  auto nearest = [&](const int* px, const int* py, int count, int skip, int i, float*& o,
+                     float scale, bool clip) {
     int m = 0;
     for (int q = 0; q < count; ++q) {
       if (q == skip) continue;
@@ -220,8 +269,10 @@ void FleetBatch::observe(int e, float* out) {
     for (int r = 0; r < k; ++r) {
       if (r < take) {
         const int q = order_[static_cast<std::size_t>(r)];
-        *o++ = static_cast<float>(px[q] - x[i]) * inv;
-        *o++ = static_cast<float>(py[q] - y[i]) * inv;
+        const float dx = static_cast<float>(px[q] - x[i]) * scale;
+        const float dy = static_cast<float>(py[q] - y[i]) * scale;
+        *o++ = clip ? std::clamp(dx, -1.0f, 1.0f) : dx;
+        *o++ = clip ? std::clamp(dy, -1.0f, 1.0f) : dy;
         *o++ = 1.0f;
       } else {
         *o++ = 0.0f;
@@ -238,9 +289,9 @@ void FleetBatch::observe(int e, float* out) {
       *o++ = static_cast<float>(gx[goal_of[i]] - x[i]) * inv;
       *o++ = static_cast<float>(gy[goal_of[i]] - y[i]) * inv;
     } else {
-      nearest(gx, gy, n, -1, i, o);
+      nearest(gx, gy, n, -1, i, o, inv, false);
     }
-    nearest(x, y, n, i, i, o);
+    nearest(x, y, n, i, i, o, robot_inv, local);
   }
 }
 

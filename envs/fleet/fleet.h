@@ -20,7 +20,10 @@
 ///    goal relative to it, then its k nearest robots.
 /// Observation (floats, lengths divided by the side): [x, y], then for kAssigned [gx − x, gy − y],
 /// then k triples (dx, dy, 1) per goal (kAny) and per robot, nearest first (ties by index), with
-/// (0, 0, 0) where there are fewer than k.
+/// (0, 0, 0) where there are fewer than k. The robots' (dx, dy) are divided by neighbour_scale
+/// instead (default 40, four collision distances) and clipped to [−1, 1]: what matters of another
+/// robot is its place within a few moves, which divided by the side would be a few hundredths
+/// (neighbour_scale = 0 divides them by the side, unclipped, like the goals).
 ///
 /// Goals are drawn uniformly in [margin, side − margin]² at least goal_spacing apart; starts
 /// likewise at least start_spacing apart and not within the success distance of a goal.
@@ -54,7 +57,8 @@ struct FleetConfig {
   int robots = 8;
   int side = 400;
   int move = 4;
-  int neighbours = 4;  ///< k
+  int neighbours = 4;           ///< k
+  double neighbour_scale = 40;  ///< the robots' relative positions ÷ this, clipped (0: ÷ side)
   double goal_spacing = 20;
   double start_spacing = 20;
   double margin = 10;
@@ -112,6 +116,16 @@ class FleetBatch {
   std::span<const int> goal_y(int e) const { return span_of(gy_, e); }
   std::span<const int> goal_of(int e) const { return span_of(goal_of_, e); }
   int steps(int e) const { return steps_[static_cast<std::size_t>(e)]; }
+
+  /// Environment e's team state in kTeamFeatures numbers, the same count for any N and the same
+  /// for any order of the robots (a centralized critic's global input, algos/marl/fleet_ppo.h):
+  /// the episode's elapsed fraction of max_steps; the fraction of goals covered (kAny) or of
+  /// robots on their own goal (kAssigned); the mean distance of a goal to its nearest robot
+  /// (kAny) or of a robot to its goal (kAssigned) and the smallest distance between two robots,
+  /// both over the side and capped at 1; the fraction of robots within 2 × collision_distance of
+  /// another.
+  static constexpr int kTeamFeatures = 5;
+  void team_features(int e, std::span<float> out) const;
 
   /// Places environment e's robots and goals (tests, evaluation from chosen layouts); goal_of
   /// is recomputed for kAssigned. Writes e's observations into `observations` (its n rows).

@@ -35,7 +35,37 @@ FleetConfig small(Task task, int robots) {
   c.task = task;
   c.robots = robots;
   c.neighbours = 2;
+  c.neighbour_scale = 0;  // every length ÷ the side: the hand values below
   return c;
+}
+
+TEST(Fleet, TeamFeaturesSummarizeTheTeamWhateverItsOrder) {
+  FleetConfig c = small(Task::kAny, 3);
+  c.max_steps = 100;
+  FleetBatch batch(c, 1, 1);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  // Robots at (100,100), (115,100), (300,300); goals at (100,102), (200,100), (300,200).
+  // Nearest robot of each goal: 2, 85, 100 → goal 0 covered, mean 62.33; closest pair 15, and
+  // robots 0 and 1 are within 2 × 10 of each other.
+  const std::vector<int> xs = {100, 115, 300}, ys = {100, 100, 300};
+  const std::vector<int> gxs = {100, 200, 300}, gys = {102, 100, 200};
+  batch.set_layout(0, xs, ys, gxs, gys, b.obs);
+  std::vector<float> f(FleetBatch::kTeamFeatures);
+  batch.team_features(0, f);
+  const std::vector<float> expected = {0.0f, 1.0f / 3, static_cast<float>(187.0 / 3 / 400),
+                                       15.0f / 400, 2.0f / 3};
+  for (int k = 0; k < FleetBatch::kTeamFeatures; ++k)
+    EXPECT_FLOAT_EQ(f[static_cast<std::size_t>(k)], expected[static_cast<std::size_t>(k)]) << k;
+  // The robots in another order: the same numbers.
+  batch.set_layout(0, std::vector{300, 115, 100}, std::vector{300, 100, 100}, gxs, gys, b.obs);
+  std::vector<float> g(FleetBatch::kTeamFeatures);
+  batch.team_features(0, g);
+  EXPECT_EQ(f, g);
+  // One step of staying: the elapsed fraction is 1/100.
+  batch.step(std::vector<int>(3, 4), b.out());
+  batch.team_features(0, g);
+  EXPECT_FLOAT_EQ(g[0], 0.01f);
 }
 
 TEST(Fleet, ObservationsAreTheNearestGoalsAndRobotsRelativeNearestFirst) {
@@ -63,6 +93,25 @@ TEST(Fleet, ObservationsAreTheNearestGoalsAndRobotsRelativeNearestFirst) {
   EXPECT_EQ(b1.obs[4], 0.0f);
   EXPECT_EQ(b1.obs[6], 0.0f);
   EXPECT_EQ(b1.obs[9], 0.0f);
+}
+
+TEST(Fleet, OtherRobotsAreSeenWithinAFewMovesByDefault) {
+  FleetConfig c = small(Task::kAssigned, 3);
+  c.neighbour_scale = 40;  // the default
+  FleetBatch batch(c, 1, 1);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  // Robot 0 at (100,100) sees robot 1 at (+20, −12) and robot 2 at (+300, +60): ÷ 40, clipped.
+  batch.set_layout(0, std::vector{100, 120, 400}, std::vector{100, 88, 160},
+                   std::vector{200, 20, 300}, std::vector{100, 20, 300}, b.obs);
+  const float s = 1.0f / 400;
+  const float* o = b.obs.data();
+  // Its goal, ÷ the side: (20,20), the optimal assignment's (robot 1 takes (200,100)).
+  const std::vector<float> expected = {100 * s, 100 * s, -80 * s, -80 * s, 0.5f, -0.3f, 1, 1, 1, 1};
+  ASSERT_EQ(batch.observation_size(), static_cast<int>(expected.size()));
+  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_FLOAT_EQ(o[k], expected[k]) << k;
+  c.neighbour_scale = -1;
+  EXPECT_THROW(c.validate(), core::Error);
 }
 
 TEST(Fleet, MovesAreFourUnitsWallsHoldAndStayStays) {

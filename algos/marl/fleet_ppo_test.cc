@@ -1,0 +1,123 @@
+// MAPPO and IPPO on the fleet arena: the same seed gives the same run whatever the thread count;
+// the curriculum runs its stages in order; a CI-sized run learns the assigned task; the
+// evaluation counts every episode once.
+
+#include "algos/marl/fleet_ppo.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace coral::algos::marl {
+namespace {
+
+FleetPpoConfig tiny(PpoVariant variant, int threads) {
+  FleetPpoConfig config;
+  config.variant = variant;
+  config.env.task = envs::fleet::Task::kAssigned;
+  config.env.robots = 2;
+  config.env.side = 80;
+  config.env.max_steps = 60;
+  config.robots_per_step = 32;
+  config.rollout = 16;
+  config.robot_steps = 3 * 16 * 32;
+  config.threads = threads;
+  config.seed = 9;
+  return config;
+}
+
+// A policy that always stays when greedy: its logits are its biases, action 4 the largest.
+policy::SharedActorPolicy staying(int observation_size, bool uniform = false) {
+  policy::Mlp network({observation_size, 5}, policy::Activation::kIdentity);
+  core::Rng rng(3);
+  network.initialize(rng);
+  network.weight(0).setZero();
+  network.bias(0) << 0, 0, 0, 0, uniform ? 0 : 1;
+  return policy::SharedActorPolicy(network, policy::SharedActorPolicy::Rule::kGreedy);
+}
+
+TEST(FleetPpo, TheSameSeedGivesTheSameRunWhateverTheThreadCount) {
+  for (auto variant : {PpoVariant::kMappo, PpoVariant::kIppo}) {
+    for (auto task : {envs::fleet::Task::kAssigned, envs::fleet::Task::kAny}) {
+      auto config = tiny(variant, 1);
+      config.env.task = task;
+      const auto one = train_fleet_ppo(config);
+      config.threads = 2;
+      const auto two = train_fleet_ppo(config);
+      EXPECT_EQ(one.actor.to_json().dump(), two.actor.to_json().dump());
+      ASSERT_EQ(one.updates.size(), 3u);
+      ASSERT_EQ(two.updates.size(), 3u);
+      for (std::size_t u = 0; u < one.updates.size(); ++u) {
+        EXPECT_EQ(one.updates[u].episodes, two.updates[u].episodes);
+        EXPECT_EQ(one.updates[u].mean_return, two.updates[u].mean_return);
+        EXPECT_EQ(one.updates[u].entropy, two.updates[u].entropy);
+      }
+      config.seed = 10;  // and another seed gives another run
+      EXPECT_NE(train_fleet_ppo(config).actor.to_json().dump(), one.actor.to_json().dump());
+    }
+  }
+}
+
+TEST(FleetPpo, TheCurriculumRunsItsTeamSizesInOrderWithTheSameSamplesARollout) {
+  auto config = tiny(PpoVariant::kMappo, 1);
+  config.curriculum = {1, 2};
+  config.env.robots = 4;
+  config.robot_steps = 3 * 2 * 16 * 32;  // two updates a stage
+  const auto result = train_fleet_ppo(config);
+  ASSERT_EQ(result.updates.size(), 6u);
+  const int expected[] = {1, 1, 2, 2, 4, 4};
+  long long robot_steps = 0;
+  for (std::size_t u = 0; u < 6; ++u) {
+    EXPECT_EQ(result.updates[u].robots, expected[u]);
+    robot_steps += 16 * 32;
+    EXPECT_EQ(result.updates[u].robot_steps, robot_steps);
+  }
+  // One network for every stage: the shared actor reads the same observation size.
+  EXPECT_EQ(result.actor.observation_size(), config.env.observation_size());
+  config.curriculum = {0};
+  EXPECT_THROW(train_fleet_ppo(config), core::Error);
+}
+
+TEST(FleetPpo, ACiSizedRunLearnsTheAssignedTask) {
+  FleetPpoConfig config;
+  config.env.task = envs::fleet::Task::kAssigned;
+  config.env.robots = 2;
+  config.env.side = 100;
+  config.env.max_steps = 100;
+  config.env.shaping = true;
+  config.robot_steps = 1'600'000;
+  config.seed = 1;
+  const auto result = train_fleet_ppo(config);
+  auto env = config.env;
+  env.shaping = false;
+  const auto learned = evaluate_fleet(result.actor, env, 200, 4);
+  // Sampled from equal logits, the staying policy's actions are uniform: random robots.
+  const auto random = evaluate_fleet(staying(env.observation_size(), true), env, 200, 4);
+  EXPECT_LE(random.success_rate, 0.05) << random.to_json().dump();
+  EXPECT_GE(learned.success_rate, 0.8) << learned.to_json().dump();
+  EXPECT_LE(learned.collision_rate, 0.1) << learned.to_json().dump();
+}
+
+TEST(FleetPpo, TheEvaluationPlaysEachEnvironmentsEpisodeOnce) {
+  envs::fleet::FleetConfig env;
+  env.task = envs::fleet::Task::kAny;
+  env.robots = 5;
+  env.max_steps = 37;
+  const auto e = evaluate_fleet(staying(env.observation_size()), env, 50, 2, /*greedy=*/true);
+  // Starts are never on a goal nor in contact, so staying ends every episode at the time limit.
+  EXPECT_EQ(e.episodes, 50);
+  EXPECT_EQ(e.timeout_rate, 1.0);
+  EXPECT_EQ(e.success_rate, 0.0);
+  EXPECT_EQ(e.collision_rate, 0.0);
+  EXPECT_EQ(e.mean_steps, 37.0);
+  env.task = envs::fleet::Task::kAssigned;  // another observation size: named, not run
+  try {
+    evaluate_fleet(staying(26), env, 10, 2, true);
+    FAIL() << "a policy of another observation size was run";
+  } catch (const core::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("26 numbers"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace coral::algos::marl

@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""End-to-end tests of `coral arena train|eval --task any|assigned` (the fleet arena, issue 15).
+argv: CORAL_BINARY DATA_DIR."""
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import coral, main  # noqa: E402
+
+SMALL = ["--side", "100", "--max-steps", "80", "--seed", "3"]
+
+
+class Fleet(unittest.TestCase):
+    def test_train_writes_a_shared_actor_that_eval_runs_at_another_team_size(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            runs = []
+            for threads in ("1", "2"):
+                run = os.path.join(tmp, f"run{threads}")
+                out = json.loads(coral("arena", "train", "--task", "assigned", "--algo", "mappo", "--robots", "2",
+                                       "--curriculum", "1", "--shaping", "--threads", threads, "--json", "--out", run,
+                                       "--steps", "32768", *SMALL).stdout)
+                self.assertEqual(out["robot_steps"], 32768)  # a 64-step rollout of 256 robots a stage
+                self.assertEqual(set(out["evaluation"]), {"episodes", "success_rate", "collision_rate",
+                                                          "timeout_rate", "mean_steps", "mean_success_steps"})
+                for name in ("config.json", "metrics.csv", "policy.json", "summary.json"):
+                    self.assertTrue(os.path.exists(os.path.join(run, name)), name)
+                runs.append(run)
+            policy = os.path.join(runs[0], "policy.json")
+            with open(policy) as f:
+                doc = json.load(f)
+            self.assertEqual(doc["kind"], "shared-actor")
+            self.assertEqual(doc["env"]["name"], "fleet_arena")
+            self.assertFalse(doc["env"]["config"]["shaping"])  # the task as evaluated
+            with open(os.path.join(runs[1], "policy.json")) as f:
+                self.assertEqual(json.load(f)["policy"], doc["policy"])  # whatever --threads
+            with open(os.path.join(runs[0], "metrics.csv")) as f:
+                rows = f.read().splitlines()
+            self.assertTrue(rows[0].startswith("update,robots,"))
+            self.assertEqual([r.split(",")[1] for r in rows[1:]], ["1", "2"])  # the curriculum's stages
+            out = json.loads(coral("arena", "eval", "--policy", policy, "--robots", "6", "--episodes", "20",
+                                   "--json").stdout)
+            self.assertEqual(out["robots"], 6)
+            self.assertEqual(out["episodes"], 20)
+            self.assertAlmostEqual(out["success_rate"] + out["collision_rate"] + out["timeout_rate"], 1.0)
+
+    def test_bad_inputs_are_named(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            run = os.path.join(tmp, "run")
+            # Usage errors exit 2 (CLI11's), a configuration the arena cannot hold exits 1.
+            for args, expected, status in (
+                    (["--task", "any", "--algo", "maac"], "mappo or ippo", 2),
+                    (["--task", "landmarks", "--algo", "ippo"], "maac, hq or cq", 2),
+                    (["--task", "any", "--algo", "ippo", "--curriculum", "2,x"], '"x" is not a team size', 2),
+                    (["--task", "any", "--algo", "ippo", "--episodes", "5"], "--steps", 2),
+                    (["--task", "any", "--algo", "ippo", "--robots", "300"], "--robots", 2),
+                    (["--task", "any", "--algo", "ippo", "--robots", "64", "--side", "100"], "do not fit", 1)):
+                proc = coral("arena", "train", *args, "--out", run, check=False)
+                self.assertEqual(proc.returncode, status, args)
+                self.assertIn(expected, proc.stderr, args)
+            coral("arena", "train", "--task", "assigned", "--algo", "ippo", "--robots", "2", "--out", run,
+                  "--steps", "16384", *SMALL)
+            policy = os.path.join(run, "policy.json")
+            proc = coral("arena", "eval", "--policy", policy, "--task", "any", check=False)
+            self.assertEqual(proc.returncode, 2)
+            self.assertIn("trained for --task assigned", proc.stderr)
+
+
+if __name__ == "__main__":
+    main()
