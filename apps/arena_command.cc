@@ -27,8 +27,9 @@ struct TrainOptions {
   std::string task, algo = "maac", out, curriculum;
   int robots = 2, episodes = 5000, threads = 1, neighbours = 4, max_steps = 0, side = 400;
   long long steps = 4'000'000;
+  double shaping_scale = 1, collision_reward = -1000;
   std::uint64_t seed = 0;
-  bool json = false, shaping = false;
+  bool json = false, shaping = false, shield = false;
   CLI::Option *episodes_option = nullptr, *steps_option = nullptr;
 };
 
@@ -65,16 +66,21 @@ void run_fleet_train(const TrainOptions& o) {
   config.env.neighbours = o.neighbours;
   if (o.max_steps > 0) config.env.max_steps = o.max_steps;
   config.env.shaping = o.shaping;
+  config.env.shield = o.shield;
+  config.env.shaping_scale = o.shaping_scale;
+  config.env.collision_reward = o.collision_reward;
   if (!o.curriculum.empty()) config.curriculum = parse_curriculum(o.curriculum);
   config.robot_steps = o.steps;
   config.threads = o.threads;
   config.seed = o.seed;
   config.validate();
   const RunFolder folder(o.out);
-  // The policy runs on the thesis' rewards whatever the training's shaping: the file's env is
-  // the task as evaluated.
+  // The policy runs on the thesis' rewards whatever the training's shaping and collision
+  // penalty: the file's env is the task as evaluated.
   envs::fleet::FleetConfig evaluated = config.env;
   evaluated.shaping = false;
+  evaluated.shaping_scale = 1;
+  evaluated.collision_reward = envs::fleet::FleetConfig{}.collision_reward;
   folder.write_config("coral arena train", config.to_json(), kFleetEnvName, evaluated.to_json());
   std::string csv =
       "update,robots,env_steps,robot_steps,episodes,success_rate,collision_rate,mean_steps,"
@@ -137,8 +143,9 @@ void run_train(const TrainOptions& o) {
   if (fleet) return run_fleet_train(o);
   if (o.robots > 16)
     throw CLI::ValidationError("--robots", "the thesis' tasks take 1 to 16 robots");
-  if (o.steps_option->count() > 0 || !o.curriculum.empty() || o.shaping)
-    throw CLI::ValidationError("--steps/--curriculum/--shaping", "only for --task any|assigned");
+  if (o.steps_option->count() > 0 || !o.curriculum.empty() || o.shaping || o.shield)
+    throw CLI::ValidationError("--steps/--curriculum/--shaping/--shield",
+                               "only for --task any|assigned");
   const auto training = train_arena_team(o.task, o.robots, marl_methods().at(o.algo), o.episodes,
                                          o.seed, RunFolder(o.out));
   const auto& result = training.result;
@@ -175,7 +182,7 @@ void run_train(const TrainOptions& o) {
 }
 
 struct EvalOptions {
-  std::string policy, task;
+  std::string policy, task, shield;
   int episodes = 200, robots = 0, max_steps = 0;
   std::uint64_t seed = 0;
   bool greedy = false, json = false;
@@ -196,6 +203,7 @@ void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document
     env.start_spacing = c.at("start_spacing").get<double>();
     env.margin = c.at("margin").get<double>();
     env.max_steps = c.at("max_steps").get<int>();
+    env.shield = c.value("shield", false);  // files from before the shield: none
   } catch (const core::Json::exception& error) {
     throw core::Error(
         o.policy + ": the env config of a fleet_arena policy is incomplete (" + error.what() + ")",
@@ -206,6 +214,7 @@ void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document
         "--task", o.policy + " was trained for --task " + envs::fleet::task_name(env.task));
   if (o.robots > 0) env.robots = o.robots;
   if (o.max_steps > 0) env.max_steps = o.max_steps;
+  if (!o.shield.empty()) env.shield = o.shield == "on";
   env.validate();
   const auto actor = policy::read_shared_actor(document);
   const auto e = algos::marl::evaluate_fleet(actor, env, o.episodes, o.seed, o.greedy);
@@ -213,6 +222,7 @@ void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document
     auto out = e.to_json();
     out["robots"] = env.robots;
     out["task"] = envs::fleet::task_name(env.task);
+    out["shield"] = env.shield;
     std::cout << out.dump() << "\n";
     return;
   }
@@ -227,8 +237,8 @@ void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document
 void run_eval(const EvalOptions& o) {
   const auto document = policy::read_policy_file(o.policy);
   if (document.env_name == kFleetEnvName) return run_fleet_eval(o, document);
-  if (o.robots > 0 || !o.task.empty() || o.max_steps > 0)
-    throw CLI::ValidationError("--robots/--task/--max-steps",
+  if (o.robots > 0 || !o.task.empty() || o.max_steps > 0 || !o.shield.empty())
+    throw CLI::ValidationError("--robots/--task/--max-steps/--shield",
                                "only for fleet policies (coral arena train --task any|assigned)");
   policy::require_team_policy(document);  // before its arena: a gridworld's is no arena
   const auto env = envs::CoverageConfig::from_json(document.env_config);
@@ -340,6 +350,16 @@ void setup_arena(CLI::App& root) {
       "fleet: team sizes trained before --robots, e.g. 2,4 (equal shares of --steps)");
   train->add_flag("--shaping", t->shaping,
                   "fleet: potential-based shaping toward the goals while training");
+  train->add_flag("--shield", t->shield,
+                  "fleet: a move that could touch another robot is not made (no collisions); "
+                  "the policy file keeps it, so eval runs it too");
+  train
+      ->add_option("--shaping-scale", t->shaping_scale,
+                   "fleet: the shaping potential's scale (default 1: a move toward the goal "
+                   "earns a step's cost)")
+      ->check(CLI::PositiveNumber);
+  train->add_option("--collision-reward", t->collision_reward,
+                    "fleet: a collider's reward while training (default −1000, the thesis')");
   train->add_option("--neighbours", t->neighbours, "fleet: k nearest goals/robots seen (default 4)")
       ->check(CLI::Range(1, 64));
   train->add_option("--max-steps", t->max_steps, "fleet: steps before a timeout (default 3000)")
@@ -364,6 +384,8 @@ void setup_arena(CLI::App& root) {
       ->check(CLI::IsMember({"any", "assigned"}));
   eval->add_option("--max-steps", e->max_steps, "fleet policies: steps before a timeout")
       ->check(CLI::PositiveNumber);
+  eval->add_option("--shield", e->shield, "fleet policies: on or off (default the training's)")
+      ->check(CLI::IsMember({"on", "off"}));
   eval->add_flag("--greedy", e->greedy, "take the most preferred action instead of sampling");
   eval->add_flag("--json", e->json, "print the result as JSON");
   eval->callback([e] { run_eval(*e); });

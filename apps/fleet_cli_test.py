@@ -40,11 +40,25 @@ class Fleet(unittest.TestCase):
                 rows = f.read().splitlines()
             self.assertTrue(rows[0].startswith("update,robots,"))
             self.assertEqual([r.split(",")[1] for r in rows[1:]], ["1", "2"])  # the curriculum's stages
-            out = json.loads(coral("arena", "eval", "--policy", policy, "--robots", "6", "--episodes", "20",
+            out = json.loads(coral("arena", "eval", "--policy", policy, "--robots", "4", "--episodes", "20",
                                    "--json").stdout)
-            self.assertEqual(out["robots"], 6)
+            self.assertEqual(out["robots"], 4)
             self.assertEqual(out["episodes"], 20)
+            self.assertFalse(out["shield"])
             self.assertAlmostEqual(out["success_rate"] + out["collision_rate"] + out["timeout_rate"], 1.0)
+            # The shield: kept in the policy file, run by eval unless turned off; no collisions.
+            shielded = os.path.join(tmp, "shielded")
+            coral("arena", "train", "--task", "any", "--algo", "ippo", "--robots", "4", "--shield", "--out", shielded,
+                  "--steps", "16384", "--side", "200", "--max-steps", "80", "--seed", "3")
+            policy = os.path.join(shielded, "policy.json")
+            out = json.loads(coral("arena", "eval", "--policy", policy, "--robots", "12", "--episodes", "30",
+                                   "--json").stdout)
+            self.assertTrue(out["shield"])
+            self.assertEqual(out["collision_rate"], 0.0)
+            out = json.loads(coral("arena", "eval", "--policy", policy, "--robots", "12", "--episodes", "30",
+                                   "--shield", "off", "--json").stdout)
+            self.assertFalse(out["shield"])
+            self.assertGreater(out["collision_rate"], 0.0)  # the untrained policy, unshielded
 
     def test_bad_inputs_are_named(self):
         with tempfile.TemporaryDirectory() as tmp:

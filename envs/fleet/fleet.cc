@@ -34,9 +34,14 @@ void FleetConfig::validate() const {
   check(goal_spacing >= 2 * success_distance,
         "goal_spacing " + std::to_string(goal_spacing) + " < 2 × success_distance",
         "goals closer than that could share one robot");
+  check(!shield || goal_spacing >= 2 * success_distance + collision_distance + move,
+        "goal_spacing " + std::to_string(goal_spacing) +
+            " < 2 × success_distance + collision_distance + move, with the shield",
+        "a robot holding its goal could bar the last move onto a neighbouring goal");
   check(start_spacing >= collision_distance,
         "start_spacing " + std::to_string(start_spacing) + " < collision_distance",
         "robots would start in a collision");
+  check(shaping_scale > 0, "shaping_scale = " + std::to_string(shaping_scale), "positive");
   check(max_steps >= 1, "max_steps = " + std::to_string(max_steps), "at least 1");
   // Rejection sampling needs room: the spacing disks of every goal (and every start) must fill
   // well under the free square (a loose packing bound, π/4·spacing² per point).
@@ -65,8 +70,10 @@ core::Json FleetConfig::to_json() const {
           {"success_distance", success_distance},
           {"collision_distance", collision_distance},
           {"max_steps", max_steps},
+          {"shield", shield},
           {"shaping", shaping},
           {"shaping_gamma", shaping_gamma},
+          {"shaping_scale", shaping_scale},
           {"actions", kActions}};
 }
 
@@ -163,7 +170,7 @@ double FleetBatch::potential(int e) const {
   const int* gx = gx_.data() + static_cast<std::ptrdiff_t>(e) * n;
   const int* gy = gy_.data() + static_cast<std::ptrdiff_t>(e) * n;
   if (config_.task == Task::kAssigned) return 0;  // per robot: computed in step()
-  const double scale = -std::abs(config_.step_reward) / config_.move;
+  const double scale = -config_.shaping_scale * std::abs(config_.step_reward) / config_.move;
   // The team's: the mean over goals of the nearest robot's distance.
   double total = 0;
   for (int j = 0; j < n; ++j) {
@@ -333,7 +340,7 @@ void FleetBatch::step(std::span<const int> actions, const FleetStep& out) {
       throw core::Error("fleet arena: action " + std::to_string(actions[a]) + " of robot " +
                             std::to_string(a % n) + " in environment " + std::to_string(a / n),
                         "actions are 0…4 (+x, +y, −x, −y, stay)");
-  const double scale = -std::abs(config_.step_reward) / config_.move;
+  const double scale = -config_.shaping_scale * std::abs(config_.step_reward) / config_.move;
   for (int e = 0; e < envs_; ++e) {
     int* x = rx_.data() + static_cast<std::ptrdiff_t>(e) * n;
     int* y = ry_.data() + static_cast<std::ptrdiff_t>(e) * n;
@@ -353,6 +360,20 @@ void FleetBatch::step(std::span<const int> actions, const FleetStep& out) {
       const bool inside = nx >= 1 && nx <= config_.side && ny >= 1 && ny <= config_.side;
       nx_[static_cast<std::size_t>(i)] = inside ? nx : x[i];
       ny_[static_cast<std::size_t>(i)] = inside ? ny : y[i];
+    }
+    if (config_.shield) {  // a move ends ≥ c + m from every other robot's place, or is not made
+      const double keep = config_.collision_distance + config_.move;
+      for (int i = 0; i < n; ++i) {
+        const auto ui = static_cast<std::size_t>(i);
+        if (nx_[ui] == x[i] && ny_[ui] == y[i]) continue;
+        for (int q = 0; q < n; ++q) {
+          if (q != i && dist(nx_[ui], ny_[ui], x[q], y[q]) < keep) {
+            nx_[ui] = x[i];
+            ny_[ui] = y[i];
+            break;
+          }
+        }
+      }
     }
     std::copy(nx_.begin(), nx_.end(), x);
     std::copy(ny_.begin(), ny_.end(), y);

@@ -31,7 +31,18 @@
 /// Harada & Russell 1999), F = γ·Φ(s′) − Φ(s) with Φ = 0 at an episode's end, which leaves the
 /// optimal policies unchanged; Φ = −(0.1 / move)·(distance to the own goal) for kAssigned and
 /// −(0.1 / move)·(mean over goals of the distance to the nearest robot) for kAny, so a move
-/// straight toward the goal earns about what a step costs.
+/// straight toward the goal earns about what a step costs; `shaping_scale` multiplies Φ (10: a
+/// move toward the goal earns ten steps' cost, a signal a collision's −1000 does not drown).
+///
+/// Optional shield (`shield`, off by default; Alshiekh et al. 2018, "Safe Reinforcement Learning
+/// via Shielding"): a move is made only if it ends at least collision_distance + move from every
+/// other robot's position before the step; otherwise the robot stays. Staying is always allowed,
+/// so if every robot keeps the rule no two ever come closer than collision_distance (a robot
+/// that moves ends ≥ c + m from where the other was, and the other moved at most m), and starts
+/// are start_spacing ≥ collision_distance apart: with the shield there are no collisions. The
+/// rule reads only positions within c + m, what a robot's camera fix and its neighbours' give it
+/// on the platform. It needs goal_spacing ≥ 2 × success_distance + collision_distance + move, so
+/// that a robot holding its goal never bars the last move onto the next goal.
 ///
 /// Reproducible: environment e draws from its own stream (seed, "fleet", e). Finished episodes
 /// restart in the same step (the observations returned are the new episode's).
@@ -59,7 +70,7 @@ struct FleetConfig {
   int move = 4;
   int neighbours = 4;           ///< k
   double neighbour_scale = 40;  ///< the robots' relative positions ÷ this, clipped (0: ÷ side)
-  double goal_spacing = 20;
+  double goal_spacing = 24;  ///< 2 × success_distance + collision_distance + move (the shield's)
   double start_spacing = 20;
   double margin = 10;
   double step_reward = -0.1;
@@ -68,8 +79,10 @@ struct FleetConfig {
   double success_distance = 5;     ///< within < this of a goal
   double collision_distance = 10;  ///< closer than this to another robot
   int max_steps = 3000;
+  bool shield = false;
   bool shaping = false;
   double shaping_gamma = 0.99;
+  double shaping_scale = 1;  ///< Φ × this (any positive scale keeps the optimal policies)
 
   static constexpr int kActions = 5;
   int observation_size() const {

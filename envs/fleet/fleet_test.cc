@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/rng.h"
 
 namespace coral::envs::fleet {
 namespace {
@@ -111,6 +112,49 @@ TEST(Fleet, OtherRobotsAreSeenWithinAFewMovesByDefault) {
   ASSERT_EQ(batch.observation_size(), static_cast<int>(expected.size()));
   for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_FLOAT_EQ(o[k], expected[k]) << k;
   c.neighbour_scale = -1;
+  EXPECT_THROW(c.validate(), core::Error);
+}
+
+TEST(Fleet, TheShieldHoldsAMoveThatCouldTouchAndRandomRobotsNeverCollide) {
+  FleetConfig c = small(Task::kAssigned, 2);
+  c.shield = true;
+  FleetBatch batch(c, 1, 1);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  // 17 apart on x: a move of robot 0 toward robot 1 would end 13 < 10 + 4 from it: held; robot 1
+  // moving away is made (it ends 21 from robot 0's place).
+  batch.set_layout(0, std::vector{100, 117}, std::vector{100, 100}, std::vector{300, 300},
+                   std::vector{300, 200}, b.obs);
+  batch.step(std::vector{0, 0}, b.out());
+  EXPECT_EQ(batch.robot_x(0)[0], 100);
+  EXPECT_EQ(batch.robot_x(0)[1], 121);
+  batch.step(std::vector{0, 4}, b.out());  // now 21 apart: the move ends 17 away, made
+  EXPECT_EQ(batch.robot_x(0)[0], 104);
+  // 64 robots moving at random in 4 arenas for 1000 steps: never a collision (without the
+  // shield the same actions collide at once).
+  for (bool shield : {true, false}) {
+    FleetConfig many;
+    many.task = Task::kAssigned;
+    many.robots = 64;
+    many.shield = shield;
+    FleetBatch fleet(many, 4, 5);
+    Buffers m(fleet);
+    fleet.reset(m.obs);
+    core::Rng rng(11);
+    std::vector<int> actions(4 * 64);
+    int collisions = 0;
+    for (int t = 0; t < 1000; ++t) {
+      for (int& a : actions) a = static_cast<int>(rng.below(5));
+      fleet.step(actions, m.out());
+      for (auto o : m.outcomes) collisions += o == Outcome::kCollision;
+    }
+    if (shield) {
+      EXPECT_EQ(collisions, 0);
+    } else {
+      EXPECT_GT(collisions, 50);
+    }
+  }
+  c.goal_spacing = 20;  // robots on neighbouring goals could bar each other's last move
   EXPECT_THROW(c.validate(), core::Error);
 }
 
