@@ -16,7 +16,7 @@ FleetPpoConfig tiny(PpoVariant variant, int threads) {
   config.variant = variant;
   config.env.task = envs::fleet::Task::kAssigned;
   config.env.robots = 2;
-  config.env.side = 80;
+  config.env.side = 120;
   config.env.max_steps = 60;
   config.robots_per_step = 32;
   config.rollout = 16;
