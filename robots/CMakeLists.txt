@@ -45,3 +45,15 @@ coral_test(robot_agents_test SOURCES agents/agents_test.cc LIBS coral_robot_agen
 add_executable(mission_bench ${PROJECT_SOURCE_DIR}/bench/mission_bench.cc)
 target_link_libraries(mission_bench PRIVATE coral_robot_agents)
 set_target_properties(mission_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# robots/vision (issue 18): the camera PC's LED tracker, its calibration and rendered footage, on
+# OpenCV (Debian libopencv-dev; ArUco from its contrib modules).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d videoio imgcodecs aruco)
+add_library(coral_vision
+  vision/led_color.cc vision/calibration.cc vision/aruco_calibration.cc vision/kalman.cc
+  vision/led_tracker.cc vision/camera_model.cc vision/footage.cc vision/footage_clip.cc
+  vision/vision_camera.cc vision/clip_score.cc)
+target_include_directories(coral_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(coral_vision PUBLIC coral_robots Eigen3::Eigen ${OpenCV_LIBS})
+coral_app_link(coral_vision)
+coral_test(vision_test SOURCES vision/vision_test.cc LIBS coral_vision)

@@ -153,10 +153,12 @@ class Camera {
         arena_(arena),
         clock_(clock),
         timeline_(timeline),
-        camera_(arena.simulator(), camera_config(config)),
+        camera_(config.camera_source
+                    ? config.camera_source(arena.simulator())
+                    : std::make_unique<camera::SimulatedCamera>(arena.simulator(), camera_config(config))),
         feed_(sim_clock, camera::FeedReceiverConfig{0, camera::FeedFormat::kAuto,
                                                     sim::milliseconds(250), config.camera_key}),
-        broadcaster_(camera_, camera::kLocalBroadcast, feed_.port(), false, config.camera_key),
+        broadcaster_(*camera_, camera::kLocalBroadcast, feed_.port(), false, config.camera_key),
         pump_(feed_, clock),
         trajectories_(static_cast<std::size_t>(arena.robots())),
         landmarks_(std::move(landmarks)),
@@ -178,8 +180,8 @@ class Camera {
   void collect(MissionResult& result) {
     std::lock_guard lock(mutex_);
     result.trajectories = trajectories_;
-    result.frames_captured = camera_.captured();
-    result.frames_dropped = camera_.dropped();
+    result.frames_captured = camera_->captured();
+    result.frames_dropped = camera_->dropped();
     result.feed_statistics = {feed_.statistics()};
   }
 
@@ -192,7 +194,7 @@ class Camera {
   }
   void schedule() {
     if (stopped_.load()) return;
-    clock_.call_at(platform::Clock::time_point(camera_.next_capture()), this,
+    clock_.call_at(platform::Clock::time_point(camera_->next_capture()), this,
                    [this] { capture(); });
   }
   void capture() {
@@ -224,7 +226,7 @@ class Camera {
   Arena& arena_;
   platform::Clock& clock_;
   const Timeline& timeline_;
-  camera::SimulatedCamera camera_;
+  std::unique_ptr<camera::FrameSource> camera_;
   camera::CameraFeedReceiver feed_;
   camera::CameraBroadcaster broadcaster_;
   FeedPump pump_;

@@ -65,6 +65,11 @@ inline constexpr int kMaxMissionRobots = 64;
 struct MissionConfig {
   int robots = 2;
   camera::CameraNoise noise = camera::CameraNoise::none();
+  /// Set: the camera's frames come from the source this makes on the mission's simulated robots
+  /// (e.g. the tracker watching rendered footage, robots/vision/vision_camera.h; `coral demo
+  /// --camera vision`) instead of the simulated camera with `noise`. They take the same path:
+  /// broadcast over UDP to the feed the robot agents read.
+  std::function<std::unique_ptr<camera::FrameSource>(sim::RobotSimulator&)> camera_source;
   /// Set: the camera signs its frames with this key and the robot agents' feed takes only
   /// frames that verify (camera_key.h).
   std::optional<camera::CameraKey> camera_key;

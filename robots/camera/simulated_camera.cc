@@ -124,7 +124,7 @@ std::vector<CameraFrame> SimulatedCamera::run_until(sim::SimTime t) {
   return due;
 }
 
-CameraBroadcaster::CameraBroadcaster(SimulatedCamera& camera, const std::string& address,
+CameraBroadcaster::CameraBroadcaster(FrameSource& camera, const std::string& address,
                                      std::uint16_t port, bool legacy, std::optional<CameraKey> key)
     : camera_(camera), sender_(address, port), legacy_(legacy), key_(std::move(key)) {
   core::require(!(legacy_ && key_), "the legacy camera format cannot be authenticated",

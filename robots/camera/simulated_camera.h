@@ -12,6 +12,7 @@
 
 #include "core/rng.h"
 #include "robots/camera/frame_codec.h"
+#include "robots/camera/frame_source.h"
 #include "robots/camera/udp.h"
 #include "robots/sim/robot_simulator.h"
 
@@ -54,19 +55,19 @@ struct TimedFrame {
 };
 
 /// The camera.
-class SimulatedCamera {
+class SimulatedCamera : public FrameSource {
  public:
   SimulatedCamera(sim::RobotSimulator& simulator, SimulatedCameraConfig config = {});
   /// Captures a frame at `t` (advancing the simulator to `t`); nothing if the frame is dropped.
   std::optional<TimedFrame> capture(sim::SimTime t);
   /// The time of the next capture (captures are at multiples of the frame interval).
-  sim::SimTime next_capture() const { return next_capture_; }
+  sim::SimTime next_capture() const override { return next_capture_; }
   /// Captures every frame due up to `t` and returns those delivered by then, in delivery order;
   /// later ones stay queued.
-  std::vector<CameraFrame> run_until(sim::SimTime t);
+  std::vector<CameraFrame> run_until(sim::SimTime t) override;
   /// Frames captured (sequence numbers used) and dropped so far.
-  std::uint32_t captured() const { return sequence_; }
-  std::uint32_t dropped() const { return dropped_; }
+  std::uint32_t captured() const override { return sequence_; }
+  std::uint32_t dropped() const override { return dropped_; }
 
  private:
   sim::RobotSimulator& simulator_;
@@ -78,17 +79,17 @@ class SimulatedCamera {
   std::vector<TimedFrame> in_flight_;
 };
 
-/// Sends a simulated camera's frames as UDP datagrams (binary or legacy) when they are due.
+/// Sends a camera's frames (any FrameSource) as UDP datagrams (binary or legacy) when they are due.
 class CameraBroadcaster {
  public:
   /// With `key`, binary datagrams are authenticated (the legacy format cannot be).
-  CameraBroadcaster(SimulatedCamera& camera, const std::string& address, std::uint16_t port,
+  CameraBroadcaster(FrameSource& camera, const std::string& address, std::uint16_t port,
                     bool legacy = false, std::optional<CameraKey> key = std::nullopt);
   /// Sends every frame delivered up to `t`; returns how many were sent.
   std::size_t run_until(sim::SimTime t);
 
  private:
-  SimulatedCamera& camera_;
+  FrameSource& camera_;
   UdpSender sender_;
   bool legacy_;
   std::optional<CameraKey> key_;
