@@ -12,6 +12,7 @@
 
 #include "algos/marl/marl.h"
 #include "apps/arena_view.h"
+#include "apps/camera_options.h"
 #include "apps/child_process.h"
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
@@ -23,6 +24,7 @@
 #include "core/error.h"
 #include "policy/team_policy_file.h"
 #include "robots/agents/mission.h"
+#include "robots/vision/vision_camera.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "viz/figure.h"
 #include "viz/trajectory.h"
@@ -33,7 +35,7 @@ namespace {
 
 struct DemoOptions {
   int robots = 2, episodes = 5000;
-  std::string noise = "none", policy_landmarks, policy_stations, mqtt, out = "demo", web,
+  std::string camera = "simulated", noise = "none", policy_landmarks, policy_stations, mqtt, out = "demo", web,
               camera_key;
   double linger = 0.0;
   std::uint64_t seed = 0;
@@ -53,6 +55,10 @@ const Registry<robots::camera::CameraNoise (*)()>& camera_noises() {
 
 /// The options that depend on one another (exit status 2).
 void check_options(const DemoOptions& o) {
+  if (o.camera == "vision" && !o.mqtt.empty()) {
+    throw CLI::ValidationError("--camera",
+                               "the vision camera runs with the robot agents in this process: leave out --mqtt");
+  }
   if (!o.mqtt.empty() && o.speed == 0) {
     throw CLI::ValidationError(
         "--mqtt", "robot agents in other processes run in real time: give --speed > 0, not 0");
@@ -193,8 +199,23 @@ class RobotProcesses {
 /// The mission's settings from the options, with the dashboard and the robot processes (either
 /// may be null) hooked to the platform's start and end.
 robots::agents::MissionConfig mission_config(const DemoOptions& o, web::Dashboard* dashboard,
-                                             RobotProcesses* processes) {
+                                             RobotProcesses* processes,
+                                             const std::shared_ptr<robots::vision::VisionScore>& score) {
   robots::agents::MissionConfig config;
+  if (o.camera == "vision") {
+    // The tracker in the loop: each frame rendered from the simulator, tracked, and its fixes
+    // broadcast as the simulated camera's would be. --noise picks the footage's imperfections.
+    robots::vision::SceneConfig scene;
+    scene.pose = robots::vision::camera_pose("overhead");
+    scene.noise = footage_noises().at(o.noise)();
+    scene.colors = robots::vision::palette_for(o.robots);
+    scene.seed = o.seed;
+    for (const auto& c : scene.colors) config.led_colors.push_back({c.red, c.green, c.blue});
+    config.camera_source = [scene, score](robots::sim::RobotSimulator& simulator) {
+      return std::make_unique<robots::vision::VisionCamera>(simulator, scene,
+                                                            robots::sim::milliseconds(1000.0 / 30.0), score);
+    };
+  }
   if (processes) {
     config.start_remote_robots = [processes](const robots::agents::RemoteRobotEndpoints& e,
                                              const RobotProcesses::Report& report) {
@@ -306,18 +327,25 @@ void run_demo(const DemoOptions& o) {
         std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
                                          policy_path(o.policy_stations, "stations"), o.camera_key);
   }
-  std::printf("== Mission: %d robots, camera noise %s, seed %llu, %s%s\n", o.robots,
-              o.noise.c_str(), static_cast<unsigned long long>(o.seed),
+  std::printf("== Mission: %d robots, camera %s, noise %s, seed %llu, %s%s\n", o.robots,
+              o.camera.c_str(), o.noise.c_str(), static_cast<unsigned long long>(o.seed),
               o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
               o.mqtt.empty()
                   ? ""
                   : (", robot containers in their own processes through " + o.mqtt).c_str());
+  auto score = std::make_shared<robots::vision::VisionScore>();
   const auto result = robots::agents::run_mission(
-      landmarks, stations, mission_config(o, dashboard.get(), processes.get()));
+      landmarks, stations, mission_config(o, dashboard.get(), processes.get(), score));
   if (processes) processes->check();
 
   draw_mission(picture, o, result);
   print_result(result, processes.get(), picture);
+  if (o.camera == "vision") {
+    std::printf("tracker: %zu fixes, mean error %.2f units (largest %.2f), %zu visible robot-frames missed, %zu "
+                "hidden (%zu reported detected)\n",
+                score->fixes, score->mean_error(), score->max_error, score->missed, score->hidden,
+                score->false_fixes);
+  }
   if (dashboard && o.linger > 0) {
     std::printf("the dashboard stays at %s for %.0f s\n", dashboard->url().c_str(), o.linger);
     std::fflush(stdout);
@@ -336,6 +364,10 @@ void setup_demo(CLI::App& root) {
                                        "simulated Spheros through the agent platform");
   demo->add_option("--robots", o->robots, "robots (default 2, the thesis')")
       ->check(CLI::Range(1, 8));
+  demo->add_option("--camera", o->camera,
+                   "the positions' source: simulated (default; the simulated camera's exact positions "
+                   "with --noise) or vision (rendered frames, --noise of the footage, seen by the LED tracker)")
+      ->check(CLI::IsMember({"simulated", "vision"}));
   demo->add_option("--noise", o->noise, "camera noise: none (default), low or high")
       ->check(camera_noises().check());
   demo->add_option("--seed", o->seed,

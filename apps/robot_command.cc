@@ -25,6 +25,7 @@
 #include "robots/agents/robot_agent.h"
 #include "robots/camera/feed_receiver.h"
 #include "robots/sphero/udp_link.h"
+#include "robots/vision/led_color.h"
 #include "transport/mqtt/mqtt_container.h"
 
 namespace coral::apps {
@@ -32,7 +33,7 @@ namespace {
 
 struct RobotArgs {
   BrokerArgs broker;
-  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp, camera_key;
+  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp, camera_key, led_color;
   int robot = 0;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
@@ -92,6 +93,15 @@ std::shared_ptr<robots::agents::RobotAgent> start_robot_agent(
   robots::agents::RobotAgentConfig rc;
   rc.robot_index = a.robot;
   rc.seed = a.seed;
+  if (!a.led_color.empty()) {
+    robots::vision::LedColor c;
+    try {
+      c = robots::vision::parse_led_color(a.led_color);
+    } catch (const core::Error& e) {
+      throw CLI::ValidationError("--led-color", e.what());
+    }
+    rc.led_color = std::array<std::uint8_t, 3>{c.red, c.green, c.blue};
+  }
   robots::sphero::LinkConfig link_config;
   link_config.command_interval = rc.roll_time;  // roll for 50 ms, then stop, as in the mission
   parts.link = std::make_unique<robots::sphero::UdpSpheroLink>(
@@ -191,6 +201,9 @@ void setup_robot(CLI::App& root) {
   robot->add_option("--clock-start", a->clock_start_ns,
                     "simulated time 0, in steady-clock nanoseconds (default: now)");
   robot->add_option("--seed", a->seed, "seed of the action sampling (default 1)");
+  robot->add_option("--led-color", a->led_color,
+                    "set the Sphero's LED to this colour at start (green, red, … or #rrggbb), the one "
+                    "coral camera track looks for");
   add_broker_credentials(*robot, a->broker, false);
   robot->callback([a] { run_robot(*a); });
 }

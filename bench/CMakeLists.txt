@@ -13,3 +13,8 @@ pkg_check_modules(BENCH_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_executable(hostile_network_bench hostile_network_bench.cc)
 target_link_libraries(hostile_network_bench PRIVATE coral_transport coral_transport_testing
                       coral_net_testing coral_robots PkgConfig::BENCH_HTTPLIB)
+
+# Issue 18 (bench/vision_bench.cc): the LED tracker's speed, latency and accuracy beside the
+# straightforward full-frame tracker (bench/vision_baseline.py: the same in Python).
+add_executable(vision_bench vision_bench.cc)
+target_link_libraries(vision_bench PRIVATE coral_vision)

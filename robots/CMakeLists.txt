@@ -48,7 +48,7 @@ set_target_properties(mission_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 
 # robots/vision (issue 18): the camera PC's LED tracker, its calibration and rendered footage, on
 # OpenCV (Debian libopencv-dev; ArUco from its contrib modules).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d videoio imgcodecs aruco)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d videoio imgcodecs highgui aruco)
 add_library(coral_vision
   vision/led_color.cc vision/calibration.cc vision/aruco_calibration.cc vision/kalman.cc
   vision/led_tracker.cc vision/camera_model.cc vision/footage.cc vision/footage_clip.cc

@@ -339,6 +339,8 @@ class Mission::Parts {
       RobotAgentConfig rc = config_.robot;
       rc.robot_index = i;
       rc.seed = robot_seed(config_.seed, i);
+      if (static_cast<std::size_t>(i) < config_.led_colors.size())
+        rc.led_color = config_.led_colors[static_cast<std::size_t>(i)];
       robots.push_back(container.create_agent<RobotAgent>(
           "robot" + std::to_string(i), rc, policies_, arena_.link(i), camera_.feed(), report));
       std::weak_ptr<RobotAgent> robot = robots.back();

@@ -14,6 +14,7 @@
 /// but the agents share worker threads, so the order in which two robots act and see camera
 /// frames can differ between runs with the same seed (in real time as in virtual time).
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -70,6 +71,8 @@ struct MissionConfig {
   /// --camera vision`) instead of the simulated camera with `noise`. They take the same path:
   /// broadcast over UDP to the feed the robot agents read.
   std::function<std::unique_ptr<camera::FrameSource>(sim::RobotSimulator&)> camera_source;
+  /// Robot k's LED colour (red, green, blue), set over its link at start; empty: none is set.
+  std::vector<std::array<std::uint8_t, 3>> led_colors;
   /// Set: the camera signs its frames with this key and the robot agents' feed takes only
   /// frames that verify (camera_key.h).
   std::optional<camera::CameraKey> camera_key;

@@ -79,6 +79,10 @@ RobotStatistics RobotAgent::statistics() const {
 }
 
 void RobotAgent::setup() {
+  if (config_.led_color) {
+    const auto& c = *config_.led_color;
+    link_.send(sphero::set_rgb_led(c[0], c[1], c[2]));
+  }
   platform::DfAgentDescription description;
   description.name = aid();
   platform::ServiceDescription service;

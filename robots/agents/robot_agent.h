@@ -23,6 +23,7 @@
 /// sent once the link's pacing allows it. So a robot agent costs no thread: any number of them
 /// share one container and its workers, in real, scaled or virtual time alike.
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -58,6 +59,9 @@ struct RobotAgentConfig {
   /// makes a covered goal flicker); a robot farther away for a quarter of the wait time restarts
   /// the wait, and for a whole wait time makes the agent drive again (TO_LOCATION).
   double wait_tolerance = 3.0;
+  /// Set: the LED colour (red, green, blue) sent over the link at start (Sphero 02/20), by
+  /// which the camera's tracker knows the robot (robots/vision/led_color.h).
+  std::optional<std::array<std::uint8_t, 3>> led_color;
   bool greedy = false;     ///< most preferred action instead of sampling
   std::uint64_t seed = 0;  ///< the action-sampling stream
 };

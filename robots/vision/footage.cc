@@ -175,20 +175,24 @@ FootageRenderer::HandShape FootageRenderer::hand_at(double time,
 }
 
 void FootageRenderer::add_led(cv::Mat& light, cv::Point2d centre, double radius, const LedColor& color,
-                              double gain) const {
-  // A glowing ball: an antialiased disc of the LED's colour and a halo around it.
+                              double weight, double exposure) const {
+  // A glowing ball: an opaque, antialiased disc of the LED's colour (the ball hides the floor)
+  // and a halo around it, added to the floor. `weight` is this sample's share of the exposure.
   const int reach = static_cast<int>(std::ceil(2.6 * radius)) + 2;
   const cv::Rect box = cv::Rect(static_cast<int>(std::floor(centre.x)) - reach,
                                 static_cast<int>(std::floor(centre.y)) - reach, 2 * reach + 1, 2 * reach + 1) &
                        cv::Rect(0, 0, light.cols, light.rows);
   const cv::Vec3f colour(color.blue, color.green, color.red);
+  const cv::Vec3f ball = colour * static_cast<float>(0.9 * exposure);
+  const cv::Vec3f glow = colour * static_cast<float>(0.4 * exposure * weight);
   for (int y = box.y; y < box.y + box.height; ++y) {
     auto* row = light.ptr<cv::Vec3f>(y);
     for (int x = box.x; x < box.x + box.width; ++x) {
       const double r = std::hypot(x - centre.x, y - centre.y);
-      const double core = std::clamp((radius - r) / 0.8 + 0.5, 0.0, 1.0);
-      const double halo = std::exp(-1.3 * (r / radius) * (r / radius));
-      row[x] += colour * static_cast<float>(gain * (0.8 * core + 0.55 * halo));
+      const double cover = std::clamp((radius - r) / 0.8 + 0.5, 0.0, 1.0);
+      const double halo = std::exp(-1.3 * (r / radius) * (r / radius)) * (1.0 - cover);
+      const auto c = static_cast<float>(cover * weight);
+      row[x] = row[x] * (1.0f - c) + ball * c + glow * static_cast<float>(halo);
     }
   }
 }
@@ -216,7 +220,7 @@ void FootageRenderer::render(double time, const std::vector<sim::RobotState>& ro
     for (int i = 0; i < samples; ++i) {
       const double dt = samples == 1 ? 0.0 : n.exposure_time * (static_cast<double>(i) / (samples - 1) - 0.5);
       const cv::Point3d at(s.position.x + s.velocity.x * dt, s.position.y + s.velocity.y * dt, config_.led_height);
-      add_led(light_, camera_.project(at), radius, color, 1.25 * exposure / samples);
+      add_led(light_, camera_.project(at), radius, color, 1.0 / samples, exposure);
     }
   }
   const cv::Vec3f skin = kSkin * static_cast<float>(ambient * exposure);

@@ -71,7 +71,7 @@ class FootageRenderer {
   struct HandShape;
   HandShape hand_at(double time, const std::vector<sim::RobotState>& robots) const;
   void add_led(cv::Mat& light, cv::Point2d centre, double radius_pixels, const LedColor& color,
-               double gain) const;
+               double weight, double exposure) const;
 
   SceneConfig config_;
   CameraModel camera_;

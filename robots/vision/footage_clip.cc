@@ -108,10 +108,10 @@ std::vector<TruthRow> render_clip(const ClipConfig& config, const std::filesyste
 
   const auto video_path = folder / "video.avi";
   cv::VideoWriter writer(video_path.string(), cv::CAP_OPENCV_MJPEG,
-                         cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), config.fps, config.scene.size,
-                         {cv::VIDEOWRITER_PROP_QUALITY, 95});
+                         cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), config.fps, config.scene.size);
   if (!writer.isOpened())
     throw core::Error(video_path.string() + ": OpenCV cannot write Motion-JPEG AVI here");
+  writer.set(cv::VIDEOWRITER_PROP_QUALITY, 95);
   const auto truth_path = folder / "truth.csv";
   std::ofstream truth(truth_path);
   if (!truth) throw core::Error(truth_path.string() + ": cannot be written");

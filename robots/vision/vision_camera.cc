@@ -17,11 +17,12 @@ TrackerConfig tracker_config(const SceneConfig& scene) {
 }  // namespace
 
 VisionCamera::VisionCamera(sim::RobotSimulator& simulator, SceneConfig scene,
-                           sim::SimTime frame_interval)
+                           sim::SimTime frame_interval, std::shared_ptr<VisionScore> shared_score)
     : simulator_(simulator),
       renderer_(scene),
       tracker_(renderer_.calibration(), tracker_config(scene)),
-      frame_interval_(frame_interval) {
+      frame_interval_(frame_interval),
+      shared_score_(std::move(shared_score)) {
   core::require(frame_interval.count() > 0, "vision camera: the frame interval must be positive");
   core::require(simulator.robot_count() <= static_cast<int>(scene.colors.size()),
                 "vision camera: " + std::to_string(simulator.robot_count()) + " robots but " +
@@ -53,6 +54,7 @@ std::vector<camera::CameraFrame> VisionCamera::run_until(sim::SimTime t) {
         score_.max_error = std::max(score_.max_error, e);
       }
     }
+    if (shared_score_) *shared_score_ = score_;
   }
   return frames;
 }

@@ -8,6 +8,7 @@
 /// It also keeps score against the truth it rendered.
 
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -31,8 +32,11 @@ struct VisionScore {
 class VisionCamera : public camera::FrameSource {
  public:
   /// `scene.colors` are the robots' LEDs (the tracker looks for the same ones).
+  /// `shared_score`, when given, is kept up to date with score() (read it once the mission's
+  /// threads have ended).
   VisionCamera(sim::RobotSimulator& simulator, SceneConfig scene,
-               sim::SimTime frame_interval = sim::milliseconds(1000.0 / 30.0));
+               sim::SimTime frame_interval = sim::milliseconds(1000.0 / 30.0),
+               std::shared_ptr<VisionScore> shared_score = nullptr);
   std::vector<camera::CameraFrame> run_until(sim::SimTime t) override;
   sim::SimTime next_capture() const override { return next_capture_; }
   std::uint32_t captured() const override { return sequence_; }
@@ -52,6 +56,7 @@ class VisionCamera : public camera::FrameSource {
   cv::Mat frame_;
   mutable std::mutex mutex_;
   VisionScore score_;
+  std::shared_ptr<VisionScore> shared_score_;
 };
 
 }  // namespace coral::robots::vision
