@@ -9,6 +9,7 @@
 #include "apps/registry.h"
 #include "robots/vision/camera_model.h"
 #include "robots/vision/footage.h"
+#include "robots/vision/footage_clip.h"
 #include "robots/vision/led_color.h"
 
 namespace coral::apps {
@@ -17,17 +18,19 @@ namespace coral::apps {
 inline const Registry<robots::vision::FootageNoise (*)()>& footage_noises() {
   using robots::vision::FootageNoise;
   static const Registry<FootageNoise (*)()> noises(
-      "footage noise", {{"none", "a perfect camera", &FootageNoise::none},
-                        {"low", "light noise, 1/60 s blur, ±12 % light, a hand", &FootageNoise::low},
-                        {"high", "strong noise, defocus, 1/30 s blur, ±30 % light with jumps, a hand",
-                         &FootageNoise::high}});
+      "footage noise",
+      {{"none", "a perfect camera", &FootageNoise::none},
+       {"low", "light noise, 1/60 s blur, ±12 % light, a hand", &FootageNoise::low},
+       {"high", "strong noise, defocus, 1/30 s blur, ±30 % light with jumps, a hand",
+        &FootageNoise::high}});
   return noises;
 }
 
 /// The camera poses of `--pose`.
 inline Registry<std::string> camera_pose_names() {
   std::vector<Registry<std::string>::Entry> entries;
-  for (const auto& p : robots::vision::camera_poses()) entries.push_back({p.name, p.description, p.name});
+  for (const auto& p : robots::vision::camera_poses())
+    entries.push_back({p.name, p.description, p.name});
   return Registry<std::string>("camera pose", entries);
 }
 
@@ -38,7 +41,8 @@ inline std::vector<robots::vision::LedColor> led_colors(const std::string& list,
     if (list.empty()) return robots::vision::palette_for(robots);
     auto colors = robots::vision::parse_led_colors(list);
     if (static_cast<int>(colors.size()) != robots)
-      throw core::Error(std::to_string(colors.size()) + " colours for " + std::to_string(robots) + " robots");
+      throw core::Error(std::to_string(colors.size()) + " colours for " + std::to_string(robots) +
+                        " robots");
     return colors;
   } catch (const core::Error& e) {
     throw CLI::ValidationError("--colors", e.what());

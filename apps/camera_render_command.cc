@@ -20,9 +20,10 @@ struct RenderOptions {
 };
 
 void run_render(RenderOptions o) {
-  if (std::sscanf(o.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 || o.height < 48 ||
-      o.width > 4096 || o.height > 4096)
-    throw CLI::ValidationError("--size", "\"" + o.size + "\" is not WIDTHxHEIGHT (64x48 to 4096x4096)");
+  if (std::sscanf(o.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 64 ||
+      o.height < 48 || o.width > 4096 || o.height > 4096)
+    throw CLI::ValidationError("--size",
+                               "\"" + o.size + "\" is not WIDTHxHEIGHT (64x48 to 4096x4096)");
   using namespace robots::vision;
   ClipConfig c;
   c.robots = o.robots;
@@ -42,38 +43,48 @@ void run_render(RenderOptions o) {
   const int frames = static_cast<int>(truth.size()) / o.robots;
   if (o.json) {
     std::printf(
-        "{\"frames\": %d, \"width\": %d, \"height\": %d, \"fps\": %g, \"robots\": %d, \"hidden\": %zu, "
+        "{\"frames\": %d, \"width\": %d, \"height\": %d, \"fps\": %g, \"robots\": %d, \"hidden\": "
+        "%zu, "
         "\"video\": \"%s\", \"calibration\": \"%s\", \"truth\": \"%s\"}\n",
         frames, o.width, o.height, o.fps, o.robots, hidden, (folder / "video.avi").string().c_str(),
         (folder / "calibration.json").string().c_str(), (folder / "truth.csv").string().c_str());
     return;
   }
   std::printf("rendered %d frames, %dx%d at %g fps, %d robots (%s), pose %s, noise %s, motion %s\n",
-              frames, o.width, o.height, o.fps, o.robots, o.colors.empty() ? "default colours" : o.colors.c_str(),
-              o.pose.c_str(), o.noise.c_str(), o.motion.c_str());
+              frames, o.width, o.height, o.fps, o.robots,
+              o.colors.empty() ? "default colours" : o.colors.c_str(), o.pose.c_str(),
+              o.noise.c_str(), o.motion.c_str());
   std::printf("  %s (Motion-JPEG in AVI)\n  %s\n  %s (%zu robot-frames hidden)\n",
-              (folder / "video.avi").string().c_str(), (folder / "calibration.json").string().c_str(),
+              (folder / "video.avi").string().c_str(),
+              (folder / "calibration.json").string().c_str(),
               (folder / "truth.csv").string().c_str(), hidden);
 }
 
 void setup_render(CLI::App& root) {
-  CLI::App& group = command_group(root, "camera", "the camera PC: LED tracker, calibration, rendered footage");
+  CLI::App& group =
+      command_group(root, "camera", "the camera PC: LED tracker, calibration, rendered footage");
   auto o = std::make_shared<RenderOptions>();
   CLI::App* render = group.add_subcommand(
       "render", "render footage of simulated robots with its calibration and ground truth");
   render->add_option("--robots", o->robots, "robots (default 2)")->check(CLI::Range(1, 8));
-  render->add_option("--seconds", o->seconds, "length of the clip (default 10)")->check(CLI::Range(0.1, 3600.0));
+  render->add_option("--seconds", o->seconds, "length of the clip (default 10)")
+      ->check(CLI::Range(0.1, 3600.0));
   render->add_option("--seed", o->seed, "seed of the robots' motion and the noise (default 0)");
-  render->add_option("--out", o->out, "folder for video.avi, calibration.json and truth.csv")->required();
+  render->add_option("--out", o->out, "folder for video.avi, calibration.json and truth.csv")
+      ->required();
   render->add_option("--pose", o->pose, "camera pose: " + camera_pose_names().described_text())
       ->check(camera_pose_names().check());
-  render->add_option("--noise", o->noise, "imperfections: " + footage_noises().described_text() + " (default low)")
+  render
+      ->add_option("--noise", o->noise,
+                   "imperfections: " + footage_noises().described_text() + " (default low)")
       ->check(footage_noises().check());
   render->add_option("--motion", o->motion, "how the robots move: wander (default) or cross")
       ->check(CLI::IsMember(robots::vision::motion_names()));
   render->add_option("--size", o->size, "frame size WIDTHxHEIGHT (default 640x480)");
-  render->add_option("--fps", o->fps, "frames per second (default 30)")->check(CLI::Range(1.0, 240.0));
-  render->add_option("--colors", o->colors, "LED colours, robot 0 first: names or #rrggbb (default palette)");
+  render->add_option("--fps", o->fps, "frames per second (default 30)")
+      ->check(CLI::Range(1.0, 240.0));
+  render->add_option("--colors", o->colors,
+                     "LED colours, robot 0 first: names or #rrggbb (default palette)");
   render->add_flag("--json", o->json, "print JSON");
   render->callback([o] { run_render(*o); });
 }

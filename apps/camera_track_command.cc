@@ -65,7 +65,8 @@ void run_track(const TrackOptions& o) {
   if (o.video.empty() == o.device.empty())
     throw CLI::ValidationError("--video", "give either --video FILE or --device /dev/videoN");
   if (o.broadcast == "legacy" && !o.camera_key.empty())
-    throw CLI::ValidationError("--camera-key", "the legacy format cannot be signed: use --broadcast v1");
+    throw CLI::ValidationError("--camera-key",
+                               "the legacy format cannot be signed: use --broadcast v1");
   const auto colors = led_colors(o.colors, o.robots);
   std::optional<camera::CameraKey> key;
   if (!o.camera_key.empty()) key = camera::CameraKey::load(o.camera_key);
@@ -78,9 +79,11 @@ void run_track(const TrackOptions& o) {
     capture.open(o.video);
   cv::Mat frame;
   if (!capture.isOpened() || !capture.read(frame) || frame.empty() || frame.type() != CV_8UC3)
-    throw core::Error(source + ": cannot be read as " + (o.video.empty() ? "a V4L2 camera" : "a video"),
-                      o.video.empty() ? "check the device and that no other program holds it"
-                                      : "give a video OpenCV reads (e.g. Motion-JPEG AVI, as coral camera render writes)");
+    throw core::Error(
+        source + ": cannot be read as " + (o.video.empty() ? "a V4L2 camera" : "a video"),
+        o.video.empty()
+            ? "check the device and that no other program holds it"
+            : "give a video OpenCV reads (e.g. Motion-JPEG AVI, as coral camera render writes)");
   const double file_fps = o.video.empty() ? 0.0 : capture.get(cv::CAP_PROP_FPS);
   const double fps = file_fps > 0 ? file_fps : 30.0;
 
@@ -88,10 +91,11 @@ void run_track(const TrackOptions& o) {
   if (!o.calibration.empty()) {
     calibration = vision::Calibration::load(o.calibration);
     if (calibration.image_size() != frame.size())
-      throw core::Error(o.calibration + ": calibrated for " + std::to_string(calibration.image_size().width) + "x" +
-                            std::to_string(calibration.image_size().height) + ", but " + source + " has " +
-                            std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " frames",
-                        "calibrate at the resolution the camera records");
+      throw core::Error(
+          o.calibration + ": calibrated for " + std::to_string(calibration.image_size().width) +
+              "x" + std::to_string(calibration.image_size().height) + ", but " + source + " has " +
+              std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " frames",
+          "calibrate at the resolution the camera records");
   } else {
     std::fprintf(stderr, "coral camera track: no --calibration: positions are in pixels\n");
   }
@@ -107,14 +111,16 @@ void run_track(const TrackOptions& o) {
     if (!csv) throw core::Error(o.csv + ": cannot be written");
     std::fputs("frame,robot,x,y,detected\n", csv);
   }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv_closer(csv, [](std::FILE* f) { return f ? std::fclose(f) : 0; });
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv_closer(
+      csv, [](std::FILE* f) { return f ? std::fclose(f) : 0; });
 
   stop_requested.store(false);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  std::printf("tracking %s: %dx%d at %g fps, %d robots%s\n", source.c_str(), frame.cols, frame.rows, fps, o.robots,
-              sender ? (", broadcasting " + o.broadcast + (key ? " (signed)" : "") + " to " + o.address + ":" +
-                        std::to_string(o.port))
+  std::printf("tracking %s: %dx%d at %g fps, %d robots%s\n", source.c_str(), frame.cols, frame.rows,
+              fps, o.robots,
+              sender ? (", broadcasting " + o.broadcast + (key ? " (signed)" : "") + " to " +
+                        o.address + ":" + std::to_string(o.port))
                            .c_str()
                      : "");
   std::fflush(stdout);
@@ -139,14 +145,16 @@ void run_track(const TrackOptions& o) {
     have = false;
     failures = 0;
     const auto got = std::chrono::steady_clock::now();
-    const double time = o.video.empty() ? std::chrono::duration<double>(got - start).count() : frames / fps;
+    const double time =
+        o.video.empty() ? std::chrono::duration<double>(got - start).count() : frames / fps;
     const auto& robots = tracker.track(frame, time);
     const auto tracked = std::chrono::steady_clock::now();
     if (sender) {
       // v1's capture time: ns since tracking started (the video's own time for a file).
       const camera::CameraFrame f = tracker.camera_frame(static_cast<std::uint32_t>(frames + 1),
                                                          static_cast<std::int64_t>(time * 1e9));
-      sender->send(o.broadcast == "legacy" ? camera::encode_legacy(f) : camera::encode_binary(f, key ? &*key : nullptr));
+      sender->send(o.broadcast == "legacy" ? camera::encode_legacy(f)
+                                           : camera::encode_binary(f, key ? &*key : nullptr));
     }
     const auto sent = std::chrono::steady_clock::now();
     latencies.push_back(std::chrono::duration<double, std::milli>(sent - got).count());
@@ -172,8 +180,8 @@ void run_track(const TrackOptions& o) {
       last_status = sent;
       const double elapsed = std::chrono::duration<double>(sent - start).count();
       std::string line = "frame " + std::to_string(frames) + "  " +
-                         std::to_string(static_cast<int>(frames / std::max(elapsed, 1e-9))) + " fps  dropped " +
-                         std::to_string(dropped);
+                         std::to_string(static_cast<int>(frames / std::max(elapsed, 1e-9))) +
+                         " fps  dropped " + std::to_string(dropped);
       for (const auto& r : robots) {
         char fix[64];
         if (r.detected)
@@ -187,11 +195,13 @@ void run_track(const TrackOptions& o) {
     }
     if (o.max_frames > 0 && frames >= o.max_frames) break;
     if (o.realtime && !o.video.empty())
-      std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                std::chrono::duration<double>(frames / fps)));
+      std::this_thread::sleep_until(start +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(frames / fps)));
   }
   if (tty) std::fputc('\n', stderr);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double tracking_ms = [&] {
     double sum = 0;
     for (double t : track_times) sum += t;
@@ -204,21 +214,26 @@ void run_track(const TrackOptions& o) {
   if (o.json) {
     std::printf(
         "{\"status\": \"%s\", \"frames\": %d, \"dropped\": %zu, \"seconds\": %.3f, \"fps\": %.1f, "
-        "\"tracking_ms\": %.4f, \"latency_p50_ms\": %.4f, \"latency_p99_ms\": %.4f, \"detected\": %zu, "
+        "\"tracking_ms\": %.4f, \"latency_p50_ms\": %.4f, \"latency_p99_ms\": %.4f, \"detected\": "
+        "%zu, "
         "\"robot_frames\": %zu",
-        why, frames, dropped, elapsed, frames / std::max(elapsed, 1e-9), tracking_ms, p50, p99, detected,
-        robot_frames);
+        why, frames, dropped, elapsed, frames / std::max(elapsed, 1e-9), tracking_ms, p50, p99,
+        detected, robot_frames);
     if (score)
-      std::printf(", \"score\": {\"mean_error\": %.4f, \"p95_error\": %.4f, \"max_error\": %.4f, \"swaps\": %zu, "
-                  "\"hidden\": %zu, \"hidden_detected\": %zu, \"missed\": %zu, \"fixes\": %zu}",
-                  score->mean_error, score->p95_error, score->max_error, score->swaps, score->hidden,
-                  score->hidden_detected, score->missed, score->fixes);
+      std::printf(
+          ", \"score\": {\"mean_error\": %.4f, \"p95_error\": %.4f, \"max_error\": %.4f, "
+          "\"swaps\": %zu, "
+          "\"hidden\": %zu, \"hidden_detected\": %zu, \"missed\": %zu, \"fixes\": %zu}",
+          score->mean_error, score->p95_error, score->max_error, score->swaps, score->hidden,
+          score->hidden_detected, score->missed, score->fixes);
     std::printf("}\n");
   } else {
-    std::printf("%s: %d frames in %.2f s (%.0f fps; tracking %.3f ms a frame), %zu dropped, %zu of %zu robot-frames "
-                "detected; frame to datagram p50 %.3f ms, p99 %.3f ms\n",
-                why, frames, elapsed, frames / std::max(elapsed, 1e-9), tracking_ms, dropped, detected,
-                robot_frames, p50, p99);
+    std::printf(
+        "%s: %d frames in %.2f s (%.0f fps; tracking %.3f ms a frame), %zu dropped, %zu of %zu "
+        "robot-frames "
+        "detected; frame to datagram p50 %.3f ms, p99 %.3f ms\n",
+        why, frames, elapsed, frames / std::max(elapsed, 1e-9), tracking_ms, dropped, detected,
+        robot_frames, p50, p99);
     if (score) std::printf("against %s: %s\n", o.truth.c_str(), score->summary().c_str());
   }
   std::signal(SIGINT, SIG_DFL);
@@ -226,26 +241,40 @@ void run_track(const TrackOptions& o) {
 }
 
 void setup_track(CLI::App& root) {
-  CLI::App& group = command_group(root, "camera", "the camera PC: LED tracker, calibration, rendered footage");
+  CLI::App& group =
+      command_group(root, "camera", "the camera PC: LED tracker, calibration, rendered footage");
   auto o = std::make_shared<TrackOptions>();
-  CLI::App* track = group.add_subcommand("track", "track the robots' LEDs in a video or a camera and broadcast them");
+  CLI::App* track = group.add_subcommand(
+      "track", "track the robots' LEDs in a video or a camera and broadcast them");
   track->add_option("--video", o->video, "a video file")->check(CLI::ExistingFile);
   track->add_option("--device", o->device, "a V4L2 camera, /dev/videoN");
-  track->add_option("--calibration", o->calibration, "calibration.json (coral camera calibrate or render)")
+  track
+      ->add_option("--calibration", o->calibration,
+                   "calibration.json (coral camera calibrate or render)")
       ->check(CLI::ExistingFile);
   track->add_option("--robots", o->robots, "robots (default 2)")->check(CLI::Range(1, 8));
-  track->add_option("--colors", o->colors, "LED colours, robot 0 first: names or #rrggbb (default palette)");
-  track->add_option("--broadcast", o->broadcast, "send each frame's fixes: legacy (the thesis') or v1")
+  track->add_option("--colors", o->colors,
+                    "LED colours, robot 0 first: names or #rrggbb (default palette)");
+  track
+      ->add_option("--broadcast", o->broadcast,
+                   "send each frame's fixes: legacy (the thesis') or v1")
       ->check(CLI::IsMember({"legacy", "v1"}));
   track->add_option("--address", o->address, "where to send (default 127.255.255.255, this host)");
   track->add_option("--port", o->port, "UDP port (default 55000)");
-  track->add_option("--camera-key", o->camera_key, "sign v1 datagrams with this key file (HMAC-SHA256)")
+  track
+      ->add_option("--camera-key", o->camera_key,
+                   "sign v1 datagrams with this key file (HMAC-SHA256)")
       ->check(CLI::ExistingFile);
-  track->add_option("--csv", o->csv, "write frame,robot,x,y,detected for every robot of every frame");
-  track->add_option("--truth", o->truth, "score the fixes against this truth.csv (coral camera render)")
+  track->add_option("--csv", o->csv,
+                    "write frame,robot,x,y,detected for every robot of every frame");
+  track
+      ->add_option("--truth", o->truth,
+                   "score the fixes against this truth.csv (coral camera render)")
       ->check(CLI::ExistingFile);
-  track->add_option("--max-frames", o->max_frames, "stop after this many frames (0: all)")->check(CLI::NonNegativeNumber);
-  track->add_flag("--realtime", o->realtime, "read a video file at its frame rate, as a camera delivers it");
+  track->add_option("--max-frames", o->max_frames, "stop after this many frames (0: all)")
+      ->check(CLI::NonNegativeNumber);
+  track->add_flag("--realtime", o->realtime,
+                  "read a video file at its frame rate, as a camera delivers it");
   track->add_flag("--show", o->show, "show the frames with the fixes (needs a display; Esc stops)");
   track->add_flag("--json", o->json, "print the summary as JSON");
   track->callback([o] { run_track(*o); });

@@ -35,8 +35,8 @@ namespace {
 
 struct DemoOptions {
   int robots = 2, episodes = 5000;
-  std::string camera = "simulated", noise = "none", policy_landmarks, policy_stations, mqtt, out = "demo", web,
-              camera_key;
+  std::string camera = "simulated", noise = "none", policy_landmarks, policy_stations, mqtt,
+              out = "demo", web, camera_key;
   double linger = 0.0;
   std::uint64_t seed = 0;
   double speed = 1.0;
@@ -56,8 +56,9 @@ const Registry<robots::camera::CameraNoise (*)()>& camera_noises() {
 /// The options that depend on one another (exit status 2).
 void check_options(const DemoOptions& o) {
   if (o.camera == "vision" && !o.mqtt.empty()) {
-    throw CLI::ValidationError("--camera",
-                               "the vision camera runs with the robot agents in this process: leave out --mqtt");
+    throw CLI::ValidationError(
+        "--camera",
+        "the vision camera runs with the robot agents in this process: leave out --mqtt");
   }
   if (!o.mqtt.empty() && o.speed == 0) {
     throw CLI::ValidationError(
@@ -198,9 +199,9 @@ class RobotProcesses {
 
 /// The mission's settings from the options, with the dashboard and the robot processes (either
 /// may be null) hooked to the platform's start and end.
-robots::agents::MissionConfig mission_config(const DemoOptions& o, web::Dashboard* dashboard,
-                                             RobotProcesses* processes,
-                                             const std::shared_ptr<robots::vision::VisionScore>& score) {
+robots::agents::MissionConfig mission_config(
+    const DemoOptions& o, web::Dashboard* dashboard, RobotProcesses* processes,
+    const std::shared_ptr<robots::vision::VisionScore>& score) {
   robots::agents::MissionConfig config;
   if (o.camera == "vision") {
     // The tracker in the loop: each frame rendered from the simulator, tracked, and its fixes
@@ -212,8 +213,8 @@ robots::agents::MissionConfig mission_config(const DemoOptions& o, web::Dashboar
     scene.seed = o.seed;
     for (const auto& c : scene.colors) config.led_colors.push_back({c.red, c.green, c.blue});
     config.camera_source = [scene, score](robots::sim::RobotSimulator& simulator) {
-      return std::make_unique<robots::vision::VisionCamera>(simulator, scene,
-                                                            robots::sim::milliseconds(1000.0 / 30.0), score);
+      return std::make_unique<robots::vision::VisionCamera>(
+          simulator, scene, robots::sim::milliseconds(1000.0 / 30.0), score);
     };
   }
   if (processes) {
@@ -341,10 +342,12 @@ void run_demo(const DemoOptions& o) {
   draw_mission(picture, o, result);
   print_result(result, processes.get(), picture);
   if (o.camera == "vision") {
-    std::printf("tracker: %zu fixes, mean error %.2f units (largest %.2f), %zu visible robot-frames missed, %zu "
-                "hidden (%zu reported detected)\n",
-                score->fixes, score->mean_error(), score->max_error, score->missed, score->hidden,
-                score->false_fixes);
+    std::printf(
+        "tracker: %zu fixes, mean error %.2f units (largest %.2f), %zu visible robot-frames "
+        "missed, %zu "
+        "hidden (%zu reported detected)\n",
+        score->fixes, score->mean_error(), score->max_error, score->missed, score->hidden,
+        score->false_fixes);
   }
   if (dashboard && o.linger > 0) {
     std::printf("the dashboard stays at %s for %.0f s\n", dashboard->url().c_str(), o.linger);
@@ -364,9 +367,11 @@ void setup_demo(CLI::App& root) {
                                        "simulated Spheros through the agent platform");
   demo->add_option("--robots", o->robots, "robots (default 2, the thesis')")
       ->check(CLI::Range(1, 8));
-  demo->add_option("--camera", o->camera,
-                   "the positions' source: simulated (default; the simulated camera's exact positions "
-                   "with --noise) or vision (rendered frames, --noise of the footage, seen by the LED tracker)")
+  demo->add_option(
+          "--camera", o->camera,
+          "the positions' source: simulated (default; the simulated camera's exact positions "
+          "with --noise) or vision (rendered frames, --noise of the footage, seen by the LED "
+          "tracker)")
       ->check(CLI::IsMember({"simulated", "vision"}));
   demo->add_option("--noise", o->noise, "camera noise: none (default), low or high")
       ->check(camera_noises().check());

@@ -33,7 +33,8 @@ namespace {
 
 struct RobotArgs {
   BrokerArgs broker;
-  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp, camera_key, led_color;
+  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp, camera_key,
+              led_color;
   int robot = 0;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
@@ -201,9 +202,10 @@ void setup_robot(CLI::App& root) {
   robot->add_option("--clock-start", a->clock_start_ns,
                     "simulated time 0, in steady-clock nanoseconds (default: now)");
   robot->add_option("--seed", a->seed, "seed of the action sampling (default 1)");
-  robot->add_option("--led-color", a->led_color,
-                    "set the Sphero's LED to this colour at start (green, red, … or #rrggbb), the one "
-                    "coral camera track looks for");
+  robot->add_option(
+      "--led-color", a->led_color,
+      "set the Sphero's LED to this colour at start (green, red, … or #rrggbb), the one "
+      "coral camera track looks for");
   add_broker_credentials(*robot, a->broker, false);
   robot->callback([a] { run_robot(*a); });
 }

@@ -42,23 +42,12 @@ struct Clip {
   Calibration calibration;
 };
 
-Clip make_clip(const std::filesystem::path& root, const std::string& name, int robots, const char* pose,
-               FootageNoise noise, const char* motion, double seconds, cv::Size size) {
-  ClipConfig c;
-  c.robots = robots;
-  c.seconds = seconds;
-  c.motion = motion;
-  c.seed = 11;
-  c.scene.pose = camera_pose(pose);
-  c.scene.noise = noise;
-  c.scene.colors = palette_for(robots);
-  c.scene.size = size;
-  c.scene.seed = 11;
+Clip make_clip(const std::filesystem::path& root, const ClipCase& c, cv::Size size) {
   Clip clip;
-  clip.name = name;
-  clip.folder = root / name;
-  clip.robots = robots;
-  clip.truth = render_clip(c, clip.folder);
+  clip.name = c.name;
+  clip.folder = root / c.name;
+  clip.robots = c.robots;
+  clip.truth = render_clip(clip_config(c, size), clip.folder);
   clip.calibration = Calibration::load(clip.folder / "calibration.json");
   cv::VideoCapture video((clip.folder / "video.avi").string());
   cv::Mat frame;
@@ -77,7 +66,8 @@ class BaselineTracker {
     for (std::size_t k = 0; k < colors_.size(); ++k) {
       const double hue = colors_[k].hue() / 2.0;
       const double lo = hue - 7, hi = hue + 7;
-      cv::inRange(hsv_, cv::Scalar(std::max(lo, 0.0), 102, 70), cv::Scalar(std::min(hi, 179.0), 255, 255), mask_);
+      cv::inRange(hsv_, cv::Scalar(std::max(lo, 0.0), 102, 70),
+                  cv::Scalar(std::min(hi, 179.0), 255, 255), mask_);
       if (lo < 0) {
         cv::inRange(hsv_, cv::Scalar(180 + lo, 102, 70), cv::Scalar(179, 255, 255), wrap_);
         mask_ |= wrap_;
@@ -124,7 +114,8 @@ double frames_per_second(const Clip& clip, double seconds, F&& each) {
 
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1)];
+  return v[std::min(v.size() - 1,
+                    static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1)];
 }
 
 }  // namespace
@@ -137,14 +128,19 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
   }
   cv::setNumThreads(1);  // one core, for coral and the baseline alike
-  std::printf("## Camera vision (issue 18): clips in %s, one core (cv::setNumThreads(1))\n\n", out.string().c_str());
+  std::printf("## Camera vision (issue 18): clips in %s, one core (cv::setNumThreads(1))\n\n",
+              out.string().c_str());
 
-  std::printf("### Tracker speed: 8 robots, pose overhead, noise low, decoded frames in memory\n\n");
-  std::printf("| frame size | coral tracker fps | ms/frame | baseline (full-frame HSV + inRange + contours) fps | ratio |\n");
+  std::printf(
+      "### Tracker speed: 8 robots, pose overhead, noise low, decoded frames in memory\n\n");
+  std::printf(
+      "| frame size | coral tracker fps | ms/frame | baseline (full-frame HSV + inRange + "
+      "contours) fps | ratio |\n");
   std::printf("|---|---:|---:|---:|---:|\n");
   for (const cv::Size size : {cv::Size(640, 480), cv::Size(1280, 720)}) {
-    const std::string name = "speed_" + std::to_string(size.width) + "x" + std::to_string(size.height);
-    const Clip clip = make_clip(out, name, 8, "overhead", FootageNoise::low(), "wander", 5, size);
+    const std::string name =
+        "speed_" + std::to_string(size.width) + "x" + std::to_string(size.height);
+    const Clip clip = make_clip(out, {name, 8, "overhead", "low", "wander", 5}, size);
     TrackerConfig config;
     config.colors = palette_for(8);
     LedTracker tracker(clip.calibration, config);
@@ -158,14 +154,16 @@ int main(int argc, char** argv) {
       rows.clear();
       baseline.track(f, rows, index);
     });
-    std::printf("| %dx%d | %.0f | %.3f | %.0f | %.1fx |\n", size.width, size.height, fps, 1000.0 / fps, base_fps,
-                fps / base_fps);
+    std::printf("| %dx%d | %.0f | %.3f | %.0f | %.1fx |\n", size.width, size.height, fps,
+                1000.0 / fps, base_fps, fps / base_fps);
     if (checksum == 12345.678) std::printf("(checksum)\n");
   }
 
-  std::printf("\n### Frame → datagram latency (640x480, 8 robots: track, v1 encode signed, UDP send to loopback)\n\n");
+  std::printf(
+      "\n### Frame → datagram latency (640x480, 8 robots: track, v1 encode signed, UDP send to "
+      "loopback)\n\n");
   {
-    const Clip clip = make_clip(out, "latency", 8, "overhead", FootageNoise::low(), "wander", 5, {640, 480});
+    const Clip clip = make_clip(out, {"latency", 8, "overhead", "low", "wander", 5}, {640, 480});
     TrackerConfig config;
     config.colors = palette_for(8);
     LedTracker tracker(clip.calibration, config);
@@ -178,31 +176,27 @@ int main(int argc, char** argv) {
         const auto t0 = Clock::now();
         tracker.track(clip.frames[f], (round * clip.frames.size() + f) / 30.0);
         sender.send(camera::encode_binary(
-            tracker.camera_frame(static_cast<std::uint32_t>(round * clip.frames.size() + f + 1), 0), &key));
+            tracker.camera_frame(static_cast<std::uint32_t>(round * clip.frames.size() + f + 1), 0),
+            &key));
         latencies.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
         receiver.receive(std::chrono::milliseconds(0));
       }
-    std::printf("| frames | p50 | p99 | max |\n|---:|---:|---:|---:|\n| %zu | %.1f µs | %.1f µs | %.1f µs |\n",
-                latencies.size(), percentile(latencies, 0.5), percentile(latencies, 0.99),
-                *std::max_element(latencies.begin(), latencies.end()));
+    std::printf(
+        "| frames | p50 | p99 | max |\n|---:|---:|---:|---:|\n| %zu | %.1f µs | %.1f µs | %.1f µs "
+        "|\n",
+        latencies.size(), percentile(latencies, 0.5), percentile(latencies, 0.99),
+        *std::max_element(latencies.begin(), latencies.end()));
   }
 
-  std::printf("\n### Accuracy on the test clips (robots/vision/vision_test.cc's; from their MJPG video)\n\n");
-  std::printf("| clip | coral: mean / p95 / max error (units) | swaps | hidden (detected) | missed | baseline: mean / p95 / max | swaps | hidden detected | missed |\n");
+  std::printf(
+      "\n### Accuracy on the test clips (robots/vision/vision_test.cc's; from their MJPG "
+      "video)\n\n");
+  std::printf(
+      "| clip | coral: mean / p95 / max error (units) | swaps | hidden (detected) | missed | "
+      "baseline: mean / p95 / max | swaps | hidden detected | missed |\n");
   std::printf("|---|---|---:|---:|---:|---|---:|---:|---:|\n");
-  struct Case {
-    const char* name;
-    int robots;
-    const char* pose;
-    FootageNoise noise;
-    const char* motion;
-    double seconds;
-  };
-  for (const Case& c : {Case{"two_overhead_low", 2, "overhead", FootageNoise::low(), "wander", 10},
-                        Case{"eight_oblique_high", 8, "oblique", FootageNoise::high(), "wander", 10},
-                        Case{"two_cross_overhead_high", 2, "overhead", FootageNoise::high(), "cross", 8},
-                        Case{"eight_cross_oblique_low", 8, "oblique", FootageNoise::low(), "cross", 8}}) {
-    const Clip clip = make_clip(out, c.name, c.robots, c.pose, c.noise, c.motion, c.seconds, {640, 480});
+  for (const ClipCase& c : test_clips()) {
+    const Clip clip = make_clip(out, c, {640, 480});
     TrackerConfig config;
     config.colors = palette_for(c.robots);
     LedTracker tracker(clip.calibration, config);
@@ -214,9 +208,12 @@ int main(int argc, char** argv) {
       baseline.track(clip.frames[f], base, static_cast<int>(f));
     }
     const ClipScore s = score_fixes(clip.truth, fixes), b = score_fixes(clip.truth, base);
-    std::printf("| %s | %.2f / %.2f / %.2f | %zu | %zu (%zu) | %zu | %.2f / %.2f / %.2f | %zu | %zu | %zu |\n", c.name,
-                s.mean_error, s.p95_error, s.max_error, s.swaps, s.hidden, s.hidden_detected, s.missed, b.mean_error,
-                b.p95_error, b.max_error, b.swaps, b.hidden_detected, b.missed);
+    std::printf(
+        "| %s | %.2f / %.2f / %.2f | %zu | %zu (%zu) | %zu | %.2f / %.2f / %.2f | %zu | %zu | %zu "
+        "|\n",
+        c.name.c_str(), s.mean_error, s.p95_error, s.max_error, s.swaps, s.hidden,
+        s.hidden_detected, s.missed, b.mean_error, b.p95_error, b.max_error, b.swaps,
+        b.hidden_detected, b.missed);
   }
   return 0;
 }

@@ -153,9 +153,9 @@ class Camera {
         arena_(arena),
         clock_(clock),
         timeline_(timeline),
-        camera_(config.camera_source
-                    ? config.camera_source(arena.simulator())
-                    : std::make_unique<camera::SimulatedCamera>(arena.simulator(), camera_config(config))),
+        camera_(config.camera_source ? config.camera_source(arena.simulator())
+                                     : std::make_unique<camera::SimulatedCamera>(
+                                           arena.simulator(), camera_config(config))),
         feed_(sim_clock, camera::FeedReceiverConfig{0, camera::FeedFormat::kAuto,
                                                     sim::milliseconds(250), config.camera_key}),
         broadcaster_(*camera_, camera::kLocalBroadcast, feed_.port(), false, config.camera_key),

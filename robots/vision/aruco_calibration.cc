@@ -38,7 +38,8 @@ std::vector<FoundMarker> find_aruco_markers(const cv::Mat& image) {
   parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
   cv::aruco::detectMarkers(grey, dictionary(), corners, ids, parameters);
   std::vector<FoundMarker> found;
-  for (std::size_t k = 0; k < ids.size(); ++k) found.push_back({ids[k], diagonal_crossing(corners[k])});
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    found.push_back({ids[k], diagonal_crossing(corners[k])});
   return found;
 }
 

@@ -59,7 +59,8 @@ cv::Matx33d matrix_field(const core::Json& j, const std::string& key, const std:
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
       const double v = rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
-      if (!std::isfinite(v)) throw core::Error(context + "." + key + " has a value that is not finite");
+      if (!std::isfinite(v))
+        throw core::Error(context + "." + key + " has a value that is not finite");
       m(r, c) = v;
     }
   return m;
@@ -78,7 +79,8 @@ Calibration::Calibration(cv::Size image_size, cv::Matx33d homography, std::optio
   core::require(image_size.width > 0 && image_size.height > 0,
                 "calibration: the image size must be positive");
   core::require(std::fabs(cv::determinant(homography)) > 1e-12,
-                "calibration: the homography is singular", "fit it from points that span the arena");
+                "calibration: the homography is singular",
+                "fit it from points that span the arena");
   inverse_ = homography.inv();
 }
 
@@ -181,20 +183,24 @@ Calibration Calibration::load(const std::filesystem::path& path) {
                       "make the file with coral camera calibrate or coral camera render");
   const int version = core::get_field<int>(j, "version", context);
   if (version != 1)
-    throw core::Error(context + ": version " + std::to_string(version) + " is not supported (1 is)");
+    throw core::Error(context + ": version " + std::to_string(version) +
+                      " is not supported (1 is)");
   const auto image = core::get_field<core::Json>(j, "image", context);
   const int width = core::get_field<int>(image, "width", context + ".image");
   const int height = core::get_field<int>(image, "height", context + ".image");
-  if (width <= 0 || height <= 0) throw core::Error(context + ".image: width and height must be positive");
+  if (width <= 0 || height <= 0)
+    throw core::Error(context + ".image: width and height must be positive");
   const cv::Matx33d h = matrix_field(j, "homography", context);
   if (std::fabs(cv::determinant(h)) <= 1e-12)
-    throw core::Error(context + ".homography is singular", "calibrate again from four or more points");
+    throw core::Error(context + ".homography is singular",
+                      "calibrate again from four or more points");
   std::optional<Lens> lens;
   if (j.contains("camera_matrix") || j.contains("distortion")) {
     Lens l;
     l.camera_matrix = matrix_field(j, "camera_matrix", context);
     const auto d = core::get_field<std::vector<double>>(j, "distortion", context);
-    if (d.size() != 5) throw core::Error(context + ".distortion must hold 5 numbers (k1 k2 p1 p2 k3)");
+    if (d.size() != 5)
+      throw core::Error(context + ".distortion must hold 5 numbers (k1 k2 p1 p2 k3)");
     for (std::size_t k = 0; k < 5; ++k) l.distortion[k] = d[k];
     lens = l;
   }
@@ -221,7 +227,8 @@ void Calibration::save(const std::filesystem::path& path) const {
   }
   if (!markers.empty()) {
     core::Json list = core::Json::array();
-    for (const auto& m : markers) list.push_back({{"id", m.id}, {"x", m.arena.x}, {"y", m.arena.y}});
+    for (const auto& m : markers)
+      list.push_back({{"id", m.id}, {"x", m.arena.x}, {"y", m.arena.y}});
     j["markers"] = list;
   }
   core::write_json_file(path, j);

@@ -9,10 +9,18 @@ namespace coral::robots::vision {
 
 const std::vector<CameraPose>& camera_poses() {
   static const std::vector<CameraPose> poses = {
-      {"overhead", "straight down from 600 units above the centre, mild barrel distortion",
-       {200, 200, 600}, {200, 200, 0}, -0.06, 0.01},
-      {"oblique", "from 150 units beyond the near edge, 520 up, tilted; stronger distortion",
-       {200, -150, 520}, {200, 185, 0}, -0.14, 0.03}};
+      {"overhead",
+       "straight down from 600 units above the centre, mild barrel distortion",
+       {200, 200, 600},
+       {200, 200, 0},
+       -0.06,
+       0.01},
+      {"oblique",
+       "from 150 units beyond the near edge, 520 up, tilted; stronger distortion",
+       {200, -150, 520},
+       {200, 185, 0},
+       -0.14,
+       0.03}};
   return poses;
 }
 
@@ -50,7 +58,8 @@ CameraModel::CameraModel(const CameraPose& pose, cv::Size size, double extent)
       max_y = std::max(max_y, std::fabs(c[1] / c[2]));
     }
   const double f = std::min(0.46 * size.width / max_x, 0.46 * size.height / max_y);
-  lens_.camera_matrix = cv::Matx33d(f, 0, 0.5 * (size.width - 1), 0, f, 0.5 * (size.height - 1), 0, 0, 1);
+  lens_.camera_matrix =
+      cv::Matx33d(f, 0, 0.5 * (size.width - 1), 0, f, 0.5 * (size.height - 1), 0, 0, 1);
   lens_.distortion = {pose.k1, pose.k2, 0, 0, 0};
 }
 

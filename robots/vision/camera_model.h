@@ -18,8 +18,8 @@ namespace coral::robots::vision {
 struct CameraPose {
   std::string name;
   std::string description;
-  cv::Point3d position;  ///< arena units, z above the floor
-  cv::Point3d target;    ///< the point it looks at
+  cv::Point3d position;   ///< arena units, z above the floor
+  cv::Point3d target;     ///< the point it looks at
   double k1 = 0, k2 = 0;  ///< radial distortion (negative: barrel)
 };
 

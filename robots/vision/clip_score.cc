@@ -57,7 +57,8 @@ ClipScore score_fixes(const std::vector<TruthRow>& truth, const std::vector<Trut
     s.mean_error = sum / static_cast<double>(errors.size());
     std::sort(errors.begin(), errors.end());
     s.max_error = errors.back();
-    s.p95_error = errors[static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(errors.size()))) - 1];
+    s.p95_error =
+        errors[static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(errors.size()))) - 1];
   }
   return s;
 }

@@ -22,7 +22,8 @@ struct ClipScore {
   std::size_t missed = 0;           ///< truth visible, fix not detected
   std::size_t swaps = 0;
   double mean_error = 0, p95_error = 0, max_error = 0;
-  /// One line: "fixes 480/480, mean 0.41, p95 0.93, max 1.8 units, swaps 0, hidden 30 (0 detected), missed 2".
+  /// One line: "fixes 480/480, mean 0.41, p95 0.93, max 1.8 units, swaps 0, hidden 30 (0 detected),
+  /// missed 2".
   std::string summary() const;
 };
 

@@ -35,8 +35,10 @@ cv::Mat floor_texture() {
   cv::rectangle(texture, cv::Point(px(0), px(0)), cv::Point(px(400), px(400)),
                 cv::Scalar(98, 100, 101), cv::FILLED);
   for (int g = 50; g < 400; g += 50) {
-    cv::line(texture, cv::Point(px(g), px(0)), cv::Point(px(g), px(400)), cv::Scalar(112, 114, 115), 2);
-    cv::line(texture, cv::Point(px(0), px(g)), cv::Point(px(400), px(g)), cv::Scalar(112, 114, 115), 2);
+    cv::line(texture, cv::Point(px(g), px(0)), cv::Point(px(g), px(400)), cv::Scalar(112, 114, 115),
+             2);
+    cv::line(texture, cv::Point(px(0), px(g)), cv::Point(px(400), px(g)), cv::Scalar(112, 114, 115),
+             2);
   }
   cv::rectangle(texture, cv::Point(px(0), px(0)), cv::Point(px(400), px(400)),
                 cv::Scalar(200, 202, 204), 4);
@@ -106,11 +108,16 @@ struct FootageRenderer::HandShape {
   }
   void draw(cv::Mat& image, const cv::Scalar& colour) const {
     if (!present) return;
-    auto pt = [](cv::Point2d p) { return cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))); };
-    cv::ellipse(image, pt(palm), cv::Size(static_cast<int>(palm_x), static_cast<int>(palm_y)), 0, 0, 360, colour, cv::FILLED);
-    cv::rectangle(image, pt({palm.x - arm_half_width, palm.y}), pt({palm.x + arm_half_width, bottom}), colour, cv::FILLED);
+    auto pt = [](cv::Point2d p) {
+      return cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    };
+    cv::ellipse(image, pt(palm), cv::Size(static_cast<int>(palm_x), static_cast<int>(palm_y)), 0, 0,
+                360, colour, cv::FILLED);
+    cv::rectangle(image, pt({palm.x - arm_half_width, palm.y}),
+                  pt({palm.x + arm_half_width, bottom}), colour, cv::FILLED);
     for (const auto& f : fingers)
-      cv::ellipse(image, pt(f), cv::Size(static_cast<int>(finger_x), static_cast<int>(finger_y)), 0, 0, 360, colour, cv::FILLED);
+      cv::ellipse(image, pt(f), cv::Size(static_cast<int>(finger_x), static_cast<int>(finger_y)), 0,
+                  0, 360, colour, cv::FILLED);
   }
 };
 
@@ -131,7 +138,8 @@ FootageRenderer::FootageRenderer(SceneConfig config)
       map_y.at<float>(v, u) = static_cast<float>((at.y - kTextureOrigin) * kTexturePixelsPerUnit);
     }
   cv::Mat seen, small;
-  cv::remap(texture, seen, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(40, 40, 40));
+  cv::remap(texture, seen, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+            cv::Scalar(40, 40, 40));
   cv::resize(seen, small, config_.size, 0, 0, cv::INTER_AREA);
   small.convertTo(background_, CV_32FC3);
   light_.create(config_.size, CV_32FC3);
@@ -144,8 +152,8 @@ Calibration FootageRenderer::calibration() const {
   return c;
 }
 
-FootageRenderer::HandShape FootageRenderer::hand_at(double time,
-                                                    const std::vector<sim::RobotState>& robots) const {
+FootageRenderer::HandShape FootageRenderer::hand_at(
+    double time, const std::vector<sim::RobotState>& robots) const {
   HandShape hand;
   if (!config_.noise.hand || robots.empty() || time < kHandFirst) return hand;
   const double since = time - kHandFirst;
@@ -154,7 +162,8 @@ FootageRenderer::HandShape FootageRenderer::hand_at(double time,
   if (phase >= 2 * kHandEnter + kHandHover) return hand;
   const double h = config_.size.height;
   const auto& target = robots[cycle % robots.size()].position;
-  const cv::Point2d over = camera_.project({target.x, target.y, config_.led_height}) + cv::Point2d(0, 0.02 * h);
+  const cv::Point2d over =
+      camera_.project({target.x, target.y, config_.led_height}) + cv::Point2d(0, 0.02 * h);
   const cv::Point2d away(over.x, h * 1.3);
   double f = 1.0;  // 0: away, 1: over the robot
   if (phase < kHandEnter) f = phase / kHandEnter;
@@ -174,14 +183,15 @@ FootageRenderer::HandShape FootageRenderer::hand_at(double time,
   return hand;
 }
 
-void FootageRenderer::add_led(cv::Mat& light, cv::Point2d centre, double radius, const LedColor& color,
-                              double weight, double exposure) const {
+void FootageRenderer::add_led(cv::Mat& light, cv::Point2d centre, double radius,
+                              const LedColor& color, double weight, double exposure) const {
   // A glowing ball: an opaque, antialiased disc of the LED's colour (the ball hides the floor)
   // and a halo around it, added to the floor. `weight` is this sample's share of the exposure.
   const int reach = static_cast<int>(std::ceil(2.6 * radius)) + 2;
-  const cv::Rect box = cv::Rect(static_cast<int>(std::floor(centre.x)) - reach,
-                                static_cast<int>(std::floor(centre.y)) - reach, 2 * reach + 1, 2 * reach + 1) &
-                       cv::Rect(0, 0, light.cols, light.rows);
+  const cv::Rect box =
+      cv::Rect(static_cast<int>(std::floor(centre.x)) - reach,
+               static_cast<int>(std::floor(centre.y)) - reach, 2 * reach + 1, 2 * reach + 1) &
+      cv::Rect(0, 0, light.cols, light.rows);
   const cv::Vec3f colour(color.blue, color.green, color.red);
   const cv::Vec3f ball = colour * static_cast<float>(0.9 * exposure);
   const cv::Vec3f glow = colour * static_cast<float>(0.4 * exposure * weight);
@@ -197,8 +207,8 @@ void FootageRenderer::add_led(cv::Mat& light, cv::Point2d centre, double radius,
   }
 }
 
-void FootageRenderer::render(double time, const std::vector<sim::RobotState>& robots, cv::Mat& frame,
-                             std::vector<bool>& visible) {
+void FootageRenderer::render(double time, const std::vector<sim::RobotState>& robots,
+                             cv::Mat& frame, std::vector<bool>& visible) {
   const FootageNoise& n = config_.noise;
   // Ambient light and the camera's exposure drift slowly; with jumps the lights switch levels.
   double ambient = 1.0 + n.light_amplitude * std::sin(2 * kPi * time / 7.0);
@@ -218,8 +228,10 @@ void FootageRenderer::render(double time, const std::vector<sim::RobotState>& ro
                  pixel.y <= config_.size.height - 1 && !hand.covers(pixel);
     const double radius = config_.led_radius * camera_.pixels_per_unit(centre);
     for (int i = 0; i < samples; ++i) {
-      const double dt = samples == 1 ? 0.0 : n.exposure_time * (static_cast<double>(i) / (samples - 1) - 0.5);
-      const cv::Point3d at(s.position.x + s.velocity.x * dt, s.position.y + s.velocity.y * dt, config_.led_height);
+      const double dt =
+          samples == 1 ? 0.0 : n.exposure_time * (static_cast<double>(i) / (samples - 1) - 0.5);
+      const cv::Point3d at(s.position.x + s.velocity.x * dt, s.position.y + s.velocity.y * dt,
+                           config_.led_height);
       add_led(light_, camera_.project(at), radius, color, 1.0 / samples, exposure);
     }
   }

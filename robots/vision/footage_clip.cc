@@ -14,7 +14,7 @@ namespace coral::robots::vision {
 
 namespace {
 
-constexpr int kRollSpeed = 25;         // Sphero speed units (about 80 arena units/s)
+constexpr int kRollSpeed = 25;          // Sphero speed units (about 80 arena units/s)
 constexpr double kControlPeriod = 0.1;  // seconds between steering commands
 constexpr double kCrossOffset = 6.0;    // half the sideways distance of the crossing robots
 
@@ -23,6 +23,36 @@ double uniform(std::uint64_t seed, std::uint64_t index, double lo, double hi) {
 }
 
 }  // namespace
+
+const std::vector<ClipCase>& test_clips() {
+  static const std::vector<ClipCase> clips = {
+      {"two_overhead_low", 2, "overhead", "low", "wander", 10},
+      {"eight_oblique_high", 8, "oblique", "high", "wander", 10},
+      {"two_cross_overhead_high", 2, "overhead", "high", "cross", 8},
+      {"eight_cross_oblique_low", 8, "oblique", "low", "cross", 8}};
+  return clips;
+}
+
+FootageNoise footage_noise(const std::string& name) {
+  if (name == "none") return FootageNoise::none();
+  if (name == "low") return FootageNoise::low();
+  if (name == "high") return FootageNoise::high();
+  throw core::Error("unknown footage noise \"" + name + "\"", "use none, low or high");
+}
+
+ClipConfig clip_config(const ClipCase& clip, cv::Size size) {
+  ClipConfig c;
+  c.robots = clip.robots;
+  c.seconds = clip.seconds;
+  c.motion = clip.motion;
+  c.seed = 11;
+  c.scene.pose = camera_pose(clip.pose);
+  c.scene.noise = footage_noise(clip.noise);
+  c.scene.colors = palette_for(clip.robots);
+  c.scene.size = size;
+  c.scene.seed = 11;
+  return c;
+}
 
 const std::vector<std::string>& motion_names() {
   static const std::vector<std::string> names = {"wander", "cross"};
@@ -34,7 +64,8 @@ std::vector<sim::Vec2> MotionScript::starts(const ClipConfig& config) {
   core::Rng rng = core::Rng::stream(config.seed, "footage-starts");
   for (int k = 0; k < config.robots; ++k) {
     if (config.motion == "cross" && k < 2) {
-      out.push_back(k == 0 ? sim::Vec2{60, 200 - kCrossOffset} : sim::Vec2{340, 200 + kCrossOffset});
+      out.push_back(k == 0 ? sim::Vec2{60, 200 - kCrossOffset}
+                           : sim::Vec2{340, 200 + kCrossOffset});
       continue;
     }
     for (int attempt = 0;; ++attempt) {
@@ -74,7 +105,8 @@ void MotionScript::steer(int robot, double time) {
       return;
     }
     if ((at - r.waypoint).norm() < 12) {
-      r.waypoint = {uniform(config_.seed, ++draws_, 25, 375), uniform(config_.seed, ++draws_, 25, 375)};
+      r.waypoint = {uniform(config_.seed, ++draws_, 25, 375),
+                    uniform(config_.seed, ++draws_, 25, 375)};
       if (uniform(config_.seed, ++draws_, 0, 1) < 0.3) {
         r.pause_until = time + uniform(config_.seed, ++draws_, 0.3, 0.9);
         simulator_.stop(robot, now);
@@ -108,7 +140,8 @@ std::vector<TruthRow> render_clip(const ClipConfig& config, const std::filesyste
 
   const auto video_path = folder / "video.avi";
   cv::VideoWriter writer(video_path.string(), cv::CAP_OPENCV_MJPEG,
-                         cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), config.fps, config.scene.size);
+                         cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), config.fps,
+                         config.scene.size);
   if (!writer.isOpened())
     throw core::Error(video_path.string() + ": OpenCV cannot write Motion-JPEG AVI here");
   writer.set(cv::VIDEOWRITER_PROP_QUALITY, 95);
@@ -126,7 +159,8 @@ std::vector<TruthRow> render_clip(const ClipConfig& config, const std::filesyste
   for (int f = 0; f < frames; ++f) {
     const double t = f / config.fps;
     script.run_until(t);
-    for (int k = 0; k < config.robots; ++k) states[static_cast<std::size_t>(k)] = simulator.state(k);
+    for (int k = 0; k < config.robots; ++k)
+      states[static_cast<std::size_t>(k)] = simulator.state(k);
     renderer.render(t, states, frame, visible);
     writer.write(frame);
     for (int k = 0; k < config.robots; ++k) {
@@ -171,7 +205,8 @@ std::vector<TruthRow> read_fixes_csv(const std::filesystem::path& path) {
       if (!cells[3].empty()) r.y = std::stod(cells[3]);
       rows.push_back(r);
     } catch (const std::exception&) {
-      throw core::Error(path.string() + ": line " + std::to_string(number) + " is not numbers: " + line);
+      throw core::Error(path.string() + ": line " + std::to_string(number) +
+                        " is not numbers: " + line);
     }
   }
   return rows;

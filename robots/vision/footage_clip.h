@@ -31,6 +31,21 @@ struct ClipConfig {
   std::uint64_t seed = 0;
 };
 
+/// A named clip of the test suite (robots/vision/vision_test.cc) and the benchmark.
+struct ClipCase {
+  std::string name;
+  int robots = 2;
+  std::string pose, noise, motion;  ///< camera_pose(), FootageNoise none|low|high, motion
+  double seconds = 10;
+};
+
+/// The test clips: 2 and 8 robots, both poses, low and high noise, robots crossing.
+const std::vector<ClipCase>& test_clips();
+/// The configuration of `clip` (seed 11 for the motion and the noise) at frame size `size`.
+ClipConfig clip_config(const ClipCase& clip, cv::Size size = {640, 480});
+/// The footage noise `name` (none, low, high); throws core::Error for another name.
+FootageNoise footage_noise(const std::string& name);
+
 /// One frame's truth for one robot.
 struct TruthRow {
   int frame = 0, robot = 0;

@@ -23,18 +23,19 @@ double LedColor::hue() const {
 }
 
 const std::vector<LedColor>& default_palette() {
-  static const std::vector<LedColor> palette = {
-      {"green", 0, 255, 0},     {"red", 255, 0, 0},   {"blue", 0, 64, 255},
-      {"yellow", 255, 255, 0},  {"magenta", 255, 0, 255}, {"cyan", 0, 255, 255},
-      {"orange", 255, 128, 0},  {"violet", 128, 0, 255}};
+  static const std::vector<LedColor> palette = {{"green", 0, 255, 0},     {"red", 255, 0, 0},
+                                                {"blue", 0, 64, 255},     {"yellow", 255, 255, 0},
+                                                {"magenta", 255, 0, 255}, {"cyan", 0, 255, 255},
+                                                {"orange", 255, 128, 0},  {"violet", 128, 0, 255}};
   return palette;
 }
 
 std::vector<LedColor> palette_for(int robots) {
   const auto& palette = default_palette();
   if (robots < 1 || robots > static_cast<int>(palette.size()))
-    throw core::Error("vision: " + std::to_string(robots) + " robots, but the default palette has " +
-                          std::to_string(palette.size()) + " LED colours",
+    throw core::Error("vision: " + std::to_string(robots) +
+                          " robots, but the default palette has " + std::to_string(palette.size()) +
+                          " LED colours",
                       "give 1.." + std::to_string(palette.size()) + " robots, or list colours");
   return {palette.begin(), palette.begin() + robots};
 }
@@ -42,16 +43,18 @@ std::vector<LedColor> palette_for(int robots) {
 LedColor parse_led_color(const std::string& text) {
   for (const auto& c : default_palette())
     if (c.name == text) return c;
-  if (text.size() == 7 && text[0] == '#' &&
-      std::all_of(text.begin() + 1, text.end(), [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)); })) {
+  if (text.size() == 7 && text[0] == '#' && std::all_of(text.begin() + 1, text.end(), [](char ch) {
+        return std::isxdigit(static_cast<unsigned char>(ch));
+      })) {
     const auto byte = [&](int k) {
       return static_cast<std::uint8_t>(std::stoi(text.substr(1 + 2 * k, 2), nullptr, 16));
     };
     LedColor c{text, byte(0), byte(1), byte(2)};
     const int mx = std::max({c.red, c.green, c.blue}), mn = std::min({c.red, c.green, c.blue});
     if (mx == 0 || (mx - mn) * 2 < mx)
-      throw core::Error("LED colour \"" + text + "\" is too pale to tell by its hue",
-                        "use a saturated colour (the brightest channel at least twice the dimmest)");
+      throw core::Error(
+          "LED colour \"" + text + "\" is too pale to tell by its hue",
+          "use a saturated colour (the brightest channel at least twice the dimmest)");
     return c;
   }
   std::string names;

@@ -222,8 +222,7 @@ const std::vector<TrackedRobot>& LedTracker::track(const cv::Mat& frame, double 
     throw core::Error("tracker: a " + std::to_string(frame.cols) + "×" +
                           std::to_string(frame.rows) + " frame of type " +
                           std::to_string(frame.type()) + ", the calibration is for " +
-                          std::to_string(size.width) + "×" + std::to_string(size.height) +
-                          " BGR",
+                          std::to_string(size.width) + "×" + std::to_string(size.height) + " BGR",
                       "calibrate the camera at the resolution it records");
   const int n = robot_count();
   for (int k = 0; k < n; ++k) {
@@ -278,12 +277,12 @@ const std::vector<TrackedRobot>& LedTracker::track(const cv::Mat& frame, double 
         if (count > best_count) best_count = count, best_hit = a;
       }
       Blob blob;
-      const int radius = static_cast<int>(std::min<double>(
-          config_.max_search_radius, 2 * std::sqrt(t.usual_area / kPi) + 2 * config_.search_margin));
+      const int radius = static_cast<int>(
+          std::min<double>(config_.max_search_radius,
+                           2 * std::sqrt(t.usual_area / kPi) + 2 * config_.search_margin));
       const cv::Rect window(best_hit.x - radius, best_hit.y - radius, 2 * radius + 1,
                             2 * radius + 1);
-      if (best_count > 0 &&
-          measure(frame, k, window, cv::Point2d(best_hit), 2.0 * radius, blob) &&
+      if (best_count > 0 && measure(frame, k, window, cv::Point2d(best_hit), 2.0 * radius, blob) &&
           blob.area >= config_.occluded_fraction * t.usual_area)
         accept(k, blob, time, true);
       else
@@ -302,7 +301,8 @@ camera::CameraFrame LedTracker::camera_frame(std::uint32_t sequence,
   for (const TrackedRobot& r : result_) {
     camera::RobotObservation o;
     o.id = r.id;
-    o.status = r.detected ? camera::DetectionStatus::kDetected : camera::DetectionStatus::kNotDetected;
+    o.status =
+        r.detected ? camera::DetectionStatus::kDetected : camera::DetectionStatus::kNotDetected;
     if (r.detected) {
       o.x = r.x;
       o.y = r.y;

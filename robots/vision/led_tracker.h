@@ -41,11 +41,11 @@ struct TrackerConfig {
   int min_area = 6;              ///< pixels of the smallest blob taken for an LED
   /// A blob smaller than this fraction of the robot's usual area is an occluded LED.
   double occluded_fraction = 0.6;
-  double search_sigmas = 5.0;    ///< the window's half-size in σ of the predicted position …
-  int search_margin = 8;         ///< … plus the blob's radius and this many pixels
-  int max_search_radius = 96;    ///< pixels
-  int lost_after = 3;            ///< frames without a fix before the whole frame is searched
-  int scan_stride = 2;           ///< step of the whole-frame search, pixels
+  double search_sigmas = 5.0;       ///< the window's half-size in σ of the predicted position …
+  int search_margin = 8;            ///< … plus the blob's radius and this many pixels
+  int max_search_radius = 96;       ///< pixels
+  int lost_after = 3;               ///< frames without a fix before the whole frame is searched
+  int scan_stride = 2;              ///< step of the whole-frame search, pixels
   double heading_min_speed = 10.0;  ///< units/s: slower, the heading is kept
   KalmanConfig kalman;
 };

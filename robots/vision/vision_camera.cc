@@ -36,7 +36,8 @@ std::vector<camera::CameraFrame> VisionCamera::run_until(sim::SimTime t) {
     next_capture_ += frame_interval_;
     simulator_.advance_to(at);
     states_.resize(static_cast<std::size_t>(simulator_.robot_count()));
-    for (int k = 0; k < simulator_.robot_count(); ++k) states_[static_cast<std::size_t>(k)] = simulator_.state(k);
+    for (int k = 0; k < simulator_.robot_count(); ++k)
+      states_[static_cast<std::size_t>(k)] = simulator_.state(k);
     renderer_.render(sim::seconds(at), states_, frame_, visible_);
     const auto& robots = tracker_.track(frame_, sim::seconds(at));
     frames.push_back(tracker_.camera_frame(++sequence_, at.count()));

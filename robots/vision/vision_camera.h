@@ -21,10 +21,10 @@ namespace coral::robots::vision {
 
 /// How well the tracker did in a mission.
 struct VisionScore {
-  std::size_t fixes = 0;          ///< robot-frames detected
-  std::size_t missed = 0;         ///< visible robot-frames reported not detected
-  std::size_t hidden = 0;         ///< robot-frames under the hand (truth: not visible)
-  std::size_t false_fixes = 0;    ///< hidden robot-frames reported detected
+  std::size_t fixes = 0;                  ///< robot-frames detected
+  std::size_t missed = 0;                 ///< visible robot-frames reported not detected
+  std::size_t hidden = 0;                 ///< robot-frames under the hand (truth: not visible)
+  std::size_t false_fixes = 0;            ///< hidden robot-frames reported detected
   double total_error = 0, max_error = 0;  ///< arena units, over the fixes
   double mean_error() const { return fixes ? total_error / static_cast<double>(fixes) : 0.0; }
 };

@@ -36,8 +36,9 @@ double largest_disagreement(const Calibration& a, const Calibration& b) {
   for (double x = 0; x <= 400; x += 20)
     for (double y = 0; y <= 400; y += 20) {
       const cv::Point2d pixel = a.to_undistorted_image({x, y});
-      worst = std::max(worst, cv::norm(b.to_arena(b.lens() ? distort_pixel(*b.lens(), pixel) : pixel) -
-                                       cv::Point2d(x, y)));
+      worst =
+          std::max(worst, cv::norm(b.to_arena(b.lens() ? distort_pixel(*b.lens(), pixel) : pixel) -
+                                   cv::Point2d(x, y)));
     }
   return worst;
 }
@@ -61,10 +62,17 @@ TEST(Calibration, KnownPointsRecoverTheHomographyWithinHalfAUnit) {
     const Calibration truth({640, 480}, camera.homography(0));
     cv::RNG rng(7);
     std::vector<PointPair> pairs;
-    for (const cv::Point2d p : {cv::Point2d(0, 0), {400, 0}, {400, 400}, {0, 400}, {200, 200},
-                                {100, 300}, {300, 100}, {50, 200}}) {
+    for (const cv::Point2d p : {cv::Point2d(0, 0),
+                                {400, 0},
+                                {400, 400},
+                                {0, 400},
+                                {200, 200},
+                                {100, 300},
+                                {300, 100},
+                                {50, 200}}) {
       const cv::Point2d pixel = camera.project_undistorted({p.x, p.y, 0});
-      pairs.push_back({pixel + cv::Point2d(rng.gaussian(0.1), rng.gaussian(0.1)), p});  // clicked to 0.1 px
+      pairs.push_back(
+          {pixel + cv::Point2d(rng.gaussian(0.1), rng.gaussian(0.1)), p});  // clicked to 0.1 px
     }
     const Calibration fitted = Calibration::from_points({640, 480}, pairs);
     EXPECT_LT(largest_disagreement(truth, fitted), 0.5) << pose;
@@ -75,8 +83,11 @@ TEST(Calibration, KnownPointsRecoverTheHomographyWithinHalfAUnit) {
 TEST(Calibration, RefusesTooFewOrCollinearPoints) {
   std::vector<PointPair> three = {{{0, 0}, {0, 0}}, {{10, 0}, {100, 0}}, {{0, 10}, {0, 100}}};
   EXPECT_THROW(Calibration::from_points({640, 480}, three), core::Error);
-  std::vector<PointPair> line = {{{0, 0}, {0, 0}}, {{10, 0}, {100, 0}}, {{20, 0}, {200, 0}},
-                                 {{30, 0}, {300, 0}}, {{40, 1}, {400, 0}}};
+  std::vector<PointPair> line = {{{0, 0}, {0, 0}},
+                                 {{10, 0}, {100, 0}},
+                                 {{20, 0}, {200, 0}},
+                                 {{30, 0}, {300, 0}},
+                                 {{40, 1}, {400, 0}}};
   EXPECT_THROW(Calibration::from_points({640, 480}, line), core::Error);
 }
 
@@ -124,9 +135,10 @@ TEST(Calibration, UndistortInvertsTheLensAsOpenCvDoes) {
     EXPECT_LT(cv::norm(undistort_pixel(lens, d) - p), 1e-3);
     std::vector<cv::Point2d> in{d}, out;
     cv::undistortPoints(in, out, cv::Mat(lens.camera_matrix),
-                        cv::Mat(1, 5, CV_64F, const_cast<double*>(lens.distortion.data())), cv::noArray(),
-                        cv::Mat(lens.camera_matrix));
-    EXPECT_LT(cv::norm(out[0] - undistort_pixel(lens, d)), 2e-3);  // OpenCV stops after 5 iterations
+                        cv::Mat(1, 5, CV_64F, const_cast<double*>(lens.distortion.data())),
+                        cv::noArray(), cv::Mat(lens.camera_matrix));
+    EXPECT_LT(cv::norm(out[0] - undistort_pixel(lens, d)),
+              2e-3);  // OpenCV stops after 5 iterations
   }
 }
 
@@ -144,7 +156,8 @@ TEST(Calibration, ArucoMarkersOfARenderedFrame) {
     renderer.render(0.0, robots, frame, visible);
     const auto pairs = aruco_point_pairs(frame, rendered_marker_layout());
     ASSERT_EQ(pairs.size(), 4u) << pose;
-    const Calibration fitted = Calibration::from_points(frame.size(), pairs, renderer.camera().lens());
+    const Calibration fitted =
+        Calibration::from_points(frame.size(), pairs, renderer.camera().lens());
     EXPECT_LT(largest_disagreement(renderer.calibration(), fitted), 1.0) << pose;
     // Without those markers in the layout: an error that names the missing ones.
     EXPECT_THROW(aruco_point_pairs(frame, {{7, {0, 0}}, {8, {1, 1}}}), core::Error);
@@ -153,7 +166,8 @@ TEST(Calibration, ArucoMarkersOfARenderedFrame) {
 
 TEST(Kalman, FollowsConstantVelocityAndReportsUncertainty) {
   KalmanConfig config;
-  config.acceleration_density = 100;  // a smooth target (the tracker's default follows a Sphero's jerks)
+  config.acceleration_density =
+      100;  // a smooth target (the tracker's default follows a Sphero's jerks)
   ConstantVelocityKalman k(config);
   cv::RNG rng(3);
   for (int i = 0; i <= 60; ++i) {
@@ -188,52 +202,29 @@ std::vector<TruthRow> track_clip(const std::filesystem::path& folder, int robots
   return fixes;
 }
 
-struct ClipCase {
-  const char* name;
-  int robots;
-  const char* pose;
-  FootageNoise noise;
-  const char* motion;
-  double seconds;
-};
-
 class RenderedClip : public ::testing::TestWithParam<ClipCase> {};
 
 TEST_P(RenderedClip, TrackerMeetsTheAccuracyTargets) {
   const ClipCase& c = GetParam();
-  ClipConfig config;
-  config.robots = c.robots;
-  config.seconds = c.seconds;
-  config.motion = c.motion;
-  config.seed = 11;
-  config.scene.pose = camera_pose(c.pose);
-  config.scene.noise = c.noise;
-  config.scene.colors = palette_for(c.robots);
-  config.scene.seed = 11;
   const auto folder = temp_folder(c.name);
-  const auto truth = render_clip(config, folder);
+  const auto truth = render_clip(clip_config(c), folder);
   ASSERT_EQ(truth.size(), static_cast<std::size_t>(std::lround(c.seconds * 30)) * c.robots);
   const ClipScore s = score_fixes(truth, track_clip(folder, c.robots));
-  std::printf("%s: %s\n", c.name, s.summary().c_str());
+  std::printf("%s: %s\n", c.name.c_str(), s.summary().c_str());
   EXPECT_EQ(s.robot_frames, truth.size());
   EXPECT_LE(s.mean_error, 2.0);
   EXPECT_LE(s.p95_error, 5.0);
   EXPECT_EQ(s.swaps, 0u);
   EXPECT_EQ(s.hidden_detected, 0u);  // every occluded robot-frame reported not detected
   EXPECT_LE(static_cast<double>(s.missed), 0.03 * static_cast<double>(s.robot_frames - s.hidden));
-  if (c.noise.hand) {
+  if (c.noise != "none") {
     EXPECT_GT(s.hidden, 0u);  // the hand did hide robots
   }
   std::filesystem::remove_all(folder);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Clips, RenderedClip,
-    ::testing::Values(ClipCase{"two_overhead_low", 2, "overhead", FootageNoise::low(), "wander", 10},
-                      ClipCase{"eight_oblique_high", 8, "oblique", FootageNoise::high(), "wander", 10},
-                      ClipCase{"two_cross_overhead_high", 2, "overhead", FootageNoise::high(), "cross", 8},
-                      ClipCase{"eight_cross_oblique_low", 8, "oblique", FootageNoise::low(), "cross", 8}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Clips, RenderedClip, ::testing::ValuesIn(test_clips()),
+                         [](const auto& info) { return info.param.name; });
 
 TEST(LedTracker, RefusesAFrameOfAnotherSize) {
   TrackerConfig config;
