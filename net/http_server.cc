@@ -655,6 +655,10 @@ void HttpServer::stop() {
   }
   if (loop.thread.joinable()) loop.thread.join();
   for (auto& worker : loop.workers) worker.join();
+  // A handler that was running has finished and handed its answer over: write it (a client whose
+  // request was handled gets its answer — the ACC's 200 after it delivered the message — even
+  // when the process stops because of what that message said). Requests not yet started get none.
+  loop.take_handovers();
   {
     std::lock_guard lock(loop.shared->mutex);
     loop.shared->stopped = true;

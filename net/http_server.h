@@ -121,7 +121,8 @@ class HttpServer {
   /// naming the address when it cannot be bound.
   void start(const std::string& host, int port);
   /// Closes every connection and the listening socket, ends every stream, joins the threads;
-  /// idempotent. Requests being handled finish on their handler thread first.
+  /// idempotent. Requests being handled finish on their handler thread first, and their answers
+  /// are written before the connections close.
   void stop();
   int port() const { return port_; }
   HttpServerStatistics statistics() const;

@@ -223,6 +223,30 @@ TEST(HttpServer, AHandlerExceptionIsA500NamingIt) {
   EXPECT_NE(response->find("boom"), std::string::npos);
 }
 
+TEST(HttpServer, StopWritesTheAnswerOfARequestBeingHandled) {
+  // The ACC's case: the handler delivers a message, and what the message says makes the process
+  // stop its server before the handler's 200 has gone out. The client must still get it.
+  std::latch started(1);
+  std::promise<void> release;
+  auto released = release.get_future().share();
+  HttpServer server([&](const HttpRequest& request) {
+    started.count_down();
+    released.wait();
+    return echo(request);
+  });
+  server.start("127.0.0.1", 0);
+  RawConnection client(server.port());
+  ASSERT_TRUE(client.send(kPost));
+  started.wait();
+  auto stopped = std::async(std::launch::async, [&] { server.stop(); });
+  release.set_value();
+  stopped.get();
+  auto response = client.read_response(5s);
+  ASSERT_TRUE(response);
+  EXPECT_EQ(status_of(*response), 200);
+  EXPECT_NE(response->find("POST /acc ping"), std::string::npos);
+}
+
 TEST(HttpServer, APortInUseIsNamed) {
   HttpServer a(echo), b(echo);
   a.start("127.0.0.1", 0);
