@@ -190,25 +190,7 @@ struct EvalOptions {
 
 // A shared actor of the fleet tasks, on any team size.
 void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document) {
-  auto env = envs::fleet::FleetConfig{};
-  try {
-    const auto& c = document.env_config;
-    env.task = envs::fleet::task_from_name(c.at("task").get<std::string>());
-    env.robots = c.at("robots").get<int>();
-    env.side = c.at("side").get<int>();
-    env.move = c.at("move").get<int>();
-    env.neighbours = c.at("neighbours").get<int>();
-    env.neighbour_scale = c.at("neighbour_scale").get<double>();
-    env.goal_spacing = c.at("goal_spacing").get<double>();
-    env.start_spacing = c.at("start_spacing").get<double>();
-    env.margin = c.at("margin").get<double>();
-    env.max_steps = c.at("max_steps").get<int>();
-    env.shield = c.value("shield", false);  // files from before the shield: none
-  } catch (const core::Json::exception& error) {
-    throw core::Error(
-        o.policy + ": the env config of a fleet_arena policy is incomplete (" + error.what() + ")",
-        "write the policy with coral arena train --task any|assigned");
-  }
+  auto env = envs::fleet::FleetConfig::from_json(document.env_config, o.policy);
   if (!o.task.empty() && envs::fleet::task_from_name(o.task) != env.task)
     throw CLI::ValidationError(
         "--task", o.policy + " was trained for --task " + envs::fleet::task_name(env.task));

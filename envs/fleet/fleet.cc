@@ -77,6 +77,36 @@ core::Json FleetConfig::to_json() const {
           {"actions", kActions}};
 }
 
+FleetConfig FleetConfig::from_json(const core::Json& json, const std::string& source) {
+  const std::string context = source + ": the fleet arena's config";
+  FleetConfig c;
+  c.task = task_from_name(core::get_field<std::string>(json, "task", context));
+  c.robots = core::get_field<int>(json, "robots", context);
+  c.side = core::get_field<int>(json, "side", context);
+  c.move = core::get_field<int>(json, "move", context);
+  c.neighbours = core::get_field<int>(json, "neighbours", context);
+  c.neighbour_scale = core::get_field<double>(json, "neighbour_scale", context);
+  c.goal_spacing = core::get_field<double>(json, "goal_spacing", context);
+  c.start_spacing = core::get_field<double>(json, "start_spacing", context);
+  c.margin = core::get_field<double>(json, "margin", context);
+  c.step_reward = core::get_field<double>(json, "step_reward", context);
+  c.success_reward = core::get_field<double>(json, "success_reward", context);
+  c.collision_reward = core::get_field<double>(json, "collision_reward", context);
+  c.success_distance = core::get_field<double>(json, "success_distance", context);
+  c.collision_distance = core::get_field<double>(json, "collision_distance", context);
+  c.max_steps = core::get_field<int>(json, "max_steps", context);
+  c.shield = core::get_field_or<bool>(json, "shield", context, false);
+  c.shaping = core::get_field<bool>(json, "shaping", context);
+  c.shaping_gamma = core::get_field<double>(json, "shaping_gamma", context);
+  c.shaping_scale = core::get_field_or<double>(json, "shaping_scale", context, 1.0);
+  try {
+    c.validate();
+  } catch (const core::Error& error) {
+    throw core::Error(source + ": " + error.what());
+  }
+  return c;
+}
+
 namespace {
 
 double dist(int ax, int ay, int bx, int by) {

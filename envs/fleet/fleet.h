@@ -92,6 +92,10 @@ struct FleetConfig {
   /// be placed, when the arena is too crowded for the spacing).
   void validate() const;
   core::Json to_json() const;
+  /// The inverse of to_json (a policy file's "env" config); throws core::Error naming `source`
+  /// and the field that is missing or mistyped, or the field validate() refuses. Fields absent
+  /// from files written before they existed take their defaults (shield, shaping_scale).
+  static FleetConfig from_json(const core::Json& json, const std::string& source);
 };
 
 /// How an episode ended.

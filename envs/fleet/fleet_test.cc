@@ -158,6 +158,27 @@ TEST(Fleet, TheShieldHoldsAMoveThatCouldTouchAndRandomRobotsNeverCollide) {
   EXPECT_THROW(c.validate(), core::Error);
 }
 
+TEST(Fleet, TheConfigRoundTripsThroughJsonAndAMissingFieldIsNamed) {
+  FleetConfig c = small(Task::kAssigned, 12);
+  c.shield = true;
+  c.shaping_scale = 10;
+  c.max_steps = 77;
+  const core::Json json = c.to_json();
+  EXPECT_EQ(FleetConfig::from_json(json, "p.json").to_json(), json);
+  core::Json missing = json;
+  missing.erase("side");
+  try {
+    FleetConfig::from_json(missing, "p.json");
+    FAIL() << "a config without its side was read";
+  } catch (const core::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("p.json"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("\"side\""), std::string::npos) << error.what();
+  }
+  core::Json bad = json;
+  bad["robots"] = 0;
+  EXPECT_THROW(FleetConfig::from_json(bad, "p.json"), core::Error);
+}
+
 TEST(Fleet, MovesAreFourUnitsWallsHoldAndStayStays) {
   FleetBatch batch(small(Task::kAssigned, 2), 1, 3);
   Buffers b(batch);
