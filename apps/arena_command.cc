@@ -26,6 +26,7 @@ bool fleet_task(const std::string& task) { return task == "any" || task == "assi
 struct TrainOptions {
   std::string task, algo = "maac", out, curriculum;
   int robots = 2, episodes = 5000, threads = 1, neighbours = 4, max_steps = 0, side = 400;
+  double goal_scale = 0;
   long long steps = 4'000'000;
   double shaping_scale = 1, collision_reward = -1000;
   std::uint64_t seed = 0;
@@ -64,6 +65,7 @@ void run_fleet_train(const TrainOptions& o) {
   config.env.robots = o.robots;
   config.env.side = o.side;
   config.env.neighbours = o.neighbours;
+  config.env.goal_scale = o.goal_scale;
   if (o.max_steps > 0) config.env.max_steps = o.max_steps;
   config.env.shaping = o.shaping;
   config.env.shield = o.shield;
@@ -342,6 +344,10 @@ void setup_arena(CLI::App& root) {
       ->check(CLI::PositiveNumber);
   train->add_option("--collision-reward", t->collision_reward,
                     "fleet: a collider's reward while training (default −1000, the thesis')");
+  train
+      ->add_option("--goal-scale", t->goal_scale,
+                   "fleet: also see each goal within this many units, clipped (default 0: off)")
+      ->check(CLI::NonNegativeNumber);
   train->add_option("--neighbours", t->neighbours, "fleet: k nearest goals/robots seen (default 4)")
       ->check(CLI::Range(1, 64));
   train->add_option("--max-steps", t->max_steps, "fleet: steps before a timeout (default 3000)")

@@ -25,6 +25,8 @@ void FleetConfig::validate() const {
         "side " + std::to_string(side) + ", move " + std::to_string(move),
         "a side of at least 10 and a move shorter than it");
   check(neighbours >= 1, "neighbours = " + std::to_string(neighbours), "k ≥ 1");
+  check(goal_scale >= 0, "goal_scale = " + std::to_string(goal_scale),
+        "a positive length, or 0 for none");
   check(neighbour_scale >= 0, "neighbour_scale = " + std::to_string(neighbour_scale),
         "a positive length, or 0 for the side");
   check(margin >= 1 && 2 * margin < side, "margin " + std::to_string(margin),
@@ -61,6 +63,7 @@ core::Json FleetConfig::to_json() const {
           {"move", move},
           {"neighbours", neighbours},
           {"neighbour_scale", neighbour_scale},
+          {"goal_scale", goal_scale},
           {"goal_spacing", goal_spacing},
           {"start_spacing", start_spacing},
           {"margin", margin},
@@ -86,6 +89,7 @@ FleetConfig FleetConfig::from_json(const core::Json& json, const std::string& so
   c.move = core::get_field<int>(json, "move", context);
   c.neighbours = core::get_field<int>(json, "neighbours", context);
   c.neighbour_scale = core::get_field<double>(json, "neighbour_scale", context);
+  c.goal_scale = core::get_field_or<double>(json, "goal_scale", context, 0.0);
   c.goal_spacing = core::get_field<double>(json, "goal_spacing", context);
   c.start_spacing = core::get_field<double>(json, "start_spacing", context);
   c.margin = core::get_field<double>(json, "margin", context);
@@ -289,8 +293,14 @@ void FleetBatch::observe(int e, float* out) {
   // The k nearest of `count` points (excluding `skip`), nearest first, ties by index.
   const bool local = config_.neighbour_scale > 0;
   const float robot_inv = local ? static_cast<float>(1.0 / config_.neighbour_scale) : inv;
+  const bool goal_local = config_.goal_scale > 0;
+  const float goal_inv = goal_local ? static_cast<float>(1.0 / config_.goal_scale) : 0.0f;
+  auto local_pair = [](float*& o, float dx, float dy) {
+    *o++ = std::clamp(dx, -1.0f, 1.0f);
+    *o++ = std::clamp(dy, -1.0f, 1.0f);
+  };
   auto nearest = [&](const int* px, const int* py, int count, int skip, int i, float*& o,
-                     float scale, bool clip) {
+                     float scale, bool clip, bool with_local) {
     int m = 0;
     for (int q = 0; q < count; ++q) {
       if (q == skip) continue;
@@ -311,10 +321,11 @@ void FleetBatch::observe(int e, float* out) {
         *o++ = clip ? std::clamp(dx, -1.0f, 1.0f) : dx;
         *o++ = clip ? std::clamp(dy, -1.0f, 1.0f) : dy;
         *o++ = 1.0f;
+        if (with_local)
+          local_pair(o, static_cast<float>(px[q] - x[i]) * goal_inv,
+                     static_cast<float>(py[q] - y[i]) * goal_inv);
       } else {
-        *o++ = 0.0f;
-        *o++ = 0.0f;
-        *o++ = 0.0f;
+        for (int z = 0; z < (with_local ? 5 : 3); ++z) *o++ = 0.0f;
       }
     }
   };
@@ -323,12 +334,15 @@ void FleetBatch::observe(int e, float* out) {
     *o++ = static_cast<float>(x[i]) * inv;
     *o++ = static_cast<float>(y[i]) * inv;
     if (config_.task == Task::kAssigned) {
-      *o++ = static_cast<float>(gx[goal_of[i]] - x[i]) * inv;
-      *o++ = static_cast<float>(gy[goal_of[i]] - y[i]) * inv;
+      const auto dx = static_cast<float>(gx[goal_of[i]] - x[i]);
+      const auto dy = static_cast<float>(gy[goal_of[i]] - y[i]);
+      *o++ = dx * inv;
+      *o++ = dy * inv;
+      if (goal_local) local_pair(o, dx * goal_inv, dy * goal_inv);
     } else {
-      nearest(gx, gy, n, -1, i, o, inv, false);
+      nearest(gx, gy, n, -1, i, o, inv, false, goal_local);
     }
-    nearest(x, y, n, i, i, o, robot_inv, local);
+    nearest(x, y, n, i, i, o, robot_inv, local, false);
   }
 }
 

@@ -23,7 +23,10 @@
 /// (0, 0, 0) where there are fewer than k. The robots' (dx, dy) are divided by neighbour_scale
 /// instead (default 40, four collision distances) and clipped to [−1, 1]: what matters of another
 /// robot is its place within a few moves, which divided by the side would be a few hundredths
-/// (neighbour_scale = 0 divides them by the side, unclipped, like the goals).
+/// (neighbour_scale = 0 divides them by the side, unclipped, like the goals). With goal_scale > 0
+/// (off by default) each goal entry — the own goal's pair, each goal triple — is followed by its
+/// (dx, dy) divided by goal_scale and clipped to [−1, 1] ((0, 0) for an absent goal): the last
+/// moves onto a goal, a few units, then read in whole numbers rather than in hundredths.
 ///
 /// Goals are drawn uniformly in [margin, side − margin]² at least goal_spacing apart; starts
 /// likewise at least start_spacing apart and not within the success distance of a goal.
@@ -70,6 +73,7 @@ struct FleetConfig {
   int move = 4;
   int neighbours = 4;           ///< k
   double neighbour_scale = 40;  ///< the robots' relative positions ÷ this, clipped (0: ÷ side)
+  double goal_scale = 0;  ///< > 0: each goal's relative position also ÷ this, clipped (see above)
   double goal_spacing = 24;  ///< 2 × success_distance + collision_distance + move (the shield's)
   double start_spacing = 20;
   double margin = 10;
@@ -86,7 +90,8 @@ struct FleetConfig {
 
   static constexpr int kActions = 5;
   int observation_size() const {
-    return 2 + (task == Task::kAssigned ? 2 : 3 * neighbours) + 3 * neighbours;
+    const int local = goal_scale > 0 ? 2 : 0;
+    return 2 + (task == Task::kAssigned ? 2 + local : (3 + local) * neighbours) + 3 * neighbours;
   }
   /// Throws core::Error naming the field that is wrong (and why the goals or starts could not
   /// be placed, when the arena is too crowded for the spacing).

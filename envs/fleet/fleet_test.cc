@@ -179,6 +179,25 @@ TEST(Fleet, TheConfigRoundTripsThroughJsonAndAMissingFieldIsNamed) {
   EXPECT_THROW(FleetConfig::from_json(bad, "p.json"), core::Error);
 }
 
+TEST(Fleet, GoalsCanAlsoBeSeenWithinAFewUnits) {
+  FleetConfig c = small(Task::kAny, 2);
+  c.goal_scale = 8;
+  FleetBatch batch(c, 1, 1);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  ASSERT_EQ(batch.observation_size(), 2 + 5 * 2 + 3 * 2);
+  // Robot 0 at (100,100): goals at (102,97) and (300,100) → (2,−3) ÷ 8 and (200,0) ÷ 8 clipped.
+  batch.set_layout(0, std::vector{100, 200}, std::vector{100, 300}, std::vector{102, 300},
+                   std::vector{97, 100}, b.obs);
+  const float s = 1.0f / 400;
+  const std::vector<float> expected = {100 * s, 100 * s, 2 * s, -3 * s, 1,    0.25f,
+                                       -0.375f, 200 * s, 0,     1,      1.0f, 0};
+  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_FLOAT_EQ(b.obs[k], expected[k]) << k;
+  FleetConfig a = small(Task::kAssigned, 2);
+  a.goal_scale = 8;
+  EXPECT_EQ(a.observation_size(), 2 + 4 + 3 * 2);
+}
+
 TEST(Fleet, MovesAreFourUnitsWallsHoldAndStayStays) {
   FleetBatch batch(small(Task::kAssigned, 2), 1, 3);
   Buffers b(batch);
