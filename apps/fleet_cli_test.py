@@ -48,9 +48,13 @@ class Fleet(unittest.TestCase):
             self.assertAlmostEqual(out["success_rate"] + out["collision_rate"] + out["timeout_rate"], 1.0)
             # The shield: kept in the policy file, run by eval unless turned off; no collisions.
             shielded = os.path.join(tmp, "shielded")
-            coral("arena", "train", "--task", "any", "--algo", "ippo", "--robots", "4", "--shield", "--out", shielded,
-                  "--steps", "16384", "--side", "200", "--max-steps", "80", "--seed", "3")
+            coral("arena", "train", "--task", "any", "--algo", "ippo", "--robots", "4", "--shield", "--goal-scale", "8",
+                  "--out", shielded, "--steps", "16384", "--side", "200", "--max-steps", "80", "--seed", "3")
             policy = os.path.join(shielded, "policy.json")
+            with open(policy) as f:
+                doc = json.load(f)
+            self.assertEqual(doc["env"]["config"]["goal_scale"], 8)
+            self.assertEqual(len(doc["policy"]["layers"][0]["weights"]), 64 * (2 + 5 * 4 + 3 * 4))
             out = json.loads(coral("arena", "eval", "--policy", policy, "--robots", "12", "--episodes", "30",
                                    "--json").stdout)
             self.assertTrue(out["shield"])

@@ -24,6 +24,16 @@ run() {  # NAME SIZES… -- TRAIN ARGS…
   done
 }
 all=(2 4 8 16 32 64)
+run mappo_shield_goal8_8 "${all[@]}" -- --algo mappo --robots 8 --shield --goal-scale 8 \
+  --steps 16000000 "${common[@]}" &
+run mappo_shield_goal8_16 "${all[@]}" -- --algo mappo --robots 16 --curriculum 4,8 --shield \
+  --goal-scale 8 --steps 24000000 "${common[@]}" &
+wait
+run mappo_shield_goal8_32 8 16 32 64 -- --algo mappo --robots 32 --curriculum 8,16 --shield \
+  --goal-scale 8 --steps 36000000 "${common[@]}" &
+run mappo_any_goal8_4 8 16 32 64 -- --algo mappo --robots 4 --curriculum 2 --shield --goal-scale 8 \
+  --steps 12000000 --task any --max-steps 500 --shaping --seed 1 &
+wait
 run mappo_shield_8 "${all[@]}" -- --algo mappo --robots 8 --shield --steps 16000000 "${common[@]}" &
 run mappo_shield_16 "${all[@]}" -- --algo mappo --robots 16 --curriculum 4,8 --shield \
   --steps 24000000 "${common[@]}" &
