@@ -3,8 +3,12 @@
 /// JSON helpers over nlohmann::json: reading and writing files with errors that name the file,
 /// and typed field access with errors that name the field.
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -24,12 +28,36 @@ void write_json_file(const std::filesystem::path& path, const Json& value);
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 /// The field `key` of the object `object` as a T; throws `Error` naming `context`.`key` when it
-/// is missing or of the wrong type.
+/// is missing or of the wrong type. An integer T takes only a whole number it can hold: a number
+/// out of its range (or with a fraction) is named, never converted (nlohmann's conversion of
+/// 6.7e63 to int is undefined behaviour; found by fuzz/policy_file_fuzz).
 template <class T>
 T get_field(const Json& object, const std::string& key, const std::string& context) {
   if (!object.is_object()) throw Error(context + " is not a JSON object");
   auto it = object.find(key);
   if (it == object.end()) throw Error(context + " has no field \"" + key + "\"");
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    if (it->is_number()) {
+      using Limits = std::numeric_limits<T>;
+      bool fits = false;
+      if (it->is_number_unsigned()) {
+        fits = it->template get<std::uint64_t>() <= static_cast<std::uint64_t>(Limits::max());
+      } else if (it->is_number_integer()) {
+        const auto v = it->template get<std::int64_t>();
+        fits =
+            (Limits::is_signed || v >= 0) &&
+            (!Limits::is_signed || v >= static_cast<std::int64_t>(Limits::min())) &&
+            (v < 0 || static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(Limits::max()));
+      } else {
+        const double v = it->template get<double>();
+        fits = std::isfinite(v) && v == std::trunc(v) && v >= static_cast<double>(Limits::min()) &&
+               v < 2.0 * static_cast<double>(Limits::max() / 2 + 1);
+      }
+      if (!fits)
+        throw Error(context + "." + key + " is " + it->dump() + ", not a whole number from " +
+                    std::to_string(Limits::min()) + " to " + std::to_string(Limits::max()));
+    }
+  }
   try {
     return it->get<T>();
   } catch (const nlohmann::json::exception& e) {

@@ -58,5 +58,29 @@ TEST(Json, FieldErrorsNameTheField) {
   EXPECT_EQ(get_field_or<int>(value, "seed", "config", 9), 9);
 }
 
+TEST(Json, AnIntegerFieldTakesOnlyAWholeNumberItCanHold) {
+  // 6.7e63 as an int was undefined behaviour in the JSON library's conversion (policy_file_fuzz).
+  const Json value = Json::parse(
+      R"({"huge": 6.666e63, "half": 2.5, "whole": 3.0, "big": 4294967296, "minus": -1,
+          "max": 2147483647, "min": -2147483648})");
+  for (const char* key : {"huge", "half", "big"}) {
+    try {
+      get_field<int>(value, key, "config");
+      FAIL() << key;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("config.") + key + " is "),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("not a whole number"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(get_field<int>(value, "whole", "config"), 3);
+  EXPECT_EQ(get_field<int>(value, "max", "config"), 2147483647);
+  EXPECT_EQ(get_field<int>(value, "min", "config"), -2147483648LL);
+  EXPECT_EQ(get_field<long long>(value, "big", "config"), 4294967296LL);
+  EXPECT_THROW(get_field<std::size_t>(value, "minus", "config"), Error);
+  EXPECT_EQ(get_field<double>(value, "huge", "config"), 6.666e63);
+}
+
 }  // namespace
 }  // namespace coral::core
