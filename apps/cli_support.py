@@ -18,6 +18,22 @@ def coral(*args, check=True, timeout=600, input=None):
     return proc
 
 
+def children(parent):
+    """(pid, argv as bytes) of every process whose parent is `parent`, read from /proc."""
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            with open(f"/proc/{entry}/cmdline", "rb") as f:
+                args = f.read().split(b"\0")
+        except OSError:
+            continue
+        if ppid == parent:
+            yield int(entry), args
+
+
 def main():
     """unittest.main without coral's own arguments."""
     unittest.main(argv=[sys.argv[0], "-v"])

@@ -10,6 +10,7 @@ import tempfile
 import time
 import unittest
 
+from cli_support import children
 from mosquitto_support import Broker, free_port
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
@@ -161,20 +162,8 @@ class DemoTest(unittest.TestCase):
 
 def camera_ports(parent):
     """The --camera-port of every `coral robot` child of `parent`, read from /proc."""
-    ports = set()
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit():
-            continue
-        try:
-            with open(f"/proc/{pid}/stat") as f:
-                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
-            with open(f"/proc/{pid}/cmdline", "rb") as f:
-                args = f.read().split(b"\0")
-        except OSError:
-            continue
-        if ppid == parent and b"--camera-port" in args:
-            ports.add(int(args[args.index(b"--camera-port") + 1]))
-    return ports
+    return {int(args[args.index(b"--camera-port") + 1])
+            for _, args in children(parent) if b"--camera-port" in args}
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ import threading
 import time
 import unittest
 
+from cli_support import children  # noqa: E402
 from mosquitto_support import Broker
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
@@ -21,19 +22,9 @@ DATA = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.pat
 
 def robot_process(demo_pid, robot):
     """The pid of the `coral robot --robot ROBOT` child of the demo, read from /proc."""
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/stat") as f:
-                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
-            with open(f"/proc/{entry}/cmdline", "rb") as f:
-                args = f.read().split(b"\0")
-        except OSError:
-            continue
-        if ppid == demo_pid and b"robot" in args and b"--robot" in args and \
-                args[args.index(b"--robot") + 1] == str(robot).encode():
-            return int(entry)
+    for pid, args in children(demo_pid):
+        if b"robot" in args and b"--robot" in args and args[args.index(b"--robot") + 1] == str(robot).encode():
+            return pid
     return None
 
 

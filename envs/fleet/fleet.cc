@@ -179,11 +179,8 @@ void FleetBatch::new_episode(int e) {
 
 void FleetBatch::assign(int e) {
   const int n = config_.robots;
-  const int* x = rx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* y = ry_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gx = gx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gy = gy_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  int* goal_of = goal_of_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const auto [x, y, gx, gy, old_goals] = layout(e);
+  int* goal_of = goal_of_.data() + static_cast<std::ptrdiff_t>(e) * n;  // written here
   if (config_.task == Task::kAssigned) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
@@ -199,10 +196,7 @@ void FleetBatch::assign(int e) {
 double FleetBatch::potential(int e) const {
   if (!config_.shaping) return 0;
   const int n = config_.robots;
-  const int* x = rx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* y = ry_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gx = gx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gy = gy_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const auto [x, y, gx, gy, goal_of] = layout(e);
   if (config_.task == Task::kAssigned) return 0;  // per robot: computed in step()
   const double scale = -config_.shaping_scale * std::abs(config_.step_reward) / config_.move;
   // The team's: the mean over goals of the nearest robot's distance.
@@ -215,13 +209,14 @@ double FleetBatch::potential(int e) const {
   return scale * total / n;
 }
 
+FleetBatch::Layout FleetBatch::layout(int e) const {
+  const auto at = static_cast<std::ptrdiff_t>(e) * config_.robots;
+  return {rx_.data() + at, ry_.data() + at, gx_.data() + at, gy_.data() + at, goal_of_.data() + at};
+}
+
 bool FleetBatch::done(int e) const {
   const int n = config_.robots;
-  const int* x = rx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* y = ry_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gx = gx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gy = gy_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* goal_of = goal_of_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const auto [x, y, gx, gy, goal_of] = layout(e);
   if (config_.task == Task::kAssigned) {
     for (int i = 0; i < n; ++i)
       if (dist(x[i], y[i], gx[goal_of[i]], gy[goal_of[i]]) >= config_.success_distance)
@@ -243,11 +238,7 @@ void FleetBatch::team_features(int e, std::span<float> out) const {
   core::require(out.size() >= static_cast<std::size_t>(kTeamFeatures),
                 "fleet arena: team_features needs kTeamFeatures numbers");
   const int n = config_.robots;
-  const int* x = rx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* y = ry_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gx = gx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gy = gy_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* goal_of = goal_of_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const auto [x, y, gx, gy, goal_of] = layout(e);
   int on_goal = 0;
   double distance = 0;
   for (int j = 0; j < n; ++j) {
@@ -284,11 +275,7 @@ void FleetBatch::team_features(int e, std::span<float> out) const {
 
 void FleetBatch::observe(int e, float* out) {
   const int n = config_.robots, k = config_.neighbours;
-  const int* x = rx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* y = ry_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gx = gx_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* gy = gy_.data() + static_cast<std::ptrdiff_t>(e) * n;
-  const int* goal_of = goal_of_.data() + static_cast<std::ptrdiff_t>(e) * n;
+  const auto [x, y, gx, gy, goal_of] = layout(e);
   const float inv = 1.0f / static_cast<float>(config_.side);
   // The k nearest of `count` points (excluding `skip`), nearest first, ties by index.
   const bool local = config_.neighbour_scale > 0;

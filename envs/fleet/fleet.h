@@ -160,6 +160,11 @@ class FleetBatch {
     return std::span<const int>(v).subspan(static_cast<std::size_t>(e) * config_.robots,
                                            static_cast<std::size_t>(config_.robots));
   }
+  // Environment e's robots' places, goals, and each robot's goal (kAssigned), in place.
+  struct Layout {
+    const int *x, *y, *gx, *gy, *goal_of;
+  };
+  Layout layout(int e) const;
   void new_episode(int e);
   void assign(int e);
   void observe(int e, float* out);
