@@ -38,4 +38,4 @@ target_include_directories(coral_algos_ppo PRIVATE ${CORAL_OPENBLAS_INCLUDE})
 coral_app_link(coral_algos_ppo)
 coral_test(ppo_test SOURCES marl/ppo_test.cc marl/dense_net_test.cc marl/pooled_critic_test.cc
            marl/mappo_test.cc marl/fleet_ppo_test.cc
-           LIBS coral_algos_ppo)
+           LIBS coral_algos_ppo coral_policy_team)

@@ -2,7 +2,18 @@
 # test): a library, so that their tests link them too.
 file(GLOB coral_apps_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER coral_apps_sources EXCLUDE REGEX "(main|_test|_command)\\.cc$")
-add_library(coral_apps STATIC ${coral_apps_sources})
+# The fleet's goal-assigned policy (data/policies/fleet_assigned.json), built into the binary for
+# `coral demo --task any` (apps/fleet_policy.h).
+set(coral_fleet_policy_cc ${CMAKE_CURRENT_BINARY_DIR}/fleet_policy_embedded.cc)
+add_custom_command(
+    OUTPUT ${coral_fleet_policy_cc}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${CORAL_DATA_DIR}/policies/fleet_assigned.json
+            -DOUTPUT=${coral_fleet_policy_cc} -DFUNCTION=embedded_fleet_policy
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    DEPENDS ${CORAL_DATA_DIR}/policies/fleet_assigned.json
+            ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+    COMMENT "Embedding the fleet policy" VERBATIM)
+add_library(coral_apps STATIC ${coral_apps_sources} ${coral_fleet_policy_cc})
 # Libraries the commands need; a module appends itself with coral_app_link(<target>).
 get_property(coral_app_libraries GLOBAL PROPERTY CORAL_APP_LIBRARIES)
 target_link_libraries(coral_apps PUBLIC coral_core CLI11::CLI11 ${coral_app_libraries})

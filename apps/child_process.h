@@ -66,6 +66,10 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
+  /// Kills it at once (SIGKILL), as a host that loses power would; stop() then reaps it.
+  void kill() {
+    if (pid_ > 0) ::kill(pid_, SIGKILL);
+  }
   /// Asks it to leave (stdin closed) and waits; returns its exit status (-1 if it was killed).
   int stop() {
     if (stdin_ >= 0) {

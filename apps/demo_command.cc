@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "algos/marl/marl.h"
@@ -16,6 +17,7 @@
 #include "apps/child_process.h"
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
+#include "apps/fleet_task.h"
 #include "apps/marl_common.h"
 #include "apps/mqtt_link.h"
 #include "apps/registry.h"
@@ -34,9 +36,10 @@ namespace coral::apps {
 namespace {
 
 struct DemoOptions {
-  int robots = 2, episodes = 5000;
-  std::string camera = "simulated", noise = "none", policy_landmarks, policy_stations, mqtt,
-              out = "demo", web, camera_key;
+  int robots = 2, episodes = 5000, goals = 0;
+  std::string task = "thesis", camera = "simulated", noise = "none", policy_landmarks,
+              policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key;
+  std::vector<std::string> kills;
   double linger = 0.0;
   std::uint64_t seed = 0;
   double speed = 1.0;
@@ -55,6 +58,30 @@ const Registry<robots::camera::CameraNoise (*)()>& camera_noises() {
 
 /// The options that depend on one another (exit status 2).
 void check_options(const DemoOptions& o) {
+  const bool fleet = o.task == "any";
+  if (!fleet && o.robots > 8) {
+    throw CLI::ValidationError("--robots", "the thesis' task runs 1 … 8 robots (" +
+                                               std::to_string(o.robots) +
+                                               " robots: give --task any, the fleet's)");
+  }
+  if (!fleet && (o.goals != 0 || !o.kills.empty() || !o.policy_fleet.empty())) {
+    throw CLI::ValidationError("--task",
+                               "--goals, --kill and --policy-fleet are the fleet's: "
+                               "give --task any");
+  }
+  if (fleet && o.goals > o.robots) {
+    throw CLI::ValidationError("--goals", std::to_string(o.goals) + " goals for " +
+                                              std::to_string(o.robots) +
+                                              " robots: give at most one goal per robot");
+  }
+  if (fleet && (!o.policy_landmarks.empty() || !o.policy_stations.empty())) {
+    throw CLI::ValidationError("--policy-landmarks",
+                               "the fleet's task runs one goal-assigned policy: --policy-fleet");
+  }
+  if (fleet && o.camera == "vision") {
+    throw CLI::ValidationError("--camera", "the fleet's task runs with the simulated camera");
+  }
+  for (const auto& k : o.kills) parse_kill(k, o.robots);
   if (o.camera == "vision" && !o.mqtt.empty()) {
     throw CLI::ValidationError(
         "--camera",
@@ -97,13 +124,12 @@ class RobotProcesses {
  public:
   using Report = std::function<void(const robots::agents::RobotEvent&)>;
 
-  /// `camera_key`: the key file each robot process verifies the camera's frames with (empty:
-  /// none).
-  RobotProcesses(std::string url, std::string landmarks, std::string stations,
-                 std::string camera_key)
+  /// `policy_args`: the processes' policy options (the thesis' two files, or the fleet's file
+  /// and size); `camera_key`: the key file each robot process verifies the camera's frames with
+  /// (empty: none).
+  RobotProcesses(std::string url, std::vector<std::string> policy_args, std::string camera_key)
       : url_(std::move(url)),
-        landmarks_(std::move(landmarks)),
-        stations_(std::move(stations)),
+        policy_args_(std::move(policy_args)),
         camera_key_(std::move(camera_key)) {}
   ~RobotProcesses() { stop(); }  // the children's reader threads use the members below
 
@@ -143,6 +169,12 @@ class RobotProcesses {
     if (reader_) reader_->check();
   }
 
+  /// Kills robot k's process at once (SIGKILL: its container's MQTT will tells the platform);
+  /// thread-safe once start() returned.
+  void kill(std::size_t k) {
+    if (k < children_.size()) children_[k]->kill();
+  }
+
   /// The robot processes' counters (each prints them when it leaves).
   robot_protocol::Stats totals() const {
     return reader_ ? reader_->totals() : robot_protocol::Stats{};
@@ -171,10 +203,6 @@ class RobotProcesses {
                                      platform_,
                                      "--robot",
                                      std::to_string(k),
-                                     "--policy-landmarks",
-                                     landmarks_,
-                                     "--policy-stations",
-                                     stations_,
                                      "--sphero-udp",
                                      "127.0.0.1:" + std::to_string(e.command_ports[k]),
                                      "--reply-port",
@@ -187,11 +215,14 @@ class RobotProcesses {
                                      std::to_string(start_ns),
                                      "--seed",
                                      std::to_string(e.seeds[k])};
+    args.insert(args.end(), policy_args_.begin(), policy_args_.end());
     if (!camera_key_.empty()) args.insert(args.end(), {"--camera-key", camera_key_});
     return args;
   }
 
-  std::string url_, landmarks_, stations_, camera_key_, platform_;
+  std::string url_;
+  std::vector<std::string> policy_args_;
+  std::string camera_key_, platform_;
   std::shared_ptr<transport::mqtt::MqttContainer> link_;
   std::unique_ptr<robot_protocol::Reader> reader_;  // before the children: their threads use it
   std::vector<std::unique_ptr<ChildProcess>> children_;
@@ -254,20 +285,29 @@ robots::agents::MissionConfig mission_config(
 void draw_mission(const std::filesystem::path& picture, const DemoOptions& o,
                   const robots::agents::MissionResult& result) {
   viz::TrajectoryFigure figure;
-  figure.title = std::string("coral demo: ") + std::to_string(o.robots) + " robots, noise " +
-                 o.noise + ", " + (result.success ? "mission succeeded" : "mission FAILED");
+  const bool fleet = o.task == "any";
+  figure.title = std::string("coral demo: ") + std::to_string(o.robots) + " robots" +
+                 (fleet ? ", " + std::to_string(result.landmarks.size()) + " goals" : "") +
+                 ", noise " + o.noise + ", " +
+                 (result.success ? "mission succeeded" : "mission FAILED");
   for (std::size_t r = 0; r < result.trajectories.size(); ++r) {
     std::vector<std::pair<double, double>> path;
     for (const auto& p : result.trajectories[r]) path.push_back({p.x, p.y});
     figure.paths.push_back(std::move(path));
-    figure.path_labels.push_back("robot" + std::to_string(r));
+    const int goal = r < result.goal_of.size() ? result.goal_of[r] : -1;
+    figure.path_labels.push_back("robot" + std::to_string(r) +
+                                 (goal >= 0 ? " > goal" + std::to_string(goal) : ""));
   }
   auto points = [](const std::vector<robots::sim::Vec2>& v) {
     std::vector<std::pair<double, double>> out;
     for (const auto& p : v) out.push_back({p.x, p.y});
     return out;
   };
-  figure.goals = {{"landmark", points(result.landmarks)}, {"station", points(result.stations)}};
+  if (fleet) {
+    figure.goals = {{"goal", points(result.landmarks)}, {"start", points(result.stations)}};
+  } else {
+    figure.goals = {{"landmark", points(result.landmarks)}, {"station", points(result.stations)}};
+  }
   viz::render_trajectories(picture, figure);
 }
 
@@ -295,6 +335,73 @@ void print_result(const robots::agents::MissionResult& result, const RobotProces
       picture.string().c_str());
 }
 
+/// Keeps the dashboard up for --linger, then fails unless the mission succeeded.
+void finish_demo(const DemoOptions& o, web::Dashboard* dashboard,
+                 const robots::agents::MissionResult& result) {
+  if (dashboard && o.linger > 0) {
+    std::printf("the dashboard stays at %s for %.0f s\n", dashboard->url().c_str(), o.linger);
+    std::fflush(stdout);
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.linger));
+  }
+  if (!result.success) {
+    throw core::Error("the mission failed: " +
+                      (result.contacts.empty() ? result.outcome.detail : "two robots touched"));
+  }
+}
+
+/// `--task any`: the fleet's goals allocated by Contract Net, every robot driving with the
+/// goal-assigned policy (issue 16).
+void run_fleet_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFolder& folder,
+                    const std::filesystem::path& picture) {
+  auto policy = load_fleet_policy(o.policy_fleet);
+  std::printf("  fleet     %s (goal-assigned shared actor, %d inputs%s)\n",
+              o.policy_fleet.empty() ? "built in (data/policies/fleet_assigned.json)"
+                                     : o.policy_fleet.c_str(),
+              policy->spec().observation_size(), policy->spec().shield ? ", trained shielded" : "");
+  std::unique_ptr<RobotProcesses> processes;
+  if (!o.mqtt.empty()) {
+    // Each robot process reads the policy from a file: the given one, or the built-in one
+    // written into the run folder.
+    std::filesystem::path file = o.policy_fleet;
+    if (file.empty()) {
+      file = folder.file("fleet_policy.json");
+      std::ofstream(file) << embedded_fleet_policy();
+    }
+    processes = std::make_unique<RobotProcesses>(
+        o.mqtt,
+        std::vector<std::string>{"--policy-fleet", std::filesystem::absolute(file).string(),
+                                 "--robots", std::to_string(o.robots)},
+        o.camera_key);
+  }
+  auto score = std::make_shared<robots::vision::VisionScore>();
+  auto config = mission_config(o, dashboard, processes.get(), score);
+  if (processes)
+    config.kill_remote_robot = [p = processes.get()](int k) {
+      p->kill(static_cast<std::size_t>(k));
+    };
+  const int goals = o.goals > 0 ? o.goals : o.robots;
+  set_fleet_task(config, std::move(policy), goals, o.kills);
+  std::printf(
+      "== Mission: the fleet, %d robots, %d goals, camera %s, noise %s, seed %llu, %s%s\n",
+      o.robots, goals, o.camera.c_str(), o.noise.c_str(), static_cast<unsigned long long>(o.seed),
+      o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
+      o.mqtt.empty() ? ""
+                     : (", robot containers in their own processes through " + o.mqtt).c_str());
+  for (const auto& k : config.fleet->kills)
+    std::printf("  robot%d's container stops at %s s\n", k.robot,
+                viz::format_number(k.seconds).c_str());
+  const auto result = robots::agents::Mission(std::move(config)).run();
+  if (processes) processes->check();
+  draw_mission(picture, o, result);
+  print_result(result, processes.get(), picture);
+  std::printf("allocation: %zu rounds;", result.rounds.size());
+  for (const auto& r : result.rounds)
+    std::printf(" round %d %zu goals → %zu awarded (cost %.1f, %.3f s)", r.round, r.goals.size(),
+                r.awards.size(), r.total_cost, r.seconds);
+  std::printf("\n");
+  finish_demo(o, dashboard, result);
+}
+
 void run_demo(const DemoOptions& o) {
   check_options(o);
   const RunFolder folder(o.out);
@@ -310,6 +417,7 @@ void run_demo(const DemoOptions& o) {
   }
 
   std::printf("== Policies\n");
+  if (o.task == "any") return run_fleet_demo(o, dashboard.get(), folder, picture);
   const auto landmarks = task_policy("landmarks", o.policy_landmarks, o, folder);
   const auto stations = task_policy("stations", o.policy_stations, o, folder);
   if (dashboard && o.policy_landmarks.empty()) {
@@ -325,9 +433,11 @@ void run_demo(const DemoOptions& o) {
                                            : std::filesystem::path(given))
           .string();
     };
-    processes =
-        std::make_unique<RobotProcesses>(o.mqtt, policy_path(o.policy_landmarks, "landmarks"),
-                                         policy_path(o.policy_stations, "stations"), o.camera_key);
+    processes = std::make_unique<RobotProcesses>(
+        o.mqtt,
+        std::vector<std::string>{"--policy-landmarks", policy_path(o.policy_landmarks, "landmarks"),
+                                 "--policy-stations", policy_path(o.policy_stations, "stations")},
+        o.camera_key);
   }
   std::printf("== Mission: %d robots, camera %s, noise %s, seed %llu, %s%s\n", o.robots,
               o.camera.c_str(), o.noise.c_str(), static_cast<unsigned long long>(o.seed),
@@ -350,15 +460,7 @@ void run_demo(const DemoOptions& o) {
         score->fixes, score->mean_error(), score->max_error, score->missed, score->hidden,
         score->false_fixes);
   }
-  if (dashboard && o.linger > 0) {
-    std::printf("the dashboard stays at %s for %.0f s\n", dashboard->url().c_str(), o.linger);
-    std::fflush(stdout);
-    std::this_thread::sleep_for(std::chrono::duration<double>(o.linger));
-  }
-  if (!result.success) {
-    throw core::Error("the mission failed: " +
-                      (result.contacts.empty() ? result.outcome.detail : "two robots touched"));
-  }
+  finish_demo(o, dashboard.get(), result);
 }
 
 void setup_demo(CLI::App& root) {
@@ -366,8 +468,22 @@ void setup_demo(CLI::App& root) {
   CLI::App* demo = root.add_subcommand("demo",
                                        "the benchmark application: learned policies drive "
                                        "simulated Spheros through the agent platform");
-  demo->add_option("--robots", o->robots, "robots (default 2, the thesis')")
-      ->check(CLI::Range(1, 8));
+  demo->add_option("--task", o->task,
+                   "thesis (default: the thesis' landmarks and stations, 1 … 8 robots) or any (the "
+                   "fleet's: --goals goals allocated by Contract Net, up to 64 robots)")
+      ->check(CLI::IsMember({"thesis", "any"}));
+  demo->add_option("--robots", o->robots, "robots (default 2, the thesis'; 1 … 64 with --task any)")
+      ->check(CLI::Range(1, 64));
+  demo->add_option("--goals", o->goals,
+                   "--task any: goals drawn from the seed (default: one per robot)")
+      ->check(CLI::Range(1, 64));
+  demo->add_option("--kill", o->kills,
+                   "--task any: stop robot ROBOT's container at SECONDS simulated seconds "
+                   "(ROBOT@SECONDS, e.g. robot3@5; repeatable)");
+  demo->add_option("--policy-fleet", o->policy_fleet,
+                   "--task any: the goal-assigned policy (coral arena train --task assigned; "
+                   "default: the built-in one)")
+      ->check(CLI::ExistingFile);
   demo->add_option(
           "--camera", o->camera,
           "the positions' source: simulated (default; the simulated camera's exact positions "

@@ -4,6 +4,9 @@
 // agent in the main container:
 //   coral robot --mqtt URL --robot K --policy-landmarks F --policy-stations F --sphero-udp
 //   HOST:PORT
+// or, one of the fleet's robots (issue 16; fleet_robot_agent.h), answering the broker's Contract
+// Net and driving with the goal-assigned policy:
+//   coral robot --mqtt URL --robot K --robots N --policy-fleet F --sphero-udp HOST:PORT
 // `coral demo --mqtt` starts one per robot, with the Sphero link carried over UDP to its simulator.
 // Speaks apps/robot_protocol.h on stdout: "ready" once joined, "state" on each change of its
 // agent, and its counters ("stats") when it leaves: when stdin closes or on "quit".
@@ -18,8 +21,10 @@
 #include "apps/robot_protocol.h"
 #include "core/error.h"
 #include "platform/platform.h"
+#include "policy/fleet_policy.h"
 #include "policy/team_policy_file.h"
 #include "robots/agents/feed_pump.h"
+#include "robots/agents/fleet_robot_agent.h"
 #include "robots/agents/mission_content.h"
 #include "robots/agents/platform_time.h"
 #include "robots/agents/robot_agent.h"
@@ -33,9 +38,9 @@ namespace {
 
 struct RobotArgs {
   BrokerArgs broker;
-  std::string platform = "coral", policy_landmarks, policy_stations, sphero_udp, camera_key,
-              led_color;
-  int robot = 0;
+  std::string platform = "coral", policy_landmarks, policy_stations, policy_fleet, sphero_udp,
+              camera_key, led_color;
+  int robot = 0, robots = 0;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
   double speed = 1.0;
@@ -48,6 +53,10 @@ using Policies = std::map<std::string, policy::TeamPolicy>;
 /// The two task policies; both drive the same team (the stations one is checked against the
 /// landmarks one), and robot --robot is one of it.
 Policies read_policies(const RobotArgs& a) {
+  if (a.policy_landmarks.empty() || a.policy_stations.empty())
+    throw CLI::ValidationError("--policy-landmarks",
+                               "give --policy-landmarks and --policy-stations (the thesis' task) "
+                               "or --policy-fleet with --robots (the fleet's)");
   auto landmarks = policy::read_team_policy_file(a.policy_landmarks, std::nullopt);
   const int team = landmarks.num_agents();
   Policies policies;
@@ -65,7 +74,7 @@ Policies read_policies(const RobotArgs& a) {
 /// and the feed read too), its Sphero link (over UDP), its camera feed and the feed's reader that
 /// hands it the frames as events. Declared before the platform, so that they outlive the agent;
 /// the clock is made first (the platform runs on it), the rest with the agent by
-/// start_robot_agent.
+/// start_agent.
 struct RobotParts {
   std::shared_ptr<platform::ScaledClock> platform_clock;
   std::unique_ptr<robots::agents::PlatformSimClock> clock;
@@ -84,27 +93,27 @@ void make_clock(const RobotArgs& a, RobotParts& parts) {
   parts.clock = std::make_unique<robots::agents::PlatformSimClock>(*parts.platform_clock);
 }
 
-/// All of the robot agent's construction: its link, feed and feed reader (into `parts`) and the
-/// agent itself, `name` on `platform`, reporting its state changes to `observer`.
-std::shared_ptr<robots::agents::RobotAgent> start_robot_agent(
-    const RobotArgs& a, const Policies& policies, const std::string& name,
-    platform::Platform& platform, RobotParts& parts,
-    std::function<void(const robots::agents::RobotEvent&)> observer) {
-  const auto sphero = core::parse_host_port(a.sphero_udp, 1);  // checked by --sphero-udp
-  robots::agents::RobotAgentConfig rc;
-  rc.robot_index = a.robot;
-  rc.seed = a.seed;
-  if (!a.led_color.empty()) {
-    robots::vision::LedColor c;
-    try {
-      c = robots::vision::parse_led_color(a.led_color);
-    } catch (const core::Error& e) {
-      throw CLI::ValidationError("--led-color", e.what());
-    }
-    rc.led_color = std::array<std::uint8_t, 3>{c.red, c.green, c.blue};
+/// The robot's LED colour of --led-color, if given.
+std::optional<std::array<std::uint8_t, 3>> led_color(const RobotArgs& a) {
+  if (a.led_color.empty()) return std::nullopt;
+  try {
+    const auto c = robots::vision::parse_led_color(a.led_color);
+    return std::array<std::uint8_t, 3>{c.red, c.green, c.blue};
+  } catch (const core::Error& e) {
+    throw CLI::ValidationError("--led-color", e.what());
   }
+}
+
+/// The robot agent's link and feed (into `parts`), the agent `make(link, feed)` builds, and the
+/// feed's reader that hands it the frames as events.
+template <class A>
+std::shared_ptr<A> start_agent(
+    const RobotArgs& a, RobotParts& parts,
+    const std::function<std::shared_ptr<A>(robots::sphero::SpheroLink&,
+                                           robots::camera::CameraFeedReceiver&)>& make) {
+  const auto sphero = core::parse_host_port(a.sphero_udp, 1);  // checked by --sphero-udp
   robots::sphero::LinkConfig link_config;
-  link_config.command_interval = rc.roll_time;  // roll for 50 ms, then stop, as in the mission
+  link_config.command_interval = robots::agents::RobotAgentConfig{}.roll_time;  // as the mission
   parts.link = std::make_unique<robots::sphero::UdpSpheroLink>(
       sphero.host, static_cast<std::uint16_t>(sphero.port),
       static_cast<std::uint16_t>(a.reply_port), *parts.clock, link_config);
@@ -112,8 +121,7 @@ std::shared_ptr<robots::agents::RobotAgent> start_robot_agent(
   feed_config.port = static_cast<std::uint16_t>(a.camera_port);
   if (!a.camera_key.empty()) feed_config.key = robots::camera::CameraKey::load(a.camera_key);
   parts.feed = std::make_unique<robots::camera::CameraFeedReceiver>(*parts.clock, feed_config);
-  auto agent = platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, *parts.link,
-                                                                 *parts.feed, std::move(observer));
+  auto agent = make(*parts.link, *parts.feed);
   parts.pump = std::make_unique<robots::agents::FeedPump>(*parts.feed, *parts.platform_clock);
   parts.pump->subscribe([robot = std::weak_ptr(agent)] {
     if (auto r = robot.lock()) r->frame_arrived();
@@ -123,7 +131,20 @@ std::shared_ptr<robots::agents::RobotAgent> start_robot_agent(
 }
 
 void run_robot(const RobotArgs& a) {
-  const Policies policies = read_policies(a);
+  const bool fleet = !a.policy_fleet.empty();
+  if (fleet && a.robots < 1)
+    throw CLI::ValidationError("--robots", "--policy-fleet needs --robots, the fleet's size");
+  if (fleet && a.robot >= a.robots)
+    throw CLI::ValidationError("--robot", "robot " + std::to_string(a.robot) +
+                                              " is not one of the fleet's " +
+                                              std::to_string(a.robots));
+  if (fleet && (!a.policy_landmarks.empty() || !a.policy_stations.empty()))
+    throw CLI::ValidationError("--policy-fleet",
+                               "give either --policy-fleet or the thesis' two policies");
+  const Policies policies = fleet ? Policies{} : read_policies(a);
+  std::optional<policy::FleetPolicy> fleet_policy;
+  if (fleet)
+    fleet_policy.emplace(policy::read_fleet_policy(policy::read_policy_file(a.policy_fleet)));
   const std::string name = "robot" + std::to_string(a.robot);
   RobotParts parts;  // before the platform: outlives the agent
   make_clock(a, parts);
@@ -144,18 +165,43 @@ void run_robot(const RobotArgs& a) {
   const auto mqtt = make_link(platform, peripheral_link_options(a.broker, name), "--mqtt");
   platform.add_transport(mqtt);
   mqtt->start();  // the main container first knows the container, then the agent (its status)
-  auto agent = start_robot_agent(
-      a, policies, name, platform, parts, [](const robots::agents::RobotEvent& e) {
-        print_line(robot_protocol::to_json_line(robot_protocol::State{
-            e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time),
-            e.detail}));
-      });
+  auto observer = [](const robots::agents::RobotEvent& e) {
+    print_line(robot_protocol::to_json_line(robot_protocol::State{
+        e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time), e.detail}));
+  };
+  using robots::camera::CameraFeedReceiver;
+  using robots::sphero::SpheroLink;
+  std::function<robots::agents::RobotStatistics()> statistics;
+  if (fleet) {
+    robots::agents::FleetRobotConfig rc;
+    rc.robot_index = a.robot;
+    rc.robots = a.robots;
+    rc.seed = a.seed;
+    rc.led_color = led_color(a);
+    auto agent = start_agent<robots::agents::FleetRobotAgent>(
+        a, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
+          return platform.create_agent<robots::agents::FleetRobotAgent>(name, rc, *fleet_policy,
+                                                                        link, feed, observer);
+        });
+    statistics = [agent] { return agent->statistics(); };
+  } else {
+    robots::agents::RobotAgentConfig rc;
+    rc.robot_index = a.robot;
+    rc.seed = a.seed;
+    rc.led_color = led_color(a);
+    auto agent = start_agent<robots::agents::RobotAgent>(
+        a, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
+          return platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, link, feed,
+                                                                   observer);
+        });
+    statistics = [agent] { return agent->statistics(); };
+  }
   print_line(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
   std::string line;
   while (std::getline(std::cin, line) && line != "quit") {
   }
   parts.pump->stop();
-  const auto stats = agent->statistics();
+  const auto stats = statistics();
   print_line(robot_protocol::to_json_line(robot_protocol::Stats{
       stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed(),
       parts.feed->statistics().inauthentic()}));
@@ -174,13 +220,18 @@ void setup_robot(CLI::App& root) {
       ->add_option("--robot", a->robot,
                    "robot index K: agent robotK, container robotK, index in the policies")
       ->required()
-      ->check(CLI::Range(0, 15));
+      ->check(CLI::Range(0, 63));
   robot->add_option("--policy-landmarks", a->policy_landmarks, "the landmarks team policy")
-      ->required()
       ->check(CLI::ExistingFile);
   robot->add_option("--policy-stations", a->policy_stations, "the stations team policy")
-      ->required()
       ->check(CLI::ExistingFile);
+  robot
+      ->add_option("--policy-fleet", a->policy_fleet,
+                   "instead of the thesis' two: one of the fleet's robots, driving with this "
+                   "goal-assigned policy (coral arena train --task assigned)")
+      ->check(CLI::ExistingFile);
+  robot->add_option("--robots", a->robots, "with --policy-fleet: the fleet's size (camera ids)")
+      ->check(CLI::Range(1, 64));
   robot
       ->add_option("--sphero-udp", a->sphero_udp,
                    "HOST:PORT of the Sphero link carried over UDP (a simulated robot)")

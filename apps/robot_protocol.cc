@@ -13,11 +13,12 @@ using robots::agents::RobotState;
 const std::string kContext = "the message";
 
 RobotState state_named(const std::string& name) {
-  for (RobotState s : {RobotState::kIdle, RobotState::kToLocation, RobotState::kWait,
-                       RobotState::kInform, RobotState::kToStation})
+  for (RobotState s :
+       {RobotState::kIdle, RobotState::kToLocation, RobotState::kWait, RobotState::kInform,
+        RobotState::kToStation, RobotState::kToGoal, RobotState::kHolding})
     if (name == robots::agents::to_string(s)) return s;
   throw core::Error("unknown robot state \"" + name + "\"",
-                    "IDLE, TO_LOCATION, WAIT, INFORM or TO_STATION");
+                    "IDLE, TO_LOCATION, WAIT, INFORM, TO_STATION, TO_GOAL or HOLDING");
 }
 
 Message read_ready(const core::Json& j) {

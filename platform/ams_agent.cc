@@ -18,8 +18,40 @@ void reply_management(Agent& agent, const acl::AclMessage& request, Performative
   agent.send(std::move(reply));
 }
 
+namespace {
+
+// (iota ?x (dead-agent ?x))
+SlExpression dead_agent_reference() {
+  return SlExpression::list(
+      {SlExpression::word("iota"), SlExpression::word("?x"),
+       SlExpression::list({SlExpression::word("dead-agent"), SlExpression::word("?x")})});
+}
+
+}  // namespace
+
+std::string dead_agent_subscription_content() {
+  return SlExpression::list({dead_agent_reference()}).to_string();
+}
+
+acl::AgentId dead_agent_from_inform(const acl::AclMessage& inform) {
+  const auto content = acl::parse_sl_sequence(inform.content);
+  const SlExpression* equal = content.size() == 1 ? &content[0] : nullptr;
+  if (equal && equal->is_list() && equal->items.size() == 1) equal = &equal->items[0];
+  if (!equal || equal->head() != "=" || equal->items.size() != 3 ||
+      !(equal->items[1] == dead_agent_reference()))
+    throw core::Error("not a dead-agent inform ((= (iota ?x (dead-agent ?x)) <aid>)): " +
+                      inform.content.substr(0, 80));
+  return acl::agent_id_from_sl(equal->items[2]);
+}
+
 void AmsAgent::setup() {
+  exit_observer_ = platform().add_exit_observer(
+      [this](const acl::AgentId& aid) { post([this, aid] { agent_left(aid); }); });
   add_behaviour(std::make_unique<LambdaCyclic>([this](Behaviour& self) {
+    auto subscription =
+        receive(acl::MessageTemplate::match_performative(Performative::kSubscribe) ||
+                acl::MessageTemplate::match_performative(Performative::kCancel));
+    if (subscription) return this->subscribe(*subscription);
     auto message = receive(acl::MessageTemplate::match_performative(Performative::kRequest));
     if (!message) {
       // Anything else addressed to the AMS (e.g. failures bounced to it) is dropped.
@@ -30,6 +62,71 @@ void AmsAgent::setup() {
     }
     handle(*message);
   }));
+}
+
+void AmsAgent::take_down() { platform().remove_exit_observer(exit_observer_); }
+
+void AmsAgent::subscribe(const acl::AclMessage& m) {
+  auto same = [&](const acl::AclMessage& s) {
+    return s.sender && m.sender && s.sender->name == m.sender->name &&
+           s.conversation_id == m.conversation_id;
+  };
+  if (m.performative == Performative::kCancel) {
+    std::erase_if(dead_agent_subscriptions_, same);
+    return;
+  }
+  if (!m.sender) return;
+  std::vector<SlExpression> content;
+  try {
+    content = acl::parse_sl_sequence(m.content);
+  } catch (const acl::ParseError& e) {
+    reply_management(*this, m, Performative::kNotUnderstood,
+                     SlExpression::list({SlExpression::string(acl::serialize_message(m)),
+                                         SlExpression::list({SlExpression::word("error"),
+                                                             SlExpression::string(e.what())})})
+                         .to_string());
+    return;
+  }
+  // The content `((iota ?x (dead-agent ?x)))`: one expression, the referential one.
+  if (content.size() != 1 || !content[0].is_list() || content[0].items.size() != 1 ||
+      !(content[0].items[0] == dead_agent_reference())) {
+    reply_management(
+        *this, m, Performative::kRefuse,
+        SlExpression::list({SlExpression::list({SlExpression::word("unsupported-value"),
+                                                SlExpression::string(m.content)})})
+            .to_string());
+    return;
+  }
+  std::erase_if(dead_agent_subscriptions_, same);
+  dead_agent_subscriptions_.push_back(m);
+  acl::AclMessage agree = m.create_reply(Performative::kAgree);
+  agree.protocol = "fipa-subscribe";
+  agree.content = m.content;
+  send(std::move(agree));
+}
+
+void AmsAgent::agent_left(const acl::AgentId& aid) {
+  // A subscriber that left has no more subscriptions.
+  std::erase_if(dead_agent_subscriptions_,
+                [&](const acl::AclMessage& s) { return s.sender->name == aid.name; });
+  // So has a local subscriber that is gone (e.g. while the platform shuts down).
+  const std::string local = "@" + platform().name();
+  std::erase_if(dead_agent_subscriptions_, [&](const acl::AclMessage& s) {
+    const std::string& name = s.sender->name;
+    const bool here = name.size() > local.size() &&
+                      name.compare(name.size() - local.size(), local.size(), local) == 0;
+    return here && !platform().find_agent(name);
+  });
+  for (const auto& s : dead_agent_subscriptions_) {
+    acl::AclMessage inform = s.create_reply(Performative::kInform);
+    inform.protocol = "fipa-subscribe";
+    inform.language = kSlLanguage;
+    inform.content =
+        SlExpression::list({SlExpression::list({SlExpression::word("="), dead_agent_reference(),
+                                                acl::agent_id_to_sl(aid)})})
+            .to_string();
+    send(std::move(inform));
+  }
 }
 
 void AmsAgent::handle(const acl::AclMessage& request) {

@@ -6,6 +6,7 @@
 #include "acl/string_codec.h"
 #include "core/error.h"
 #include "platform/agent_management.h"
+#include "platform/ams_agent.h"
 #include "platform/ams_orders.h"
 #include "platform/platform.h"
 #include "platform/test_util.h"
@@ -246,6 +247,65 @@ TEST(AmsAgent, SearchDescribeSuspendAndKillOverAcl) {
   EXPECT_EQ(second.messages()[1].performative, Performative::kFailure);
   EXPECT_NE(second.messages()[1].content.find("not-registered"), std::string::npos);
   ASSERT_TRUE(target->wait_for_state(AgentState::kDeleted, 5s));
+}
+
+TEST(AmsAgent, DeadAgentSubscribersHearOfEveryAgentThatLeavesUntilTheyCancel) {
+  Inbox inbox;
+  Platform platform(testing::options("p", 2));
+  auto subscribe = [&](const std::string& content, const std::string& conversation) {
+    AclMessage m(Performative::kSubscribe);
+    m.receivers = {platform.ams_aid()};
+    m.protocol = "fipa-subscribe";
+    m.language = kSlLanguage;
+    m.content = content;
+    m.conversation_id = conversation;
+    return m;
+  };
+  auto first = platform.create_agent<LambdaAgent>("first", nullptr);
+  auto second = platform.create_agent<LambdaAgent>("second", nullptr);
+  auto watcher = client(platform, "watcher", inbox,
+                        {subscribe(dead_agent_subscription_content(), "dead"),
+                         subscribe("((iota ?x (born-agent ?x)))", "other"),
+                         subscribe("((iota ?x (dead-agent", "broken")});
+  ASSERT_TRUE(inbox.wait_for(3));
+  auto by_conversation = [&](const std::string& c) {
+    std::vector<AclMessage> out;
+    for (const auto& m : inbox.messages())
+      if (m.conversation_id == c) out.push_back(m);
+    return out;
+  };
+  ASSERT_EQ(by_conversation("dead").size(), 1u);
+  EXPECT_EQ(by_conversation("dead")[0].performative, Performative::kAgree);
+  ASSERT_EQ(by_conversation("other").size(), 1u);
+  EXPECT_EQ(by_conversation("other")[0].performative, Performative::kRefuse);
+  EXPECT_NE(by_conversation("other")[0].content.find("unsupported-value"), std::string::npos);
+  ASSERT_EQ(by_conversation("broken").size(), 1u);
+  EXPECT_EQ(by_conversation("broken")[0].performative, Performative::kNotUnderstood);
+
+  // Killed over the typed API: the subscriber is told, naming the agent.
+  ASSERT_TRUE(platform.kill_agent("first"));
+  ASSERT_TRUE(inbox.wait_for(4));
+  const auto told = by_conversation("dead");
+  ASSERT_EQ(told.size(), 2u);
+  EXPECT_EQ(told[1].performative, Performative::kInform);
+  EXPECT_EQ(dead_agent_from_inform(told[1]).name, "first@p");
+  EXPECT_THROW(dead_agent_from_inform(by_conversation("other")[0]), core::Error);
+
+  // After a cancel, nothing more.
+  AclMessage cancel(Performative::kCancel);
+  cancel.receivers = {platform.ams_aid()};
+  cancel.conversation_id = "dead";
+  cancel.protocol = "fipa-subscribe";
+  cancel.sender = watcher->aid();
+  platform.send(cancel);
+  Inbox probe;
+  auto third =
+      client(platform, "third", probe, {subscribe(dead_agent_subscription_content(), "x")});
+  ASSERT_TRUE(probe.wait_for(1));  // the AMS has handled the cancel before this subscription
+  ASSERT_TRUE(platform.kill_agent("second"));
+  ASSERT_TRUE(probe.wait_for(2));  // the third subscriber hears of it …
+  EXPECT_EQ(dead_agent_from_inform(probe.messages()[1]).name, "second@p");
+  EXPECT_EQ(by_conversation("dead").size(), 2u);  // … the watcher, who cancelled, does not
 }
 
 TEST(Platform, DeliverEncodedParsesOrThrows) {

@@ -60,11 +60,29 @@ void Platform::register_agent(const std::shared_ptr<Agent>& agent) {
 }
 
 void Platform::unregister_agent(const Agent& agent) {
-  std::unique_lock lock(registry_mutex_);
-  auto it = registry_.find(agent.aid().name);
-  if (it == registry_.end()) return;
-  auto held = it->second.lock();
-  if (!held || held.get() == &agent) registry_.erase(it);
+  {
+    std::unique_lock lock(registry_mutex_);
+    auto it = registry_.find(agent.aid().name);
+    if (it == registry_.end()) return;
+    auto held = it->second.lock();
+    if (held && held.get() != &agent) return;  // the name went to another agent meanwhile
+    registry_.erase(it);
+  }
+  std::shared_lock lock(exit_observers_mutex_);
+  for (const auto& [id, observer] : exit_observers_) observer(agent.aid());
+}
+
+Platform::ObserverId Platform::add_exit_observer(
+    std::function<void(const acl::AgentId&)> observer) {
+  std::unique_lock lock(exit_observers_mutex_);
+  const ObserverId id = ++next_exit_observer_;
+  exit_observers_.emplace_back(id, std::move(observer));
+  return id;
+}
+
+void Platform::remove_exit_observer(ObserverId id) {
+  std::unique_lock lock(exit_observers_mutex_);  // waits for observers running now
+  std::erase_if(exit_observers_, [id](const auto& entry) { return entry.first == id; });
 }
 
 void Platform::register_agent_type(const std::string& type,

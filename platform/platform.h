@@ -141,6 +141,12 @@ class Platform {
   /// sender (those are logged).
   void send_failure(const acl::AclMessage& original, const acl::AgentId& receiver,
                     const std::string& reason);
+  /// Calls `observer` with the AID of every agent that leaves the platform (deleted, killed, or
+  /// a remote agent's proxy removed when its container died), after it left, on the thread that
+  /// removed it (keep it short and thread-safe: post an event). The AMS's dead-agent
+  /// subscriptions are built on it (ams_agent.h). Removal as for message observers.
+  ObserverId add_exit_observer(std::function<void(const acl::AgentId&)> observer);
+  void remove_exit_observer(ObserverId id);
   /// Messages routed since start (for statistics).
   std::uint64_t messages_routed() const { return routed_.load(std::memory_order_relaxed); }
 
@@ -161,6 +167,9 @@ class Platform {
   std::vector<std::pair<ObserverId, std::function<void(const acl::AclMessage&)>>> observers_;
   ObserverId next_observer_ = 0;
   std::atomic<bool> has_observers_{false};
+  mutable std::shared_mutex exit_observers_mutex_;
+  std::vector<std::pair<ObserverId, std::function<void(const acl::AgentId&)>>> exit_observers_;
+  ObserverId next_exit_observer_ = 0;
   std::mutex containers_mutex_;
   std::vector<std::unique_ptr<Container>> containers_;
 };

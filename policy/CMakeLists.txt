@@ -15,8 +15,8 @@ coral_test(policy_approx_test SOURCES features_test.cc mlp_test.cc function_poli
            LIBS coral_policy_approx)
 
 # Multi-agent (issue 4): team features and the team policy file, shared by learning and robots.
-add_library(coral_policy_team team_features.cc team_policy.cc team_policy_file.cc)
+add_library(coral_policy_team team_features.cc team_policy.cc team_policy_file.cc fleet_policy.cc)
 target_link_libraries(coral_policy_team PUBLIC coral_policy_approx)
 coral_app_link(coral_policy_team)
-coral_test(policy_team_test SOURCES team_features_test.cc team_policy_file_test.cc
+coral_test(policy_team_test SOURCES team_features_test.cc team_policy_file_test.cc fleet_policy_test.cc
            LIBS coral_policy_team)

@@ -36,15 +36,20 @@ endif()
 # robots/agents: the broker and robot agents of SPEC §6.1 and the whole mission (issue 7).
 add_library(coral_robot_agents
   agents/platform_time.cc agents/feed_pump.cc agents/showcase.cc agents/mission_content.cc agents/robot_agent.cc agents/broker_agent.cc
+  agents/fleet_content.cc agents/fleet_robot_agent.cc agents/fleet_broker_agent.cc
   agents/mission.cc)
 target_link_libraries(coral_robot_agents PUBLIC coral_robots coral_platform coral_policy_team)
 coral_app_link(coral_robot_agents)
-coral_test(robot_agents_test SOURCES agents/agents_test.cc LIBS coral_robot_agents)
+coral_test(robot_agents_test SOURCES agents/agents_test.cc agents/fleet_test.cc LIBS coral_robot_agents)
 
 # Fleet benchmark (bench/mission_bench.cc): the mission with many robot agents in virtual time.
 add_executable(mission_bench ${PROJECT_SOURCE_DIR}/bench/mission_bench.cc)
 target_link_libraries(mission_bench PRIVATE coral_robot_agents)
 set_target_properties(mission_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+# The fleet (issue 16): missions by Contract Net and one round's time (bench/fleet_bench.cc).
+add_executable(fleet_bench ${PROJECT_SOURCE_DIR}/bench/fleet_bench.cc)
+target_link_libraries(fleet_bench PRIVATE coral_robot_agents)
+set_target_properties(fleet_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 # robots/vision (issue 18): the camera PC's LED tracker, its calibration and rendered footage, on
 # OpenCV (Debian libopencv-dev; ArUco from its contrib modules).

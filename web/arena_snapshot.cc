@@ -8,6 +8,7 @@ nlohmann::json to_json(const ArenaSnapshot& snapshot) {
     nlohmann::json r = {{"id", robot.id},       {"x", robot.x},         {"y", robot.y},
                         {"state", robot.state}, {"agent", robot.agent}, {"color", robot.color}};
     if (robot.heading_degrees) r["heading"] = *robot.heading_degrees;
+    if (!robot.goal.empty()) r["goal"] = robot.goal;
     robots.push_back(std::move(r));
   }
   nlohmann::json goals = nlohmann::json::array();

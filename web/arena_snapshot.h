@@ -26,6 +26,9 @@ struct ArenaRobot {
   std::string agent;
   /// CSS colour of its marker (e.g. "#2e7d32"); empty = the page picks one.
   std::string color;
+  /// The id of the goal it was allocated (the fleet's Contract Net), if any; the page draws a
+  /// line to it.
+  std::string goal;
 };
 
 /// A goal (landmark or station).

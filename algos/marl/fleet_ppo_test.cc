@@ -1,12 +1,14 @@
 // MAPPO and IPPO on the fleet arena: the same seed gives the same run whatever the thread count;
 // the curriculum runs its stages in order; a CI-sized run learns the assigned task; the
-// evaluation counts every episode once.
+// evaluation counts every episode once; the platform's fleet observation (policy/fleet_policy.h)
+// is the arena's, number for number.
 
 #include "algos/marl/fleet_ppo.h"
 
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "policy/fleet_policy.h"
 
 namespace coral::algos::marl {
 namespace {
@@ -34,6 +36,55 @@ policy::SharedActorPolicy staying(int observation_size, bool uniform = false) {
   network.weight(0).setZero();
   network.bias(0) << 0, 0, 0, 0, uniform ? 0 : 1;
   return policy::SharedActorPolicy(network, policy::SharedActorPolicy::Rule::kGreedy);
+}
+
+TEST(FleetPpo, ThePlatformsObservationIsTheArenasBitForBit) {
+  for (const double neighbour_scale : {40.0, 0.0}) {
+    for (const double goal_scale : {8.0, 0.0}) {
+      envs::fleet::FleetConfig config;
+      config.task = envs::fleet::Task::kAssigned;
+      config.robots = 12;
+      config.neighbours = 4;
+      config.neighbour_scale = neighbour_scale;
+      config.goal_scale = goal_scale;
+      const int envs = 3, n = config.robots, size = config.observation_size();
+      envs::fleet::FleetBatch batch(config, envs, 5);
+      const auto spec = policy::FleetObservationSpec::from_env_config(config.to_json(), "test");
+      ASSERT_EQ(spec.observation_size(), size);
+      std::vector<float> obs(static_cast<std::size_t>(envs * n * size)), mine(size);
+      std::vector<float> rewards(static_cast<std::size_t>(envs * n));
+      std::vector<std::uint8_t> ends(envs);
+      std::vector<envs::fleet::Outcome> outcomes(envs);
+      std::vector<int> lengths(envs), actions(static_cast<std::size_t>(envs * n)), scratch;
+      batch.reset(obs);
+      core::Rng rng(7);
+      int compared = 0;
+      for (int step = 0; step < 40; ++step) {
+        for (int e = 0; e < envs; ++e) {
+          const auto x = batch.robot_x(e), y = batch.robot_y(e);
+          const auto gx = batch.goal_x(e), gy = batch.goal_y(e);
+          const auto goal_of = batch.goal_of(e);
+          for (int i = 0; i < n; ++i) {
+            std::vector<policy::XY> others;
+            for (int q = 0; q < n; ++q)
+              if (q != i) others.push_back({double(x[q]), double(y[q])});
+            const int g = goal_of[static_cast<std::size_t>(i)];
+            policy::fleet_observation(spec, {double(x[i]), double(y[i])},
+                                      {double(gx[g]), double(gy[g])}, others, mine, scratch);
+            const float* theirs = obs.data() + (e * n + i) * size;
+            for (int k = 0; k < size; ++k) {
+              ASSERT_EQ(mine[static_cast<std::size_t>(k)], theirs[k])
+                  << "env " << e << " robot " << i << " number " << k << " step " << step;
+              ++compared;
+            }
+          }
+        }
+        for (auto& a : actions) a = rng.uniform_int(0, 4);
+        batch.step(actions, {obs, rewards, ends, outcomes, lengths});
+      }
+      EXPECT_EQ(compared, 40 * envs * n * size);
+    }
+  }
 }
 
 TEST(FleetPpo, TheSameSeedGivesTheSameRunWhateverTheThreadCount) {

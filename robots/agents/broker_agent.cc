@@ -18,15 +18,19 @@ BrokerAgent::BrokerAgent(BrokerConfig config,
   if (config_.tasks.empty()) throw core::Error("broker: the mission has no task");
 }
 
-void BrokerAgent::setup() {
+void register_broker_service(platform::Agent& agent) {
   platform::DfAgentDescription description;
-  description.name = aid();
+  description.name = agent.aid();
   platform::ServiceDescription service;
-  service.name = local_name();
+  service.name = agent.local_name();
   service.type = kBrokerService;
   service.ontologies = {kArenaOntology};
   description.services.push_back(service);
-  send(df_register_request(platform().df_aid(), description));
+  agent.send(df_register_request(agent.platform().df_aid(), description));
+}
+
+void BrokerAgent::setup() {
+  register_broker_service(*this);
 
   // Search until enough robots are registered.
   struct Search : platform::TickerBehaviour {

@@ -31,6 +31,9 @@ struct MissionOutcome {
   std::vector<std::string> robots;  ///< the robot agents used (full names)
 };
 
+/// Registers `agent` with the DF as the `broker` service of the mission's ontology.
+void register_broker_service(platform::Agent& agent);
+
 /// The broker agent.
 class BrokerAgent : public platform::Agent {
  public:

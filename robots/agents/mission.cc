@@ -1,6 +1,8 @@
 #include "robots/agents/mission.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <cstdlib>
 #include <memory>
@@ -49,17 +51,13 @@ std::uint64_t robot_seed(std::uint64_t mission_seed, int robot) {
 
 }  // namespace
 
-void check_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
-                   const MissionConfig& config) {
+namespace {
+
+void check_common(const MissionConfig& config) {
   const int n = config.robots;
   if (n < 1 || n > kMaxMissionRobots)
     throw core::Error("mission: robots must be 1.." + std::to_string(kMaxMissionRobots) + ", not " +
                       std::to_string(n));
-  if (landmarks.num_agents() != n || stations.num_agents() != n) {
-    throw core::Error("mission: the policies drive " + std::to_string(landmarks.num_agents()) +
-                      " and " + std::to_string(stations.num_agents()) +
-                      " robots, the mission has " + std::to_string(n));
-  }
   if (config.speed < 0) throw core::Error("mission: speed must be > 0 (or 0 for virtual time)");
   if (config.start_remote_robots && config.speed == 0)
     throw core::Error(
@@ -67,6 +65,80 @@ void check_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy
   if (!config.starts.empty() && static_cast<int>(config.starts.size()) != n)
     throw core::Error("mission: " + std::to_string(config.starts.size()) + " starts for " +
                       std::to_string(n) + " robots");
+}
+
+}  // namespace
+
+void check_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
+                   const MissionConfig& config) {
+  check_common(config);
+  const int n = config.robots;
+  if (landmarks.num_agents() != n || stations.num_agents() != n) {
+    throw core::Error("mission: the policies drive " + std::to_string(landmarks.num_agents()) +
+                      " and " + std::to_string(stations.num_agents()) +
+                      " robots, the mission has " + std::to_string(n));
+  }
+}
+
+void check_fleet_mission(const MissionConfig& config) {
+  check_common(config);
+  core::require(config.fleet.has_value(), "mission: no fleet task");
+  const FleetTask& fleet = *config.fleet;
+  const int n = config.robots;
+  core::require(fleet.policy != nullptr, "mission: the fleet task has no policy");
+  core::require(!fleet.goals.empty() && static_cast<int>(fleet.goals.size()) <= n,
+                "mission: the fleet task has " + std::to_string(fleet.goals.size()) +
+                    " goals for " + std::to_string(n) + " robots",
+                "give 1 … robots goals");
+  core::require(static_cast<int>(config.starts.size()) == n,
+                "mission: the fleet task needs one start per robot (draw_fleet_layout)");
+  for (const auto& kill : fleet.kills) {
+    core::require(kill.robot >= 0 && kill.robot < n,
+                  "mission: kill of robot " + std::to_string(kill.robot) + ", the fleet has " +
+                      std::to_string(n) + " robots (0 … " + std::to_string(n - 1) + ")");
+    core::require(kill.seconds >= 0 && std::isfinite(kill.seconds),
+                  "mission: kill of robot " + std::to_string(kill.robot) + " at " +
+                      std::to_string(kill.seconds) + " s",
+                  "a time ≥ 0");
+  }
+  if (!fleet.kills.empty() && config.start_remote_robots && !config.kill_remote_robot)
+    throw core::Error("mission: kills of remote robot agents need kill_remote_robot");
+}
+
+FleetLayout draw_fleet_layout(int robots, int goals, std::uint64_t seed, double goal_spacing,
+                              double start_spacing, double margin, double side) {
+  core::require(
+      robots >= 1 && goals >= 1 && goals <= robots,
+      "fleet layout: " + std::to_string(goals) + " goals for " + std::to_string(robots) + " robots",
+      "give 1 … robots goals");
+  auto rng = core::Rng::stream(seed, "fleet-layout");
+  FleetLayout layout;
+  auto far = [](const std::vector<sim::Vec2>& points, sim::Vec2 p, double spacing) {
+    return std::all_of(points.begin(), points.end(), [&](const sim::Vec2& q) {
+      return std::hypot(p.x - q.x, p.y - q.y) >= spacing;
+    });
+  };
+  auto draw = [&](std::vector<sim::Vec2>& into, int count, double spacing, bool avoid_goals,
+                  const char* what) {
+    for (int i = 0; i < count; ++i) {
+      bool placed = false;
+      for (int attempt = 0; attempt < 100000 && !placed; ++attempt) {
+        const sim::Vec2 p{std::round(rng.uniform(margin, side - margin)),
+                          std::round(rng.uniform(margin, side - margin))};
+        if (far(into, p, spacing) && (!avoid_goals || far(layout.goals, p, goal_spacing))) {
+          into.push_back(p);
+          placed = true;
+        }
+      }
+      if (!placed)
+        throw core::Error("fleet layout: " + std::to_string(count) + " " + what +
+                              " do not fit the arena at spacing " + std::to_string(spacing),
+                          "fewer robots or goals");
+    }
+  };
+  draw(layout.goals, goals, goal_spacing, false, "goals");
+  draw(layout.starts, robots, start_spacing, true, "starts");
+  return layout;
 }
 
 namespace {
@@ -89,12 +161,37 @@ class Timeline {
     if (e.agent.rfind("robot", 0) != 0) return;
     const int index = std::atoi(e.agent.c_str() + 5);
     std::lock_guard lock(mutex_);
-    if (index >= 0 && index < static_cast<int>(states_.size()))
+    if (index >= 0 && index < static_cast<int>(states_.size()) &&
+        (alive_.empty() || alive_[static_cast<std::size_t>(index)]))
       states_[static_cast<std::size_t>(index)] = to_string(e.state);
   }
   std::vector<std::string> states() const {
     std::lock_guard lock(mutex_);
     return states_;
+  }
+  // The fleet's allocation and deaths, for snapshots.
+  void allocated(const std::string& robot, int goal) {
+    const int index = std::atoi(robot.c_str() + 5);
+    std::lock_guard lock(mutex_);
+    if (goal_of_.empty()) goal_of_.assign(states_.size(), -1);
+    if (index >= 0 && index < static_cast<int>(goal_of_.size()))
+      goal_of_[static_cast<std::size_t>(index)] = goal;
+  }
+  void killed(int index) {
+    std::lock_guard lock(mutex_);
+    if (alive_.empty()) alive_.assign(states_.size(), 1);
+    alive_[static_cast<std::size_t>(index)] = 0;
+    states_[static_cast<std::size_t>(index)] = "KILLED";
+    if (goal_of_.empty()) goal_of_.assign(states_.size(), -1);
+    goal_of_[static_cast<std::size_t>(index)] = -1;
+  }
+  std::vector<int> goal_of() const {
+    std::lock_guard lock(mutex_);
+    return goal_of_.empty() ? std::vector<int>(states_.size(), -1) : goal_of_;
+  }
+  std::vector<std::uint8_t> alive() const {
+    std::lock_guard lock(mutex_);
+    return alive_.empty() ? std::vector<std::uint8_t>(states_.size(), 1) : alive_;
   }
   std::vector<TimelineEntry> take() {
     std::lock_guard lock(mutex_);
@@ -108,6 +205,8 @@ class Timeline {
   mutable std::mutex mutex_;
   std::vector<TimelineEntry> entries_;
   std::vector<std::string> states_;
+  std::vector<int> goal_of_;
+  std::vector<std::uint8_t> alive_;
 };
 
 // The simulated robots and their Sphero links (served over UDP for robot agents elsewhere).
@@ -215,6 +314,9 @@ class Camera {
         snapshot.headings.push_back(arena_.simulator().state(i).heading);
       }
       snapshot.states = timeline_.states();
+      snapshot.fleet = config_.fleet.has_value();
+      snapshot.goal_of = timeline_.goal_of();
+      snapshot.alive = timeline_.alive();
       snapshot.landmarks = landmarks_;
       snapshot.stations = stations_;
       config_.on_snapshot(snapshot);
@@ -267,19 +369,19 @@ class Verdict {
 // container and the broker.
 class Mission::Parts {
  public:
-  Parts(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
-        MissionConfig config)
+  // The thesis' mission: landmarks and stations are the two policies' goals. The fleet's: the
+  // fleet's goals and the robots' starts, and no team policy.
+  Parts(MissionConfig config, std::vector<sim::Vec2> landmarks, std::vector<sim::Vec2> stations,
+        std::map<std::string, policy::TeamPolicy> policies)
       : config_(std::move(config)),
         clock_(platform::make_clock(config_.speed)),
         sim_clock_(*clock_),
-        landmarks_(goal_points(landmarks)),
-        stations_(goal_points(stations)),
+        landmarks_(std::move(landmarks)),
+        stations_(std::move(stations)),
+        policies_(std::move(policies)),
         timeline_(config_, *clock_, config_.robots),
         arena_(config_, config_.starts.empty() ? stations_ : config_.starts, sim_clock_),
-        camera_(config_, arena_, *clock_, sim_clock_, timeline_, landmarks_, stations_) {
-    policies_.emplace(kLandmarksTask, landmarks);
-    policies_.emplace(kStationsTask, stations);
-  }
+        camera_(config_, arena_, *clock_, sim_clock_, timeline_, landmarks_, stations_) {}
 
   void cancel() { verdict_.cancel(); }
 
@@ -299,22 +401,31 @@ class Mission::Parts {
       if (config_.on_platform_start) config_.on_platform_start(platform);
       auto report = [this](const RobotEvent& e) { timeline_.robot_event(e); };
       std::vector<std::shared_ptr<RobotAgent>> robots;
+      std::vector<std::shared_ptr<FleetRobotAgent>> fleet_robots;
       if (config_.start_remote_robots) {
         config_.start_remote_robots(remote_endpoints(), report);
+      } else if (config_.fleet) {
+        fleet_robots = start_fleet_robots(platform, report);
       } else {
         robots = start_robots(platform, report);
       }
       camera_.start();
-      BrokerConfig bc = config_.broker;
-      bc.robots = config_.robots;
-      platform.create_agent<BrokerAgent>("broker", bc,
-                                         [this](const MissionOutcome& o) { verdict_.set(o); });
+      auto verdict = [this](const MissionOutcome& o) { verdict_.set(o); };
+      if (config_.fleet) {
+        start_fleet_broker(platform, verdict);
+      } else {
+        BrokerConfig bc = config_.broker;
+        bc.robots = config_.robots;
+        platform.create_agent<BrokerAgent>("broker", bc, verdict);
+      }
       starting.reset();
 
       result.outcome = verdict_.wait(config_.wall_limit);
+      clock_->cancel(&kills_);
       result.sim_seconds = sim::seconds(clock_->now().time_since_epoch());
       result.messages = platform.messages_routed();
       for (const auto& robot : robots) result.robot_statistics.push_back(robot->statistics());
+      for (const auto& robot : fleet_robots) result.robot_statistics.push_back(robot->statistics());
       camera_.stop();
       if (config_.on_platform_end) config_.on_platform_end(platform);
     }
@@ -322,6 +433,11 @@ class Mission::Parts {
     result.timeline = timeline_.take();
     result.contacts = arena_.simulator().contacts();
     result.success = result.outcome.success && result.contacts.empty();
+    {
+      std::lock_guard lock(rounds_mutex_);
+      result.rounds = rounds_;
+    }
+    if (config_.fleet) result.goal_of = timeline_.goal_of();
     result.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
@@ -351,6 +467,74 @@ class Mission::Parts {
     return robots;
   }
 
+  // The fleet's robot agents, all in one container as the thesis' are.
+  std::vector<std::shared_ptr<FleetRobotAgent>> start_fleet_robots(
+      platform::Platform& platform, const std::function<void(const RobotEvent&)>& report) {
+    platform::SchedulerOptions workers;
+    workers.threads = config_.robot_workers;
+    auto& container = platform.create_container("robots", workers);
+    std::vector<std::shared_ptr<FleetRobotAgent>> robots;
+    for (int i = 0; i < config_.robots; ++i) {
+      FleetRobotConfig rc = config_.fleet->robot;
+      rc.robot_index = i;
+      rc.robots = config_.robots;
+      rc.seed = robot_seed(config_.seed, i);
+      if (static_cast<std::size_t>(i) < config_.led_colors.size())
+        rc.led_color = config_.led_colors[static_cast<std::size_t>(i)];
+      robots.push_back(container.create_agent<FleetRobotAgent>(
+          "robot" + std::to_string(i), rc, *config_.fleet->policy, arena_.link(i), camera_.feed(),
+          report));
+      std::weak_ptr<FleetRobotAgent> robot = robots.back();
+      camera_.pump().subscribe([robot] {
+        if (auto r = robot.lock()) r->frame_arrived();
+      });
+    }
+    return robots;
+  }
+
+  // The fleet's broker, its rounds recorded and shown, and the robots' deaths on the clock.
+  void start_fleet_broker(platform::Platform& platform,
+                          std::function<void(const MissionOutcome&)> verdict) {
+    FleetBrokerConfig bc = config_.fleet->broker;
+    bc.robots = config_.robots;
+    bc.goals.clear();
+    for (std::size_t g = 0; g < config_.fleet->goals.size(); ++g)
+      bc.goals.push_back(
+          {static_cast<int>(g), config_.fleet->goals[g].x, config_.fleet->goals[g].y});
+    bc.on_round = [this](const AllocationRound& r) {
+      std::string text =
+          "allocation round " + std::to_string(r.round) + ": " + std::to_string(r.goals.size()) +
+          " goal" + (r.goals.size() == 1 ? "" : "s") + ", " + std::to_string(r.proposed.size()) +
+          " proposed, " + std::to_string(r.refused.size()) + " refused, " +
+          std::to_string(r.silent.size()) + " silent;";
+      for (const auto& a : r.awards) {
+        text += " " + a.robot + "→goal" + std::to_string(a.goal);
+        timeline_.allocated(a.robot, a.goal);
+      }
+      timeline_.add("round", text);
+      std::lock_guard lock(rounds_mutex_);
+      rounds_.push_back(r);
+    };
+    platform.create_agent<FleetBrokerAgent>("broker", bc, std::move(verdict));
+    for (const auto& kill : config_.fleet->kills) {
+      const auto at =
+          platform::Clock::time_point(std::chrono::duration_cast<platform::Clock::duration>(
+              std::chrono::duration<double>(kill.seconds)));
+      const int k = kill.robot;
+      clock_->call_at(at, &kills_, [this, &platform, k] {
+        if (config_.kill_remote_robot) {
+          config_.kill_remote_robot(k);
+        } else {
+          platform.kill_agent("robot" + std::to_string(k));
+        }
+        // Its robot stops where it is (a Sphero's motion timeout does so on the real robot).
+        arena_.simulator().stop(k, clock_->now().time_since_epoch());
+        timeline_.killed(k);
+        timeline_.add("state", "robot" + std::to_string(k) + "  KILLED  (its container stopped)");
+      });
+    }
+  }
+
   RemoteRobotEndpoints remote_endpoints() {
     RemoteRobotEndpoints endpoints;
     endpoints.camera_port = camera_.port();
@@ -370,12 +554,28 @@ class Mission::Parts {
   Arena arena_;
   Camera camera_;
   Verdict verdict_;
+  const char kills_ = 0;  // the owner of the kills' timers
+  std::mutex rounds_mutex_;
+  std::vector<AllocationRound> rounds_;
 };
 
 Mission::Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
                  MissionConfig config) {
   check_mission(landmarks, stations, config);
-  parts_ = std::make_unique<Parts>(landmarks, stations, std::move(config));
+  std::map<std::string, policy::TeamPolicy> policies;
+  policies.emplace(kLandmarksTask, landmarks);
+  policies.emplace(kStationsTask, stations);
+  auto landmark_points = goal_points(landmarks), station_points = goal_points(stations);
+  parts_ = std::make_unique<Parts>(std::move(config), std::move(landmark_points),
+                                   std::move(station_points), std::move(policies));
+}
+
+Mission::Mission(MissionConfig config) {
+  check_fleet_mission(config);
+  auto goals = config.fleet->goals;
+  auto starts = config.starts;
+  parts_ = std::make_unique<Parts>(std::move(config), std::move(goals), std::move(starts),
+                                   std::map<std::string, policy::TeamPolicy>{});
 }
 
 Mission::~Mission() = default;

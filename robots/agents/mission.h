@@ -20,11 +20,15 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "policy/fleet_policy.h"
 #include "policy/team_policy.h"
 #include "robots/agents/broker_agent.h"
+#include "robots/agents/fleet_broker_agent.h"
+#include "robots/agents/fleet_robot_agent.h"
 #include "robots/agents/robot_agent.h"
 #include "robots/camera/simulated_camera.h"
 #include "robots/sim/robot_simulator.h"
@@ -46,7 +50,40 @@ struct MissionSnapshot {
   std::vector<std::string>
       states;  ///< each robot agent's latest state ("IDLE", "TO_LOCATION", ...)
   std::vector<sim::Vec2> landmarks, stations;
+  /// The fleet's task (then `landmarks` are its goals and `stations` the robots' starts): robot
+  /// k's goal (an index in landmarks) or −1, and whether it is alive.
+  bool fleet = false;
+  std::vector<int> goal_of;
+  std::vector<std::uint8_t> alive;
 };
+
+/// The fleet's task (issue 16), instead of the thesis' two: `goals` allocated by the fleet
+/// broker's Contract Net among the mission's robots, each robot driving with the shared
+/// goal-assigned policy (fleet_robot_agent.h). The robots start at MissionConfig::starts.
+struct FleetTask {
+  std::vector<sim::Vec2> goals;
+  std::shared_ptr<const policy::FleetPolicy> policy;  ///< each robot agent gets its own copy
+  FleetRobotConfig robot;                             ///< template (index, fleet size, seed set)
+  FleetBrokerConfig broker;                           ///< template (goals and robots set)
+  /// Robot k's container stops at simulated time t (seconds): in this process its agent is
+  /// killed (the AMS reports it dead, its robot stops where it is); with robot agents in other
+  /// processes, MissionConfig::kill_remote_robot is called.
+  struct Kill {
+    int robot = 0;
+    double seconds = 0;
+  };
+  std::vector<Kill> kills;
+};
+
+/// Starts and goals for a fleet task drawn from `seed`: whole numbers uniform in [margin, side −
+/// margin]², goals at least goal_spacing apart, starts at least start_spacing apart and
+/// goal_spacing from every goal (a robot left without a goal never bars the last move onto one).
+/// Throws core::Error when they do not fit.
+struct FleetLayout {
+  std::vector<sim::Vec2> starts, goals;
+};
+FleetLayout draw_fleet_layout(int robots, int goals, std::uint64_t seed, double goal_spacing = 30,
+                              double start_spacing = 20, double margin = 10, double side = 400);
 
 /// Where robot agents hosted by other processes on this host find their robots and the camera
 /// (MissionConfig::start_remote_robots).
@@ -104,6 +141,12 @@ struct MissionConfig {
   /// back through `report`. Needs speed > 0 (the processes share the steady clock).
   std::function<void(const RemoteRobotEndpoints&, std::function<void(const RobotEvent&)> report)>
       start_remote_robots;
+  /// Set: the fleet's task instead of the thesis' (the policies passed to the mission are not
+  /// used; see Mission(MissionConfig)).
+  std::optional<FleetTask> fleet;
+  /// With remote robot agents and FleetTask::kills: stops robot k's process (called on the
+  /// clock's timer thread).
+  std::function<void(int robot)> kill_remote_robot;
 };
 
 /// What happened.
@@ -121,12 +164,18 @@ struct MissionResult {
   std::uint32_t frames_captured = 0, frames_dropped = 0;
   std::size_t messages = 0;  ///< ACL messages routed
   double sim_seconds = 0.0, wall_seconds = 0.0;
+  /// The fleet's task: the allocation rounds, and each robot's last goal (−1: none).
+  std::vector<AllocationRound> rounds;
+  std::vector<int> goal_of;
 };
 
 /// Throws core::Error for a configuration no mission accepts (robots 1..kMaxMissionRobots, the
 /// policies driving config.robots robots, a speed ≥ 0, remote robot agents only in real time).
 void check_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
                    const MissionConfig& config);
+/// The same for the fleet's mission (config.fleet: a policy, 1 … robots goals, one start per
+/// robot, kills of robots that exist at times ≥ 0).
+void check_fleet_mission(const MissionConfig& config);
 
 /// One run of the mission, from its parts (mission.cc: the clock, the arena, the camera, the
 /// platform with the broker and the robots' container).
@@ -136,6 +185,9 @@ class Mission {
   /// drive `config.robots` robots).
   Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
           MissionConfig config);
+  /// The fleet's mission: `config.fleet` set, with a policy, goals and one start per robot;
+  /// throws core::Error otherwise.
+  explicit Mission(MissionConfig config);
   ~Mission();
   Mission(const Mission&) = delete;
   Mission& operator=(const Mission&) = delete;

@@ -30,6 +30,10 @@ const char* to_string(RobotState state) {
       return "INFORM";
     case RobotState::kToStation:
       return "TO_STATION";
+    case RobotState::kToGoal:
+      return "TO_GOAL";
+    case RobotState::kHolding:
+      return "HOLDING";
   }
   return "?";
 }
@@ -62,6 +66,43 @@ RobotAgent::RobotAgent(const RobotAgentConfig& config,
   positions_.resize(actions_.size());
 }
 
+void register_robot_service(platform::Agent& agent, int robot_index, const std::string& protocol) {
+  platform::DfAgentDescription description;
+  description.name = agent.aid();
+  platform::ServiceDescription service;
+  service.name = agent.local_name();
+  service.type = kRobotService;
+  service.protocols = {protocol};
+  service.ontologies = {kArenaOntology};
+  service.languages = {platform::kSlLanguage};
+  service.properties = {{"robot-index", std::to_string(robot_index)}};
+  description.services.push_back(service);
+  agent.send(df_register_request(agent.platform().df_aid(), description));
+
+  // The DF's answers to the registration (a failure is logged; the broker will not find us).
+  const auto df = agent.platform().df_aid();
+  agent.add_behaviour(
+      std::make_unique<platform::LambdaCyclic>([&agent, df](platform::Behaviour& b) {
+        auto m = agent.receive(acl::MessageTemplate::match_sender(df));
+        if (!m) return b.block();
+        if (m->performative != acl::Performative::kInform &&
+            m->performative != acl::Performative::kAgree)
+          spdlog::error("{}: the DF answered {}: {}", agent.local_name(),
+                        acl::to_string(m->performative), m->content);
+      }));
+}
+
+bool collision_reported(sphero::SpheroLink& link) {
+  bool collided = false;
+  while (auto message = link.receive(sim::SimTime(0))) {
+    if (const auto* async = std::get_if<sphero::AsyncMessage>(&*message);
+        async && async->id == kCollisionAsync) {
+      collided = true;
+    }
+  }
+  return collided;
+}
+
 sim::SimTime RobotAgent::now() const { return clock().now().time_since_epoch(); }
 
 void RobotAgent::frame_arrived() {
@@ -83,28 +124,7 @@ void RobotAgent::setup() {
     const auto& c = *config_.led_color;
     link_.send(sphero::set_rgb_led(c[0], c[1], c[2]));
   }
-  platform::DfAgentDescription description;
-  description.name = aid();
-  platform::ServiceDescription service;
-  service.name = local_name();
-  service.type = kRobotService;
-  service.protocols = {platform::kFipaRequest};
-  service.ontologies = {kArenaOntology};
-  service.languages = {platform::kSlLanguage};
-  service.properties = {{"robot-index", std::to_string(config_.robot_index)}};
-  description.services.push_back(service);
-  send(df_register_request(platform().df_aid(), description));
-
-  // The DF's answers to the registration (a failure is logged; the broker will not find us).
-  const auto df = platform().df_aid();
-  add_behaviour(std::make_unique<platform::LambdaCyclic>([this, df](platform::Behaviour& b) {
-    auto m = receive(acl::MessageTemplate::match_sender(df));
-    if (!m) return b.block();
-    if (m->performative != acl::Performative::kInform &&
-        m->performative != acl::Performative::kAgree)
-      spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m->performative),
-                    m->content);
-  }));
+  register_robot_service(*this, config_.robot_index, platform::kFipaRequest);
 
   platform::RequestResponder::Handlers handlers;
   handlers.request = [this](const acl::AclMessage& m) { return on_request(m); };
@@ -228,13 +248,7 @@ bool RobotAgent::goals_covered(const std::vector<policy::XY>& positions, const s
 }
 
 bool RobotAgent::check_collision() {
-  bool collided = false;
-  while (auto message = link_.receive(sim::SimTime(0))) {
-    if (const auto* async = std::get_if<sphero::AsyncMessage>(&*message);
-        async && async->id == kCollisionAsync) {
-      collided = true;
-    }
-  }
+  const bool collided = collision_reported(link_);
   if (collided) {
     std::lock_guard lock(stats_mutex_);
     ++stats_.collisions;

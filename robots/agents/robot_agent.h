@@ -38,10 +38,11 @@
 
 namespace coral::robots::agents {
 
-/// States of the robot agent's machine.
-enum class RobotState { kIdle, kToLocation, kWait, kInform, kToStation };
+/// States of the robot agent's machine (the fleet's robots, fleet_robot_agent.h, use kIdle,
+/// kToGoal and kHolding).
+enum class RobotState { kIdle, kToLocation, kWait, kInform, kToStation, kToGoal, kHolding };
 
-/// "IDLE", "TO_LOCATION", "WAIT", "INFORM", "TO_STATION".
+/// "IDLE", "TO_LOCATION", "WAIT", "INFORM", "TO_STATION", "TO_GOAL", "HOLDING".
 const char* to_string(RobotState state);
 
 /// Settings of a robot agent (defaults: the thesis').
@@ -79,7 +80,17 @@ struct RobotStatistics {
   std::size_t actions = 0;      ///< roll commands sent
   std::size_t stale_stops = 0;  ///< times the robot was stopped for a stale fix
   std::size_t collisions = 0;   ///< collision messages from the robot while driving
+  std::size_t shielded = 0;     ///< fleet robots: moves the shield turned into a stay
+  std::size_t escapes = 0;      ///< fleet robots: random moves out of a standstill
 };
+
+/// Registers `agent` with the DF as a `robot` service speaking `protocol` (property
+/// robot-index), and logs the DF's answer when it is not a success.
+void register_robot_service(platform::Agent& agent, int robot_index, const std::string& protocol);
+
+/// Reads every message the link has without waiting; true if one was a collision (Sphero's
+/// collision-detected async message).
+bool collision_reported(sphero::SpheroLink& link);
 
 /// The robot agent.
 class RobotAgent : public platform::Agent {

@@ -47,8 +47,14 @@ function drawArena() {
     g.strokeStyle = goal.covered ? '#2e7d32' : '#ef6c00'; g.setLineDash([3, 3]); g.stroke(); g.setLineDash([]);
     g.fillStyle = '#6b7585'; g.font = '11px system-ui'; g.fillText(goal.id, X(goal.x) + 9, Y(goal.y) - 8);
   }
+  const goalsById = new Map(frame.goals.map((goal) => [goal.id, goal]));
   frame.robots.forEach((robot, i) => {
     const color = robot.color || PALETTE[i % PALETTE.length];
+    const target = robot.goal && goalsById.get(robot.goal);
+    if (target) {  // the goal the broker allocated it
+      g.strokeStyle = color; g.setLineDash([2, 4]); g.beginPath();
+      g.moveTo(X(robot.x), Y(robot.y)); g.lineTo(X(target.x), Y(target.y)); g.stroke(); g.setLineDash([]);
+    }
     const trail = state.trails[robot.id] || [];
     g.strokeStyle = color; g.globalAlpha = 0.35; g.lineWidth = 2; g.beginPath();
     trail.forEach(([x, y], k) => (k ? g.lineTo(X(x), Y(y)) : g.moveTo(X(x), Y(y)))); g.stroke();
@@ -70,6 +76,7 @@ function showRobots() {
     const row = html('tr', { 'data-robot': robot.id, 'data-x': robot.x, 'data-y': robot.y, 'data-state': robot.state });
     const name = html('td'); name.append(html('span', { class: 'swatch', style: 'background:' + (robot.color || PALETTE[i % PALETTE.length]) }), robot.id);
     const st = html('td'); st.append(html('span', { class: 'state ' + robot.state }, robot.state));
+    if (robot.goal) { row.dataset.goal = robot.goal; st.append(' → ' + robot.goal); }
     row.append(name, html('td', {}, shortName(robot.agent)), st,
       html('td', { class: 'num' }, robot.x.toFixed(1)), html('td', { class: 'num' }, robot.y.toFixed(1)));
     body.append(row);

@@ -1,0 +1,107 @@
+"""CLI test of `coral demo --task any` (issue 16): the fleet's goals allocated by Contract Net and
+driven to with the built-in goal-assigned policy — in one process in virtual time with a robot
+killed, and with every robot agent a `coral robot` process over a real Mosquitto broker, where
+the kill is a SIGKILL of the robot's process; bad options are named (exit 2)."""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import unittest
+
+from mosquitto_support import Broker
+
+CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
+
+
+def run(*args, timeout=600):
+    return subprocess.run([CORAL, *args], capture_output=True, text=True, timeout=timeout)
+
+
+def rounds(stdout):
+    """The allocation rounds the timeline printed: (round, awards as {robot: goal})."""
+    out = []
+    for m in re.finditer(r"allocation round (\d+): .*?;(.*)", stdout):
+        out.append((int(m.group(1)), dict((r, int(g)) for r, g in re.findall(r"(robot\d+)→goal(\d+)", m.group(2)))))
+    return out
+
+
+class FleetDemoTest(unittest.TestCase):
+    def test_a_killed_robots_goal_is_taken_over_in_virtual_time(self):
+        with tempfile.TemporaryDirectory() as out:
+            r = run("demo", "--task", "any", "--robots", "10", "--goals", "8", "--speed", "0", "--seed", "4",
+                    "--kill", "robot0@0.6", "--kill", "9@0.6", "--out", out)
+            self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-2000:])
+            self.assertIn("mission succeeded", r.stdout)
+            self.assertIn("every goal reached: 8 goals", r.stdout)
+            for text in ("broker -> robot0,robot1,robot2", "cfp [fipa-contract-net]", "-> broker  propose",
+                         "broker -> robot", "accept-proposal", "-> broker  inform [fipa-contract-net]",
+                         "robot0  KILLED", "robot9  KILLED", "0 contacts", "ams -> broker  inform [fipa-subscribe]"):
+                self.assertIn(text, r.stdout)
+            found = rounds(r.stdout)
+            self.assertGreaterEqual(len(found), 1)
+            first = found[0][1]
+            self.assertEqual(len(first), 8)  # every goal awarded, each to a different robot
+            self.assertEqual(len(set(first.values())), 8)
+            # Each killed robot that carried a goal: its goal is offered again and taken by another.
+            later = {}
+            for _, awards in found[1:]:
+                later.update(awards)
+            for victim in ("robot0", "robot9"):
+                if victim in first:
+                    self.assertIn(first[victim], later.values(), r.stdout[-3000:])
+                    self.assertNotIn(victim, later)
+            self.assertGreater(os.path.getsize(os.path.join(out, "mission.png")), 5000)
+
+    def test_sixteen_robot_processes_over_mqtt_with_a_kill(self):
+        broker = Broker()
+        try:
+            with tempfile.TemporaryDirectory() as out:
+                r = run("demo", "--task", "any", "--robots", "16", "--goals", "12", "--mqtt", broker.url,
+                        "--speed", "2", "--seed", "2", "--kill", "robot3@2", "--out", out)
+                self.assertEqual(r.returncode, 0, r.stdout[-4000:] + r.stderr[-2000:])
+                self.assertIn("mission succeeded", r.stdout)
+                for text in ("robot containers in their own processes", "mqtt   container robot15 joined",
+                             "robot3  KILLED", "0 contacts", "every goal reached: 12 goals"):
+                    self.assertIn(text, r.stdout)
+                found = rounds(r.stdout)
+                first = found[0][1]
+                self.assertEqual(len(first), 12)
+                if "robot3" in first:  # its goal went to another robot in a later round
+                    later = {}
+                    for _, awards in found[1:]:
+                        later.update(awards)
+                    self.assertIn(first["robot3"], later.values(), r.stdout[-3000:])
+                actions = int(re.search(r"(\d+) actions", r.stdout).group(1))
+                self.assertGreater(actions, 100)  # counted by the robot processes that left
+        finally:
+            broker.close()
+
+    def test_bad_options_are_named(self):
+        with tempfile.TemporaryDirectory() as out:
+            cases = [
+                (("--task", "any", "--robots", "4", "--goals", "5"), "5 goals for 4 robots"),
+                (("--task", "any", "--robots", "4", "--kill", "robot4@1"), "there is no robot 4"),
+                (("--task", "any", "--robots", "4", "--kill", "robot1"), "no '@'"),
+                (("--task", "any", "--robots", "4", "--kill", "robot1@soon"), "is not a time"),
+                (("--robots", "12"), "the thesis' task runs 1 … 8 robots"),
+                (("--goals", "2"), "give --task any"),
+                (("--task", "fleet",), "--task"),
+                (("--task", "any", "--robots", "65"), "--robots"),
+            ]
+            for args, text in cases:
+                r = run("demo", "--speed", "0", "--out", out, *args)
+                self.assertEqual(r.returncode, 2, (args, r.stdout[-500:], r.stderr))
+                self.assertIn(text, r.stderr, args)
+            # A policy file that is not the fleet's: named, exit 1.
+            bad = os.path.join(out, "bad.json")
+            with open(bad, "w") as f:
+                f.write('{"format": "coral-policy", "version": 1, "kind": "shared-actor", '
+                        '"env": {"name": "simple_spread_v3", "config": {}}, "body": {}}')
+            r = run("demo", "--task", "any", "--robots", "2", "--speed", "0", "--policy-fleet", bad, "--out", out)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("bad.json", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1])

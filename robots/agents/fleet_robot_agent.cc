@@ -1,0 +1,311 @@
+#include "robots/agents/fleet_robot_agent.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "platform/agent_management.h"
+#include "platform/platform.h"
+#include "platform/protocols/contract_net.h"
+#include "platform/protocols/request_responder.h"
+#include "robots/agents/mission_content.h"
+#include "robots/sim/geometry.h"
+#include "robots/sphero/commands.h"
+
+namespace coral::robots::agents {
+
+using acl::AclMessage;
+using acl::Performative;
+
+FleetRobotAgent::FleetRobotAgent(const FleetRobotConfig& config, policy::FleetPolicy policy,
+                                 sphero::SpheroLink& link, camera::CameraFeedReceiver& feed,
+                                 std::function<void(const RobotEvent&)> observer)
+    : config_(config),
+      policy_(std::move(policy)),
+      link_(link),
+      feed_(feed),
+      observer_(std::move(observer)),
+      rng_(config_.seed) {
+  if (config_.robots < 1 || config_.robot_index < 0 || config_.robot_index >= config_.robots)
+    throw core::Error("fleet robot: robot index " + std::to_string(config_.robot_index) +
+                      " is outside the fleet's " + std::to_string(config_.robots) + " robots");
+  if (!(config_.shield_margin >= 0)) throw core::Error("fleet robot: shield_margin must be ≥ 0");
+  others_.reserve(static_cast<std::size_t>(config_.robots));
+}
+
+sim::SimTime FleetRobotAgent::now() const { return clock().now().time_since_epoch(); }
+
+RobotStatistics FleetRobotAgent::statistics() const {
+  std::lock_guard lock(stats_mutex_);
+  return stats_;
+}
+
+void FleetRobotAgent::frame_arrived() {
+  post([this] {
+    if (!registered_) {
+      // A robot offers its service once the camera sees it: one it cannot see could not say
+      // what a goal costs it, nor drive.
+      const auto fix = feed_.fresh(static_cast<std::uint16_t>(config_.robot_index));
+      if (!fix || !fix->observation.detected()) return;
+      registered_ = true;
+      register_robot_service(*this, config_.robot_index, platform::kFipaContractNet);
+      enter(RobotState::kIdle, "seen by the camera; registered with the DF as a robot");
+    }
+    if (awaiting_frame_ && driver_ != nullptr) {
+      awaiting_frame_ = false;
+      driver_->restart();
+    }
+  });
+}
+
+void FleetRobotAgent::setup() {
+  if (config_.led_color) {
+    const auto& c = *config_.led_color;
+    link_.send(sphero::set_rgb_led(c[0], c[1], c[2]));
+  }
+  add_behaviour(std::make_unique<platform::LambdaCyclic>(
+      [this](platform::Behaviour& b) { contract_net(b); }));
+  driver_ = add_behaviour(
+      std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) { drive_step(b); }));
+}
+
+void FleetRobotAgent::take_down() {
+  if (state_.load() == RobotState::kToGoal) link_.send(sphero::stop());
+}
+
+void FleetRobotAgent::enter(RobotState state, const std::string& detail) {
+  state_.store(state);
+  step_ = Step::kLook;
+  if (observer_) observer_({local_name(), state, now(), detail});
+}
+
+void FleetRobotAgent::contract_net(platform::Behaviour& behaviour) {
+  auto m = receive(acl::MessageTemplate::match_protocol(platform::kFipaContractNet));
+  if (!m) return behaviour.block();
+  AclMessage reply;
+  if (m->performative == Performative::kCfp) {
+    try {
+      reply = answer_cfp(*m);
+    } catch (const platform::NotUnderstood& e) {
+      reply = m->create_reply(Performative::kNotUnderstood);
+      reply.content = refuse_content("error", e.what());
+    }
+  } else if (m->performative == Performative::kAcceptProposal) {
+    try {
+      accepted(*m);
+      return;
+    } catch (const platform::NotUnderstood& e) {
+      reply = m->create_reply(Performative::kNotUnderstood);
+      reply.content = refuse_content("error", e.what());
+    }
+  } else {
+    return;  // reject-proposal: nothing to do; anything else is not ours
+  }
+  reply.protocol = platform::kFipaContractNet;
+  reply.language = platform::kSlLanguage;
+  reply.ontology = kArenaOntology;
+  send(std::move(reply));
+}
+
+AclMessage FleetRobotAgent::answer_cfp(const AclMessage& cfp) {
+  const auto goals = parse_cfp(cfp);  // NotUnderstood for a bad content
+  const RobotState state = state_.load();
+  if (state != RobotState::kIdle) {
+    AclMessage refuse = cfp.create_reply(Performative::kRefuse);
+    refuse.content = refuse_content("busy", std::string("the robot is ") + to_string(state) +
+                                                " (goal " + std::to_string(goal_.id) + ")");
+    return refuse;
+  }
+  const auto fix = feed_.fresh(static_cast<std::uint16_t>(config_.robot_index));
+  if (!fix || !fix->observation.detected()) {
+    AclMessage refuse = cfp.create_reply(Performative::kRefuse);
+    refuse.content = refuse_content("no-fix", "the camera does not see the robot");
+    return refuse;
+  }
+  std::vector<GoalCost> costs;
+  for (const auto& g : goals)
+    costs.push_back({g.id, std::hypot(g.x - fix->observation.x, g.y - fix->observation.y)});
+  AclMessage propose = cfp.create_reply(Performative::kPropose);
+  propose.content = costs_content(costs);
+  return propose;
+}
+
+void FleetRobotAgent::accepted(const AclMessage& accept) {
+  const FleetGoal goal = parse_accept(accept);  // NotUnderstood for a bad content
+  if (state_.load() != RobotState::kIdle) {
+    AclMessage failure = accept.create_reply(Performative::kFailure);
+    failure.protocol = platform::kFipaContractNet;
+    failure.content =
+        goal_failure_content(goal, "busy", "already driving to goal " + std::to_string(goal_.id));
+    send(std::move(failure));
+    return;
+  }
+  accept_ = accept;
+  goal_ = goal;
+  task_started_ = last_fresh_ = now();
+  enter(RobotState::kToGoal, "goal " + std::to_string(goal.id) + " at (" +
+                                 std::to_string(static_cast<int>(goal.x)) + ", " +
+                                 std::to_string(static_cast<int>(goal.y)) + ")");
+  driver_->restart();
+}
+
+void FleetRobotAgent::result(Performative performative, const std::string& proposition,
+                             const std::string& detail) {
+  if (!accept_) return;
+  AclMessage m = accept_->create_reply(performative);
+  m.protocol = platform::kFipaContractNet;
+  m.language = platform::kSlLanguage;
+  m.ontology = kArenaOntology;
+  m.content = performative == Performative::kInform
+                  ? goal_done_content(goal_)
+                  : goal_failure_content(goal_, proposition, detail);
+  send(std::move(m));
+  accept_.reset();
+}
+
+FleetRobotAgent::Fixes FleetRobotAgent::read_positions() {
+  // Decide only on a frame taken after the last action came to rest, and only when every robot
+  // of the fleet is seen.
+  const sim::SimTime rest = last_stop_ + config_.settle_time / 2;
+  others_.clear();
+  bool old = false;
+  for (int i = 0; i < config_.robots; ++i) {
+    const auto fix = feed_.fresh(static_cast<std::uint16_t>(i));
+    if (!fix || !fix->observation.detected()) return Fixes::kStale;
+    const policy::XY p{fix->observation.x, fix->observation.y};
+    if (i == config_.robot_index) {
+      old = fix->capture_time < rest;
+      self_ = p;
+    } else {
+      others_.push_back(p);
+    }
+  }
+  return old ? Fixes::kOld : Fixes::kReady;
+}
+
+void FleetRobotAgent::drive_step(platform::Behaviour& behaviour) {
+  const sim::SimTime t = now();
+  if (state_.load() != RobotState::kToGoal) return behaviour.block();
+  if (t < link_.next_send())
+    return behaviour.block_until(platform::Clock::time_point(link_.next_send()));
+  if (step_ == Step::kRolling || step_ == Step::kSettling) {
+    if (t < step_until_) return behaviour.block_until(platform::Clock::time_point(step_until_));
+    if (step_ == Step::kRolling) {
+      link_.send(sphero::stop());
+      last_stop_ = t;
+      step_ = Step::kSettling;
+      step_until_ = t + config_.settle_time;
+      return behaviour.block_until(platform::Clock::time_point(step_until_));
+    }
+    step_ = Step::kLook;
+  }
+  look(behaviour, t);
+}
+
+void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
+  awaiting_frame_ = false;
+  auto fail = [&](const std::string& proposition, const std::string& detail) {
+    link_.send(sphero::stop());
+    result(Performative::kFailure, proposition, detail);
+    enter(RobotState::kIdle, proposition + ": " + detail);
+  };
+  if (collision_reported(link_)) {
+    {
+      std::lock_guard lock(stats_mutex_);
+      ++stats_.collisions;
+    }
+    return fail("collision", "the robot reported a collision");
+  }
+  if (now - task_started_ > config_.task_limit)
+    return fail("timeout", "goal " + std::to_string(goal_.id) + " not reached in time");
+  const Fixes fixes = read_positions();
+  if (fixes == Fixes::kOld) {
+    // Every robot seen, but our fix predates the last action's rest: wait for a newer frame.
+    if (now - last_fresh_ > config_.stale_limit) return fail("stale-camera", "no new camera frame");
+    awaiting_frame_ = true;
+    return behaviour.block(config_.stale_pause / 4);
+  }
+  if (fixes == Fixes::kStale) {
+    if (!stopped_for_stale_) {
+      link_.send(sphero::stop());
+      stopped_for_stale_ = true;
+      std::lock_guard lock(stats_mutex_);
+      ++stats_.stale_stops;
+    }
+    if (now - last_fresh_ > config_.stale_limit)
+      return fail("stale-camera", "no fresh camera fix of every robot");
+    awaiting_frame_ = true;
+    return behaviour.block(config_.stale_pause);
+  }
+  stopped_for_stale_ = false;
+  last_fresh_ = now;
+  const auto& spec = policy_.spec();
+  if (std::hypot(self_.x - goal_.x, self_.y - goal_.y) < spec.success_distance) {
+    result(Performative::kInform);
+    return enter(RobotState::kHolding, "at goal " + std::to_string(goal_.id));
+  }
+  int action = policy_.act(self_, {goal_.x, goal_.y}, others_, rng_);
+  if (config_.shield) {
+    // The margin is kept from the robots that moved since our last look; a robot standing
+    // still (holding its goal, waiting for one) is kept the simulated step's clearance.
+    moving_.clear();
+    still_.clear();
+    for (std::size_t q = 0; q < others_.size(); ++q) {
+      const bool moved = q >= previous_.size() || std::hypot(others_[q].x - previous_[q].x,
+                                                             others_[q].y - previous_[q].y) > 0.5;
+      (moved ? moving_ : still_).push_back(others_[q]);
+    }
+    previous_ = others_;
+    const double clearance = spec.collision_distance + spec.move;
+    auto allowed = [&](int a) {
+      return policy::shield_allows(spec, self_, a, still_, clearance) &&
+             policy::shield_allows(spec, self_, a, moving_, clearance + config_.shield_margin);
+    };
+    if (!allowed(action)) {
+      action = policy::FleetObservationSpec::kStay;
+      std::lock_guard lock(stats_mutex_);
+      ++stats_.shielded;
+    }
+    // Stuck (the policy's move barred, or it stays, look after look): a detour of a few moves
+    // in one allowed direction drawn at random, then the policy again (as a random restart
+    // gets a greedy walk out of a corner).
+    if (escaping_ > 0) {
+      if (allowed(escape_action_)) {
+        action = escape_action_;
+        --escaping_;
+      } else {
+        escaping_ = 0;
+      }
+    }
+    standing_ = action == policy::FleetObservationSpec::kStay ? standing_ + 1 : 0;
+    if (config_.escape_after > 0 && standing_ >= config_.escape_after) {
+      const int first = static_cast<int>(rng_.uniform_int(0, 3));
+      for (int k = 0; k < 4; ++k) {
+        const int a = (first + k) % 4;
+        if (!allowed(a)) continue;
+        action = escape_action_ = a;
+        escaping_ = config_.escape_moves - 1;
+        standing_ = 0;
+        std::lock_guard lock(stats_mutex_);
+        ++stats_.escapes;
+        break;
+      }
+    }
+  }
+  if (action == policy::FleetObservationSpec::kStay) {
+    // Stay one action's time: look again after a roll and a settle.
+    step_ = Step::kSettling;
+    last_stop_ = now;
+    step_until_ = now + config_.roll_time + config_.settle_time;
+    return behaviour.block_until(platform::Clock::time_point(step_until_));
+  }
+  link_.send(sphero::roll(config_.roll_speed, sim::heading_for_action(action)));
+  step_ = Step::kRolling;
+  step_until_ = now + config_.roll_time;
+  {
+    std::lock_guard lock(stats_mutex_);
+    ++stats_.actions;
+  }
+  behaviour.block_until(platform::Clock::time_point(step_until_));
+}
+
+}  // namespace coral::robots::agents
