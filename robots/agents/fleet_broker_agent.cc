@@ -84,7 +84,8 @@ void FleetBrokerAgent::handle(const AclMessage& m) {
     if (m.performative != Performative::kInform) {
       spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m.performative),
                     m.content);
-    } else if (searching_ && m.conversation_id == search_conversation_) {
+    } else if (searching_ && !search_conversation_.empty() &&
+               m.conversation_id == search_conversation_) {
       search_result(m);
     }
     return;
@@ -136,6 +137,8 @@ void FleetBrokerAgent::handle(const AclMessage& m) {
       if (reached_.size() == config_.goals.size())
         finish(true, "every goal reached: " + std::to_string(config_.goals.size()) + " goals, " +
                          std::to_string(rounds_) + " allocation round" + (rounds_ == 1 ? "" : "s"));
+    } else if (m.content.find("goal-blocked") != std::string::npos) {
+      finish(false, "goal " + std::to_string(g) + " cannot be reached: " + m.content);
     } else {
       failed_.insert(from);
       goal_returned(g, from + " failed: " + m.content);

@@ -14,7 +14,8 @@
 ///     robot chosen and `reject-proposal` to the other proposers;
 ///  4. a robot `inform`s when it holds its goal. A goal whose robot answers `failure` or dies
 ///     before it informs (the AMS's inform) goes back to the pool, and a new round offers it to
-///     the robots left; goals reached stay reached.
+///     the robots left; goals reached stay reached. A `failure` goal-blocked (another robot, a
+///     dead one say, stands on the goal) ends the mission as failed, naming the goal.
 ///
 /// The mission succeeds when every goal was reached; it fails when a goal cannot be allocated
 /// (after a round, goals are left and no free robot remains alive) or results take longer than

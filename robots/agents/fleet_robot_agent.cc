@@ -141,6 +141,8 @@ void FleetRobotAgent::accepted(const AclMessage& accept) {
   }
   accept_ = accept;
   goal_ = goal;
+  blocked_ = 0;
+  standing_ = escaping_ = 0;
   task_started_ = last_fresh_ = now();
   enter(RobotState::kToGoal, "goal " + std::to_string(goal.id) + " at (" +
                                  std::to_string(static_cast<int>(goal.x)) + ", " +
@@ -243,6 +245,17 @@ void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
     result(Performative::kInform);
     return enter(RobotState::kHolding, "at goal " + std::to_string(goal_.id));
   }
+  // Another robot standing on the goal (closer to it than the shield lets us come: a dead robot,
+  // say) for blocked_after looks in a row: the goal cannot be reached without touching it.
+  const double reach = spec.collision_distance + spec.move - spec.success_distance;
+  int blocker = -1;
+  for (std::size_t q = 0; q < others_.size() && blocker < 0; ++q)
+    if (std::hypot(others_[q].x - goal_.x, others_[q].y - goal_.y) < reach)
+      blocker = static_cast<int>(q) + (static_cast<int>(q) >= config_.robot_index ? 1 : 0);
+  blocked_ = blocker >= 0 ? blocked_ + 1 : 0;
+  if (config_.blocked_after > 0 && blocked_ >= config_.blocked_after)
+    return fail("goal-blocked",
+                "robot" + std::to_string(blocker) + " stands on goal " + std::to_string(goal_.id));
   int action = policy_.act(self_, {goal_.x, goal_.y}, others_, rng_);
   if (config_.shield) {
     // The margin is kept from the robots that moved since our last look; a robot standing

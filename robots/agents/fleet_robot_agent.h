@@ -18,12 +18,12 @@
 /// another, not together, and a moving robot's fix is a camera frame old; 4 units (one move) is
 /// the default. A robot standing still keeps only the simulated step's clearance, which the
 /// policy was trained with: more would bar moves it learned to make past a robot holding its
-/// goal. A robot decides only when every robot of the fleet has a fresh fix (a robot it cannot
-/// see could be anywhere); otherwise it stops, as the thesis' agent does. A robot that has not
-/// moved for escape_after looks makes a short detour in a random allowed direction (escapes,
-/// counted): the
-/// policy, trained on fleets that all move together, can otherwise wait for ever on a robot
-/// that will not move.
+/// goal. A goal another robot stands on (closer than the shield lets us come, as a dead robot's
+/// body may) for blocked_after looks is answered `failure` goal-blocked. A robot decides only when
+/// every robot of the fleet has a fresh fix (a robot it cannot see could be anywhere); otherwise it
+/// stops, as the thesis' agent does. A robot that has not moved for escape_after looks makes a
+/// short detour in a random allowed direction (escapes, counted): the policy, trained on fleets
+/// that all move together, can otherwise wait for ever on a robot that will not move.
 ///
 /// As RobotAgent does, the agent never blocks its worker: one action is a timed sequence of
 /// returns from its behaviour with block_until() on the platform clock; frames arrive as events.
@@ -62,6 +62,10 @@ struct FleetRobotConfig {
   /// as long as the shield allows them (0: never).
   int escape_after = 10;
   int escape_moves = 5;
+  /// Another robot closer to the goal than collision_distance + move − success_distance (the
+  /// shield keeps us from reaching it) for this many looks in a row: `failure` goal-blocked
+  /// (0: never).
+  int blocked_after = 30;
   std::optional<std::array<std::uint8_t, 3>> led_color;
   std::uint64_t seed = 0;  ///< the action-sampling stream
 };
@@ -113,7 +117,7 @@ class FleetRobotAgent : public platform::Agent {
   sim::SimTime step_until_{0};
   policy::XY self_;
   std::vector<policy::XY> others_, previous_, moving_, still_;
-  int standing_ = 0, escaping_ = 0, escape_action_ = 0;
+  int standing_ = 0, escaping_ = 0, escape_action_ = 0, blocked_ = 0;
   mutable std::mutex stats_mutex_;
   RobotStatistics stats_;
 };

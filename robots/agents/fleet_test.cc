@@ -318,6 +318,19 @@ TEST(FleetMission, SixtyFourRobotsOnSixtyFourGoalsInVirtualTimeWithoutAContact) 
   EXPECT_GT(shielded, 0u);  // the shield was needed, and held
 }
 
+TEST(FleetMission, ADeadRobotOnItsGoalIsNamedAndTheMissionFailsAtOnce) {
+  // Robot 5 dies a second in, a few units from its goal: the robot given the goal next can come
+  // no closer than the shield's clearance, reports the goal blocked, and the mission ends.
+  auto config = fleet_mission(64, 60, 1);
+  config.fleet->kills = {{5, 1.0}};
+  const auto result = Mission(config).run();
+  EXPECT_FALSE(result.success);
+  EXPECT_NE(result.outcome.detail.find("goal-blocked \"robot5 stands on goal"), std::string::npos)
+      << result.outcome.detail;
+  EXPECT_LT(result.sim_seconds, 30.0);  // not the result deadline's 300 s
+  EXPECT_TRUE(result.contacts.empty());
+}
+
 TEST(FleetMission, BadConfigurationsAreNamed) {
   auto message = [](const MissionConfig& config) {
     try {
