@@ -319,7 +319,7 @@ void FleetBrokerAgent::robot_died(const std::string& name) {
 }
 
 void FleetBrokerAgent::goal_returned(int g, const std::string& why) {
-  spdlog::info("{}: goal {} goes back to the pool: {}", local_name(), g, why);
+  spdlog::debug("{}: goal {} goes back to the pool: {}", local_name(), g, why);
   const auto carrier = carrying_.find(g);
   if (carrier != carrying_.end()) {
     assigned_.erase(carrier->second);
