@@ -26,52 +26,65 @@ def rounds(stdout):
     return out
 
 
+def last_to_arrive(robots, goals, seed):
+    """The robot that reaches its goal last when nobody is killed (one process, virtual time),
+    and when: a robot sure to carry a goal, and to be on its way until then."""
+    with tempfile.TemporaryDirectory() as out:
+        r = run("demo", "--task", "any", "--robots", str(robots), "--goals", str(goals), "--speed", "0", "--seed",
+                str(seed), "--out", out)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr
+    arrivals = [(float(t), robot) for t, robot in re.findall(r"([\d.]+) s  state  (robot\d+)  HOLDING", r.stdout)]
+    assert len(arrivals) == goals, r.stdout[-2000:]
+    return max(arrivals)
+
+
 class FleetDemoTest(unittest.TestCase):
+    def assert_taken_over(self, stdout, victim):
+        found = rounds(stdout)
+        first = found[0][1]
+        self.assertIn(victim, first, stdout[-3000:])
+        later = {}
+        for _, awards in found[1:]:
+            later.update(awards)
+        self.assertIn(first[victim], later.values(), stdout[-3000:])  # its goal, offered again, taken
+        self.assertNotIn(victim, later)
+
     def test_a_killed_robots_goal_is_taken_over_in_virtual_time(self):
+        arrival, victim = last_to_arrive(10, 8, 4)
+        self.assertGreater(arrival, 1.0)
+        other = "robot9" if victim != "robot9" else "robot8"  # killed too, early
         with tempfile.TemporaryDirectory() as out:
             r = run("demo", "--task", "any", "--robots", "10", "--goals", "8", "--speed", "0", "--seed", "4",
-                    "--kill", "robot0@0.6", "--kill", "9@0.6", "--out", out)
+                    "--kill", f"{victim}@{arrival / 2:.2f}", "--kill", f"{other}@0.6", "--out", out)
             self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-2000:])
             self.assertIn("mission succeeded", r.stdout)
             self.assertIn("every goal reached: 8 goals", r.stdout)
             for text in ("broker -> robot0,robot1,robot2", "cfp [fipa-contract-net]", "-> broker  propose",
                          "broker -> robot", "accept-proposal", "-> broker  inform [fipa-contract-net]",
-                         "robot0  KILLED", "robot9  KILLED", "0 contacts", "ams -> broker  inform [fipa-subscribe]"):
+                         f"{victim}  KILLED", f"{other}  KILLED", "0 contacts", "ams -> broker  inform [fipa-subscribe]"):
                 self.assertIn(text, r.stdout)
-            found = rounds(r.stdout)
-            self.assertGreaterEqual(len(found), 1)
-            first = found[0][1]
+            first = rounds(r.stdout)[0][1]
             self.assertEqual(len(first), 8)  # every goal awarded, each to a different robot
             self.assertEqual(len(set(first.values())), 8)
-            # Each killed robot that carried a goal: its goal is offered again and taken by another.
-            later = {}
-            for _, awards in found[1:]:
-                later.update(awards)
-            for victim in ("robot0", "robot9"):
-                if victim in first:
-                    self.assertIn(first[victim], later.values(), r.stdout[-3000:])
-                    self.assertNotIn(victim, later)
+            self.assert_taken_over(r.stdout, victim)
             self.assertGreater(os.path.getsize(os.path.join(out, "mission.png")), 5000)
 
     def test_sixteen_robot_processes_over_mqtt_with_a_kill(self):
+        arrival, victim = last_to_arrive(16, 12, 2)
+        self.assertGreater(arrival, 1.0)
         broker = Broker()
         try:
             with tempfile.TemporaryDirectory() as out:
+                # The victim's process is killed (SIGKILL) half way to its goal.
                 r = run("demo", "--task", "any", "--robots", "16", "--goals", "12", "--mqtt", broker.url,
-                        "--speed", "2", "--seed", "2", "--kill", "robot3@2", "--out", out)
+                        "--speed", "2", "--seed", "2", "--kill", f"{victim}@{arrival / 2:.2f}", "--out", out)
                 self.assertEqual(r.returncode, 0, r.stdout[-4000:] + r.stderr[-2000:])
                 self.assertIn("mission succeeded", r.stdout)
                 for text in ("robot containers in their own processes", "mqtt   container robot15 joined",
-                             "robot3  KILLED", "0 contacts", "every goal reached: 12 goals"):
+                             f"{victim}  KILLED", "0 contacts", "every goal reached: 12 goals"):
                     self.assertIn(text, r.stdout)
-                found = rounds(r.stdout)
-                first = found[0][1]
-                self.assertEqual(len(first), 12)
-                if "robot3" in first:  # its goal went to another robot in a later round
-                    later = {}
-                    for _, awards in found[1:]:
-                        later.update(awards)
-                    self.assertIn(first["robot3"], later.values(), r.stdout[-3000:])
+                self.assertEqual(len(rounds(r.stdout)[0][1]), 12)
+                self.assert_taken_over(r.stdout, victim)
                 actions = int(re.search(r"(\d+) actions", r.stdout).group(1))
                 self.assertGreater(actions, 100)  # counted by the robot processes that left
         finally:

@@ -14,6 +14,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "apps"))
@@ -32,6 +33,19 @@ def status(pid):
     return out
 
 
+def private_kb(pid):
+    """The process's own memory (USS: private clean + dirty pages, /proc/PID/smaps_rollup), kB."""
+    total = 0
+    try:
+        with open(f"/proc/{pid}/smaps_rollup") as f:
+            for line in f:
+                if line.startswith(("Private_Clean:", "Private_Dirty:")):
+                    total += int(line.split()[1])
+    except (FileNotFoundError, ProcessLookupError, PermissionError):
+        pass
+    return total
+
+
 def children(pid):
     try:
         with open(f"/proc/{pid}/task/{pid}/children") as f:
@@ -41,12 +55,14 @@ def children(pid):
 
 
 def measure(command):
-    """Runs `command`, sampling it and its children; returns (stdout, threads, rss_kb, child_rss)."""
+    """Runs `command`, sampling it and its children; returns (stdout, threads, rss_kb, child_rss,
+    child_uss) with each child's peak resident and peak private memory (kB)."""
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     threads = rss = 0
-    child_rss = {}
+    child_rss, child_uss = {}, {}
     lines = []
-    os.set_blocking(process.stdout.fileno(), False)
+    reader = threading.Thread(target=lambda: lines.extend(process.stdout))
+    reader.start()
     while process.poll() is None:
         s = status(process.pid)
         if "Threads" in s:
@@ -56,14 +72,10 @@ def measure(command):
             cs = status(c)
             if "VmHWM" in cs:
                 child_rss[c] = max(child_rss.get(c, 0), int(cs["VmHWM"][0]))
-        chunk = process.stdout.read()
-        if chunk:
-            lines.append(chunk)
+                child_uss[c] = max(child_uss.get(c, 0), private_kb(c))
         time.sleep(0.05)
-    rest = process.stdout.read()
-    if rest:
-        lines.append(rest)
-    return "".join(lines), threads, rss, child_rss
+    reader.join()
+    return "".join(lines), threads, rss, child_rss, child_uss
 
 
 def parse(text):
@@ -81,24 +93,25 @@ def main():
     args = parser.parse_args()
     coral = os.path.join(args.build, "coral")
     print("| robots = goals | where | runs | succeeded | round p50 (ms) | round min–max (ms) | mission wall s (p50) "
-          "| demo peak threads | demo peak RSS (MB) | robot process RSS p50 (MB) |")
-    print("|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "| demo peak threads | demo peak RSS (MB) | robot process RSS p50 (MB) | robot process private p50 (MB) |")
+    print("|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     with tempfile.TemporaryDirectory() as out:
         for n in args.robots:
-            text, threads, rss, _ = measure([coral, "demo", "--task", "any", "--robots", str(n), "--speed", "0",
+            text, threads, rss, _, _ = measure([coral, "demo", "--task", "any", "--robots", str(n), "--speed", "0",
                                              "--seed", "1", "--quiet", "--out", out])
             ok, wall, _ = parse(text)
             print(f"| {n} | one process, virtual time | 1 | {int(ok)} | – | – | {wall:.2f} | {threads} | "
-                  f"{rss / 1024:.1f} | – |", flush=True)
+                  f"{rss / 1024:.1f} | – | – |", flush=True)
             broker = Broker()
             try:
-                results, robot_rss, demo_threads, demo_rss = [], [], 0, 0
+                results, robot_rss, robot_uss, demo_threads, demo_rss = [], [], [], 0, 0
                 for k in range(args.runs):
-                    text, threads, rss, child_rss = measure(
+                    text, threads, rss, child_rss, child_uss = measure(
                         [coral, "demo", "--task", "any", "--robots", str(n), "--mqtt", broker.url, "--speed", "1",
                          "--seed", str(k + 1), "--quiet", "--out", out])
                     results.append(parse(text))
                     robot_rss += [v / 1024 for v in child_rss.values()]
+                    robot_uss += [v / 1024 for v in child_uss.values()]
                     demo_threads, demo_rss = max(demo_threads, threads), max(demo_rss, rss)
                     if not results[-1][0]:
                         sys.stderr.write(text[-1500:])
@@ -109,7 +122,7 @@ def main():
             print(f"| {n} | {n} robot processes over MQTT | {len(results)} | {sum(r[0] for r in results)} | "
                   f"{statistics.median(rounds):.1f} | {min(rounds):.1f}–{max(rounds):.1f} | "
                   f"{statistics.median(walls):.1f} | {demo_threads} | {demo_rss / 1024:.1f} | "
-                  f"{statistics.median(robot_rss):.1f} |", flush=True)
+                  f"{statistics.median(robot_rss):.1f} | {statistics.median(robot_uss):.1f} |", flush=True)
 
 
 if __name__ == "__main__":

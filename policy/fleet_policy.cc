@@ -112,6 +112,50 @@ bool shield_allows(const FleetObservationSpec& spec, XY self, int action,
   });
 }
 
+std::vector<int> fleet_detour(const FleetObservationSpec& spec, XY self, XY goal,
+                              std::span<const XY> others, double clearance, int radius) {
+  const int width = 2 * radius + 1;
+  auto at = [&](int i, int j) { return XY{self.x + i * spec.move, self.y + j * spec.move}; };
+  auto free = [&](const XY& p) {
+    if (p.x < 0 || p.y < 0 || p.x > spec.side || p.y > spec.side) return false;
+    return std::none_of(others.begin(), others.end(),
+                        [&](const XY& q) { return std::hypot(p.x - q.x, p.y - q.y) < clearance; });
+  };
+  auto distance = [&](const XY& p) { return std::hypot(p.x - goal.x, p.y - goal.y); };
+  // Breadth-first from the centre; `from` holds each reached cell's action into it.
+  std::vector<int> from(static_cast<std::size_t>(width * width), -1), queue;
+  const int centre = radius * width + radius;
+  from[static_cast<std::size_t>(centre)] = FleetObservationSpec::kStay;
+  queue.push_back(centre);
+  int best = centre;
+  double best_distance = distance(self) - spec.move;  // a detour must gain at least a move
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int cell = queue[head], i = cell % width - radius, j = cell / width - radius;
+    if (cell != centre && distance(at(i, j)) < best_distance - 1e-9) {
+      best = cell;
+      best_distance = distance(at(i, j));
+    }
+    for (int a = 0; a < 4; ++a) {
+      const int ni = i + (a == 0) - (a == 2), nj = j + (a == 1) - (a == 3);
+      if (ni < -radius || ni > radius || nj < -radius || nj > radius) continue;
+      const int next = (nj + radius) * width + (ni + radius);
+      if (from[static_cast<std::size_t>(next)] >= 0 || !free(at(ni, nj))) continue;
+      from[static_cast<std::size_t>(next)] = a;
+      queue.push_back(next);
+    }
+  }
+  std::vector<int> actions;
+  for (int cell = best; cell != centre;) {
+    const int a = from[static_cast<std::size_t>(cell)];
+    actions.push_back(a);
+    const int i = cell % width - radius - (a == 0) + (a == 2);
+    const int j = cell / width - radius - (a == 1) + (a == 3);
+    cell = (j + radius) * width + (i + radius);
+  }
+  std::reverse(actions.begin(), actions.end());
+  return actions;
+}
+
 FleetPolicy::FleetPolicy(SharedActorPolicy actor, FleetObservationSpec spec)
     : actor_(std::move(actor)),
       spec_(spec),

@@ -65,6 +65,14 @@ XY fleet_move(const FleetObservationSpec& spec, XY at, int action);
 bool shield_allows(const FleetObservationSpec& spec, XY self, int action,
                    std::span<const XY> others, double clearance);
 
+/// A detour for a robot that stands: breadth-first over the lattice of moves within `radius`
+/// moves of `self`, through points inside the arena [0, side]² and at least `clearance` from
+/// every one of `others`, to the reachable point nearest `goal` (ties: fewest moves, then the
+/// order +x, +y, −x, −y). Returns its actions, or none when no reachable point is nearer the
+/// goal than `self` by at least one move.
+std::vector<int> fleet_detour(const FleetObservationSpec& spec, XY self, XY goal,
+                              std::span<const XY> others, double clearance, int radius);
+
 /// A fleet policy file: the shared actor and its observation.
 class FleetPolicy {
  public:

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,30 @@ TEST(FleetPolicy, MovesAndTheShield) {
   // Moving away ends 24 away; staying is always allowed.
   EXPECT_TRUE(shield_allows(spec, {10, 20}, 2, other, 18));
   EXPECT_TRUE(shield_allows(spec, {10, 20}, 4, std::vector<XY>{{10, 20}}, 18));
+}
+
+TEST(FleetPolicy, ADetourLeadsAroundRobotsStandingInTheWay) {
+  const auto spec = FleetObservationSpec::from_env_config(env_config(), "f.json");
+  // A robot at (293, 105) whose goal (253, 107) lies behind two robots standing at (285, 117)
+  // and (298, 89): the straight moves left and down are barred at clearance 14.
+  const XY self{293, 105}, goal{253, 107};
+  const std::vector<XY> standing = {{285, 117}, {298, 89}};
+  EXPECT_FALSE(shield_allows(spec, self, 2, standing, 14));
+  EXPECT_FALSE(shield_allows(spec, self, 3, standing, 14));
+  const auto detour = fleet_detour(spec, self, goal, standing, 14, 15);
+  ASSERT_FALSE(detour.empty());
+  XY at = self;
+  for (int a : detour) {
+    ASSERT_TRUE(shield_allows(spec, at, a, standing, 14)) << "a barred move";
+    at = fleet_move(spec, at, a);
+  }
+  EXPECT_LT(std::hypot(at.x - goal.x, at.y - goal.y),
+            std::hypot(self.x - goal.x, self.y - goal.y) - 4);
+  // Walled in on every side: no detour.
+  const std::vector<XY> walls = {{305, 105}, {281, 105}, {293, 117}, {293, 93}};
+  EXPECT_TRUE(fleet_detour(spec, self, goal, walls, 14, 15).empty());
+  // Nothing nearer than where it is (at the goal already): none either.
+  EXPECT_TRUE(fleet_detour(spec, goal, goal, standing, 14, 15).empty());
 }
 
 TEST(FleetPolicy, FilesThatAreNotAFleetsAssignedTaskAreNamed) {

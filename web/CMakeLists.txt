@@ -40,3 +40,10 @@ add_test(NAME web_demo_browser_test
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/demo_browser_test.mjs $<TARGET_FILE:coral>
                  ${CMAKE_BINARY_DIR}/demo_dashboard.png)
 set_tests_properties(web_demo_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 180)
+
+# The fleet's mission (coral demo --task any): each robot's allocated goal, and an allocation
+# round (cfp, propose, accept-proposal, inform) in the sniffer; build/fleet_dashboard.png.
+add_test(NAME web_fleet_browser_test
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/fleet_browser_test.mjs $<TARGET_FILE:coral>
+                 ${CMAKE_BINARY_DIR}/fleet_dashboard.png)
+set_tests_properties(web_fleet_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 180)

@@ -70,3 +70,34 @@ export async function waitForRequestAgreeInform(page, prefix, timeout) {
   }, prefix, { timeout });
   return handle.jsonValue();
 }
+
+/// The frame of a dashboard test against `coral ARGS…`: starts it (it must print its dashboard
+/// URL), opens the page in a fresh headless Chromium, runs `body(page)`, checks the page raised no
+/// error, saves a full-page screenshot, and cleans up whatever happens; a failure prints
+/// "FAILED: …" and sets the exit code.
+export async function dashboardTest(coral, args, screenshot, deadline, body) {
+  const { mkdtempSync, mkdirSync, rmSync } = await import('node:fs');
+  const { tmpdir } = await import('node:os');
+  const { join, dirname } = await import('node:path');
+  const profile = mkdtempSync(join(tmpdir(), 'coral-chromium-'));
+  let child, browser;
+  try {
+    let url;
+    [child, url] = await startWithDashboard(coral, args, deadline);
+    browser = await launchBrowser(profile);
+    const [page, errors] = await openDashboard(browser, url, deadline);
+    await body(page);
+    if (errors.length) throw new Error('page errors: ' + errors.join('; '));
+    mkdirSync(dirname(screenshot), { recursive: true });
+    await page.screenshot({ path: screenshot, fullPage: true });
+    console.log('screenshot', screenshot);
+    console.log('ok');
+  } catch (error) {
+    console.error('FAILED:', error.message);
+    process.exitCode = 1;
+  } finally {
+    if (browser) await browser.close();
+    if (child) child.kill('SIGKILL');
+    rmSync(profile, { recursive: true, force: true });
+  }
+}

@@ -6,27 +6,20 @@
 // learning curves of the demo's two trainings are drawn; saves
 // a screenshot. Every wait is for a condition, with a deadline.
 //   node web/demo_browser_test.mjs CORAL_BINARY SCREENSHOT.png
-import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname } from 'node:path';
-import { launchBrowser, openDashboard, robotPositions, startWithDashboard, waitForMovement, waitForRequestAgreeInform } from './browser_support.mjs';
+import { join } from 'node:path';
+import { dashboardTest, robotPositions, waitForMovement, waitForRequestAgreeInform } from './browser_support.mjs';
 
 const [coral, screenshot] = process.argv.slice(2);
 if (!coral || !screenshot) { console.error('usage: demo_browser_test.mjs CORAL SCREENSHOT.png'); process.exit(2); }
 const DEADLINE = 60000;
-let demo, browser;
-const profile = mkdtempSync(join(tmpdir(), 'coral-demo-chromium-'));
 const out = mkdtempSync(join(tmpdir(), 'coral-demo-out-'));
 
 function check(condition, message) { if (!condition) throw new Error(message); }
 
-try {
-  let url;
-  [demo, url] = await startWithDashboard(coral, ['demo', '--web', '127.0.0.1:0', '--speed', '1', '--linger', '120',
-    '--quiet', '--episodes', '3000', '--out', out], DEADLINE);
-  browser = await launchBrowser(profile);
-  const [page, errors] = await openDashboard(browser, url, DEADLINE);
-
+await dashboardTest(coral, ['demo', '--web', '127.0.0.1:0', '--speed', '1', '--linger', '120', '--quiet',
+  '--episodes', '3000', '--out', out], screenshot, DEADLINE, async (page) => {
   // The two robots of the mission appear and move.
   await page.waitForFunction(() => document.querySelectorAll('#robots tr[data-robot]').length === 2, null, { timeout: DEADLINE });
   const first = await robotPositions(page);
@@ -52,18 +45,5 @@ try {
   check(dfTypes.includes('broker') && dfTypes.filter((t) => t === 'robot').length === 2, 'DF types ' + dfTypes);
   // The learning curves of the two MAAC trainings the demo just ran (its run folders).
   await page.waitForFunction(() => document.querySelectorAll('#curves polyline.curve').length === 2, null, { timeout: DEADLINE });
-  check(errors.length === 0, 'page errors: ' + errors.join('; '));
-
-  mkdirSync(dirname(screenshot), { recursive: true });
-  await page.screenshot({ path: screenshot, fullPage: true });
-  console.log('screenshot', screenshot);
-  console.log('ok');
-} catch (error) {
-  console.error('FAILED:', error.message);
-  process.exitCode = 1;
-} finally {
-  if (browser) await browser.close();
-  if (demo) demo.kill('SIGKILL');
-  rmSync(profile, { recursive: true, force: true });
-  rmSync(out, { recursive: true, force: true });
-}
+});
+rmSync(out, { recursive: true, force: true });

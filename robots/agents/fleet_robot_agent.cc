@@ -141,8 +141,8 @@ void FleetRobotAgent::accepted(const AclMessage& accept) {
   }
   accept_ = accept;
   goal_ = goal;
-  blocked_ = 0;
-  standing_ = escaping_ = 0;
+  blocked_ = standing_ = 0;
+  detour_.clear();
   task_started_ = last_fresh_ = now();
   enter(RobotState::kToGoal, "goal " + std::to_string(goal.id) + " at (" +
                                  std::to_string(static_cast<int>(goal.x)) + ", " +
@@ -278,29 +278,33 @@ void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
       std::lock_guard lock(stats_mutex_);
       ++stats_.shielded;
     }
-    // Stuck (the policy's move barred, or it stays, look after look): a detour of a few moves
-    // in one allowed direction drawn at random, then the policy again (as a random restart
-    // gets a greedy walk out of a corner).
-    if (escaping_ > 0) {
-      if (allowed(escape_action_)) {
-        action = escape_action_;
-        --escaping_;
+    // Stuck (the policy's move barred, or it stays, look after look): a detour planned around
+    // the robots as they stand now (fleet_detour), followed while the shield allows it, then the
+    // policy again; with no detour nearer the goal, a few moves in a random allowed direction.
+    if (!detour_.empty()) {
+      if (allowed(detour_.front())) {
+        action = detour_.front();
+        detour_.erase(detour_.begin());
       } else {
-        escaping_ = 0;
+        detour_.clear();
       }
     }
     standing_ = action == policy::FleetObservationSpec::kStay ? standing_ + 1 : 0;
     if (config_.escape_after > 0 && standing_ >= config_.escape_after) {
-      const int first = static_cast<int>(rng_.uniform_int(0, 3));
-      for (int k = 0; k < 4; ++k) {
-        const int a = (first + k) % 4;
-        if (!allowed(a)) continue;
-        action = escape_action_ = a;
-        escaping_ = config_.escape_moves - 1;
-        standing_ = 0;
+      standing_ = 0;
+      detour_ = policy::fleet_detour(spec, self_, {goal_.x, goal_.y}, others_, clearance,
+                                     config_.detour_radius);
+      if (detour_.empty()) {
+        const int first = static_cast<int>(rng_.uniform_int(0, 3));
+        for (int k = 0; k < 4 && detour_.empty(); ++k)
+          if (allowed((first + k) % 4))
+            detour_.assign(static_cast<std::size_t>(config_.escape_moves), (first + k) % 4);
+      }
+      if (!detour_.empty() && allowed(detour_.front())) {
+        action = detour_.front();
+        detour_.erase(detour_.begin());
         std::lock_guard lock(stats_mutex_);
         ++stats_.escapes;
-        break;
       }
     }
   }

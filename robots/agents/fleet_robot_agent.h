@@ -58,9 +58,11 @@ struct FleetRobotConfig {
   bool shield = true;          ///< keep the shield (off: the policy alone)
   double shield_margin = 4.0;  ///< over collision_distance + move from moving robots (above)
   /// With the shield: after this many looks in a row without a move (the policy's move barred,
-  /// or it stays), a detour of escape_moves moves in one allowed direction drawn at random, for
-  /// as long as the shield allows them (0: never).
+  /// or it stays), a detour planned within detour_radius moves around the robots as they stand
+  /// (policy::fleet_detour), or with none nearer the goal escape_moves moves in one allowed
+  /// direction drawn at random; followed while the shield allows (0: never).
   int escape_after = 10;
+  int detour_radius = 15;
   int escape_moves = 5;
   /// Another robot closer to the goal than collision_distance + move − success_distance (the
   /// shield keeps us from reaching it) for this many looks in a row: `failure` goal-blocked
@@ -117,7 +119,8 @@ class FleetRobotAgent : public platform::Agent {
   sim::SimTime step_until_{0};
   policy::XY self_;
   std::vector<policy::XY> others_, previous_, moving_, still_;
-  int standing_ = 0, escaping_ = 0, escape_action_ = 0, blocked_ = 0;
+  int standing_ = 0, blocked_ = 0;
+  std::vector<int> detour_;  // the actions of a detour being followed
   mutable std::mutex stats_mutex_;
   RobotStatistics stats_;
 };
