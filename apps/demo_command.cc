@@ -388,7 +388,7 @@ void run_fleet_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFo
       o.mqtt.empty() ? ""
                      : (", robot containers in their own processes through " + o.mqtt).c_str());
   for (const auto& k : config.fleet->kills)
-    std::printf("  robot%d's container stops at %s s\n", k.robot,
+    std::printf("  robot%d's container stops %s s after the task's start\n", k.robot,
                 viz::format_number(k.seconds).c_str());
   const auto result = robots::agents::Mission(std::move(config)).run();
   if (processes) processes->check();
@@ -478,8 +478,9 @@ void setup_demo(CLI::App& root) {
                    "--task any: goals drawn from the seed (default: one per robot)")
       ->check(CLI::Range(1, 64));
   demo->add_option("--kill", o->kills,
-                   "--task any: stop robot ROBOT's container at SECONDS simulated seconds "
-                   "(ROBOT@SECONDS, e.g. robot3@5; repeatable)");
+                   "--task any: stop robot ROBOT's container SECONDS simulated seconds after the "
+                   "task's start, the broker's first cfp (ROBOT@SECONDS, e.g. robot3@5; "
+                   "repeatable)");
   demo->add_option("--policy-fleet", o->policy_fleet,
                    "--task any: the goal-assigned policy (coral arena train --task assigned; "
                    "default: the built-in one)")

@@ -83,6 +83,7 @@ class FleetDemoTest(unittest.TestCase):
                 for text in ("robot containers in their own processes", "mqtt   container robot15 joined",
                              f"{victim}  KILLED", "0 contacts", "every goal reached: 12 goals"):
                     self.assertIn(text, r.stdout)
+                self.assertIn("allocation round 1: 12 goals, 16 proposed, 0 refused, 0 silent", r.stdout)
                 self.assertEqual(len(rounds(r.stdout)[0][1]), 12)
                 self.assert_taken_over(r.stdout, victim)
                 actions = int(re.search(r"(\d+) actions", r.stdout).group(1))

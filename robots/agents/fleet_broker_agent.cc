@@ -283,6 +283,7 @@ void FleetBrokerAgent::close_round() {
     send(std::move(reply));
   }
   record.seconds = std::chrono::duration<double>(clock().now() - round.started).count();
+  record.started_at = std::chrono::duration<double>(round.started.time_since_epoch()).count();
   if (config_.on_round) config_.on_round(record);
   if (pending_.empty()) return;
   // Goals are left: offer them again if a robot could still take one (after a pause when this

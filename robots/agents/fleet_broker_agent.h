@@ -48,7 +48,8 @@ struct AllocationRound {
   std::vector<Award> awards;
   std::vector<std::string> proposed, refused, silent;  ///< robots by their answer
   double total_cost = 0;
-  double seconds = 0;  ///< simulated time from the cfp to the acceptances
+  double seconds = 0;     ///< simulated time from the cfp to the acceptances
+  double started_at = 0;  ///< when the cfp went out (the platform clock, seconds)
 };
 
 /// Settings of the fleet broker.
@@ -58,7 +59,7 @@ struct FleetBrokerConfig {
   std::chrono::milliseconds search_period{100};
   /// After this long, the broker starts with the robots found if they are at least the goals.
   std::chrono::milliseconds search_limit{10000};
-  std::chrono::milliseconds proposal_deadline{2000};  ///< reply-by of a cfp
+  std::chrono::milliseconds proposal_deadline{5000};  ///< reply-by of a cfp
   std::chrono::milliseconds result_deadline{300000};  ///< every goal reached by then
   /// Rounds in a row that award nothing (every free robot refused) before the mission fails;
   /// each waits proposal_deadline after the one before.

@@ -214,7 +214,7 @@ TEST(FleetBroker, RobotsThatRefuseOrNeverAnswerAreLeftOut) {
   EXPECT_EQ(round.refused, std::vector<std::string>{"robot0"});
   EXPECT_EQ(round.silent, std::vector<std::string>{"robot2"});
   EXPECT_EQ(round.proposed, (std::vector<std::string>{"robot1", "robot3"}));
-  EXPECT_GE(round.seconds, 2.0);  // it waited for the silent robot until the reply-by
+  EXPECT_GE(round.seconds, 5.0);  // it waited for the silent robot until the reply-by
   EXPECT_DOUBLE_EQ(round.total_cost, 2.0);
   EXPECT_EQ(run.accepted, (std::vector<int>{-1, 1, -1, 0}));
 }

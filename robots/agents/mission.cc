@@ -501,7 +501,11 @@ class Mission::Parts {
     for (std::size_t g = 0; g < config_.fleet->goals.size(); ++g)
       bc.goals.push_back(
           {static_cast<int>(g), config_.fleet->goals[g].x, config_.fleet->goals[g].y});
-    bc.on_round = [this](const AllocationRound& r) {
+    bc.on_round = [this, &platform](const AllocationRound& r) {
+      if (r.round == 1)
+        schedule_kills(platform, platform::Clock::time_point(
+                                     std::chrono::duration_cast<platform::Clock::duration>(
+                                         std::chrono::duration<double>(r.started_at))));
       std::string text =
           "allocation round " + std::to_string(r.round) + ": " + std::to_string(r.goals.size()) +
           " goal" + (r.goals.size() == 1 ? "" : "s") + ", " + std::to_string(r.proposed.size()) +
@@ -516,10 +520,14 @@ class Mission::Parts {
       rounds_.push_back(r);
     };
     platform.create_agent<FleetBrokerAgent>("broker", bc, std::move(verdict));
+  }
+
+  // The kills, timed from the task's start (the first call for proposals): robot agents in
+  // other processes take seconds to start and join before it.
+  void schedule_kills(platform::Platform& platform, platform::Clock::time_point task_start) {
     for (const auto& kill : config_.fleet->kills) {
-      const auto at =
-          platform::Clock::time_point(std::chrono::duration_cast<platform::Clock::duration>(
-              std::chrono::duration<double>(kill.seconds)));
+      const auto at = task_start + std::chrono::duration_cast<platform::Clock::duration>(
+                                       std::chrono::duration<double>(kill.seconds));
       const int k = kill.robot;
       clock_->call_at(at, &kills_, [this, &platform, k] {
         if (config_.kill_remote_robot) {

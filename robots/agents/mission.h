@@ -65,9 +65,10 @@ struct FleetTask {
   std::shared_ptr<const policy::FleetPolicy> policy;  ///< each robot agent gets its own copy
   FleetRobotConfig robot;                             ///< template (index, fleet size, seed set)
   FleetBrokerConfig broker;                           ///< template (goals and robots set)
-  /// Robot k's container stops at simulated time t (seconds): in this process its agent is
-  /// killed (the AMS reports it dead, its robot stops where it is); with robot agents in other
-  /// processes, MissionConfig::kill_remote_robot is called.
+  /// Robot k's container stops t simulated seconds after the task's start (the broker's first
+  /// call for proposals): in this process its agent is killed (the AMS reports it dead, its robot
+  /// stops where it is); with robot agents in other processes, MissionConfig::kill_remote_robot is
+  /// called.
   struct Kill {
     int robot = 0;
     double seconds = 0;
