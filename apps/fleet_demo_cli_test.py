@@ -12,6 +12,7 @@ import unittest
 from mosquitto_support import Broker
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
+DATA = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
 
 
 def run(*args, timeout=600):
@@ -107,6 +108,16 @@ class FleetDemoTest(unittest.TestCase):
                 r = run("demo", "--speed", "0", "--out", out, *args)
                 self.assertEqual(r.returncode, 2, (args, r.stdout[-500:], r.stderr))
                 self.assertIn(text, r.stderr, args)
+            # coral robot, the fleet's robot process: its options are checked before it joins.
+            policy = os.path.join(DATA, "policies", "fleet_assigned.json")
+            robot = ("robot", "--mqtt", "tcp://127.0.0.1:1", "--sphero-udp", "127.0.0.1:9", "--policy-fleet", policy)
+            for args, text in [((*robot, "--robot", "0"), "--policy-fleet needs --robots"),
+                               ((*robot, "--robot", "4", "--robots", "4"), "robot 4 is not one of the fleet's 4"),
+                               ((*robot, "--robot", "0", "--robots", "4", "--policy-landmarks", policy),
+                                "either --policy-fleet or the thesis' two policies")]:
+                r = run(*args)
+                self.assertEqual(r.returncode, 2, (args, r.stderr))
+                self.assertIn(text, r.stderr)
             # A policy file that is not the fleet's: named, exit 1.
             bad = os.path.join(out, "bad.json")
             with open(bad, "w") as f:

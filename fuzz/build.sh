@@ -26,7 +26,8 @@ declare -A sources=(
   [sphero_response_fuzz]="$root/robots/sphero/packet.cc"
   [policy_file_fuzz]="$root/core/json.cc $root/policy/policy_file.cc $root/policy/features.cc
     $root/policy/mlp.cc $root/policy/function_policy_file.cc $root/policy/shared_actor_file.cc
-    $root/policy/team_features.cc $root/policy/team_policy.cc $root/policy/team_policy_file.cc"
+    $root/policy/team_features.cc $root/policy/team_policy.cc $root/policy/team_policy_file.cc
+    $root/policy/fleet_policy.cc"
 )
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(acl_codec_fuzz http_mtp_request_fuzz camera_frame_fuzz

@@ -1,6 +1,7 @@
 // libFuzzer target for the policy-file readers (policy/): the JSON text, the envelope
 // (policy_file.h) and every kind's body — tabular, linear-q, softmax-linear, mlp-q,
-// shared-actor, team-linear. What a robot or a grid evaluation loads must be refused with a
+// shared-actor (and the fleet's, policy/fleet_policy.h, when its env is the fleet arena),
+// team-linear. What a robot or a grid evaluation loads must be refused with a
 // core::Error naming the field (or a JSON parse error), never crash, hang, exhaust memory or
 // trip a sanitizer, whatever the sizes and values the file claims.
 
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "policy/fleet_policy.h"
 #include "policy/function_policy_file.h"
 #include "policy/policy_file.h"
 #include "policy/shared_actor_file.h"
@@ -30,6 +32,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
       policy::SoftmaxLinearPolicyBody::from_json(d.body, d.source);
     } else if (d.kind == policy::kMlpQKind) {
       policy::MlpQPolicy::from_json(d.body, d.source);
+    } else if (d.kind == policy::kSharedActorKind && d.env_name == policy::kFleetArenaEnv) {
+      auto fleet = policy::read_fleet_policy(d);
+      coral::core::Rng rng(1);
+      const std::vector<policy::XY> others = {{10, 10}, {200, 200}};
+      fleet.act({100, 100}, {150, 120}, others, rng);
     } else if (d.kind == policy::kSharedActorKind) {
       policy::read_shared_actor(d);
     } else {
