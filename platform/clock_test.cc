@@ -140,11 +140,13 @@ TEST(VirtualPlatform, TimeStandsStillWhileAnAgentIsBusy) {
   auto clock = std::make_shared<VirtualClock>();
   PlatformOptions options;
   options.clock = clock;
+  // Held before the platform exists: once the AMS and the DF are idle, the DF's lease sweeper
+  // would move virtual time on, a second a tick, before the two agents below are there.
+  std::optional<ClockHold> starting(*clock);  // both agents start before time may move
   Platform platform(options);
   Counter woke, busy_done;
   std::atomic<std::int64_t> woke_time{-1};
   std::vector<Clock::time_point> busy_times;
-  std::optional<ClockHold> starting(*clock);  // both agents start before time may move
   platform.create_agent<LambdaAgent>("timer", [&](Agent& agent) {
     agent.add_behaviour(std::make_unique<LambdaCyclic>([&, first = true](Behaviour& self) mutable {
       if (!first) {
