@@ -74,7 +74,7 @@ void FleetRobotAgent::take_down() {
 
 void FleetRobotAgent::enter(RobotState state, const std::string& detail) {
   state_.store(state);
-  step_ = Step::kLook;
+  steps_.reset();
   if (observer_) observer_({local_name(), state, now(), detail});
 }
 
@@ -167,7 +167,7 @@ void FleetRobotAgent::result(Performative performative, const std::string& propo
 FleetRobotAgent::Fixes FleetRobotAgent::read_positions() {
   // Decide only on a frame taken after the last action came to rest, and only when every robot
   // of the fleet is seen.
-  const sim::SimTime rest = last_stop_ + config_.settle_time / 2;
+  const sim::SimTime rest = steps_.last_stop() + config_.settle_time / 2;
   others_.clear();
   bool old = false;
   for (int i = 0; i < config_.robots; ++i) {
@@ -187,20 +187,7 @@ FleetRobotAgent::Fixes FleetRobotAgent::read_positions() {
 void FleetRobotAgent::drive_step(platform::Behaviour& behaviour) {
   const sim::SimTime t = now();
   if (state_.load() != RobotState::kToGoal) return behaviour.block();
-  if (t < link_.next_send())
-    return behaviour.block_until(platform::Clock::time_point(link_.next_send()));
-  if (step_ == Step::kRolling || step_ == Step::kSettling) {
-    if (t < step_until_) return behaviour.block_until(platform::Clock::time_point(step_until_));
-    if (step_ == Step::kRolling) {
-      link_.send(sphero::stop());
-      last_stop_ = t;
-      step_ = Step::kSettling;
-      step_until_ = t + config_.settle_time;
-      return behaviour.block_until(platform::Clock::time_point(step_until_));
-    }
-    step_ = Step::kLook;
-  }
-  look(behaviour, t);
+  if (steps_.ready(behaviour, link_, t, config_.settle_time)) look(behaviour, t);
 }
 
 void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
@@ -310,19 +297,12 @@ void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
   }
   if (action == policy::FleetObservationSpec::kStay) {
     // Stay one action's time: look again after a roll and a settle.
-    step_ = Step::kSettling;
-    last_stop_ = now;
-    step_until_ = now + config_.roll_time + config_.settle_time;
-    return behaviour.block_until(platform::Clock::time_point(step_until_));
+    return steps_.stayed(behaviour, now, config_.roll_time + config_.settle_time);
   }
   link_.send(sphero::roll(config_.roll_speed, sim::heading_for_action(action)));
-  step_ = Step::kRolling;
-  step_until_ = now + config_.roll_time;
-  {
-    std::lock_guard lock(stats_mutex_);
-    ++stats_.actions;
-  }
-  behaviour.block_until(platform::Clock::time_point(step_until_));
+  steps_.rolled(behaviour, now, config_.roll_time);
+  std::lock_guard lock(stats_mutex_);
+  ++stats_.actions;
 }
 
 }  // namespace coral::robots::agents

@@ -112,11 +112,9 @@ class FleetRobotAgent : public platform::Agent {
   platform::Behaviour* driver_ = nullptr;
   std::optional<acl::AclMessage> accept_;  // the accepted proposal being carried out
   FleetGoal goal_;
-  sim::SimTime task_started_{0}, last_fresh_{0}, last_stop_{-1};
+  sim::SimTime task_started_{0}, last_fresh_{0};
   bool registered_ = false, stopped_for_stale_ = false, awaiting_frame_ = false;
-  enum class Step { kLook, kRolling, kSettling };
-  Step step_ = Step::kLook;
-  sim::SimTime step_until_{0};
+  ActionSteps steps_;
   policy::XY self_;
   std::vector<policy::XY> others_, previous_, moving_, still_;
   int standing_ = 0, blocked_ = 0;

@@ -103,6 +103,43 @@ bool collision_reported(sphero::SpheroLink& link) {
   return collided;
 }
 
+bool ActionSteps::ready(platform::Behaviour& behaviour, sphero::SpheroLink& link, sim::SimTime now,
+                        sim::SimTime settle_time) {
+  // A command goes out only when the link's pacing lets it go at once (send() never waits).
+  if (now < link.next_send()) {
+    behaviour.block_until(platform::Clock::time_point(link.next_send()));
+    return false;
+  }
+  if (step_ == Step::kLook) return true;
+  if (now < until_) {
+    behaviour.block_until(platform::Clock::time_point(until_));
+    return false;
+  }
+  if (step_ == Step::kRolling) {
+    link.send(sphero::stop());
+    last_stop_ = now;
+    step_ = Step::kSettling;
+    until_ = now + settle_time;
+    behaviour.block_until(platform::Clock::time_point(until_));
+    return false;
+  }
+  step_ = Step::kLook;
+  return true;
+}
+
+void ActionSteps::rolled(platform::Behaviour& behaviour, sim::SimTime now, sim::SimTime roll_time) {
+  step_ = Step::kRolling;
+  until_ = now + roll_time;
+  behaviour.block_until(platform::Clock::time_point(until_));
+}
+
+void ActionSteps::stayed(platform::Behaviour& behaviour, sim::SimTime now, sim::SimTime wait) {
+  step_ = Step::kSettling;
+  last_stop_ = now;
+  until_ = now + wait;
+  behaviour.block_until(platform::Clock::time_point(until_));
+}
+
 sim::SimTime RobotAgent::now() const { return clock().now().time_since_epoch(); }
 
 void RobotAgent::frame_arrived() {
@@ -191,7 +228,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
 
 void RobotAgent::enter(RobotState state, const std::string& detail) {
   state_.store(state);
-  step_ = Step::kLook;
+  steps_.reset();
   if (observer_) observer_({local_name(), state, now(), detail});
 }
 
@@ -220,7 +257,7 @@ RobotAgent::Fixes RobotAgent::read_positions(std::vector<policy::XY>& positions)
   const int n = policies_.at(kLandmarksTask).num_agents();
   positions.resize(static_cast<std::size_t>(n));
   // Decide only on a frame taken after the last action came to rest, never on an older one.
-  const sim::SimTime rest = last_stop_ + config_.settle_time / 2;
+  const sim::SimTime rest = steps_.last_stop() + config_.settle_time / 2;
   bool old = false;
   for (int i = 0; i < n; ++i) {
     const auto fix = feed_.fresh(static_cast<std::uint16_t>(i));
@@ -256,15 +293,14 @@ bool RobotAgent::check_collision() {
   return collided;
 }
 
-void RobotAgent::roll(const std::vector<policy::XY>& positions, const std::string& task,
-                      sim::SimTime now) {
+void RobotAgent::roll(platform::Behaviour& behaviour, const std::vector<policy::XY>& positions,
+                      const std::string& task, sim::SimTime now) {
   const auto& team = policies_.at(task);
   team.act(positions, rng_, config_.greedy, actions_);  // Sized for the team in the constructor.
   const int heading =
       sim::heading_for_action(actions_[static_cast<std::size_t>(config_.robot_index)]);
   link_.send(sphero::roll(config_.roll_speed, heading));
-  step_ = Step::kRolling;
-  step_until_ = now + config_.roll_time;
+  steps_.rolled(behaviour, now, config_.roll_time);
   std::lock_guard lock(stats_mutex_);
   ++stats_.actions;
 }
@@ -277,23 +313,8 @@ void RobotAgent::wait_for_frame(platform::Behaviour& behaviour, sim::SimTime tim
 void RobotAgent::drive_step(platform::Behaviour& behaviour) {
   const sim::SimTime t = now();
   if (state_.load() == RobotState::kIdle) return behaviour.block();
-  // A command goes out only when the link's pacing lets it go at once (send() never waits).
-  if (t < link_.next_send())
-    return behaviour.block_until(platform::Clock::time_point(link_.next_send()));
-  // One action: roll (sent by look), stop after roll_time, look again after settle_time. A
-  // message or a frame may run this behaviour early; the steps keep their times.
-  if (step_ == Step::kRolling || step_ == Step::kSettling) {
-    if (t < step_until_) return behaviour.block_until(platform::Clock::time_point(step_until_));
-    if (step_ == Step::kRolling) {
-      link_.send(sphero::stop());
-      last_stop_ = t;
-      step_ = Step::kSettling;
-      step_until_ = t + config_.settle_time;
-      return behaviour.block_until(platform::Clock::time_point(step_until_));
-    }
-    step_ = Step::kLook;
-  }
-  look(behaviour, t);
+  // One action: roll (sent by look), stop after roll_time, look again after settle_time.
+  if (steps_.ready(behaviour, link_, t, config_.settle_time)) look(behaviour, t);
 }
 
 void RobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
@@ -353,8 +374,7 @@ void RobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
     enter(RobotState::kIdle, "back at the stations");
     return answer(stations_request_, acl::Performative::kInform);
   }
-  roll(positions, task_, now);
-  behaviour.block_until(platform::Clock::time_point(step_until_));
+  roll(behaviour, positions, task_, now);
 }
 
 }  // namespace coral::robots::agents

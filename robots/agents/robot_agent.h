@@ -92,6 +92,32 @@ void register_robot_service(platform::Agent& agent, int robot_index, const std::
 /// collision-detected async message).
 bool collision_reported(sphero::SpheroLink& link);
 
+/// One action's timed steps on the platform clock, as the robot agents take them: after a roll
+/// (rolled), the robot is stopped roll_time later, and it looks again settle_time after that; a
+/// stay (stayed) looks again after a given time. Each step is a return from the agent's
+/// behaviour with block_until(), never a wait on its worker.
+class ActionSteps {
+ public:
+  /// True when it is time to look (decide the next action). Otherwise `behaviour` is blocked
+  /// until the next step (the link's pacing, the end of the roll — when the stop is sent — or
+  /// of the settling); a message or frame that runs the behaviour early changes no step's time.
+  bool ready(platform::Behaviour& behaviour, sphero::SpheroLink& link, sim::SimTime now,
+             sim::SimTime settle_time);
+  /// A roll went out at `now`: the stop is due at now + roll_time. Blocks `behaviour` until then.
+  void rolled(platform::Behaviour& behaviour, sim::SimTime now, sim::SimTime roll_time);
+  /// The robot stays: at rest from `now`, it looks again at now + `wait`. Blocks `behaviour`.
+  void stayed(platform::Behaviour& behaviour, sim::SimTime now, sim::SimTime wait);
+  /// The next look decides at once (a new state).
+  void reset() { step_ = Step::kLook; }
+  /// When the last action came to rest (−1: none yet): a decision needs a frame taken after it.
+  sim::SimTime last_stop() const { return last_stop_; }
+
+ private:
+  enum class Step { kLook, kRolling, kSettling };
+  Step step_ = Step::kLook;
+  sim::SimTime until_{0}, last_stop_{-1};
+};
+
 /// The robot agent.
 class RobotAgent : public platform::Agent {
  public:
@@ -124,7 +150,8 @@ class RobotAgent : public platform::Agent {
   Fixes read_positions(std::vector<policy::XY>& positions);
   bool goals_covered(const std::vector<policy::XY>& positions, const std::string& task,
                      double distance) const;
-  void roll(const std::vector<policy::XY>& positions, const std::string& task, sim::SimTime now);
+  void roll(platform::Behaviour& behaviour, const std::vector<policy::XY>& positions,
+            const std::string& task, sim::SimTime now);
   bool check_collision();
   void enter(RobotState state, const std::string& detail = "");
   void finish_with_failure(const std::string& proposition, const std::string& detail);
@@ -144,14 +171,9 @@ class RobotAgent : public platform::Agent {
   std::optional<acl::AclMessage> landmarks_request_, stations_request_;
   std::string last_failure_;  // why the last return to the stations failed ("" = it did not)
   std::string task_;          // policy used in the current motion state
-  sim::SimTime task_started_{0}, covered_since_{-1}, uncovered_since_{-1}, last_fresh_{0},
-      last_stop_{-1};
+  sim::SimTime task_started_{0}, covered_since_{-1}, uncovered_since_{-1}, last_fresh_{0};
   bool stopped_for_stale_ = false;
-  // One action's timed steps: kLook decides (and may roll), kRolling stops the robot at
-  // step_until_, kSettling looks again at step_until_.
-  enum class Step { kLook, kRolling, kSettling };
-  Step step_ = Step::kLook;
-  sim::SimTime step_until_{0};
+  ActionSteps steps_;
   bool awaiting_frame_ = false;        // the driver waits for a newer camera frame
   std::vector<policy::XY> positions_;  // every robot's position of one look (sized for the team)
   mutable std::mutex stats_mutex_;
