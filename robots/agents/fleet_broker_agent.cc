@@ -58,13 +58,18 @@ void FleetBrokerAgent::setup() {
     if (finished_) return b.block();
     const auto now = clock().now();
     if (searching_) {
+      if (now - search_started_ >= config_.search_deadline)
+        return finish(false, "only " + std::to_string(found_) +
+                                 " robots registered with the DF within " +
+                                 std::to_string(config_.search_deadline.count() / 1000) +
+                                 " s, for " + std::to_string(config_.goals.size()) + " goals");
       if (now >= next_search_) {
         auto request = df_search_request(platform().df_aid(), kRobotService);
         request.conversation_id = search_conversation_ = new_conversation_id();
         send(std::move(request));
         next_search_ = now + config_.search_period;
       }
-      return b.block_until(next_search_);
+      return b.block_until(std::min(next_search_, search_started_ + config_.search_deadline));
     }
     if (now >= results_deadline_)
       return finish(false, "the goals were not all reached within the result deadline");
@@ -155,6 +160,7 @@ void FleetBrokerAgent::search_result(const AclMessage& inform) {
     return;
   }
   std::erase_if(found, [&](const acl::AgentId& a) { return dead_.count(a.name) > 0; });
+  found_ = static_cast<int>(found.size());
   const bool all = static_cast<int>(found.size()) >= config_.robots;
   const bool enough = found.size() >= config_.goals.size() &&
                       clock().now() - search_started_ >= config_.search_limit;

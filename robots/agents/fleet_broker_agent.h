@@ -59,6 +59,8 @@ struct FleetBrokerConfig {
   std::chrono::milliseconds search_period{100};
   /// After this long, the broker starts with the robots found if they are at least the goals.
   std::chrono::milliseconds search_limit{10000};
+  /// Fewer robots than goals registered after this long: the mission fails, naming how many.
+  std::chrono::milliseconds search_deadline{60000};
   std::chrono::milliseconds proposal_deadline{5000};  ///< reply-by of a cfp
   std::chrono::milliseconds result_deadline{300000};  ///< every goal reached by then
   /// Rounds in a row that award nothing (every free robot refused) before the mission fails;
@@ -102,7 +104,7 @@ class FleetBrokerAgent : public platform::Agent {
   std::string search_conversation_, subscription_conversation_;
   platform::Clock::time_point search_started_, next_search_, results_deadline_, next_round_;
   platform::Behaviour* timer_ = nullptr;
-  int empty_rounds_ = 0;
+  int empty_rounds_ = 0, found_ = 0;
   // The open round.
   struct Round {
     AllocationRound record;

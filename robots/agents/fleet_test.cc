@@ -144,8 +144,9 @@ struct TableRun {
   std::vector<int> accepted;
 };
 
+// `fleet` robots expected (0: one per row of costs).
 TableRun run_table(const std::vector<std::vector<double>>& costs,
-                   const std::vector<Answer>& answers, int goals) {
+                   const std::vector<Answer>& answers, int goals, int fleet = 0) {
   platform::PlatformOptions options;
   options.clock = platform::make_clock(0);  // virtual time: a silent robot's deadline is instant
   TableRun run;
@@ -160,7 +161,7 @@ TableRun run_table(const std::vector<std::vector<double>>& costs,
       robots.push_back(scripted_robot(platform, "robot" + std::to_string(r), static_cast<int>(r),
                                       costs[r], answers[r], run.accepted, mutex));
     FleetBrokerConfig config;
-    config.robots = static_cast<int>(costs.size());
+    config.robots = fleet > 0 ? fleet : static_cast<int>(costs.size());
     for (int g = 0; g < goals; ++g) config.goals.push_back({g, 10.0 * g, 20.0});
     config.max_empty_rounds = 0;
     config.on_round = [&](const AllocationRound& r) { run.rounds.push_back(r); };
@@ -217,6 +218,18 @@ TEST(FleetBroker, RobotsThatRefuseOrNeverAnswerAreLeftOut) {
   EXPECT_GE(round.seconds, 5.0);  // it waited for the silent robot until the reply-by
   EXPECT_DOUBLE_EQ(round.total_cost, 2.0);
   EXPECT_EQ(run.accepted, (std::vector<int>{-1, 1, -1, 0}));
+}
+
+TEST(FleetBroker, TooFewRobotsInTheDfFailsAfterTheSearchDeadline) {
+  // Three goals for a fleet of four, of which one robot ever registers: after the search limit
+  // it is still fewer than the goals, and after the search deadline the mission fails.
+  const auto run = run_table({{1, 2, 3}}, {Answer::kPropose}, 3, 4);
+  EXPECT_FALSE(run.outcome.success);
+  EXPECT_NE(
+      run.outcome.detail.find("only 1 robots registered with the DF within 60 s, for 3 goals"),
+      std::string::npos)
+      << run.outcome.detail;
+  EXPECT_TRUE(run.rounds.empty());
 }
 
 TEST(FleetBroker, MoreGoalsThanRobotsWillingFailsNamingThem) {
