@@ -63,16 +63,10 @@ void BrokerAgent::setup() {
 }
 
 void BrokerAgent::search_result(const acl::AclMessage& inform) {
-  std::vector<acl::AgentId> found;
-  try {
-    found = df_search_result(inform);
-  } catch (const std::exception& e) {
-    spdlog::error("{}: unreadable DF search result: {}", local_name(), e.what());
-    return;
-  }
+  auto sorted = sorted_search_result(local_name(), inform);
+  if (!sorted) return;
+  std::vector<acl::AgentId>& found = *sorted;
   if (static_cast<int>(found.size()) < config_.robots) return;  // search again at the next tick
-  std::sort(found.begin(), found.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
   found.resize(static_cast<std::size_t>(config_.robots));
   robots_ = found;
   searching_ = false;

@@ -152,21 +152,15 @@ void FleetBrokerAgent::handle(const AclMessage& m) {
 }
 
 void FleetBrokerAgent::search_result(const AclMessage& inform) {
-  std::vector<acl::AgentId> found;
-  try {
-    found = df_search_result(inform);
-  } catch (const std::exception& e) {
-    spdlog::error("{}: unreadable DF search result: {}", local_name(), e.what());
-    return;
-  }
+  auto sorted = sorted_search_result(local_name(), inform);
+  if (!sorted) return;
+  std::vector<acl::AgentId>& found = *sorted;
   std::erase_if(found, [&](const acl::AgentId& a) { return dead_.count(a.name) > 0; });
   found_ = static_cast<int>(found.size());
   const bool all = static_cast<int>(found.size()) >= config_.robots;
   const bool enough = found.size() >= config_.goals.size() &&
                       clock().now() - search_started_ >= config_.search_limit;
   if (!all && !enough) return;  // search again at the next tick
-  std::sort(found.begin(), found.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
   if (all) found.resize(static_cast<std::size_t>(config_.robots));
   robots_ = found;
   searching_ = false;

@@ -214,9 +214,7 @@ void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
     return behaviour.block(config_.stale_pause / 4);
   }
   if (fixes == Fixes::kStale) {
-    if (!stopped_for_stale_) {
-      link_.send(sphero::stop());
-      stopped_for_stale_ = true;
+    if (stale_.stop(link_)) {
       std::lock_guard lock(stats_mutex_);
       ++stats_.stale_stops;
     }
@@ -225,7 +223,7 @@ void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
     awaiting_frame_ = true;
     return behaviour.block(config_.stale_pause);
   }
-  stopped_for_stale_ = false;
+  stale_.clear();
   last_fresh_ = now;
   const auto& spec = policy_.spec();
   if (std::hypot(self_.x - goal_.x, self_.y - goal_.y) < spec.success_distance) {

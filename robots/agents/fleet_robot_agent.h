@@ -113,7 +113,8 @@ class FleetRobotAgent : public platform::Agent {
   std::optional<acl::AclMessage> accept_;  // the accepted proposal being carried out
   FleetGoal goal_;
   sim::SimTime task_started_{0}, last_fresh_{0};
-  bool registered_ = false, stopped_for_stale_ = false, awaiting_frame_ = false;
+  bool registered_ = false, awaiting_frame_ = false;
+  StaleStop stale_;
   ActionSteps steps_;
   policy::XY self_;
   std::vector<policy::XY> others_, previous_, moving_, still_;

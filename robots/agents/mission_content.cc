@@ -1,5 +1,9 @@
 #include "robots/agents/mission_content.h"
 
+#include <algorithm>
+
+#include <spdlog/spdlog.h>
+
 #include "core/error.h"
 #include "platform/agent_management.h"
 #include "platform/protocols/request_initiator.h"
@@ -76,6 +80,20 @@ std::vector<acl::AgentId> df_search_result(const acl::AclMessage& inform) {
   const SlExpression& value = result->items[2];
   for (size_t i = 1; i < value.items.size(); ++i)
     found.push_back(platform::df_description_from_sl(value.items[i]).name);
+  return found;
+}
+
+std::optional<std::vector<acl::AgentId>> sorted_search_result(const std::string& reader,
+                                                              const acl::AclMessage& inform) {
+  std::vector<acl::AgentId> found;
+  try {
+    found = df_search_result(inform);
+  } catch (const std::exception& e) {
+    spdlog::error("{}: unreadable DF search result: {}", reader, e.what());
+    return std::nullopt;
+  }
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
   return found;
 }
 

@@ -13,6 +13,7 @@
 /// `failure` with `((action …) (collision "…"))` (or `stale-camera`, `timeout`); a request it
 /// cannot take now is refused with `((action …) (busy "…"))`.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,5 +56,8 @@ acl::AclMessage df_search_request(const acl::AgentId& df, const std::string& ser
 /// The agents named in the DF's answer `((result <action> (sequence <df-agent-description>…)))`;
 /// throws core::Error if the content is not of that shape.
 std::vector<acl::AgentId> df_search_result(const acl::AclMessage& inform);
+/// The same sorted by name, or nothing when the answer is unreadable (logged, naming `reader`).
+std::optional<std::vector<acl::AgentId>> sorted_search_result(const std::string& reader,
+                                                              const acl::AclMessage& inform);
 
 }  // namespace coral::robots::agents

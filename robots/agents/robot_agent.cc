@@ -103,6 +103,13 @@ bool collision_reported(sphero::SpheroLink& link) {
   return collided;
 }
 
+bool StaleStop::stop(sphero::SpheroLink& link) {
+  if (stopped_) return false;
+  link.send(sphero::stop());
+  stopped_ = true;
+  return true;
+}
+
 bool ActionSteps::ready(platform::Behaviour& behaviour, sphero::SpheroLink& link, sim::SimTime now,
                         sim::SimTime settle_time) {
   // A command goes out only when the link's pacing lets it go at once (send() never waits).
@@ -338,9 +345,7 @@ void RobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
     return wait_for_frame(behaviour, config_.stale_pause / 4);
   }
   if (fixes == Fixes::kStale) {
-    if (!stopped_for_stale_) {
-      link_.send(sphero::stop());
-      stopped_for_stale_ = true;
+    if (stale_.stop(link_)) {
       std::lock_guard lock(stats_mutex_);
       ++stats_.stale_stops;
     }
@@ -348,7 +353,7 @@ void RobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
       return finish_with_failure("stale-camera", "no fresh camera fix");
     return wait_for_frame(behaviour, config_.stale_pause);
   }
-  stopped_for_stale_ = false;
+  stale_.clear();
   last_fresh_ = now;
   if (state == RobotState::kWait) {
     if (goals_covered(positions, task_, config_.success_distance + config_.wait_tolerance)) {

@@ -92,6 +92,19 @@ void register_robot_service(platform::Agent& agent, int robot_index, const std::
 /// collision-detected async message).
 bool collision_reported(sphero::SpheroLink& link);
 
+/// The robot stopped once while its camera fixes are stale (it does not drive blind), until
+/// a fresh fix clears it.
+class StaleStop {
+ public:
+  /// Stops the robot unless it already is; true when it sent the stop (count it).
+  bool stop(sphero::SpheroLink& link);
+  /// A fresh fix: the next stale one stops the robot again.
+  void clear() { stopped_ = false; }
+
+ private:
+  bool stopped_ = false;
+};
+
 /// One action's timed steps on the platform clock, as the robot agents take them: after a roll
 /// (rolled), the robot is stopped roll_time later, and it looks again settle_time after that; a
 /// stay (stayed) looks again after a given time. Each step is a return from the agent's
@@ -172,7 +185,7 @@ class RobotAgent : public platform::Agent {
   std::string last_failure_;  // why the last return to the stations failed ("" = it did not)
   std::string task_;          // policy used in the current motion state
   sim::SimTime task_started_{0}, covered_since_{-1}, uncovered_since_{-1}, last_fresh_{0};
-  bool stopped_for_stale_ = false;
+  StaleStop stale_;
   ActionSteps steps_;
   bool awaiting_frame_ = false;        // the driver waits for a newer camera frame
   std::vector<policy::XY> positions_;  // every robot's position of one look (sized for the team)
