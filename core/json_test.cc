@@ -82,5 +82,22 @@ TEST(Json, AnIntegerFieldTakesOnlyAWholeNumberItCanHold) {
   EXPECT_EQ(get_field<double>(value, "huge", "config"), 6.666e63);
 }
 
+TEST(Json, AnIntegerArraysElementsTakeOnlyWholeNumbersTheyCanHold) {
+  // A tabular policy's actions [4.4e21, 11, 213] (policy_file_fuzz, after 9.9 M runs).
+  const Json value =
+      Json::parse(R"({"actions": [1, 4.4e21, 213], "fine": [1, 2.0, 3], "mixed": [1, "a"]})");
+  try {
+    get_field<std::vector<int>>(value, "actions", "policy");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("policy.actions[1] is 4.4e+21, not a whole number"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(get_field<std::vector<int>>(value, "fine", "policy"), (std::vector<int>{1, 2, 3}));
+  EXPECT_THROW(get_field<std::vector<int>>(value, "mixed", "policy"), Error);
+  EXPECT_EQ(get_field<std::vector<double>>(value, "actions", "policy")[1], 4.4e21);
+}
+
 }  // namespace
 }  // namespace coral::core
