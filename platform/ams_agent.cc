@@ -44,6 +44,14 @@ acl::AgentId dead_agent_from_inform(const acl::AclMessage& inform) {
   return acl::agent_id_from_sl(equal->items[2]);
 }
 
+void AmsAgent::reply_not_understood(const acl::AclMessage& request, const std::string& error) {
+  reply_management(*this, request, Performative::kNotUnderstood,
+                   SlExpression::list({SlExpression::string(acl::serialize_message(request)),
+                                       SlExpression::list({SlExpression::word("error"),
+                                                           SlExpression::string(error)})})
+                       .to_string());
+}
+
 void AmsAgent::setup() {
   exit_observer_ = platform().add_exit_observer(
       [this](const acl::AgentId& aid) { post([this, aid] { agent_left(aid); }); });
@@ -80,11 +88,7 @@ void AmsAgent::subscribe(const acl::AclMessage& m) {
   try {
     content = acl::parse_sl_sequence(m.content);
   } catch (const acl::ParseError& e) {
-    reply_management(*this, m, Performative::kNotUnderstood,
-                     SlExpression::list({SlExpression::string(acl::serialize_message(m)),
-                                         SlExpression::list({SlExpression::word("error"),
-                                                             SlExpression::string(e.what())})})
-                         .to_string());
+    reply_not_understood(m, e.what());
     return;
   }
   // The content `((iota ?x (dead-agent ?x)))`: one expression, the referential one.
@@ -134,11 +138,7 @@ void AmsAgent::handle(const acl::AclMessage& request) {
   try {
     parsed = parse_management_action(request);
   } catch (const std::exception& e) {
-    reply_management(*this, request, Performative::kNotUnderstood,
-                     SlExpression::list({SlExpression::string(acl::serialize_message(request)),
-                                         SlExpression::list({SlExpression::word("error"),
-                                                             SlExpression::string(e.what())})})
-                         .to_string());
+    reply_not_understood(request, e.what());
     return;
   }
   const SlExpression& act = parsed.act();

@@ -30,6 +30,8 @@ class AmsAgent : public Agent {
   void handle(const acl::AclMessage& request);
   void subscribe(const acl::AclMessage& subscription);
   void agent_left(const acl::AgentId& aid);
+  // not-understood, echoing the message and naming the error (SC00023).
+  void reply_not_understood(const acl::AclMessage& request, const std::string& error);
 
   std::vector<acl::AclMessage> dead_agent_subscriptions_;
   std::uint64_t exit_observer_ = 0;
