@@ -4,6 +4,7 @@
 // the camera feed's receiver with and without the camera key (HMAC-SHA256).
 //
 //   hostile_network_bench [--round-trips N] [--baseline-round-trips N] [--skip-baseline]
+//                         [--camera-only | --http-only] [--paced-seconds S]
 //
 // Slow connections are a real slowloris: a request line, then one more header byte every 500 ms
 // on every connection, each one reopened when the server closes it. A round trip is a
@@ -270,7 +271,7 @@ camera::CameraFrame frame_of(std::uint32_t sequence, std::int64_t t, int robots)
   return f;
 }
 
-void camera_part() {
+void camera_part(int paced_seconds) {
   std::printf("\n== Camera feed, 100 robots a frame (one %zu-byte datagram; %zu signed)\n",
               camera::encode_binary(frame_of(1, 0, 100)).size(),
               camera::encode_binary(frame_of(1, 0, 100), nullptr).size() + camera::kTagSize);
@@ -358,6 +359,70 @@ void camera_part() {
         static_cast<double>(s.accepted) / (elapsed / 1000.0), s.accepted, n,
         s.inauthentic() + s.malformed());
   }
+  // At the target's rate: 100 robots × 60 Hz. Two receivers side by side (without and with the
+  // key), each in its own thread polling as the robot process's FeedPump does (20 ms timeouts),
+  // one sender pacing the same frames to both every 1/60 s; each receiver thread's CPU is read
+  // from its own clock. Here every datagram wakes its receiver from sleep, as on a robot.
+  double paced_us[2] = {0, 0};
+  {
+    const int paced = std::min(paced_seconds * 60, n);  // the pre-encoded frames
+    coral::robots::sim::VirtualClock clock;
+    std::vector<std::unique_ptr<camera::CameraFeedReceiver>> receivers;
+    for (int with_key = 0; with_key < 2; ++with_key) {
+      camera::FeedReceiverConfig config;
+      config.port = 0;
+      config.max_age = coral::robots::sim::milliseconds(1e9);
+      if (with_key) config.key = key;
+      receivers.push_back(std::make_unique<camera::CameraFeedReceiver>(clock, config));
+    }
+    std::atomic<bool> done{false};
+    double cpu_ms[2] = {0, 0};
+    std::size_t accepted[2] = {0, 0};
+    std::vector<std::thread> threads;
+    for (int with_key = 0; with_key < 2; ++with_key)
+      threads.emplace_back([&, with_key] {
+        auto& receiver = *receivers[with_key];
+        timespec cpu0{}, cpu1{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
+        while (!done.load()) receiver.poll(20ms);
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
+        cpu_ms[with_key] = (cpu1.tv_sec - cpu0.tv_sec) * 1e3 + (cpu1.tv_nsec - cpu0.tv_nsec) / 1e6;
+        accepted[with_key] = receiver.statistics().accepted;
+      });
+    {
+      camera::UdpSender to_plain("127.0.0.1", receivers[0]->port());
+      camera::UdpSender to_keyed("127.0.0.1", receivers[1]->port());
+      auto next = Clock::now();
+      for (int i = 0; i < paced; ++i) {
+        next += std::chrono::microseconds(16667);
+        std::this_thread::sleep_until(next);
+        // Alternate which receiver is sent to first, so neither always wakes second.
+        if (i % 2) {
+          to_plain.send(plain[i]);
+          to_keyed.send(signed_[i]);
+        } else {
+          to_keyed.send(signed_[i]);
+          to_plain.send(plain[i]);
+        }
+      }
+      std::this_thread::sleep_for(100ms);  // the last datagrams' processing, then stop
+    }
+    done = true;
+    for (auto& t : threads) t.join();
+    for (int with_key = 0; with_key < 2; ++with_key) {
+      paced_us[with_key] = cpu_ms[with_key] * 1000.0 / static_cast<double>(accepted[with_key]);
+      std::printf(
+          "%-22s at 60 Hz for %d s: %zu of %d taken, the receiver thread's CPU %.2f ms "
+          "(%.2f µs a datagram, %.3f %% of one core)\n",
+          with_key ? "with --camera-key" : "without a key (v1)", paced_seconds, accepted[with_key],
+          paced, cpu_ms[with_key], paced_us[with_key], cpu_ms[with_key] / (10.0 * paced_seconds));
+    }
+    std::printf(
+        "at 100 robots × 60 Hz: the key's extra CPU %.2f µs a datagram = %.1f %% of the keyed "
+        "receiver's time; HMAC alone %.2f µs = %.1f %%\n",
+        paced_us[1] - paced_us[0], 100.0 * (paced_us[1] - paced_us[0]) / paced_us[1], hmac_us,
+        100.0 * hmac_us / paced_us[1]);
+  }
   const double share = hmac_us / per_datagram_us[1];
   std::printf(
       "keyed/unkeyed processing %.2f; the key's extra cost %.2f µs = %.1f %% of the keyed "
@@ -379,6 +444,7 @@ void camera_part() {
 
 int main(int argc, char** argv) {
   int round_trips = 200, baseline_round_trips = 5;
+  int paced_seconds = 20;
   bool baseline = true, http = true, cam = true;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -386,6 +452,8 @@ int main(int argc, char** argv) {
       round_trips = std::stoi(argv[++i]);
     else if (a == "--baseline-round-trips" && i + 1 < argc)
       baseline_round_trips = std::stoi(argv[++i]);
+    else if (a == "--paced-seconds" && i + 1 < argc)
+      paced_seconds = std::stoi(argv[++i]);
     else if (a == "--skip-baseline")
       baseline = false;
     else if (a == "--camera-only")
@@ -403,6 +471,6 @@ int main(int argc, char** argv) {
   setrlimit(RLIMIT_NOFILE, &files);
   spdlog::set_level(spdlog::level::err);
   if (http) http_part(round_trips, baseline_round_trips, baseline);
-  if (cam) camera_part();
+  if (cam) camera_part(paced_seconds);
   return 0;
 }
