@@ -222,6 +222,27 @@ class MpeReplay(unittest.TestCase):
             r = coral("mpe", "eval", "--policy", "/no/such.json", check=False)
             self.assertEqual(r.returncode, 2)
 
+    def test_train_with_the_assigned_landmark_writes_a_policy_eval_reads(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "run")
+            coral("mpe", "train", "--algo", "mappo", "--agents", "3", "--steps", "2000",
+                  "--envs", "8", "--epochs", "2", "--assigned-landmark", "--seed", "3",
+                  "--out", out)
+            with open(os.path.join(out, "config.json")) as f:
+                self.assertIs(json.load(f)["learner"]["assigned_landmark"], True)
+            body = load(os.path.join(out, "policy.json"))["policy"]
+            self.assertEqual(body["input"], "assigned-landmark")
+            self.assertEqual(body["observation_size"], 18)
+            self.assertEqual(body["layout"]["sizes"][0], 20)
+            policy = os.path.join(out, "policy.json")
+            line = json.loads(coral("mpe", "eval", "--policy", policy, "--agents", "3",
+                                    "--episodes", "20", "--seed", "1", "--json").stdout)
+            self.assertEqual(line["episodes"], 20)
+            r = coral("mpe", "eval", "--policy", policy, "--agents", "4", "--episodes", "2",
+                      check=False)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("18", r.stderr)
+
     def test_bench_prints_one_json_line_of_steps_per_second(self):
         for threads in ("1", "2"):
             line = coral("mpe", "bench", "--agents", "4", "--envs", "6", "--steps", "200",

@@ -185,6 +185,7 @@ struct TrainArgs {
   float entropy = 0.01f;
   int hidden = 64;
   bool time_feature = false;
+  bool assigned_landmark = false;
   int threads = 1;
   std::uint64_t seed = 0;
   std::string out;
@@ -211,6 +212,7 @@ void run_train(const TrainArgs& a) {
   config.entropy = a.entropy;
   config.hidden = a.hidden;
   config.time_feature = a.time_feature;
+  config.assigned_landmark = a.assigned_landmark;
   config.threads = a.threads;
   config.seed = a.seed;
   const RunFolder folder(a.out);
@@ -351,6 +353,9 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(1, 4096));
   train->add_flag("--time-feature", tr->time_feature,
                   "the critic also reads the elapsed fraction of the episode (off: the paper's)");
+  train->add_flag("--assigned-landmark", tr->assigned_landmark,
+                  "the actor also reads the landmark the optimal assignment, computed from the "
+                  "agent's own observation, gives it (off: the paper's actor)");
   train->add_option("--threads", tr->threads, "threads stepping the environments, default 1")
       ->check(CLI::Range(1, 1024));
   train->add_option("--seed", tr->seed, "seed, default 0");

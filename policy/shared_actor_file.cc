@@ -7,17 +7,31 @@
 
 namespace coral::policy {
 
-SharedActorPolicy::SharedActorPolicy(Mlp network, Rule rule)
+SharedActorPolicy::SharedActorPolicy(Mlp network, Rule rule, Input input)
     : network_(std::move(network)),
       rule_(rule),
-      input_(Eigen::VectorXd::Zero(network_.input_size())) {}
+      input_kind_(input),
+      input_(Eigen::VectorXd::Zero(network_.input_size())) {
+  if (input == Input::kAssignedLandmark && (observation_size() < 6 || observation_size() % 6))
+    throw core::Error(
+        "shared actor: the assigned-landmark input needs a simple_spread "
+        "observation (6N numbers), the network reads " +
+        std::to_string(observation_size()) + " beside the landmark");
+}
 
 int SharedActorPolicy::act(std::span<const float> observation, core::Rng& rng) {
   if (observation.size() != static_cast<std::size_t>(observation_size()))
     throw core::Error("shared actor: an observation of " + std::to_string(observation.size()) +
                       " numbers, the policy takes " + std::to_string(observation_size()));
-  for (Eigen::Index k = 0; k < input_.size(); ++k)
-    input_[k] = static_cast<double>(observation[static_cast<std::size_t>(k)]);
+  const int extra = extra_inputs(input_kind_);
+  if (input_kind_ == Input::kAssignedLandmark) {
+    float landmark[2];
+    assignment_.assigned_input(observation, landmark);
+    input_[0] = static_cast<double>(landmark[0]);
+    input_[1] = static_cast<double>(landmark[1]);
+  }
+  for (Eigen::Index k = extra; k < input_.size(); ++k)
+    input_[k] = static_cast<double>(observation[static_cast<std::size_t>(k - extra)]);
   const Eigen::VectorXd& logits = network_.forward(input_);
   Eigen::Index best = 0;
   for (Eigen::Index a = 1; a < logits.size(); ++a)
@@ -39,6 +53,7 @@ core::Json SharedActorPolicy::to_json() const {
   body["observation_size"] = observation_size();
   body["num_actions"] = num_actions();
   body["action_rule"] = rule_ == Rule::kGreedy ? "greedy" : "sample";
+  if (input_kind_ == Input::kAssignedLandmark) body["input"] = "assigned-landmark";
   return body;
 }
 
@@ -47,16 +62,28 @@ SharedActorPolicy SharedActorPolicy::from_json(const core::Json& body, const std
   Mlp network = mlp_from_json(body, ctx);
   const int observation_size = core::get_field<int>(body, "observation_size", ctx);
   const int num_actions = core::get_field<int>(body, "num_actions", ctx);
-  if (observation_size != network.input_size())
+  const auto input_name = core::get_field_or<std::string>(body, "input", ctx, "observation");
+  if (input_name != "observation" && input_name != "assigned-landmark")
+    throw core::Error(ctx + ".input is \"" + input_name + "\"",
+                      "use \"observation\" or \"assigned-landmark\"");
+  const Input input = input_name == "observation" ? Input::kObservation : Input::kAssignedLandmark;
+  if (observation_size + extra_inputs(input) != network.input_size())
     throw core::Error(ctx + ".observation_size is " + std::to_string(observation_size) +
-                      " but layout.sizes[0] is " + std::to_string(network.input_size()));
+                      " but layout.sizes[0] is " + std::to_string(network.input_size()) +
+                      (input == Input::kAssignedLandmark
+                           ? " (the assigned-landmark input puts 2 numbers before it)"
+                           : ""));
+  if (input == Input::kAssignedLandmark && (observation_size < 6 || observation_size % 6 != 0))
+    throw core::Error(ctx + ".observation_size is " + std::to_string(observation_size),
+                      "the assigned-landmark input reads simple_spread's 6N numbers");
   if (num_actions != network.output_size())
     throw core::Error(ctx + ".num_actions is " + std::to_string(num_actions) +
                       " but the last of layout.sizes is " + std::to_string(network.output_size()));
   const auto rule = core::get_field_or<std::string>(body, "action_rule", ctx, "greedy");
   if (rule != "greedy" && rule != "sample")
     throw core::Error(ctx + ".action_rule is \"" + rule + "\"", "use \"greedy\" or \"sample\"");
-  return SharedActorPolicy(std::move(network), rule == "greedy" ? Rule::kGreedy : Rule::kSample);
+  return SharedActorPolicy(std::move(network), rule == "greedy" ? Rule::kGreedy : Rule::kSample,
+                           input);
 }
 
 SharedActorPolicy read_shared_actor(const PolicyDocument& document) {

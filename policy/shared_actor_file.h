@@ -21,6 +21,7 @@
 #include "core/rng.h"
 #include "policy/mlp.h"
 #include "policy/policy_file.h"
+#include "policy/spread_assignment.h"
 
 namespace coral::policy {
 
@@ -29,12 +30,18 @@ inline constexpr const char* kSharedActorKind = "shared-actor";
 class SharedActorPolicy {
  public:
   enum class Rule { kGreedy, kSample };
+  enum class Input { kObservation, kAssignedLandmark };
 
   SharedActorPolicy() = default;
-  /// A network whose input is the observation and whose outputs are the action logits.
-  SharedActorPolicy(Mlp network, Rule rule);
+  /// A network whose input is the observation (or, for kAssignedLandmark, the assigned
+  /// landmark's relative position and then the observation) and whose outputs are the logits.
+  SharedActorPolicy(Mlp network, Rule rule, Input input = Input::kObservation);
 
-  int observation_size() const { return network_.input_size(); }
+  /// Numbers of the observation `act` takes.
+  int observation_size() const { return network_.input_size() - extra_inputs(input_kind_); }
+  Input input() const { return input_kind_; }
+  /// How many numbers an input kind puts before the observation (2 for kAssignedLandmark).
+  static int extra_inputs(Input input) { return input == Input::kAssignedLandmark ? 2 : 0; }
   int num_actions() const { return network_.output_size(); }
   Rule rule() const { return rule_; }
   const Mlp& network() const { return network_; }
@@ -52,6 +59,8 @@ class SharedActorPolicy {
  private:
   Mlp network_{{1, 1}, Activation::kIdentity};
   Rule rule_ = Rule::kGreedy;
+  Input input_kind_ = Input::kObservation;
+  SpreadAssignment assignment_;
   Eigen::VectorXd input_ = Eigen::VectorXd::Zero(1);
 };
 

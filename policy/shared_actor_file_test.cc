@@ -55,6 +55,40 @@ TEST(SharedActor, AFileRoundTripActsTheSame) {
   EXPECT_EQ(back.network().bias(0), policy.network().bias(0));
 }
 
+// The assigned-landmark input: the network reads the assigned landmark, then the observation.
+TEST(SharedActor, TheAssignedLandmarkInputGoesBeforeTheObservation) {
+  // N = 2 (12 numbers); logits = (input[0], input[1], 0, 0, 0): the landmark's x decides.
+  Mlp network({14, 5}, Activation::kIdentity);
+  network.weight(0).setZero();
+  network.weight(0)(0, 0) = 1;
+  network.weight(0)(1, 0) = -1;
+  network.bias(0).setZero();
+  SharedActorPolicy policy(std::move(network), SharedActorPolicy::Rule::kGreedy,
+                           SharedActorPolicy::Input::kAssignedLandmark);
+  EXPECT_EQ(policy.observation_size(), 12);
+  core::Rng rng(1);
+  // This agent takes landmark 1 (at −3; spread_assignment_test): its x is negative → action 1.
+  const std::vector<float> far = {0, 0, 0.3f, -0.2f, 1, 0, -3, 0, 1.2f, 0, 0, 0};
+  EXPECT_EQ(policy.act(far, rng), 1);
+  // With the other agent behind, it takes landmark 0 (at +1) → action 0.
+  const std::vector<float> near = {0, 0, 0.3f, -0.2f, 1, 0, -3, 0, -1.5f, 0, 0, 0};
+  EXPECT_EQ(policy.act(near, rng), 0);
+  PolicyDocument document;
+  document.kind = kSharedActorKind;
+  document.body = policy.to_json();
+  EXPECT_EQ(document.body.at("input"), "assigned-landmark");
+  EXPECT_EQ(document.body.at("observation_size"), 12);
+  auto back = read_shared_actor(policy_from_json(to_json(document), "actor.json"));
+  EXPECT_EQ(back.input(), SharedActorPolicy::Input::kAssignedLandmark);
+  EXPECT_EQ(back.act(far, rng), 1);
+  EXPECT_EQ(back.act(near, rng), 0);
+  // A network too narrow for simple_spread's 6N numbers beside the landmark is refused.
+  EXPECT_THROW(
+      SharedActorPolicy(Mlp({9, 5}, Activation::kIdentity), SharedActorPolicy::Rule::kGreedy,
+                        SharedActorPolicy::Input::kAssignedLandmark),
+      core::Error);
+}
+
 TEST(SharedActor, BadBodiesAreNamed) {
   const core::Json good = linear(SharedActorPolicy::Rule::kGreedy).to_json();
   auto message = [](const core::Json& body) {
@@ -75,6 +109,15 @@ TEST(SharedActor, BadBodiesAreNamed) {
   body = good;
   body["action_rule"] = "epsilon";
   EXPECT_NE(message(body).find("action_rule"), std::string::npos) << message(body);
+  body = good;
+  body["input"] = "landmarks";
+  EXPECT_NE(message(body).find("actor.json.policy.input is \"landmarks\""), std::string::npos)
+      << message(body);
+  body = good;
+  body["input"] = "assigned-landmark";  // 2 observation numbers, 2 wider than the network
+  EXPECT_NE(message(body).find("the assigned-landmark input puts 2 numbers before it"),
+            std::string::npos)
+      << message(body);
   body = good;
   body["layers"][0]["biases"] = {0, 1};
   EXPECT_NE(message(body).find("biases"), std::string::npos) << message(body);

@@ -55,6 +55,7 @@ core::Json MappoConfig::to_json() const {
           {"activation", "relu"},
           {"value_norm", value_norm},
           {"time_feature", time_feature},
+          {"assigned_landmark", assigned_landmark},
           {"critic", variant == PpoVariant::kIppo    ? "own observation"
                      : critic == CriticKind::kConcat ? "global state, concatenated"
                                                      : "global state, entities pooled"},
@@ -113,6 +114,9 @@ MappoResult train_mappo(const MappoConfig& config,
   core::require(!config.env.continuous_actions, "mappo: simple_spread with discrete actions");
   const auto started = std::chrono::steady_clock::now();
   const int n = config.env.agents, obs_size = 6 * n, actions = 5;
+  // The actor's input: the observation, after the assigned landmark's relative position.
+  const bool assign = config.assigned_landmark;
+  const int extra = assign ? 2 : 0, actor_in = obs_size + extra;
   const int steps = config.env.max_cycles;  // one episode per environment per rollout
   const bool pooled = config.variant == PpoVariant::kMappo && config.critic == CriticKind::kPooled;
   const bool central = config.variant == PpoVariant::kMappo && !pooled;  // one value per env
@@ -121,7 +125,7 @@ MappoResult train_mappo(const MappoConfig& config,
   const int critic_in = (central ? n * obs_size : obs_size) + time_rows;
   // The critic reads its own copy of the inputs (rather than the observations in place) when
   // they differ from the observations: a time row, or IPPO's own observation with it.
-  const bool critic_copy = central || config.time_feature;
+  const bool critic_copy = central || config.time_feature || assign;
   const int e_count = config.envs, samples = e_count * n, total = steps * samples;
   auto time_of = [&](int k) { return static_cast<float>(k / samples) / static_cast<float>(steps); };
   core::require(
@@ -130,7 +134,7 @@ MappoResult train_mappo(const MappoConfig& config,
 
   envs::mpe::Batch batch(envs::mpe::simple_spread(config.env), e_count,
                          core::Rng::stream(config.seed, "mappo.envs").next(), config.threads);
-  DenseNet actor(layer_sizes(obs_size, config.hidden, config.layers, actions),
+  DenseNet actor(layer_sizes(actor_in, config.hidden, config.layers, actions),
                  policy::Activation::kRelu);
   DenseNet critic(layer_sizes(critic_in, config.hidden, config.layers, 1),
                   policy::Activation::kRelu);
@@ -153,6 +157,10 @@ MappoResult train_mappo(const MappoConfig& config,
   // n columns are its agents' observations one after the other, so MAPPO's global state of
   // sample k is those n·obs_size numbers read as one column (joint_state): nothing is copied.
   Eigen::MatrixXf obs_buf(obs_size, total);
+  // With the assigned landmark: its relative position per sample, and the rollout's actor input.
+  Eigen::MatrixXf assign_buf(extra, assign ? total : 0),
+      rollout_actor_input(actor_in, assign ? samples : 0);
+  policy::SpreadAssignment assignment;
   auto joint_state = [&](int k) {
     return Eigen::Map<const Eigen::VectorXf>(obs_buf.col(k - k % n).data(), n * obs_size);
   };
@@ -182,7 +190,7 @@ MappoResult train_mappo(const MappoConfig& config,
   std::vector<Shard> shards;
   for (int k = 0; k < kShards; ++k) {
     const int width = mb / kShards + 1;
-    shards.push_back({actor, critic, pooled_critic, Eigen::MatrixXf(obs_size, width),
+    shards.push_back({actor, critic, pooled_critic, Eigen::MatrixXf(actor_in, width),
                       Eigen::MatrixXf(critic_copy && !pooled ? critic_in : 0, width),
                       Eigen::MatrixXf(actions, width), Eigen::MatrixXf(1, width),
                       Entities(n, pooled ? width : 0, config.time_feature),
@@ -205,7 +213,16 @@ MappoResult train_mappo(const MappoConfig& config,
       const auto base = static_cast<Eigen::Index>(t) * samples;
       const Eigen::Map<const Eigen::MatrixXf> now(obs.data(), obs_size, samples);
       obs_buf.middleCols(base, samples) = now;
-      const Eigen::MatrixXf& logits = actor.forward(now);
+      if (assign) {
+        for (int k = 0; k < samples; ++k) {
+          const std::span<const float> o(now.col(k).data(), static_cast<std::size_t>(obs_size));
+          assignment.assigned_input(o, rollout_actor_input.col(k).data());
+        }
+        rollout_actor_input.bottomRows(obs_size) = now;
+        assign_buf.middleCols(base, samples) = rollout_actor_input.topRows(extra);
+      }
+      const Eigen::MatrixXf& logits =
+          assign ? actor.forward(rollout_actor_input) : actor.forward(now);
       for (int k = 0; k < samples; ++k) {
         const std::span<const float> z(logits.col(k).data(), static_cast<std::size_t>(actions));
         const auto terms = categorical(z, 0, probs, {}, {});
@@ -303,7 +320,8 @@ MappoResult train_mappo(const MappoConfig& config,
           const int first = shard * mb / kShards, count = (shard + 1) * mb / kShards - first;
           for (int c = 0; c < count; ++c) {
             const int k = idx[first + c];
-            sh.obs.col(c) = obs_buf.col(k);
+            if (assign) sh.obs.col(c).head(extra) = assign_buf.col(k);
+            sh.obs.col(c).tail(obs_size) = obs_buf.col(k);
             if (pooled) {
               sh.entities.fill(obs_buf.col(k - k % n).data(), n, k % n, c);
               if (config.time_feature) sh.entities.own(4, c) = time_of(k);
@@ -388,7 +406,9 @@ MappoResult train_mappo(const MappoConfig& config,
     if (on_update) on_update(record);
   }
   result.actor =
-      policy::SharedActorPolicy(actor.to_mlp(), policy::SharedActorPolicy::Rule::kGreedy);
+      policy::SharedActorPolicy(actor.to_mlp(), policy::SharedActorPolicy::Rule::kGreedy,
+                                assign ? policy::SharedActorPolicy::Input::kAssignedLandmark
+                                       : policy::SharedActorPolicy::Input::kObservation);
   return result;
 }
 

@@ -19,7 +19,8 @@
 ///
 /// Named options beyond the paper's settings (bench/RESULTS.md measures them): `time_feature`
 /// (the critic reads t/25), `critic = kPooled` (an order- and count-independent critic), and
-/// fewer environments per update (`envs`), which trades rollout width for more updates per step.
+/// fewer environments per update (`envs`), which trades rollout width for more updates per step,
+/// and `assigned_landmark` (the actor reads the landmark the optimal assignment gives its agent).
 ///
 /// Reproducible: actions are drawn from a stream per environment and minibatches from one
 /// stream, so the same seed gives the same run whatever `threads`.
@@ -73,6 +74,11 @@ struct MappoConfig {
   /// in Reinforcement Learning"): the 25-step end is in the returns but not in the observations,
   /// so without it the value cannot tell how many rewards are left. Off by default (the paper's).
   bool time_feature = false;
+  /// The actor also reads the landmark its agent takes under the optimal assignment, computed
+  /// from the agent's own observation (policy/spread_assignment.h; the policy file's
+  /// "assigned-landmark" input), before the observation: the assignment baseline's allocation
+  /// made decentralized, the moves learned. Off by default (the paper's actor).
+  bool assigned_landmark = false;
   std::uint64_t seed = 0;
   int threads = 1;
   core::Json to_json() const;
