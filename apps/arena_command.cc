@@ -30,7 +30,7 @@ struct TrainOptions {
   long long steps = 4'000'000;
   double shaping_scale = 1, collision_reward = -1000;
   std::uint64_t seed = 0;
-  bool json = false, shaping = false, shield = false;
+  bool json = false, shaping = false, shield = false, free_goals = false;
   CLI::Option *episodes_option = nullptr, *steps_option = nullptr;
 };
 
@@ -69,6 +69,9 @@ void run_fleet_train(const TrainOptions& o) {
   if (o.max_steps > 0) config.env.max_steps = o.max_steps;
   config.env.shaping = o.shaping;
   config.env.shield = o.shield;
+  if (o.free_goals && config.env.task != envs::fleet::Task::kAny)
+    throw CLI::ValidationError("--free-goals", "only for --task any (coverage)");
+  config.env.free_goals = o.free_goals;
   config.env.shaping_scale = o.shaping_scale;
   config.env.collision_reward = o.collision_reward;
   if (!o.curriculum.empty()) config.curriculum = parse_curriculum(o.curriculum);
@@ -145,8 +148,8 @@ void run_train(const TrainOptions& o) {
   if (fleet) return run_fleet_train(o);
   if (o.robots > 16)
     throw CLI::ValidationError("--robots", "the thesis' tasks take 1 to 16 robots");
-  if (o.steps_option->count() > 0 || !o.curriculum.empty() || o.shaping || o.shield)
-    throw CLI::ValidationError("--steps/--curriculum/--shaping/--shield",
+  if (o.steps_option->count() > 0 || !o.curriculum.empty() || o.shaping || o.shield || o.free_goals)
+    throw CLI::ValidationError("--steps/--curriculum/--shaping/--shield/--free-goals",
                                "only for --task any|assigned");
   const auto training = train_arena_team(o.task, o.robots, marl_methods().at(o.algo), o.episodes,
                                          o.seed, RunFolder(o.out));
@@ -337,6 +340,9 @@ void setup_arena(CLI::App& root) {
   train->add_flag("--shield", t->shield,
                   "fleet: a move that could touch another robot is not made (no collisions); "
                   "the policy file keeps it, so eval runs it too");
+  train->add_flag("--free-goals", t->free_goals,
+                  "fleet, task any: goals another robot holds are left out of the k nearest a "
+                  "robot sees (the policy file keeps it)");
   train
       ->add_option("--shaping-scale", t->shaping_scale,
                    "fleet: the shaping potential's scale (default 1: a move toward the goal "

@@ -74,6 +74,7 @@ core::Json FleetConfig::to_json() const {
           {"collision_distance", collision_distance},
           {"max_steps", max_steps},
           {"shield", shield},
+          {"free_goals", free_goals},
           {"shaping", shaping},
           {"shaping_gamma", shaping_gamma},
           {"shaping_scale", shaping_scale},
@@ -100,6 +101,7 @@ FleetConfig FleetConfig::from_json(const core::Json& json, const std::string& so
   c.collision_distance = core::get_field<double>(json, "collision_distance", context);
   c.max_steps = core::get_field<int>(json, "max_steps", context);
   c.shield = core::get_field_or<bool>(json, "shield", context, false);
+  c.free_goals = core::get_field_or<bool>(json, "free_goals", context, false);
   c.shaping = core::get_field<bool>(json, "shaping", context);
   c.shaping_gamma = core::get_field<double>(json, "shaping_gamma", context);
   c.shaping_scale = core::get_field_or<double>(json, "shaping_scale", context, 1.0);
@@ -286,11 +288,27 @@ void FleetBatch::observe(int e, float* out) {
     *o++ = std::clamp(dx, -1.0f, 1.0f);
     *o++ = std::clamp(dy, -1.0f, 1.0f);
   };
+  // free_goals: goal q is held by a robot other than i.
+  const bool free_only = config_.free_goals && config_.task == Task::kAny;
+  if (free_only) {
+    holders_.assign(static_cast<std::size_t>(n), 0);
+    holder_.assign(static_cast<std::size_t>(n), -1);
+    for (int g = 0; g < n; ++g)
+      for (int r = 0; r < n; ++r)
+        if (dist(x[r], y[r], gx[g], gy[g]) < config_.success_distance) {
+          ++holders_[static_cast<std::size_t>(g)];
+          holder_[static_cast<std::size_t>(g)] = r;
+        }
+  }
+  auto held_by_other = [&](int g, int i) {
+    const int h = holders_[static_cast<std::size_t>(g)];
+    return h > 1 || (h == 1 && holder_[static_cast<std::size_t>(g)] != i);
+  };
   auto nearest = [&](const int* px, const int* py, int count, int skip, int i, float*& o,
-                     float scale, bool clip, bool with_local) {
+                     float scale, bool clip, bool with_local, bool free) {
     int m = 0;
     for (int q = 0; q < count; ++q) {
-      if (q == skip) continue;
+      if (q == skip || (free && held_by_other(q, i))) continue;
       order_[static_cast<std::size_t>(m)] = q;
       dist_[static_cast<std::size_t>(q)] = dist(x[i], y[i], px[q], py[q]);
       ++m;
@@ -327,9 +345,9 @@ void FleetBatch::observe(int e, float* out) {
       *o++ = dy * inv;
       if (goal_local) local_pair(o, dx * goal_inv, dy * goal_inv);
     } else {
-      nearest(gx, gy, n, -1, i, o, inv, false, goal_local);
+      nearest(gx, gy, n, -1, i, o, inv, false, goal_local, free_only);
     }
-    nearest(x, y, n, i, i, o, robot_inv, local, false);
+    nearest(x, y, n, i, i, o, robot_inv, local, false, false);
   }
 }
 

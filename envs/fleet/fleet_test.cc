@@ -179,6 +179,48 @@ TEST(Fleet, TheConfigRoundTripsThroughJsonAndAMissingFieldIsNamed) {
   EXPECT_THROW(FleetConfig::from_json(bad, "p.json"), core::Error);
 }
 
+TEST(Fleet, WithFreeGoalsAGoalAnotherRobotHoldsIsLeftOut) {
+  FleetConfig c = small(Task::kAny, 3);
+  c.free_goals = true;
+  FleetBatch batch(c, 1, 1);
+  Buffers b(batch);
+  batch.reset(b.obs);
+  // Robots at (100,100), (140,100), (300,300); goals at (102,100) — robot 0 holds it —,
+  // (200,100), (300,200).
+  batch.set_layout(0, std::vector{100, 140, 300}, std::vector{100, 100, 300},
+                   std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
+  const int size = batch.observation_size();
+  const float s = 1.0f / 400;
+  // Robot 0 sees the goal it holds first (2 away), then (200,100) at 100.
+  const float* o = b.obs.data();
+  EXPECT_FLOAT_EQ(o[2], 2 * s);
+  EXPECT_FLOAT_EQ(o[5], 100 * s);
+  // Robot 1 (140,100): (102,100), 38 away, is held by robot 0 and left out: (200,100) at 60,
+  // then (300,200).
+  o = b.obs.data() + size;
+  EXPECT_FLOAT_EQ(o[2], 60 * s);
+  EXPECT_FLOAT_EQ(o[3], 0);
+  EXPECT_FLOAT_EQ(o[5], 160 * s);
+  EXPECT_FLOAT_EQ(o[6], 100 * s);
+  // Without the option robot 1 sees the held goal first.
+  FleetBatch all(small(Task::kAny, 3), 1, 1);
+  Buffers a(all);
+  all.reset(a.obs);
+  all.set_layout(0, std::vector{100, 140, 300}, std::vector{100, 100, 300},
+                 std::vector{102, 200, 300}, std::vector{100, 100, 200}, a.obs);
+  EXPECT_FLOAT_EQ(a.obs[static_cast<std::size_t>(size) + 2], -38 * s);
+  // Two robots on one goal: neither sees it (each is held by the other as well).
+  batch.set_layout(0, std::vector{100, 103, 300}, std::vector{100, 100, 300},
+                   std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
+  EXPECT_FLOAT_EQ(b.obs[2], 100 * s);
+  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], 97 * s);
+  // The option is in the config's JSON and read back; files without it read it as off.
+  core::Json json = c.to_json();
+  EXPECT_TRUE(FleetConfig::from_json(json, "p.json").free_goals);
+  json.erase("free_goals");
+  EXPECT_FALSE(FleetConfig::from_json(json, "p.json").free_goals);
+}
+
 TEST(Fleet, GoalsCanAlsoBeSeenWithinAFewUnits) {
   FleetConfig c = small(Task::kAny, 2);
   c.goal_scale = 8;
