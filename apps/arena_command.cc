@@ -188,7 +188,7 @@ void run_train(const TrainOptions& o) {
 
 struct EvalOptions {
   std::string policy, task, shield;
-  int episodes = 200, robots = 0, max_steps = 0;
+  int episodes = 200, robots = 0, max_steps = 0, escape_after = 0;
   std::uint64_t seed = 0;
   bool greedy = false, json = false;
 };
@@ -204,10 +204,16 @@ void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document
   if (!o.shield.empty()) env.shield = o.shield == "on";
   env.validate();
   const auto actor = policy::read_shared_actor(document);
-  const auto e = algos::marl::evaluate_fleet(actor, env, o.episodes, o.seed, o.greedy);
+  if (o.escape_after > 0 && env.task != envs::fleet::Task::kAssigned)
+    throw CLI::ValidationError("--escape-after",
+                               "the detour needs each robot's goal (task assigned)");
+  algos::marl::FleetRecovery recovery;
+  recovery.escape_after = o.escape_after;
+  const auto e = algos::marl::evaluate_fleet(actor, env, o.episodes, o.seed, o.greedy, recovery);
   if (o.json) {
     auto out = e.to_json();
     out["robots"] = env.robots;
+    out["escape_after"] = o.escape_after;
     out["task"] = envs::fleet::task_name(env.task);
     out["shield"] = env.shield;
     std::cout << out.dump() << "\n";
@@ -224,8 +230,8 @@ void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document
 void run_eval(const EvalOptions& o) {
   const auto document = policy::read_policy_file(o.policy);
   if (document.env_name == kFleetEnvName) return run_fleet_eval(o, document);
-  if (o.robots > 0 || !o.task.empty() || o.max_steps > 0 || !o.shield.empty())
-    throw CLI::ValidationError("--robots/--task/--max-steps/--shield",
+  if (o.robots > 0 || !o.task.empty() || o.max_steps > 0 || !o.shield.empty() || o.escape_after > 0)
+    throw CLI::ValidationError("--robots/--task/--max-steps/--shield/--escape-after",
                                "only for fleet policies (coral arena train --task any|assigned)");
   policy::require_team_policy(document);  // before its arena: a gridworld's is no arena
   const auto env = envs::CoverageConfig::from_json(document.env_config);
@@ -380,6 +386,10 @@ void setup_arena(CLI::App& root) {
       ->check(CLI::PositiveNumber);
   eval->add_option("--shield", e->shield, "fleet policies: on or off (default the training's)")
       ->check(CLI::IsMember({"on", "off"}));
+  eval->add_option("--escape-after", e->escape_after,
+                   "fleet, task assigned: a robot standing off its goal this many steps follows "
+                   "a detour around the others, as on the platform (default 0: the policy alone)")
+      ->check(CLI::Range(0, 100000));
   eval->add_flag("--greedy", e->greedy, "take the most preferred action instead of sampling");
   eval->add_flag("--json", e->json, "print the result as JSON");
   eval->callback([e] { run_eval(*e); });

@@ -63,6 +63,20 @@ class Fleet(unittest.TestCase):
                                    "--shield", "off", "--json").stdout)
             self.assertFalse(out["shield"])
             self.assertGreater(out["collision_rate"], 0.0)  # the untrained policy, unshielded
+            # The detour recovery needs each robot's goal: refused for task any.
+            proc = coral("arena", "eval", "--policy", policy, "--escape-after", "10", check=False)
+            self.assertEqual(proc.returncode, 2)
+            self.assertIn("task assigned", proc.stderr)
+            # --free-goals: kept in the policy file; only for task any.
+            free = os.path.join(tmp, "free")
+            coral("arena", "train", "--task", "any", "--algo", "mappo", "--robots", "4", "--shield",
+                  "--free-goals", "--out", free, "--steps", "16384", "--side", "200", "--max-steps", "80")
+            with open(os.path.join(free, "policy.json")) as f:
+                self.assertTrue(json.load(f)["env"]["config"]["free_goals"])
+            proc = coral("arena", "train", "--task", "assigned", "--algo", "mappo", "--free-goals",
+                         "--out", os.path.join(tmp, "x"), check=False)
+            self.assertEqual(proc.returncode, 2)
+            self.assertIn("only for --task any", proc.stderr)
 
     def test_bad_inputs_are_named(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -84,6 +98,11 @@ class Fleet(unittest.TestCase):
             proc = coral("arena", "eval", "--policy", policy, "--task", "any", check=False)
             self.assertEqual(proc.returncode, 2)
             self.assertIn("trained for --task assigned", proc.stderr)
+            # The platform's detour recovery in the evaluation: named in the JSON line.
+            out = json.loads(coral("arena", "eval", "--policy", policy, "--robots", "4", "--episodes", "10",
+                                   "--escape-after", "10", "--json").stdout)
+            self.assertEqual(out["escape_after"], 10)
+            self.assertEqual(out["episodes"], 10)
 
 
 if __name__ == "__main__":

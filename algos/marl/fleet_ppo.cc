@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/worker_pool.h"
+#include "policy/fleet_policy.h"
 
 namespace coral::algos::marl {
 
@@ -337,7 +338,8 @@ FleetPpoResult train_fleet_ppo(const FleetPpoConfig& config,
 }
 
 FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::FleetConfig& env,
-                               int episodes, std::uint64_t seed, bool greedy) {
+                               int episodes, std::uint64_t seed, bool greedy,
+                               const FleetRecovery& recovery) {
   core::require(episodes >= 1, "fleet evaluation: at least one episode");
   if (policy.observation_size() != env.observation_size() ||
       policy.num_actions() != fleet::FleetConfig::kActions)
@@ -361,6 +363,61 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
       policy.network(),
       greedy ? policy::SharedActorPolicy::Rule::kGreedy : policy::SharedActorPolicy::Rule::kSample);
   core::Rng draws = core::Rng::stream(seed, "fleet_eval.actions");
+  // The recovery (off with escape_after 0): per robot, the steps it has stood off its goal and
+  // the detour it follows; the shield's clearance is the arena's (collision distance + a move).
+  const bool recover = recovery.escape_after > 0;
+  core::require(!recover || env.task == fleet::Task::kAssigned,
+                "fleet evaluation: the detour recovery needs each robot's goal (task assigned)");
+  const auto spec =
+      recover ? policy::FleetObservationSpec::from_env_config(env.to_json(), "the evaluated arena")
+              : policy::FleetObservationSpec{};
+  const double clearance = env.collision_distance + env.move;
+  std::vector<int> standing(actions.size(), 0), last_x(actions.size()), last_y(actions.size());
+  std::vector<std::vector<int>> detours(recover ? actions.size() : 0);
+  std::vector<policy::XY> others;
+  others.reserve(static_cast<std::size_t>(n));
+  core::Rng escapes = core::Rng::stream(seed, "fleet_eval.escapes");
+  // Robot i of environment e: the detour's next move if the shield allows it, else the
+  // policy's; a robot that has stood escape_after steps plans a detour (or a random escape).
+  auto recovered = [&](int e, int i, int action) {
+    const auto k = static_cast<std::size_t>(e * n + i);
+    auto& detour = detours[k];
+    if (detour.empty() && standing[k] < recovery.escape_after) return action;
+    const policy::XY self{static_cast<double>(batch.robot_x(e)[static_cast<std::size_t>(i)]),
+                          static_cast<double>(batch.robot_y(e)[static_cast<std::size_t>(i)])};
+    others.clear();
+    for (int q = 0; q < n; ++q)
+      if (q != i)
+        others.push_back({static_cast<double>(batch.robot_x(e)[static_cast<std::size_t>(q)]),
+                          static_cast<double>(batch.robot_y(e)[static_cast<std::size_t>(q)])});
+    auto allowed = [&](int a) { return policy::shield_allows(spec, self, a, others, clearance); };
+    if (!detour.empty()) {
+      if (allowed(detour.front())) {
+        const int a = detour.front();
+        detour.erase(detour.begin());
+        return a;
+      }
+      detour.clear();
+    }
+    if (standing[k] < recovery.escape_after) return action;
+    standing[k] = 0;
+    const int g = batch.goal_of(e)[static_cast<std::size_t>(i)];
+    const policy::XY goal{static_cast<double>(batch.goal_x(e)[static_cast<std::size_t>(g)]),
+                          static_cast<double>(batch.goal_y(e)[static_cast<std::size_t>(g)])};
+    detour = policy::fleet_detour(spec, self, goal, others, clearance, recovery.detour_radius);
+    if (detour.empty()) {
+      const int first = static_cast<int>(escapes.below(4));
+      for (int d = 0; d < 4 && detour.empty(); ++d)
+        if (allowed((first + d) % 4))
+          detour.assign(static_cast<std::size_t>(recovery.escape_moves), (first + d) % 4);
+    }
+    if (!detour.empty() && allowed(detour.front())) {
+      const int a = detour.front();
+      detour.erase(detour.begin());
+      return a;
+    }
+    return action;
+  };
   batch.reset(obs);
   int left = episodes, successes = 0, collisions = 0, timeouts = 0;
   double steps_sum = 0, success_steps = 0;
@@ -375,9 +432,34 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
                                           k * static_cast<std::size_t>(obs_size),
                                           static_cast<std::size_t>(obs_size)),
                                       draws);
+        if (recover && !finished[static_cast<std::size_t>(e)])
+          actions[k] = recovered(e, i, actions[k]);
       }
     }
+    if (recover)
+      for (int e = 0; e < episodes; ++e)
+        for (int i = 0; i < n; ++i) {
+          const auto k = static_cast<std::size_t>(e * n + i);
+          last_x[k] = batch.robot_x(e)[static_cast<std::size_t>(i)];
+          last_y[k] = batch.robot_y(e)[static_cast<std::size_t>(i)];
+        }
     batch.step(actions, out);
+    if (recover)
+      for (int e = 0; e < episodes; ++e)
+        for (int i = 0; i < n; ++i) {
+          const auto k = static_cast<std::size_t>(e * n + i);
+          const int x = batch.robot_x(e)[static_cast<std::size_t>(i)];
+          const int y = batch.robot_y(e)[static_cast<std::size_t>(i)];
+          const int g = batch.goal_of(e)[static_cast<std::size_t>(i)];
+          const double to_goal = std::hypot(x - batch.goal_x(e)[static_cast<std::size_t>(g)],
+                                            y - batch.goal_y(e)[static_cast<std::size_t>(g)]);
+          // A new episode (ends) or a robot on its goal or moving starts the count again.
+          standing[k] = ends[static_cast<std::size_t>(e)] || to_goal < env.success_distance ||
+                                x != last_x[k] || y != last_y[k]
+                            ? 0
+                            : standing[k] + 1;
+          if (ends[static_cast<std::size_t>(e)]) detours[k].clear();
+        }
     for (int e = 0; e < episodes; ++e) {
       if (finished[static_cast<std::size_t>(e)] || !ends[static_cast<std::size_t>(e)]) continue;
       finished[static_cast<std::size_t>(e)] = 1;

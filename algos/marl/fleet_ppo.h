@@ -103,8 +103,20 @@ struct FleetEvaluation {
   double mean_success_steps = 0;  ///< over the successes (0 without one)
   core::Json to_json() const;
 };
+/// The platform's recovery for robots the shield holds (robots/agents/fleet_robot_agent.h), as
+/// an evaluation option of the assigned task: a robot off its goal that has not moved for
+/// `escape_after` steps follows a detour planned breadth-first around the robots as they stand
+/// (policy::fleet_detour, within `detour_radius` moves), each move taken while the shield's rule
+/// allows it; with no detour nearer its goal, `escape_moves` moves in a random allowed direction.
+/// escape_after = 0 (the default) is the policy alone.
+struct FleetRecovery {
+  int escape_after = 0;
+  int detour_radius = 15;
+  int escape_moves = 5;
+};
 FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy,
                                const envs::fleet::FleetConfig& env, int episodes,
-                               std::uint64_t seed, bool greedy = false);
+                               std::uint64_t seed, bool greedy = false,
+                               const FleetRecovery& recovery = {});
 
 }  // namespace coral::algos::marl

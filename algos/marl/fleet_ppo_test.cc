@@ -170,5 +170,31 @@ TEST(FleetPpo, TheEvaluationPlaysEachEnvironmentsEpisodeOnce) {
   }
 }
 
+// The platform's recovery in the evaluation: a policy that only stays never reaches a goal, but
+// with robots that plan a detour after standing 10 steps it reaches every goal, with the shield
+// keeping them apart; it needs each robot's goal, so task any is refused.
+TEST(FleetPpo, TheDetourRecoveryTakesStandingRobotsToTheirGoals) {
+  envs::fleet::FleetConfig env;
+  env.task = envs::fleet::Task::kAssigned;
+  env.robots = 8;
+  env.side = 200;
+  env.shield = true;
+  env.max_steps = 2000;
+  const auto still = evaluate_fleet(staying(env.observation_size()), env, 40, 3, true);
+  EXPECT_EQ(still.success_rate, 0.0);
+  FleetRecovery recovery;
+  recovery.escape_after = 10;
+  const auto recovered =
+      evaluate_fleet(staying(env.observation_size()), env, 40, 3, true, recovery);
+  EXPECT_GE(recovered.success_rate, 0.9) << recovered.to_json().dump();
+  EXPECT_EQ(recovered.collision_rate, 0.0) << recovered.to_json().dump();
+  // The same seed, the same episodes.
+  EXPECT_EQ(evaluate_fleet(staying(env.observation_size()), env, 40, 3, true, recovery).to_json(),
+            recovered.to_json());
+  env.task = envs::fleet::Task::kAny;
+  EXPECT_THROW(evaluate_fleet(staying(env.observation_size()), env, 4, 3, true, recovery),
+               core::Error);
+}
+
 }  // namespace
 }  // namespace coral::algos::marl

@@ -138,6 +138,7 @@ FleetBatch::FleetBatch(FleetConfig config, int envs, std::uint64_t seed)
   const auto n = static_cast<std::size_t>(config_.robots);
   costs_.resize(n * n);
   order_.resize(n);
+  claimant_.resize(n);
   nx_.resize(n);
   ny_.resize(n);
   dist_.resize(n);
@@ -288,21 +289,27 @@ void FleetBatch::observe(int e, float* out) {
     *o++ = std::clamp(dx, -1.0f, 1.0f);
     *o++ = std::clamp(dy, -1.0f, 1.0f);
   };
-  // free_goals: goal q is held by a robot other than i.
+  // free_goals: each goal's claimant, the robot nearest it within 2 × collision_distance (ties
+  // by index; −1 for none): the goal is left out for every other robot.
   const bool free_only = config_.free_goals && config_.task == Task::kAny;
   if (free_only) {
-    holders_.assign(static_cast<std::size_t>(n), 0);
-    holder_.assign(static_cast<std::size_t>(n), -1);
-    for (int g = 0; g < n; ++g)
-      for (int r = 0; r < n; ++r)
-        if (dist(x[r], y[r], gx[g], gy[g]) < config_.success_distance) {
-          ++holders_[static_cast<std::size_t>(g)];
-          holder_[static_cast<std::size_t>(g)] = r;
+    const double reach = 2 * config_.collision_distance;
+    for (int g = 0; g < n; ++g) {
+      int claimant = -1;
+      double best = reach;
+      for (int r = 0; r < n; ++r) {
+        const double d = dist(x[r], y[r], gx[g], gy[g]);
+        if (d < best) {
+          best = d;
+          claimant = r;
         }
+      }
+      claimant_[static_cast<std::size_t>(g)] = claimant;
+    }
   }
   auto held_by_other = [&](int g, int i) {
-    const int h = holders_[static_cast<std::size_t>(g)];
-    return h > 1 || (h == 1 && holder_[static_cast<std::size_t>(g)] != i);
+    const int c = claimant_[static_cast<std::size_t>(g)];
+    return c >= 0 && c != i;
   };
   auto nearest = [&](const int* px, const int* py, int count, int skip, int i, float*& o,
                      float scale, bool clip, bool with_local, bool free) {

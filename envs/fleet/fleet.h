@@ -14,8 +14,10 @@
 /// Tasks:
 ///  - kAny (coverage): done when every goal has a robot within < 5 of it. A robot observes its
 ///    own position and the relative positions of its k nearest goals and k nearest robots. With
-///    `free_goals` (off by default) the goals another robot holds (within < 5 of it) are left
-///    out of the k nearest: a robot sees the nearest goals still to be covered, and its own.
+///    `free_goals` (off by default) the goals another robot claims are left out of the k nearest:
+///    a goal's claimant is the robot nearest it within 2 × collision_distance (ties by index), so
+///    a robot sees the goals still to be covered and the one it holds or is closest to, and of two
+///    robots the shield holds apart in front of one goal, the farther turns to another.
 ///  - kAssigned: each robot is told its goal (at reset, the assignment of the episode's goals
 ///    that minimizes the total distance, core/assignment.h; on the platform, the broker's);
 ///    done when every robot is within < 5 of its own goal. A robot observes its position, its
@@ -86,7 +88,7 @@ struct FleetConfig {
   double collision_distance = 10;  ///< closer than this to another robot
   int max_steps = 3000;
   bool shield = false;
-  bool free_goals = false;  ///< kAny: goals held by another robot are left out of the k nearest
+  bool free_goals = false;  ///< kAny: goals another robot claims are left out of the k nearest
   bool shaping = false;
   double shaping_gamma = 0.99;
   double shaping_scale = 1;  ///< Φ × this (any positive scale keeps the optimal policies)
@@ -184,8 +186,7 @@ class FleetBatch {
   std::vector<int> order_, nx_, ny_;
   std::vector<double> dist_;
   std::vector<std::uint8_t> hit_;
-  // free_goals: per goal, how many robots hold it and (with one) which.
-  std::vector<int> holders_, holder_;
+  std::vector<int> claimant_;  // free_goals: per goal, the robot that claims it (or −1)
 };
 
 }  // namespace coral::envs::fleet

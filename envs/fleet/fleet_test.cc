@@ -179,7 +179,7 @@ TEST(Fleet, TheConfigRoundTripsThroughJsonAndAMissingFieldIsNamed) {
   EXPECT_THROW(FleetConfig::from_json(bad, "p.json"), core::Error);
 }
 
-TEST(Fleet, WithFreeGoalsAGoalAnotherRobotHoldsIsLeftOut) {
+TEST(Fleet, WithFreeGoalsAGoalAnotherRobotClaimsIsLeftOut) {
   FleetConfig c = small(Task::kAny, 3);
   c.free_goals = true;
   FleetBatch batch(c, 1, 1);
@@ -209,11 +209,22 @@ TEST(Fleet, WithFreeGoalsAGoalAnotherRobotHoldsIsLeftOut) {
   all.set_layout(0, std::vector{100, 140, 300}, std::vector{100, 100, 300},
                  std::vector{102, 200, 300}, std::vector{100, 100, 200}, a.obs);
   EXPECT_FLOAT_EQ(a.obs[static_cast<std::size_t>(size) + 2], -38 * s);
-  // Two robots on one goal: neither sees it (each is held by the other as well).
+  // Two robots on one goal: the nearer (robot 1, 1 away) keeps it, robot 0 (2 away) turns to
+  // (200,100).
   batch.set_layout(0, std::vector{100, 103, 300}, std::vector{100, 100, 300},
                    std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
   EXPECT_FLOAT_EQ(b.obs[2], 100 * s);
-  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], 97 * s);
+  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], -1 * s);
+  // Two robots held 14 apart by the shield, 7 from the goal on either side: the tie goes to
+  // robot 0; robot 1 sees (200,100) first. Beyond 2 × 10 nobody claims: both see it.
+  batch.set_layout(0, std::vector{95, 109, 300}, std::vector{100, 100, 300},
+                   std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
+  EXPECT_FLOAT_EQ(b.obs[2], 7 * s);
+  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], 91 * s);
+  batch.set_layout(0, std::vector{60, 150, 300}, std::vector{100, 100, 300},
+                   std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
+  EXPECT_FLOAT_EQ(b.obs[2], 42 * s);
+  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], -48 * s);
   // The option is in the config's JSON and read back; files without it read it as off.
   core::Json json = c.to_json();
   EXPECT_TRUE(FleetConfig::from_json(json, "p.json").free_goals);
