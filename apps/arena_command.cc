@@ -204,9 +204,10 @@ void run_fleet_eval(const EvalOptions& o, const policy::PolicyDocument& document
   if (!o.shield.empty()) env.shield = o.shield == "on";
   env.validate();
   const auto actor = policy::read_shared_actor(document);
-  if (o.escape_after > 0 && env.task != envs::fleet::Task::kAssigned)
+  if (o.escape_after > 0 && env.task != envs::fleet::Task::kAssigned && !env.free_goals)
     throw CLI::ValidationError("--escape-after",
-                               "the detour needs each robot's goal (task assigned)");
+                               "the detour needs each robot's goal (task assigned, or task any "
+                               "trained with --free-goals)");
   algos::marl::FleetRecovery recovery;
   recovery.escape_after = o.escape_after;
   const auto e = algos::marl::evaluate_fleet(actor, env, o.episodes, o.seed, o.greedy, recovery);
@@ -387,8 +388,9 @@ void setup_arena(CLI::App& root) {
   eval->add_option("--shield", e->shield, "fleet policies: on or off (default the training's)")
       ->check(CLI::IsMember({"on", "off"}));
   eval->add_option("--escape-after", e->escape_after,
-                   "fleet, task assigned: a robot standing off its goal this many steps follows "
-                   "a detour around the others, as on the platform (default 0: the policy alone)")
+                   "fleet, task assigned (or any with free goals): a robot standing off its goal "
+                   "this many steps follows a detour around the others, as on the platform "
+                   "(default 0: the policy alone)")
       ->check(CLI::Range(0, 100000));
   eval->add_flag("--greedy", e->greedy, "take the most preferred action instead of sampling");
   eval->add_flag("--json", e->json, "print the result as JSON");

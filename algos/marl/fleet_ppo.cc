@@ -366,11 +366,30 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
   // The recovery (off with escape_after 0): per robot, the steps it has stood off its goal and
   // the detour it follows; the shield's clearance is the arena's (collision distance + a move).
   const bool recover = recovery.escape_after > 0;
-  core::require(!recover || env.task == fleet::Task::kAssigned,
-                "fleet evaluation: the detour recovery needs each robot's goal (task assigned)");
-  const auto spec =
-      recover ? policy::FleetObservationSpec::from_env_config(env.to_json(), "the evaluated arena")
-              : policy::FleetObservationSpec{};
+  // A robot's goal: its own (assigned), or the first goal it sees (any: the nearest, or with
+  // free_goals the nearest no other robot claims), read from its observation.
+  core::require(!recover || env.task == fleet::Task::kAssigned || env.free_goals,
+                "fleet evaluation: the detour recovery needs each robot's goal (task assigned, "
+                "or task any with free goals)");
+  policy::FleetObservationSpec spec;
+  spec.side = env.side;
+  spec.move = env.move;
+  const bool any = env.task == fleet::Task::kAny;
+  // Robot k's goal, from the environment (assigned) or its observation (any); false for none.
+  auto goal_of_robot = [&](int e, int i, int x, int y, int& goal_x, int& goal_y) {
+    const auto k = static_cast<std::size_t>(e * n + i);
+    if (!any) {
+      const auto g = static_cast<std::size_t>(batch.goal_of(e)[static_cast<std::size_t>(i)]);
+      goal_x = batch.goal_x(e)[g];
+      goal_y = batch.goal_y(e)[g];
+      return true;
+    }
+    const float* o = obs.data() + k * static_cast<std::size_t>(obs_size);
+    if (o[4] == 0.0f) return false;
+    goal_x = x + static_cast<int>(std::lround(o[2] * static_cast<float>(env.side)));
+    goal_y = y + static_cast<int>(std::lround(o[3] * static_cast<float>(env.side)));
+    return true;
+  };
   const double clearance = env.collision_distance + env.move;
   std::vector<int> standing(actions.size(), 0), last_x(actions.size()), last_y(actions.size());
   std::vector<std::vector<int>> detours(recover ? actions.size() : 0);
@@ -401,9 +420,10 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
     }
     if (standing[k] < recovery.escape_after) return action;
     standing[k] = 0;
-    const int g = batch.goal_of(e)[static_cast<std::size_t>(i)];
-    const policy::XY goal{static_cast<double>(batch.goal_x(e)[static_cast<std::size_t>(g)]),
-                          static_cast<double>(batch.goal_y(e)[static_cast<std::size_t>(g)])};
+    int goal_x = 0, goal_y = 0;
+    if (!goal_of_robot(e, i, static_cast<int>(self.x), static_cast<int>(self.y), goal_x, goal_y))
+      return action;
+    const policy::XY goal{static_cast<double>(goal_x), static_cast<double>(goal_y)};
     detour = policy::fleet_detour(spec, self, goal, others, clearance, recovery.detour_radius);
     if (detour.empty()) {
       const int first = static_cast<int>(escapes.below(4));
@@ -450,9 +470,9 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
           const auto k = static_cast<std::size_t>(e * n + i);
           const int x = batch.robot_x(e)[static_cast<std::size_t>(i)];
           const int y = batch.robot_y(e)[static_cast<std::size_t>(i)];
-          const int g = batch.goal_of(e)[static_cast<std::size_t>(i)];
-          const double to_goal = std::hypot(x - batch.goal_x(e)[static_cast<std::size_t>(g)],
-                                            y - batch.goal_y(e)[static_cast<std::size_t>(g)]);
+          int goal_x = x, goal_y = y;
+          goal_of_robot(e, i, x, y, goal_x, goal_y);  // none: counted as on it (nothing to reach)
+          const double to_goal = std::hypot(x - goal_x, y - goal_y);
           // A new episode (ends) or a robot on its goal or moving starts the count again.
           standing[k] = ends[static_cast<std::size_t>(e)] || to_goal < env.success_distance ||
                                 x != last_x[k] || y != last_y[k]

@@ -104,7 +104,9 @@ struct FleetEvaluation {
   core::Json to_json() const;
 };
 /// The platform's recovery for robots the shield holds (robots/agents/fleet_robot_agent.h), as
-/// an evaluation option of the assigned task: a robot off its goal that has not moved for
+/// an evaluation option of the assigned task (the robot's goal) and of the any task with free
+/// goals (the first goal the robot sees: the nearest no other robot claims): a robot off that
+/// goal that has not moved for
 /// `escape_after` steps follows a detour planned breadth-first around the robots as they stand
 /// (policy::fleet_detour, within `detour_radius` moves), each move taken while the shield's rule
 /// allows it; with no detour nearer its goal, `escape_moves` moves in a random allowed direction.

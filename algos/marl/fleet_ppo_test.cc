@@ -172,7 +172,7 @@ TEST(FleetPpo, TheEvaluationPlaysEachEnvironmentsEpisodeOnce) {
 
 // The platform's recovery in the evaluation: a policy that only stays never reaches a goal, but
 // with robots that plan a detour after standing 10 steps it reaches every goal, with the shield
-// keeping them apart; it needs each robot's goal, so task any is refused.
+// keeping them apart; it needs each robot's goal, so task any is refused without free goals.
 TEST(FleetPpo, TheDetourRecoveryTakesStandingRobotsToTheirGoals) {
   envs::fleet::FleetConfig env;
   env.task = envs::fleet::Task::kAssigned;
@@ -194,6 +194,12 @@ TEST(FleetPpo, TheDetourRecoveryTakesStandingRobotsToTheirGoals) {
   env.task = envs::fleet::Task::kAny;
   EXPECT_THROW(evaluate_fleet(staying(env.observation_size()), env, 4, 3, true, recovery),
                core::Error);
+  // Task any with free goals: each robot's goal is the first it sees, the nearest it claims or
+  // nobody does; the detours alone cover every goal.
+  env.free_goals = true;
+  const auto covered = evaluate_fleet(staying(env.observation_size()), env, 40, 3, true, recovery);
+  EXPECT_GE(covered.success_rate, 0.9) << covered.to_json().dump();
+  EXPECT_EQ(covered.collision_rate, 0.0) << covered.to_json().dump();
 }
 
 }  // namespace
