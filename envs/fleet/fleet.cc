@@ -289,22 +289,27 @@ void FleetBatch::observe(int e, float* out) {
     *o++ = std::clamp(dx, -1.0f, 1.0f);
     *o++ = std::clamp(dy, -1.0f, 1.0f);
   };
-  // free_goals: each goal's claimant, the robot nearest it within 2 × collision_distance (ties
-  // by index; −1 for none): the goal is left out for every other robot.
+  // free_goals: a robot claims its nearest goal if that is within 2 × collision_distance (one
+  // goal at most), and a goal claimed by several goes to the nearest (ties by index); the goal
+  // is left out for every robot but its claimant.
   const bool free_only = config_.free_goals && config_.task == Task::kAny;
   if (free_only) {
     const double reach = 2 * config_.collision_distance;
-    for (int g = 0; g < n; ++g) {
-      int claimant = -1;
+    std::fill(claimant_.begin(), claimant_.end(), -1);
+    for (int r = 0; r < n; ++r) {
+      int nearest_goal = -1;
       double best = reach;
-      for (int r = 0; r < n; ++r) {
+      for (int g = 0; g < n; ++g) {
         const double d = dist(x[r], y[r], gx[g], gy[g]);
         if (d < best) {
           best = d;
-          claimant = r;
+          nearest_goal = g;
         }
       }
-      claimant_[static_cast<std::size_t>(g)] = claimant;
+      if (nearest_goal < 0) continue;
+      dist_[static_cast<std::size_t>(r)] = best;
+      int& c = claimant_[static_cast<std::size_t>(nearest_goal)];
+      if (c < 0 || best < dist_[static_cast<std::size_t>(c)]) c = r;
     }
   }
   auto held_by_other = [&](int g, int i) {

@@ -15,9 +15,10 @@
 ///  - kAny (coverage): done when every goal has a robot within < 5 of it. A robot observes its
 ///    own position and the relative positions of its k nearest goals and k nearest robots. With
 ///    `free_goals` (off by default) the goals another robot claims are left out of the k nearest:
-///    a goal's claimant is the robot nearest it within 2 × collision_distance (ties by index), so
-///    a robot sees the goals still to be covered and the one it holds or is closest to, and of two
-///    robots the shield holds apart in front of one goal, the farther turns to another.
+///    a robot claims its nearest goal if it is within 2 × collision_distance (so one goal at
+///    most), and of several claiming one goal the nearest keeps it (ties by index). A robot sees
+///    the goals still to be covered and the one it holds, and of two robots the shield holds
+///    apart in front of one goal, the farther turns to another.
 ///  - kAssigned: each robot is told its goal (at reset, the assignment of the episode's goals
 ///    that minimizes the total distance, core/assignment.h; on the platform, the broker's);
 ///    done when every robot is within < 5 of its own goal. A robot observes its position, its

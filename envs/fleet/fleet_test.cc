@@ -225,6 +225,12 @@ TEST(Fleet, WithFreeGoalsAGoalAnotherRobotClaimsIsLeftOut) {
                    std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
   EXPECT_FLOAT_EQ(b.obs[2], 42 * s);
   EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], -48 * s);
+  // A robot claims one goal at most, its nearest: robot 0 at (106,100) holds (102,100) and is
+  // 18 from (124,100), which robot 1 at (150,100), 26 away, still sees first.
+  batch.set_layout(0, std::vector{106, 150, 300}, std::vector{100, 100, 300},
+                   std::vector{102, 124, 300}, std::vector{100, 100, 200}, b.obs);
+  EXPECT_FLOAT_EQ(b.obs[2], -4 * s);
+  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], -26 * s);
   // The option is in the config's JSON and read back; files without it read it as off.
   core::Json json = c.to_json();
   EXPECT_TRUE(FleetConfig::from_json(json, "p.json").free_goals);
