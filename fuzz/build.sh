@@ -24,7 +24,8 @@ declare -A sources=(
     $root/robots/camera/feed_receiver.cc $root/robots/camera/udp.cc $root/robots/sim/clock.cc
     -lcrypto"
   [sphero_response_fuzz]="$root/robots/sphero/packet.cc"
-  [policy_file_fuzz]="$root/core/json.cc $root/policy/policy_file.cc $root/policy/features.cc
+  [policy_file_fuzz]="$root/core/json.cc $root/core/assignment.cc $root/policy/policy_file.cc
+    $root/policy/features.cc $root/policy/spread_assignment.cc
     $root/policy/mlp.cc $root/policy/function_policy_file.cc $root/policy/shared_actor_file.cc
     $root/policy/team_features.cc $root/policy/team_policy.cc $root/policy/team_policy_file.cc
     $root/policy/fleet_policy.cc"
