@@ -410,14 +410,15 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
         others.push_back({static_cast<double>(batch.robot_x(e)[static_cast<std::size_t>(q)]),
                           static_cast<double>(batch.robot_y(e)[static_cast<std::size_t>(q)])});
     auto allowed = [&](int a) { return policy::shield_allows(spec, self, a, others, clearance); };
-    if (!detour.empty()) {
-      if (allowed(detour.front())) {
-        const int a = detour.front();
-        detour.erase(detour.begin());
-        return a;
-      }
-      detour.clear();
-    }
+    // The detour's next move if the shield allows it (then taken off); -1 otherwise.
+    auto next_move = [&] {
+      if (detour.empty() || !allowed(detour.front())) return -1;
+      const int a = detour.front();
+      detour.erase(detour.begin());
+      return a;
+    };
+    if (const int a = next_move(); a >= 0) return a;
+    detour.clear();
     if (standing[k] < recovery.escape_after) return action;
     standing[k] = 0;
     int goal_x = 0, goal_y = 0;
@@ -431,12 +432,8 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
         if (allowed((first + d) % 4))
           detour.assign(static_cast<std::size_t>(recovery.escape_moves), (first + d) % 4);
     }
-    if (!detour.empty() && allowed(detour.front())) {
-      const int a = detour.front();
-      detour.erase(detour.begin());
-      return a;
-    }
-    return action;
+    const int a = next_move();
+    return a >= 0 ? a : action;
   };
   batch.reset(obs);
   int left = episodes, successes = 0, collisions = 0, timeouts = 0;
