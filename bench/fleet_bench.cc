@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/process_stats.h"
 #include "core/assignment.h"
 #include "core/rng.h"
 #include "platform/platform.h"
@@ -43,13 +44,6 @@ namespace {
 using namespace coral;
 using acl::AclMessage;
 using acl::Performative;
-
-int thread_count() {
-  int n = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/task"))
-    ++n;
-  return n;
-}
 
 // Each goal in turn to the nearest robot still free (the greedy a user writes first).
 double greedy_cost(const std::vector<robots::sim::Vec2>& starts,
@@ -92,7 +86,7 @@ void missions(const std::shared_ptr<const policy::FleetPolicy>& policy,
     config.starts = layout.starts;
     config.fleet = task;
     std::atomic<int> peak{0};
-    config.on_frame = [&](std::uint16_t) { peak = std::max(peak.load(), thread_count()); };
+    config.on_frame = [&](std::uint16_t) { peak = std::max(peak.load(), bench::thread_count()); };
     const auto result = robots::agents::Mission(config).run();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);

@@ -14,18 +14,12 @@
 #include <filesystem>
 #include <vector>
 
+#include "bench/process_stats.h"
 #include "robots/agents/mission.h"
 
 namespace {
 
 using namespace coral;
-
-int thread_count() {
-  int n = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator("/proc/self/task"))
-    ++n;
-  return n;
-}
 
 // N goals on an 8 × 8 grid 45 units apart, shifted by `offset` (the robots start at the
 // stations; far apart, a random walk of 10 s rarely makes two touch).
@@ -41,7 +35,18 @@ policy::TeamPolicy untrained(int robots, double offset) {
 
 int main(int argc, char** argv) {
   std::vector<int> fleets;
-  for (int i = 1; i < argc; ++i) fleets.push_back(std::atoi(argv[i]));
+  for (int i = 1; i < argc; ++i) {
+    char* end = nullptr;
+    const long n = std::strtol(argv[i], &end, 10);
+    if (end == argv[i] || *end != '\0' || n < 1 || n > 64) {
+      std::fprintf(
+          stderr,
+          "mission_bench: \"%s\" is not a team size (1 to 64)\nusage: mission_bench [N...]\n",
+          argv[i]);
+      return 2;
+    }
+    fleets.push_back(static_cast<int>(n));
+  }
   if (fleets.empty()) fleets = {2, 8, 16, 32, 64};
   std::printf(
       "| robots | peak threads | peak RSS (MB) | actions | contacts | simulated s | wall s | "
@@ -54,7 +59,7 @@ int main(int argc, char** argv) {
     config.seed = 1;
     config.robot.task_limit = robots::sim::milliseconds(10000);
     std::atomic<int> peak{0};
-    config.on_frame = [&](std::uint16_t) { peak = std::max(peak.load(), thread_count()); };
+    config.on_frame = [&](std::uint16_t) { peak = std::max(peak.load(), bench::thread_count()); };
     const auto result =
         robots::agents::run_mission(untrained(robots, 20), untrained(robots, 0), config);
     std::size_t actions = 0;
