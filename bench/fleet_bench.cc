@@ -28,6 +28,7 @@
 
 #include "bench/process_stats.h"
 #include "core/assignment.h"
+#include "core/error.h"
 #include "core/rng.h"
 #include "platform/platform.h"
 #include "platform/protocols/contract_net.h"
@@ -161,27 +162,50 @@ void round_times(int n, int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
+  auto usage = [] {
     std::fprintf(stderr,
                  "usage: fleet_bench POLICY.json [--missions N…] [--round-robots N] "
                  "[--rounds K]\n");
     return 2;
-  }
-  auto policy = std::make_shared<policy::FleetPolicy>(
-      policy::read_fleet_policy(policy::read_policy_file(argv[1])));
+  };
+  if (argc < 2 || argv[1][0] == '-') return usage();
+  // A whole number from `least` to 100 000, else the usage.
+  auto count = [](const char* text, int& out, int least = 1) {
+    char* end = nullptr;
+    const long n = std::strtol(text, &end, 10);
+    if (end == text || *end != '\0' || n < least || n > 100000) return false;
+    out = static_cast<int>(n);
+    return true;
+  };
   std::vector<int> sizes;
   int round_robots = 64, repeats = 21;
   for (int i = 2; i < argc; ++i) {
+    int n = 0;
     if (!std::strcmp(argv[i], "--missions")) {
-      while (i + 1 < argc && argv[i + 1][0] != '-') sizes.push_back(std::atoi(argv[++i]));
-    } else if (!std::strcmp(argv[i], "--round-robots") && i + 1 < argc) {
-      round_robots = std::atoi(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) {
-      repeats = std::atoi(argv[++i]);
+      while (i + 1 < argc && argv[i + 1][0] != '-') {
+        if (!count(argv[++i], n)) return usage();
+        sizes.push_back(n);
+      }
+    } else if (!std::strcmp(argv[i], "--round-robots") && i + 1 < argc && count(argv[i + 1], n)) {
+      round_robots = n;
+      ++i;
+    } else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc && count(argv[i + 1], n, 0)) {
+      repeats = n;
+      ++i;
+    } else {
+      std::fprintf(stderr, "fleet_bench: unknown or incomplete argument %s\n", argv[i]);
+      return usage();
     }
   }
-  if (sizes.empty()) sizes = {2, 8, 16, 32, 64};
-  missions(policy, sizes);
-  if (repeats > 0) round_times(round_robots, repeats);
+  try {
+    auto policy = std::make_shared<policy::FleetPolicy>(
+        policy::read_fleet_policy(policy::read_policy_file(argv[1])));
+    if (sizes.empty()) sizes = {2, 8, 16, 32, 64};
+    missions(policy, sizes);
+    if (repeats > 0) round_times(round_robots, repeats);
+  } catch (const core::Error& error) {
+    std::fprintf(stderr, "fleet_bench: %s\n", error.what());
+    return 1;
+  }
   return 0;
 }
