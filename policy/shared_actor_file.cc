@@ -73,17 +73,18 @@ SharedActorPolicy SharedActorPolicy::from_json(const core::Json& body, const std
                       (input == Input::kAssignedLandmark
                            ? " (the assigned-landmark input puts 2 numbers before it)"
                            : ""));
-  if (input == Input::kAssignedLandmark && (observation_size < 6 || observation_size % 6 != 0))
-    throw core::Error(ctx + ".observation_size is " + std::to_string(observation_size),
-                      "the assigned-landmark input reads simple_spread's 6N numbers");
   if (num_actions != network.output_size())
     throw core::Error(ctx + ".num_actions is " + std::to_string(num_actions) +
                       " but the last of layout.sizes is " + std::to_string(network.output_size()));
   const auto rule = core::get_field_or<std::string>(body, "action_rule", ctx, "greedy");
   if (rule != "greedy" && rule != "sample")
     throw core::Error(ctx + ".action_rule is \"" + rule + "\"", "use \"greedy\" or \"sample\"");
-  return SharedActorPolicy(std::move(network), rule == "greedy" ? Rule::kGreedy : Rule::kSample,
-                           input);
+  try {  // the constructor checks what the input kind needs of the sizes
+    return SharedActorPolicy(std::move(network), rule == "greedy" ? Rule::kGreedy : Rule::kSample,
+                             input);
+  } catch (const core::Error& error) {
+    throw core::Error(ctx + ": " + error.what());
+  }
 }
 
 SharedActorPolicy read_shared_actor(const PolicyDocument& document) {

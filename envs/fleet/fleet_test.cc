@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -209,28 +211,31 @@ TEST(Fleet, WithFreeGoalsAGoalAnotherRobotClaimsIsLeftOut) {
   all.set_layout(0, std::vector{100, 140, 300}, std::vector{100, 100, 300},
                  std::vector{102, 200, 300}, std::vector{100, 100, 200}, a.obs);
   EXPECT_FLOAT_EQ(a.obs[static_cast<std::size_t>(size) + 2], -38 * s);
+  // Robots 0 and 1 on y = 100 at x0 and x1 (robot 2 at (300,300)), goals at (102,100),
+  // (goal_x,100), (300,200): the x of the first goal robots 0 and 1 see, relative.
+  auto first_goals = [&](int x0, int x1, int goal_x = 200) {
+    batch.set_layout(0, std::vector{x0, x1, 300}, std::vector{100, 100, 300},
+                     std::vector{102, goal_x, 300}, std::vector{100, 100, 200}, b.obs);
+    return std::pair{b.obs[2], b.obs[static_cast<std::size_t>(size) + 2]};
+  };
   // Two robots on one goal: the nearer (robot 1, 1 away) keeps it, robot 0 (2 away) turns to
   // (200,100).
-  batch.set_layout(0, std::vector{100, 103, 300}, std::vector{100, 100, 300},
-                   std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
-  EXPECT_FLOAT_EQ(b.obs[2], 100 * s);
-  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], -1 * s);
+  auto [zero, one] = first_goals(100, 103);
+  EXPECT_FLOAT_EQ(zero, 100 * s);
+  EXPECT_FLOAT_EQ(one, -1 * s);
   // Two robots held 14 apart by the shield, 7 from the goal on either side: the tie goes to
   // robot 0; robot 1 sees (200,100) first. Beyond 2 × 10 nobody claims: both see it.
-  batch.set_layout(0, std::vector{95, 109, 300}, std::vector{100, 100, 300},
-                   std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
-  EXPECT_FLOAT_EQ(b.obs[2], 7 * s);
-  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], 91 * s);
-  batch.set_layout(0, std::vector{60, 150, 300}, std::vector{100, 100, 300},
-                   std::vector{102, 200, 300}, std::vector{100, 100, 200}, b.obs);
-  EXPECT_FLOAT_EQ(b.obs[2], 42 * s);
-  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], -48 * s);
+  std::tie(zero, one) = first_goals(95, 109);
+  EXPECT_FLOAT_EQ(zero, 7 * s);
+  EXPECT_FLOAT_EQ(one, 91 * s);
+  std::tie(zero, one) = first_goals(60, 150);
+  EXPECT_FLOAT_EQ(zero, 42 * s);
+  EXPECT_FLOAT_EQ(one, -48 * s);
   // A robot claims one goal at most, its nearest: robot 0 at (106,100) holds (102,100) and is
   // 18 from (124,100), which robot 1 at (150,100), 26 away, still sees first.
-  batch.set_layout(0, std::vector{106, 150, 300}, std::vector{100, 100, 300},
-                   std::vector{102, 124, 300}, std::vector{100, 100, 200}, b.obs);
-  EXPECT_FLOAT_EQ(b.obs[2], -4 * s);
-  EXPECT_FLOAT_EQ(b.obs[static_cast<std::size_t>(size) + 2], -26 * s);
+  std::tie(zero, one) = first_goals(106, 150, 124);
+  EXPECT_FLOAT_EQ(zero, -4 * s);
+  EXPECT_FLOAT_EQ(one, -26 * s);
   // The option is in the config's JSON and read back; files without it read it as off.
   core::Json json = c.to_json();
   EXPECT_TRUE(FleetConfig::from_json(json, "p.json").free_goals);
