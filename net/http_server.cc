@@ -192,7 +192,9 @@ struct HttpServer::Loop {
     c.interest = events;
   }
 
-  void close_connection(std::uint64_t id) {
+  // `count` false: the caller is replacing the connection and sets `open` once the newcomer is in,
+  // so a client that sees its connection closed never reads a count one short.
+  void close_connection(std::uint64_t id, bool count = true) {
     auto it = connections.find(id);
     if (it == connections.end()) return;
     Connection& c = *it->second;
@@ -201,7 +203,7 @@ struct HttpServer::Loop {
     ::close(c.fd);
     by_fd.erase(c.fd);
     connections.erase(it);
-    counters.open = connections.size();
+    if (count) counters.open = connections.size();
   }
 
   // ---- accepting, and the cap ----
@@ -254,13 +256,13 @@ struct HttpServer::Loop {
           static constexpr std::string_view kBusy =
               "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: "
               "40\r\nConnection: close\r\n\r\ntoo many connections open; retry later\r\n";
+          ++counters.turned_away;  // Counted first, as the eviction below.
           [[maybe_unused]] auto n = ::send(fd, kBusy.data(), kBusy.size(), MSG_NOSIGNAL);
           ::close(fd);
-          ++counters.turned_away;
           continue;
         }
         ++counters.evicted;  // Counted first: the victim's client may look as soon as it closes.
-        close_connection(victim);
+        close_connection(victim, false);
       }
       int yes = 1;
       setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
