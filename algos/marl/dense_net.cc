@@ -10,6 +10,13 @@
 
 namespace coral::algos::marl {
 
+std::vector<int> hidden_layer_sizes(int inputs, int hidden, int layers, int outputs) {
+  std::vector<int> sizes = {inputs};
+  for (int l = 0; l < layers; ++l) sizes.push_back(hidden);
+  sizes.push_back(outputs);
+  return sizes;
+}
+
 namespace {
 
 // c (m × n) = α·op(a)·op(b) + β·c, column-major, through OpenBLAS's sgemm: it picks the

@@ -24,6 +24,9 @@ inline float clip_scale(float norm, float max_norm) {
   return max_norm > 0 && norm > max_norm ? max_norm / (norm + 1e-6f) : 1.0f;
 }
 
+/// The sizes {inputs, hidden × layers, outputs} of a network with `layers` equal hidden layers.
+std::vector<int> hidden_layer_sizes(int inputs, int hidden, int layers, int outputs);
+
 class DenseNet {
  public:
   /// sizes {inputs, hidden…, outputs}; `hidden` is kRelu or kTanh.

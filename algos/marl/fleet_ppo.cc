@@ -77,23 +77,6 @@ namespace {
 // The minibatch's fixed cut for the gradient (independent of the thread count).
 constexpr int kShards = 4;
 
-std::vector<int> layer_sizes(int inputs, int hidden, int layers, int outputs) {
-  std::vector<int> sizes = {inputs};
-  for (int l = 0; l < layers; ++l) sizes.push_back(hidden);
-  sizes.push_back(outputs);
-  return sizes;
-}
-
-int sample(std::span<const float> probs, core::Rng& rng) {
-  float draw = static_cast<float>(rng.uniform());
-  const int actions = static_cast<int>(probs.size());
-  for (int c = 0; c < actions; ++c) {
-    draw -= probs[static_cast<std::size_t>(c)];
-    if (draw < 0) return c;
-  }
-  return actions - 1;
-}
-
 }  // namespace
 
 FleetPpoResult train_fleet_ppo(const FleetPpoConfig& config,
@@ -105,9 +88,9 @@ FleetPpoResult train_fleet_ppo(const FleetPpoConfig& config,
   const int team_rows = central ? fleet::FleetBatch::kTeamFeatures : 0;
   const int critic_in = obs_size + team_rows;
 
-  DenseNet actor(layer_sizes(obs_size, config.hidden, config.layers, actions),
+  DenseNet actor(hidden_layer_sizes(obs_size, config.hidden, config.layers, actions),
                  policy::Activation::kRelu);
-  DenseNet critic(layer_sizes(critic_in, config.hidden, config.layers, 1),
+  DenseNet critic(hidden_layer_sizes(critic_in, config.hidden, config.layers, 1),
                   policy::Activation::kRelu);
   core::Rng init = core::Rng::stream(config.seed, "fleet_ppo.init");
   actor.initialize(init, std::sqrt(2.0f), 0.01f);
@@ -202,16 +185,11 @@ FleetPpoResult train_fleet_ppo(const FleetPpoConfig& config,
         const Eigen::Map<const Eigen::MatrixXf> now(obs.data(), obs_size, samples);
         obs_buf.middleCols(base, samples) = now;
         const Eigen::MatrixXf& logits = actor.forward(now);
-        for (int k = 0; k < samples; ++k) {
-          const std::span<const float> z(logits.col(k).data(), static_cast<std::size_t>(actions));
-          const auto terms = categorical(z, 0, probs, {}, {});
-          const int a = sample(probs, action_rngs[static_cast<std::size_t>(k / n)]);
-          step_actions[static_cast<std::size_t>(k)] = a;
-          act_buf[static_cast<std::size_t>(base + k)] = a;
-          logp_buf[static_cast<std::size_t>(base + k)] =
-              z[static_cast<std::size_t>(a)] - terms.log_normalizer;
-          entropy_sum += terms.entropy;
-        }
+        entropy_sum +=
+            sample_step(logits.data(), actions, samples, n, action_rngs, probs, step_actions,
+                        std::span(logp_buf).subspan(static_cast<std::size_t>(base),
+                                                    static_cast<std::size_t>(samples)));
+        std::copy(step_actions.begin(), step_actions.end(), act_buf.begin() + base);
         const Eigen::MatrixXf& v = critic_values(now);
         if (central) critic_buf.middleCols(base, samples) = critic_now;
         for (int k = 0; k < samples; ++k) {
@@ -250,18 +228,11 @@ FleetPpoResult train_fleet_ppo(const FleetPpoConfig& config,
       rollout_seconds += std::chrono::duration<double>(update_start - rollout_start).count();
 
       norm.update(ret_buf);
-      double adv_mean = 0, adv_sq = 0;
-      for (float a : adv_buf) adv_mean += a;
-      adv_mean /= total;
-      for (float a : adv_buf) adv_sq += (a - adv_mean) * (a - adv_mean);
-      const float adv_std = static_cast<float>(std::sqrt(adv_sq / total));
-      for (float& a : adv_buf) a = static_cast<float>((a - adv_mean) / (adv_std + 1e-5f));
+      normalize_advantages(adv_buf);
 
       std::iota(order.begin(), order.end(), 0);
       for (int epoch = 0; epoch < config.epochs; ++epoch) {
-        for (int k = total - 1; k > 0; --k)
-          std::swap(order[static_cast<std::size_t>(k)],
-                    order[shuffle.below(static_cast<std::uint64_t>(k) + 1)]);
+        shuffle_order(order, shuffle);
         for (int m = 0; m < config.minibatches; ++m) {
           const int* idx = order.data() + static_cast<std::ptrdiff_t>(m) * mb;
           const float inv = 1.0f / static_cast<float>(mb);
@@ -280,13 +251,9 @@ FleetPpoResult train_fleet_ppo(const FleetPpoConfig& config,
               const auto k = static_cast<std::size_t>(idx[first + c]);
               const std::span<const float> z(z_all.col(c).data(),
                                              static_cast<std::size_t>(actions));
-              const auto terms = categorical(z, act_buf[k], sh.probs, sh.dlogp, sh.dent);
-              const Surrogate s =
-                  clipped_surrogate(terms.logp, logp_buf[k], adv_buf[k], config.clip);
-              for (int a = 0; a < actions; ++a)
-                sh.grad_logits(a, c) = (s.dloss_dlogp * sh.dlogp[static_cast<std::size_t>(a)] -
-                                        config.entropy * sh.dent[static_cast<std::size_t>(a)]) *
-                                       inv;
+              actor_logit_gradient(z, act_buf[k], logp_buf[k], adv_buf[k], config.clip,
+                                   config.entropy, inv, sh.probs, sh.dlogp, sh.dent,
+                                   sh.grad_logits.col(c).data());
             }
             sh.actor.backward(sh.grad_logits.leftCols(count));
             const Eigen::MatrixXf& values =

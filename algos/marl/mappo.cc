@@ -68,13 +68,6 @@ namespace {
 // The minibatch's fixed cut for the gradient (independent of the thread count).
 constexpr int kShards = 4;
 
-std::vector<int> layer_sizes(int inputs, int hidden, int layers, int outputs) {
-  std::vector<int> sizes = {inputs};
-  for (int l = 0; l < layers; ++l) sizes.push_back(hidden);
-  sizes.push_back(outputs);
-  return sizes;
-}
-
 // The pooled critic's inputs for agent i of an environment whose n observations (simple_spread's
 // layout: velocity, position, landmarks relative, other agents relative, communication) start at
 // `env`, into column c of own (velocity, position), columns c·n … of landmarks (relative position)
@@ -134,9 +127,9 @@ MappoResult train_mappo(const MappoConfig& config,
 
   envs::mpe::Batch batch(envs::mpe::simple_spread(config.env), e_count,
                          core::Rng::stream(config.seed, "mappo.envs").next(), config.threads);
-  DenseNet actor(layer_sizes(actor_in, config.hidden, config.layers, actions),
+  DenseNet actor(hidden_layer_sizes(actor_in, config.hidden, config.layers, actions),
                  policy::Activation::kRelu);
-  DenseNet critic(layer_sizes(critic_in, config.hidden, config.layers, 1),
+  DenseNet critic(hidden_layer_sizes(critic_in, config.hidden, config.layers, 1),
                   policy::Activation::kRelu);
   core::Rng init = core::Rng::stream(config.seed, "mappo.init");
   actor.initialize(init, std::sqrt(2.0f), 0.01f);
@@ -223,25 +216,11 @@ MappoResult train_mappo(const MappoConfig& config,
       }
       const Eigen::MatrixXf& logits =
           assign ? actor.forward(rollout_actor_input) : actor.forward(now);
-      for (int k = 0; k < samples; ++k) {
-        const std::span<const float> z(logits.col(k).data(), static_cast<std::size_t>(actions));
-        const auto terms = categorical(z, 0, probs, {}, {});
-        core::Rng& rng = action_rngs[static_cast<std::size_t>(k / n)];
-        float draw = static_cast<float>(rng.uniform());
-        int a = actions - 1;
-        for (int c = 0; c < actions; ++c) {
-          draw -= probs[static_cast<std::size_t>(c)];
-          if (draw < 0) {
-            a = c;
-            break;
-          }
-        }
-        step_actions[static_cast<std::size_t>(k)] = a;
-        act_buf[static_cast<std::size_t>(base + k)] = a;
-        logp_buf[static_cast<std::size_t>(base + k)] =
-            z[static_cast<std::size_t>(a)] - terms.log_normalizer;
-        entropy_sum += terms.entropy;
-      }
+      entropy_sum +=
+          sample_step(logits.data(), actions, samples, n, action_rngs, probs, step_actions,
+                      std::span(logp_buf).subspan(static_cast<std::size_t>(base),
+                                                  static_cast<std::size_t>(samples)));
+      std::copy(step_actions.begin(), step_actions.end(), act_buf.begin() + base);
       // MAPPO: one value per environment (its agents share the global state), on the joint
       // observations read as columns; IPPO: one per agent.
       const float time = static_cast<float>(t) / static_cast<float>(steps);
@@ -297,18 +276,11 @@ MappoResult train_mappo(const MappoConfig& config,
     rollout_seconds += std::chrono::duration<double>(update_start - rollout_start).count();
 
     if (config.value_norm) norm.update(ret_buf);
-    double adv_mean = 0, adv_sq = 0;
-    for (float a : adv_buf) adv_mean += a;
-    adv_mean /= total;
-    for (float a : adv_buf) adv_sq += (a - adv_mean) * (a - adv_mean);
-    const float adv_std = static_cast<float>(std::sqrt(adv_sq / total));
-    for (float& a : adv_buf) a = static_cast<float>((a - adv_mean) / (adv_std + 1e-5f));
+    normalize_advantages(adv_buf);
 
     std::iota(order.begin(), order.end(), 0);
     for (int epoch = 0; epoch < config.epochs; ++epoch) {
-      for (int k = total - 1; k > 0; --k)
-        std::swap(order[static_cast<std::size_t>(k)],
-                  order[shuffle.below(static_cast<std::uint64_t>(k) + 1)]);
+      shuffle_order(order, shuffle);
       for (int m = 0; m < config.minibatches; ++m) {
         const int* idx = order.data() + static_cast<std::ptrdiff_t>(m) * mb;
         const float inv = 1.0f / static_cast<float>(mb);
@@ -344,12 +316,9 @@ MappoResult train_mappo(const MappoConfig& config,
           for (int c = 0; c < count; ++c) {
             const auto k = static_cast<std::size_t>(idx[first + c]);
             const std::span<const float> z(logits.col(c).data(), static_cast<std::size_t>(actions));
-            const auto terms = categorical(z, act_buf[k], sh.probs, sh.dlogp, sh.dent);
-            const Surrogate s = clipped_surrogate(terms.logp, logp_buf[k], adv_buf[k], config.clip);
-            for (int a = 0; a < actions; ++a)
-              sh.grad_logits(a, c) = (s.dloss_dlogp * sh.dlogp[static_cast<std::size_t>(a)] -
-                                      config.entropy * sh.dent[static_cast<std::size_t>(a)]) *
-                                     inv;
+            actor_logit_gradient(z, act_buf[k], logp_buf[k], adv_buf[k], config.clip,
+                                 config.entropy, inv, sh.probs, sh.dlogp, sh.dent,
+                                 sh.grad_logits.col(c).data());
           }
           sh.actor.backward(sh.grad_logits.leftCols(count));
           // IPPO's critic sees the agent's own observation: the actor's input.

@@ -69,6 +69,58 @@ CategoricalTerms categorical(std::span<const float> logits, int action,
   return terms;
 }
 
+int sample_action(std::span<const float> probabilities, core::Rng& rng) {
+  float draw = static_cast<float>(rng.uniform());
+  const int actions = static_cast<int>(probabilities.size());
+  for (int c = 0; c < actions; ++c) {
+    draw -= probabilities[static_cast<std::size_t>(c)];
+    if (draw < 0) return c;
+  }
+  return actions - 1;
+}
+
+double sample_step(const float* logits, int actions, int samples, int team,
+                   std::span<core::Rng> rngs, std::span<float> probabilities, std::span<int> chosen,
+                   std::span<float> logp) {
+  double entropy = 0;
+  for (int k = 0; k < samples; ++k) {
+    const std::span<const float> z(logits + static_cast<std::ptrdiff_t>(k) * actions,
+                                   static_cast<std::size_t>(actions));
+    const auto terms = categorical(z, 0, probabilities, {}, {});
+    const int a = sample_action(probabilities, rngs[static_cast<std::size_t>(k / team)]);
+    chosen[static_cast<std::size_t>(k)] = a;
+    logp[static_cast<std::size_t>(k)] = z[static_cast<std::size_t>(a)] - terms.log_normalizer;
+    entropy += terms.entropy;
+  }
+  return entropy;
+}
+
+void actor_logit_gradient(std::span<const float> logits, int action, float old_logp,
+                          float advantage, float clip, float entropy_coefficient, float scale,
+                          std::span<float> probabilities, std::span<float> dlogp,
+                          std::span<float> dentropy, float* gradient) {
+  const auto terms = categorical(logits, action, probabilities, dlogp, dentropy);
+  const Surrogate s = clipped_surrogate(terms.logp, old_logp, advantage, clip);
+  for (std::size_t a = 0; a < logits.size(); ++a)
+    gradient[a] = (s.dloss_dlogp * dlogp[a] - entropy_coefficient * dentropy[a]) * scale;
+}
+
+void normalize_advantages(std::span<float> advantages) {
+  const auto total = static_cast<double>(advantages.size());
+  double mean = 0, square = 0;
+  for (float a : advantages) mean += a;
+  mean /= total;
+  for (float a : advantages) square += (a - mean) * (a - mean);
+  const float deviation = static_cast<float>(std::sqrt(square / total));
+  for (float& a : advantages) a = static_cast<float>((a - mean) / (deviation + 1e-5f));
+}
+
+void shuffle_order(std::span<int> order, core::Rng& rng) {
+  if (order.size() < 2) return;
+  for (std::size_t k = order.size() - 1; k > 0; --k)
+    std::swap(order[k], order[rng.below(static_cast<std::uint64_t>(k) + 1)]);
+}
+
 Huber huber(float error, float delta) {
   const float a = std::abs(error);
   if (a <= delta) return {0.5f * error * error, error};

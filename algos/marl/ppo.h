@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <span>
 
+#include "core/rng.h"
+
 namespace coral::algos::marl {
 
 /// GAE over `steps` steps of `streams` parallel streams, every array laid out [t][stream]:
@@ -44,6 +46,35 @@ struct CategoricalTerms {
 CategoricalTerms categorical(std::span<const float> logits, int action,
                              std::span<float> probabilities, std::span<float> dlogp,
                              std::span<float> dentropy);
+
+/// An action drawn from `probabilities` with one uniform number (the inverse of the cumulative
+/// distribution; the last action takes what round-off leaves).
+int sample_action(std::span<const float> probabilities, core::Rng& rng);
+
+/// One rollout step's actions for `samples` samples whose logits are the columns of a column-major
+/// actions × samples array: sample k is drawn (sample_action) with rngs[k / team], one stream per
+/// environment of `team` agents. Writes each action into `chosen` and its log-probability into
+/// `logp` (both of size samples); `probabilities` is scratch of size actions. Returns the
+/// entropies summed over the samples.
+double sample_step(const float* logits, int actions, int samples, int team,
+                   std::span<core::Rng> rngs, std::span<float> probabilities, std::span<int> chosen,
+                   std::span<float> logp);
+
+/// The actor's gradient in the logits z for one sample of a minibatch: ∂/∂z of
+/// scale·(L_clip − c_H·H), with L_clip the clipped surrogate of the sample's action and H the
+/// entropy (MAPPO's actor loss; scale = 1/minibatch size). Written into `gradient` (size of z);
+/// `probabilities`, `dlogp` and `dentropy` are the caller's scratch, each the size of z.
+void actor_logit_gradient(std::span<const float> logits, int action, float old_logp,
+                          float advantage, float clip, float entropy_coefficient, float scale,
+                          std::span<float> probabilities, std::span<float> dlogp,
+                          std::span<float> dentropy, float* gradient);
+
+/// Advantages normalized in place over the whole rollout: mean 0, divided by (standard deviation
+/// + 1e-5), as MAPPO's trainer does.
+void normalize_advantages(std::span<float> advantages);
+
+/// A Fisher–Yates shuffle of `order` with `rng`: an epoch's minibatch order.
+void shuffle_order(std::span<int> order, core::Rng& rng);
 
 /// Huber loss with threshold δ and its derivative in the error e: e²/2 inside |e| ≤ δ, else
 /// δ·(|e| − δ/2).

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 #include "core/rng.h"
@@ -123,6 +125,105 @@ TEST(ValueLoss, HuberAndClippingByHandAndByFiniteDifferences) {
     EXPECT_NEAR(clipped_value_loss(value, old, target, 0.2f, 10.0f).derivative, fd,
                 2e-2 * (1 + std::abs(fd)));
   }
+}
+
+TEST(ActorLogitGradient, TheSurrogateAndEntropyLossByFiniteDifferences) {
+  // scale·(L_clip(log π_a(z)) − c·H(z)) as a function of the logits, differentiated numerically;
+  // one case inside the clip range, one beyond it (the surrogate's part is then 0).
+  const std::vector<float> z = {0.3f, -1.2f, 2.0f, 0.0f, 0.5f};
+  std::vector<float> p(5), dlogp(5), dh(5), grad(5);
+  const float c = 0.01f, scale = 0.25f, clip = 0.2f;
+  auto loss = [&](const std::vector<float>& at, float old_logp, float advantage) {
+    std::vector<float> scratch(5);
+    const auto t = categorical(at, 2, scratch, {}, {});
+    return static_cast<double>(scale) *
+           (clipped_surrogate(t.logp, old_logp, advantage, clip).loss - c * t.entropy);
+  };
+  const float logp = categorical(z, 2, p, {}, {}).logp;
+  for (const float old : {logp + 0.05f, logp - 1.0f}) {
+    for (const float advantage : {1.5f, -0.7f}) {
+      actor_logit_gradient(z, 2, old, advantage, clip, c, scale, p, dlogp, dh, grad.data());
+      for (std::size_t k = 0; k < z.size(); ++k) {
+        auto up = z, down = z;
+        up[k] += 1e-3f;
+        down[k] -= 1e-3f;
+        EXPECT_NEAR(grad[k], (loss(up, old, advantage) - loss(down, old, advantage)) / 2e-3, 1e-3)
+            << k << " " << old << " " << advantage;
+      }
+    }
+  }
+  // Beyond the clip with a positive advantage only the entropy's gradient is left.
+  actor_logit_gradient(z, 2, logp - 1.0f, 1.5f, clip, c, scale, p, dlogp, dh, grad.data());
+  for (std::size_t k = 0; k < z.size(); ++k) EXPECT_FLOAT_EQ(grad[k], -c * dh[k] * scale);
+}
+
+TEST(SampleAction, DrawsEachActionAtItsProbabilityAndNeverAnImpossibleOne) {
+  const std::vector<float> p = {0.1f, 0.0f, 0.6f, 0.3f};
+  core::Rng rng(7);
+  std::vector<int> count(4, 0);
+  const int draws = 200000;
+  for (int d = 0; d < draws; ++d) ++count[static_cast<std::size_t>(sample_action(p, rng))];
+  EXPECT_EQ(count[1], 0);
+  for (std::size_t a : {0u, 2u, 3u})  // 5 standard deviations of a binomial at 200 000 draws
+    EXPECT_NEAR(count[a] / double(draws), p[a], 5 * std::sqrt(p[a] * (1 - p[a]) / draws)) << a;
+  // Round-off that leaves the sum short of the draw falls to the last action.
+  core::Rng again(7);
+  EXPECT_EQ(sample_action(std::vector<float>{0.0f, 0.0f}, again), 1);
+}
+
+TEST(SampleStep, OneStreamPerEnvironmentAndTheLogProbabilitiesOfTheDraws) {
+  // 2 environments of 3 agents, 4 actions: the draws of environment e come from rngs[e] in
+  // agent order, whatever the other environment does.
+  const int actions = 4, team = 3, samples = 6;
+  std::vector<float> logits(static_cast<std::size_t>(actions * samples));
+  for (std::size_t i = 0; i < logits.size(); ++i) logits[i] = std::sin(0.7f * i);
+  std::vector<core::Rng> rngs = {core::Rng(1), core::Rng(2)};
+  std::vector<float> probs(4), logp(6);
+  std::vector<int> chosen(6);
+  const double entropy =
+      sample_step(logits.data(), actions, samples, team, rngs, probs, chosen, logp);
+  std::vector<core::Rng> replay = {core::Rng(1), core::Rng(2)};
+  double expected_entropy = 0;
+  for (int k = 0; k < samples; ++k) {
+    const std::span<const float> z(logits.data() + k * actions, 4);
+    std::vector<float> q(4);
+    const auto t = categorical(z, chosen[static_cast<std::size_t>(k)], q, {}, {});
+    EXPECT_FLOAT_EQ(logp[static_cast<std::size_t>(k)], t.logp) << k;
+    expected_entropy += t.entropy;
+    EXPECT_EQ(chosen[static_cast<std::size_t>(k)],
+              sample_action(q, replay[static_cast<std::size_t>(k / team)]))
+        << k;
+  }
+  EXPECT_NEAR(entropy, expected_entropy, 1e-9);
+}
+
+TEST(NormalizeAdvantages, MeanZeroAndUnitDeviation) {
+  std::vector<float> a = {1, 2, 3, 4, 10};
+  normalize_advantages(a);
+  const double mean = std::accumulate(a.begin(), a.end(), 0.0) / 5;
+  double square = 0;
+  for (float x : a) square += x * x;
+  EXPECT_NEAR(mean, 0, 1e-6);
+  EXPECT_NEAR(std::sqrt(square / 5), 1, 1e-4);
+  // By hand: mean 4, deviation √10.
+  EXPECT_NEAR(a[4], 6 / (std::sqrt(10.0) + 1e-5), 1e-6);
+}
+
+TEST(ShuffleOrder, APermutationTheSameForTheSameStream) {
+  std::vector<int> a(100), b(100);
+  std::iota(a.begin(), a.end(), 0);
+  std::iota(b.begin(), b.end(), 0);
+  core::Rng r1(5), r2(5);
+  shuffle_order(a, r1);
+  shuffle_order(b, r2);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a[0] + 100 * a[1], 0 + 100 * 1);
+  std::vector<int> sorted = a;
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(sorted[static_cast<std::size_t>(i)], i);
+  std::vector<int> empty;
+  shuffle_order(empty, r1);  // nothing to do, and no underflow
+  EXPECT_TRUE(empty.empty());
 }
 
 TEST(ValueNorm, DebiasedRunningMomentsByHand) {
