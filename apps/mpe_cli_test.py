@@ -128,6 +128,15 @@ class MpeReplay(unittest.TestCase):
                           "--seed", "1", "--json").stdout
             self.assertEqual(again, line)
         self.assertLess(results["random"]["mean_return"], results["noop"]["mean_return"])
+        # MPE.md's centralized assignment baseline: -7.8 with 94.5 % occupied at N = 3.
+        baseline = json.loads(coral("mpe", "play", "--agents", "3", "--policy", "assignment",
+                                    "--episodes", "2000", "--seed", "1", "--json").stdout)
+        self.assertLess(abs(baseline["mean_return"] - -7.8), 0.5, baseline)
+        self.assertGreater(baseline["occupied"], 0.9, baseline)
+        self.assertLess(baseline["final_distance"], 0.1, baseline)
+        # The return's two parts: collisions are counted, and fewer than the random policy's.
+        self.assertGreater(baseline["collisions"], 0.0, baseline)
+        self.assertGreater(results["random"]["final_distance"], 10 * baseline["final_distance"])
         r = coral("mpe", "play", "--policy", "greedy", check=False)
         self.assertEqual(r.returncode, 2)
         self.assertIn("greedy", r.stderr)

@@ -2,9 +2,10 @@
 //   coral mpe replay FILE.json --out OUT.json   plays a reference episode (envs/mpe/reference.h:
 //     params, initial_state, steps[].actions, the format of data/mpe/) from its initial state and
 //     writes the same structure with coral's numbers (shortest round-trip text);
-//   coral mpe play --agents N --policy random|noop|FILE [--episodes K] [--seed S] [--json]   the
-//   mean
-//     per-agent return and the share of landmarks occupied at the end (envs/mpe/play.h);
+//   coral mpe play --agents N --policy random|noop|assignment|FILE [--episodes K] [--seed S]
+//     [--json]   the mean per-agent return, the share of landmarks occupied at the end, the
+//     collisions per agent and the final distances (envs/mpe/play.h; assignment is
+//     envs/mpe/assignment_baseline.h);
 //   coral mpe bench --agents N [--envs E] [--steps S] [--threads T] [--json]   steps per second
 //     of a batch of E environments on T threads (envs/mpe/speed.h).
 
@@ -17,6 +18,7 @@
 #include "core/error.h"
 #include "core/json.h"
 #include "core/rng.h"
+#include "envs/mpe/assignment_baseline.h"
 #include "envs/mpe/play.h"
 #include "envs/mpe/reference.h"
 #include "envs/mpe/simple_spread.h"
@@ -112,6 +114,8 @@ void run_play(const PlayArgs& a) {
     policy = [](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = 0;
     };
+  } else if (a.policy == "assignment") {
+    policy = envs::mpe::AssignmentBaseline();
   } else {
     policy = file_policy(a.policy, config, rng);
   }
@@ -129,13 +133,17 @@ void run_play(const PlayArgs& a) {
                        {"episodes", result.episodes},
                        {"seed", a.seed},
                        {"mean_return", result.mean_return},
-                       {"occupied", result.occupied}};
+                       {"occupied", result.occupied},
+                       {"collisions", result.collisions},
+                       {"final_distance", result.final_distance}};
     std::printf("%s\n", line.dump().c_str());
   } else {
     std::printf(
         "simple_spread, %d agents, policy %s, %d episodes: mean per-agent return %.2f, "
-        "landmarks occupied at the end %.1f %%\n",
-        a.agents, a.policy.c_str(), result.episodes, result.mean_return, 100 * result.occupied);
+        "landmarks occupied at the end %.1f %% (closest agent %.3f away), collisions per agent "
+        "%.2f\n",
+        a.agents, a.policy.c_str(), result.episodes, result.mean_return, 100 * result.occupied,
+        result.final_distance, result.collisions);
   }
 }
 
@@ -275,8 +283,10 @@ void setup_mpe(CLI::App& root) {
   play->add_option("--agents", p->agents, "agents (and landmarks), default 3")
       ->check(CLI::Range(1, 1000));
   play->add_option("--policy", p->policy,
-                   "random (uniform actions), noop, or a shared-actor policy file")
-      ->check(CLI::IsMember({"random", "noop"}) | CLI::ExistingFile);
+                   "random (uniform actions), noop, assignment (MPE.md's centralized baseline: "
+                   "Hungarian assignment at the reset, 3-step lookahead), or a shared-actor "
+                   "policy file")
+      ->check(CLI::IsMember({"random", "noop", "assignment"}) | CLI::ExistingFile);
   play->add_option("--episodes", p->episodes, "episodes, default 1000")
       ->check(CLI::Range(1, 100000000));
   play->add_option("--seed", p->seed, "seed of the resets and the random actions, default 0");

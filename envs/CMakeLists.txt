@@ -1,5 +1,6 @@
 set(CORAL_MPE_SOURCES mpe/world.cc mpe/env.cc mpe/batch.cc mpe/simple_spread.cc mpe/reference.cc
-                      mpe/play.cc mpe/spread_env.cc mpe/speed.cc mpe/simple.cc)
+                      mpe/play.cc mpe/spread_env.cc mpe/speed.cc mpe/simple.cc
+                      mpe/assignment_baseline.cc)
 add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigrid/multigrid.cc
                        arena/arena.cc fleet/fleet.cc ${CORAL_MPE_SOURCES})
 target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
@@ -19,4 +20,4 @@ add_test(NAME mpe_exact_fp
 coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(coverage_world_test SOURCES coverage/coverage_world_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(fleet_test SOURCES fleet/fleet_test.cc LIBS coral_envs)
-coral_test(mpe_test SOURCES mpe/mpe_test.cc mpe/batch_test.cc LIBS coral_envs coral_rl_conformance)
+coral_test(mpe_test SOURCES mpe/mpe_test.cc mpe/batch_test.cc mpe/assignment_baseline_test.cc LIBS coral_envs coral_rl_conformance)

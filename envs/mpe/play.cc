@@ -15,7 +15,8 @@ PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int ep
   core::Rng seeds(seed);
   std::vector<int> actions(static_cast<std::size_t>(config.agents));
   double total = 0.0;
-  long long occupied = 0;
+  long long occupied = 0, collisions = 0;
+  double final_distance = 0.0;
   for (int e = 0; e < episodes; ++e) {
     env.reset(seeds.next());
     const bool record = trace != nullptr && e == 0;
@@ -36,6 +37,7 @@ PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int ep
       policy(env, actions);
       env.step(actions);
       for (double r : env.rewards()) episode_return += r;
+      for (int i = 0; i < config.agents; ++i) collisions += env.collisions(i);
       if (record) snapshot();
     }
     total += episode_return;
@@ -47,12 +49,16 @@ PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int ep
         nearest = std::min(nearest, std::hypot(p.x - l.x, p.y - l.y));
       }
       occupied += nearest < 0.1;
+      final_distance += nearest;
     }
   }
   PlayResult result;
   result.episodes = episodes;
-  result.mean_return = total / (static_cast<double>(episodes) * config.agents);
-  result.occupied = static_cast<double>(occupied) / (static_cast<double>(episodes) * config.agents);
+  const double per_agent = static_cast<double>(episodes) * config.agents;
+  result.occupied = static_cast<double>(occupied) / per_agent;
+  result.collisions = static_cast<double>(collisions) / per_agent;
+  result.final_distance = final_distance / per_agent;
+  result.mean_return = total / per_agent;
   return result;
 }
 

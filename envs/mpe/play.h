@@ -2,7 +2,7 @@
 /// \file
 /// Episodes of simple_spread with a given policy, and what the field reports of them: the mean
 /// per-agent return over the episode (25 steps) and the share of landmarks occupied at its end
-/// (the closest agent within 0.1).
+/// (the closest agent within 0.1), with the two parts of the return: collisions and distances.
 
 #include <cstdint>
 #include <functional>
@@ -19,6 +19,11 @@ struct PlayResult {
   int episodes = 0;
   double mean_return = 0.0;  ///< per agent, per episode
   double occupied = 0.0;     ///< landmarks occupied at the end, 0..1
+  /// Per agent, per episode: the other agents it touched, summed over the steps (simple_spread's
+  /// local reward is −1 for each, so the mean return is −(local_ratio·this + (1 − local_ratio)·
+  /// the summed landmark distances)).
+  double collisions = 0.0;
+  double final_distance = 0.0;  ///< per landmark, at the end: the distance of its closest agent
 };
 
 /// Chooses every agent's discrete action (0..4) for the state `env` is in.
