@@ -134,8 +134,9 @@ class MpeReplay(unittest.TestCase):
         self.assertLess(abs(baseline["mean_return"] - -7.8), 0.5, baseline)
         self.assertGreater(baseline["occupied"], 0.9, baseline)
         self.assertLess(baseline["final_distance"], 0.1, baseline)
-        # The return's two parts: collisions are counted, and fewer than the random policy's.
-        self.assertGreater(baseline["collisions"], 0.0, baseline)
+        # The return's two parts: the baseline ignores the others, so it touches them more than
+        # agents that stand still, and ends a tenth of random's distance from the landmarks.
+        self.assertGreater(baseline["collisions"], results["noop"]["collisions"], baseline)
         self.assertGreater(results["random"]["final_distance"], 10 * baseline["final_distance"])
         r = coral("mpe", "play", "--policy", "greedy", check=False)
         self.assertEqual(r.returncode, 2)

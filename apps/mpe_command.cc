@@ -49,7 +49,8 @@ struct PlayArgs {
   int episodes = 1000;
   std::uint64_t seed = 0;
   bool json = false;
-  std::string gif, png;  // the first episode drawn
+  std::string gif, png;    // the first episode drawn
+  bool file_only = false;  // eval: --policy is a file even when it is named like a built-in
 };
 
 // The first episode of a play as viz draws it.
@@ -106,7 +107,9 @@ void run_play(const PlayArgs& a) {
   config.agents = a.agents;
   core::Rng rng(a.seed ^ 0x9e3779b97f4a7c15ULL);  // the actions' own stream
   envs::mpe::DiscretePolicy policy;
-  if (a.policy == "random") {
+  if (a.file_only) {
+    policy = file_policy(a.policy, config, rng);
+  } else if (a.policy == "random") {
     policy = [&rng](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = rng.uniform_int(0, 4);
     };
@@ -320,6 +323,7 @@ void setup_mpe(CLI::App& root) {
 
   auto ev = std::make_shared<PlayArgs>();
   ev->episodes = 200;
+  ev->file_only = true;
   CLI::App* eval = mpe.add_subcommand(
       "eval", "a trained shared actor, every agent on its own observation (decentralized)");
   eval->add_option("--policy", ev->policy, "the policy file (DIR/policy.json of mpe train)")

@@ -185,10 +185,8 @@ FleetPpoResult train_fleet_ppo(const FleetPpoConfig& config,
         const Eigen::Map<const Eigen::MatrixXf> now(obs.data(), obs_size, samples);
         obs_buf.middleCols(base, samples) = now;
         const Eigen::MatrixXf& logits = actor.forward(now);
-        entropy_sum +=
-            sample_step(logits.data(), actions, samples, n, action_rngs, probs, step_actions,
-                        std::span(logp_buf).subspan(static_cast<std::size_t>(base),
-                                                    static_cast<std::size_t>(samples)));
+        sample_step(logits.data(), actions, samples, n, action_rngs, probs, step_actions,
+                    std::span(logp_buf).subspan(static_cast<std::size_t>(base)), entropy_sum);
         std::copy(step_actions.begin(), step_actions.end(), act_buf.begin() + base);
         const Eigen::MatrixXf& v = critic_values(now);
         if (central) critic_buf.middleCols(base, samples) = critic_now;

@@ -216,10 +216,8 @@ MappoResult train_mappo(const MappoConfig& config,
       }
       const Eigen::MatrixXf& logits =
           assign ? actor.forward(rollout_actor_input) : actor.forward(now);
-      entropy_sum +=
-          sample_step(logits.data(), actions, samples, n, action_rngs, probs, step_actions,
-                      std::span(logp_buf).subspan(static_cast<std::size_t>(base),
-                                                  static_cast<std::size_t>(samples)));
+      sample_step(logits.data(), actions, samples, n, action_rngs, probs, step_actions,
+                  std::span(logp_buf).subspan(static_cast<std::size_t>(base)), entropy_sum);
       std::copy(step_actions.begin(), step_actions.end(), act_buf.begin() + base);
       // MAPPO: one value per environment (its agents share the global state), on the joint
       // observations read as columns; IPPO: one per agent.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.h"
 
@@ -79,29 +80,46 @@ int sample_action(std::span<const float> probabilities, core::Rng& rng) {
   return actions - 1;
 }
 
-double sample_step(const float* logits, int actions, int samples, int team,
-                   std::span<core::Rng> rngs, std::span<float> probabilities, std::span<int> chosen,
-                   std::span<float> logp) {
-  double entropy = 0;
-  for (int k = 0; k < samples; ++k) {
-    const std::span<const float> z(logits + static_cast<std::ptrdiff_t>(k) * actions,
-                                   static_cast<std::size_t>(actions));
-    const auto terms = categorical(z, 0, probabilities, {}, {});
-    const int a = sample_action(probabilities, rngs[static_cast<std::size_t>(k / team)]);
-    chosen[static_cast<std::size_t>(k)] = a;
-    logp[static_cast<std::size_t>(k)] = z[static_cast<std::size_t>(a)] - terms.log_normalizer;
+void sample_step(const float* logits, int actions, int samples, int team, std::span<core::Rng> rngs,
+                 std::span<float> probabilities, std::span<int> chosen, std::span<float> logp,
+                 double& entropy) {
+  const auto n = static_cast<std::size_t>(samples), a_count = static_cast<std::size_t>(actions);
+  auto fits = [](std::size_t have, std::size_t need, const char* what) {
+    if (have < need)
+      throw core::Error("sample_step: " + std::string(what) + " holds " + std::to_string(have) +
+                        ", the step needs " + std::to_string(need));
+  };
+  core::require(actions >= 1 && samples >= 0 && team >= 1,
+                "sample_step: at least one action and one agent per environment");
+  fits(probabilities.size(), a_count, "probabilities");
+  fits(chosen.size(), n, "chosen");
+  fits(logp.size(), n, "logp");
+  fits(rngs.size(), (n + static_cast<std::size_t>(team) - 1) / static_cast<std::size_t>(team),
+       "rngs (one per environment)");
+  const std::span<float> p = probabilities.first(a_count);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::span<const float> z(logits + k * a_count, a_count);
+    const auto terms = categorical(z, 0, p, {}, {});
+    const int a = sample_action(p, rngs[k / static_cast<std::size_t>(team)]);
+    chosen[k] = a;
+    logp[k] = z[static_cast<std::size_t>(a)] - terms.log_normalizer;
     entropy += terms.entropy;
   }
-  return entropy;
 }
 
 void actor_logit_gradient(std::span<const float> logits, int action, float old_logp,
                           float advantage, float clip, float entropy_coefficient, float scale,
                           std::span<float> probabilities, std::span<float> dlogp,
                           std::span<float> dentropy, float* gradient) {
+  const std::size_t k = logits.size();
+  if (probabilities.size() != k || dlogp.size() != k || dentropy.size() != k)
+    throw core::Error("actor_logit_gradient: probabilities, dlogp and dentropy must each hold " +
+                      std::to_string(k) + " numbers (one per logit), not " +
+                      std::to_string(probabilities.size()) + ", " + std::to_string(dlogp.size()) +
+                      " and " + std::to_string(dentropy.size()));
   const auto terms = categorical(logits, action, probabilities, dlogp, dentropy);
   const Surrogate s = clipped_surrogate(terms.logp, old_logp, advantage, clip);
-  for (std::size_t a = 0; a < logits.size(); ++a)
+  for (std::size_t a = 0; a < k; ++a)
     gradient[a] = (s.dloss_dlogp * dlogp[a] - entropy_coefficient * dentropy[a]) * scale;
 }
 

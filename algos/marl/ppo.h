@@ -54,16 +54,18 @@ int sample_action(std::span<const float> probabilities, core::Rng& rng);
 /// One rollout step's actions for `samples` samples whose logits are the columns of a column-major
 /// actions × samples array: sample k is drawn (sample_action) with rngs[k / team], one stream per
 /// environment of `team` agents. Writes each action into `chosen` and its log-probability into
-/// `logp` (both of size samples); `probabilities` is scratch of size actions. Returns the
-/// entropies summed over the samples.
-double sample_step(const float* logits, int actions, int samples, int team,
-                   std::span<core::Rng> rngs, std::span<float> probabilities, std::span<int> chosen,
-                   std::span<float> logp);
+/// `logp` (both of at least `samples`), and adds the entropies, one after the other, to
+/// `entropy`. `probabilities` is scratch of at least `actions`. Throws core::Error naming the
+/// span that is too small (or too few streams for the environments).
+void sample_step(const float* logits, int actions, int samples, int team, std::span<core::Rng> rngs,
+                 std::span<float> probabilities, std::span<int> chosen, std::span<float> logp,
+                 double& entropy);
 
 /// The actor's gradient in the logits z for one sample of a minibatch: ∂/∂z of
 /// scale·(L_clip − c_H·H), with L_clip the clipped surrogate of the sample's action and H the
 /// entropy (MAPPO's actor loss; scale = 1/minibatch size). Written into `gradient` (size of z);
-/// `probabilities`, `dlogp` and `dentropy` are the caller's scratch, each the size of z.
+/// `probabilities`, `dlogp` and `dentropy` are the caller's scratch, each the size of z (checked:
+/// core::Error otherwise).
 void actor_logit_gradient(std::span<const float> logits, int action, float old_logp,
                           float advantage, float clip, float entropy_coefficient, float scale,
                           std::span<float> probabilities, std::span<float> dlogp,

@@ -9,6 +9,8 @@
 #include <numeric>
 #include <vector>
 
+#include "algos/marl/dense_net.h"
+#include "core/error.h"
 #include "core/rng.h"
 
 namespace coral::algos::marl {
@@ -129,7 +131,8 @@ TEST(ValueLoss, HuberAndClippingByHandAndByFiniteDifferences) {
 
 TEST(ActorLogitGradient, TheSurrogateAndEntropyLossByFiniteDifferences) {
   // scale·(L_clip(log π_a(z)) − c·H(z)) as a function of the logits, differentiated numerically;
-  // one case inside the clip range, one beyond it (the surrogate's part is then 0).
+  // a ratio inside the clip range and one beyond it, each with a positive and a negative
+  // advantage (beyond it with A > 0 the surrogate's part is 0; with A < 0 it is not).
   const std::vector<float> z = {0.3f, -1.2f, 2.0f, 0.0f, 0.5f};
   std::vector<float> p(5), dlogp(5), dh(5), grad(5);
   const float c = 0.01f, scale = 0.25f, clip = 0.2f;
@@ -177,11 +180,16 @@ TEST(SampleStep, OneStreamPerEnvironmentAndTheLogProbabilitiesOfTheDraws) {
   const int actions = 4, team = 3, samples = 6;
   std::vector<float> logits(static_cast<std::size_t>(actions * samples));
   for (std::size_t i = 0; i < logits.size(); ++i) logits[i] = std::sin(0.7f * i);
-  std::vector<core::Rng> rngs = {core::Rng(1), core::Rng(2)};
-  std::vector<float> probs(4), logp(6);
+  auto draw = [&](const std::vector<float>& z, std::vector<int>& chosen, std::vector<float>& logp,
+                  double& entropy) {
+    std::vector<core::Rng> rngs = {core::Rng(1), core::Rng(2)};
+    std::vector<float> probs(4);
+    sample_step(z.data(), actions, samples, team, rngs, probs, chosen, logp, entropy);
+  };
   std::vector<int> chosen(6);
-  const double entropy =
-      sample_step(logits.data(), actions, samples, team, rngs, probs, chosen, logp);
+  std::vector<float> logp(6);
+  double entropy = 0.5;  // the step's entropies are added to it
+  draw(logits, chosen, logp, entropy);
   std::vector<core::Rng> replay = {core::Rng(1), core::Rng(2)};
   double expected_entropy = 0;
   for (int k = 0; k < samples; ++k) {
@@ -194,7 +202,33 @@ TEST(SampleStep, OneStreamPerEnvironmentAndTheLogProbabilitiesOfTheDraws) {
               sample_action(q, replay[static_cast<std::size_t>(k / team)]))
         << k;
   }
-  EXPECT_NEAR(entropy, expected_entropy, 1e-9);
+  EXPECT_NEAR(entropy, 0.5 + expected_entropy, 1e-9);
+  // Environment 1's logits changed: environment 0's draws stay as they were, 1's change.
+  std::vector<float> other = logits;
+  for (std::size_t i = static_cast<std::size_t>(team * actions); i < other.size(); ++i)
+    other[i] = 4.0f * std::cos(1.3f * static_cast<float>(i));
+  std::vector<int> chosen_other(6);
+  double unused = 0;
+  draw(other, chosen_other, logp, unused);
+  for (int k = 0; k < team; ++k)
+    EXPECT_EQ(chosen_other[static_cast<std::size_t>(k)], chosen[static_cast<std::size_t>(k)]) << k;
+  EXPECT_NE(std::vector<int>(chosen_other.begin() + team, chosen_other.end()),
+            std::vector<int>(chosen.begin() + team, chosen.end()));
+  // Sizes that do not fit are named.
+  std::vector<core::Rng> rngs = {core::Rng(1), core::Rng(2)}, one_rng = {core::Rng(1)};
+  std::vector<float> probs(4);
+  std::vector<int> short_chosen(5);
+  EXPECT_THROW(
+      sample_step(logits.data(), actions, samples, team, rngs, probs, short_chosen, logp, unused),
+      core::Error);
+  EXPECT_THROW(
+      sample_step(logits.data(), actions, samples, team, one_rng, probs, chosen, logp, unused),
+      core::Error);
+}
+
+TEST(HiddenLayerSizes, InputsHiddenLayersOutputs) {
+  EXPECT_EQ(hidden_layer_sizes(4, 8, 2, 3), (std::vector<int>{4, 8, 8, 3}));
+  EXPECT_EQ(hidden_layer_sizes(4, 8, 0, 3), (std::vector<int>{4, 3}));
 }
 
 TEST(NormalizeAdvantages, MeanZeroAndUnitDeviation) {
@@ -217,6 +251,13 @@ TEST(ShuffleOrder, APermutationTheSameForTheSameStream) {
   shuffle_order(a, r1);
   shuffle_order(b, r2);
   EXPECT_EQ(a, b);
+  // Pinned: the order the trainers' recorded runs were made with (Fisher–Yates from the end,
+  // core::Rng::below); a change here changes every run.
+  core::Rng r3(5);
+  std::vector<int> expected(100);
+  std::iota(expected.begin(), expected.end(), 0);
+  for (std::size_t k = 99; k > 0; --k) std::swap(expected[k], expected[r3.below(k + 1)]);
+  EXPECT_EQ(a, expected);
   EXPECT_NE(a[0] + 100 * a[1], 0 + 100 * 1);
   std::vector<int> sorted = a;
   std::sort(sorted.begin(), sorted.end());

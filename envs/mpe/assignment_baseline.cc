@@ -6,6 +6,15 @@
 
 namespace coral::envs::mpe {
 
+int AssignmentBaseline::landmark_of(int agent) const {
+  if (agent < 0 || static_cast<std::size_t>(agent) >= landmark_of_.size())
+    throw core::Error("assignment baseline: no landmark assigned to agent " +
+                          std::to_string(agent) + " (" + std::to_string(landmark_of_.size()) +
+                          " agents assigned)",
+                      "ask after the baseline has chosen actions for a reset state");
+  return landmark_of_[static_cast<std::size_t>(agent)];
+}
+
 void AssignmentBaseline::operator()(const Env& env, std::span<int> actions) {
   const int n = env.num_agents();
   const WorldSpec& spec = env.world().spec();

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
 #include <vector>
 
 #include "core/error.h"
@@ -27,9 +28,11 @@ TEST(AssignmentBaseline, TakesTheOptimalLandmarkNotTheNearest) {
                           landmarks = {{0.4, 0}, {-1, 0}};
   env.set_state(agents, still, landmarks);
   AssignmentBaseline baseline;
+  EXPECT_THROW(baseline.landmark_of(0), core::Error);  // nothing assigned yet
   std::vector<int> actions(2);
   baseline(env, actions);
   EXPECT_EQ(baseline.landmark_of(0), 1);
+  EXPECT_THROW(baseline.landmark_of(2), core::Error);
   EXPECT_EQ(baseline.landmark_of(1), 0);
   EXPECT_EQ(actions[0], 1);  // −x, toward landmark 1
   EXPECT_EQ(actions[1], 1);  // −x, toward landmark 0 at 0.4
