@@ -73,6 +73,34 @@ bool shield_allows(const FleetObservationSpec& spec, XY self, int action,
 std::vector<int> fleet_detour(const FleetObservationSpec& spec, XY self, XY goal,
                               std::span<const XY> others, double clearance, int radius);
 
+/// The recovery of a robot that has stood too long (the fleet robot agent's, and `coral arena
+/// eval --escape-after`): a detour planned around `others` (fleet_detour), or, when none gets
+/// nearer the goal, `escape_moves` moves in the first direction that `allowed` lets it take,
+/// trying +x, +y, −x, −y round from a random one (one draw of `rng`). Empty when neither helps.
+template <class Allowed>
+std::vector<int> plan_escape(const FleetObservationSpec& spec, XY self, XY goal,
+                             std::span<const XY> others, double clearance, int radius,
+                             int escape_moves, core::Rng& rng, const Allowed& allowed) {
+  std::vector<int> plan = fleet_detour(spec, self, goal, others, clearance, radius);
+  if (plan.empty()) {
+    const int first = static_cast<int>(rng.below(4));
+    for (int d = 0; d < 4 && plan.empty(); ++d)
+      if (allowed((first + d) % 4))
+        plan.assign(static_cast<std::size_t>(escape_moves), (first + d) % 4);
+  }
+  return plan;
+}
+
+/// The plan's next move, taken off it, if `allowed` lets it be made now; −1 (the plan kept as
+/// it is) otherwise, or when the plan is empty.
+template <class Allowed>
+int next_planned_move(std::vector<int>& plan, const Allowed& allowed) {
+  if (plan.empty() || !allowed(plan.front())) return -1;
+  const int action = plan.front();
+  plan.erase(plan.begin());
+  return action;
+}
+
 /// A fleet policy file: the shared actor and its observation.
 class FleetPolicy {
  public:

@@ -375,14 +375,7 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
         others.push_back({static_cast<double>(batch.robot_x(e)[static_cast<std::size_t>(q)]),
                           static_cast<double>(batch.robot_y(e)[static_cast<std::size_t>(q)])});
     auto allowed = [&](int a) { return policy::shield_allows(spec, self, a, others, clearance); };
-    // The detour's next move if the shield allows it (then taken off); -1 otherwise.
-    auto next_move = [&] {
-      if (detour.empty() || !allowed(detour.front())) return -1;
-      const int a = detour.front();
-      detour.erase(detour.begin());
-      return a;
-    };
-    if (const int a = next_move(); a >= 0) return a;
+    if (const int a = policy::next_planned_move(detour, allowed); a >= 0) return a;
     detour.clear();
     if (standing[k] < recovery.escape_after) return action;
     standing[k] = 0;
@@ -390,14 +383,9 @@ FleetEvaluation evaluate_fleet(policy::SharedActorPolicy policy, const fleet::Fl
     if (!goal_of_robot(e, i, static_cast<int>(self.x), static_cast<int>(self.y), goal_x, goal_y))
       return action;
     const policy::XY goal{static_cast<double>(goal_x), static_cast<double>(goal_y)};
-    detour = policy::fleet_detour(spec, self, goal, others, clearance, recovery.detour_radius);
-    if (detour.empty()) {
-      const int first = static_cast<int>(escapes.below(4));
-      for (int d = 0; d < 4 && detour.empty(); ++d)
-        if (allowed((first + d) % 4))
-          detour.assign(static_cast<std::size_t>(recovery.escape_moves), (first + d) % 4);
-    }
-    const int a = next_move();
+    detour = policy::plan_escape(spec, self, goal, others, clearance, recovery.detour_radius,
+                                 recovery.escape_moves, escapes, allowed);
+    const int a = policy::next_planned_move(detour, allowed);
     return a >= 0 ? a : action;
   };
   batch.reset(obs);

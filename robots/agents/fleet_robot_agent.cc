@@ -266,28 +266,18 @@ void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
     // Stuck (the policy's move barred, or it stays, look after look): a detour planned around
     // the robots as they stand now (fleet_detour), followed while the shield allows it, then the
     // policy again; with no detour nearer the goal, a few moves in a random allowed direction.
-    if (!detour_.empty()) {
-      if (allowed(detour_.front())) {
-        action = detour_.front();
-        detour_.erase(detour_.begin());
-      } else {
-        detour_.clear();
-      }
+    if (const int planned = policy::next_planned_move(detour_, allowed); planned >= 0) {
+      action = planned;
+    } else {
+      detour_.clear();
     }
     standing_ = action == policy::FleetObservationSpec::kStay ? standing_ + 1 : 0;
     if (config_.escape_after > 0 && standing_ >= config_.escape_after) {
       standing_ = 0;
-      detour_ = policy::fleet_detour(spec, self_, {goal_.x, goal_.y}, others_, clearance,
-                                     config_.detour_radius);
-      if (detour_.empty()) {
-        const int first = static_cast<int>(rng_.uniform_int(0, 3));
-        for (int k = 0; k < 4 && detour_.empty(); ++k)
-          if (allowed((first + k) % 4))
-            detour_.assign(static_cast<std::size_t>(config_.escape_moves), (first + k) % 4);
-      }
-      if (!detour_.empty() && allowed(detour_.front())) {
-        action = detour_.front();
-        detour_.erase(detour_.begin());
+      detour_ = policy::plan_escape(spec, self_, {goal_.x, goal_.y}, others_, clearance,
+                                    config_.detour_radius, config_.escape_moves, rng_, allowed);
+      if (const int planned = policy::next_planned_move(detour_, allowed); planned >= 0) {
+        action = planned;
         std::lock_guard lock(stats_mutex_);
         ++stats_.escapes;
       }
