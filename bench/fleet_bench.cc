@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/args.h"
 #include "bench/process_stats.h"
 #include "core/assignment.h"
 #include "core/error.h"
@@ -171,11 +172,7 @@ int main(int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-') return usage();
   // A whole number from `least` to 100 000, else the usage.
   auto count = [](const char* text, int& out, int least = 1) {
-    char* end = nullptr;
-    const long n = std::strtol(text, &end, 10);
-    if (end == text || *end != '\0' || n < least || n > 100000) return false;
-    out = static_cast<int>(n);
-    return true;
+    return bench::whole_number(text, least, 100000, out);
   };
   std::vector<int> sizes;
   int round_robots = 64, repeats = 21;

@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/args.h"
 #include "net/testing/raw_connection.h"
 #include "platform/test_util.h"
 #include "robots/camera/feed_receiver.h"
@@ -447,21 +448,31 @@ int main(int argc, char** argv) {
   int paced_seconds = 20;
   bool baseline = true, http = true, cam = true;
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--round-trips" && i + 1 < argc)
-      round_trips = std::stoi(argv[++i]);
-    else if (a == "--baseline-round-trips" && i + 1 < argc)
-      baseline_round_trips = std::stoi(argv[++i]);
-    else if (a == "--paced-seconds" && i + 1 < argc)
-      paced_seconds = std::stoi(argv[++i]);
+    const std::string a = argv[i];
+    // The number after `a` (a whole number from 1), or the argument is refused.
+    auto number = [&](int& out) {
+      return i + 1 < argc && coral::bench::whole_number(argv[++i], 1, 1000000, out);
+    };
+    bool ok = true;
+    if (a == "--round-trips")
+      ok = number(round_trips);
+    else if (a == "--baseline-round-trips")
+      ok = number(baseline_round_trips);
+    else if (a == "--paced-seconds")
+      ok = number(paced_seconds);
     else if (a == "--skip-baseline")
       baseline = false;
     else if (a == "--camera-only")
       http = false;
     else if (a == "--http-only")
       cam = false;
-    else {
-      std::fprintf(stderr, "unknown argument %s\n", a.c_str());
+    else
+      ok = false;
+    if (!ok) {
+      std::fprintf(stderr,
+                   "hostile_network_bench: unknown argument %s, or no whole number from 1 after "
+                   "it\n",
+                   a.c_str());
       return 2;
     }
   }

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "bench/args.h"
 #include "bench/process_stats.h"
 #include "robots/agents/mission.h"
 
@@ -36,16 +37,15 @@ policy::TeamPolicy untrained(int robots, double offset) {
 int main(int argc, char** argv) {
   std::vector<int> fleets;
   for (int i = 1; i < argc; ++i) {
-    char* end = nullptr;
-    const long n = std::strtol(argv[i], &end, 10);
-    if (end == argv[i] || *end != '\0' || n < 1 || n > 64) {
+    int n = 0;
+    if (!bench::whole_number(argv[i], 1, 64, n)) {
       std::fprintf(
           stderr,
           "mission_bench: \"%s\" is not a team size (1 to 64)\nusage: mission_bench [N...]\n",
           argv[i]);
       return 2;
     }
-    fleets.push_back(static_cast<int>(n));
+    fleets.push_back(n);
   }
   if (fleets.empty()) fleets = {2, 8, 16, 32, 64};
   std::printf(
