@@ -39,8 +39,6 @@ void AssignmentBaseline::operator()(const Env& env, std::span<int> actions) {
     }
     landmark_of_ = solver_.solve(costs_, n, landmarks).column_of_row;
   }
-  static constexpr double kX[5] = {0.0, -1.0, +1.0, 0.0, 0.0};
-  static constexpr double kY[5] = {0.0, 0.0, 0.0, -1.0, +1.0};
   const double dt = spec.dt, keep = 1 - spec.damping;
   for (int i = 0; i < n; ++i) {
     const EntitySpec& agent = spec.entities[static_cast<std::size_t>(i)];
@@ -49,8 +47,8 @@ void AssignmentBaseline::operator()(const Env& env, std::span<int> actions) {
     int best = 0;
     double best_distance = 0;
     for (int a = 0; a < 5; ++a) {
-      const double ax = kX[a] * agent.accel / agent.mass * dt,
-                   ay = kY[a] * agent.accel / agent.mass * dt;
+      const double ax = kDiscreteUx[a] * agent.accel / agent.mass * dt,
+                   ay = kDiscreteUy[a] * agent.accel / agent.mass * dt;
       Vec2 p = p0, v = v0;
       for (int s = 0; s < kLookahead; ++s) {  // the action now, then coasting
         p = {p.x + v.x * dt, p.y + v.y * dt};

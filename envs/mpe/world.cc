@@ -81,15 +81,12 @@ Vec2 Worlds::action_force(int e, int i) const {
 }
 
 void Worlds::set_discrete(int e, const int* actions) {
-  // MPE2: u = zeros; u[0] = −1 / +1 or u[1] = −1 / +1; u *= sensitivity.
-  static constexpr double kX[5] = {0.0, -1.0, +1.0, 0.0, 0.0};
-  static constexpr double kY[5] = {0.0, 0.0, 0.0, -1.0, +1.0};
   const auto base = agent_index(e, 0);
   for (int i = 0; i < spec_.agents; ++i) {
     const double accel = spec_.entities[static_cast<std::size_t>(i)].accel;
     const int a = actions[i];
-    ux_[base + static_cast<std::size_t>(i)] = kX[a] * accel;
-    uy_[base + static_cast<std::size_t>(i)] = kY[a] * accel;
+    ux_[base + static_cast<std::size_t>(i)] = kDiscreteUx[a] * accel;
+    uy_[base + static_cast<std::size_t>(i)] = kDiscreteUy[a] * accel;
   }
 }
 

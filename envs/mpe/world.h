@@ -43,6 +43,11 @@ struct EntitySpec {
   double accel = 5.0;
 };
 
+/// A discrete action's direction u (MPE's Discrete(5): 0 none, 1 −x, 2 +x, 3 −y, 4 +y), before
+/// the agent's accel (MPE2: u = zeros; u[0] = −1 / +1 or u[1] = −1 / +1; u *= sensitivity).
+inline constexpr double kDiscreteUx[5] = {0.0, -1.0, +1.0, 0.0, 0.0};
+inline constexpr double kDiscreteUy[5] = {0.0, 0.0, 0.0, -1.0, +1.0};
+
 /// What every world of a batch is made of.
 struct WorldSpec {
   int agents = 0;                    ///< the first `agents` entities are the agents
