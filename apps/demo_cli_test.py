@@ -32,6 +32,38 @@ class DemoTest(unittest.TestCase):
                 self.assertIn(text, r.stdout)
             self.assertGreater(os.path.getsize(os.path.join(out, "mission.png")), 5000)
 
+    def test_teams_the_maac_policies_cannot_keep_apart_drive_the_shared_policy(self):
+        """Issue 34: from 3 robots on the thesis' mission drives the shared goal-assigned policy
+        behind the shield by default, with the thesis' conversation and state machine; MAAC is
+        refused from 5 robots on, naming the option that works."""
+        with tempfile.TemporaryDirectory() as out:
+            r = run("demo", "--robots", "8", "--speed", "0", "--seed", "1", "--out", out)
+            self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr)
+            self.assertIn("8 robots, shared goal-assigned policy behind the shield", r.stdout)
+            self.assertIn("mission succeeded", r.stdout)
+            for text in ("broker -> robot7  request", "robot7 -> broker  agree", "robot7 -> broker  inform",
+                         "robot3  WAIT", "robot5  INFORM", "robot6  TO_STATION", " 0 contacts"):
+                self.assertIn(text, r.stdout)
+            self.assertNotIn("MAAC", r.stdout)  # nothing trained
+            r = run("demo", "--robots", "6", "--policy", "maac", "--speed", "0", "--out", out)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("keep at most 4 robots apart, not 6: give --policy shared", r.stderr)
+
+    def test_eight_robot_processes_over_mqtt_with_the_shared_policy(self):
+        broker = Broker()
+        try:
+            with tempfile.TemporaryDirectory() as out:
+                r = run("demo", "--robots", "8", "--mqtt", broker.url, "--speed", "4", "--seed", "0", "--out", out)
+                self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-2000:])
+                self.assertIn("mission succeeded", r.stdout)
+                for text in ("mqtt   container robot7 joined: robot7@coral", "robot7 -> broker  inform",
+                             "robot0  TO_STATION", " 0 contacts"):
+                    self.assertIn(text, r.stdout)
+                actions = int(re.search(r"(\d+) actions", r.stdout).group(1))
+                self.assertGreater(actions, 8 * 10)  # counted by the robot processes
+        finally:
+            broker.close()
+
     def test_camera_key_signs_and_verifies_every_frame(self):
         """Issue 19: with --camera-key the simulated camera signs its frames and the robots take
         only frames that verify; a key file that is too short is named."""

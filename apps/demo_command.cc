@@ -37,7 +37,7 @@ namespace {
 
 struct DemoOptions {
   int robots = 2, episodes = 5000, goals = 0;
-  std::string task = "thesis", camera = "simulated", noise = "none", policy_landmarks,
+  std::string task = "thesis", policy, camera = "simulated", noise = "none", policy_landmarks,
               policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key;
   std::vector<std::string> kills;
   double linger = 0.0;
@@ -57,18 +57,39 @@ const Registry<robots::camera::CameraNoise (*)()>& camera_noises() {
 }
 
 /// The options that depend on one another (exit status 2).
+/// The most robots the thesis' MAAC policies keep apart (issue 34: from 5 robots on, 0 of 9
+/// missions ended without two robots touching).
+constexpr int kMaacMaxRobots = 4;
+
+/// The thesis' task's policy option: --policy as given, or (none) the thesis' MAAC for up to two
+/// robots or with the team policies given as files, and the shared goal-assigned one for more.
+std::string thesis_policy(const DemoOptions& o) {
+  if (!o.policy.empty()) return o.policy;
+  return o.robots <= 2 || !o.policy_landmarks.empty() ? "maac" : "shared";
+}
+
+/// The options that depend on one another (exit status 2).
 void check_options(const DemoOptions& o) {
   const bool fleet = o.task == "any";
-  if (!fleet && o.robots > 8) {
-    throw CLI::ValidationError("--robots", "the thesis' task runs 1 … 8 robots (" +
-                                               std::to_string(o.robots) +
-                                               " robots: give --task any, the fleet's)");
-  }
-  if (!fleet && (o.goals != 0 || !o.kills.empty() || !o.policy_fleet.empty())) {
-    throw CLI::ValidationError("--task",
-                               "--goals, --kill and --policy-fleet are the fleet's: "
-                               "give --task any");
-  }
+  if (fleet && !o.policy.empty())
+    throw CLI::ValidationError("--policy",
+                               "--task any drives the goal-assigned policy: give --policy-fleet");
+  const std::string policy = fleet ? "" : thesis_policy(o);
+  if (policy == "maac" && o.robots > kMaacMaxRobots)
+    throw CLI::ValidationError(
+        "--policy", "the thesis' MAAC policies keep at most " + std::to_string(kMaacMaxRobots) +
+                        " robots apart, not " + std::to_string(o.robots) +
+                        ": give --policy shared (the fleet's goal-assigned policy behind the "
+                        "shield, any team up to 64)");
+  if (policy == "shared" && (!o.policy_landmarks.empty() || !o.policy_stations.empty()))
+    throw CLI::ValidationError("--policy-landmarks",
+                               "--policy-landmarks and --policy-stations are team policies: give "
+                               "--policy maac, or --policy-fleet with --policy shared");
+  if (!fleet && (o.goals != 0 || !o.kills.empty()))
+    throw CLI::ValidationError("--task", "--goals and --kill are the fleet's: give --task any");
+  if (policy == "maac" && !o.policy_fleet.empty())
+    throw CLI::ValidationError("--policy-fleet",
+                               "the goal-assigned policy drives --task any or --policy shared");
   if (fleet && o.goals > o.robots) {
     throw CLI::ValidationError("--goals", std::to_string(o.goals) + " goals for " +
                                               std::to_string(o.robots) +
@@ -349,28 +370,38 @@ void finish_demo(const DemoOptions& o, web::Dashboard* dashboard,
   }
 }
 
+/// The goal-assigned policy's file for the robot processes: the given one, or the built-in one
+/// written into the run folder (an absolute path).
+std::string fleet_policy_file(const DemoOptions& o, const RunFolder& folder) {
+  std::filesystem::path file = o.policy_fleet;
+  if (file.empty()) {
+    file = folder.file("fleet_policy.json");
+    std::ofstream(file) << embedded_fleet_policy();
+  }
+  return std::filesystem::absolute(file).string();
+}
+
+/// The goal-assigned policy's name and inputs, as the demo prints it.
+void print_fleet_policy(const DemoOptions& o, const policy::FleetPolicy& policy) {
+  std::printf("  %-9s %s (goal-assigned shared actor, %d inputs%s)\n",
+              o.task == "any" ? "fleet" : "shared",
+              o.policy_fleet.empty() ? "built in (data/policies/fleet_assigned.json)"
+                                     : o.policy_fleet.c_str(),
+              policy.spec().observation_size(), policy.spec().shield ? ", trained shielded" : "");
+}
+
 /// `--task any`: the fleet's goals allocated by Contract Net, every robot driving with the
 /// goal-assigned policy (issue 16).
 void run_fleet_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFolder& folder,
                     const std::filesystem::path& picture) {
   auto policy = load_fleet_policy(o.policy_fleet);
-  std::printf("  fleet     %s (goal-assigned shared actor, %d inputs%s)\n",
-              o.policy_fleet.empty() ? "built in (data/policies/fleet_assigned.json)"
-                                     : o.policy_fleet.c_str(),
-              policy->spec().observation_size(), policy->spec().shield ? ", trained shielded" : "");
+  print_fleet_policy(o, *policy);
   std::unique_ptr<RobotProcesses> processes;
   if (!o.mqtt.empty()) {
-    // Each robot process reads the policy from a file: the given one, or the built-in one
-    // written into the run folder.
-    std::filesystem::path file = o.policy_fleet;
-    if (file.empty()) {
-      file = folder.file("fleet_policy.json");
-      std::ofstream(file) << embedded_fleet_policy();
-    }
     processes = std::make_unique<RobotProcesses>(
         o.mqtt,
-        std::vector<std::string>{"--policy-fleet", std::filesystem::absolute(file).string(),
-                                 "--robots", std::to_string(o.robots)},
+        std::vector<std::string>{"--policy-fleet", fleet_policy_file(o, folder), "--robots",
+                                 std::to_string(o.robots)},
         o.camera_key);
   }
   auto score = std::make_shared<robots::vision::VisionScore>();
@@ -402,6 +433,9 @@ void run_fleet_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFo
   finish_demo(o, dashboard, result);
 }
 
+void run_thesis_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFolder& folder,
+                     const std::filesystem::path& picture);
+
 void run_demo(const DemoOptions& o) {
   check_options(o);
   const RunFolder folder(o.out);
@@ -418,36 +452,58 @@ void run_demo(const DemoOptions& o) {
 
   std::printf("== Policies\n");
   if (o.task == "any") return run_fleet_demo(o, dashboard.get(), folder, picture);
-  const auto landmarks = task_policy("landmarks", o.policy_landmarks, o, folder);
-  const auto stations = task_policy("stations", o.policy_stations, o, folder);
-  if (dashboard && o.policy_landmarks.empty()) {
-    for (const char* task : {"landmarks", "stations"})
-      dashboard->add_run_folder(folder.file(training_folder(task)));
-  }
+  run_thesis_demo(o, dashboard.get(), folder, picture);
+}
 
-  std::unique_ptr<RobotProcesses> processes;
-  if (!o.mqtt.empty()) {
+/// The thesis' mission (landmarks, then stations) with its MAAC team policies or the shared
+/// goal-assigned one (--policy).
+void run_thesis_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFolder& folder,
+                     const std::filesystem::path& picture) {
+  const bool shared = thesis_policy(o) == "shared";
+  std::optional<policy::TeamPolicy> landmarks, stations;
+  std::optional<robots::agents::SharedTasks> tasks;
+  std::vector<std::string> policy_args;  // the robot processes' policy options
+  if (shared) {
+    tasks = thesis_shared_tasks(o.policy_fleet, o.robots);
+    print_fleet_policy(o, *tasks->policy);
+    if (!o.mqtt.empty())
+      policy_args = {"--policy-shared", fleet_policy_file(o, folder), "--robots",
+                     std::to_string(o.robots)};
+  } else {
+    landmarks = task_policy("landmarks", o.policy_landmarks, o, folder);
+    stations = task_policy("stations", o.policy_stations, o, folder);
+    if (dashboard && o.policy_landmarks.empty()) {
+      for (const char* task : {"landmarks", "stations"})
+        dashboard->add_run_folder(folder.file(training_folder(task)));
+    }
     auto policy_path = [&](const std::string& given, const std::string& task) {
       return std::filesystem::absolute(given.empty()
                                            ? folder.file(training_folder(task)) / RunFolder::kPolicy
                                            : std::filesystem::path(given))
           .string();
     };
-    processes = std::make_unique<RobotProcesses>(
-        o.mqtt,
-        std::vector<std::string>{"--policy-landmarks", policy_path(o.policy_landmarks, "landmarks"),
-                                 "--policy-stations", policy_path(o.policy_stations, "stations")},
-        o.camera_key);
+    policy_args = {"--policy-landmarks", policy_path(o.policy_landmarks, "landmarks"),
+                   "--policy-stations", policy_path(o.policy_stations, "stations")};
   }
-  std::printf("== Mission: %d robots, camera %s, noise %s, seed %llu, %s%s\n", o.robots,
+  std::unique_ptr<RobotProcesses> processes;
+  if (!o.mqtt.empty())
+    processes = std::make_unique<RobotProcesses>(o.mqtt, policy_args, o.camera_key);
+  std::printf("== Mission: %d robots, %s, camera %s, noise %s, seed %llu, %s%s\n", o.robots,
+              shared ? "shared goal-assigned policy behind the shield" : "MAAC team policies",
               o.camera.c_str(), o.noise.c_str(), static_cast<unsigned long long>(o.seed),
               o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
               o.mqtt.empty()
                   ? ""
                   : (", robot containers in their own processes through " + o.mqtt).c_str());
   auto score = std::make_shared<robots::vision::VisionScore>();
-  const auto result = robots::agents::run_mission(
-      landmarks, stations, mission_config(o, dashboard.get(), processes.get(), score));
+  auto config = mission_config(o, dashboard, processes.get(), score);
+  robots::agents::MissionResult result;
+  if (shared) {
+    config.shared = std::move(tasks);
+    result = robots::agents::Mission(std::move(config)).run();
+  } else {
+    result = robots::agents::run_mission(*landmarks, *stations, config);
+  }
   if (processes) processes->check();
 
   draw_mission(picture, o, result);
@@ -460,7 +516,7 @@ void run_demo(const DemoOptions& o) {
         score->fixes, score->mean_error(), score->max_error, score->missed, score->hidden,
         score->false_fixes);
   }
-  finish_demo(o, dashboard.get(), result);
+  finish_demo(o, dashboard, result);
 }
 
 void setup_demo(CLI::App& root) {
@@ -468,11 +524,12 @@ void setup_demo(CLI::App& root) {
   CLI::App* demo = root.add_subcommand("demo",
                                        "the benchmark application: learned policies drive "
                                        "simulated Spheros through the agent platform");
-  demo->add_option("--task", o->task,
-                   "thesis (default: the thesis' landmarks and stations, 1 … 8 robots) or any (the "
-                   "fleet's: --goals goals allocated by Contract Net, up to 64 robots)")
+  demo->add_option(
+          "--task", o->task,
+          "thesis (default: the thesis' landmarks and stations, 1 … 64 robots) or any (the "
+          "fleet's: --goals goals allocated by Contract Net, up to 64 robots)")
       ->check(CLI::IsMember({"thesis", "any"}));
-  demo->add_option("--robots", o->robots, "robots (default 2, the thesis'; 1 … 64 with --task any)")
+  demo->add_option("--robots", o->robots, "robots (default 2, the thesis'; 1 … 64)")
       ->check(CLI::Range(1, 64));
   demo->add_option("--goals", o->goals,
                    "--task any: goals drawn from the seed (default: one per robot)")
@@ -481,9 +538,15 @@ void setup_demo(CLI::App& root) {
                    "--task any: stop robot ROBOT's container SECONDS simulated seconds after the "
                    "task's start, the broker's first cfp (ROBOT@SECONDS, e.g. robot3@5; "
                    "repeatable)");
+  demo->add_option("--policy", o->policy,
+                   "the thesis' task: maac (the thesis' team policies, trained here or given as "
+                   "--policy-landmarks/--policy-stations; up to 4 robots) or shared (the fleet's "
+                   "goal-assigned policy behind the shield, robot k to its landmark and back to "
+                   "station k; any team). Default: maac for 1 or 2 robots, shared for more")
+      ->check(CLI::IsMember({"maac", "shared"}));
   demo->add_option("--policy-fleet", o->policy_fleet,
-                   "--task any: the goal-assigned policy (coral arena train --task assigned; "
-                   "default: the built-in one)")
+                   "--task any or --policy shared: the goal-assigned policy (coral arena train "
+                   "--task assigned; default: the built-in one)")
       ->check(CLI::ExistingFile);
   demo->add_option(
           "--camera", o->camera,

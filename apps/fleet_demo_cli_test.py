@@ -99,7 +99,12 @@ class FleetDemoTest(unittest.TestCase):
                 (("--task", "any", "--robots", "4", "--kill", "robot4@1"), "there is no robot 4"),
                 (("--task", "any", "--robots", "4", "--kill", "robot1"), "no '@'"),
                 (("--task", "any", "--robots", "4", "--kill", "robot1@soon"), "is not a time"),
-                (("--robots", "12"), "the thesis' task runs 1 … 8 robots"),
+                (("--robots", "12", "--policy", "maac"), "keep at most 4 robots apart"),
+                (("--robots", "5", "--policy", "maac"), "give --policy shared"),
+                (("--robots", "5", "--policy", "bold"), "--policy"),
+                (("--task", "any", "--policy", "shared"), "give --policy-fleet"),
+                (("--robots", "2", "--policy-fleet", os.path.join(DATA, "policies", "fleet_assigned.json"),
+                  "--policy", "maac"), "the goal-assigned policy drives --task any or --policy shared"),
                 (("--goals", "2"), "give --task any"),
                 (("--task", "fleet",), "--task"),
                 (("--task", "any", "--robots", "65"), "--robots"),
@@ -111,10 +116,15 @@ class FleetDemoTest(unittest.TestCase):
             # coral robot, the fleet's robot process: its options are checked before it joins.
             policy = os.path.join(DATA, "policies", "fleet_assigned.json")
             robot = ("robot", "--mqtt", "tcp://127.0.0.1:1", "--sphero-udp", "127.0.0.1:9", "--policy-fleet", policy)
+            shared = ("robot", "--mqtt", "tcp://127.0.0.1:1", "--sphero-udp", "127.0.0.1:9", "--policy-shared",
+                      policy)
             for args, text in [((*robot, "--robot", "0"), "--policy-fleet needs --robots"),
-                               ((*robot, "--robot", "4", "--robots", "4"), "robot 4 is not one of the fleet's 4"),
+                               ((*robot, "--robot", "4", "--robots", "4"), "robot 4 is not one of the team's 4"),
                                ((*robot, "--robot", "0", "--robots", "4", "--policy-landmarks", policy),
-                                "either --policy-fleet or the thesis' two policies")]:
+                                "give one of the thesis' two policies, --policy-fleet or --policy-shared"),
+                               ((*shared, "--robot", "0"), "--policy-shared needs --robots"),
+                               ((*shared, "--robot", "0", "--robots", "4", "--policy-fleet", policy),
+                                "give one of the thesis' two policies")]:
                 r = run(*args)
                 self.assertEqual(r.returncode, 2, (args, r.stderr))
                 self.assertIn(text, r.stderr)

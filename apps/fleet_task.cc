@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.h"
+#include "envs/arena/arena.h"
 #include "policy/policy_file.h"
 
 namespace coral::apps {
@@ -23,6 +24,19 @@ std::shared_ptr<const policy::FleetPolicy> load_fleet_policy(const std::string& 
   }
   return std::make_shared<policy::FleetPolicy>(
       policy::read_fleet_policy(policy::policy_from_json(json, source)));
+}
+
+robots::agents::SharedTasks thesis_shared_tasks(const std::string& path, int robots) {
+  robots::agents::SharedTasks tasks;
+  tasks.policy = load_fleet_policy(path);
+  auto points = [robots](envs::ArenaTask task) {
+    std::vector<policy::XY> out;
+    for (const auto& g : envs::arena_for(task, robots).goals) out.push_back({1.0 * g.x, 1.0 * g.y});
+    return out;
+  };
+  tasks.landmarks = points(envs::ArenaTask::kLandmarks);
+  tasks.stations = points(envs::ArenaTask::kStations);
+  return tasks;
 }
 
 robots::agents::FleetTask::Kill parse_kill(const std::string& text, int robots) {
@@ -58,7 +72,7 @@ void set_fleet_task(robots::agents::MissionConfig& config,
   // next one with the platform's shield (2 × success distance + its clearance), starts a
   // collision distance and a move apart.
   const robots::agents::FleetRobotConfig robot;
-  const double clearance = spec.collision_distance + spec.move + robot.shield_margin;
+  const double clearance = spec.collision_distance + spec.move + robot.shield.margin;
   auto layout = robots::agents::draw_fleet_layout(
       config.robots, goals, config.seed, 2 * spec.success_distance + clearance + 2,
       spec.collision_distance + 2 * spec.move, 10, spec.side);

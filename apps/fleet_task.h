@@ -21,6 +21,12 @@ std::string_view embedded_fleet_policy();
 /// naming the file and field.
 std::shared_ptr<const policy::FleetPolicy> load_fleet_policy(const std::string& path);
 
+/// The thesis' mission with the shared goal-assigned policy (`coral demo --policy shared`, `coral
+/// robot --policy-shared`; issue 34): the landmarks and stations of the arena for `robots`
+/// robots (envs::arena_for), the policy of `path` (empty: the built-in one) and the platform's
+/// shield. Throws core::Error naming the file and field.
+robots::agents::SharedTasks thesis_shared_tasks(const std::string& path, int robots);
+
 /// "robot3@5.5" or "3@5.5": robot 3 killed 5.5 simulated seconds in. Throws CLI::ValidationError
 /// (exit status 2) naming the option and what is wrong (no '@', a robot outside 0 … robots − 1,
 /// a time that is not a number ≥ 0).

@@ -4,6 +4,9 @@
 // agent in the main container:
 //   coral robot --mqtt URL --robot K --policy-landmarks F --policy-stations F --sphero-udp
 //   HOST:PORT
+// or the same agent driving with the fleet's goal-assigned policy behind the shield (issue 34;
+// robot K to its landmark of the N-robot arena and back to station K):
+//   coral robot --mqtt URL --robot K --robots N --policy-shared F --sphero-udp HOST:PORT
 // or, one of the fleet's robots (issue 16; fleet_robot_agent.h), answering the broker's Contract
 // Net and driving with the goal-assigned policy:
 //   coral robot --mqtt URL --robot K --robots N --policy-fleet F --sphero-udp HOST:PORT
@@ -16,6 +19,7 @@
 
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
+#include "apps/fleet_task.h"
 #include "apps/mqtt_link.h"
 #include "apps/output.h"
 #include "apps/robot_protocol.h"
@@ -38,8 +42,8 @@ namespace {
 
 struct RobotArgs {
   BrokerArgs broker;
-  std::string platform = "coral", policy_landmarks, policy_stations, policy_fleet, sphero_udp,
-              camera_key, led_color;
+  std::string platform = "coral", policy_landmarks, policy_stations, policy_fleet, policy_shared,
+              sphero_udp, camera_key, led_color;
   int robot = 0, robots = 0;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
@@ -130,18 +134,32 @@ std::shared_ptr<A> start_agent(
   return agent;
 }
 
-void run_robot(const RobotArgs& a) {
-  const bool fleet = !a.policy_fleet.empty();
-  if (fleet && a.robots < 1)
-    throw CLI::ValidationError("--robots", "--policy-fleet needs --robots, the fleet's size");
-  if (fleet && a.robot >= a.robots)
-    throw CLI::ValidationError("--robot", "robot " + std::to_string(a.robot) +
-                                              " is not one of the fleet's " +
-                                              std::to_string(a.robots));
-  if (fleet && (!a.policy_landmarks.empty() || !a.policy_stations.empty()))
+/// The policy options that go together (exit status 2): one of the thesis' two files, the
+/// fleet's policy or the shared one, the last two with --robots.
+void check_policy_options(const RobotArgs& a) {
+  const bool team = !a.policy_landmarks.empty() || !a.policy_stations.empty();
+  const int given =
+      (team ? 1 : 0) + (a.policy_fleet.empty() ? 0 : 1) + (a.policy_shared.empty() ? 0 : 1);
+  if (given > 1)
     throw CLI::ValidationError("--policy-fleet",
-                               "give either --policy-fleet or the thesis' two policies");
-  const Policies policies = fleet ? Policies{} : read_policies(a);
+                               "give one of the thesis' two policies, --policy-fleet or "
+                               "--policy-shared");
+  const char* option = a.policy_fleet.empty() ? "--policy-shared" : "--policy-fleet";
+  if ((!a.policy_fleet.empty() || !a.policy_shared.empty()) && a.robots < 1)
+    throw CLI::ValidationError("--robots",
+                               std::string(option) + " needs --robots, the team's size");
+  if ((!a.policy_fleet.empty() || !a.policy_shared.empty()) && a.robot >= a.robots)
+    throw CLI::ValidationError("--robot", "robot " + std::to_string(a.robot) +
+                                              " is not one of the team's " +
+                                              std::to_string(a.robots));
+}
+
+void run_robot(const RobotArgs& a) {
+  check_policy_options(a);
+  const bool fleet = !a.policy_fleet.empty(), shared = !a.policy_shared.empty();
+  const Policies policies = fleet || shared ? Policies{} : read_policies(a);
+  std::optional<robots::agents::SharedTasks> shared_tasks;
+  if (shared) shared_tasks = thesis_shared_tasks(a.policy_shared, a.robots);
   std::optional<policy::FleetPolicy> fleet_policy;
   if (fleet)
     fleet_policy.emplace(policy::read_fleet_policy(policy::read_policy_file(a.policy_fleet)));
@@ -191,8 +209,10 @@ void run_robot(const RobotArgs& a) {
     rc.led_color = led_color(a);
     auto agent = start_agent<robots::agents::RobotAgent>(
         a, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
-          return platform.create_agent<robots::agents::RobotAgent>(name, rc, policies, link, feed,
-                                                                   observer);
+          auto motion = shared ? robots::agents::shared_motion(*shared_tasks, a.robot)
+                               : robots::agents::team_motion(policies, a.robot, rc.greedy);
+          return platform.create_agent<robots::agents::RobotAgent>(name, rc, std::move(motion),
+                                                                   link, feed, observer);
         });
     statistics = [agent] { return agent->statistics(); };
   }
@@ -230,7 +250,15 @@ void setup_robot(CLI::App& root) {
                    "instead of the thesis' two: one of the fleet's robots, driving with this "
                    "goal-assigned policy (coral arena train --task assigned)")
       ->check(CLI::ExistingFile);
-  robot->add_option("--robots", a->robots, "with --policy-fleet: the fleet's size (camera ids)")
+  robot
+      ->add_option("--policy-shared", a->policy_shared,
+                   "the thesis' robot agent driving with this goal-assigned policy behind the "
+                   "shield instead of the two team policies: to its landmark of the --robots "
+                   "arena, and back to its station")
+      ->check(CLI::ExistingFile);
+  robot
+      ->add_option("--robots", a->robots,
+                   "with --policy-fleet or --policy-shared: the team's size (camera ids)")
       ->check(CLI::Range(1, 64));
   robot
       ->add_option("--sphero-udp", a->sphero_udp,

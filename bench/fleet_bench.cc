@@ -80,7 +80,7 @@ void missions(const std::shared_ptr<const policy::FleetPolicy>& policy,
     const auto& spec = policy->spec();
     auto layout = robots::agents::draw_fleet_layout(
         n, n, config.seed,
-        2 * spec.success_distance + spec.collision_distance + spec.move + robot.shield_margin + 2,
+        2 * spec.success_distance + spec.collision_distance + spec.move + robot.shield.margin + 2,
         spec.collision_distance + 2 * spec.move, 10, spec.side);
     robots::agents::FleetTask task;
     task.goals = layout.goals;

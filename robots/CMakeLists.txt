@@ -36,7 +36,7 @@ endif()
 # robots/agents: the broker and robot agents of SPEC §6.1 and the whole mission (issue 7).
 add_library(coral_robot_agents
   agents/platform_time.cc agents/feed_pump.cc agents/showcase.cc agents/mission_content.cc agents/robot_agent.cc agents/broker_agent.cc
-  agents/fleet_content.cc agents/fleet_robot_agent.cc agents/fleet_broker_agent.cc
+  agents/goal_driver.cc agents/task_motion.cc agents/fleet_content.cc agents/fleet_robot_agent.cc agents/fleet_broker_agent.cc
   agents/mission.cc)
 target_link_libraries(coral_robot_agents PUBLIC coral_robots coral_platform coral_policy_team)
 coral_app_link(coral_robot_agents)

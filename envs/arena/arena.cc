@@ -30,10 +30,22 @@ CoverageConfig arena_for(ArenaTask task, int robots) {
   if (robots == 2) return config;
   config.num_agents = robots;
   std::vector<Point> landmarks, stations;
-  for (int k = 0; k < robots; ++k) {
-    const double f = robots > 1 ? static_cast<double>(k) / (robots - 1) : 0.5;
-    landmarks.push_back({static_cast<int>(std::lround(200 + 100 * f)), 200});
-    stations.push_back({100, static_cast<int>(std::lround(100 + 200 * f))});
+  if (robots < 5) {
+    for (int k = 0; k < robots; ++k) {
+      const double f = robots > 1 ? static_cast<double>(k) / (robots - 1) : 0.5;
+      landmarks.push_back({static_cast<int>(std::lround(200 + 100 * f)), 200});
+      stations.push_back({100, static_cast<int>(std::lround(100 + 200 * f))});
+    }
+  } else {
+    const int s = kArenaGridSpacing, columns = static_cast<int>(std::ceil(std::sqrt(robots)));
+    const int rows = (robots + columns - 1) / columns;
+    const int x0 = (config.width - ((columns - 1) * s + s / 2)) / 2;
+    const int y0 = (config.height - ((rows - 1) * s + s / 2)) / 2;
+    for (int k = 0; k < robots; ++k) {
+      const Point station{x0 + (k % columns) * s, y0 + (k / columns) * s};
+      stations.push_back(station);
+      landmarks.push_back({station.x + s / 2, station.y + s / 2});
+    }
   }
   config.goals = task == ArenaTask::kLandmarks ? landmarks : stations;
   config.starts = stations;

@@ -20,7 +20,7 @@ FleetRobotAgent::FleetRobotAgent(const FleetRobotConfig& config, policy::FleetPo
                                  sphero::SpheroLink& link, camera::CameraFeedReceiver& feed,
                                  std::function<void(const RobotEvent&)> observer)
     : config_(config),
-      policy_(std::move(policy)),
+      goal_driver_(std::move(policy), config.shield),
       link_(link),
       feed_(feed),
       observer_(std::move(observer)),
@@ -28,7 +28,6 @@ FleetRobotAgent::FleetRobotAgent(const FleetRobotConfig& config, policy::FleetPo
   if (config_.robots < 1 || config_.robot_index < 0 || config_.robot_index >= config_.robots)
     throw core::Error("fleet robot: robot index " + std::to_string(config_.robot_index) +
                       " is outside the fleet's " + std::to_string(config_.robots) + " robots");
-  if (!(config_.shield_margin >= 0)) throw core::Error("fleet robot: shield_margin must be ≥ 0");
   others_.reserve(static_cast<std::size_t>(config_.robots));
 }
 
@@ -141,8 +140,8 @@ void FleetRobotAgent::accepted(const AclMessage& accept) {
   }
   accept_ = accept;
   goal_ = goal;
-  blocked_ = standing_ = 0;
-  detour_.clear();
+  blocked_ = 0;
+  goal_driver_.reset();
   task_started_ = last_fresh_ = now();
   enter(RobotState::kToGoal, "goal " + std::to_string(goal.id) + " at (" +
                                  std::to_string(static_cast<int>(goal.x)) + ", " +
@@ -225,7 +224,7 @@ void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
   }
   stale_.clear();
   last_fresh_ = now;
-  const auto& spec = policy_.spec();
+  const auto& spec = goal_driver_.policy().spec();
   if (std::hypot(self_.x - goal_.x, self_.y - goal_.y) < spec.success_distance) {
     result(Performative::kInform);
     return enter(RobotState::kHolding, "at goal " + std::to_string(goal_.id));
@@ -241,47 +240,12 @@ void FleetRobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
   if (config_.blocked_after > 0 && blocked_ >= config_.blocked_after)
     return fail("goal-blocked",
                 "robot" + std::to_string(blocker) + " stands on goal " + std::to_string(goal_.id));
-  int action = policy_.act(self_, {goal_.x, goal_.y}, others_, rng_);
-  if (config_.shield) {
-    // The margin is kept from the robots that moved since our last look; a robot standing
-    // still (holding its goal, waiting for one) is kept the simulated step's clearance.
-    moving_.clear();
-    still_.clear();
-    for (std::size_t q = 0; q < others_.size(); ++q) {
-      const bool moved = q >= previous_.size() || std::hypot(others_[q].x - previous_[q].x,
-                                                             others_[q].y - previous_[q].y) > 0.5;
-      (moved ? moving_ : still_).push_back(others_[q]);
-    }
-    previous_ = others_;
-    const double clearance = spec.collision_distance + spec.move;
-    auto allowed = [&](int a) {
-      return policy::shield_allows(spec, self_, a, still_, clearance) &&
-             policy::shield_allows(spec, self_, a, moving_, clearance + config_.shield_margin);
-    };
-    if (!allowed(action)) {
-      action = policy::FleetObservationSpec::kStay;
-      std::lock_guard lock(stats_mutex_);
-      ++stats_.shielded;
-    }
-    // Stuck (the policy's move barred, or it stays, look after look): a detour planned around
-    // the robots as they stand now (fleet_detour), followed while the shield allows it, then the
-    // policy again; with no detour nearer the goal, a few moves in a random allowed direction.
-    if (const int planned = policy::next_planned_move(detour_, allowed); planned >= 0) {
-      action = planned;
-    } else {
-      detour_.clear();
-    }
-    standing_ = action == policy::FleetObservationSpec::kStay ? standing_ + 1 : 0;
-    if (config_.escape_after > 0 && standing_ >= config_.escape_after) {
-      standing_ = 0;
-      detour_ = policy::plan_escape(spec, self_, {goal_.x, goal_.y}, others_, clearance,
-                                    config_.detour_radius, config_.escape_moves, rng_, allowed);
-      if (const int planned = policy::next_planned_move(detour_, allowed); planned >= 0) {
-        action = planned;
-        std::lock_guard lock(stats_mutex_);
-        ++stats_.escapes;
-      }
-    }
+  const GoalMove move = goal_driver_.decide(self_, {goal_.x, goal_.y}, others_, rng_);
+  const int action = move.action;
+  if (move.shielded || move.escaped) {
+    std::lock_guard lock(stats_mutex_);
+    stats_.shielded += move.shielded ? 1 : 0;
+    stats_.escapes += move.escaped ? 1 : 0;
   }
   if (action == policy::FleetObservationSpec::kStay) {
     // Stay one action's time: look again after a roll and a settle.

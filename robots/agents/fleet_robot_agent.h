@@ -11,19 +11,11 @@
 /// reported by the robot, a camera without a fresh fix for stale_limit, or a task longer than
 /// task_limit is answered `failure` and the robot is free again.
 ///
-/// Safety, the shield of the fleet arena (Alshiekh et al. 2018; envs/fleet/fleet.h): a move is
-/// made only if it ends at least collision_distance + move from every other robot's latest fix,
-/// and shield_margin more from a robot that moved since the last look (else the robot stays
-/// this step). The margin covers what the simulated step does not have: robots act one after
-/// another, not together, and a moving robot's fix is a camera frame old; 4 units (one move) is
-/// the default. A robot standing still keeps only the simulated step's clearance, which the
-/// policy was trained with: more would bar moves it learned to make past a robot holding its
-/// goal. A goal another robot stands on (closer than the shield lets us come, as a dead robot's
-/// body may) for blocked_after looks is answered `failure` goal-blocked. A robot decides only when
-/// every robot of the fleet has a fresh fix (a robot it cannot see could be anywhere); otherwise it
-/// stops, as the thesis' agent does. A robot that has not moved for escape_after looks makes a
-/// short detour in a random allowed direction (escapes, counted): the policy, trained on fleets
-/// that all move together, can otherwise wait for ever on a robot that will not move.
+/// Safety: the shield of the fleet arena and the recovery of a robot that stands too long
+/// (goal_driver.h). A goal another robot stands on (closer than the shield lets us come, as a dead
+/// robot's body may) for blocked_after looks is answered `failure` goal-blocked. A robot decides
+/// only when every robot of the fleet has a fresh fix (a robot it cannot see could be anywhere);
+/// otherwise it stops, as the thesis' agent does.
 ///
 /// As RobotAgent does, the agent never blocks its worker: one action is a timed sequence of
 /// returns from its behaviour with block_until() on the platform clock; frames arrive as events.
@@ -39,6 +31,7 @@
 #include "platform/agent.h"
 #include "policy/fleet_policy.h"
 #include "robots/agents/fleet_content.h"
+#include "robots/agents/goal_driver.h"
 #include "robots/agents/robot_agent.h"
 #include "robots/camera/feed_receiver.h"
 #include "robots/sphero/sphero_link.h"
@@ -55,15 +48,7 @@ struct FleetRobotConfig {
   sim::SimTime stale_pause = sim::milliseconds(20);
   sim::SimTime stale_limit = sim::milliseconds(10000);
   sim::SimTime task_limit = sim::milliseconds(300000);
-  bool shield = true;          ///< keep the shield (off: the policy alone)
-  double shield_margin = 4.0;  ///< over collision_distance + move from moving robots (above)
-  /// With the shield: after this many looks in a row without a move (the policy's move barred,
-  /// or it stays), a detour planned within detour_radius moves around the robots as they stand
-  /// (policy::fleet_detour), or with none nearer the goal escape_moves moves in one allowed
-  /// direction drawn at random; followed while the shield allows (0: never).
-  int escape_after = 10;
-  int detour_radius = 15;
-  int escape_moves = 5;
+  ShieldSettings shield;  ///< the shield and the recovery (goal_driver.h)
   /// Another robot closer to the goal than collision_distance + move − success_distance (the
   /// shield keeps us from reaching it) for this many looks in a row: `failure` goal-blocked
   /// (0: never).
@@ -103,7 +88,7 @@ class FleetRobotAgent : public platform::Agent {
   sim::SimTime now() const;
 
   FleetRobotConfig config_;
-  policy::FleetPolicy policy_;
+  GoalDriver goal_driver_;
   sphero::SpheroLink& link_;
   camera::CameraFeedReceiver& feed_;
   std::function<void(const RobotEvent&)> observer_;
@@ -117,9 +102,8 @@ class FleetRobotAgent : public platform::Agent {
   StaleStop stale_;
   ActionSteps steps_;
   policy::XY self_;
-  std::vector<policy::XY> others_, previous_, moving_, still_;
-  int standing_ = 0, blocked_ = 0;
-  std::vector<int> detour_;  // the actions of a detour being followed
+  std::vector<policy::XY> others_;
+  int blocked_ = 0;
   mutable std::mutex stats_mutex_;
   RobotStatistics stats_;
 };

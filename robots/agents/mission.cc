@@ -39,9 +39,9 @@ std::string describe(const acl::AclMessage& m) {
   return text;
 }
 
-std::vector<sim::Vec2> goal_points(const policy::TeamPolicy& team) {
+std::vector<sim::Vec2> vec2_points(const std::vector<policy::XY>& points) {
   std::vector<sim::Vec2> out;
-  for (const auto& g : team.features().goals()) out.push_back({g.x, g.y});
+  for (const auto& g : points) out.push_back({g.x, g.y});
   return out;
 }
 
@@ -103,6 +103,22 @@ void check_fleet_mission(const MissionConfig& config) {
   }
   if (!fleet.kills.empty() && config.start_remote_robots && !config.kill_remote_robot)
     throw core::Error("mission: kills of remote robot agents need kill_remote_robot");
+}
+
+void check_shared_mission(const MissionConfig& config) {
+  check_common(config);
+  core::require(config.shared.has_value(), "mission: no shared tasks");
+  const SharedTasks& shared = *config.shared;
+  const auto n = static_cast<std::size_t>(config.robots);
+  core::require(shared.policy != nullptr, "mission: the shared tasks have no policy");
+  core::require(shared.landmarks.size() == n && shared.stations.size() == n,
+                "mission: " + std::to_string(shared.landmarks.size()) + " landmarks and " +
+                    std::to_string(shared.stations.size()) + " stations for " + std::to_string(n) +
+                    " robots",
+                "give one landmark and one station per robot (envs::arena_for)");
+  core::require(config.starts.empty(),
+                "mission: with the shared policy the robots start at the stations",
+                "leave MissionConfig::starts empty");
 }
 
 FleetLayout draw_fleet_layout(int robots, int goals, std::uint64_t seed, double goal_spacing,
@@ -369,16 +385,17 @@ class Verdict {
 // container and the broker.
 class Mission::Parts {
  public:
-  // The thesis' mission: landmarks and stations are the two policies' goals. The fleet's: the
-  // fleet's goals and the robots' starts, and no team policy.
+  // The thesis' mission: landmarks and stations are the tasks' goals, `motion` makes robot k's
+  // motion. The fleet's: the fleet's goals and the robots' starts, and no motion.
+  using MotionFactory = std::function<std::unique_ptr<TaskMotion>(int robot)>;
   Parts(MissionConfig config, std::vector<sim::Vec2> landmarks, std::vector<sim::Vec2> stations,
-        std::map<std::string, policy::TeamPolicy> policies)
+        MotionFactory motion)
       : config_(std::move(config)),
         clock_(platform::make_clock(config_.speed)),
         sim_clock_(*clock_),
         landmarks_(std::move(landmarks)),
         stations_(std::move(stations)),
-        policies_(std::move(policies)),
+        motion_(std::move(motion)),
         timeline_(config_, *clock_, config_.robots),
         arena_(config_, config_.starts.empty() ? stations_ : config_.starts, sim_clock_),
         camera_(config_, arena_, *clock_, sim_clock_, timeline_, landmarks_, stations_) {}
@@ -458,7 +475,7 @@ class Mission::Parts {
       if (static_cast<std::size_t>(i) < config_.led_colors.size())
         rc.led_color = config_.led_colors[static_cast<std::size_t>(i)];
       robots.push_back(container.create_agent<RobotAgent>(
-          "robot" + std::to_string(i), rc, policies_, arena_.link(i), camera_.feed(), report));
+          "robot" + std::to_string(i), rc, motion_(i), arena_.link(i), camera_.feed(), report));
       std::weak_ptr<RobotAgent> robot = robots.back();
       camera_.pump().subscribe([robot] {
         if (auto r = robot.lock()) r->frame_arrived();
@@ -557,7 +574,7 @@ class Mission::Parts {
   std::shared_ptr<platform::Clock> clock_;
   PlatformSimClock sim_clock_;
   std::vector<sim::Vec2> landmarks_, stations_;
-  std::map<std::string, policy::TeamPolicy> policies_;
+  MotionFactory motion_;
   Timeline timeline_;
   Arena arena_;
   Camera camera_;
@@ -573,17 +590,32 @@ Mission::Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& 
   std::map<std::string, policy::TeamPolicy> policies;
   policies.emplace(kLandmarksTask, landmarks);
   policies.emplace(kStationsTask, stations);
-  auto landmark_points = goal_points(landmarks), station_points = goal_points(stations);
-  parts_ = std::make_unique<Parts>(std::move(config), std::move(landmark_points),
-                                   std::move(station_points), std::move(policies));
+  auto landmark_points = vec2_points(landmarks.features().goals());
+  auto station_points = vec2_points(stations.features().goals());
+  const bool greedy = config.robot.greedy;
+  parts_ = std::make_unique<Parts>(
+      std::move(config), std::move(landmark_points), std::move(station_points),
+      [policies, greedy](int robot) { return team_motion(policies, robot, greedy); });
 }
 
 Mission::Mission(MissionConfig config) {
+  core::require(!(config.fleet && config.shared), "mission: both a fleet task and shared tasks",
+                "give one of MissionConfig::fleet and MissionConfig::shared");
+  if (config.shared) {
+    check_shared_mission(config);
+    auto landmarks = vec2_points(config.shared->landmarks);
+    auto stations = vec2_points(config.shared->stations);
+    auto shared = *config.shared;
+    parts_ = std::make_unique<Parts>(
+        std::move(config), std::move(landmarks), std::move(stations),
+        [shared = std::move(shared)](int robot) { return shared_motion(shared, robot); });
+    return;
+  }
   check_fleet_mission(config);
   auto goals = config.fleet->goals;
   auto starts = config.starts;
   parts_ = std::make_unique<Parts>(std::move(config), std::move(goals), std::move(starts),
-                                   std::map<std::string, policy::TeamPolicy>{});
+                                   Parts::MotionFactory{});
 }
 
 Mission::~Mission() = default;

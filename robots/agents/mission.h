@@ -30,6 +30,7 @@
 #include "robots/agents/fleet_broker_agent.h"
 #include "robots/agents/fleet_robot_agent.h"
 #include "robots/agents/robot_agent.h"
+#include "robots/agents/task_motion.h"
 #include "robots/camera/simulated_camera.h"
 #include "robots/sim/robot_simulator.h"
 
@@ -145,6 +146,10 @@ struct MissionConfig {
   /// Set: the fleet's task instead of the thesis' (the policies passed to the mission are not
   /// used; see Mission(MissionConfig)).
   std::optional<FleetTask> fleet;
+  /// Set: the thesis' mission with every robot driving the fleet's shared goal-assigned policy
+  /// behind the shield (task_motion.h, issue 34) instead of team policies (Mission(MissionConfig)).
+  /// Its landmarks and stations are the mission's; the robots start at the stations.
+  std::optional<SharedTasks> shared;
   /// With remote robot agents and FleetTask::kills: stops robot k's process (called on the
   /// clock's timer thread).
   std::function<void(int robot)> kill_remote_robot;
@@ -177,6 +182,9 @@ void check_mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy
 /// The same for the fleet's mission (config.fleet: a policy, 1 … robots goals, one start per
 /// robot, kills of robots that exist at times ≥ 0).
 void check_fleet_mission(const MissionConfig& config);
+/// The same for the thesis' mission with the shared policy (config.shared: a policy, one landmark
+/// and one station per robot, no starts of its own).
+void check_shared_mission(const MissionConfig& config);
 
 /// One run of the mission, from its parts (mission.cc: the clock, the arena, the camera, the
 /// platform with the broker and the robots' container).
@@ -186,8 +194,9 @@ class Mission {
   /// drive `config.robots` robots).
   Mission(const policy::TeamPolicy& landmarks, const policy::TeamPolicy& stations,
           MissionConfig config);
-  /// The fleet's mission: `config.fleet` set, with a policy, goals and one start per robot;
-  /// throws core::Error otherwise.
+  /// The fleet's mission (`config.fleet` set, with a policy, goals and one start per robot) or
+  /// the thesis' with the shared policy (`config.shared` set, with a policy and one landmark and
+  /// one station per robot); throws core::Error otherwise.
   explicit Mission(MissionConfig config);
   ~Mission();
   Mission(const Mission&) = delete;

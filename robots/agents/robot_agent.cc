@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/error.h"
 #include "platform/agent_management.h"
 #include "platform/platform.h"
 #include "platform/protocols/request_initiator.h"
@@ -42,28 +43,23 @@ RobotAgent::RobotAgent(const RobotAgentConfig& config,
                        std::map<std::string, policy::TeamPolicy> policies, sphero::SpheroLink& link,
                        camera::CameraFeedReceiver& feed,
                        std::function<void(const RobotEvent&)> observer)
+    : RobotAgent(config, team_motion(std::move(policies), config.robot_index, config.greedy), link,
+                 feed, std::move(observer)) {}
+
+RobotAgent::RobotAgent(const RobotAgentConfig& config, std::unique_ptr<TaskMotion> motion,
+                       sphero::SpheroLink& link, camera::CameraFeedReceiver& feed,
+                       std::function<void(const RobotEvent&)> observer)
     : config_(config),
-      policies_(std::move(policies)),
+      motion_(std::move(motion)),
       link_(link),
       feed_(feed),
       observer_(std::move(observer)),
       rng_(config_.seed) {
-  for (const char* task : {kLandmarksTask, kStationsTask}) {
-    auto it = policies_.find(task);
-    if (it == policies_.end())
-      throw core::Error(std::string("robot agent: no policy for the ") + task + " task");
-    if (config_.robot_index < 0 || config_.robot_index >= it->second.num_agents()) {
-      throw core::Error("robot agent: robot index " + std::to_string(config_.robot_index) +
-                        " is outside the " + task + " policy's " +
-                        std::to_string(it->second.num_agents()) + " robots");
-    }
-  }
-  if (policies_.at(kLandmarksTask).num_agents() != policies_.at(kStationsTask).num_agents()) {
-    throw core::Error(
-        "robot agent: the landmarks and stations policies drive different numbers of robots");
-  }
-  actions_.resize(static_cast<std::size_t>(policies_.at(kLandmarksTask).num_agents()));
-  positions_.resize(actions_.size());
+  core::require(motion_ != nullptr, "robot agent: no motion");
+  core::require(config_.robot_index >= 0 && config_.robot_index < motion_->robots(),
+                "robot agent: robot index " + std::to_string(config_.robot_index) +
+                    " is outside the team's " + std::to_string(motion_->robots()) + " robots");
+  positions_.resize(static_cast<std::size_t>(motion_->robots()));
 }
 
 void register_robot_service(platform::Agent& agent, int robot_index, const std::string& protocol) {
@@ -200,6 +196,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
       return refuse(std::string("the robot is in state ") + to_string(state));
     landmarks_request_ = request;
     task_ = kLandmarksTask;
+    motion_->begin(task_);
     task_started_ = last_fresh_ = now();
     covered_since_ = sim::SimTime(-1);
     last_failure_.clear();
@@ -210,6 +207,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
     if (state == RobotState::kInform) {
       // Holding the landmark since it informed: the whole team is done, go back.
       task_ = kStationsTask;
+      motion_->begin(task_);
       task_started_ = last_fresh_ = now();
       enter(RobotState::kToStation, "task stations");
     } else if (state == RobotState::kIdle) {
@@ -223,6 +221,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
         return failure;
       }
       task_ = kStationsTask;
+      motion_->begin(task_);
       task_started_ = last_fresh_ = now();
       enter(RobotState::kToStation, "task stations");
     }
@@ -261,7 +260,7 @@ void RobotAgent::finish_with_failure(const std::string& proposition, const std::
 }
 
 RobotAgent::Fixes RobotAgent::read_positions(std::vector<policy::XY>& positions) {
-  const int n = policies_.at(kLandmarksTask).num_agents();
+  const int n = motion_->robots();
   positions.resize(static_cast<std::size_t>(n));
   // Decide only on a frame taken after the last action came to rest, never on an older one.
   const sim::SimTime rest = steps_.last_stop() + config_.settle_time / 2;
@@ -277,7 +276,7 @@ RobotAgent::Fixes RobotAgent::read_positions(std::vector<policy::XY>& positions)
 
 bool RobotAgent::goals_covered(const std::vector<policy::XY>& positions, const std::string& task,
                                double distance) const {
-  const auto& goals = policies_.at(task).features().goals();
+  const auto& goals = motion_->goals(task);
   std::vector<bool> used(positions.size(), false);
   for (const auto& goal : goals) {
     bool covered = false;
@@ -300,15 +299,18 @@ bool RobotAgent::check_collision() {
   return collided;
 }
 
-void RobotAgent::roll(platform::Behaviour& behaviour, const std::vector<policy::XY>& positions,
-                      const std::string& task, sim::SimTime now) {
-  const auto& team = policies_.at(task);
-  team.act(positions, rng_, config_.greedy, actions_);  // Sized for the team in the constructor.
-  const int heading =
-      sim::heading_for_action(actions_[static_cast<std::size_t>(config_.robot_index)]);
-  link_.send(sphero::roll(config_.roll_speed, heading));
-  steps_.rolled(behaviour, now, config_.roll_time);
+void RobotAgent::move(platform::Behaviour& behaviour, const std::vector<policy::XY>& positions,
+                      sim::SimTime now) {
+  const GoalMove move = motion_->act(task_, positions, rng_);
   std::lock_guard lock(stats_mutex_);
+  stats_.shielded += move.shielded ? 1 : 0;
+  stats_.escapes += move.escaped ? 1 : 0;
+  if (move.action == policy::FleetObservationSpec::kStay) {
+    // Stay one action's time: look again after a roll and a settle.
+    return steps_.stayed(behaviour, now, config_.roll_time + config_.settle_time);
+  }
+  link_.send(sphero::roll(config_.roll_speed, sim::heading_for_action(move.action)));
+  steps_.rolled(behaviour, now, config_.roll_time);
   ++stats_.actions;
 }
 
@@ -379,7 +381,7 @@ void RobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
     enter(RobotState::kIdle, "back at the stations");
     return answer(stations_request_, acl::Performative::kInform);
   }
-  roll(behaviour, positions, task_, now);
+  move(behaviour, positions, now);
 }
 
 }  // namespace coral::robots::agents

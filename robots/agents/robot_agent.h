@@ -3,17 +3,18 @@
 /// The robot agent of SPEC §6.1: it registers with the DF as a `robot` service, answers the
 /// broker's `navigate` request with `agree`, and runs the state machine
 /// IDLE → TO_LOCATION → WAIT → INFORM → TO_STATION → IDLE. While it drives it reads the
-/// latest positions of every robot from the camera feed, samples its own action from the
-/// learned policy of the current task (its index in the policy is its robot index), rolls its
-/// Sphero that way — roll(20, heading) for 50 ms, then stop — and repeats. When every goal is
-/// covered (each robot within the success distance of a different goal) it holds still for the
-/// wait time and sends `inform` (INFORM); it then holds its landmark, standing still, until the
-/// broker — which has every robot's inform by then — sends the `stations` request, and only then
-/// drives back to its station with the stations policy (TO_STATION), answering that request when
-/// it is back. Holding is what makes the end of a task a team decision: a robot that drove off
-/// at its own inform would uncover its landmark while a slower teammate (a stalled Raspberry Pi,
-/// a late camera frame) still waits on the team's coverage, and that teammate could never
-/// finish. A collision reported by the robot ends the task with `failure`; a stale camera fix
+/// latest positions of every robot from the camera feed, takes its action from the task's motion
+/// (task_motion.h: the thesis' learned team policy of the task, its index in the policy being its
+/// robot index, or the fleet's shared goal-assigned policy behind the shield), rolls its Sphero
+/// that way — roll(20, heading) for 50 ms, then stop — or stands still a step, and repeats. When
+/// every goal is covered (each robot within the success distance of a different goal) it holds
+/// still for the wait time and sends `inform` (INFORM); it then holds its landmark, standing still,
+/// until the broker — which has every robot's inform by then — sends the `stations` request, and
+/// only then drives back to its station with the stations policy (TO_STATION), answering that
+/// request when it is back. Holding is what makes the end of a task a team decision: a robot that
+/// drove off at its own inform would uncover its landmark while a slower teammate (a stalled
+/// Raspberry Pi, a late camera frame) still waits on the team's coverage, and that teammate could
+/// never finish. A collision reported by the robot ends the task with `failure`; a stale camera fix
 /// stops the robot until the feed is fresh again.
 ///
 /// The agent never blocks its worker: one action is a timed sequence of steps on the platform
@@ -33,6 +34,7 @@
 #include "platform/agent.h"
 #include "platform/protocols/request_responder.h"
 #include "policy/team_policy.h"
+#include "robots/agents/task_motion.h"
 #include "robots/camera/feed_receiver.h"
 #include "robots/sphero/sphero_link.h"
 
@@ -140,6 +142,10 @@ class RobotAgent : public platform::Agent {
   RobotAgent(const RobotAgentConfig& config, std::map<std::string, policy::TeamPolicy> policies,
              sphero::SpheroLink& link, camera::CameraFeedReceiver& feed,
              std::function<void(const RobotEvent&)> observer = {});
+  /// The same with any motion (task_motion.h) for robot config.robot_index of its team.
+  RobotAgent(const RobotAgentConfig& config, std::unique_ptr<TaskMotion> motion,
+             sphero::SpheroLink& link, camera::CameraFeedReceiver& feed,
+             std::function<void(const RobotEvent&)> observer = {});
 
   /// The current state (thread-safe).
   RobotState robot_state() const { return state_.load(); }
@@ -163,8 +169,8 @@ class RobotAgent : public platform::Agent {
   Fixes read_positions(std::vector<policy::XY>& positions);
   bool goals_covered(const std::vector<policy::XY>& positions, const std::string& task,
                      double distance) const;
-  void roll(platform::Behaviour& behaviour, const std::vector<policy::XY>& positions,
-            const std::string& task, sim::SimTime now);
+  void move(platform::Behaviour& behaviour, const std::vector<policy::XY>& positions,
+            sim::SimTime now);
   bool check_collision();
   void enter(RobotState state, const std::string& detail = "");
   void finish_with_failure(const std::string& proposition, const std::string& detail);
@@ -172,12 +178,11 @@ class RobotAgent : public platform::Agent {
               const std::string& proposition = "", const std::string& detail = "");
 
   RobotAgentConfig config_;
-  std::map<std::string, policy::TeamPolicy> policies_;
+  std::unique_ptr<TaskMotion> motion_;
   sphero::SpheroLink& link_;
   camera::CameraFeedReceiver& feed_;
   std::function<void(const RobotEvent&)> observer_;
   core::Rng rng_;
-  std::vector<int> actions_;  // every robot's action of one step, as many as the team has
   std::atomic<RobotState> state_{RobotState::kIdle};
   platform::RequestResponder* responder_ = nullptr;
   platform::Behaviour* driver_ = nullptr;
