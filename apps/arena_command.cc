@@ -399,7 +399,7 @@ void setup_arena(CLI::App& root) {
   auto i = std::make_shared<ImportOptions>();
   CLI::App* import =
       arena.add_subcommand("import-table", "turn the thesis' Table 5.1 into a policy file");
-  import->add_option("csv", i->csv, "the table (shared/data/table5_1.csv)")->required();
+  import->add_option("csv", i->csv, "the table (data/table5_1.csv in the repository)")->required();
   import->add_option("--task", i->task, "landmarks or stations")
       ->required()
       ->check(CLI::IsMember({"landmarks", "stations"}));

@@ -26,6 +26,7 @@
 #include "core/error.h"
 #include "policy/team_policy_file.h"
 #include "robots/agents/mission.h"
+#include "robots/vision/led_color.h"
 #include "robots/vision/vision_camera.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "viz/figure.h"
@@ -99,6 +100,11 @@ void check_options(const DemoOptions& o) {
     throw CLI::ValidationError("--policy-landmarks",
                                "the fleet's task runs one goal-assigned policy: --policy-fleet");
   }
+  if (o.camera == "vision" && o.robots > static_cast<int>(robots::vision::default_palette().size()))
+    throw CLI::ValidationError(
+        "--camera", "the vision camera tells " +
+                        std::to_string(robots::vision::default_palette().size()) +
+                        " robots apart by their LED colours, not " + std::to_string(o.robots));
   if (fleet && o.camera == "vision") {
     throw CLI::ValidationError("--camera", "the fleet's task runs with the simulated camera");
   }

@@ -102,6 +102,7 @@ class FleetDemoTest(unittest.TestCase):
                 (("--robots", "12", "--policy", "maac"), "keep at most 4 robots apart"),
                 (("--robots", "5", "--policy", "maac"), "give --policy shared"),
                 (("--robots", "5", "--policy", "bold"), "--policy"),
+                (("--robots", "40", "--camera", "vision"), "robots apart by their LED colours, not 40"),
                 (("--task", "any", "--policy", "shared"), "give --policy-fleet"),
                 (("--robots", "2", "--policy-fleet", os.path.join(DATA, "policies", "fleet_assigned.json"),
                   "--policy", "maac"), "the goal-assigned policy drives --task any or --policy shared"),

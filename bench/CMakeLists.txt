@@ -18,3 +18,8 @@ target_link_libraries(hostile_network_bench PRIVATE coral_transport coral_transp
 # straightforward full-frame tracker (bench/vision_baseline.py: the same in Python).
 add_executable(vision_bench vision_bench.cc)
 target_link_libraries(vision_bench PRIVATE coral_vision)
+
+# Issue 34 (bench/thesis_mission_bench.cc): the thesis' mission for teams of 2 … 64 robots with
+# each policy option of `coral demo --policy` (MAAC trained for the team, the shared one).
+add_executable(thesis_mission_bench thesis_mission_bench.cc)
+target_link_libraries(thesis_mission_bench PRIVATE coral_apps)

@@ -12,6 +12,8 @@ SUFFIXES = {".h", ".cc", ".py", ".sh", ".txt", ".md", ".cmake", ".json", ".js", 
 # Built from pieces so that this file does not match itself.
 OUTSIDE = re.compile("|".join([
     r"\.\./" + "shared",                 # the spec folder beside a developer's checkout
+    # the same folder named without the ../ (a help text pointing at a file a clone lacks)
+    r"(?<![\w/.-])" + "shared" + r"/(data|SPEC|FIPA|DESIGN|MPE|STYLE|README)",
     r"(?<![\w.])/" + r"work/",           # a developer machine's absolute paths
     r"PROJECT_SOURCE_DIR\}/\.\.(/|\")",  # CMake reaching above the project
     r"CMAKE_SOURCE_DIR\}/\.\.(/|\")",
