@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "envs/arena/arena.h"
 #include "robots/agents/mission.h"
+#include "robots/agents/mission_test_util.h"
 
 namespace coral::apps {
 namespace {
@@ -140,14 +141,7 @@ TEST(SharedThesisTasks, RobotKsLandmarkIsTheStationsOptimalAssignment) {
 }
 
 TEST(SharedThesisTasks, BadConfigurationsAreNamed) {
-  auto message = [](const MissionConfig& config) {
-    try {
-      Mission m(config);
-    } catch (const core::Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = robots::agents::testing::mission_error;
   auto config = shared_mission(4, 0);
   config.shared->landmarks.pop_back();
   EXPECT_NE(message(config).find("3 landmarks and 4 stations for 4 robots"), std::string::npos)

@@ -22,6 +22,7 @@
 #include "robots/agents/fleet_content.h"
 #include "robots/agents/mission.h"
 #include "robots/agents/mission_content.h"
+#include "robots/agents/mission_test_util.h"
 #include "robots/agents/robot_agent.h"
 
 namespace coral::robots::agents {
@@ -345,14 +346,7 @@ TEST(FleetMission, ADeadRobotOnItsGoalIsNamedAndTheMissionFailsAtOnce) {
 }
 
 TEST(FleetMission, BadConfigurationsAreNamed) {
-  auto message = [](const MissionConfig& config) {
-    try {
-      Mission m(config);
-    } catch (const core::Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  const auto message = testing::mission_error;
   auto config = fleet_mission(4, 4, 1);
   config.fleet->kills = {{7, 1.0}};
   EXPECT_NE(message(config).find("kill of robot 7, the fleet has 4 robots"), std::string::npos);
