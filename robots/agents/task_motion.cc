@@ -70,11 +70,15 @@ class SharedMotion : public TaskMotion {
   void begin(const std::string&) override { driver_.reset(); }
   GoalMove act(const std::string& task, const std::vector<policy::XY>& positions,
                core::Rng& rng) override {
+    const policy::XY self = positions[static_cast<std::size_t>(robot_)], goal = goal_.at(task);
+    // At its goal the robot holds it, standing still, as the fleet's robots do: the team's
+    // coverage is then a matter of the camera's fixes, not of a policy nudging it about.
+    if (std::hypot(self.x - goal.x, self.y - goal.y) < driver_.policy().spec().success_distance)
+      return {};
     others_.clear();
     for (std::size_t k = 0; k < positions.size(); ++k)
       if (static_cast<int>(k) != robot_) others_.push_back(positions[k]);
-    return driver_.decide(positions[static_cast<std::size_t>(robot_)], goal_.at(task), others_,
-                          rng);
+    return driver_.decide(self, goal, others_, rng);
   }
 
  private:

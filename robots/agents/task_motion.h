@@ -6,7 +6,8 @@
 ///   robot samples its own action from the team's policy over every robot's position. Faithful
 ///   for two robots; the MAAC policies keep no more than 4 robots apart (issue 34).
 /// - SharedMotion (issue 34): the fleet's shared goal-assigned policy behind the shield
-///   (goal_driver.h), each robot driving to its own goal of the task: landmark
+///   (goal_driver.h), each robot driving to its own goal of the task (and standing still while
+///   within the success distance of it): landmark
 ///   `thesis_landmark_of(stations, landmarks)[k]` for robot k, which starts at station k, and
 ///   back to station k. Any team the arena holds (64 robots): the fleet's policy and shield
 ///   keep them apart.
