@@ -1,9 +1,11 @@
-# The units the subcommands share (every apps/*.cc that is neither a subcommand, main.cc nor a
-# test): a library, so that their tests link them too.
-file(GLOB coral_apps_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER coral_apps_sources EXCLUDE REGEX "(main|_test|_command)\\.cc$")
-# The fleet's goal-assigned policy (data/policies/fleet_assigned.json), built into the binary for
-# `coral demo --task any` (apps/fleet_policy.h).
+# Three executables beside each other (issue 26; apps/main.cc): coral, every command but the
+# camera's and the robot's, with no OpenCV; coral-vision, coral with the camera commands and
+# `demo --camera vision` on OpenCV; coral-robot, the robot's own process (`coral robot`), linking
+# only what a robot agent needs. Each runs the others' commands by exec.
+#
+# The units the robot's process needs: a library of their own (coral_apps_robot), so that what it
+# links stays small. The fleet's goal-assigned policy (data/policies/fleet_assigned.json) is built
+# into it for `coral demo --task any` and `--policy shared` (apps/fleet_task.h).
 set(coral_fleet_policy_cc ${CMAKE_CURRENT_BINARY_DIR}/fleet_policy_embedded.cc)
 add_custom_command(
     OUTPUT ${coral_fleet_policy_cc}
@@ -13,19 +15,51 @@ add_custom_command(
     DEPENDS ${CORAL_DATA_DIR}/policies/fleet_assigned.json
             ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
     COMMENT "Embedding the fleet policy" VERBATIM)
-add_library(coral_apps STATIC ${coral_apps_sources} ${coral_fleet_policy_cc})
+set(coral_robot_units fleet_task.cc mqtt_link.cc robot_protocol.cc)
+add_library(coral_apps_robot STATIC ${coral_robot_units} ${coral_fleet_policy_cc})
+target_link_libraries(coral_apps_robot PUBLIC coral_core CLI11::CLI11 coral_robot_agents
+                                              coral_transport coral_envs coral_policy)
+# The units the other subcommands share (every apps/*.cc that is neither a subcommand, main.cc,
+# a test, the robot's units nor the vision's): a library, so that their tests link them too.
+file(GLOB coral_apps_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER coral_apps_sources EXCLUDE REGEX "(main|_test|_command|demo_vision)\\.cc$")
+foreach(unit ${coral_robot_units})
+  list(FILTER coral_apps_sources EXCLUDE REGEX "/${unit}$")
+endforeach()
+add_library(coral_apps STATIC ${coral_apps_sources})
 # Libraries the commands need; a module appends itself with coral_app_link(<target>).
 get_property(coral_app_libraries GLOBAL PROPERTY CORAL_APP_LIBRARIES)
-target_link_libraries(coral_apps PUBLIC coral_core CLI11::CLI11 ${coral_app_libraries})
+target_link_libraries(coral_apps PUBLIC coral_apps_robot coral_core CLI11::CLI11
+                                        ${coral_app_libraries})
 
-# The coral binary: main.cc plus every *_command.cc (each registers its subcommand).
+# The subcommands: every *_command.cc registers its own. Object libraries, so that coral and
+# coral-vision share the compiled commands.
 file(GLOB coral_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cc)
 foreach(skipped ${CORAL_SKIP_MODULES})
   list(FILTER coral_command_sources EXCLUDE REGEX "/${skipped}_[a-z_]*\\.cc$")
 endforeach()
-add_executable(coral main.cc ${coral_command_sources})
+set(coral_camera_commands ${coral_command_sources})
+list(FILTER coral_camera_commands INCLUDE REGEX "/camera_[a-z_]*_command\\.cc$")
+list(FILTER coral_command_sources EXCLUDE REGEX "/(camera_[a-z_]*|robot)_command\\.cc$")
+add_library(coral_main OBJECT main.cc)
+target_link_libraries(coral_main PRIVATE coral_core CLI11::CLI11)
+add_library(coral_commands OBJECT ${coral_command_sources})
+target_link_libraries(coral_commands PRIVATE coral_apps)
+
+add_executable(coral $<TARGET_OBJECTS:coral_main> $<TARGET_OBJECTS:coral_commands>)
 target_link_libraries(coral PRIVATE coral_apps)
-set_target_properties(coral PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(coral-vision $<TARGET_OBJECTS:coral_main> $<TARGET_OBJECTS:coral_commands>
+                            ${coral_camera_commands} demo_vision.cc)
+target_link_libraries(coral-vision PRIVATE coral_apps coral_vision)
+add_executable(coral-robot $<TARGET_OBJECTS:coral_main> robot_command.cc)
+target_link_libraries(coral-robot PRIVATE coral_apps_robot)
+# Shared libraries a binary does not use are left out of what it needs (the robot's process
+# loads no more than it calls).
+target_link_options(coral-robot PRIVATE -Wl,--as-needed)
+set_target_properties(coral coral-vision coral-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                                ${CMAKE_BINARY_DIR})
+# `coral` runs coral-vision's and coral-robot's commands: build them with it.
+add_dependencies(coral coral-vision coral-robot)
 
 # Unit tests of the shared units.
 file(GLOB coral_apps_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)

@@ -13,7 +13,6 @@
 
 #include "algos/marl/marl.h"
 #include "apps/arena_view.h"
-#include "apps/camera_options.h"
 #include "apps/child_process.h"
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
@@ -23,11 +22,11 @@
 #include "apps/registry.h"
 #include "apps/robot_protocol.h"
 #include "apps/run_folder.h"
+#include "apps/vision_hook.h"
 #include "core/error.h"
 #include "policy/team_policy_file.h"
 #include "robots/agents/mission.h"
 #include "robots/vision/led_color.h"
-#include "robots/vision/vision_camera.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "viz/figure.h"
 #include "viz/trajectory.h"
@@ -257,23 +256,14 @@ class RobotProcesses {
 
 /// The mission's settings from the options, with the dashboard and the robot processes (either
 /// may be null) hooked to the platform's start and end.
-robots::agents::MissionConfig mission_config(
-    const DemoOptions& o, web::Dashboard* dashboard, RobotProcesses* processes,
-    const std::shared_ptr<robots::vision::VisionScore>& score) {
+robots::agents::MissionConfig mission_config(const DemoOptions& o, web::Dashboard* dashboard,
+                                             RobotProcesses* processes,
+                                             std::function<void()>& report_vision) {
   robots::agents::MissionConfig config;
   if (o.camera == "vision") {
-    // The tracker in the loop: each frame rendered from the simulator, tracked, and its fixes
-    // broadcast as the simulated camera's would be. --noise picks the footage's imperfections.
-    robots::vision::SceneConfig scene;
-    scene.pose = robots::vision::camera_pose("overhead");
-    scene.noise = footage_noises().at(o.noise)();
-    scene.colors = robots::vision::palette_for(o.robots);
-    scene.seed = o.seed;
-    for (const auto& c : scene.colors) config.led_colors.push_back({c.red, c.green, c.blue});
-    config.camera_source = [scene, score](robots::sim::RobotSimulator& simulator) {
-      return std::make_unique<robots::vision::VisionCamera>(
-          simulator, scene, robots::sim::milliseconds(1000.0 / 30.0), score);
-    };
+    if (!vision_camera_hook())
+      throw core::Error("this executable has no vision camera", "run coral demo from coral-vision");
+    report_vision = vision_camera_hook()(config, o.noise, o.robots, o.seed);
   }
   if (processes) {
     config.start_remote_robots = [processes](const robots::agents::RemoteRobotEndpoints& e,
@@ -410,8 +400,8 @@ void run_fleet_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFo
                                  std::to_string(o.robots)},
         o.camera_key);
   }
-  auto score = std::make_shared<robots::vision::VisionScore>();
-  auto config = mission_config(o, dashboard, processes.get(), score);
+  std::function<void()> report_vision;
+  auto config = mission_config(o, dashboard, processes.get(), report_vision);
   if (processes)
     config.kill_remote_robot = [p = processes.get()](int k) {
       p->kill(static_cast<std::size_t>(k));
@@ -501,8 +491,8 @@ void run_thesis_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunF
               o.mqtt.empty()
                   ? ""
                   : (", robot containers in their own processes through " + o.mqtt).c_str());
-  auto score = std::make_shared<robots::vision::VisionScore>();
-  auto config = mission_config(o, dashboard, processes.get(), score);
+  std::function<void()> report_vision;
+  auto config = mission_config(o, dashboard, processes.get(), report_vision);
   robots::agents::MissionResult result;
   if (shared) {
     config.shared = std::move(tasks);
@@ -514,14 +504,7 @@ void run_thesis_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunF
 
   draw_mission(picture, o, result);
   print_result(result, processes.get(), picture);
-  if (o.camera == "vision") {
-    std::printf(
-        "tracker: %zu fixes, mean error %.2f units (largest %.2f), %zu visible robot-frames "
-        "missed, %zu "
-        "hidden (%zu reported detected)\n",
-        score->fixes, score->mean_error(), score->max_error, score->missed, score->hidden,
-        score->false_fixes);
-  }
+  if (report_vision) report_vision();
   finish_demo(o, dashboard, result);
 }
 

@@ -9,7 +9,7 @@ add_library(coral_robots
   sphero/sphero_link.cc sphero/robot_responder.cc sphero/simulated_link.cc sphero/udp_link.cc
   sim/clock.cc sim/robot_simulator.cc
   camera/camera_key.cc camera/frame_codec.cc camera/udp.cc camera/feed_receiver.cc
-  camera/simulated_camera.cc)
+  camera/simulated_camera.cc vision/led_color.cc)
 find_package(OpenSSL REQUIRED)  # HMAC-SHA256 of the camera key
 target_link_libraries(coral_robots PUBLIC coral_core PRIVATE OpenSSL::Crypto)
 coral_app_link(coral_robots)
@@ -55,10 +55,10 @@ set_target_properties(fleet_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 # OpenCV (Debian libopencv-dev; ArUco from its contrib modules).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d videoio imgcodecs highgui aruco)
 add_library(coral_vision
-  vision/led_color.cc vision/calibration.cc vision/aruco_calibration.cc vision/kalman.cc
+  vision/calibration.cc vision/aruco_calibration.cc vision/kalman.cc
   vision/led_tracker.cc vision/camera_model.cc vision/footage.cc vision/footage_clip.cc
   vision/vision_camera.cc vision/clip_score.cc)
 target_include_directories(coral_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(coral_vision PUBLIC coral_robots Eigen3::Eigen ${OpenCV_LIBS})
-coral_app_link(coral_vision)
+# Not in coral_app_link: OpenCV goes only into coral-vision (apps/CMakeLists.txt, issue 26).
 coral_test(vision_test SOURCES vision/vision_test.cc LIBS coral_vision)
