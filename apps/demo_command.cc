@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -307,13 +308,10 @@ void draw_mission(const std::filesystem::path& picture, const DemoOptions& o,
                  (fleet ? ", " + std::to_string(result.landmarks.size()) + " goals" : "") +
                  ", noise " + o.noise + ", " +
                  (result.success ? "mission succeeded" : "mission FAILED");
-  for (std::size_t r = 0; r < result.trajectories.size(); ++r) {
+  for (const auto& trajectory : result.trajectories) {
     std::vector<std::pair<double, double>> path;
-    for (const auto& p : result.trajectories[r]) path.push_back({p.x, p.y});
+    for (const auto& p : trajectory) path.push_back({p.x, p.y});
     figure.paths.push_back(std::move(path));
-    const int goal = r < result.goal_of.size() ? result.goal_of[r] : -1;
-    figure.path_labels.push_back("robot" + std::to_string(r) +
-                                 (goal >= 0 ? " > goal" + std::to_string(goal) : ""));
   }
   auto points = [](const std::vector<robots::sim::Vec2>& v) {
     std::vector<std::pair<double, double>> out;
@@ -321,7 +319,15 @@ void draw_mission(const std::filesystem::path& picture, const DemoOptions& o,
     return out;
   };
   if (fleet) {
-    figure.goals = {{"goal", points(result.landmarks)}, {"start", points(result.stations)}};
+    figure.goals = {{"goal", points(result.landmarks)}};  // the starts are the paths' rings
+    for (const auto& k : o.kills) figure.killed.push_back(parse_kill(k, o.robots).robot);
+    // Every round after the first offers goals a lost robot left; its awards took them over.
+    for (std::size_t r = 1; r < result.rounds.size(); ++r) {
+      for (const auto& award : result.rounds[r].awards) {
+        figure.reallocated_goals.push_back(award.goal);
+        figure.takeover_robots.push_back(std::atoi(award.robot.c_str() + 5));  // "robotK"
+      }
+    }
   } else {
     figure.goals = {{"landmark", points(result.landmarks)}, {"station", points(result.stations)}};
   }

@@ -4,4 +4,4 @@ add_library(coral_viz figure.cc heatmap.cc histogram.cc line_chart.cc particles.
 target_link_libraries(coral_viz PUBLIC coral_core PkgConfig::CAIRO PRIVATE GIF::GIF)
 coral_app_link(coral_viz)
 
-coral_test(viz_test SOURCES particles_test.cc LIBS coral_viz GIF::GIF)
+coral_test(viz_test SOURCES particles_test.cc trajectory_test.cc LIBS coral_viz GIF::GIF)
