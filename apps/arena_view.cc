@@ -17,7 +17,8 @@ void add_robots(web::ArenaSnapshot& frame, const robots::agents::MissionSnapshot
                             .state = s.states[r],
                             .agent = "robot" + std::to_string(r) + "@coral",
                             .color = "",
-                            .goal = goal >= 0 ? "goal" + std::to_string(goal) : ""});
+                            .goal = goal >= 0 ? "goal" + std::to_string(goal) : "",
+                            .took_over = r < s.took_over.size() && s.took_over[r] != 0});
   }
 }
 

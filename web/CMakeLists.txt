@@ -47,3 +47,10 @@ add_test(NAME web_fleet_browser_test
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/fleet_browser_test.mjs $<TARGET_FILE:coral>
                  ${CMAKE_BINARY_DIR}/fleet_dashboard.png)
 set_tests_properties(web_fleet_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 180)
+
+# The fleet at 32 robots with one killed (issue 26): the killed robot and the one that took its goal
+# over marked, the arena sized for the team, the legend of the marks; build/fleet32_dashboard.png.
+add_test(NAME web_fleet_kill_browser_test
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/fleet_kill_browser_test.mjs $<TARGET_FILE:coral>
+                 ${CMAKE_BINARY_DIR}/fleet32_dashboard.png)
+set_tests_properties(web_fleet_kill_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 180)

@@ -9,6 +9,7 @@ nlohmann::json to_json(const ArenaSnapshot& snapshot) {
                         {"state", robot.state}, {"agent", robot.agent}, {"color", robot.color}};
     if (robot.heading_degrees) r["heading"] = *robot.heading_degrees;
     if (!robot.goal.empty()) r["goal"] = robot.goal;
+    if (robot.took_over) r["took_over"] = true;
     robots.push_back(std::move(r));
   }
   nlohmann::json goals = nlohmann::json::array();

@@ -29,6 +29,8 @@ struct ArenaRobot {
   /// The id of the goal it was allocated (the fleet's Contract Net), if any; the page draws a
   /// line to it.
   std::string goal;
+  /// It took over that goal from a robot that was lost (the page marks both).
+  bool took_over = false;
 };
 
 /// A goal (landmark or station).

@@ -190,8 +190,16 @@ class Timeline {
     const int index = std::atoi(robot.c_str() + 5);
     std::lock_guard lock(mutex_);
     if (goal_of_.empty()) goal_of_.assign(states_.size(), -1);
-    if (index >= 0 && index < static_cast<int>(goal_of_.size()))
-      goal_of_[static_cast<std::size_t>(index)] = goal;
+    if (took_over_.empty()) took_over_.assign(states_.size(), 0);
+    if (index < 0 || index >= static_cast<int>(goal_of_.size())) return;
+    if (std::find(ever_allocated_.begin(), ever_allocated_.end(), goal) != ever_allocated_.end())
+      took_over_[static_cast<std::size_t>(index)] = 1;
+    ever_allocated_.push_back(goal);
+    goal_of_[static_cast<std::size_t>(index)] = goal;
+  }
+  std::vector<std::uint8_t> took_over() const {
+    std::lock_guard lock(mutex_);
+    return took_over_.empty() ? std::vector<std::uint8_t>(states_.size(), 0) : took_over_;
   }
   void killed(int index) {
     std::lock_guard lock(mutex_);
@@ -221,8 +229,8 @@ class Timeline {
   mutable std::mutex mutex_;
   std::vector<TimelineEntry> entries_;
   std::vector<std::string> states_;
-  std::vector<int> goal_of_;
-  std::vector<std::uint8_t> alive_;
+  std::vector<int> goal_of_, ever_allocated_;
+  std::vector<std::uint8_t> alive_, took_over_;
 };
 
 // The simulated robots and their Sphero links (served over UDP for robot agents elsewhere).
@@ -333,6 +341,7 @@ class Camera {
       snapshot.fleet = config_.fleet.has_value();
       snapshot.goal_of = timeline_.goal_of();
       snapshot.alive = timeline_.alive();
+      snapshot.took_over = timeline_.took_over();
       snapshot.landmarks = landmarks_;
       snapshot.stations = stations_;
       config_.on_snapshot(snapshot);

@@ -56,6 +56,9 @@ struct MissionSnapshot {
   bool fleet = false;
   std::vector<int> goal_of;
   std::vector<std::uint8_t> alive;
+  /// Robot k took over a goal another robot had been allocated (an allocation round after a
+  /// robot was lost).
+  std::vector<std::uint8_t> took_over;
 };
 
 /// The fleet's task (issue 16), instead of the thesis' two: `goals` allocated by the fleet

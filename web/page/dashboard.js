@@ -2,6 +2,11 @@
 'use strict';
 const SVG = 'http://www.w3.org/2000/svg';
 const PALETTE = ['#2e7d32', '#1565c0', '#c62828', '#ef6c00', '#6a1b9a', '#00838f'];
+// Robot i's colour: the six above for a small team; from 7 robots, hues spread by the golden
+// angle with lightness alternating, so that 64 robots (and neighbours in number) differ.
+const robotColour = (i, n) => (n <= PALETTE.length ? PALETTE[i % PALETTE.length]
+  : 'hsl(' + ((i * 137.508) % 360).toFixed(1) + ',' + [75, 90, 55][Math.floor(i / 3) % 3] + '%,' + [42, 30, 55][i % 3] + '%)');
+const TAKEOVER = '#ff8c00';
 const ACT_COLORS = { request: '#1565c0', agree: '#2e7d32', inform: '#00838f', refuse: '#c62828',
   failure: '#c62828', 'not-understood': '#ef6c00', cancel: '#6a1b9a' };
 const state = { arena: null, trails: {}, messages: [], seen: new Set(), platform: null };
@@ -41,16 +46,24 @@ function drawArena() {
     g.beginPath(); g.moveTo(gx, pad); g.lineTo(gx, h - pad); g.moveTo(pad, gy); g.lineTo(w - pad, gy); g.stroke();
   }
   g.strokeStyle = '#8a94a3'; g.strokeRect(pad, pad, w - 2 * pad, h - 2 * pad);
+  const many = frame.robots.length > 8;  // labels: the robot's number only (the table has the rest)
+  const takenOver = new Set(frame.robots.filter((r) => r.took_over && r.goal).map((r) => r.goal));
   for (const goal of frame.goals) {
     g.beginPath(); g.arc(X(goal.x), Y(goal.y), Math.max(6, goal.radius * sx), 0, 2 * Math.PI);
     g.fillStyle = goal.covered ? 'rgba(46,125,50,.25)' : 'rgba(239,108,0,.15)'; g.fill();
     g.strokeStyle = goal.covered ? '#2e7d32' : '#ef6c00'; g.setLineDash([3, 3]); g.stroke(); g.setLineDash([]);
-    g.fillStyle = '#6b7585'; g.font = '11px system-ui'; g.fillText(goal.id, X(goal.x) + 9, Y(goal.y) - 8);
+    if (takenOver.has(goal.id)) {  // allocated again after a robot was lost
+      g.strokeStyle = TAKEOVER; g.lineWidth = 3; g.beginPath();
+      g.arc(X(goal.x), Y(goal.y), Math.max(6, goal.radius * sx) + 4, 0, 2 * Math.PI); g.stroke(); g.lineWidth = 1;
+    }
+    if (!many) { g.fillStyle = '#6b7585'; g.font = '11px system-ui'; g.fillText(goal.id, X(goal.x) + 9, Y(goal.y) - 8); }
   }
   const goalsById = new Map(frame.goals.map((goal) => [goal.id, goal]));
+  const n = frame.robots.length, r = many ? 5 : 8;
   frame.robots.forEach((robot, i) => {
-    const color = robot.color || PALETTE[i % PALETTE.length];
-    const target = robot.goal && goalsById.get(robot.goal);
+    const color = robot.color || robotColour(i, n);
+    const killed = robot.state === 'KILLED';
+    const target = !killed && robot.goal && goalsById.get(robot.goal);
     if (target) {  // the goal the broker allocated it
       g.strokeStyle = color; g.setLineDash([2, 4]); g.beginPath();
       g.moveTo(X(robot.x), Y(robot.y)); g.lineTo(X(target.x), Y(target.y)); g.stroke(); g.setLineDash([]);
@@ -59,14 +72,21 @@ function drawArena() {
     g.strokeStyle = color; g.globalAlpha = 0.35; g.lineWidth = 2; g.beginPath();
     trail.forEach(([x, y], k) => (k ? g.lineTo(X(x), Y(y)) : g.moveTo(X(x), Y(y)))); g.stroke();
     g.globalAlpha = 1; g.lineWidth = 1;
-    g.beginPath(); g.arc(X(robot.x), Y(robot.y), 8, 0, 2 * Math.PI); g.fillStyle = color; g.fill();
-    if (robot.heading !== undefined) {
-      const a = robot.heading * Math.PI / 180;
-      g.strokeStyle = '#fff'; g.lineWidth = 2; g.beginPath(); g.moveTo(X(robot.x), Y(robot.y));
-      g.lineTo(X(robot.x) + 8 * Math.cos(a), Y(robot.y) - 8 * Math.sin(a)); g.stroke(); g.lineWidth = 1;
+    if (killed) {  // a black × where it stopped
+      g.strokeStyle = '#000'; g.lineWidth = 3; g.beginPath();
+      g.moveTo(X(robot.x) - r, Y(robot.y) - r); g.lineTo(X(robot.x) + r, Y(robot.y) + r);
+      g.moveTo(X(robot.x) - r, Y(robot.y) + r); g.lineTo(X(robot.x) + r, Y(robot.y) - r); g.stroke(); g.lineWidth = 1;
+    } else {
+      g.beginPath(); g.arc(X(robot.x), Y(robot.y), r, 0, 2 * Math.PI); g.fillStyle = color; g.fill();
+      if (robot.took_over) { g.strokeStyle = TAKEOVER; g.lineWidth = 3; g.stroke(); g.lineWidth = 1; }
+      if (robot.heading !== undefined && !many) {
+        const a = robot.heading * Math.PI / 180;
+        g.strokeStyle = '#fff'; g.lineWidth = 2; g.beginPath(); g.moveTo(X(robot.x), Y(robot.y));
+        g.lineTo(X(robot.x) + 8 * Math.cos(a), Y(robot.y) - 8 * Math.sin(a)); g.stroke(); g.lineWidth = 1;
+      }
     }
-    g.fillStyle = '#1d2430'; g.font = '600 11px system-ui';
-    g.fillText(robot.id + ' · ' + robot.state, X(robot.x) + 11, Y(robot.y) + 4);
+    g.fillStyle = '#1d2430'; g.font = many ? '600 9px system-ui' : '600 11px system-ui';
+    g.fillText(many ? robot.id.replace(/^robot/, '') : robot.id + ' · ' + robot.state, X(robot.x) + r + 2, Y(robot.y) + 4);
   });
 }
 function showRobots() {
@@ -74,7 +94,9 @@ function showRobots() {
   body.replaceChildren();
   (state.arena ? state.arena.robots : []).forEach((robot, i) => {
     const row = html('tr', { 'data-robot': robot.id, 'data-x': robot.x, 'data-y': robot.y, 'data-state': robot.state });
-    const name = html('td'); name.append(html('span', { class: 'swatch', style: 'background:' + (robot.color || PALETTE[i % PALETTE.length]) }), robot.id);
+    if (robot.took_over) row.dataset.tookOver = 'true';
+    const colour = robot.color || robotColour(i, state.arena.robots.length);
+    const name = html('td'); name.append(html('span', { class: 'swatch', style: 'background:' + colour }), robot.id);
     const st = html('td'); st.append(html('span', { class: 'state ' + robot.state }, robot.state));
     if (robot.goal) { row.dataset.goal = robot.goal; st.append(' → ' + robot.goal); }
     row.append(name, html('td', {}, shortName(robot.agent)), st,
