@@ -12,8 +12,12 @@
 //   coral robot --mqtt URL --robot K --robots N --policy-fleet F --sphero-udp HOST:PORT
 // `coral demo --mqtt` starts one per robot, with the Sphero link carried over UDP to its simulator.
 // Speaks apps/robot_protocol.h on stdout: "ready" once joined, "state" on each change of its
-// agent, and its counters ("stats") when it leaves: when stdin closes or on "quit".
+// agent, and its counters ("stats") when it leaves: when stdin closes or on "quit"; with --service
+// (a systemd unit: stdin is /dev/null) when it gets SIGTERM or SIGINT instead.
 
+#include <pthread.h>
+
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -45,6 +49,7 @@ struct RobotArgs {
   std::string platform = "coral", policy_landmarks, policy_stations, policy_fleet, policy_shared,
               sphero_udp, camera_key, led_color;
   int robot = 0, robots = 0;
+  bool service = false;
   int reply_port = 0;
   int camera_port = robots::camera::kDefaultCameraPort;
   double speed = 1.0;
@@ -154,8 +159,32 @@ void check_policy_options(const RobotArgs& a) {
                                               std::to_string(a.robots));
 }
 
+/// With --service: SIGTERM and SIGINT blocked in this thread and every thread started after it,
+/// so that wait_for_stop() takes them.
+void block_stop_signals(sigset_t& signals) {
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+}
+
+/// Returns when it is time to leave: stdin closed or "quit" (the demo's robot processes), or with
+/// --service SIGTERM or SIGINT (systemd's stop).
+void wait_for_stop(const RobotArgs& a, const sigset_t& signals) {
+  if (a.service) {
+    int signal = 0;
+    sigwait(&signals, &signal);
+    return;
+  }
+  std::string line;
+  while (std::getline(std::cin, line) && line != "quit") {
+  }
+}
+
 void run_robot(const RobotArgs& a) {
   check_policy_options(a);
+  sigset_t stop_signals;
+  if (a.service) block_stop_signals(stop_signals);  // before any thread starts
   const bool fleet = !a.policy_fleet.empty(), shared = !a.policy_shared.empty();
   const Policies policies = fleet || shared ? Policies{} : read_policies(a);
   std::optional<robots::agents::SharedTasks> shared_tasks;
@@ -217,9 +246,7 @@ void run_robot(const RobotArgs& a) {
     statistics = [agent] { return agent->statistics(); };
   }
   print_line(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
-  std::string line;
-  while (std::getline(std::cin, line) && line != "quit") {
-  }
+  wait_for_stop(a, stop_signals);
   parts.pump->stop();
   const auto stats = statistics();
   print_line(robot_protocol::to_json_line(robot_protocol::Stats{
@@ -286,6 +313,9 @@ void setup_robot(CLI::App& root) {
       "--led-color", a->led_color,
       "set the Sphero's LED to this colour at start (green, red, … or #rrggbb), the one "
       "coral camera track looks for");
+  robot->add_flag("--service", a->service,
+                  "run as a system service: leave on SIGTERM or SIGINT instead of when stdin "
+                  "closes (the systemd unit of the coral-robot package)");
   add_broker_credentials(*robot, a->broker, false);
   robot->callback([a] { run_robot(*a); });
 }
