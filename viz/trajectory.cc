@@ -30,6 +30,18 @@ struct Frame {
   double py(double y) const { return margin + (arena_height - y) * scale; }
 };
 
+void ring(cairo_t* cr, double x, double y, double radius) {
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, radius, 0, 2 * M_PI);
+  cairo_stroke(cr);
+}
+
+void disc(cairo_t* cr, double x, double y, double radius) {
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, radius, 0, 2 * M_PI);
+  cairo_fill(cr);
+}
+
 void cross(cairo_t* cr, double x, double y, double half) {
   cairo_move_to(cr, x - half, y - half);
   cairo_line_to(cr, x + half, y + half);
@@ -48,9 +60,7 @@ void draw_goals(cairo_t* cr, const Frame& fr, const TrajectoryFigure& f) {
     cairo_set_source_rgb(cr, c[0], c[1], c[2]);
     for (const auto& [x, y] : f.goals[set].second) {
       cairo_set_line_width(cr, 1.2);
-      cairo_new_path(cr);
-      cairo_arc(cr, fr.px(x), fr.py(y), 5 * fr.scale, 0, 2 * M_PI);  // the success radius
-      cairo_stroke(cr);
+      ring(cr, fr.px(x), fr.py(y), 5 * fr.scale);
       cross(cr, fr.px(x), fr.py(y), 3.5);
     }
   }
@@ -60,10 +70,8 @@ void draw_goals(cairo_t* cr, const Frame& fr, const TrajectoryFigure& f) {
   for (int g : f.reallocated_goals) {
     const auto& points = f.goals[0].second;
     if (g < 0 || g >= static_cast<int>(points.size())) continue;
-    cairo_new_path(cr);
-    cairo_arc(cr, fr.px(points[static_cast<std::size_t>(g)].first),
-              fr.py(points[static_cast<std::size_t>(g)].second), 5 * fr.scale + 5, 0, 2 * M_PI);
-    cairo_stroke(cr);
+    const auto& [x, y] = points[static_cast<std::size_t>(g)];
+    ring(cr, fr.px(x), fr.py(y), 5 * fr.scale + 5);
   }
 }
 
@@ -88,18 +96,14 @@ void draw_paths(cairo_t* cr, const Frame& fr, const TrajectoryFigure& f) {
     cairo_stroke(cr);
     cairo_set_dash(cr, dash, 0, 0);
     cairo_set_line_width(cr, 1.2);
-    cairo_new_path(cr);
-    cairo_arc(cr, fr.px(p.front().first), fr.py(p.front().second), 4, 0, 2 * M_PI);
-    cairo_stroke(cr);
+    ring(cr, fr.px(p.front().first), fr.py(p.front().second), 4);
     const double ex = fr.px(p.back().first), ey = fr.py(p.back().second);
     if (has(f.killed, k)) {
       cairo_set_source_rgb(cr, 0, 0, 0);
       cairo_set_line_width(cr, 2.5);
       cross(cr, ex, ey, 6);
     } else {
-      cairo_new_path(cr);
-      cairo_arc(cr, ex, ey, 3.5, 0, 2 * M_PI);
-      cairo_fill(cr);
+      disc(cr, ex, ey, 3.5);
     }
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     cairo_set_font_size(cr, many ? 9 : 11);
@@ -121,13 +125,9 @@ void draw_legend(cairo_t* cr, const Frame& fr, const TrajectoryFigure& f) {
   };
   cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
   cairo_set_line_width(cr, 1.2);
-  cairo_new_path(cr);
-  cairo_arc(cr, x + 5, y, 4, 0, 2 * M_PI);
-  cairo_stroke(cr);
+  ring(cr, x + 5, y, 4);
   label("start");
-  cairo_new_path(cr);
-  cairo_arc(cr, x + 5, y, 3.5, 0, 2 * M_PI);
-  cairo_fill(cr);
+  disc(cr, x + 5, y, 3.5);
   label("end, robot's number");
   for (std::size_t set = 0; set < f.goals.size(); ++set) {
     const auto c = goal_colour(set);
@@ -144,9 +144,7 @@ void draw_legend(cairo_t* cr, const Frame& fr, const TrajectoryFigure& f) {
   if (!f.reallocated_goals.empty()) {
     cairo_set_source_rgb(cr, 1.0, 0.55, 0.0);
     cairo_set_line_width(cr, 3);
-    cairo_new_path(cr);
-    cairo_arc(cr, x + 5, y, 6, 0, 2 * M_PI);
-    cairo_stroke(cr);
+    ring(cr, x + 5, y, 6);
     label("allocated again");
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
     const double dash[] = {6.0, 3.0};
