@@ -33,8 +33,8 @@ DEADLINE, async (page) => {
   const legend = await page.$eval('#arena-legend', (l) => l.textContent);
   for (const text of ['killed, where it stopped', 'allocated again', 'its number'])
     check(legend.includes(text), 'legend: ' + legend);
-  // The colours of 32 robots' swatches are all different.
-  const colours = await page.$$eval('#robots .swatch', (s) => s.map((e) => getComputedStyle(e).backgroundColor));
-  check(new Set(colours).size === 32, new Set(colours).size + ' colours for 32 robots');
+  // The page's colours for a team of 64 are all different.
+  const colours = await page.evaluate(() => new Set([...Array(64).keys()].map((i) => robotColour(i, 64))).size);
+  check(colours === 64, colours + ' colours for 64 robots');
 });
 rmSync(out, { recursive: true, force: true });
