@@ -49,17 +49,37 @@ if(NOT CORAL_PYTHON_ONLY)
   include(GoogleTest)
 endif()
 
-# coral_test(NAME SOURCES... LIBS ...): one GoogleTest binary beside the code it tests.
+# The tests of the parts that run threads carry the ctest label "concurrent" (coral_test's
+# CONCURRENT; the CLI and Python tests that run them set it themselves); `make test-sanitize` runs
+# them under ThreadSanitizer (`ctest -L concurrent` in build-tsan/). The target concurrent_tests
+# builds everything they run, and only that.
+if(NOT CORAL_PYTHON_ONLY)
+  add_custom_target(concurrent_tests)
+endif()
+# coral_concurrent(TARGET...): what a test labelled "concurrent" runs, built by concurrent_tests.
+function(coral_concurrent)
+  if(NOT CORAL_PYTHON_ONLY)
+    add_dependencies(concurrent_tests ${ARGN})
+  endif()
+endfunction()
+
+# coral_test(NAME [CONCURRENT] SOURCES... LIBS ...): one GoogleTest binary beside the code it
+# tests; CONCURRENT labels its tests "concurrent" (above).
 function(coral_test name)
   if(CORAL_PYTHON_ONLY)
     return()
   endif()
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "CONCURRENT" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE CORAL_DATA_DIR="${CORAL_DATA_DIR}"
                                              CORAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(properties TIMEOUT 600)
+  if(T_CONCURRENT)
+    list(APPEND properties LABELS concurrent)
+    coral_concurrent(${name})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 # coral_app_link(TARGET...): libraries linked into the coral binary.

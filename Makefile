@@ -34,14 +34,33 @@ format:
 clean:
 	rm -rf $(BUILD)
 
-# The suite under ASan+UBSan (build-asan/), then the platform tests under TSan (build-tsan/).
-.PHONY: test-sanitize
+# make test-sanitize: the whole suite, C++ and Python, under ASan+UBSan (build-asan/), then every
+# test labelled "concurrent" (CMakeLists.txt: core::WorkerPool, the MPE batch on two threads, the
+# platform, net, transport with a private Mosquitto, the robots' and fleet's missions, the CLI
+# tests that run them, Python's vector_env(threads=2)) under ThreadSanitizer (build-tsan/). Both
+# parts always run and report; the target fails if either does. Each part alone: test-asan,
+# test-tsan. The Python suites load the sanitizer's runtime first (python/CMakeLists.txt).
+# LeakSanitizer and ThreadSanitizer suppressions name the library and why (tools/*.supp).
+SANITIZE_BUILD_TYPE ?= RelWithDebInfo
+ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp
+TSAN_ENV = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tools/tsan.supp
+
+.PHONY: test-sanitize test-asan test-tsan
 test-sanitize: setup
-	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCORAL_SANITIZE=ON $(CMAKE_FLAGS) >/dev/null
+	@asan=passed; tsan=passed; \
+	$(MAKE) --no-print-directory test-asan || asan=FAILED; \
+	$(MAKE) --no-print-directory test-tsan || tsan=FAILED; \
+	echo "test-sanitize: ASan+UBSan $$asan, TSan $$tsan"; \
+	[ $$asan = passed ] && [ $$tsan = passed ]
+
+test-asan: setup
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=$(SANITIZE_BUILD_TYPE) -DCORAL_SANITIZE=ON $(CMAKE_FLAGS) >/dev/null
 	@cmake --build build-asan -j $(JOBS)
-	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-		LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp \
-		ctest --test-dir build-asan --output-on-failure -j $(JOBS)
-	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCORAL_TSAN=ON $(CMAKE_FLAGS) >/dev/null
-	@cmake --build build-tsan -j $(JOBS) --target platform_test
-	@TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 build-tsan/platform/platform_test
+	@$(ASAN_ENV) ctest --test-dir build-asan --output-on-failure -j $(JOBS)
+
+test-tsan: setup
+	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=$(SANITIZE_BUILD_TYPE) -DCORAL_TSAN=ON $(CMAKE_FLAGS) >/dev/null
+	@cmake --build build-tsan -j $(JOBS) --target concurrent_tests
+	@$(TSAN_ENV) ctest --test-dir build-tsan -L concurrent --output-on-failure -j $(JOBS)

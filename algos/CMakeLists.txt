@@ -36,6 +36,6 @@ target_link_libraries(coral_algos_ppo PUBLIC coral_envs coral_policy_approx cora
                       PRIVATE ${CORAL_OPENBLAS})
 target_include_directories(coral_algos_ppo PRIVATE ${CORAL_OPENBLAS_INCLUDE})
 coral_app_link(coral_algos_ppo)
-coral_test(ppo_test SOURCES marl/ppo_test.cc marl/dense_net_test.cc marl/pooled_critic_test.cc
+coral_test(ppo_test CONCURRENT SOURCES marl/ppo_test.cc marl/dense_net_test.cc marl/pooled_critic_test.cc
            marl/mappo_test.cc marl/fleet_ppo_test.cc
            LIBS coral_algos_ppo coral_policy_team)

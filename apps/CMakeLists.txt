@@ -68,9 +68,25 @@ if(coral_apps_tests)
 endif()
 
 # CLI tests: every apps/*_cli_test.py runs the built binary (python3 unittest), one ctest each.
+# Those of the missions (one process and over MQTT, and beside CPU hogs), of the platform's
+# containers over MQTT and HTTP, of the ACC and of the dashboard run the threaded parts end to
+# end: label "concurrent" (ThreadSanitizer runs them, CMakeLists.txt).
+set(coral_concurrent_cli_tests demo_cli_test fleet_demo_cli_test mission_robustness_cli_test
+                               platform_cli_test acl_cli_test web_cli_test)
+# Under ThreadSanitizer (several times slower) the missions with 8 and 16 robot processes over
+# MQTT at real speed need the machine to themselves: beside other tests, robot processes miss
+# their MQTT keep-alives, the broker declares them dead, and the mission fails for lack of time.
+set(coral_tsan_serial_cli_tests demo_cli_test fleet_demo_cli_test)
 file(GLOB coral_cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_cli_test.py)
 foreach(script ${coral_cli_tests})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND python3 ${script} $<TARGET_FILE:coral> ${CORAL_DATA_DIR})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  if(name IN_LIST coral_concurrent_cli_tests)
+    set_tests_properties(${name} PROPERTIES LABELS concurrent)
+  endif()
+  if(CORAL_TSAN AND name IN_LIST coral_tsan_serial_cli_tests)
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endforeach()
+coral_concurrent(coral coral-vision coral-robot)

@@ -12,6 +12,7 @@
 #include "robots/vision/aruco_calibration.h"
 #include "robots/vision/calibration.h"
 #include "robots/vision/footage.h"
+#include "robots/vision/video_source.h"
 
 namespace coral::apps {
 namespace {
@@ -26,7 +27,7 @@ struct CalibrateOptions {
 cv::Mat read_picture(const std::string& path) {
   cv::Mat picture = cv::imread(path, cv::IMREAD_COLOR);
   if (picture.empty()) {
-    cv::VideoCapture video(path);
+    cv::VideoCapture video = robots::vision::open_video_file(path);
     if (video.isOpened()) video.read(picture);
   }
   if (picture.empty())

@@ -6,6 +6,7 @@ import hashlib
 import hmac
 import json
 import os
+import re
 import signal
 import socket
 import struct
@@ -201,6 +202,24 @@ class CameraTest(unittest.TestCase):
         score = json.loads(r.stdout.strip().splitlines()[-1])["score"]
         self.assertLessEqual(score["mean_error"], 2.0)
         self.assertEqual(score["swaps"], 0)
+
+    def test_a_file_that_is_not_a_video_gets_coral_s_line_only(self):
+        # OpenCV opens files with one back-end (robots/vision/video_source.h): none of the others
+        # it has is tried, so none prints its warnings, and coral's error is all there is.
+        bad_video = os.path.join(self.tmp.name, "garbage.avi")
+        with open(bad_video, "w") as f:
+            f.write("this is not a video either\n")
+        r = coral("camera", "track", "--video", bad_video, check=False)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertEqual(len(r.stderr.splitlines()), 1, r.stderr)
+        self.assertRegex(r.stderr, "^coral: error: " + re.escape(bad_video) +
+                         r": cannot be read as a video \(give a .*\)\n$")
+        r = coral("camera", "calibrate", "--image", bad_video, "--points", "0,0=0,0;1,0=1,0;1,1=1,1;0,1=0,1",
+                  check=False)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertEqual(r.stderr, f"coral: error: {bad_video}: cannot be read as an image (PNG, JPEG, …) or a "
+                                   "video (give a picture the camera took)\n")
+        self.assertEqual(r.stdout, "")
 
     def test_bad_files_are_named(self):
         bad_video = os.path.join(self.tmp.name, "notavideo.avi")

@@ -24,6 +24,7 @@
 #include "robots/camera/udp.h"
 #include "robots/vision/clip_score.h"
 #include "robots/vision/led_tracker.h"
+#include "robots/vision/video_source.h"
 
 namespace coral::apps {
 namespace {
@@ -72,18 +73,22 @@ void run_track(const TrackOptions& o) {
   if (!o.camera_key.empty()) key = camera::CameraKey::load(o.camera_key);
 
   const std::string source = o.video.empty() ? o.device : o.video;
-  cv::VideoCapture capture;
-  if (o.video.empty())
-    capture.open(o.device, cv::CAP_V4L2);
-  else
-    capture.open(o.video);
+  // One back-end each (video_source.h): nothing else is probed, so a bad file prints only
+  // coral's line below.
+  cv::VideoCapture capture =
+      o.video.empty() ? vision::open_camera_device(o.device) : vision::open_video_file(o.video);
   cv::Mat frame;
-  if (!capture.isOpened() || !capture.read(frame) || frame.empty() || frame.type() != CV_8UC3)
-    throw core::Error(
-        source + ": cannot be read as " + (o.video.empty() ? "a V4L2 camera" : "a video"),
-        o.video.empty()
-            ? "check the device and that no other program holds it"
-            : "give a video OpenCV reads (e.g. Motion-JPEG AVI, as coral camera render writes)");
+  if (!capture.isOpened() || !capture.read(frame) || frame.empty() || frame.type() != CV_8UC3) {
+    if (o.video.empty())
+      throw core::Error(source + ": cannot be read as a V4L2 camera",
+                        "check the device and that no other program holds it");
+    throw core::Error(source + ": cannot be read as a video",
+                      vision::video_file_backend() == cv::CAP_FFMPEG
+                          ? "give a video FFmpeg reads: MP4, Matroska, the Motion-JPEG AVI of "
+                            "coral camera render, …"
+                          : "give a Motion-JPEG AVI, as coral camera render writes: this OpenCV "
+                            "reads no other video without FFmpeg");
+  }
   const double file_fps = o.video.empty() ? 0.0 : capture.get(cv::CAP_PROP_FPS);
   const double fps = file_fps > 0 ? file_fps : 30.0;
 

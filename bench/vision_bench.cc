@@ -26,6 +26,7 @@
 #include "robots/vision/clip_score.h"
 #include "robots/vision/footage_clip.h"
 #include "robots/vision/led_tracker.h"
+#include "robots/vision/video_source.h"
 
 using namespace coral::robots;
 using namespace coral::robots::vision;
@@ -49,7 +50,7 @@ Clip make_clip(const std::filesystem::path& root, const ClipCase& c, cv::Size si
   clip.robots = c.robots;
   clip.truth = render_clip(clip_config(c, size), clip.folder);
   clip.calibration = Calibration::load(clip.folder / "calibration.json");
-  cv::VideoCapture video((clip.folder / "video.avi").string());
+  cv::VideoCapture video = open_video_file((clip.folder / "video.avi").string());
   cv::Mat frame;
   while (video.read(frame)) clip.frames.push_back(frame.clone());
   return clip;

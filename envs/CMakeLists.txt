@@ -20,4 +20,4 @@ add_test(NAME mpe_exact_fp
 coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(coverage_world_test SOURCES coverage/coverage_world_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(fleet_test SOURCES fleet/fleet_test.cc LIBS coral_envs)
-coral_test(mpe_test SOURCES mpe/mpe_test.cc mpe/batch_test.cc mpe/assignment_baseline_test.cc LIBS coral_envs coral_rl_conformance)
+coral_test(mpe_test CONCURRENT SOURCES mpe/mpe_test.cc mpe/batch_test.cc mpe/assignment_baseline_test.cc LIBS coral_envs coral_rl_conformance)

@@ -8,5 +8,5 @@ coral_app_link(coral_net)
 add_library(coral_net_testing testing/raw_connection.cc)
 target_link_libraries(coral_net_testing PUBLIC coral_core)
 
-coral_test(net_test SOURCES http_request_parser_test.cc http_server_test.cc
+coral_test(net_test CONCURRENT SOURCES http_request_parser_test.cc http_server_test.cc
            LIBS coral_net coral_net_testing)

@@ -6,7 +6,7 @@ add_library(coral_platform
 target_link_libraries(coral_platform PUBLIC coral_acl coral_core Threads::Threads)
 coral_app_link(coral_platform)
 
-coral_test(platform_test SOURCES agent_test.cc behaviour_test.cc clock_test.cc management_test.cc
+coral_test(platform_test CONCURRENT SOURCES agent_test.cc behaviour_test.cc clock_test.cc management_test.cc
            protocols/protocols_test.cc LIBS coral_platform)
 
 # Platform benchmark (bench/platform_bench.cc): round trips and idle agents; a plain executable.

@@ -21,6 +21,7 @@ Platform::Platform(PlatformOptions options) : options_(std::move(options)) {
       "platform name \"" + options_.name + "\" is not valid");
   if (!options_.clock) options_.clock = std::make_shared<SteadyClock>();
   containers_.push_back(std::make_unique<Container>(*this, kMainContainerName, options_.scheduler));
+  main_container_ = containers_.front().get();
   if (options_.management_agents) {
     main_container().create_agent<AmsAgent>("ams");
     main_container().create_agent<DfAgent>("df");

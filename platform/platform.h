@@ -69,9 +69,10 @@ class Platform {
   Clock& clock() const { return *options_.clock; }
   /// The same, shared (for parts that outlive a container, e.g. a camera on the platform's time).
   const std::shared_ptr<Clock>& shared_clock() const { return options_.clock; }
-  /// The container hosting the AMS and the DF.
-  Container& main_container() { return *containers_.front(); }
-  /// Adds a peripheral container with its own scheduler.
+  /// The container hosting the AMS and the DF (thread-safe: it never changes).
+  Container& main_container() { return *main_container_; }
+  /// Adds a peripheral container with its own scheduler (thread-safe: the MQTT link adds one
+  /// from its own thread when a container joins).
   Container& create_container(const std::string& name, SchedulerOptions options = {});
   /// The AID `local_name@platform` with the platform's addresses.
   acl::AgentId make_aid(const std::string& local_name) const;
@@ -171,7 +172,10 @@ class Platform {
   std::vector<std::pair<ObserverId, std::function<void(const acl::AgentId&)>>> exit_observers_;
   ObserverId next_exit_observer_ = 0;
   std::mutex containers_mutex_;
-  std::vector<std::unique_ptr<Container>> containers_;
+  std::vector<std::unique_ptr<Container>> containers_;  // under containers_mutex_
+  // containers_.front(), set once by the constructor: read without containers_mutex_, since
+  // create_container() may grow containers_ on another thread meanwhile.
+  Container* main_container_ = nullptr;
 };
 
 }  // namespace coral::platform

@@ -37,6 +37,14 @@ pybind11_add_module(_coral NO_EXTRAS module.cc json_convert.cc numpy_support.cc 
                     coverage_bindings.cc policy_bindings.cc acl_bindings.cc)
 target_link_libraries(_coral PRIVATE ${coral_python_libraries})
 set_target_properties(_coral PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${coral_python_dir})
+# The module tells Python which sanitizer it was built with (`coral._coral.sanitizer`: "address",
+# "thread" or ""), so that tests of resident memory, which a sanitizer's shadow memory and
+# quarantine make meaningless, skip themselves and say why.
+if(CORAL_SANITIZE)
+  target_compile_definitions(_coral PRIVATE CORAL_SANITIZER="address")
+elseif(CORAL_TSAN)
+  target_compile_definitions(_coral PRIVATE CORAL_SANITIZER="thread")
+endif()
 
 # The package's Python files, copied into the build tree (a changed file re-runs the copy).
 file(GLOB_RECURSE coral_python_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/coral
@@ -53,6 +61,40 @@ endif()
 
 # The pytest suites, one ctest entry per file, with the interpreter found above and the
 # package of this build first on the path.
+set(coral_python_test_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+                                  "CORAL_DATA_DIR=${CORAL_DATA_DIR}" "CORAL_BUILD_DIR=${CMAKE_BINARY_DIR}")
+# Under a sanitizer the interpreter, which is not instrumented, loads the sanitizer's runtime
+# first (LD_PRELOAD), as an instrumented executable would, from the compiler that built the
+# module. ASan also needs libstdc++ preloaded: its interceptor of __cxa_throw finds the real one
+# when the runtime starts, before the module would bring libstdc++ in, and without it the first
+# C++ exception aborts. Python's objects come from malloc (PYTHONMALLOC=malloc), where
+# LeakSanitizer sees them. The interpreter leaves much of its memory behind at exit by design,
+# so its check at exit is off (":leak_check_at_exit=0", python/tests/conftest.py knows it):
+# instead the session ends with LeakSanitizer's check kept to the leaks that coral's code
+# allocated (conftest.py), while the interpreter still holds what it uses.
+if(CORAL_SANITIZE OR CORAL_TSAN)
+  if(CORAL_SANITIZE)
+    set(coral_sanitizer_runtimes libasan.so libstdc++.so)
+  else()
+    set(coral_sanitizer_runtimes libtsan.so)
+  endif()
+  set(coral_preload "")
+  foreach(runtime ${coral_sanitizer_runtimes})
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime}
+                    OUTPUT_VARIABLE runtime_path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${runtime_path}" OR NOT EXISTS "${runtime_path}")
+      message(FATAL_ERROR "python: ${CMAKE_CXX_COMPILER} -print-file-name=${runtime} finds no "
+                          "${runtime} for the sanitized Python tests; install the compiler's "
+                          "sanitizer runtime (Debian: the gcc package's libasan8/libtsan2)")
+    endif()
+    list(APPEND coral_preload "${runtime_path}")
+  endforeach()
+  list(JOIN coral_preload " " coral_preload)
+  list(APPEND coral_python_test_environment "LD_PRELOAD=${coral_preload}")
+  if(CORAL_SANITIZE)
+    list(APPEND coral_python_test_environment "PYTHONMALLOC=malloc")
+  endif()
+endif()
 file(GLOB coral_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
 foreach(test ${coral_python_tests})
   get_filename_component(name ${test} NAME_WE)
@@ -60,5 +102,15 @@ foreach(test ${coral_python_tests})
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_${name} PROPERTIES TIMEOUT 900
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CORAL_DATA_DIR=${CORAL_DATA_DIR};CORAL_BUILD_DIR=${CMAKE_BINARY_DIR}")
+                       ENVIRONMENT "${coral_python_test_environment}")
+  if(CORAL_SANITIZE)
+    # The interpreter's memory left at exit is not coral's (above); the value starts with ':'.
+    set_tests_properties(python_${name} PROPERTIES
+                         ENVIRONMENT_MODIFICATION "LSAN_OPTIONS=string_append::leak_check_at_exit=0")
+  endif()
 endforeach()
+# vector_env(threads=2) steps the batch on two threads: under ThreadSanitizer with the others.
+if(TEST python_test_mpe_vector)
+  set_tests_properties(python_test_mpe_vector PROPERTIES LABELS concurrent)
+  coral_concurrent(_coral)
+endif()

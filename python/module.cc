@@ -11,6 +11,13 @@ namespace py = pybind11;
 
 PYBIND11_MODULE(_coral, m) {
   m.doc() = "coral's C++ core: MPE, gridworld and coverage environments, policies, ACL";
+  // The sanitizer this module was built with ("address": ASan+UBSan, "thread": TSan, "": none),
+  // from python/CMakeLists.txt; tests that measure resident memory skip under one.
+#ifdef CORAL_SANITIZER
+  m.attr("sanitizer") = CORAL_SANITIZER;
+#else
+  m.attr("sanitizer") = "";
+#endif
   // The message of every core::Error names the file, field or input that was wrong.
   const auto& error = py::register_exception<coral::core::Error>(m, "Error", PyExc_ValueError);
   auto mpe = m.def_submodule("mpe", "MPE scenarios: one environment and batches");

@@ -15,9 +15,9 @@ target_link_libraries(coral_robots PUBLIC coral_core PRIVATE OpenSSL::Crypto)
 coral_app_link(coral_robots)
 
 coral_test(sphero_test SOURCES sphero/packet_test.cc LIBS coral_robots)
-coral_test(robot_simulator_test SOURCES sim/robot_simulator_test.cc LIBS coral_robots)
+coral_test(robot_simulator_test CONCURRENT SOURCES sim/robot_simulator_test.cc LIBS coral_robots)
 coral_test(simulated_link_test SOURCES sphero/simulated_link_test.cc LIBS coral_robots)
-coral_test(udp_link_test SOURCES sphero/udp_link_test.cc LIBS coral_robots)
+coral_test(udp_link_test CONCURRENT SOURCES sphero/udp_link_test.cc LIBS coral_robots)
 coral_test(camera_test SOURCES camera/camera_test.cc LIBS coral_robots)
 
 # The BLE link needs sdbus-c++ (Debian libsdbus-c++-dev); without it the rest of robots/ builds.
@@ -40,7 +40,7 @@ add_library(coral_robot_agents
   agents/mission.cc)
 target_link_libraries(coral_robot_agents PUBLIC coral_robots coral_platform coral_policy_team)
 coral_app_link(coral_robot_agents)
-coral_test(robot_agents_test SOURCES agents/agents_test.cc agents/fleet_test.cc LIBS coral_robot_agents)
+coral_test(robot_agents_test CONCURRENT SOURCES agents/agents_test.cc agents/fleet_test.cc LIBS coral_robot_agents)
 
 # Fleet benchmark (bench/mission_bench.cc): the mission with many robot agents in virtual time.
 add_executable(mission_bench ${PROJECT_SOURCE_DIR}/bench/mission_bench.cc)
@@ -57,7 +57,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d videoio imgcodecs
 add_library(coral_vision
   vision/calibration.cc vision/aruco_calibration.cc vision/kalman.cc
   vision/led_tracker.cc vision/camera_model.cc vision/footage.cc vision/footage_clip.cc
-  vision/vision_camera.cc vision/clip_score.cc)
+  vision/vision_camera.cc vision/clip_score.cc vision/video_source.cc)
 target_include_directories(coral_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(coral_vision PUBLIC coral_robots Eigen3::Eigen ${OpenCV_LIBS})
 # Not in coral_app_link: OpenCV goes only into coral-vision (apps/CMakeLists.txt, issue 26).

@@ -22,7 +22,7 @@ coral_app_link(coral_transport)
 add_library(coral_transport_testing testing/mosquitto_broker.cc testing/jade_peer.cc)
 target_link_libraries(coral_transport_testing PUBLIC coral_core)
 
-coral_test(transport_test SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_test.cc
+coral_test(transport_test CONCURRENT SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_test.cc
            http_mtp/http_mtp_test.cc http_mtp/http_client_test.cc
            LIBS coral_transport coral_transport_testing coral_net_testing PahoMqttCpp::paho-mqttpp3
                 PkgConfig::CPP_HTTPLIB)

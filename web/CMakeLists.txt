@@ -21,7 +21,7 @@ add_library(coral_web
 target_link_libraries(coral_web PUBLIC coral_platform coral_acl coral_net coral_core)
 coral_app_link(coral_web)
 
-coral_test(web_test SOURCES dashboard_test.cc run_curves_test.cc
+coral_test(web_test CONCURRENT SOURCES dashboard_test.cc run_curves_test.cc
            LIBS coral_web coral_net_testing PkgConfig::WEB_HTTPLIB)
 
 # The page in headless Chromium (playwright-core from npm, Debian's /usr/bin/chromium) against a

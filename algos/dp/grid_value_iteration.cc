@@ -52,6 +52,16 @@ struct SparseCells {
   std::ptrdiff_t terminals;
 };
 
+// The sweeps come in AVX-512, AVX2 and baseline clones, one chosen by the processor when the
+// program is loaded (an ifunc resolver the dynamic loader runs). Under ThreadSanitizer there is one
+// version only: the resolver would be instrumented too, and it runs before the sanitizer's runtime
+// is up, so the program would crash as it loads. (Every clone gives the same bits.)
+#if defined(__SANITIZE_THREAD__)
+#define CORAL_SWEEP_CLONES
+#else
+#define CORAL_SWEEP_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+
 /// The synchronous sweep over a padded grid: (rows+2) × (cols+2) cells whose border holds copies
 /// of the grid's edge cells, so that a move off the grid ("stay in place") reads the cell's own
 /// value and every neighbour is a fixed offset away. Row by row, w = r + γ v (the backed-up
@@ -61,9 +71,10 @@ struct SparseCells {
 /// loops are plain array code that the compiler vectorises (AVX-512 and AVX2 clones, chosen at
 /// load time by the processor; no FMA contraction, so every clone gives the same bits).
 /// Returns the largest change.
-__attribute__((target_clones("avx512f", "avx2", "default"))) double padded_sync_sweep(
-    const Stencil& g, double step_reward, std::ptrdiff_t stride, const SparseCells& cells,
-    const double* __restrict v, double* __restrict ring, double* __restrict out) {
+CORAL_SWEEP_CLONES double padded_sync_sweep(const Stencil& g, double step_reward,
+                                            std::ptrdiff_t stride, const SparseCells& cells,
+                                            const double* __restrict v, double* __restrict ring,
+                                            double* __restrict out) {
   const double gamma = g.gamma, pa = g.p_intended, ps = g.p_side;
   const int rows = g.rows, cols = g.cols;
   std::ptrdiff_t next_special = 0, next_terminal = 0;
@@ -114,10 +125,11 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) double padded_sync_
 /// border is refreshed), with `keep` (1 for updated cells, 0 for terminal and border cells)
 /// masking the largest change; terminal cells are reset to 0 afterwards. No per-row loop
 /// overhead, which dominates on a 30×30 grid. Same arithmetic as `combine`.
-__attribute__((target_clones("avx512f", "avx2", "default"))) double flat_sync_sweep(
-    const Stencil& g, std::ptrdiff_t stride, std::ptrdiff_t size, const SparseCells& cells,
-    const double* __restrict keep, const double* __restrict v, double* __restrict scaled_a,
-    double* __restrict scaled_s, double* __restrict out) {
+CORAL_SWEEP_CLONES double flat_sync_sweep(const Stencil& g, std::ptrdiff_t stride,
+                                          std::ptrdiff_t size, const SparseCells& cells,
+                                          const double* __restrict keep, const double* __restrict v,
+                                          double* __restrict scaled_a, double* __restrict scaled_s,
+                                          double* __restrict out) {
   const double gamma = g.gamma, pa = g.p_intended, ps = g.p_side, step = g.step_reward;
   for (std::ptrdiff_t k = 0; k < size; ++k) {
     const double w = step + gamma * v[k];

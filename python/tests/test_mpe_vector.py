@@ -1,7 +1,8 @@
 """coral.mpe's vector_env: shapes and dtypes, arrays that are views of the C++ batch's buffers
 (the same objects at every step, whose base is the batch and whose data pointer is the
-buffer's), no allocation and no memory growth over 10^5 steps, auto-reset, and the errors of
-bad actions."""
+buffer's), no allocation and no memory growth over 10^5 steps, auto-reset, the same numbers on
+two threads as on one (`make test-sanitize` runs this file under ThreadSanitizer too), and the
+errors of bad actions."""
 import resource
 import tracemalloc
 
@@ -9,6 +10,7 @@ import numpy as np
 import pytest
 
 import coral
+from coral import _coral
 from coral.mpe import simple_spread_v3
 
 
@@ -68,8 +70,9 @@ def test_auto_reset_in_the_same_step():
     assert all(env._core.episodes(e) == 3 for e in range(4))
 
 
-@pytest.mark.parametrize("kind", ["vector", "parallel"])
-def test_no_allocation_growth_over_100000_steps(kind):
+def stepper(kind):
+    """A function that plays `count` steps of a vector_env (one environment) or a parallel_env,
+    from actions made in advance, warmed up by 2000 steps."""
     if kind == "vector":
         env = simple_spread_v3.vector_env(num_envs=1, N=3, seed=3)
         env.reset()
@@ -91,13 +94,30 @@ def test_no_allocation_growth_over_100000_steps(kind):
                 env.step(blocks[k & 7])
 
     steps(2000)  # warm up
-    rss_before = rss_kib()
+    return steps
+
+
+@pytest.mark.parametrize("kind", ["vector", "parallel"])
+def test_no_allocation_growth_over_100000_steps(kind):
+    steps = stepper(kind)
     tracemalloc.start()
     before, _ = tracemalloc.get_traced_memory()
     steps(100_000)
     after, _ = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     assert after - before < 4096, f"{after - before} bytes still held by Python after 1e5 steps"
+
+
+# A sanitizer's allocator keeps freed memory in quarantine and adds shadow memory: the resident
+# size grows whatever the code does, so it says nothing about coral's allocations there.
+@pytest.mark.skipif(_coral.sanitizer != "",
+                    reason=f"resident memory is not the program's own under {_coral.sanitizer}"
+                           " sanitizer (quarantine, shadow memory)")
+@pytest.mark.parametrize("kind", ["vector", "parallel"])
+def test_no_resident_memory_growth_over_100000_steps(kind):
+    steps = stepper(kind)
+    rss_before = rss_kib()
+    steps(100_000)
     assert rss_kib() - rss_before < 2048, "the process grew by more than 2 MiB over 1e5 steps"
 
 
@@ -112,6 +132,32 @@ def test_vector_step_allocates_no_python_object():
     current, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     assert peak < 2048, f"a step allocated {peak} bytes of Python objects"
+
+
+@pytest.mark.parametrize("continuous", [False, True])
+def test_two_threads_step_the_numbers_of_one(continuous):
+    # 64 environments: four chunks of 16, so both threads step environments (envs/mpe/batch.cc).
+    envs, n = 64, 3
+    runs = []
+    for threads in (1, 2):
+        env = simple_spread_v3.vector_env(num_envs=envs, N=n, max_cycles=10, seed=11, threads=threads,
+                                          continuous_actions=continuous)
+        assert env.threads == threads
+        observations, _ = env.reset()
+        trace = [observations.copy()]
+        rng = np.random.default_rng(7)
+        for _ in range(25):  # through two auto-resets
+            if continuous:
+                actions = rng.random((envs, n, 5), dtype=np.float32)
+            else:
+                actions = rng.integers(0, 5, (envs, n)).astype(np.int32)
+            observations, rewards, terminations, truncations, infos = env.step(actions)
+            trace += [observations.copy(), rewards.copy(), truncations.copy(), infos["final_obs"].copy()]
+        runs.append(trace)
+    assert not np.array_equal(runs[0][0], runs[0][-4])  # the environments moved
+    assert sum(truncations.all() for truncations in runs[0][3::4]) == 2  # and ended twice
+    for one, two in zip(*runs):
+        assert np.array_equal(one, two)
 
 
 def test_int64_and_float64_actions_are_converted():

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 
 #include "core/error.h"
 #include "robots/vision/aruco_calibration.h"
@@ -18,6 +19,7 @@
 #include "robots/vision/footage_clip.h"
 #include "robots/vision/kalman.h"
 #include "robots/vision/led_tracker.h"
+#include "robots/vision/video_source.h"
 
 namespace coral::robots::vision {
 namespace {
@@ -187,7 +189,7 @@ TEST(Kalman, FollowsConstantVelocityAndReportsUncertainty) {
 
 // Tracks the clip in `folder` from its video; the fixes as rows.
 std::vector<TruthRow> track_clip(const std::filesystem::path& folder, int robots) {
-  cv::VideoCapture video((folder / "video.avi").string());
+  cv::VideoCapture video = open_video_file((folder / "video.avi").string());
   EXPECT_TRUE(video.isOpened());
   TrackerConfig config;
   config.colors = palette_for(robots);
@@ -225,6 +227,36 @@ TEST_P(RenderedClip, TrackerMeetsTheAccuracyTargets) {
 
 INSTANTIATE_TEST_SUITE_P(Clips, RenderedClip, ::testing::ValuesIn(test_clips()),
                          [](const auto& info) { return info.param.name; });
+
+// coral's footage opens with the one back-end of video_source.h, frame for frame, and so it does
+// with OpenCV's own Motion-JPEG reader (the back-end without FFmpeg); a file that is not a
+// video, or none, is not opened.
+TEST(VideoSource, OpensCoralsFootageWithItsOneBackEndOnly) {
+  const auto folder = temp_folder("video_source");
+  ClipConfig config = clip_config(test_clips().front());
+  config.seconds = 0.5;
+  render_clip(config, folder);
+  const std::string video = (folder / "video.avi").string();
+  for (const bool own_reader : {false, true}) {
+    const cv::VideoCaptureAPIs backend = own_reader ? cv::CAP_OPENCV_MJPEG : video_file_backend();
+    cv::VideoCapture capture =
+        own_reader ? cv::VideoCapture(video, cv::CAP_OPENCV_MJPEG) : open_video_file(video);
+    ASSERT_TRUE(capture.isOpened()) << backend;
+    EXPECT_EQ(capture.getBackendName(), cv::videoio_registry::getBackendName(backend));
+    EXPECT_EQ(capture.get(cv::CAP_PROP_FPS), 30.0);
+    int frames = 0;
+    for (cv::Mat frame; capture.read(frame); ++frames) {
+      EXPECT_EQ(frame.size(), cv::Size(640, 480));
+      EXPECT_EQ(frame.type(), CV_8UC3);
+    }
+    EXPECT_EQ(frames, 15) << backend;
+  }
+  const auto text = folder / "notavideo.avi";
+  std::ofstream(text) << "this is not a video\n";
+  EXPECT_FALSE(open_video_file(text.string()).isOpened());
+  EXPECT_FALSE(open_video_file((folder / "missing.avi").string()).isOpened());
+  std::filesystem::remove_all(folder);
+}
 
 TEST(LedTracker, RefusesAFrameOfAnotherSize) {
   TrackerConfig config;

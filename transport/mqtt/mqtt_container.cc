@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <random>
+#include <utility>
 
 #include <mqtt/async_client.h>
 #include <spdlog/spdlog.h>
@@ -92,10 +93,15 @@ void MqttContainer::start() {
     {
       std::lock_guard lock(mutex_);
       last_connect_ = std::chrono::steady_clock::now();
+      // The status goes out again from the watcher thread, not from here: Paho calls this
+      // handler holding its own lock, which publish() takes, and publish_status() publishes
+      // under publish_mutex_; taking publish_mutex_ here would deadlock with a status being
+      // published meanwhile (a watcher's or a sender's).
+      if (!first) republish_ = true;
     }
     if (!first) {
+      cv_.notify_all();
       event("reconnected to the broker");
-      publish_status();
     }
   });
   client_->set_connection_lost_handler(
@@ -235,12 +241,14 @@ void MqttContainer::watch_local_agents() {
   std::unique_lock lock(mutex_);
   auto next_look = std::chrono::steady_clock::now();
   while (!stopping_) {
-    cv_.wait_until(lock, next_look, [&] { return stopping_ || !deregistrations_.empty(); });
+    cv_.wait_until(lock, next_look,
+                   [&] { return stopping_ || republish_ || !deregistrations_.empty(); });
     if (stopping_) break;
     auto leaving = std::move(deregistrations_);
     deregistrations_.clear();
     const bool look = std::chrono::steady_clock::now() >= next_look;
-    const bool changed = look && local_agents() != published_agents_;
+    const bool reconnected = std::exchange(republish_, false);
+    const bool changed = reconnected || (look && local_agents() != published_agents_);
     lock.unlock();
     for (const auto& [container, agents] : leaving) {
       deregister_agents(container, agents);

@@ -141,6 +141,8 @@ class MqttContainer : public platform::MessageTransport,
   void drain_outboxes(std::chrono::milliseconds timeout);
   void apply_remote(const std::string& container, const Remote& before, const Remote& after);
   void deregister_agents(const std::string& container, const std::set<std::string>& agents);
+  // Announces this container and its agents (retained). Never from a Paho callback: they run
+  // under Paho's lock, which publishing takes, and this publishes under publish_mutex_.
   void publish_status();
   std::set<std::string> local_agents() const;
   void event(const std::string& line);
@@ -158,6 +160,9 @@ class MqttContainer : public platform::MessageTransport,
   std::condition_variable cv_;
   bool echoed_ = false;
   bool stopping_ = false;
+  // Set by the connected handler on a reconnect: the watcher publishes the status again
+  // (watch_local_agents; the handler runs under Paho's lock and must not publish itself).
+  bool republish_ = false;
   std::map<std::string, Remote> remotes_;          // container → status
   std::map<std::string, std::string> agent_home_;  // agent full name → container
   // The agents of the last status handed to the client (publish_status).
