@@ -20,6 +20,9 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
+#include <string>
+#include <vector>
 
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
@@ -159,6 +162,31 @@ void check_policy_options(const RobotArgs& a) {
                                               std::to_string(a.robots));
 }
 
+/// The agent's "state" lines, held back until "ready" is out: the protocol's first line is
+/// "ready", however soon the agent's first step runs.
+class ProtocolLines {
+ public:
+  void state(const std::string& line) {
+    std::lock_guard lock(mutex_);
+    if (ready_)
+      print_line(line);
+    else
+      held_.push_back(line);
+  }
+  void ready(const std::string& line) {
+    std::lock_guard lock(mutex_);
+    print_line(line);
+    for (const auto& held : held_) print_line(held);
+    held_.clear();
+    ready_ = true;
+  }
+
+ private:
+  std::mutex mutex_;
+  bool ready_ = false;
+  std::vector<std::string> held_;
+};
+
 /// With --service: SIGTERM and SIGINT blocked in this thread and every thread started after it,
 /// so that wait_for_stop() takes them.
 void block_stop_signals(sigset_t& signals) {
@@ -193,7 +221,8 @@ void run_robot(const RobotArgs& a) {
   if (fleet)
     fleet_policy.emplace(policy::read_fleet_policy(policy::read_policy_file(a.policy_fleet)));
   const std::string name = "robot" + std::to_string(a.robot);
-  RobotParts parts;  // before the platform: outlives the agent
+  ProtocolLines lines;  // before the platform: outlives the agent
+  RobotParts parts;     // before the platform: outlives the agent
   make_clock(a, parts);
   platform::PlatformOptions po;
   po.name = a.platform;
@@ -212,8 +241,8 @@ void run_robot(const RobotArgs& a) {
   const auto mqtt = make_link(platform, peripheral_link_options(a.broker, name), "--mqtt");
   platform.add_transport(mqtt);
   mqtt->start();  // the main container first knows the container, then the agent (its status)
-  auto observer = [](const robots::agents::RobotEvent& e) {
-    print_line(robot_protocol::to_json_line(robot_protocol::State{
+  auto observer = [&lines](const robots::agents::RobotEvent& e) {
+    lines.state(robot_protocol::to_json_line(robot_protocol::State{
         e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time), e.detail}));
   };
   using robots::camera::CameraFeedReceiver;
@@ -245,7 +274,7 @@ void run_robot(const RobotArgs& a) {
         });
     statistics = [agent] { return agent->statistics(); };
   }
-  print_line(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
+  lines.ready(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
   wait_for_stop(a, stop_signals);
   parts.pump->stop();
   const auto stats = statistics();

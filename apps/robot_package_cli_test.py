@@ -12,6 +12,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import unittest
 
 from mosquitto_support import Broker, free_port
@@ -19,6 +20,19 @@ from mosquitto_support import Broker, free_port
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
 BUILD = os.path.dirname(os.path.abspath(CORAL))
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+
+
+def first_line(proc, what, timeout=60):
+    """The first line `proc` prints; a test failure with its stderr if it prints none within
+    `timeout` or leaves (the process is killed first, so that its stderr ends)."""
+    lines = []
+    reader = threading.Thread(target=lambda: lines.append(proc.stdout.readline()), daemon=True)
+    reader.start()
+    reader.join(timeout)
+    if lines and lines[0]:
+        return lines[0]
+    proc.kill()
+    raise AssertionError(f"{what}: no line within {timeout} s: {proc.stderr.read()}")
 
 
 def sh(*args, **kw):
@@ -85,22 +99,25 @@ class RobotPackageTest(unittest.TestCase):
         main = subprocess.Popen([CORAL, "platform", "main", "--mqtt", broker.url], stdin=subprocess.PIPE,
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
-            line = main.stdout.readline()  # the main container is up: "ready platform coral …"
-            if not line.startswith("ready platform coral"):
-                self.fail("platform main: " + line + main.stderr.read())
+            line = first_line(main, "platform main")  # the main container is up
+            self.assertTrue(line.startswith("ready platform coral"), line)
             args = shlex.split(options.replace("tcp://coral-main.local:1883", broker.url).replace(
                 "/usr/share/coral/", self.root + "/usr/share/coral/")) + ["--camera-port", str(free_port())]
             robot = subprocess.Popen([os.path.join(self.root, "usr/bin/coral-robot"), "robot", "--service", *args],
                                      stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                      text=True)
-            first = robot.stdout.readline()  # blocks until the first line, or EOF if it left
-            if '"kind":"ready"' not in first:
-                self.fail("coral-robot: " + first + robot.stderr.read())
-            self.assertIsNone(robot.poll())  # stdin is /dev/null: a service stays
-            robot.send_signal(signal.SIGTERM)
-            out, err = robot.communicate(timeout=30)
-            self.assertEqual(robot.returncode, 0, err)
-            self.assertIn('"kind":"stats"', out)
+            try:
+                first = first_line(robot, "coral-robot")  # "ready" comes before any state line
+                self.assertIn('"kind":"ready"', first)
+                self.assertIsNone(robot.poll())  # stdin is /dev/null: a service stays
+                robot.send_signal(signal.SIGTERM)
+                out, err = robot.communicate(timeout=30)
+                self.assertEqual(robot.returncode, 0, err)
+                self.assertIn('"kind":"stats"', out)
+            finally:
+                if robot.poll() is None:
+                    robot.kill()
+                    robot.communicate()
         finally:
             main.kill()
             main.communicate()

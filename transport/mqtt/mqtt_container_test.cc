@@ -216,26 +216,38 @@ TEST(MqttContainer, AProxysFailedForwardReachesItsSender) {
   acl::AclMessage inform(acl::Performative::kInform);
   inform.sender = main.platform->make_aid("source");
   inform.receivers = {acl::AgentId("sink@P")};
-  inform.reply_with = "w1";
   for (int i = 0; i < 100; ++i) {
     inform.content = std::to_string(i);
+    inform.reply_with = "w" + std::to_string(i);
     main.platform->send(inform);
   }
-  ASSERT_TRUE(bounced.wait_for(1, 10s));
-  const acl::AclMessage failure = bounced.messages()[0];
+  // The proxy forwards on its own thread, one message after the other; the outbox stays full
+  // while the broker is away, so once the last message bounced, all 100 were handled.
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto failures = bounced.messages();
+        return !failures.empty() && failures.back().in_reply_to == "w99";
+      },
+      30s))
+      << bounced.messages().size() << " bounced";
+  const auto accepted = 100 - main.link->refused_count();
+  const auto failures = bounced.messages();
+  ASSERT_EQ(failures.size(), 100 - accepted);
+  const acl::AclMessage& failure = failures[0];  // the first one the full outbox refused
   EXPECT_EQ(failure.performative, acl::Performative::kFailure);
-  EXPECT_EQ(failure.in_reply_to, "w1");
+  EXPECT_EQ(failure.in_reply_to, "w" + std::to_string(accepted));
   EXPECT_NE(failure.content.find("cannot forward to container c1"), std::string::npos)
       << failure.content;
   EXPECT_NE(failure.content.find("bytes already wait for container c1"), std::string::npos)
       << failure.content;
-  // What was accepted arrives once the broker is back; every message is accounted for.
+  // What was accepted arrives once the broker is back, in order; every message is accounted for.
   broker.start();
-  const auto accepted = 100 - main.link->refused_count();
   ASSERT_TRUE(received.wait_for(accepted, 30s)) << received.messages().size() << " of " << accepted;
-  ASSERT_TRUE(bounced.wait_for(100 - accepted, 10s));
+  const auto messages = received.messages();
+  ASSERT_EQ(messages.size(), accepted);
+  for (std::size_t i = 0; i < messages.size(); ++i)
+    EXPECT_EQ(messages[i].content, std::to_string(i));
   EXPECT_EQ(bounced.messages().size(), 100 - accepted);
-  EXPECT_EQ(received.messages().back().content, std::to_string(accepted - 1));
 }
 
 TEST(MqttContainer, SpoofedAndMalformedFramesAreRejected) {
