@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "algos/marl/fleet_ppo.h"
 #include "algos/marl/marl.h"
+#include "algos/marl/presets.h"
 #include "apps/command.h"
 #include "apps/grid_common.h"
 #include "apps/marl_common.h"
@@ -23,20 +25,26 @@ constexpr const char* kFleetEnvName = "fleet_arena";
 
 bool fleet_task(const std::string& task) { return task == "any" || task == "assigned"; }
 
+/// What `coral arena train` was told. For the fleet's tasks, a setting left unset is the
+/// preset's (algos/marl/presets.h).
 struct TrainOptions {
-  std::string task, algo = "maac", out, curriculum;
-  int robots = 2, episodes = 5000, threads = 1, neighbours = 4, max_steps = 0, side = 400;
-  double goal_scale = 0;
-  long long steps = 4'000'000;
+  std::string task, algo, out, preset = "coral";
+  std::optional<std::string> curriculum;
+  int episodes = 5000, threads = 1, neighbours = 4, side = 400;
+  std::optional<int> robots, max_steps;
+  std::optional<double> goal_scale;
+  std::optional<long long> steps;
   double shaping_scale = 1, collision_reward = -1000;
   std::uint64_t seed = 0;
-  bool json = false, shaping = false, shield = false, free_goals = false;
-  CLI::Option *episodes_option = nullptr, *steps_option = nullptr;
+  bool json = false;
+  std::optional<bool> shaping, shield, free_goals;
+  CLI::Option* episodes_option = nullptr;
 };
 
 /// "2,4,8" → {2, 4, 8}; names the option and the entry that is not a team size.
 std::vector<int> parse_curriculum(const std::string& text) {
   std::vector<int> sizes;
+  if (text == "none") return sizes;
   std::stringstream in(text);
   std::string field;
   while (std::getline(in, field, ',')) {
@@ -59,23 +67,23 @@ std::vector<int> parse_curriculum(const std::string& text) {
 void run_fleet_train(const TrainOptions& o) {
   if (o.episodes_option->count() > 0)
     throw CLI::ValidationError("--episodes", "the fleet tasks train for --steps (robot-steps)");
-  algos::marl::FleetPpoConfig config;
-  config.variant = algos::marl::ppo_variant_from_name(o.algo);
-  config.env.task = envs::fleet::task_from_name(o.task);
-  config.env.robots = o.robots;
+  const auto task = envs::fleet::task_from_name(o.task);
+  algos::marl::FleetPpoConfig config =
+      algos::marl::fleet_ppo_preset(o.preset, task, o.robots.value_or(0));
+  config.variant = algos::marl::ppo_variant_from_name(o.algo.empty() ? "mappo" : o.algo);
   config.env.side = o.side;
   config.env.neighbours = o.neighbours;
-  config.env.goal_scale = o.goal_scale;
-  if (o.max_steps > 0) config.env.max_steps = o.max_steps;
-  config.env.shaping = o.shaping;
-  config.env.shield = o.shield;
-  if (o.free_goals && config.env.task != envs::fleet::Task::kAny)
+  config.env.goal_scale = o.goal_scale.value_or(config.env.goal_scale);
+  config.env.max_steps = o.max_steps.value_or(config.env.max_steps);
+  config.env.shaping = o.shaping.value_or(config.env.shaping);
+  config.env.shield = o.shield.value_or(config.env.shield);
+  if (o.free_goals.value_or(false) && task != envs::fleet::Task::kAny)
     throw CLI::ValidationError("--free-goals", "only for --task any (coverage)");
-  config.env.free_goals = o.free_goals;
+  config.env.free_goals = o.free_goals.value_or(config.env.free_goals);
   config.env.shaping_scale = o.shaping_scale;
   config.env.collision_reward = o.collision_reward;
-  if (!o.curriculum.empty()) config.curriculum = parse_curriculum(o.curriculum);
-  config.robot_steps = o.steps;
+  if (o.curriculum) config.curriculum = parse_curriculum(*o.curriculum);
+  config.robot_steps = o.steps.value_or(config.robot_steps);
   config.threads = o.threads;
   config.seed = o.seed;
   config.validate();
@@ -134,24 +142,27 @@ void run_fleet_train(const TrainOptions& o) {
       "200 episodes (N = %d, sampling the softmax): success %.1f %%, collision %.1f %%, timeout "
       "%.1f %%, mean "
       "steps %.1f\npolicy: %s\n",
-      o.robots, 100 * eval.success_rate, 100 * eval.collision_rate, 100 * eval.timeout_rate,
-      eval.mean_steps, policy_path.string().c_str());
+      config.env.robots, 100 * eval.success_rate, 100 * eval.collision_rate,
+      100 * eval.timeout_rate, eval.mean_steps, policy_path.string().c_str());
 }
 
 void run_train(const TrainOptions& o) {
   const bool fleet = fleet_task(o.task), ppo = o.algo == "mappo" || o.algo == "ippo";
-  if (fleet != ppo)
+  if (!o.algo.empty() && fleet != ppo)
     throw CLI::ValidationError("--algo", fleet ? "the fleet tasks (any, assigned) train with "
                                                  "mappo or ippo"
                                                : "the thesis' tasks (landmarks, stations) train "
                                                  "with maac, hq or cq");
   if (fleet) return run_fleet_train(o);
-  if (o.robots > 16)
-    throw CLI::ValidationError("--robots", "the thesis' tasks take 1 to 16 robots");
-  if (o.steps_option->count() > 0 || !o.curriculum.empty() || o.shaping || o.shield || o.free_goals)
-    throw CLI::ValidationError("--steps/--curriculum/--shaping/--shield/--free-goals",
-                               "only for --task any|assigned");
-  const auto training = train_arena_team(o.task, o.robots, marl_methods().at(o.algo), o.episodes,
+  const int robots = o.robots.value_or(2);
+  if (robots > 16) throw CLI::ValidationError("--robots", "the thesis' tasks take 1 to 16 robots");
+  if (o.steps || o.curriculum || o.shaping || o.shield || o.free_goals || o.goal_scale ||
+      o.max_steps)
+    throw CLI::ValidationError(
+        "--steps/--curriculum/--shaping/--shield/--free-goals/--goal-scale/--max-steps",
+        "only for --task any|assigned (the thesis' tasks are the thesis' whatever --preset)");
+  const std::string algo = o.algo.empty() ? "maac" : o.algo;
+  const auto training = train_arena_team(o.task, robots, marl_methods().at(algo), o.episodes,
                                          o.seed, RunFolder(o.out));
   const auto& result = training.result;
   const auto& eval = training.evaluation;
@@ -159,8 +170,8 @@ void run_train(const TrainOptions& o) {
   const auto blocks = algos::marl::block_statistics({result.episodes}, 200);
   if (o.json) {
     std::cout << core::Json{{"task", o.task},
-                            {"robots", o.robots},
-                            {"algo", o.algo},
+                            {"robots", robots},
+                            {"algo", algo},
                             {"episodes", o.episodes},
                             {"wall_seconds", seconds},
                             {"steps", result.total_steps},
@@ -175,8 +186,8 @@ void run_train(const TrainOptions& o) {
     return;
   }
   std::printf("arena, task %s, %d robots, %s: %d episodes, %llu steps in %.2f s\n", o.task.c_str(),
-              o.robots, o.algo.c_str(), o.episodes,
-              static_cast<unsigned long long>(result.total_steps), seconds);
+              robots, algo.c_str(), o.episodes, static_cast<unsigned long long>(result.total_steps),
+              seconds);
   print_blocks(std::cout, blocks);
   std::printf(
       "200 random starts with the learned policy: success %.1f %%, collision %.1f %%, timeout %.1f "
@@ -327,29 +338,42 @@ void setup_arena(CLI::App& root) {
                    "per episode)")
       ->required()
       ->check(CLI::IsMember({"landmarks", "stations", "any", "assigned"}));
-  train->add_option("--robots", t->robots, "robots (default 2, the thesis'; the fleet's up to 256)")
+  train
+      ->add_option("--robots", t->robots,
+                   "robots: the thesis' tasks 1 to 16 (default 2); the fleet's up to 256 (default "
+                   "16 for assigned, 8 for any; --preset thesis 2)")
       ->check(CLI::Range(1, 256));
   train
       ->add_option("--algo", t->algo,
-                   "maac (default), hq or cq for the thesis' tasks; mappo or ippo for the fleet's")
+                   "maac (default), hq or cq for the thesis' tasks; mappo (default) or ippo for "
+                   "the fleet's")
       ->check(CLI::IsMember({"maac", "hq", "cq", "mappo", "ippo"}));
+  train
+      ->add_option("--preset", t->preset,
+                   "fleet: the settings to start from: coral (default; the README's recipes) or "
+                   "thesis (the thesis' rewards and moves); the options below override them "
+                   "(algos/marl/presets.h)")
+      ->check(CLI::IsMember({"coral", "thesis"}));
   t->episodes_option =
       train->add_option("--episodes", t->episodes, "training episodes (default 5000)")
           ->check(CLI::PositiveNumber);
-  t->steps_option =
-      train->add_option("--steps", t->steps, "fleet: robot-steps in all (default 4000000)")
-          ->check(CLI::PositiveNumber);
-  train->add_option(
-      "--curriculum", t->curriculum,
-      "fleet: team sizes trained before --robots, e.g. 2,4 (equal shares of --steps)");
-  train->add_flag("--shaping", t->shaping,
-                  "fleet: potential-based shaping toward the goals while training");
-  train->add_flag("--shield", t->shield,
+  train
+      ->add_option("--steps", t->steps,
+                   "fleet: robot-steps in all (coral: 1.5 M per robot for assigned, 2 M for any; "
+                   "thesis 4 M)")
+      ->check(CLI::PositiveNumber);
+  train->add_option("--curriculum", t->curriculum,
+                    "fleet: team sizes trained before --robots, e.g. 2,4 (equal shares of "
+                    "--steps), or none (coral: 4, 8, … below --robots; thesis none)");
+  add_preset_flag(*train, "shaping", t->shaping,
+                  "fleet: potential-based shaping toward the goals while training (coral on, "
+                  "thesis off)");
+  add_preset_flag(*train, "shield", t->shield,
                   "fleet: a move that could touch another robot is not made (no collisions); "
-                  "the policy file keeps it, so eval runs it too");
-  train->add_flag("--free-goals", t->free_goals,
+                  "the policy file keeps it, so eval runs it too (coral on, thesis off)");
+  add_preset_flag(*train, "free-goals", t->free_goals,
                   "fleet, task any: goals another robot holds are left out of the k nearest a "
-                  "robot sees (the policy file keeps it)");
+                  "robot sees; the policy file keeps it (coral on for any, thesis off)");
   train
       ->add_option("--shaping-scale", t->shaping_scale,
                    "fleet: the shaping potential's scale (default 1: a move toward the goal "
@@ -359,11 +383,14 @@ void setup_arena(CLI::App& root) {
                     "fleet: a collider's reward while training (default −1000, the thesis')");
   train
       ->add_option("--goal-scale", t->goal_scale,
-                   "fleet: also see each goal within this many units, clipped (default 0: off)")
+                   "fleet: also see each goal within this many units, clipped (coral 8, thesis 0: "
+                   "off)")
       ->check(CLI::NonNegativeNumber);
   train->add_option("--neighbours", t->neighbours, "fleet: k nearest goals/robots seen (default 4)")
       ->check(CLI::Range(1, 64));
-  train->add_option("--max-steps", t->max_steps, "fleet: steps before a timeout (default 3000)")
+  train
+      ->add_option("--max-steps", t->max_steps,
+                   "fleet: steps before a timeout (coral 500, thesis 3000)")
       ->check(CLI::PositiveNumber);
   train->add_option("--side", t->side, "fleet: the arena's side (default 400)")
       ->check(CLI::Range(10, 100000));

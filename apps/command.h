@@ -8,7 +8,9 @@
 /// 2 wrong arguments (any `CLI::ParseError`, including `CLI::ValidationError` thrown by a
 /// command for a semantic argument error).
 
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,15 @@ inline CLI::App& command_group(CLI::App& parent, const std::string& name,
   CLI::App* group = parent.add_subcommand(name, description);
   group->require_subcommand(1);
   return *group;
+}
+
+/// A setting a preset decides and the command line may override: `--NAME` turns it on,
+/// `--no-NAME` off, neither leaves `value` empty (the preset's).
+inline void add_preset_flag(CLI::App& app, const std::string& name, std::optional<bool>& value,
+                            const std::string& description) {
+  app.add_flag_function(
+      "--" + name + ",!--no-" + name, [&value](std::int64_t count) { value = count > 0; },
+      description);
 }
 
 #define CORAL_REGISTER_COMMAND(name, setup_function)                                    \

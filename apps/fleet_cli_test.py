@@ -20,7 +20,7 @@ class Fleet(unittest.TestCase):
             for threads in ("1", "2"):
                 run = os.path.join(tmp, f"run{threads}")
                 out = json.loads(coral("arena", "train", "--task", "assigned", "--algo", "mappo", "--robots", "2",
-                                       "--curriculum", "1", "--shaping", "--threads", threads, "--json", "--out", run,
+                                       "--preset", "thesis", "--curriculum", "1", "--shaping", "--threads", threads, "--json", "--out", run,
                                        "--steps", "32768", *SMALL).stdout)
                 self.assertEqual(out["robot_steps"], 32768)  # a 64-step rollout of 256 robots a stage
                 self.assertEqual(set(out["evaluation"]), {"episodes", "success_rate", "collision_rate",
@@ -48,7 +48,8 @@ class Fleet(unittest.TestCase):
             self.assertAlmostEqual(out["success_rate"] + out["collision_rate"] + out["timeout_rate"], 1.0)
             # The shield: kept in the policy file, run by eval unless turned off; no collisions.
             shielded = os.path.join(tmp, "shielded")
-            coral("arena", "train", "--task", "any", "--algo", "ippo", "--robots", "4", "--shield", "--goal-scale", "8",
+            coral("arena", "train", "--task", "any", "--algo", "ippo", "--robots", "4", "--preset", "thesis", "--shield",
+                  "--goal-scale", "8",
                   "--out", shielded, "--steps", "16384", "--side", "200", "--max-steps", "80", "--seed", "3")
             policy = os.path.join(shielded, "policy.json")
             with open(policy) as f:
@@ -77,6 +78,33 @@ class Fleet(unittest.TestCase):
                          "--out", os.path.join(tmp, "x"), check=False)
             self.assertEqual(proc.returncode, 2)
             self.assertIn("only for --task any", proc.stderr)
+
+    def test_the_presets_and_what_the_command_line_overrides(self):
+        def config(*args):
+            with tempfile.TemporaryDirectory() as tmp:
+                coral("arena", "train", *args, "--steps", "8192", "--side", "200", "--out", tmp)
+                with open(os.path.join(tmp, "config.json")) as f:
+                    c = json.load(f)
+                return c["env"]["config"], c["learner"]
+        env, learner = config("--task", "any")  # the README's recipe for any
+        self.assertEqual((env["robots"], env["shield"], env["free_goals"], env["goal_scale"], env["max_steps"]),
+                         (8, True, True, 8, 500))
+        self.assertEqual((learner["algo"], learner["curriculum"]), ("mappo", [4]))
+        self.assertTrue(learner["env"]["shaping"])  # shaped while training, evaluated without
+        self.assertFalse(env["shaping"])
+        env, learner = config("--task", "assigned", "--robots", "6")
+        self.assertEqual((env["robots"], env["free_goals"], learner["curriculum"]), (6, False, [4]))
+        env, learner = config("--task", "assigned", "--preset", "thesis")
+        self.assertEqual((env["robots"], env["shield"], env["goal_scale"], env["max_steps"]), (2, False, 0, 3000))
+        self.assertEqual((learner["curriculum"], learner["env"]["shaping"]), ([], False))
+        env, learner = config("--task", "any", "--robots", "4", "--no-shield", "--no-free-goals", "--curriculum",
+                              "none", "--max-steps", "90", "--algo", "ippo")
+        self.assertEqual((env["shield"], env["free_goals"], env["max_steps"], learner["algo"]), (False, False, 90, "ippo"))
+        env, _ = config("--task", "any", "--robots", "2", "--preset", "thesis", "--shield", "--goal-scale", "3")
+        self.assertEqual((env["shield"], env["goal_scale"]), (True, 3))
+        proc = coral("arena", "train", "--task", "any", "--preset", "paper", "--out", "x", check=False)
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn("coral,thesis", proc.stderr)
 
     def test_bad_inputs_are_named(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -232,6 +232,21 @@ class MpeReplay(unittest.TestCase):
             r = coral("mpe", "eval", "--policy", "/no/such.json", check=False)
             self.assertEqual(r.returncode, 2)
 
+    def test_train_starts_from_its_preset_and_the_command_line_overrides_it(self):
+        def learner(*args):
+            with tempfile.TemporaryDirectory() as tmp:
+                coral("mpe", "train", "--steps", "3200", *args, "--out", tmp)
+                with open(os.path.join(tmp, "config.json")) as f:
+                    c = json.load(f)["learner"]
+                return c["envs"], c["epochs"], c["time_feature"], c["assigned_landmark"]
+        self.assertEqual(learner(), (32, 5, True, True))  # the recipe that reaches the baseline
+        self.assertEqual(learner("--preset", "paper"), (128, 10, False, False))  # the MAPPO paper's
+        self.assertEqual(learner("--preset", "paper", "--time-feature", "--envs", "8"), (8, 10, True, False))
+        self.assertEqual(learner("--no-assigned-landmark", "--epochs", "2"), (32, 2, True, False))
+        r = coral("mpe", "train", "--preset", "thesis", "--out", "x", check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("coral,paper", r.stderr)
+
     def test_train_with_the_assigned_landmark_writes_a_policy_eval_reads(self):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "run")

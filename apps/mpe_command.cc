@@ -11,8 +11,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "algos/marl/mappo.h"
+#include "algos/marl/presets.h"
 #include "apps/command.h"
 #include "apps/run_folder.h"
 #include "core/error.h"
@@ -184,24 +186,42 @@ void run_bench(const BenchArgs& a) {
   }
 }
 
+/// What `coral mpe train` was told: the preset, and every setting given on the command line
+/// (unset: the preset's, algos/marl/presets.h).
 struct TrainArgs {
+  std::string preset = "coral";
   std::string algo = "mappo";
   std::string critic = "concat";
   int agents = 3;
-  long long steps = 2'000'000;
-  int envs = 128;
-  int epochs = 10;
-  int minibatches = 1;
-  float lr = 7e-4f;
-  float entropy = 0.01f;
-  int hidden = 64;
-  bool time_feature = false;
-  bool assigned_landmark = false;
+  std::optional<long long> steps;
+  std::optional<int> envs, epochs, minibatches, hidden;
+  std::optional<float> lr, entropy;
+  std::optional<bool> time_feature, assigned_landmark;
   int threads = 1;
   std::uint64_t seed = 0;
   std::string out;
   bool json = false;
 };
+
+/// The preset's settings with what the command line gave over them.
+algos::marl::MappoConfig train_config(const TrainArgs& a) {
+  algos::marl::MappoConfig config = algos::marl::mappo_preset(a.preset);
+  config.variant = algos::marl::ppo_variant_from_name(a.algo);
+  config.critic = algos::marl::critic_kind_from_name(a.critic);
+  config.env.agents = a.agents;
+  config.env_steps = a.steps.value_or(config.env_steps);
+  config.envs = a.envs.value_or(config.envs);
+  config.epochs = a.epochs.value_or(config.epochs);
+  config.minibatches = a.minibatches.value_or(config.minibatches);
+  config.actor_lr = config.critic_lr = a.lr.value_or(config.actor_lr);
+  config.entropy = a.entropy.value_or(config.entropy);
+  config.hidden = a.hidden.value_or(config.hidden);
+  config.time_feature = a.time_feature.value_or(config.time_feature);
+  config.assigned_landmark = a.assigned_landmark.value_or(config.assigned_landmark);
+  config.threads = a.threads;
+  config.seed = a.seed;
+  return config;
+}
 
 core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
   return {{"N", c.agents},
@@ -211,21 +231,7 @@ core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
 }
 
 void run_train(const TrainArgs& a) {
-  algos::marl::MappoConfig config;
-  config.variant = algos::marl::ppo_variant_from_name(a.algo);
-  config.critic = algos::marl::critic_kind_from_name(a.critic);
-  config.env.agents = a.agents;
-  config.env_steps = a.steps;
-  config.envs = a.envs;
-  config.epochs = a.epochs;
-  config.minibatches = a.minibatches;
-  config.actor_lr = config.critic_lr = a.lr;
-  config.entropy = a.entropy;
-  config.hidden = a.hidden;
-  config.time_feature = a.time_feature;
-  config.assigned_landmark = a.assigned_landmark;
-  config.threads = a.threads;
-  config.seed = a.seed;
+  const algos::marl::MappoConfig config = train_config(a);
   const RunFolder folder(a.out);
   folder.write_config("coral mpe train", config.to_json(), "simple_spread_v3",
                       spread_env_json(config.env));
@@ -349,11 +355,19 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::IsMember({"concat", "pooled"}));
   train->add_option("--agents", tr->agents, "agents (and landmarks), default 3")
       ->check(CLI::Range(1, 64));
-  train->add_option("--steps", tr->steps, "environment steps in all, default 2 000 000")
+  train
+      ->add_option("--preset", tr->preset,
+                   "the settings to start from: coral (default; reaches the assignment "
+                   "baseline) or paper (the MAPPO paper's MPE settings); the options below "
+                   "override them (algos/marl/presets.h)")
+      ->check(CLI::IsMember({"coral", "paper"}));
+  train
+      ->add_option("--steps", tr->steps,
+                   "environment steps in all (coral 3 000 000, paper 2 000 000)")
       ->check(CLI::Range(1LL, 10'000'000'000LL));
-  train->add_option("--envs", tr->envs, "rollout environments, default 128")
+  train->add_option("--envs", tr->envs, "rollout environments (coral 32, paper 128)")
       ->check(CLI::Range(1, 65536));
-  train->add_option("--epochs", tr->epochs, "PPO epochs per rollout, default 10")
+  train->add_option("--epochs", tr->epochs, "PPO epochs per rollout (coral 5, paper 10)")
       ->check(CLI::Range(1, 1000));
   train
       ->add_option("--minibatches", tr->minibatches,
@@ -365,11 +379,12 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(0.0f, 10.0f));
   train->add_option("--hidden", tr->hidden, "units per hidden layer, default 64")
       ->check(CLI::Range(1, 4096));
-  train->add_flag("--time-feature", tr->time_feature,
-                  "the critic also reads the elapsed fraction of the episode (off: the paper's)");
-  train->add_flag("--assigned-landmark", tr->assigned_landmark,
+  add_preset_flag(
+      *train, "time-feature", tr->time_feature,
+      "the critic also reads the elapsed fraction of the episode (coral on, paper off)");
+  add_preset_flag(*train, "assigned-landmark", tr->assigned_landmark,
                   "the actor also reads the landmark the optimal assignment, computed from the "
-                  "agent's own observation, gives it (off: the paper's actor)");
+                  "agent's own observation, gives it (coral on, paper off)");
   train->add_option("--threads", tr->threads, "threads stepping the environments, default 1")
       ->check(CLI::Range(1, 1024));
   train->add_option("--seed", tr->seed, "seed, default 0");

@@ -59,6 +59,7 @@ core::Json FleetPpoConfig::to_json() const {
           {"activation", "relu"},
           {"critic", variant == PpoVariant::kIppo ? "own observation"
                                                   : "own observation + team features (pooled)"},
+          {"env", env.to_json()},  // as trained: the shaping and the collision reward too
           {"seed", seed},
           {"threads", threads}};
 }

@@ -2,7 +2,8 @@
 # The fleet-arena table of bench/RESULTS.md (issue 15): MAPPO/IPPO on `coral arena train --task
 # assigned` with and without the shield, each policy evaluated at N = 2 … 64 (sampling, 3000-step
 # timeout, 100 episodes), and the thesis' MAAC/HQ on their landmarks task. Not part of `make
-# bench` (about 70 core-minutes); runs two trainings at a time.
+# bench` (about 70 core-minutes); runs two trainings at a time. Each row starts from --preset
+# thesis and names what it changes.
 # Usage: bench/learning/fleet_arena.sh BUILD_DIR OUT_DIR
 set -euo pipefail
 build="${1:?usage: fleet_arena.sh BUILD_DIR OUT_DIR}"
@@ -16,7 +17,7 @@ run() {  # NAME SIZES… -- TRAIN ARGS…
   while [ "$1" != "--" ]; do sizes+=("$1"); shift; done
   shift
   local start=$SECONDS
-  "$coral" arena train "$@" --json --out "$out/$name" > "$out/$name.train.json"
+  "$coral" arena train --preset thesis "$@" --json --out "$out/$name" > "$out/$name.train.json"
   echo "$name: trained in $((SECONDS - start)) s: $(cat "$out/$name.train.json")"
   for n in "${sizes[@]}"; do
     echo "$name N=$n $("$coral" arena eval --policy "$out/$name/policy.json" --robots "$n" \

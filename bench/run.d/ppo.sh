@@ -20,7 +20,7 @@ for n in 3 8; do
   for threads in 1 2; do
     best_coral="" best_torch=""
     for _ in $(seq "$repeats"); do
-      "$build/coral" mpe train --algo mappo --agents "$n" --steps $((updates * 3200)) --epochs 5 \
+      "$build/coral" mpe train --preset paper --algo mappo --agents "$n" --steps $((updates * 3200)) --epochs 5 \
         --threads "$threads" --seed 1 --out "$out/run" --json >"$out/coral.json"
       c=$("$py" -c 'import json,sys; s=json.load(open(sys.argv[1])); print(s["update_seconds"]/s["updates"])' "$out/coral.json")
       # PyTorch's best of two set-ups: OpenBLAS's pool as wide as torch's, or one BLAS thread
