@@ -35,6 +35,10 @@ endif()
 # Only the Python module and the libraries it links (what `pip install .` builds through
 # pyproject.toml): no command line, no tests, so neither CLI11 nor GoogleTest is needed.
 option(CORAL_PYTHON_ONLY "Build only the Python module coral (python/)" OFF)
+# Only the robot's process (coral-robot) and the unit tests of the modules it is made of: what
+# `make robot-arm64` cross-builds for the robot's own computer (cmake/aarch64-linux-gnu.cmake).
+# No OpenCV, BLAS, cairo or Python.
+option(CORAL_ROBOT_ONLY "Build only coral-robot and the tests of its modules" OFF)
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -97,6 +101,9 @@ set(CORAL_SKIP_MODULES "" CACHE STRING "Modules to leave out of this build (for 
 if(CORAL_PYTHON_ONLY)
   list(APPEND CORAL_SKIP_MODULES algos platform net transport robots web apps bench fuzz)
 endif()
+if(CORAL_ROBOT_ONLY)
+  list(APPEND CORAL_SKIP_MODULES algos viz web python bench fuzz)
+endif()
 foreach(module core rl envs policy algos viz acl platform net transport robots web python apps bench fuzz)
   if(module IN_LIST CORAL_SKIP_MODULES)
     continue()
@@ -105,6 +112,10 @@ foreach(module core rl envs policy algos viz acl platform net transport robots w
     add_subdirectory(${module})
   endif()
 endforeach()
+
+if(CORAL_ROBOT_ONLY)
+  return()  # the checks of the sources below run in the host's build
+endif()
 
 # Every C++ source as .clang-format says (`make format` fixes them).
 add_test(NAME formatted

@@ -4,7 +4,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all setup configure build test demo bench format clean
+.PHONY: all setup configure build test demo bench format clean robot-arm64 test-arm64
 
 all: build
 
@@ -32,7 +32,26 @@ format:
 	@python3 tools/check_format.py . --fix
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(ARM64_BUILD)
+
+# make robot-arm64: the robot's process cross-built for a Raspberry Pi (aarch64) in build-arm64/
+# (cmake/aarch64-linux-gnu.cmake, CORAL_ROBOT_ONLY: coral-robot and the unit tests of its modules)
+# and its Debian package, build-arm64/package/coral-robot_VERSION_arm64.deb. scripts/setup arm64
+# installs the cross compilers, qemu and the arm64 libraries first.
+# make test-arm64: those unit tests under qemu-aarch64-static, then apps/robot_arm64_test.py: the
+# binary and its package, and missions whose arm64 robot processes (under qemu) join this
+# machine's main container over a real Mosquitto.
+ARM64_BUILD ?= build-arm64
+robot-arm64:
+	@scripts/setup arm64
+	@cmake -S . -B $(ARM64_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCORAL_ROBOT_ONLY=ON \
+		-DCMAKE_TOOLCHAIN_FILE=$(CURDIR)/cmake/aarch64-linux-gnu.cmake >/dev/null
+	@cmake --build $(ARM64_BUILD) -j $(JOBS)
+	@scripts/robot-package $(ARM64_BUILD) $(ARM64_BUILD)/package
+
+test-arm64: robot-arm64 build
+	@ctest --test-dir $(ARM64_BUILD) --output-on-failure -j $(JOBS)
+	@python3 apps/robot_arm64_test.py $(BUILD)/coral $(ARM64_BUILD)
 
 # make test-sanitize: the whole suite, C++ and Python, under ASan+UBSan (build-asan/), then every
 # test labelled "concurrent" (CMakeLists.txt: core::WorkerPool, the MPE batch on two threads, the

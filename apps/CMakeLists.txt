@@ -19,6 +19,19 @@ set(coral_robot_units fleet_task.cc mqtt_link.cc robot_protocol.cc)
 add_library(coral_apps_robot STATIC ${coral_robot_units} ${coral_fleet_policy_cc})
 target_link_libraries(coral_apps_robot PUBLIC coral_core CLI11::CLI11 coral_robot_agents
                                               coral_transport coral_envs coral_policy)
+add_library(coral_main OBJECT main.cc)
+target_link_libraries(coral_main PRIVATE coral_core CLI11::CLI11)
+add_executable(coral-robot $<TARGET_OBJECTS:coral_main> robot_command.cc)
+target_link_libraries(coral-robot PRIVATE coral_apps_robot)
+# Shared libraries a binary does not use are left out of what it needs (the robot's process
+# loads no more than it calls).
+target_link_options(coral-robot PRIVATE -Wl,--as-needed)
+set_target_properties(coral-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(CORAL_ROBOT_ONLY)  # the robot's process alone (make robot-arm64), and the tests of its units
+  coral_test(robot_units_test SOURCES robot_protocol_test.cc LIBS coral_apps_robot)
+  return()
+endif()
+
 # The units the other subcommands share (every apps/*.cc that is neither a subcommand, main.cc,
 # a test, the robot's units nor the vision's): a library, so that their tests link them too.
 file(GLOB coral_apps_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
@@ -41,8 +54,6 @@ endforeach()
 set(coral_camera_commands ${coral_command_sources})
 list(FILTER coral_camera_commands INCLUDE REGEX "/camera_[a-z_]*_command\\.cc$")
 list(FILTER coral_command_sources EXCLUDE REGEX "/(camera_[a-z_]*|robot)_command\\.cc$")
-add_library(coral_main OBJECT main.cc)
-target_link_libraries(coral_main PRIVATE coral_core CLI11::CLI11)
 add_library(coral_commands OBJECT ${coral_command_sources})
 target_link_libraries(coral_commands PRIVATE coral_apps)
 
@@ -51,12 +62,7 @@ target_link_libraries(coral PRIVATE coral_apps)
 add_executable(coral-vision $<TARGET_OBJECTS:coral_main> $<TARGET_OBJECTS:coral_commands>
                             ${coral_camera_commands} demo_vision.cc)
 target_link_libraries(coral-vision PRIVATE coral_apps coral_vision)
-add_executable(coral-robot $<TARGET_OBJECTS:coral_main> robot_command.cc)
-target_link_libraries(coral-robot PRIVATE coral_apps_robot)
-# Shared libraries a binary does not use are left out of what it needs (the robot's process
-# loads no more than it calls).
-target_link_options(coral-robot PRIVATE -Wl,--as-needed)
-set_target_properties(coral coral-vision coral-robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+set_target_properties(coral coral-vision PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                                 ${CMAKE_BINARY_DIR})
 # `coral` runs coral-vision's and coral-robot's commands: build them with it.
 add_dependencies(coral coral-vision coral-robot)

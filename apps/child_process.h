@@ -1,16 +1,19 @@
 #pragma once
 /// \file
-/// A child process of the coral binary (`coral demo --mqtt` starts one `coral robot` per robot):
-/// its stdin is a pipe the parent holds (closing it asks the child to leave), its stdout lines go
-/// to a callback on a reader thread, its stderr is the parent's.
+/// A child process (`coral demo --mqtt` starts one `coral robot` per robot): this binary, or a
+/// program of the user's (`--robot-command`, e.g. the arm64 coral-robot under qemu); its stdin is
+/// a pipe the parent holds (closing it asks the child to leave), its stdout lines go to a
+/// callback on a reader thread, its stderr is the parent's.
 
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <thread>
@@ -22,9 +25,10 @@ namespace coral::apps {
 
 class ChildProcess {
  public:
-  /// Runs this binary (/proc/self/exe) with `args`; `on_line` gets each line it prints and
-  /// `on_end` is called once its stdout closes (it left or died).
-  ChildProcess(const std::vector<std::string>& args,
+  /// Runs `program` (its path or a name on PATH, then its own leading arguments; empty: this
+  /// binary, /proc/self/exe) with `args`; `on_line` gets each line it prints and `on_end` is
+  /// called once its stdout closes (it left, died, or could not be run: then its stderr says so).
+  ChildProcess(const std::vector<std::string>& program, const std::vector<std::string>& args,
                std::function<void(const std::string&)> on_line, std::function<void()> on_end = {})
       : on_line_(std::move(on_line)), on_end_(std::move(on_end)) {
     int in[2], out[2];
@@ -37,10 +41,12 @@ class ChildProcess {
       ::dup2(out[1], 1);
       std::vector<char*> argv;
       std::string self = "/proc/self/exe";
-      argv.push_back(self.data());
+      if (program.empty()) argv.push_back(self.data());
+      for (const auto& a : program) argv.push_back(const_cast<char*>(a.c_str()));
       for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
       argv.push_back(nullptr);
-      ::execv(self.c_str(), argv.data());
+      ::execvp(argv[0], argv.data());
+      std::fprintf(stderr, "coral: cannot run %s: %s\n", argv[0], std::strerror(errno));
       ::_exit(127);
     }
     ::close(in[0]);

@@ -130,7 +130,10 @@ class DemoTest(unittest.TestCase):
         broker = Broker()
         try:
             with tempfile.TemporaryDirectory() as out:
-                r = run("demo", "--mqtt", broker.url, "--speed", "2", "--seed", "0", "--out", out)
+                # The robot processes' program named (--robot-command), as for the arm64 build.
+                robot = os.path.join(os.path.dirname(os.path.abspath(CORAL)), "coral-robot")
+                r = run("demo", "--mqtt", broker.url, "--speed", "2", "--seed", "0", "--out", out,
+                        "--robot-command", robot)
                 self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-2000:])
                 self.assertIn("mission succeeded", r.stdout)
                 for text in ("robot containers in their own processes", "mqtt   container robot0 joined: robot0@coral",
@@ -141,8 +144,16 @@ class DemoTest(unittest.TestCase):
                 actions = int(re.search(r"(\d+) actions", r.stdout).group(1))
                 self.assertGreater(actions, 20)  # counted by the robot processes, reported when they left
                 self.assertGreater(os.path.getsize(os.path.join(out, "mission.png")), 5000)
+                # A program that cannot be run: said, and the mission ends with exit 1.
+                r = run("demo", "--mqtt", broker.url, "--speed", "4", "--out", out, "--robot-command",
+                        "/no/such/robot --flag", "--episodes", "10")
+                self.assertEqual(r.returncode, 1, r.stdout[-2000:])
+                self.assertIn("cannot run /no/such/robot", r.stderr)
         finally:
             broker.close()
+        r = run("demo", "--robot-command", "coral-robot")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--mqtt", r.stderr)
         # A broker that is not there: a clear error, exit 1.
         with tempfile.TemporaryDirectory() as out:
             r = run("demo", "--mqtt", f"tcp://127.0.0.1:{free_port()}", "--speed", "4", "--episodes", "10",

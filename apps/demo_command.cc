@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "algos/marl/marl.h"
@@ -39,7 +40,7 @@ namespace {
 struct DemoOptions {
   int robots = 2, episodes = 5000, goals = 0;
   std::string task = "thesis", policy, camera = "simulated", noise = "none", policy_landmarks,
-              policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key;
+              policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key, robot_command;
   std::vector<std::string> kills;
   double linger = 0.0;
   std::uint64_t seed = 0;
@@ -57,7 +58,23 @@ const Registry<robots::camera::CameraNoise (*)()>& camera_noises() {
   return noises;
 }
 
-/// The options that depend on one another (exit status 2).
+/// --robot-command split at its spaces: the program and its leading arguments (empty: this
+/// coral's own coral-robot).
+std::vector<std::string> robot_command(const DemoOptions& o) {
+  std::vector<std::string> words;
+  std::istringstream in(o.robot_command);
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
+}
+
+/// The mission's heading's end: where the robot containers run, with --mqtt.
+std::string processes_text(const DemoOptions& o) {
+  if (o.mqtt.empty()) return "";
+  std::string text = ", robot containers in their own processes through " + o.mqtt;
+  if (!o.robot_command.empty()) text += " (started by " + o.robot_command + ")";
+  return text;
+}
+
 /// The most robots the thesis' MAAC policies keep apart (issue 34: from 5 robots on, 0 of 9
 /// missions ended without two robots touching).
 constexpr int kMaacMaxRobots = 4;
@@ -154,10 +171,13 @@ class RobotProcesses {
   /// `policy_args`: the processes' policy options (the thesis' two files, or the fleet's file
   /// and size); `camera_key`: the key file each robot process verifies the camera's frames with
   /// (empty: none).
-  RobotProcesses(std::string url, std::vector<std::string> policy_args, std::string camera_key)
+  /// `command`: the program that runs `coral robot` (--robot-command; empty: this coral's).
+  RobotProcesses(std::string url, std::vector<std::string> policy_args, std::string camera_key,
+                 std::vector<std::string> command)
       : url_(std::move(url)),
         policy_args_(std::move(policy_args)),
-        camera_key_(std::move(camera_key)) {}
+        camera_key_(std::move(camera_key)),
+        command_(std::move(command)) {}
   ~RobotProcesses() { stop(); }  // the children's reader threads use the members below
 
   void attach(platform::Platform& platform) {
@@ -179,7 +199,8 @@ class RobotProcesses {
     });
     for (std::size_t k = 0; k < e.command_ports.size(); ++k) {
       children_.push_back(std::make_unique<ChildProcess>(
-          robot_args(e, k), [this, k](const std::string& line) { reader_->take(k, line); },
+          command_, robot_args(e, k),
+          [this, k](const std::string& line) { reader_->take(k, line); },
           [this, k] { reader_->ended(k); }));
     }
     try {
@@ -250,6 +271,7 @@ class RobotProcesses {
   std::string url_;
   std::vector<std::string> policy_args_;
   std::string camera_key_, platform_;
+  std::vector<std::string> command_;
   std::shared_ptr<transport::mqtt::MqttContainer> link_;
   std::unique_ptr<robot_protocol::Reader> reader_;  // before the children: their threads use it
   std::vector<std::unique_ptr<ChildProcess>> children_;
@@ -404,7 +426,7 @@ void run_fleet_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFo
         o.mqtt,
         std::vector<std::string>{"--policy-fleet", fleet_policy_file(o, folder), "--robots",
                                  std::to_string(o.robots)},
-        o.camera_key);
+        o.camera_key, robot_command(o));
   }
   std::function<void()> report_vision;
   auto config = mission_config(o, dashboard, processes.get(), report_vision);
@@ -414,12 +436,11 @@ void run_fleet_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFo
     };
   const int goals = o.goals > 0 ? o.goals : o.robots;
   set_fleet_task(config, std::move(policy), goals, o.kills);
-  std::printf(
-      "== Mission: the fleet, %d robots, %d goals, camera %s, noise %s, seed %llu, %s%s\n",
-      o.robots, goals, o.camera.c_str(), o.noise.c_str(), static_cast<unsigned long long>(o.seed),
-      o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
-      o.mqtt.empty() ? ""
-                     : (", robot containers in their own processes through " + o.mqtt).c_str());
+  std::printf("== Mission: the fleet, %d robots, %d goals, camera %s, noise %s, seed %llu, %s%s\n",
+              o.robots, goals, o.camera.c_str(), o.noise.c_str(),
+              static_cast<unsigned long long>(o.seed),
+              o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
+              processes_text(o).c_str());
   for (const auto& k : config.fleet->kills)
     std::printf("  robot%d's container stops %s s after the task's start\n", k.robot,
                 viz::format_number(k.seconds).c_str());
@@ -489,14 +510,13 @@ void run_thesis_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunF
   }
   std::unique_ptr<RobotProcesses> processes;
   if (!o.mqtt.empty())
-    processes = std::make_unique<RobotProcesses>(o.mqtt, policy_args, o.camera_key);
+    processes =
+        std::make_unique<RobotProcesses>(o.mqtt, policy_args, o.camera_key, robot_command(o));
   std::printf("== Mission: %d robots, %s, camera %s, noise %s, seed %llu, %s%s\n", o.robots,
               shared ? "shared goal-assigned policy behind the shield" : "MAAC team policies",
               o.camera.c_str(), o.noise.c_str(), static_cast<unsigned long long>(o.seed),
               o.speed == 0 ? "virtual time" : ("speed " + viz::format_number(o.speed)).c_str(),
-              o.mqtt.empty()
-                  ? ""
-                  : (", robot containers in their own processes through " + o.mqtt).c_str());
+              processes_text(o).c_str());
   std::function<void()> report_vision;
   auto config = mission_config(o, dashboard, processes.get(), report_vision);
   robots::agents::MissionResult result;
@@ -577,6 +597,12 @@ void setup_demo(CLI::App& root) {
                    "run each robot agent's container as a process of its own (coral robot), linked "
                    "through this MQTT v5 broker")
       ->check(broker_url_check());
+  demo->add_option("--robot-command", o->robot_command,
+                   "with --mqtt: the program that starts each robot process, then its own "
+                   "arguments, split at spaces; it is given `robot` and the robot's options "
+                   "(default: the coral-robot beside this coral), e.g. \"qemu-aarch64-static "
+                   "build-arm64/coral-robot\"")
+      ->needs("--mqtt");
   demo->add_option("--camera-key", o->camera_key,
                    "shared key file: the camera signs its frames (HMAC-SHA256) and the robots take "
                    "only frames that verify")

@@ -3,10 +3,11 @@
 --robots N) with each robot agent a coral-robot process, on a Mosquitto broker started here
 (127.0.0.1, a free port). Sampled from /proc every 20 ms: each robot process's peak resident
 memory (VmHWM), its private memory (USS) and the CPU seconds it used (utime + stime, the last
-sample before it left), per simulated minute of the mission. A second command prefix runs the
-robot processes under an emulator (e.g. `--wrap "qemu-aarch64-static -L /usr/aarch64-linux-gnu"`
-with an arm64 build's coral-robot beside an amd64 coral: --robot-binary PATH).
-Usage: bench/robot_process.py BUILD [--robots N] [--runs K] [--speed S]"""
+sample before it left), per simulated minute of the mission. `--robot-command` starts the robot
+processes with another program (demo's option of that name), e.g. the arm64 build's under qemu:
+`--robot-command "qemu-aarch64-static build-arm64/coral-robot"`; then the figures are qemu's
+process, the emulator and its translated code included (qemu is not a Pi).
+Usage: bench/robot_process.py BUILD [--robots N] [--runs K] [--speed S] [--robot-command CMD]"""
 import argparse
 import os
 import re
@@ -51,7 +52,7 @@ def sample(pid):
     return name, int(hwm.group(1)) if hwm else 0, private, cpu
 
 
-def run(command):
+def run(command, name):
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     lines, robots = [], {}
     reader = threading.Thread(target=lambda: lines.extend(process.stdout))
@@ -59,7 +60,7 @@ def run(command):
     while process.poll() is None:
         for pid in descendants(process.pid):
             s = sample(pid)
-            if s and s[0].startswith("coral-robot"):
+            if s and s[0].startswith(name):
                 old = robots.get(pid, (0, 0, 0))
                 robots[pid] = (max(old[0], s[1]), max(old[1], s[2]), max(old[2], s[3]))
         time.sleep(0.02)
@@ -73,7 +74,11 @@ def main():
     parser.add_argument("--robots", type=int, default=2)
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--speed", type=float, default=4)
+    parser.add_argument("--robot-command", default="")
     args = parser.parse_args()
+    # The robot processes' name in /proc (at most 15 characters): coral-robot's, or the program's.
+    name = os.path.basename(args.robot_command.split()[0])[:15] if args.robot_command else "coral-robot"
+    extra = ["--robot-command", args.robot_command] if args.robot_command else []
     coral = os.path.join(args.build, "coral")
     print("| robots | runs | succeeded | robot process peak RSS p50 (MB) | max (MB) | private p50 (MB) | "
           "CPU s per simulated minute p50 |")
@@ -83,7 +88,8 @@ def main():
     try:
         for k in range(args.runs):
             text, robots = run([coral, "demo", "--robots", str(args.robots), "--mqtt", broker.url, "--speed",
-                                str(args.speed), "--seed", str(k), "--quiet", "--out", f"/tmp/robot_process_bench"])
+                                str(args.speed), "--seed", str(k), "--quiet", "--out", "/tmp/robot_process_bench", *extra],
+                                name)
             sim = re.search(r"simulated ([\d.]+) s in", text)
             ok += "mission succeeded" in text
             if "mission succeeded" not in text:

@@ -53,6 +53,9 @@ set_target_properties(fleet_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 
 # robots/vision (issue 18): the camera PC's LED tracker, its calibration and rendered footage, on
 # OpenCV (Debian libopencv-dev; ArUco from its contrib modules).
+if(CORAL_ROBOT_ONLY)
+  return()  # the camera PC's vision is not the robot's
+endif()
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d videoio imgcodecs highgui aruco)
 add_library(coral_vision
   vision/calibration.cc vision/aruco_calibration.cc vision/kalman.cc
