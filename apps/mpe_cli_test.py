@@ -204,7 +204,8 @@ class MpeReplay(unittest.TestCase):
             runs = {}
             for threads in ("1", "2"):
                 out = os.path.join(tmp, "run" + threads)
-                summary = json.loads(coral("mpe", "train", "--algo", "ippo", "--agents", "2",
+                # --preset paper: a policy file as every one trained before the presets.
+                summary = json.loads(coral("mpe", "train", "--preset", "paper", "--algo", "ippo", "--agents", "2",
                                            "--steps", "2000", "--envs", "8", "--epochs", "2",
                                            "--threads", threads, "--seed", "3", "--out", out,
                                            "--json").stdout)
@@ -218,6 +219,7 @@ class MpeReplay(unittest.TestCase):
                 with open(os.path.join(out, "policy.json")) as f:
                     runs[threads] = (f.read(), rows)
                 self.assertEqual(load(os.path.join(out, "policy.json"))["kind"], "shared-actor")
+                self.assertNotIn("input", load(os.path.join(out, "policy.json"))["policy"])
             self.assertEqual(runs["1"], runs["2"])  # the same run whatever --threads
             policy = os.path.join(tmp, "run1", "policy.json")
             line = json.loads(coral("mpe", "eval", "--policy", policy, "--agents", "2",

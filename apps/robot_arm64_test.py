@@ -32,7 +32,7 @@ class Arm64Robot(unittest.TestCase):
         self.assertIn("AArch64", sh("readelf", "-h", ROBOT).stdout)
         needed = re.findall(r"\(NEEDED\).*\[(.*)\]", sh("readelf", "-d", ROBOT).stdout)
         self.assertIn("libpaho-mqttpp3.so.1", needed)
-        self.assertEqual([n for n in needed if re.search(r"opencv|Qt|gdal|cairo", n, re.I)], [], needed)
+        self.assertEqual([n for n in needed if re.search(r"opencv|libqt|gdal|cairo", n, re.I)], [], needed)
         r = sh(QEMU, ROBOT, "--version")
         self.assertEqual((r.returncode, r.stdout.strip()), (0, "coral 0.1.0"), r.stderr)
         r = sh(QEMU, ROBOT, "robot", "--help")

@@ -11,11 +11,15 @@ target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
 set(CORAL_MPE_EXACT "-ffp-contract=off;-fno-fast-math;-fno-math-errno")
 set_source_files_properties(${CORAL_MPE_SOURCES} mpe/mpe_test.cc mpe/batch_test.cc PROPERTIES COMPILE_OPTIONS
                             "${CORAL_MPE_EXACT}")
-# The units that compute the world's numbers, compiled with hostile flags before their own.
-add_test(NAME mpe_exact_fp
-         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_exact_fp.py ${CMAKE_CXX_COMPILER}
-                 ${PROJECT_SOURCE_DIR} "${CORAL_MPE_EXACT}" envs/mpe/world.cc envs/mpe/simple_spread.cc
-                 envs/mpe/simple.cc)
+# The units that compute the world's numbers, compiled with hostile flags before their own: no
+# x86-64 FMA instruction (the check's hostile flags are -march=haswell); a cross-build's
+# exactness is its own replay of the MPE2 episodes (mpe_test under qemu).
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME mpe_exact_fp
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_exact_fp.py ${CMAKE_CXX_COMPILER}
+                   ${PROJECT_SOURCE_DIR} "${CORAL_MPE_EXACT}" envs/mpe/world.cc envs/mpe/simple_spread.cc
+                   envs/mpe/simple.cc)
+endif()
 
 coral_test(gridworld_test SOURCES gridworld/gridworld_test.cc LIBS coral_envs coral_rl_conformance)
 coral_test(coverage_world_test SOURCES coverage/coverage_world_test.cc LIBS coral_envs coral_rl_conformance)
