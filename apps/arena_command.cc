@@ -359,7 +359,7 @@ void setup_arena(CLI::App& root) {
           ->check(CLI::PositiveNumber);
   train
       ->add_option("--steps", t->steps,
-                   "fleet: robot-steps in all (coral: 1.5 M per robot for assigned, 2 M for any; "
+                   "fleet: robot-steps in all (coral: 1.5 M per robot for assigned, 4 M for any; "
                    "thesis 4 M)")
       ->check(CLI::PositiveNumber);
   train->add_option("--curriculum", t->curriculum,

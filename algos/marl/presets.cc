@@ -39,7 +39,7 @@ FleetPpoConfig fleet_ppo_preset(const std::string& name, envs::fleet::Task task,
   config.env.max_steps = 500;
   config.env.free_goals = any;
   for (int stage = 4; stage < n; stage *= 2) config.curriculum.push_back(stage);
-  config.robot_steps = static_cast<long long>(n) * (any ? 2'000'000 : 1'500'000);
+  config.robot_steps = static_cast<long long>(n) * (any ? 4'000'000 : 1'500'000);
   return config;
 }
 

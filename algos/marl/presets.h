@@ -15,8 +15,9 @@
 /// `coral arena train --task any|assigned` (FleetPpoConfig):
 ///  - "coral", the default: the shaping, the shield, goals seen within 8 units, a 500-step
 ///    timeout, for `any` the free goals; a curriculum 4, 8, … below N; 1.5 M robot-steps per robot
-///    (`assigned`) or 2 M (`any`); 16 robots (`assigned`) or 8 (`any`) unless told. These are the
-///    README's fleet recipes.
+///    (`assigned`) or 4 M (`any`); 16 robots (`assigned`) or 8 (`any`) unless told. The README's
+///    fleet recipes, `any` with twice their steps: at 16 M its transfer to 64 robots depends on
+///    the seed (96.0 / 90.3 / 61.3 % for seeds 1 / 2 / 0), at 32 M it does not (bench/RESULTS.md).
 ///  - "thesis": the thesis' rewards and moves (SPEC §4: no shaping, no shield, 3000-step
 ///    timeout), FleetPpoConfig's defaults, the thesis' two robots unless told.
 

@@ -36,7 +36,7 @@ TEST(Presets, TheFleetRecipeScalesWithTheTeam) {
   const FleetPpoConfig any = fleet_ppo_preset("coral", Task::kAny, 0);
   EXPECT_EQ(any.env.robots, 8);
   EXPECT_EQ(any.curriculum, (std::vector<int>{4}));
-  EXPECT_EQ(any.robot_steps, 16'000'000);
+  EXPECT_EQ(any.robot_steps, 32'000'000);
   EXPECT_TRUE(any.env.free_goals);
   EXPECT_TRUE(fleet_ppo_preset("coral", Task::kAny, 4).curriculum.empty());
   EXPECT_EQ(fleet_ppo_preset("coral", Task::kAny, 64).curriculum, (std::vector<int>{4, 8, 16, 32}));
