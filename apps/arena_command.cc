@@ -30,15 +30,14 @@ bool fleet_task(const std::string& task) { return task == "any" || task == "assi
 struct TrainOptions {
   std::string task, algo, out, preset = "coral";
   std::optional<std::string> curriculum;
-  int episodes = 5000, threads = 1, neighbours = 4, side = 400;
-  std::optional<int> robots, max_steps;
+  int threads = 1, neighbours = 4, side = 400;
+  std::optional<int> robots, max_steps, episodes;
   std::optional<double> goal_scale;
   std::optional<long long> steps;
   double shaping_scale = 1, collision_reward = -1000;
   std::uint64_t seed = 0;
   bool json = false;
   std::optional<bool> shaping, shield, free_goals;
-  CLI::Option* episodes_option = nullptr;
 };
 
 /// "2,4,8" → {2, 4, 8}; names the option and the entry that is not a team size.
@@ -65,7 +64,7 @@ std::vector<int> parse_curriculum(const std::string& text) {
 
 // coral arena train --task any|assigned --algo mappo|ippo: algos/marl/fleet_ppo.h.
 void run_fleet_train(const TrainOptions& o) {
-  if (o.episodes_option->count() > 0)
+  if (o.episodes)
     throw CLI::ValidationError("--episodes", "the fleet tasks train for --steps (robot-steps)");
   const auto task = envs::fleet::task_from_name(o.task);
   algos::marl::FleetPpoConfig config =
@@ -162,8 +161,9 @@ void run_train(const TrainOptions& o) {
         "--steps/--curriculum/--shaping/--shield/--free-goals/--goal-scale/--max-steps",
         "only for --task any|assigned (the thesis' tasks are the thesis' whatever --preset)");
   const std::string algo = o.algo.empty() ? "maac" : o.algo;
-  const auto training = train_arena_team(o.task, robots, marl_methods().at(algo), o.episodes,
-                                         o.seed, RunFolder(o.out));
+  const int episodes = o.episodes.value_or(5000);
+  const auto training =
+      train_arena_team(o.task, robots, marl_methods().at(algo), episodes, o.seed, RunFolder(o.out));
   const auto& result = training.result;
   const auto& eval = training.evaluation;
   const double seconds = training.seconds;
@@ -172,7 +172,7 @@ void run_train(const TrainOptions& o) {
     std::cout << core::Json{{"task", o.task},
                             {"robots", robots},
                             {"algo", algo},
-                            {"episodes", o.episodes},
+                            {"episodes", episodes},
                             {"wall_seconds", seconds},
                             {"steps", result.total_steps},
                             {"evaluation",
@@ -186,7 +186,7 @@ void run_train(const TrainOptions& o) {
     return;
   }
   std::printf("arena, task %s, %d robots, %s: %d episodes, %llu steps in %.2f s\n", o.task.c_str(),
-              robots, algo.c_str(), o.episodes, static_cast<unsigned long long>(result.total_steps),
+              robots, algo.c_str(), episodes, static_cast<unsigned long long>(result.total_steps),
               seconds);
   print_blocks(std::cout, blocks);
   std::printf(
@@ -354,9 +354,8 @@ void setup_arena(CLI::App& root) {
                    "thesis (the thesis' rewards and moves); the options below override them "
                    "(algos/marl/presets.h)")
       ->check(CLI::IsMember({"coral", "thesis"}));
-  t->episodes_option =
-      train->add_option("--episodes", t->episodes, "training episodes (default 5000)")
-          ->check(CLI::PositiveNumber);
+  train->add_option("--episodes", t->episodes, "training episodes (default 5000)")
+      ->check(CLI::PositiveNumber);
   train
       ->add_option("--steps", t->steps,
                    "fleet: robot-steps in all (coral: 1.5 M per robot for assigned, 4 M for any; "

@@ -18,6 +18,22 @@ def coral(*args, check=True, timeout=600, input=None):
     return proc
 
 
+def sh(*args, timeout=600):
+    """Runs a program (not coral) and returns its result, output captured as text."""
+    return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
+
+
+def dpkg_install(deb, root, *force):
+    """Installs the package `deb` with dpkg into `root`, an empty scratch root made here: a dpkg
+    database and nothing else, so the dependencies are not there (--force-depends; they are
+    checked by reading them). `force`: further dpkg --force- options. Returns dpkg's result."""
+    for d in ("var/lib/dpkg/info", "var/lib/dpkg/updates"):
+        os.makedirs(os.path.join(root, d))
+    open(os.path.join(root, "var/lib/dpkg/status"), "w").close()
+    return sh("dpkg", f"--root={root}", "--force-depends", "--force-script-chrootless",
+              *(f"--force-{f}" for f in force), "-i", deb)
+
+
 def children(parent):
     """(pid, argv as bytes) of every process whose parent is `parent`, read from /proc."""
     for entry in os.listdir("/proc"):

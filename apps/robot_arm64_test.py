@@ -9,11 +9,11 @@ MAAC policies, and four robots with the shared goal-assigned policy.
 Usage: python3 apps/robot_arm64_test.py BUILD/coral BUILD_ARM64"""
 import os
 import re
-import subprocess
 import sys
 import tempfile
 import unittest
 
+from cli_support import dpkg_install, sh
 from mosquitto_support import Broker
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
@@ -21,10 +21,6 @@ ARM64 = sys.argv[2] if len(sys.argv) > 2 else "build-arm64"
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 ROBOT = os.path.join(os.path.abspath(ARM64), "coral-robot")
 QEMU = "qemu-aarch64-static"
-
-
-def sh(*args, timeout=600):
-    return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
 
 
 class Arm64Robot(unittest.TestCase):
@@ -53,12 +49,8 @@ class Arm64Robot(unittest.TestCase):
             self.assertIn("libpaho-mqttpp3-1", info)
             self.assertIsNone(re.search(r"opencv|libqt|gdal|cairo", info, re.I), info)
             root = os.path.join(tmp, "root")
-            for d in ("var/lib/dpkg/info", "var/lib/dpkg/updates"):
-                os.makedirs(os.path.join(root, d))
-            open(os.path.join(root, "var/lib/dpkg/status"), "w").close()
             # The scratch root is this machine's architecture; a Pi's dpkg needs no force.
-            r = sh("dpkg", f"--root={root}", "--force-depends", "--force-architecture",
-                   "--force-script-chrootless", "-i", deb)
+            r = dpkg_install(deb, root, "architecture")
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             for f in ("usr/bin/coral-robot", "etc/coral/robot.conf", "lib/systemd/system/coral-robot.service"):
                 self.assertTrue(os.path.isfile(os.path.join(root, f)), f)

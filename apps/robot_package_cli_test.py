@@ -15,6 +15,7 @@ import tempfile
 import threading
 import unittest
 
+from cli_support import dpkg_install, sh
 from mosquitto_support import Broker, free_port
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
@@ -35,10 +36,6 @@ def first_line(proc, what, timeout=60):
     raise AssertionError(f"{what}: no line within {timeout} s: {proc.stderr.read()}")
 
 
-def sh(*args, **kw):
-    return subprocess.run(args, capture_output=True, text=True, timeout=300, **kw)
-
-
 class RobotPackageTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -47,11 +44,7 @@ class RobotPackageTest(unittest.TestCase):
         assert r.returncode == 0, r.stderr
         cls.deb = r.stdout.strip()
         cls.root = os.path.join(cls.tmp.name, "root")
-        for d in ("var/lib/dpkg/info", "var/lib/dpkg/updates"):
-            os.makedirs(os.path.join(cls.root, d))
-        open(os.path.join(cls.root, "var/lib/dpkg/status"), "w").close()
-        # The scratch root has no other package: the dependencies are checked by reading them.
-        r = sh("dpkg", f"--root={cls.root}", "--force-depends", "--force-script-chrootless", "-i", cls.deb)
+        r = dpkg_install(cls.deb, cls.root)
         assert r.returncode == 0, r.stdout + r.stderr
 
     @classmethod
