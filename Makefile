@@ -56,7 +56,8 @@ test-arm64: robot-arm64 build
 # make test-sanitize: the whole suite, C++ and Python, under ASan+UBSan (build-asan/), then every
 # test labelled "concurrent" (CMakeLists.txt: core::WorkerPool, the MPE batch on two threads, the
 # platform, net, transport with a private Mosquitto, the robots' and fleet's missions, the CLI
-# tests that run them, Python's vector_env(threads=2)) under ThreadSanitizer (build-tsan/). Both
+# tests that run them, Python's vector_env(threads=2); not TSAN_EXCLUDE, below) under
+# ThreadSanitizer (build-tsan/). Both
 # parts always run and report; the target fails if either does. Each part alone: test-asan,
 # test-tsan. The Python suites load the sanitizer's runtime first (python/CMakeLists.txt).
 # LeakSanitizer and ThreadSanitizer suppressions name the library and why (tools/*.supp).
@@ -64,6 +65,11 @@ SANITIZE_BUILD_TYPE ?= RelWithDebInfo
 ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp
+# The learning tests of the PPO trainers (names with "Learns": how well a CI-sized run learns)
+# run under ASan, not TSan: their threads are the WorkerPool's, which TSan checks in the
+# trainers' thread-count tests (TheSameSeedGivesTheSameRunWhateverTheThreadCount) in a fraction
+# of their ten minutes there.
+TSAN_EXCLUDE = Learns
 TSAN_ENV = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tools/tsan.supp
 
 .PHONY: test-sanitize test-asan test-tsan
@@ -82,4 +88,4 @@ test-asan: setup
 test-tsan: setup
 	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=$(SANITIZE_BUILD_TYPE) -DCORAL_TSAN=ON $(CMAKE_FLAGS) >/dev/null
 	@cmake --build build-tsan -j $(JOBS) --target concurrent_tests
-	@$(TSAN_ENV) ctest --test-dir build-tsan -L concurrent --output-on-failure -j $(JOBS)
+	@$(TSAN_ENV) ctest --test-dir build-tsan -L concurrent -E '$(TSAN_EXCLUDE)' --output-on-failure -j $(JOBS)

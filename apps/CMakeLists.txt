@@ -79,15 +79,25 @@ endif()
 # end: label "concurrent" (ThreadSanitizer runs them, CMakeLists.txt).
 set(coral_concurrent_cli_tests demo_cli_test fleet_demo_cli_test mission_robustness_cli_test
                                platform_cli_test acl_cli_test web_cli_test)
-# Under ThreadSanitizer (several times slower) the missions with 8 and 16 robot processes over
-# MQTT at real speed need the machine to themselves: beside other tests, robot processes miss
-# their MQTT keep-alives, the broker declares them dead, and the mission fails for lack of time.
+# Under ThreadSanitizer (several times slower) the missions with many robot processes over MQTT
+# need the machine to themselves: beside other tests, robot processes miss their MQTT
+# keep-alives, the broker declares them dead, and the mission fails for lack of time.
 set(coral_tsan_serial_cli_tests demo_cli_test fleet_demo_cli_test)
+# Each CLI test knows the sanitizer of the build it runs (CORAL_SANITIZER: address, thread or
+# empty; cli_support.SANITIZER), so that a mission test can scale its load to ThreadSanitizer's
+# speed and say so.
+if(CORAL_SANITIZE)
+  set(coral_sanitizer address)
+elseif(CORAL_TSAN)
+  set(coral_sanitizer thread)
+else()
+  set(coral_sanitizer "")
+endif()
 file(GLOB coral_cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_cli_test.py)
 foreach(script ${coral_cli_tests})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND python3 ${script} $<TARGET_FILE:coral> ${CORAL_DATA_DIR})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "CORAL_SANITIZER=${coral_sanitizer}")
   if(name IN_LIST coral_concurrent_cli_tests)
     set_tests_properties(${name} PROPERTIES LABELS concurrent)
   endif()

@@ -8,6 +8,8 @@ import unittest
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
 DATA = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+# The sanitizer of the build under test ("address", "thread" or ""; apps/CMakeLists.txt sets it).
+SANITIZER = os.environ.get("CORAL_SANITIZER", "")
 
 
 def coral(*args, check=True, timeout=600, input=None):

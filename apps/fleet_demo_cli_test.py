@@ -9,6 +9,7 @@ import sys
 import tempfile
 import unittest
 
+from cli_support import SANITIZER
 from mosquitto_support import Broker
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
@@ -71,21 +72,26 @@ class FleetDemoTest(unittest.TestCase):
             self.assertGreater(os.path.getsize(os.path.join(out, "mission.png")), 5000)
 
     def test_sixteen_robot_processes_over_mqtt_with_a_kill(self):
-        arrival, victim = last_to_arrive(16, 12, 2)
+        # Under ThreadSanitizer (5 to 15 times slower) 16 robot processes on this machine read
+        # their camera's datagrams too late to have a fresh fix when the first call for
+        # proposals comes: there 8 robot processes at real speed, the same checks.
+        robots, goals, speed = (8, 6, "1") if SANITIZER == "thread" else (16, 12, "2")
+        arrival, victim = last_to_arrive(robots, goals, 2)
         self.assertGreater(arrival, 1.0)
         broker = Broker()
         try:
             with tempfile.TemporaryDirectory() as out:
                 # The victim's process is killed (SIGKILL) half way to its goal.
-                r = run("demo", "--task", "any", "--robots", "16", "--goals", "12", "--mqtt", broker.url,
-                        "--speed", "2", "--seed", "2", "--kill", f"{victim}@{arrival / 2:.2f}", "--out", out)
+                r = run("demo", "--task", "any", "--robots", str(robots), "--goals", str(goals), "--mqtt",
+                        broker.url, "--speed", speed, "--seed", "2", "--kill", f"{victim}@{arrival / 2:.2f}",
+                        "--out", out)
                 self.assertEqual(r.returncode, 0, r.stdout[-4000:] + r.stderr[-2000:])
                 self.assertIn("mission succeeded", r.stdout)
-                for text in ("robot containers in their own processes", "mqtt   container robot15 joined",
-                             f"{victim}  KILLED", "0 contacts", "every goal reached: 12 goals"):
+                for text in ("robot containers in their own processes", f"mqtt   container robot{robots - 1} joined",
+                             f"{victim}  KILLED", "0 contacts", f"every goal reached: {goals} goals"):
                     self.assertIn(text, r.stdout)
-                self.assertIn("allocation round 1: 12 goals, 16 proposed, 0 refused, 0 silent", r.stdout)
-                self.assertEqual(len(rounds(r.stdout)[0][1]), 12)
+                self.assertIn(f"allocation round 1: {goals} goals, {robots} proposed, 0 refused, 0 silent", r.stdout)
+                self.assertEqual(len(rounds(r.stdout)[0][1]), goals)
                 self.assert_taken_over(r.stdout, victim)
                 actions = int(re.search(r"(\d+) actions", r.stdout).group(1))
                 self.assertGreater(actions, 100)  # counted by the robot processes that left

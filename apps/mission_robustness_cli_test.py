@@ -13,7 +13,7 @@ import threading
 import time
 import unittest
 
-from cli_support import children  # noqa: E402
+from cli_support import SANITIZER, children  # noqa: E402
 from mosquitto_support import Broker
 
 CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
@@ -79,11 +79,15 @@ class MissionRobustness(unittest.TestCase):
         self.assertRegex(out, r"robot1 -> broker  inform")
 
     def test_twenty_missions_with_two_cpu_hogs(self):
+        # Under ThreadSanitizer every process runs 5 to 15 times slower: at 4 times real speed
+        # beside two hogs its robots act on fixes far older than any real robot's, which no
+        # policy survives. There the point is the races, so 6 missions at real speed.
+        seeds, speed = (range(6), "1") if SANITIZER == "thread" else (range(20), "4")
         hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
         try:
             failures = []
-            for seed in range(20):
-                r = subprocess.run(self.demo("--speed", "4", "--seed", str(seed), "--quiet"), capture_output=True,
+            for seed in seeds:
+                r = subprocess.run(self.demo("--speed", speed, "--seed", str(seed), "--quiet"), capture_output=True,
                                    text=True, timeout=300)
                 if r.returncode != 0 or "mission succeeded" not in r.stdout:
                     failures.append((seed, r.stdout[-1500:] + r.stderr[-1500:]))

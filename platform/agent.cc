@@ -294,6 +294,7 @@ void Agent::report_slow_step(const Behaviour& behaviour, std::chrono::nanosecond
   const auto bound = scheduler_->options().slow_step;
   if (took <= bound) return;
   scheduler_->count_slow_step();
+  slow_steps_.fetch_add(1, std::memory_order_relaxed);
   spdlog::warn(
       "agent {}: a behaviour ({}) ran {:.1f} ms in one step, over the bound of {:.1f} ms: a "
       "behaviour must not sleep or block its worker; wait with block(timeout) instead",

@@ -92,6 +92,8 @@ class Agent : public std::enable_shared_from_this<Agent> {
   size_t queue_size() const;
   /// Waits up to `timeout` for the agent to reach `state`; true if it did.
   bool wait_for_state(AgentState state, std::chrono::milliseconds timeout) const;
+  /// This agent's behaviour steps that ran longer than the scheduler's slow_step bound.
+  std::uint64_t slow_steps() const { return slow_steps_.load(std::memory_order_relaxed); }
 
  protected:
   /// Called once, on the agent's thread, when it starts.
@@ -147,6 +149,7 @@ class Agent : public std::enable_shared_from_this<Agent> {
   std::atomic<AgentState> state_{AgentState::kInitiated};
   // kIdle / kScheduled / kDirty: see wake() and run_step().
   std::atomic<int> schedule_state_{0};
+  std::atomic<std::uint64_t> slow_steps_{0};
 };
 
 }  // namespace coral::platform

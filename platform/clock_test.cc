@@ -204,14 +204,18 @@ TEST(VirtualPlatform, ATickerTicksOnTheVirtualSchedule) {
 }
 
 TEST(Scheduler, ReportsABehaviourStepThatBlocksItsWorker) {
+  // The bound is far above a quick step's time even under an emulator (the arm64 suite runs in
+  // qemu) and the count is the hog's own: the platform's agents may be slow there too.
   PlatformOptions options;
-  options.scheduler.slow_step = 5ms;
+  options.scheduler.slow_step = 50ms;
   Platform platform(options);
   Counter done;
+  Agent* hog = nullptr;
   platform.create_agent<LambdaAgent>("hog", [&](Agent& agent) {
+    hog = &agent;
     agent.add_behaviour(std::make_unique<LambdaOneShot>([&] {
-      // Keeps its worker 30 ms (a busy loop, as a behaviour that sleeps would).
-      const auto until = std::chrono::steady_clock::now() + 30ms;
+      // Keeps its worker 300 ms (a busy loop, as a behaviour that sleeps would).
+      const auto until = std::chrono::steady_clock::now() + 300ms;
       while (std::chrono::steady_clock::now() < until) {
       }
       done.add();
@@ -219,8 +223,8 @@ TEST(Scheduler, ReportsABehaviourStepThatBlocksItsWorker) {
     agent.add_behaviour(std::make_unique<LambdaOneShot>([&] { done.add(); }));  // quick
   });
   ASSERT_TRUE(done.wait_for(2, 10s));
-  EXPECT_TRUE(
-      testing::eventually([&] { return platform.main_container().scheduler().slow_steps() == 1; }));
+  EXPECT_TRUE(testing::eventually([&] { return hog->slow_steps() == 1; }));
+  EXPECT_GE(platform.main_container().scheduler().slow_steps(), 1u);
 }
 
 TEST(Scheduler, StoppingDropsItsTimersFromASharedClock) {

@@ -53,11 +53,18 @@ MqttContainer::~MqttContainer() {
   cv_.notify_all();
   if (watcher_.joinable()) watcher_.join();
   if (client_) {
-    try {
-      if (client_->is_connected()) client_->disconnect()->wait_for(std::chrono::seconds(2));
-    } catch (const std::exception&) {
-    }
+    disconnect_client();
     client_.reset();  // Before the outboxes, which its outstanding tokens call back.
+  }
+}
+
+void MqttContainer::disconnect_client() noexcept {
+  // Also when the connection is already lost: disconnecting is what ends the client's automatic
+  // reconnection, which must not be under way while the client is destroyed (Paho's send thread
+  // would still use it). A client that is not connected answers "disconnected": nothing to wait.
+  try {
+    client_->disconnect()->wait_for(std::chrono::seconds(2));
+  } catch (const std::exception&) {
   }
 }
 
@@ -199,10 +206,10 @@ void MqttContainer::stop() {
     client_
         ->publish(status_topic(platform_name_, options_.container), encode_status(gone), kQos, true)
         ->wait_for(std::chrono::seconds(2));
-    client_->disconnect()->wait_for(std::chrono::seconds(2));
   } catch (const std::exception& e) {
     spdlog::warn("mqtt: container {} leaving the broker: {}", options_.container, e.what());
   }
+  disconnect_client();
 }
 
 std::set<std::string> MqttContainer::local_agents() const {

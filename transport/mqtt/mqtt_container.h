@@ -139,6 +139,8 @@ class MqttContainer : public platform::MessageTransport,
   bool try_publish(const std::string& container, std::string payload, Outbox* box);
   void send_next(Outbox& box);
   void drain_outboxes(std::chrono::milliseconds timeout);
+  // Disconnects the client whatever its state (ends its automatic reconnection); never throws.
+  void disconnect_client() noexcept;
   void apply_remote(const std::string& container, const Remote& before, const Remote& after);
   void deregister_agents(const std::string& container, const std::set<std::string>& agents);
   // Announces this container and its agents (retained). Never from a Paho callback: they run

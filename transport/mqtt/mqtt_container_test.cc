@@ -200,6 +200,30 @@ TEST(MqttContainer, FullOutboxRefusesAndNothingAcceptedIsLost) {
       << failures[0].content;
 }
 
+// A container that lost its broker (its client reconnecting automatically) leaves and is
+// destroyed: the reconnection ends with it (no use of the destroyed client, which the sanitizer
+// builds would report), and once the broker is back the main container sees it gone, twice over.
+TEST(MqttContainer, AContainerThatLostItsBrokerLeavesCleanly) {
+  testing::MosquittoBroker broker;
+  Site main = make_site(broker.url(), "Main-Container", true);
+  main.link->start();
+  for (int round = 0; round < 2; ++round) {
+    Inbox received;
+    {
+      Site c1 = joined(broker.url(), "c1", "sink", received);
+      ASSERT_TRUE(eventually([&] { return knows(main, "c1"); }));
+      broker.stop();
+      const auto started = std::chrono::steady_clock::now();
+      c1.link->stop();  // its "gone" status cannot be published: it says so, and disconnects
+      c1.link.reset();
+      c1.platform.reset();
+      EXPECT_LT(std::chrono::steady_clock::now() - started, 8s);
+    }
+    broker.start();
+    EXPECT_TRUE(eventually([&] { return !knows(main, "c1"); }, 20s)) << "round " << round;
+  }
+}
+
 // The main container reaches agents of other containers through proxies; a message a proxy
 // cannot pass on (its container's outbox full while the broker is away) reaches its sender as
 // the MTS failure naming why, never just a log line.
