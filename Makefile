@@ -57,9 +57,9 @@ test-arm64: robot-arm64 build
 # test labelled "concurrent" (CMakeLists.txt: core::WorkerPool, the MPE batch on two threads, the
 # platform, net, transport with a private Mosquitto, the robots' and fleet's missions, the CLI
 # tests that run them, Python's vector_env(threads=2); not TSAN_EXCLUDE, below) under
-# ThreadSanitizer (build-tsan/). Both
-# parts always run and report; the target fails if either does. Each part alone: test-asan,
-# test-tsan. The Python suites load the sanitizer's runtime first (python/CMakeLists.txt).
+# ThreadSanitizer (build-tsan/). Both parts always run and report; the target fails if either
+# does. Each part alone: test-asan, test-tsan. The Python suites load the sanitizer's runtime
+# first (python/CMakeLists.txt).
 # LeakSanitizer and ThreadSanitizer suppressions name the library and why (tools/*.supp).
 SANITIZE_BUILD_TYPE ?= RelWithDebInfo
 ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
