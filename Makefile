@@ -62,6 +62,10 @@ test-arm64: robot-arm64 build
 # first (python/CMakeLists.txt).
 # LeakSanitizer and ThreadSanitizer suppressions name the library and why (tools/*.supp).
 SANITIZE_BUILD_TYPE ?= RelWithDebInfo
+# -O1 -g1 (line tables: every report still names file and line) compiles in less than half the
+# time of RelWithDebInfo's -O2 -g (mpe_command.cc under ASan: 41 s against 92 s), which puts the
+# whole target within the hour on two cores; -O1 is what the sanitizers' documentation advises.
+SANITIZE_FLAGS ?= -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
 ASAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp
@@ -81,11 +85,11 @@ test-sanitize: setup
 	[ $$asan = passed ] && [ $$tsan = passed ]
 
 test-asan: setup
-	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=$(SANITIZE_BUILD_TYPE) -DCORAL_SANITIZE=ON $(CMAKE_FLAGS) >/dev/null
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=$(SANITIZE_BUILD_TYPE) $(SANITIZE_FLAGS) -DCORAL_SANITIZE=ON $(CMAKE_FLAGS) >/dev/null
 	@cmake --build build-asan -j $(JOBS)
 	@$(ASAN_ENV) ctest --test-dir build-asan --output-on-failure -j $(JOBS)
 
 test-tsan: setup
-	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=$(SANITIZE_BUILD_TYPE) -DCORAL_TSAN=ON $(CMAKE_FLAGS) >/dev/null
+	@cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=$(SANITIZE_BUILD_TYPE) $(SANITIZE_FLAGS) -DCORAL_TSAN=ON $(CMAKE_FLAGS) >/dev/null
 	@cmake --build build-tsan -j $(JOBS) --target concurrent_tests
 	@$(TSAN_ENV) ctest --test-dir build-tsan -L concurrent -E '$(TSAN_EXCLUDE)' --output-on-failure -j $(JOBS)
