@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "platform/agent_management.h"
+#include "platform/df_client.h"
 #include "platform/platform.h"
 #include "platform/protocols/request_initiator.h"
 #include "robots/agents/mission_content.h"
@@ -26,7 +27,7 @@ void register_broker_service(platform::Agent& agent) {
   service.type = kBrokerService;
   service.ontologies = {kArenaOntology};
   description.services.push_back(service);
-  agent.send(df_register_request(agent.platform().df_aid(), description));
+  agent.send(platform::df_register_request(agent.platform().df_aid(), description));
 }
 
 void BrokerAgent::setup() {
@@ -42,7 +43,7 @@ void BrokerAgent::setup() {
     }
     void on_tick() override {
       if (!broker.searching_) return stop();
-      auto request = df_search_request(broker.platform().df_aid(), kRobotService);
+      auto request = platform::df_search_request(broker.platform().df_aid(), kRobotService);
       request.conversation_id = broker.search_conversation_ = broker.new_conversation_id();
       broker.send(std::move(request));
     }

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "platform/agent_management.h"
 #include "platform/ams_agent.h"
+#include "platform/df_client.h"
 #include "platform/platform.h"
 #include "platform/protocols/contract_net.h"
 #include "platform/protocols/request_responder.h"
@@ -64,7 +65,7 @@ void FleetBrokerAgent::setup() {
                                  std::to_string(config_.search_deadline.count() / 1000) +
                                  " s, for " + std::to_string(config_.goals.size()) + " goals");
       if (now >= next_search_) {
-        auto request = df_search_request(platform().df_aid(), kRobotService);
+        auto request = platform::df_search_request(platform().df_aid(), kRobotService);
         request.conversation_id = search_conversation_ = new_conversation_id();
         send(std::move(request));
         next_search_ = now + config_.search_period;

@@ -48,15 +48,8 @@ std::string navigate_content(const acl::AgentId& actor, const std::string& task)
 /// verb, missing or unknown task).
 NavigateAction parse_navigate(const acl::AclMessage& request);
 
-/// A request to the DF to register `description` (fipa-sl, FIPA-Agent-Management).
-acl::AclMessage df_register_request(const acl::AgentId& df,
-                                    const platform::DfAgentDescription& description);
-/// A request to the DF to search for agents offering a service of `service_type`.
-acl::AclMessage df_search_request(const acl::AgentId& df, const std::string& service_type);
-/// The agents named in the DF's answer `((result <action> (sequence <df-agent-description>…)))`;
-/// throws core::Error if the content is not of that shape.
-std::vector<acl::AgentId> df_search_result(const acl::AclMessage& inform);
-/// The same sorted by name, or nothing when the answer is unreadable (logged, naming `reader`).
+/// The agents named in the DF's answer (platform::df_search_result) sorted by name, or nothing when
+/// the answer is unreadable (logged, naming `reader`).
 std::optional<std::vector<acl::AgentId>> sorted_search_result(const std::string& reader,
                                                               const acl::AclMessage& inform);
 

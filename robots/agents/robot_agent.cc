@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "platform/agent_management.h"
+#include "platform/df_client.h"
 #include "platform/platform.h"
 #include "platform/protocols/request_initiator.h"
 #include "robots/agents/mission_content.h"
@@ -73,7 +74,7 @@ void register_robot_service(platform::Agent& agent, int robot_index, const std::
   service.languages = {platform::kSlLanguage};
   service.properties = {{"robot-index", std::to_string(robot_index)}};
   description.services.push_back(service);
-  agent.send(df_register_request(agent.platform().df_aid(), description));
+  agent.send(platform::df_register_request(agent.platform().df_aid(), description));
 
   // The DF's answers to the registration (a failure is logged; the broker will not find us).
   const auto df = agent.platform().df_aid();

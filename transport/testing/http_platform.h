@@ -16,9 +16,10 @@ struct HttpPlatform {
   platform::Platform platform;
   http_mtp::HttpMtp mtp;  ///< declared after the platform: stopped before it goes
 
-  /// The platform `name` with one scheduler thread, its ACC at endpoint.url().
-  explicit HttpPlatform(const std::string& name)
-      : endpoint{"127.0.0.1", free_port()},
+  /// The platform `name` with one scheduler thread, its ACC at endpoint.url() (on `port`; 0: a
+  /// free one).
+  explicit HttpPlatform(const std::string& name, int port = 0)
+      : endpoint{"127.0.0.1", port ? port : free_port()},
         platform(options(name, endpoint)),
         mtp(platform, endpoint) {
     mtp.start();
