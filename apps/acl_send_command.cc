@@ -31,26 +31,11 @@ struct SendArgs {
 };
 
 acl::AgentId parse_receiver(const std::string& text) {
-  const auto comma = text.find(',');
-  const std::string name = text.substr(0, comma);
-  const auto at = name.find('@');
-  if (name.empty() || at == 0 || at == std::string::npos || at + 1 == name.size())
-    throw CLI::ValidationError("--to", "\"" + text + "\" does not start with NAME@PLATFORM");
-  if (comma == std::string::npos)
-    throw CLI::ValidationError("--to", "\"" + text +
-                                           "\" has no ACC URL after the name (e.g. "
-                                           "ping@jadeplat,http://127.0.0.1:7778/acc)");
-  acl::AgentId receiver(name);
-  std::string rest = text.substr(comma + 1);
-  while (!rest.empty()) {
-    const auto next = rest.find(',');
-    const std::string url = rest.substr(0, next);
-    if (!transport::http_mtp::parse_url(url))
-      throw CLI::ValidationError("--to", "\"" + url + "\" is not an http://HOST:PORT/PATH URL");
-    receiver.addresses.push_back(url);
-    rest = next == std::string::npos ? "" : rest.substr(next + 1);
+  try {
+    return transport::http_mtp::parse_agent_address(text);
+  } catch (const core::Error& e) {
+    throw CLI::ValidationError("--to", e.what());
   }
-  return receiver;
 }
 
 void run_send(const SendArgs& a) {

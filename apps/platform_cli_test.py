@@ -20,10 +20,11 @@ CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
 
 
 class Coral:
-    """A `coral platform …` process; stdout lines are collected by a reader thread."""
+    """A `coral platform …` process (or another coral command's); stdout lines are collected by a
+    reader thread."""
 
-    def __init__(self, *args):
-        self.proc = subprocess.Popen([CORAL, "platform", *args], stdin=subprocess.PIPE,
+    def __init__(self, *args, command="platform", binary=CORAL):
+        self.proc = subprocess.Popen([binary, command, *args], stdin=subprocess.PIPE,
                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         self.lines = []
         self.cv = threading.Condition()

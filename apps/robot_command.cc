@@ -11,6 +11,11 @@
 // Net and driving with the goal-assigned policy:
 //   coral robot --mqtt URL --robot K --robots N --policy-fleet F --sphero-udp HOST:PORT
 // `coral demo --mqtt` starts one per robot, with the Sphero link carried over UDP to its simulator.
+// Or the thesis' robot agent on a platform of its own with an ACC, registered in a JADE platform's
+// directory and answering the thesis' JADE broker (issue 29; --simulated: a simulated robot and
+// camera of its own, robot K of the thesis' arena):
+//   coral robot --jade-df df@PLATFORM,http://HOST:PORT/acc --name NAME --http HOST:PORT
+//   [--simulated] [--robot K]
 // Speaks apps/robot_protocol.h on stdout: "ready" once joined, "state" on each change of its
 // agent, and its counters ("stats") when it leaves: when stdin closes or on "quit"; with --service
 // (a systemd unit: stdin is /dev/null) when it gets SIGTERM or SIGINT instead.
@@ -19,6 +24,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <mutex>
 #include <string>
@@ -32,6 +38,7 @@
 #include "apps/robot_protocol.h"
 #include "core/error.h"
 #include "platform/platform.h"
+#include "platform/remote_df.h"
 #include "policy/fleet_policy.h"
 #include "policy/team_policy_file.h"
 #include "robots/agents/feed_pump.h"
@@ -39,9 +46,11 @@
 #include "robots/agents/mission_content.h"
 #include "robots/agents/platform_time.h"
 #include "robots/agents/robot_agent.h"
+#include "robots/agents/simulated_robot.h"
 #include "robots/camera/feed_receiver.h"
 #include "robots/sphero/udp_link.h"
 #include "robots/vision/led_color.h"
+#include "transport/http_mtp/http_mtp.h"
 #include "transport/mqtt/mqtt_container.h"
 
 namespace coral::apps {
@@ -50,7 +59,8 @@ namespace {
 struct RobotArgs {
   BrokerArgs broker;
   std::string platform = "coral", policy_landmarks, policy_stations, policy_fleet, policy_shared,
-              sphero_udp, camera_key, led_color;
+              sphero_udp, camera_key, led_color, jade_df, name, http;
+  bool simulated = false;
   int robot = 0, robots = 0;
   bool service = false;
   int reply_port = 0;
@@ -209,10 +219,42 @@ void wait_for_stop(const RobotArgs& a, const sigset_t& signals) {
   }
 }
 
+void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals);
+
+/// Which of the two ways to run the options ask for, and what each needs (exit status 2).
+void check_mode_options(const RobotArgs& a) {
+  if (a.jade_df.empty()) {
+    if (a.broker.url.empty())
+      throw CLI::ValidationError("--mqtt",
+                                 "give --mqtt (join a coral platform) or --jade-df (register in "
+                                 "a JADE platform's directory)");
+    if (a.sphero_udp.empty())
+      throw CLI::ValidationError("--sphero-udp", "give --sphero-udp, the robot's Sphero link");
+    return;
+  }
+  if (!a.broker.url.empty())
+    throw CLI::ValidationError("--jade-df", "give --mqtt or --jade-df, not both");
+  if (a.http.empty())
+    throw CLI::ValidationError("--http",
+                               "--jade-df needs --http HOST:PORT, this platform's ACC: the address "
+                               "the remote platform reaches the agent at");
+  if (!a.policy_fleet.empty())
+    throw CLI::ValidationError("--policy-fleet",
+                               "the thesis' JADE broker sends requests, not calls for proposals: "
+                               "--jade-df runs the thesis' robot agent");
+  if (a.simulated && !a.sphero_udp.empty())
+    throw CLI::ValidationError("--simulated", "--simulated is a robot of its own: no --sphero-udp");
+  if (!a.simulated && a.sphero_udp.empty())
+    throw CLI::ValidationError("--sphero-udp",
+                               "give --sphero-udp (the robot's Sphero link) or --simulated");
+}
+
 void run_robot(const RobotArgs& a) {
-  check_policy_options(a);
+  check_mode_options(a);
+  if (a.jade_df.empty() || !a.simulated) check_policy_options(a);
   sigset_t stop_signals;
   if (a.service) block_stop_signals(stop_signals);  // before any thread starts
+  if (!a.jade_df.empty()) return run_jade_robot(a, stop_signals);
   const bool fleet = !a.policy_fleet.empty(), shared = !a.policy_shared.empty();
   const Policies policies = fleet || shared ? Policies{} : read_policies(a);
   std::optional<robots::agents::SharedTasks> shared_tasks;
@@ -284,18 +326,130 @@ void run_robot(const RobotArgs& a) {
   mqtt->stop();
 }
 
+/// --simulated: robot K of the thesis' arena in a world of its own (camera id 0), its landmark
+/// the one the thesis' allocation gives it, driving with the goal-assigned policy (--policy-shared
+/// or the built-in one) behind the shield.
+robots::agents::SharedTasks own_world_tasks(const RobotArgs& a) {
+  const int team = std::max(2, a.robot + 1);
+  auto arena = thesis_shared_tasks(a.policy_shared, team);
+  const auto landmark_of = robots::agents::thesis_landmark_of(arena.stations, arena.landmarks);
+  const auto k = static_cast<std::size_t>(a.robot);
+  robots::agents::SharedTasks own = arena;
+  own.landmarks = {arena.landmarks[static_cast<std::size_t>(landmark_of[k])]};
+  own.stations = {arena.stations[k]};
+  return own;
+}
+
+/// The remote DF's registration of `agent` (service type robot, named as the agent, as the
+/// thesis' BasicAgent.registerwithDF does); its lines go to stderr, `finished` is set when it ends.
+std::unique_ptr<platform::RemoteDfRegistration> jade_registration(const acl::AgentId& df,
+                                                                  const std::string& name,
+                                                                  std::promise<void>& finished) {
+  platform::RemoteDfOptions options;
+  options.df = df;
+  platform::ServiceDescription service;
+  service.name = name;
+  service.type = robots::agents::kRobotService;
+  options.description.services = {service};
+  return std::make_unique<platform::RemoteDfRegistration>(
+      options, [name](const std::string& line) { print_error_line(name + ": " + line); },
+      [&finished] { finished.set_value(); });
+}
+
+/// --jade-df: the thesis' robot agent (thesis_jobs) on a platform of its own whose ACC is at
+/// --http, kept registered in the remote DF until it leaves, when it deregisters.
+void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
+  const auto df = transport::http_mtp::parse_agent_address(a.jade_df);
+  const auto acc = transport::http_mtp::parse_endpoint(a.http);
+  const std::string name = a.name.empty() ? "robot" + std::to_string(a.robot) : a.name;
+  const Policies policies = a.simulated || !a.policy_shared.empty() ? Policies{} : read_policies(a);
+  ProtocolLines lines;  // before the platform: outlives the agent
+  RobotParts parts;     // before the platform: outlives the agent
+  make_clock(a, parts);
+  RobotArgs local = a;  // with --simulated, the own robot's ports
+  std::unique_ptr<robots::agents::SimulatedRobot> simulated;
+  std::optional<robots::agents::SharedTasks> tasks;
+  if (a.simulated) {
+    tasks = own_world_tasks(a);
+    const auto& start = tasks->stations[0];
+    simulated = std::make_unique<robots::agents::SimulatedRobot>(
+        robots::sim::Vec2{start.x, start.y}, *parts.platform_clock, *parts.clock,
+        robots::agents::RobotAgentConfig{}.roll_time);
+    local.sphero_udp = "127.0.0.1:" + std::to_string(simulated->sphero_port());
+    local.reply_port = simulated->reply_port();
+    local.camera_port = simulated->camera_port();
+    local.robot = 0;  // its world's only robot
+  } else if (!a.policy_shared.empty()) {
+    tasks = thesis_shared_tasks(a.policy_shared, a.robots);
+  }
+  platform::PlatformOptions po;
+  po.name = a.platform;
+  po.addresses = {acc.url()};
+  po.scheduler.threads = 1;
+  po.scheduler.spin = std::chrono::microseconds(0);
+  po.clock = parts.platform_clock;
+  platform::Platform platform(po);
+  struct PumpStop {
+    RobotParts& parts;
+    ~PumpStop() {
+      if (parts.pump) parts.pump->stop();
+    }
+  } pump_stop{parts};
+  transport::http_mtp::HttpMtp http(platform, acc);
+  http.start();
+  platform.add_transport(http.transport());
+  robots::agents::RobotAgentConfig rc;
+  rc.robot_index = local.robot;
+  rc.seed = a.seed;
+  rc.led_color = led_color(a);
+  rc.thesis_jobs = true;
+  auto agent = start_agent<robots::agents::RobotAgent>(
+      local, parts,
+      [&](robots::sphero::SpheroLink& link, robots::camera::CameraFeedReceiver& feed) {
+        auto motion = tasks ? robots::agents::shared_motion(*tasks, local.robot)
+                            : robots::agents::team_motion(policies, a.robot, rc.greedy);
+        return platform.create_agent<robots::agents::RobotAgent>(
+            name, rc, std::move(motion), link, feed, [&lines](const robots::agents::RobotEvent& e) {
+              lines.state(robot_protocol::to_json_line(robot_protocol::State{
+                  e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time),
+                  e.detail}));
+            });
+      });
+  if (simulated) simulated->start();
+  std::promise<void> finished;
+  platform::RemoteDfRegistration* registration = nullptr;
+  std::promise<void> added;
+  agent->post([&] {
+    registration = static_cast<platform::RemoteDfRegistration*>(
+        agent->add_behaviour(jade_registration(df, name, finished)));
+    added.set_value();
+  });
+  added.get_future().wait();
+  print_error_line(name + ": ACC at " + acc.url() + ", registering with " + df.name + " at " +
+                   df.addresses.at(0));
+  lines.ready(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
+  wait_for_stop(a, stop_signals);
+  agent->post([registration] { registration->deregister(); });
+  finished.get_future().wait_for(std::chrono::seconds(10));
+  parts.pump->stop();
+  if (simulated) simulated->stop();
+  const auto stats = agent->statistics();
+  print_line(robot_protocol::to_json_line(robot_protocol::Stats{
+      stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed(),
+      parts.feed->statistics().inauthentic()}));
+}
+
 void setup_robot(CLI::App& root) {
   auto a = std::make_shared<RobotArgs>();
   CLI::App* robot = root.add_subcommand(
       "robot", "one robot agent in its own container, joined to a platform over MQTT");
   robot->add_option("--mqtt", a->broker.url, "MQTT v5 broker URL of the platform")
-      ->required()
       ->check(broker_url_check());
   robot->add_option("--platform", a->platform, "the platform to join (default coral)");
   robot
       ->add_option("--robot", a->robot,
-                   "robot index K: agent robotK, container robotK, index in the policies")
-      ->required()
+                   "robot index K: agent robotK, container robotK, index in the policies "
+                   "(default 0)")
       ->check(CLI::Range(0, 63));
   robot->add_option("--policy-landmarks", a->policy_landmarks, "the landmarks team policy")
       ->check(CLI::ExistingFile);
@@ -319,7 +473,6 @@ void setup_robot(CLI::App& root) {
   robot
       ->add_option("--sphero-udp", a->sphero_udp,
                    "HOST:PORT of the Sphero link carried over UDP (a simulated robot)")
-      ->required()
       ->check(host_port_check(1));
   robot
       ->add_option("--reply-port", a->reply_port,
@@ -346,6 +499,22 @@ void setup_robot(CLI::App& root) {
                   "run as a system service: leave on SIGTERM or SIGINT instead of when stdin "
                   "closes (the systemd unit of the coral-robot package)");
   add_broker_credentials(*robot, a->broker, false);
+  robot
+      ->add_option("--jade-df", a->jade_df,
+                   "instead of --mqtt: the thesis' robot agent on a platform of its own, "
+                   "registered as service type robot in this DF (NAME@PLATFORM,ACC-URL, e.g. "
+                   "df@jadeplat,http://127.0.0.1:7778/acc), answering the thesis' JADE broker")
+      ->check(
+          parser_check([](const std::string& t) { transport::http_mtp::parse_agent_address(t); }));
+  robot->add_option("--name", a->name, "with --jade-df: the agent's name (default robotK)");
+  robot
+      ->add_option("--http", a->http,
+                   "with --jade-df: HOST:PORT of this platform's ACC, the address the remote "
+                   "platform reaches the agent at")
+      ->check(host_port_check(1));
+  robot->add_flag("--simulated", a->simulated,
+                  "with --jade-df: a simulated Sphero and camera of its own (robot K of the "
+                  "thesis' arena, driving with the goal-assigned policy behind the shield)");
   robot->callback([a] { run_robot(*a); });
 }
 

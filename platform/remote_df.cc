@@ -9,8 +9,16 @@
 namespace coral::platform {
 
 RemoteDfRegistration::RemoteDfRegistration(RemoteDfOptions options,
-                                           std::function<void(const std::string&)> on_event)
-    : options_(std::move(options)), on_event_(std::move(on_event)) {}
+                                           std::function<void(const std::string&)> on_event,
+                                           std::function<void()> on_finished)
+    : options_(std::move(options)),
+      on_event_(std::move(on_event)),
+      on_finished_(std::move(on_finished)) {}
+
+int RemoteDfRegistration::on_end() {
+  if (on_finished_) on_finished_();
+  return 0;
+}
 
 void RemoteDfRegistration::event(const std::string& line) {
   if (line == last_event_) return;  // a DF that keeps failing the same way is said once

@@ -39,12 +39,14 @@ struct RemoteDfOptions {
 class RemoteDfRegistration : public Behaviour {
  public:
   /// `on_event` gets one line per change ("registered with df@P", "df@P does not answer", …),
-  /// on the agent's thread.
+  /// `on_finished` is called once the behaviour ends; both on the agent's thread.
   explicit RemoteDfRegistration(RemoteDfOptions options,
-                                std::function<void(const std::string&)> on_event = {});
+                                std::function<void(const std::string&)> on_event = {},
+                                std::function<void()> on_finished = {});
 
   void action() override;
   bool done() override { return finished_.load(); }
+  int on_end() override;
 
   /// Withdraws the registration; the behaviour ends once the DF answers (or answer_timeout
   /// passes). Call it on the agent's thread (e.g. through Agent::post).
@@ -70,6 +72,7 @@ class RemoteDfRegistration : public Behaviour {
 
   RemoteDfOptions options_;
   std::function<void(const std::string&)> on_event_;
+  std::function<void()> on_finished_;
   Pending pending_ = Pending::kNone;
   std::string conversation_, last_event_;
   Clock::time_point deadline_{}, next_{};

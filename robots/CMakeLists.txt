@@ -37,7 +37,7 @@ endif()
 add_library(coral_robot_agents
   agents/platform_time.cc agents/feed_pump.cc agents/showcase.cc agents/mission_content.cc agents/robot_agent.cc agents/broker_agent.cc
   agents/goal_driver.cc agents/task_motion.cc agents/fleet_content.cc agents/fleet_robot_agent.cc agents/fleet_broker_agent.cc
-  agents/mission.cc)
+  agents/mission.cc agents/simulated_robot.cc)
 target_link_libraries(coral_robot_agents PUBLIC coral_robots coral_platform coral_policy_team)
 coral_app_link(coral_robot_agents)
 coral_test(robot_agents_test CONCURRENT SOURCES agents/agents_test.cc agents/fleet_test.cc LIBS coral_robot_agents)

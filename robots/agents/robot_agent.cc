@@ -184,7 +184,32 @@ void RobotAgent::take_down() {
   if (state_.load() != RobotState::kIdle) link_.send(sphero::stop());
 }
 
+void RobotAgent::begin_task(const std::string& task, RobotState state, const std::string& detail) {
+  task_ = task;
+  motion_->begin(task_);
+  task_started_ = last_fresh_ = now();
+  enter(state, detail);
+}
+
+platform::RequestResponder::Response RobotAgent::on_thesis_job(const acl::AclMessage& request) {
+  const RobotState state = state_.load();
+  // Like the thesis' robots: busy from the agree until the inform; on the way back to its
+  // station (no request pending) it takes the next job.
+  if (state != RobotState::kIdle && !(state == RobotState::kToStation && !stations_request_)) {
+    acl::AclMessage refuse = request.create_reply(acl::Performative::kRefuse);
+    refuse.content = std::string("busy: the robot is ") + to_string(state);
+    return refuse;
+  }
+  landmarks_request_ = request;
+  covered_since_ = sim::SimTime(-1);
+  last_failure_.clear();
+  begin_task(kLandmarksTask, RobotState::kToLocation, "a job of the thesis' broker");
+  driver_->restart();
+  return request.create_reply(acl::Performative::kAgree);
+}
+
 platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessage& request) {
+  if (config_.thesis_jobs) return on_thesis_job(request);
   const NavigateAction nav = parse_navigate(request);  // NotUnderstood for a bad content
   auto refuse = [&](const std::string& why) {
     acl::AclMessage r = request.create_reply(acl::Performative::kRefuse);
@@ -196,21 +221,15 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
     if (state != RobotState::kIdle)
       return refuse(std::string("the robot is in state ") + to_string(state));
     landmarks_request_ = request;
-    task_ = kLandmarksTask;
-    motion_->begin(task_);
-    task_started_ = last_fresh_ = now();
     covered_since_ = sim::SimTime(-1);
     last_failure_.clear();
-    enter(RobotState::kToLocation, "task landmarks");
+    begin_task(kLandmarksTask, RobotState::kToLocation, "task landmarks");
   } else {
     if (stations_request_) return refuse("a stations request is already pending");
     stations_request_ = request;
     if (state == RobotState::kInform) {
       // Holding the landmark since it informed: the whole team is done, go back.
-      task_ = kStationsTask;
-      motion_->begin(task_);
-      task_started_ = last_fresh_ = now();
-      enter(RobotState::kToStation, "task stations");
+      begin_task(kStationsTask, RobotState::kToStation, "task stations");
     } else if (state == RobotState::kIdle) {
       if (!last_failure_.empty()) {
         // The last return to the stations failed (e.g. a collision): report it now.
@@ -221,10 +240,7 @@ platform::RequestResponder::Response RobotAgent::on_request(const acl::AclMessag
         stations_request_.reset();
         return failure;
       }
-      task_ = kStationsTask;
-      motion_->begin(task_);
-      task_started_ = last_fresh_ = now();
-      enter(RobotState::kToStation, "task stations");
+      begin_task(kStationsTask, RobotState::kToStation, "task stations");
     }
   }
   driver_->restart();
@@ -242,8 +258,15 @@ void RobotAgent::enter(RobotState state, const std::string& detail) {
 void RobotAgent::answer(std::optional<acl::AclMessage>& request, acl::Performative performative,
                         const std::string& proposition, const std::string& detail) {
   if (!request) return;
-  const NavigateAction nav = parse_navigate(*request);
   acl::AclMessage result = request->create_reply(performative);
+  if (config_.thesis_jobs) {  // the thesis' robots inform "Job is done!"
+    result.content =
+        performative == acl::Performative::kInform ? "Job is done!" : proposition + ": " + detail;
+    responder_->send_result(*request, std::move(result));
+    request.reset();
+    return;
+  }
+  const NavigateAction nav = parse_navigate(*request);
   result.content = performative == acl::Performative::kInform
                        ? platform::done_content(nav.action)
                        : platform::error_content(nav.action, proposition, detail);
@@ -338,6 +361,8 @@ void RobotAgent::look(platform::Behaviour& behaviour, sim::SimTime now) {
     // inform, sends the stations task: leaving now could strand a teammate that is still
     // waiting (SPEC §6.1 as coral runs it; see robot_agent.h).
     answer(landmarks_request_, acl::Performative::kInform);
+    if (config_.thesis_jobs)  // the thesis' robots drive back at once
+      return begin_task(kStationsTask, RobotState::kToStation, "back to its station");
     return behaviour.block();
   }
   std::vector<policy::XY>& positions = positions_;

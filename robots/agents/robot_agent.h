@@ -65,6 +65,12 @@ struct RobotAgentConfig {
   /// Set: the LED colour (red, green, blue) sent over the link at start (Sphero 02/20), by
   /// which the camera's tracker knows the robot (robots/vision/led_color.h).
   std::optional<std::array<std::uint8_t, 3>> led_color;
+  /// The thesis' JADE broker's jobs (issue 29; its agents.broker and agents.robot): a request
+  /// of any content is a job, answered `agree` (or `refuse` while the robot is on its way or
+  /// waiting); the robot drives to its landmark, waits there, informs "Job is done!" and drives
+  /// back to its station at once, where a new job may reach it on the way, as the thesis'
+  /// robots (handleRequestInRobots, handleMoving) do. Off: coral's navigate requests.
+  bool thesis_jobs = false;
   bool greedy = false;     ///< most preferred action instead of sampling
   std::uint64_t seed = 0;  ///< the action-sampling stream
 };
@@ -161,6 +167,8 @@ class RobotAgent : public platform::Agent {
  private:
   class Responder;
   platform::RequestResponder::Response on_request(const acl::AclMessage& request);
+  platform::RequestResponder::Response on_thesis_job(const acl::AclMessage& request);
+  void begin_task(const std::string& task, RobotState state, const std::string& detail);
   void drive_step(platform::Behaviour& behaviour);
   void look(platform::Behaviour& behaviour, sim::SimTime now);
   void wait_for_frame(platform::Behaviour& behaviour, sim::SimTime timeout);

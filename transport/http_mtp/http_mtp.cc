@@ -20,6 +20,28 @@ Endpoint parse_endpoint(std::string_view text) {
   return {std::move(hp.host), hp.port};
 }
 
+acl::AgentId parse_agent_address(const std::string& text) {
+  const auto comma = text.find(',');
+  const std::string name = text.substr(0, comma);
+  const auto at = name.find('@');
+  if (name.empty() || at == 0 || at == std::string::npos || at + 1 == name.size())
+    throw core::Error("\"" + text + "\" does not start with NAME@PLATFORM");
+  if (comma == std::string::npos)
+    throw core::Error("\"" + text +
+                      "\" has no ACC URL after the name (e.g. "
+                      "ping@jadeplat,http://127.0.0.1:7778/acc)");
+  acl::AgentId agent(name);
+  std::string rest = text.substr(comma + 1);
+  while (!rest.empty()) {
+    const auto next = rest.find(',');
+    const std::string url = rest.substr(0, next);
+    if (!parse_url(url)) throw core::Error("\"" + url + "\" is not an http://HOST:PORT/PATH URL");
+    agent.addresses.push_back(url);
+    rest = next == std::string::npos ? "" : rest.substr(next + 1);
+  }
+  return agent;
+}
+
 std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url) {
   if (url.rfind("http://", 0) != 0) return std::nullopt;
   url.remove_prefix(7);

@@ -40,6 +40,10 @@ struct Endpoint {
 Endpoint parse_endpoint(std::string_view text);
 /// Parses an ACC URL "http://host[:port]/path"; nullopt if it is not one.
 std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url);
+/// Parses "NAME@PLATFORM,URL[,URL…]" — an agent with the ACC addresses that reach it, as
+/// `coral acl send --to` and `coral robot --jade-df` take it (e.g.
+/// df@jadeplat,http://127.0.0.1:7778/acc); throws core::Error naming what is wrong.
+acl::AgentId parse_agent_address(const std::string& text);
 
 /// Knobs of the HTTP MTP.
 struct HttpMtpOptions {

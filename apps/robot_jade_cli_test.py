@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""CLI test of `coral robot --jade-df` (issue 29): the thesis' robot agent on a platform of its
+own with an ACC, registered in another platform's DF over the HTTP MTP, answering the request
+cycle of the thesis' broker — agree, drive to its landmark, inform "Job is done!", back to its
+station; refuse while busy — and deregistered when it leaves. The other platform here is a
+`coral platform main --http`, whose DF and stdin requests speak FIPA as JADE's do;
+tools/jade_thesis.sh runs the thesis' own JADE broker against coral robots (opt-in, it needs JADE).
+Every wait is for a line or a DF answer, with a deadline. argv: CORAL_BINARY DATA_DIR."""
+import re
+import subprocess
+import sys
+import unittest
+
+from mosquitto_support import free_port, wait_until
+from platform_cli_test import Coral
+
+CORAL = sys.argv[1] if len(sys.argv) > 1 else "build/coral"
+JOB = "Send you a FIPA_REQUEST"  # what the thesis' broker asks
+
+
+def df_search(acc, platform="jadeplat"):
+    """The robot services in the DF of the platform at `acc`, as (name, address) pairs."""
+    r = subprocess.run([CORAL, "acl", "send", "--to", f"df@{platform},{acc}", "--protocol", "fipa-request",
+                        "--language", "fipa-sl0", "--ontology", "FIPA-Agent-Management", "--content",
+                        f"((action (agent-identifier :name df@{platform}) (search (df-agent-description "
+                        ":services (set (service-description :type robot))) (search-constraints :max-results -1))))"],
+                       capture_output=True, text=True, timeout=30)
+    assert r.returncode == 0, r.stderr
+    return re.findall(r":name (robot\d@coral) :addresses \(sequence (\S+?)\)", r.stdout.replace('\\"', '"'))
+
+
+class RobotInJadeDirectory(unittest.TestCase):
+    def setUp(self):
+        self.procs = []
+
+    def tearDown(self):
+        for p in self.procs:
+            p.quit()
+
+    def start(self, *args, command="platform"):
+        p = Coral(*args, command=command)
+        self.procs.append(p)
+        return p
+
+    def test_the_thesis_request_cycle_over_http(self):
+        pm, pr = free_port(), free_port()
+        acc = f"http://127.0.0.1:{pm}/acc"
+        main = self.start("main", "--name", "jadeplat", "--http", f"127.0.0.1:{pm}")
+        main.expect(r"^ready platform jadeplat")
+        robot = self.start("--jade-df", f"df@jadeplat,{acc}", "--http", f"127.0.0.1:{pr}", "--simulated",
+                           "--robot", "1", command="robot")
+        robot.expect(r'"kind":"ready"')
+        # The remote DF holds robot1 with the address of its own ACC.
+        wait_until(lambda: df_search(acc) != [], what="robot1 in the remote DF")
+        self.assertEqual(df_search(acc), [("robot1@coral", f"http://127.0.0.1:{pr}/acc")])
+        target = f"robot1@coral,http://127.0.0.1:{pr}/acc"
+        for cycle in range(2):
+            n = main.n + 1 if hasattr(main, "n") else 1
+            main.n = n
+            start = len(robot.lines)
+            main.send(f"request {target} {JOB}")
+            robot.expect(r'"state":"TO_LOCATION"', start=start)
+            main.n += 1
+            main.send(f"request {target} {JOB}")  # while it drives: busy
+            self.assertRegex(main.expect(rf"^result {n + 1} (\S+) (.*)$").group(0),
+                             rf"^result {n + 1} refuse busy: the robot is (TO_LOCATION|WAIT)")
+            self.assertEqual(main.expect(rf"^result {n} (\S+) (.*)$", timeout=60).groups(),
+                             ("inform", "Job is done!"))
+            robot.expect(r'"state":"TO_STATION"', start=start)
+            robot.expect(r'"state":"IDLE","time', start=start)
+        robot.quit()
+        self.assertEqual(robot.proc.returncode, 0)
+        self.assertRegex(robot.lines[-1], r'"kind":"stats"')
+        self.assertIn('"collisions":0', robot.lines[-1])
+        self.assertIn("robot1: deregistered from df@jadeplat", robot.proc.stderr.read())
+        self.assertEqual(df_search(acc), [])
+
+    def test_bad_options_are_named(self):
+        cases = [
+            ((), "give --mqtt (join a coral platform) or --jade-df"),
+            (("--jade-df", "df@jadeplat"), "has no ACC URL after the name"),
+            (("--jade-df", "nobody,http://127.0.0.1:1/acc"), "does not start with NAME@PLATFORM"),
+            (("--jade-df", "df@j,ftp://x/acc"), "is not an http://HOST:PORT/PATH URL"),
+            (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--simulated"), "--jade-df needs --http HOST:PORT"),
+            (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--http", "127.0.0.1:9"), "or --simulated"),
+            (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--http", "127.0.0.1:9", "--simulated", "--sphero-udp",
+              "127.0.0.1:9"), "no --sphero-udp"),
+            (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--mqtt", "tcp://127.0.0.1:1", "--http", "127.0.0.1:9"),
+             "not both"),
+            (("--mqtt", "tcp://127.0.0.1:1"), "give --sphero-udp"),
+        ]
+        for args, text in cases:
+            r = subprocess.run([CORAL, "robot", *args], capture_output=True, text=True, timeout=30)
+            self.assertEqual(r.returncode, 2, (args, r.stdout, r.stderr))
+            self.assertIn(text, r.stderr, args)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0]])
