@@ -16,13 +16,19 @@ JADE's DF); mixed, one of each. The broker finds two robots in its DF, sends eac
 prints "received -> 'INFORM'" for each inform. Reported per run: the informs, the time of the 4th
 (two full cycles) from the broker's start, and the cycle times (from one cycle's last inform to
 the next's). After the coral robots leave, JADE's DF is searched: it must hold none of them.
-Exit status 1 when a run has fewer than 4 informs or a coral robot stays registered."""
+Then JADE's own DFService against coral's DF (tools/jade/DfProbe.java, compiled into a temporary
+folder): a JADE agent registers with `coral platform main --http`'s DF, finds itself there with
+its JADE address, times 200 searches (p50/p99) and deregisters.
+Exit status 1 when a run has fewer than 4 informs, a coral robot stays registered, or the probe
+fails."""
 import argparse
+import json
 import os
 import re
 import socket
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -123,6 +129,36 @@ def run(name, jade_agents, coral_robots, args):
     return len(informs) >= 4 and not left
 
 
+def df_probe(args):
+    """JADE's DFService against coral's DF; prints the probe's figures."""
+    coral = os.path.join(args.build, "coral")
+    here = os.path.dirname(os.path.abspath(__file__))
+    with tempfile.TemporaryDirectory() as classes:
+        subprocess.run(["javac", "-nowarn", "-cp", args.jade_jar, "-d", classes,
+                        os.path.join(here, "jade", "DfProbe.java")], check=True)
+        port, jade_port = free_port(), free_port()
+        main = subprocess.Popen([coral, "platform", "main", "--http", f"127.0.0.1:{port}"], stdin=subprocess.PIPE,
+                                stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        try:
+            main.stdout.readline()  # "ready platform coral …"
+            jade_url = f"http://127.0.0.1:{jade_port}/acc"
+            r = subprocess.run(
+                ["java", "-cp", f"{args.jade_jar}:{classes}", "jade.Boot", "-platform-id", "jadeplat", "-port",
+                 str(free_port()), "-mtps", f"jade.mtp.http.MessageTransportProtocol({jade_url})", "-agents",
+                 f"probe:DfProbe(df@coral,http://127.0.0.1:{port}/acc,200)"],
+                capture_output=True, text=True, timeout=120)
+        finally:
+            main.stdin.write("quit\n")
+            main.stdin.close()
+            main.wait(timeout=20)
+    line = next((x for x in r.stdout.splitlines() if x.startswith("{")), None)
+    result = json.loads(line) if line else {"error": "no answer: " + r.stdout[-500:]}
+    ok = result.get("found") == [f"probe@jadeplat {jade_url}"] and result.get("after_deregister") == []
+    print(f"\nJADE's DFService.register/search/deregister against coral's DF: {json.dumps(result)}"
+          f" — {'ok' if ok else 'FAILED'}")
+    return ok
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("jade_jar")
@@ -136,6 +172,7 @@ def main():
     ok = run("JADE's two (agents.robot)", "r1:agents.robot;r2:agents.robot;b:agents.broker", [], args)
     ok = run("two coral robots (--simulated)", "b:agents.broker", [0, 1], args) and ok
     ok = run("mixed: one JADE, one coral", "r1:agents.robot;b:agents.broker", [1], args) and ok
+    ok = df_probe(args) and ok
     sys.exit(0 if ok else 1)
 
 
