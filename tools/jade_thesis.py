@@ -16,7 +16,9 @@ JADE's DF); mixed, one of each. The broker finds two robots in its DF, sends eac
 prints "received -> 'INFORM'" for each inform. Reported per run: the informs, the time of the 4th
 (two full cycles) from the broker's start, and the cycle times (from one cycle's last inform to
 the next's). After the coral robots leave, JADE's DF is searched: it must hold none of them.
-Then JADE's own DFService against coral's DF (tools/jade/DfProbe.java, compiled into a temporary
+Then JADE restarted under a registered coral robot: the time from JADE's new main container being
+ready until the robot is in its DF again (the robot looks itself up every 3 s). Then JADE's own
+DFService against coral's DF (tools/jade/DfProbe.java, compiled into a temporary
 folder): a JADE agent registers with `coral platform main --http`'s DF, finds itself there with
 its JADE address, times 200 searches (p50/p99) and deregisters.
 Exit status 1 when a run has fewer than 4 informs, a coral robot stays registered, or the probe
@@ -44,11 +46,12 @@ class Jade:
 
     def __init__(self, jar, classes, agents, port):
         self.url = f"http://127.0.0.1:{port}/acc"
-        self.proc = subprocess.Popen(
-            ["java", "-cp", f"{jar}:{classes}", "jade.Boot", "-platform-id", "jadeplat", "-port",
-             str(free_port()), "-mtps", f"jade.mtp.http.MessageTransportProtocol({self.url})",
-             "-jade_core_messaging_MessageManager_enablemultipledelivery", "false", "-agents", agents],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        command = ["java", "-cp", f"{jar}:{classes}", "jade.Boot", "-platform-id", "jadeplat", "-port",
+                   str(free_port()), "-mtps", f"jade.mtp.http.MessageTransportProtocol({self.url})",
+                   "-jade_core_messaging_MessageManager_enablemultipledelivery", "false"]
+        if agents:
+            command += ["-agents", agents]
+        self.proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         self.lines = []
         self.lock = threading.Lock()
         threading.Thread(target=self._read, daemon=True).start()
@@ -129,6 +132,35 @@ def run(name, jade_agents, coral_robots, args):
     return len(informs) >= 4 and not left
 
 
+def restart(args):
+    """A coral robot registered in JADE's DF; JADE stopped and started again on the same ACC."""
+    coral = os.path.join(args.build, "coral")
+    port = free_port()
+    jade = Jade(args.jade_jar, args.thesis_classes, "", port)
+    robot = None
+    try:
+        wait_for(lambda: jade.first("Agent container Main-Container") is not None, 60)
+        robot = subprocess.Popen([coral, "robot", "--jade-df", f"df@jadeplat,{jade.url}", "--http",
+                                  f"127.0.0.1:{free_port()}", "--simulated"], stdin=subprocess.PIPE,
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, text=True)
+        first = wait_for(lambda: coral_robots_in_df(coral, jade.url) == ["robot0@coral"], 30)
+        jade.stop()
+        jade = Jade(args.jade_jar, args.thesis_classes, "", port)
+        wait_for(lambda: jade.first("Agent container Main-Container") is not None, 60)
+        ready = jade.first("Agent container Main-Container")
+        again = wait_for(lambda: coral_robots_in_df(coral, jade.url) == ["robot0@coral"], 30)
+        took = time.monotonic() - ready
+    finally:
+        if robot:
+            robot.stdin.close()
+            robot.wait(timeout=30)
+        jade.stop()
+    ok = first and again and took <= 10
+    print(f"\nJADE restarted under a registered coral robot: in its DF again {took:.1f} s after JADE was ready"
+          f" — {'ok' if ok else 'FAILED'}")
+    return ok
+
+
 def df_probe(args):
     """JADE's DFService against coral's DF; prints the probe's figures."""
     coral = os.path.join(args.build, "coral")
@@ -172,6 +204,7 @@ def main():
     ok = run("JADE's two (agents.robot)", "r1:agents.robot;r2:agents.robot;b:agents.broker", [], args)
     ok = run("two coral robots (--simulated)", "b:agents.broker", [0, 1], args) and ok
     ok = run("mixed: one JADE, one coral", "r1:agents.robot;b:agents.broker", [1], args) and ok
+    ok = restart(args) and ok
     ok = df_probe(args) and ok
     sys.exit(0 if ok else 1)
 
