@@ -47,7 +47,7 @@ class ExecutablesTest(unittest.TestCase):
         self.assertIn("--policy-shared", r.stdout)
         r = run(CORAL, "robot", "--robot", "0")  # coral-robot's own argument errors, exit 2
         self.assertEqual(r.returncode, 2)
-        self.assertIn("--mqtt is required", r.stderr)
+        self.assertIn("give --mqtt (join a coral platform) or --jade-df", r.stderr)
 
     def test_a_missing_executable_is_named(self):
         with tempfile.TemporaryDirectory() as folder:
