@@ -366,7 +366,8 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   ProtocolLines lines;  // before the platform: outlives the agent
   RobotParts parts;     // before the platform: outlives the agent
   make_clock(a, parts);
-  RobotArgs local = a;  // with --simulated, the own robot's ports
+  std::promise<void> finished;  // the registration ended; before the platform: outlives the agent
+  RobotArgs local = a;          // with --simulated, the own robot's ports
   std::unique_ptr<robots::agents::SimulatedRobot> simulated;
   std::optional<robots::agents::SharedTasks> tasks;
   if (a.simulated) {
@@ -416,7 +417,6 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
             });
       });
   if (simulated) simulated->start();
-  std::promise<void> finished;
   platform::RemoteDfRegistration* registration = nullptr;
   std::promise<void> added;
   agent->post([&] {

@@ -49,7 +49,8 @@ class RemoteDfRegistration : public Behaviour {
   int on_end() override;
 
   /// Withdraws the registration; the behaviour ends once the DF answers (or answer_timeout
-  /// passes). Call it on the agent's thread (e.g. through Agent::post).
+  /// passes), and its agent then destroys it: on_finished says when, and nothing may use the
+  /// behaviour after that. Call it on the agent's thread (e.g. through Agent::post).
   void deregister();
   /// The remote DF holds the registration, as far as its last answer said (thread-safe).
   bool registered() const { return registered_.load(); }
@@ -57,8 +58,6 @@ class RemoteDfRegistration : public Behaviour {
   std::uint64_t registrations() const { return registrations_.load(); }
   /// Requests sent to the DF so far (thread-safe).
   std::uint64_t requests() const { return requests_.load(); }
-  /// Ended (deregistered, or given up at deregistration) (thread-safe).
-  bool finished() const { return finished_.load(); }
 
  private:
   enum class Pending { kNone, kRegister, kModify, kSearch, kDeregister };

@@ -28,6 +28,7 @@ using platform::testing::LambdaAgent;
 struct Events {
   std::mutex mutex;
   std::vector<std::string> lines;
+  std::atomic<bool> finished{false};  // the registration ended (and its behaviour is gone)
   void add(const std::string& line) {
     std::lock_guard lock(mutex);
     lines.push_back(line);
@@ -66,7 +67,8 @@ platform::RemoteDfRegistration* registered_agent(platform::Platform& home, const
       agent.send(std::move(pong));
     }));
     auto behaviour = std::make_unique<platform::RemoteDfRegistration>(
-        options, [&events](const std::string& line) { events.add(line); });
+        options, [&events](const std::string& line) { events.add(line); },
+        [&events] { events.finished = true; });
     registration = behaviour.get();
     agent.add_behaviour(std::move(behaviour));
   });
@@ -114,9 +116,9 @@ TEST(RemoteDf, RegistersReachablyReregistersAfterARestartAndDeregisters) {
   EXPECT_TRUE(eventually([&] { return registration->registrations() == 2u; }));
   EXPECT_TRUE(events.has("no longer holds robot1@A"));
 
-  // At exit: deregistered, and the behaviour ends.
+  // At exit: deregistered, and the behaviour ends (the agent then destroys it).
   a.platform.find_agent("robot1@A")->post([&] { registration->deregister(); });
-  ASSERT_TRUE(eventually([&] { return registration->finished(); }, 10s));
+  ASSERT_TRUE(eventually([&] { return events.finished.load(); }, 10s));
   EXPECT_FALSE(lookup(b->platform, "robot1@A").has_value());
   EXPECT_TRUE(events.has("deregistered from df@B"));
 }
