@@ -85,11 +85,11 @@ std::optional<platform::DfAgentDescription> lookup(platform::Platform& p, const 
 }
 
 TEST(RemoteDf, RegistersReachablyReregistersAfterARestartAndDeregisters) {
+  Events events;  // before the platforms: their agents write to it until they stop
   testing::HttpPlatform a("A");
   auto b = std::make_unique<testing::HttpPlatform>("B");
   const int b_port = b->endpoint.port;
   const std::string b_url = b->endpoint.url();
-  Events events;
   auto* registration = registered_agent(a.platform, "robot1", b_url, events);
   ASSERT_TRUE(eventually([&] { return lookup(b->platform, "robot1@A").has_value(); }, 10s));
   // B's DF holds robot1 with A's ACC address: an agent of B reaches it from the search alone.
@@ -126,11 +126,11 @@ TEST(RemoteDf, RegistersReachablyReregistersAfterARestartAndDeregisters) {
 // A name still registered by an earlier run (its process died without deregistering) is taken
 // over with modify: the DF then holds the new description.
 TEST(RemoteDf, AnEarlierRegistrationOfTheNameIsModified) {
+  Events events;
   testing::HttpPlatform a("A"), b("B");
   platform::DfAgentDescription stale;
   stale.name = acl::AgentId("robot1@A", {"http://127.0.0.1:1/acc"});
   b.platform.df().register_agent(stale);
-  Events events;
   auto* registration = registered_agent(a.platform, "robot1", b.endpoint.url(), events);
   ASSERT_TRUE(eventually([&] { return registration->registered(); }, 10s));
   const auto found = *lookup(b.platform, "robot1@A");
@@ -140,9 +140,9 @@ TEST(RemoteDf, AnEarlierRegistrationOfTheNameIsModified) {
 
 // A DF no one answers for: said once, never registered, nothing crashes; the platform stops.
 TEST(RemoteDf, AnUnreachableDfIsSaidOnce) {
+  Events events;
   testing::HttpPlatform a("A");
   testing::RefusingPort nobody;
-  Events events;
   auto* registration = registered_agent(
       a.platform, "robot1", "http://127.0.0.1:" + std::to_string(nobody.port()) + "/acc", events);
   EXPECT_TRUE(eventually([&] { return registration->requests() >= 4; }, 10s));
