@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "acl/message_template.h"
+#include "acl/sl_expression.h"
 #include "platform/agent.h"
 #include "platform/df_client.h"
 
@@ -78,6 +79,13 @@ void RemoteDfRegistration::handle_search(const acl::AclMessage& reply) {
   try {
     found = df_search_result(reply);
   } catch (const std::exception& e) {
+    // Told to the DF as FIPA asks of a message one cannot read: not-understood, with the reason.
+    acl::AclMessage answer = reply.create_reply(acl::Performative::kNotUnderstood);
+    answer.content = "(" +
+                     acl::SlExpression::string(std::string("unreadable search result: ") + e.what())
+                         .to_string() +
+                     ")";
+    agent().send(std::move(answer));
     return retry_later(options_.df.name + " answered a search unreadably: " + e.what());
   }
   const bool present = std::any_of(found.begin(), found.end(),

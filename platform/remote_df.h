@@ -11,6 +11,8 @@
 /// unreachable: the behaviour goes on looking; once the DF answers a search without this agent
 /// (its platform restarted and forgot it) it registers again. deregister() withdraws the
 /// registration (at exit) and ends the behaviour when the DF answers or answer_timeout passes.
+/// An answer it cannot read (not the SL of a search result) is answered `not-understood` naming
+/// what is wrong, and the lookup is tried again later.
 /// It waits only as timed blocks on the platform clock, never on its worker.
 
 #include <atomic>

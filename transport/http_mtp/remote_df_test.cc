@@ -138,6 +138,39 @@ TEST(RemoteDf, AnEarlierRegistrationOfTheNameIsModified) {
   EXPECT_EQ(found.services.size(), 1u);
 }
 
+// A DF whose search answers are not SL: each is answered not-understood naming the problem; the
+// registration stays and is looked up again.
+TEST(RemoteDf, AnUnreadableSearchAnswerIsNotUnderstood) {
+  Events events;
+  Inbox told;  // what the DF hears back
+  testing::HttpPlatform a("A"), b("B");
+  b.platform.create_agent<LambdaAgent>("fakedf", [&told](platform::Agent& agent) {
+    agent.add_behaviour(std::make_unique<platform::LambdaCyclic>([&](platform::Behaviour& self) {
+      auto m = agent.receive();
+      if (!m) return self.block();
+      if (m->performative != acl::Performative::kRequest) return told.push(*m);
+      acl::AclMessage answer = m->create_reply(acl::Performative::kInform);
+      answer.content = m->content.find("(search") != std::string::npos ? "((result (oops" : "ok";
+      agent.send(std::move(answer));
+    }));
+  });
+  platform::RemoteDfOptions options;
+  options.df = acl::AgentId("fakedf@B", {b.endpoint.url()});
+  options.check_every = 100ms;
+  a.platform.create_agent<LambdaAgent>("robot1", [&](platform::Agent& agent) {
+    agent.add_behaviour(std::make_unique<platform::RemoteDfRegistration>(
+        options, [&events](const std::string& line) { events.add(line); }));
+  });
+  ASSERT_TRUE(told.wait_for(2, 10s));
+  const auto said = told.messages();
+  EXPECT_EQ(said[0].performative, acl::Performative::kNotUnderstood);
+  EXPECT_NE(said[0].content.find("unreadable search result: byte offset 9: unbalanced parentheses"),
+            std::string::npos)
+      << said[0].content;
+  EXPECT_TRUE(events.has("fakedf@B answered a search unreadably"));
+  EXPECT_TRUE(events.has("registered with fakedf@B"));
+}
+
 // A DF no one answers for: said once, never registered, nothing crashes; the platform stops.
 TEST(RemoteDf, AnUnreachableDfIsSaidOnce) {
   Events events;
