@@ -69,9 +69,13 @@ add_dependencies(coral coral-vision coral-robot)
 
 # Unit tests of the shared units.
 file(GLOB coral_apps_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+list(FILTER coral_apps_tests EXCLUDE REGEX "/remote_broker_test\\.cc$")
 if(coral_apps_tests)
   coral_test(apps_test SOURCES ${coral_apps_tests} LIBS coral_apps)
 endif()
+# coral's broker with the robots of another platform's directory, over the HTTP MTP (issue 29).
+coral_test(remote_broker_test CONCURRENT SOURCES remote_broker_test.cc
+           LIBS coral_robot_agents coral_transport coral_transport_testing)
 
 # CLI tests: every apps/*_cli_test.py runs the built binary (python3 unittest), one ctest each.
 # Those of the missions (one process and over MQTT, and beside CPU hogs), of the platform's

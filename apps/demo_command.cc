@@ -17,6 +17,7 @@
 #include "apps/arena_view.h"
 #include "apps/child_process.h"
 #include "apps/command.h"
+#include "apps/demo_broker_df.h"
 #include "apps/endpoint_options.h"
 #include "apps/fleet_task.h"
 #include "apps/marl_common.h"
@@ -29,6 +30,7 @@
 #include "policy/team_policy_file.h"
 #include "robots/agents/mission.h"
 #include "robots/vision/led_color.h"
+#include "transport/http_mtp/http_mtp.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "viz/figure.h"
 #include "viz/trajectory.h"
@@ -40,7 +42,8 @@ namespace {
 struct DemoOptions {
   int robots = 2, episodes = 5000, goals = 0;
   std::string task = "thesis", policy, camera = "simulated", noise = "none", policy_landmarks,
-              policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key, robot_command;
+              policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key, robot_command,
+              broker_df, http;
   std::vector<std::string> kills;
   double linger = 0.0;
   std::uint64_t seed = 0;
@@ -88,6 +91,8 @@ std::string thesis_policy(const DemoOptions& o) {
 
 /// The options that depend on one another (exit status 2).
 void check_options(const DemoOptions& o) {
+  if (!o.http.empty())
+    throw CLI::ValidationError("--http", "--http is the ACC of --broker-df's platform: give both");
   const bool fleet = o.task == "any";
   if (fleet && !o.policy.empty())
     throw CLI::ValidationError("--policy",
@@ -459,6 +464,37 @@ void run_fleet_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFo
 void run_thesis_demo(const DemoOptions& o, web::Dashboard* dashboard, const RunFolder& folder,
                      const std::filesystem::path& picture);
 
+/// --broker-df: coral's broker alone, with the robots of another platform's directory.
+void run_broker_df(CLI::App& demo, const DemoOptions& o) {
+  if (o.http.empty())
+    throw CLI::ValidationError("--http",
+                               "--broker-df needs --http HOST:PORT, this platform's ACC: the "
+                               "address the remote robots answer the broker at");
+  for (const char* name :
+       {"--kill", "--policy", "--policy-fleet", "--policy-landmarks", "--policy-stations",
+        "--camera", "--noise", "--mqtt", "--robot-command", "--camera-key", "--web", "--speed"}) {
+    if (demo.count(name) > 0)
+      throw CLI::ValidationError(name,
+                                 std::string("--broker-df runs coral's broker alone, the "
+                                             "robots are the remote directory's: leave out ") +
+                                     name);
+  }
+  if (o.goals > o.robots)
+    throw CLI::ValidationError("--goals", std::to_string(o.goals) + " goals for " +
+                                              std::to_string(o.robots) +
+                                              " robots: give at most one goal per robot");
+  if (o.goals > 0 && o.task != "any")
+    throw CLI::ValidationError("--task", "--goals are the fleet's: give --task any");
+  BrokerDfDemo d;
+  d.df = o.broker_df;
+  d.http = o.http;
+  d.robots = o.robots;
+  d.contract_net = o.task == "any";
+  d.goals = o.goals;
+  d.quiet = o.quiet;
+  run_broker_df_demo(d);
+}
+
 void run_demo(const DemoOptions& o) {
   check_options(o);
   const RunFolder folder(o.out);
@@ -608,7 +644,20 @@ void setup_demo(CLI::App& root) {
                    "only frames that verify")
       ->check(CLI::ExistingFile);
   demo->add_flag("--quiet", o->quiet, "print no timeline, only the result");
-  demo->callback([o] { run_demo(*o); });
+  demo->add_option("--broker-df", o->broker_df,
+                   "coral's broker alone, running the mission with the robots it finds in this "
+                   "remote DF (NAME@PLATFORM,ACC-URL, e.g. df@jadeplat,http://127.0.0.1:7778/acc): "
+                   "the thesis' JADE robot agents, or coral robot --jade-df ones")
+      ->check(
+          parser_check([](const std::string& t) { transport::http_mtp::parse_agent_address(t); }));
+  demo->add_option("--http", o->http,
+                   "with --broker-df: HOST:PORT of this platform's ACC, the address the remote "
+                   "robots answer the broker at")
+      ->check(host_port_check(1));
+  demo->callback([o, demo] {
+    if (!o->broker_df.empty()) return run_broker_df(*demo, *o);
+    run_demo(*o);
+  });
 }
 
 CORAL_REGISTER_COMMAND("demo", setup_demo);

@@ -38,6 +38,8 @@
 #include "apps/robot_protocol.h"
 #include "core/error.h"
 #include "platform/platform.h"
+#include "platform/protocols/contract_net.h"
+#include "platform/protocols/request_initiator.h"
 #include "platform/remote_df.h"
 #include "policy/fleet_policy.h"
 #include "policy/team_policy_file.h"
@@ -60,7 +62,7 @@ struct RobotArgs {
   BrokerArgs broker;
   std::string platform = "coral", policy_landmarks, policy_stations, policy_fleet, policy_shared,
               sphero_udp, camera_key, led_color, jade_df, name, http;
-  bool simulated = false;
+  bool simulated = false, contract_net = false;
   int robot = 0, robots = 0;
   bool service = false;
   int reply_port = 0;
@@ -224,6 +226,10 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals);
 /// Which of the two ways to run the options ask for, and what each needs (exit status 2).
 void check_mode_options(const RobotArgs& a) {
   if (a.jade_df.empty()) {
+    if (a.contract_net)
+      throw CLI::ValidationError("--contract-net",
+                                 "--contract-net goes with --jade-df (over --mqtt, --policy-fleet "
+                                 "makes a fleet robot)");
     if (a.broker.url.empty())
       throw CLI::ValidationError("--mqtt",
                                  "give --mqtt (join a coral platform) or --jade-df (register in "
@@ -238,10 +244,18 @@ void check_mode_options(const RobotArgs& a) {
     throw CLI::ValidationError("--http",
                                "--jade-df needs --http HOST:PORT, this platform's ACC: the address "
                                "the remote platform reaches the agent at");
-  if (!a.policy_fleet.empty())
+  if (!a.policy_fleet.empty() && !a.contract_net)
     throw CLI::ValidationError("--policy-fleet",
-                               "the thesis' JADE broker sends requests, not calls for proposals: "
-                               "--jade-df runs the thesis' robot agent");
+                               "--jade-df runs the thesis' robot agent (requests): give "
+                               "--contract-net for the fleet's (calls for proposals)");
+  if (a.contract_net && !a.simulated && (a.robots < 1 || a.robot >= a.robots))
+    throw CLI::ValidationError("--robots",
+                               "--contract-net with --sphero-udp needs --robots, the fleet's size "
+                               "(the camera ids the robot avoids), and --robot one of them");
+  if (a.contract_net && (!a.policy_shared.empty() || !a.policy_landmarks.empty()))
+    throw CLI::ValidationError("--contract-net",
+                               "the fleet's robot drives with --policy-fleet (or the built-in "
+                               "goal-assigned policy), not the thesis' policies");
   if (a.simulated && !a.sphero_udp.empty())
     throw CLI::ValidationError("--simulated", "--simulated is a robot of its own: no --sphero-udp");
   if (!a.simulated && a.sphero_udp.empty())
@@ -251,7 +265,7 @@ void check_mode_options(const RobotArgs& a) {
 
 void run_robot(const RobotArgs& a) {
   check_mode_options(a);
-  if (a.jade_df.empty() || !a.simulated) check_policy_options(a);
+  if (a.jade_df.empty() || (!a.simulated && !a.contract_net)) check_policy_options(a);
   sigset_t stop_signals;
   if (a.service) block_stop_signals(stop_signals);  // before any thread starts
   if (!a.jade_df.empty()) return run_jade_robot(a, stop_signals);
@@ -326,11 +340,12 @@ void run_robot(const RobotArgs& a) {
   mqtt->stop();
 }
 
-/// --simulated: robot K of the thesis' arena in a world of its own (camera id 0), its landmark
+/// --simulated: robot K of the thesis' arena (for --robots robots, or the smallest with robot K)
+/// in a world of its own (camera id 0), its landmark
 /// the one the thesis' allocation gives it, driving with the goal-assigned policy (--policy-shared
 /// or the built-in one) behind the shield.
 robots::agents::SharedTasks own_world_tasks(const RobotArgs& a) {
-  const int team = std::max(2, a.robot + 1);
+  const int team = a.robots > 0 ? a.robots : std::max(2, a.robot + 1);
   auto arena = thesis_shared_tasks(a.policy_shared, team);
   const auto landmark_of = robots::agents::thesis_landmark_of(arena.stations, arena.landmarks);
   const auto k = static_cast<std::size_t>(a.robot);
@@ -340,20 +355,79 @@ robots::agents::SharedTasks own_world_tasks(const RobotArgs& a) {
   return own;
 }
 
-/// The remote DF's registration of `agent` (service type robot, named as the agent, as the
-/// thesis' BasicAgent.registerwithDF does); its lines go to stderr, `finished` is set when it ends.
+/// The remote DF's registration of the agent `name` as a robot speaking `protocol` (named as the
+/// agent, as the thesis' BasicAgent.registerwithDF does); its lines go to stderr, `finished` is set
+/// when it ends.
 std::unique_ptr<platform::RemoteDfRegistration> jade_registration(const acl::AgentId& df,
                                                                   const std::string& name,
+                                                                  int robot,
+                                                                  const std::string& protocol,
                                                                   std::promise<void>& finished) {
   platform::RemoteDfOptions options;
   options.df = df;
-  platform::ServiceDescription service;
-  service.name = name;
-  service.type = robots::agents::kRobotService;
-  options.description.services = {service};
+  options.description = robots::agents::robot_service_description(name, robot, protocol);
   return std::make_unique<platform::RemoteDfRegistration>(
       options, [name](const std::string& line) { print_error_line(name + ": " + line); },
       [&finished] { finished.set_value(); });
+}
+
+/// What a --jade-df robot agent drives with: the thesis' two policies, the shared policy's tasks
+/// (--simulated, --policy-shared) or, with --contract-net, the fleet's policy.
+struct JadeDrive {
+  Policies policies;
+  std::optional<robots::agents::SharedTasks> tasks;
+  std::shared_ptr<const policy::FleetPolicy> fleet_policy;
+};
+
+/// The agent a --jade-df robot runs and its counters.
+struct JadeAgent {
+  std::shared_ptr<platform::Agent> agent;
+  std::function<robots::agents::RobotStatistics()> statistics;
+};
+
+/// Starts the thesis' robot agent (thesis_jobs) or, with --contract-net, the fleet's, on
+/// `platform`, driving the robot of `local` (the own simulated one with --simulated).
+JadeAgent start_jade_agent(const RobotArgs& a, const RobotArgs& local, RobotParts& parts,
+                           platform::Platform& platform, const JadeDrive& drive,
+                           ProtocolLines& lines, const std::string& name) {
+  auto observer = [&lines](const robots::agents::RobotEvent& e) {
+    lines.state(robot_protocol::to_json_line(robot_protocol::State{
+        e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time), e.detail}));
+  };
+  using robots::camera::CameraFeedReceiver;
+  using robots::sphero::SpheroLink;
+  JadeAgent started;
+  if (a.contract_net) {
+    robots::agents::FleetRobotConfig rc;
+    rc.robot_index = local.robot;
+    rc.robots = a.simulated ? 1 : a.robots;
+    rc.seed = a.seed;
+    rc.led_color = led_color(a);
+    auto fleet = start_agent<robots::agents::FleetRobotAgent>(
+        local, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
+          return platform.create_agent<robots::agents::FleetRobotAgent>(
+              name, rc, *drive.fleet_policy, link, feed, observer);
+        });
+    started.statistics = [fleet] { return fleet->statistics(); };
+    started.agent = fleet;
+  } else {
+    robots::agents::RobotAgentConfig rc;
+    rc.robot_index = local.robot;
+    rc.seed = a.seed;
+    rc.led_color = led_color(a);
+    rc.thesis_jobs = true;
+    auto thesis = start_agent<robots::agents::RobotAgent>(
+        local, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
+          auto motion = drive.tasks
+                            ? robots::agents::shared_motion(*drive.tasks, local.robot)
+                            : robots::agents::team_motion(drive.policies, a.robot, rc.greedy);
+          return platform.create_agent<robots::agents::RobotAgent>(name, rc, std::move(motion),
+                                                                   link, feed, observer);
+        });
+    started.statistics = [thesis] { return thesis->statistics(); };
+    started.agent = thesis;
+  }
+  return started;
 }
 
 /// --jade-df: the thesis' robot agent (thesis_jobs) on a platform of its own whose ACC is at
@@ -362,17 +436,21 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   const auto df = transport::http_mtp::parse_agent_address(a.jade_df);
   const auto acc = transport::http_mtp::parse_endpoint(a.http);
   const std::string name = a.name.empty() ? "robot" + std::to_string(a.robot) : a.name;
-  const Policies policies = a.simulated || !a.policy_shared.empty() ? Policies{} : read_policies(a);
+  JadeDrive drive;  // before the platform: outlives the agent
+  if (a.contract_net) {
+    drive.fleet_policy = load_fleet_policy(a.policy_fleet);
+  } else if (!a.simulated && a.policy_shared.empty()) {
+    drive.policies = read_policies(a);
+  }
   ProtocolLines lines;  // before the platform: outlives the agent
   RobotParts parts;     // before the platform: outlives the agent
   make_clock(a, parts);
   std::promise<void> finished;  // the registration ended; before the platform: outlives the agent
   RobotArgs local = a;          // with --simulated, the own robot's ports
   std::unique_ptr<robots::agents::SimulatedRobot> simulated;
-  std::optional<robots::agents::SharedTasks> tasks;
   if (a.simulated) {
-    tasks = own_world_tasks(a);
-    const auto& start = tasks->stations[0];
+    drive.tasks = own_world_tasks(a);
+    const auto& start = drive.tasks->stations[0];
     simulated = std::make_unique<robots::agents::SimulatedRobot>(
         robots::sim::Vec2{start.x, start.y}, *parts.platform_clock, *parts.clock,
         robots::agents::RobotAgentConfig{}.roll_time);
@@ -381,7 +459,7 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
     local.camera_port = simulated->camera_port();
     local.robot = 0;  // its world's only robot
   } else if (!a.policy_shared.empty()) {
-    tasks = thesis_shared_tasks(a.policy_shared, a.robots);
+    drive.tasks = thesis_shared_tasks(a.policy_shared, a.robots);
   }
   platform::PlatformOptions po;
   po.name = a.platform;
@@ -399,29 +477,16 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   transport::http_mtp::HttpMtp http(platform, acc);
   http.start();
   platform.add_transport(http.transport());
-  robots::agents::RobotAgentConfig rc;
-  rc.robot_index = local.robot;
-  rc.seed = a.seed;
-  rc.led_color = led_color(a);
-  rc.thesis_jobs = true;
-  auto agent = start_agent<robots::agents::RobotAgent>(
-      local, parts,
-      [&](robots::sphero::SpheroLink& link, robots::camera::CameraFeedReceiver& feed) {
-        auto motion = tasks ? robots::agents::shared_motion(*tasks, local.robot)
-                            : robots::agents::team_motion(policies, a.robot, rc.greedy);
-        return platform.create_agent<robots::agents::RobotAgent>(
-            name, rc, std::move(motion), link, feed, [&lines](const robots::agents::RobotEvent& e) {
-              lines.state(robot_protocol::to_json_line(robot_protocol::State{
-                  e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time),
-                  e.detail}));
-            });
-      });
+  const JadeAgent started = start_jade_agent(a, local, parts, platform, drive, lines, name);
+  const auto& agent = started.agent;
   if (simulated) simulated->start();
   platform::RemoteDfRegistration* registration = nullptr;
   std::promise<void> added;
   agent->post([&] {
-    registration = static_cast<platform::RemoteDfRegistration*>(
-        agent->add_behaviour(jade_registration(df, name, finished)));
+    registration =
+        static_cast<platform::RemoteDfRegistration*>(agent->add_behaviour(jade_registration(
+            df, name, a.robot, a.contract_net ? platform::kFipaContractNet : platform::kFipaRequest,
+            finished)));
     added.set_value();
   });
   added.get_future().wait();
@@ -433,7 +498,7 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   finished.get_future().wait_for(std::chrono::seconds(10));
   parts.pump->stop();
   if (simulated) simulated->stop();
-  const auto stats = agent->statistics();
+  const auto stats = started.statistics();
   print_line(robot_protocol::to_json_line(robot_protocol::Stats{
       stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed(),
       parts.feed->statistics().inauthentic()}));
@@ -512,6 +577,11 @@ void setup_robot(CLI::App& root) {
                    "with --jade-df: HOST:PORT of this platform's ACC, the address the remote "
                    "platform reaches the agent at")
       ->check(host_port_check(1));
+  robot->add_flag("--contract-net", a->contract_net,
+                  "with --jade-df: the fleet's robot agent, answering Contract Net calls for "
+                  "proposals (a JADE ContractNetInitiator's, or coral demo --task any "
+                  "--broker-df's) and driving to the goal it is awarded with --policy-fleet or "
+                  "the built-in goal-assigned policy");
   robot->add_flag("--simulated", a->simulated,
                   "with --jade-df: a simulated Sphero and camera of its own (robot K of the "
                   "thesis' arena, driving with the goal-assigned policy behind the shield)");

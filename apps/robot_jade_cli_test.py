@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""CLI test of `coral robot --jade-df` (issue 29): the thesis' robot agent on a platform of its
-own with an ACC, registered in another platform's DF over the HTTP MTP, answering the request
-cycle of the thesis' broker — agree, drive to its landmark, inform "Job is done!", back to its
-station; refuse while busy — and deregistered when it leaves. The other platform here is a
+"""CLI test of `coral robot --jade-df` and `coral demo --broker-df` (issue 29): the thesis' robot
+agent on a platform of its own with an ACC, registered in another platform's DF over the HTTP
+MTP, answering the request cycle of the thesis' broker — agree, drive to its landmark, inform "Job
+is done!", back to its station; refuse while busy — and deregistered when it leaves; coral's
+broker (and the fleet's, by Contract Net with `--contract-net` robots) running its mission with
+the robots it finds in that remote DF. The other platform here is a
 `coral platform main --http`, whose DF and stdin requests speak FIPA as JADE's do;
 tools/jade_thesis.sh runs the thesis' own JADE broker against coral robots (opt-in, it needs JADE).
 Every wait is for a line or a DF answer, with a deadline. argv: CORAL_BINARY DATA_DIR."""
@@ -75,6 +77,45 @@ class RobotInJadeDirectory(unittest.TestCase):
         self.assertIn("robot1: deregistered from df@jadeplat", robot.proc.stderr.read())
         self.assertEqual(df_search(acc), [])
 
+    def broker_df_mission(self, robot_args, demo_args):
+        """Two coral robots registered in `coral platform main --http`'s DF, and `coral demo
+        --broker-df` running the mission with them; returns the demo's stdout."""
+        pm = free_port()
+        acc = f"http://127.0.0.1:{pm}/acc"
+        main = self.start("main", "--name", "jadeplat", "--http", f"127.0.0.1:{pm}")
+        main.expect(r"^ready platform jadeplat")
+        robots = [self.start("--jade-df", f"df@jadeplat,{acc}", "--http", f"127.0.0.1:{free_port()}", "--simulated",
+                             "--robot", str(k), *robot_args, command="robot") for k in (0, 1)]
+        for r in robots:
+            r.expect(r'"kind":"ready"')
+        demo = subprocess.run([CORAL, "demo", "--broker-df", f"df@jadeplat,{acc}", "--http",
+                               f"127.0.0.1:{free_port()}", *demo_args], capture_output=True, text=True, timeout=240)
+        self.assertEqual(demo.returncode, 0, demo.stdout + demo.stderr)
+        self.assertRegex(demo.stdout, r"found 2 robots in df@jadeplat: robot0@coral, robot1@coral")
+        self.assertRegex(demo.stdout, r"registered with df@jadeplat")
+        self.assertRegex(demo.stdout, r"deregistered from df@jadeplat")
+        for r in robots:
+            r.quit()
+            self.assertEqual(r.proc.returncode, 0)
+            self.assertIn('"collisions":0', r.lines[-1])
+        return demo.stdout
+
+    def test_coral_broker_runs_the_mission_with_the_robots_of_a_remote_directory(self):
+        out = self.broker_df_mission((), ())
+        for task in ("landmarks", "stations"):
+            for robot in ("robot0@coral", "robot1@coral"):
+                self.assertRegex(out, rf"{task}: {robot} agree")
+                self.assertRegex(out, rf"{task}: {robot} inform Job is done!")
+        self.assertRegex(out, r"mission succeeded: every task done")
+
+    def test_coral_fleet_broker_runs_contract_net_with_the_robots_of_a_remote_directory(self):
+        out = self.broker_df_mission(("--contract-net", "--robots", "2"), ("--task", "any"))
+        round_line = re.search(r"round 1: 2 goals, 2 proposed, 0 refused, 0 silent; awarded in \S+ s: (.*)", out)
+        self.assertIsNotNone(round_line, out)
+        # Robot k stands at station k; the thesis' allocation gives each its nearer landmark.
+        self.assertRegex(round_line.group(1), r"^robot[01] → goal [01] \(\d+\.\d\), robot[01] → goal [01]")
+        self.assertRegex(out, r"mission succeeded: every goal reached: 2 goals, 1 allocation round")
+
     def test_bad_options_are_named(self):
         cases = [
             ((), "give --mqtt (join a coral platform) or --jade-df"),
@@ -88,9 +129,25 @@ class RobotInJadeDirectory(unittest.TestCase):
             (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--mqtt", "tcp://127.0.0.1:1", "--http", "127.0.0.1:9"),
              "not both"),
             (("--mqtt", "tcp://127.0.0.1:1"), "give --sphero-udp"),
+            (("--mqtt", "tcp://127.0.0.1:1", "--contract-net"), "--contract-net goes with --jade-df"),
+            (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--http", "127.0.0.1:9", "--sphero-udp", "127.0.0.1:9",
+              "--contract-net"), "--contract-net with --sphero-udp needs --robots"),
         ]
         for args, text in cases:
             r = subprocess.run([CORAL, "robot", *args], capture_output=True, text=True, timeout=30)
+            self.assertEqual(r.returncode, 2, (args, r.stdout, r.stderr))
+            self.assertIn(text, r.stderr, args)
+        demo_cases = [
+            (("--broker-df", "df@j,http://127.0.0.1:1/acc"), "--broker-df needs --http HOST:PORT"),
+            (("--http", "127.0.0.1:9"), "--http is the ACC of --broker-df's platform"),
+            (("--broker-df", "df@j,http://127.0.0.1:1/acc", "--http", "127.0.0.1:9", "--mqtt", "tcp://127.0.0.1:1"),
+             "robots are the remote directory's: leave out --mqtt"),
+            (("--broker-df", "df@j,http://127.0.0.1:1/acc", "--http", "127.0.0.1:9", "--goals", "1"),
+             "--goals are the fleet's: give --task any"),
+            (("--broker-df", "nobody", "--http", "127.0.0.1:9"), "does not start with NAME@PLATFORM"),
+        ]
+        for args, text in demo_cases:
+            r = subprocess.run([CORAL, "demo", *args], capture_output=True, text=True, timeout=30)
             self.assertEqual(r.returncode, 2, (args, r.stdout, r.stderr))
             self.assertIn(text, r.stderr, args)
 

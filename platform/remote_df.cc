@@ -9,6 +9,11 @@
 
 namespace coral::platform {
 
+namespace {
+/// Between the agent's name and a sequence number in the conversation ids of the requests.
+constexpr const char* kConversationInfix = "-remote-df-";
+}  // namespace
+
 RemoteDfRegistration::RemoteDfRegistration(RemoteDfOptions options,
                                            std::function<void(const std::string&)> on_event,
                                            std::function<void()> on_finished)
@@ -50,7 +55,7 @@ void RemoteDfRegistration::send(Pending what) {
     case Pending::kNone:
       return;
   }
-  conversation_ = agent().local_name() + "-remote-df-" + std::to_string(++sequence_);
+  conversation_ = agent().local_name() + kConversationInfix + std::to_string(++sequence_);
   request.conversation_id = conversation_;
   request.reply_with = conversation_;
   pending_ = what;
@@ -138,6 +143,13 @@ void RemoteDfRegistration::handle(const acl::AclMessage& reply) {
   }
   retry_later(options_.df.name + " answered " + std::string(acl::to_string(reply.performative)) +
               ": " + reply.content);
+}
+
+acl::MessageTemplate RemoteDfRegistration::answers_for(const std::string& local_name) {
+  const std::string prefix = local_name + kConversationInfix;
+  return acl::MessageTemplate::match_custom(
+      [prefix](const acl::AclMessage& m) { return m.conversation_id.starts_with(prefix); },
+      "remote-df-answers");
 }
 
 void RemoteDfRegistration::deregister() {

@@ -22,6 +22,7 @@
 #include <string>
 
 #include "acl/acl_message.h"
+#include "acl/message_template.h"
 #include "platform/behaviour.h"
 #include "platform/df_directory.h"
 
@@ -60,6 +61,9 @@ class RemoteDfRegistration : public Behaviour {
   std::uint64_t registrations() const { return registrations_.load(); }
   /// Requests sent to the DF so far (thread-safe).
   std::uint64_t requests() const { return requests_.load(); }
+  /// The DF's answers to the requests of the registrations of the agent named `local_name`: an
+  /// agent whose other behaviours also read the DF's answers leaves these out.
+  static acl::MessageTemplate answers_for(const std::string& local_name);
 
  private:
   enum class Pending { kNone, kRegister, kModify, kSearch, kDeregister };

@@ -25,6 +25,7 @@ Exit status 1 when a run has fewer than 4 informs, a coral robot stays registere
 fails."""
 import argparse
 import json
+import math
 import os
 import re
 import socket
@@ -46,8 +47,9 @@ class Jade:
 
     def __init__(self, jar, classes, agents, port):
         self.url = f"http://127.0.0.1:{port}/acc"
+        self.port = free_port()  # its IMTP: other containers join there
         command = ["java", "-cp", f"{jar}:{classes}", "jade.Boot", "-platform-id", "jadeplat", "-port",
-                   str(free_port()), "-mtps", f"jade.mtp.http.MessageTransportProtocol({self.url})",
+                   str(self.port), "-mtps", f"jade.mtp.http.MessageTransportProtocol({self.url})",
                    "-jade_core_messaging_MessageManager_enablemultipledelivery", "false"]
         if agents:
             command += ["-agents", agents]
@@ -161,34 +163,236 @@ def restart(args):
     return ok
 
 
-def df_probe(args):
-    """JADE's DFService against coral's DF; prints the probe's figures."""
-    coral = os.path.join(args.build, "coral")
+def probe_java(args, classes, df_name, df_url):
+    """DfProbe (JADE's DFService) in a JADE main container of its own against df_name at df_url."""
+    jade_url = f"http://127.0.0.1:{free_port()}/acc"
+    r = subprocess.run(
+        ["java", "-cp", f"{args.jade_jar}:{classes}", "jade.Boot", "-platform-id", "jadeplat", "-port",
+         str(free_port()), "-mtps", f"jade.mtp.http.MessageTransportProtocol({jade_url})", "-agents",
+         f"probe:DfProbe({df_name},{df_url},{args.count})"],
+        capture_output=True, text=True, timeout=300)
+    line = next((x for x in r.stdout.splitlines() if x.startswith("{")), None)
+    result = json.loads(line) if line else {"error": "no answer: " + r.stdout[-500:]}
+    return result, jade_url
+
+
+def probe_coral(args, df_name, df_url):
+    """bench/remote_df_bench (a coral agent) against df_name at df_url."""
+    r = subprocess.run([os.path.join(args.build, "bench", "remote_df_bench"), df_name, df_url, str(args.count)],
+                       capture_output=True, text=True, timeout=300)
+    line = next((x for x in r.stdout.splitlines() if x.startswith("{")), None)
+    return json.loads(line) if line else {"error": "no answer: " + r.stderr[-500:]}
+
+
+class CoralMain:
+    """`coral platform main --http` on a free port."""
+
+    def __init__(self, args):
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}/acc"
+        self.proc = subprocess.Popen([os.path.join(args.build, "coral"), "platform", "main", "--http",
+                                      f"127.0.0.1:{self.port}"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.DEVNULL, text=True)
+        self.proc.stdout.readline()  # "ready platform coral …"
+
+    def stop(self):
+        self.proc.stdin.write("quit\n")
+        self.proc.stdin.close()
+        self.proc.wait(timeout=20)
+
+
+def df_round_trips(args):
+    """DF register, search and deregister round trips, each side against each DF, same run; and
+    JADE's DFService finding itself in coral's DF with its JADE address."""
     here = os.path.dirname(os.path.abspath(__file__))
+    rows, ok = [], True
     with tempfile.TemporaryDirectory() as classes:
         subprocess.run(["javac", "-nowarn", "-cp", args.jade_jar, "-d", classes,
                         os.path.join(here, "jade", "DfProbe.java")], check=True)
-        port, jade_port = free_port(), free_port()
-        main = subprocess.Popen([coral, "platform", "main", "--http", f"127.0.0.1:{port}"], stdin=subprocess.PIPE,
-                                stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        coral_main = CoralMain(args)
+        jade = Jade(args.jade_jar, args.thesis_classes, "", free_port())
         try:
-            main.stdout.readline()  # "ready platform coral …"
-            jade_url = f"http://127.0.0.1:{jade_port}/acc"
-            r = subprocess.run(
-                ["java", "-cp", f"{args.jade_jar}:{classes}", "jade.Boot", "-platform-id", "jadeplat", "-port",
-                 str(free_port()), "-mtps", f"jade.mtp.http.MessageTransportProtocol({jade_url})", "-agents",
-                 f"probe:DfProbe(df@coral,http://127.0.0.1:{port}/acc,200)"],
-                capture_output=True, text=True, timeout=120)
+            wait_for(lambda: jade.first("Agent container Main-Container") is not None, 60)
+            java_coral, jade_url = probe_java(args, classes, "df@coral", coral_main.url)
+            ok = java_coral.get("found") == [f"probe@jadeplat {jade_url}"] and java_coral.get("after_deregister") == []
+            rows.append(("JADE agent → coral's DF", java_coral["p50_us"], java_coral["p99_us"],
+                         java_coral["register_p50_us"], java_coral["register_p99_us"]))
+            coral_jade = probe_coral(args, "df@jadeplat", jade.url)
+            ok = ok and coral_jade.get("found_self") and coral_jade.get("failed") == 0
+            rows.append(("coral agent → JADE's DF", coral_jade["search_p50_us"], coral_jade["search_p99_us"],
+                         coral_jade["register_p50_us"], coral_jade["register_p99_us"]))
+            java_java, _ = probe_java(args, classes, "df@jadeplat", jade.url)
+            rows.append(("JADE agent → JADE's DF (another JADE platform)", java_java["p50_us"], java_java["p99_us"],
+                         java_java["register_p50_us"], java_java["register_p99_us"]))
+            coral_coral = probe_coral(args, "df@coral", coral_main.url)
+            rows.append(("coral agent → coral's DF (another coral platform)", coral_coral["search_p50_us"],
+                         coral_coral["search_p99_us"], coral_coral["register_p50_us"],
+                         coral_coral["register_p99_us"]))
         finally:
-            main.stdin.write("quit\n")
-            main.stdin.close()
-            main.wait(timeout=20)
-    line = next((x for x in r.stdout.splitlines() if x.startswith("{")), None)
-    result = json.loads(line) if line else {"error": "no answer: " + r.stdout[-500:]}
-    ok = result.get("found") == [f"probe@jadeplat {jade_url}"] and result.get("after_deregister") == []
-    print(f"\nJADE's DFService.register/search/deregister against coral's DF: {json.dumps(result)}"
-          f" — {'ok' if ok else 'FAILED'}")
+            jade.stop()
+            coral_main.stop()
+    print(f"\nDF round trips over the HTTP MTP ({args.count} of each, one at a time; µs):")
+    print("| from → DF | search p50 | search p99 | register p50 | register p99 |")
+    print("|---|---|---|---|---|")
+    for name, *figures in rows:
+        print(f"| {name} | " + " | ".join(f"{f:,}".replace(",", " ") for f in map(int, figures)) + " |")
+    print(f"JADE's DFService in coral's DF: found itself as {java_coral.get('found')}, "
+          f"none after deregistering — {'ok' if ok else 'FAILED'}")
     return ok
+
+
+def coral_broker(name, jade_agents, coral_robots, args):
+    """`coral demo --broker-df`: coral's broker runs the mission with the robots of JADE's DF."""
+    coral = os.path.join(args.build, "coral")
+    jade = Jade(args.jade_jar, args.thesis_classes, jade_agents, free_port())
+    robots = []
+    try:
+        wait_for(lambda: jade.first("Agent container Main-Container") is not None, 60)
+        for k in coral_robots:
+            robots.append(subprocess.Popen(
+                [coral, "robot", "--jade-df", f"df@jadeplat,{jade.url}", "--http", f"127.0.0.1:{free_port()}",
+                 "--robot", str(k), "--simulated"], stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL, text=True))
+        r = subprocess.run([coral, "demo", "--broker-df", f"df@jadeplat,{jade.url}", "--http",
+                            f"127.0.0.1:{free_port()}"], capture_output=True, text=True, timeout=180)
+        brokers = subprocess.run(
+            [coral, "acl", "send", "--to", f"df@jadeplat,{jade.url}", "--protocol", "fipa-request", "--language",
+             "fipa-sl0", "--ontology", "FIPA-Agent-Management", "--content",
+             "((action (agent-identifier :name df@jadeplat) (search (df-agent-description :services "
+             "(set (service-description :type broker))) (search-constraints :max-results -1))))"],
+            capture_output=True, text=True, timeout=30).stdout
+    finally:
+        for p in robots:
+            p.stdin.close()
+            p.wait(timeout=30)
+        jade.stop()
+
+    def last(task):
+        times = [float(m.group(1)) for m in re.finditer(rf"^\s*([\d.]+) s  {task}: \S+ inform", r.stdout, re.M)]
+        return f"{max(times):.1f} s" if len(times) == 2 else "-"
+    result = re.search(r"^mission (succeeded|FAILED): (.*)$", r.stdout, re.M)
+    ok = r.returncode == 0 and "broker@coral" not in brokers
+    print(f"| {name} | {result.group(1) if result else 'no result'} ({result.group(2) if result else r.stderr[-200:]}) "
+          f"| {last('landmarks')} | {last('stations')} | {'no' if 'broker@coral' not in brokers else 'YES'} |")
+    return ok
+
+
+def killed(args):
+    """The thesis' broker with two coral robots, one killed (SIGKILL: it cannot deregister) after
+    the first cycle: what the broker does next."""
+    coral = os.path.join(args.build, "coral")
+    jade = Jade(args.jade_jar, args.thesis_classes, "b:agents.broker", free_port())
+    robots = []
+    try:
+        wait_for(lambda: jade.first("Agent container Main-Container") is not None, 60)
+        for k in (0, 1):
+            robots.append(subprocess.Popen(
+                [coral, "robot", "--jade-df", f"df@jadeplat,{jade.url}", "--http", f"127.0.0.1:{free_port()}",
+                 "--robot", str(k), "--simulated"], stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL, text=True))
+        first_cycle = wait_for(lambda: len(jade.times("received -> 'INFORM'")) >= 2, 60)
+        robots[1].kill()
+        killed_at = time.monotonic()
+        time.sleep(40)  # watching the broker, not synchronizing: what it does in the next 40 s
+        informs = [t for t in jade.times("received -> 'INFORM'") if t > killed_at]
+        requests = [t for t in jade.times("send a request to robot1@coral") if t > killed_at]
+        with jade.lock:
+            failures = [line for t, line in jade.lines if t > killed_at and "FAILURE" in line.upper()]
+        alive = jade.proc.poll() is None
+    finally:
+        for p in robots:
+            if p.poll() is None:
+                p.stdin.close()
+                p.wait(timeout=30)
+        jade.stop()
+    print(f"\nA coral robot killed after the first cycle: in the next 40 s the broker sent robot1 "
+          f"{len(requests)} request(s), got {len(informs)} inform(s) (robot0's), JADE printed "
+          f"{len(failures)} failure line(s); JADE and its broker {'still running' if alive else 'DEAD'}")
+    return first_cycle and alive
+
+
+def grid(n):
+    """The stations and landmarks of coral's arena for n >= 5 robots (envs::arena_for)."""
+    columns = math.ceil(math.sqrt(n))
+    rows = (n + columns - 1) // columns
+    x0, y0 = (400 - ((columns - 1) * 40 + 20)) // 2, (400 - ((rows - 1) * 40 + 20)) // 2
+    stations = [(x0 + (k % columns) * 40, y0 + (k // columns) * 40) for k in range(n)]
+    return stations, [(x + 20, y + 20) for x, y in stations]
+
+
+def contract_net(args, n=8):
+    """One Contract Net round, n robots at the stations of coral's arena for n, the n landmarks as
+    goals: coral's fleet broker (`coral demo --task any --broker-df`) and JADE's
+    ContractNetInitiator (tools/jade/CnpInitiator.java), each with n JADE ContractNetResponders
+    (tools/jade/CnpResponder.java) and with n coral robots (`coral robot --jade-df
+    --contract-net --simulated`), all registered in one JADE platform's DF."""
+    coral = os.path.join(args.build, "coral")
+    here = os.path.dirname(os.path.abspath(__file__))
+    stations, landmarks = grid(n)
+    rows = []
+    with tempfile.TemporaryDirectory() as classes:
+        subprocess.run(["javac", "-nowarn", "-Xlint:-unchecked", "-cp", args.jade_jar, "-d", classes,
+                        os.path.join(here, "jade", "CnpResponder.java"),
+                        os.path.join(here, "jade", "CnpInitiator.java")], check=True, capture_output=True)
+        cp = f"{classes}:{args.thesis_classes}"
+        for initiator in ("coral", "JADE"):
+            for responders in ("JADE", "coral"):
+                agents = ";".join(f"r{k}:CnpResponder({x},{y})" for k, (x, y) in enumerate(stations)) \
+                    if responders == "JADE" else ""
+                jade = Jade(args.jade_jar, cp, agents, free_port())
+                robots = []
+                try:
+                    wait_for(lambda: jade.first("Agent container Main-Container") is not None, 60)
+                    if responders == "coral":
+                        for k in range(n):
+                            robots.append(subprocess.Popen(
+                                [coral, "robot", "--jade-df", f"df@jadeplat,{jade.url}", "--http",
+                                 f"127.0.0.1:{free_port()}", "--robot", str(k), "--robots", str(n), "--simulated",
+                                 "--contract-net"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                stderr=subprocess.DEVNULL, text=True))
+                        for r in robots:
+                            r.stdout.readline()  # ready
+                    if initiator == "coral":
+                        r = subprocess.run([coral, "demo", "--task", "any", "--robots", str(n), "--broker-df",
+                                            f"df@jadeplat,{jade.url}", "--http", f"127.0.0.1:{free_port()}"],
+                                           capture_output=True, text=True, timeout=300)
+                        m = re.search(r"^\s*([\d.]+) s  round 1: (\d+) goals, (\d+) proposed.*awarded in ([\d.]+) s",
+                                      r.stdout, re.M)
+                        done = re.search(r"^mission succeeded: .* \(([\d.]+) s\)$", r.stdout, re.M)
+                        ok = m is not None and done is not None and int(m.group(3)) == n
+                        rows.append((initiator, responders, int(m.group(3)) if m else 0,
+                                     1000 * float(m.group(4)) if m else None,
+                                     1000 * float(done.group(1)) if done else None, ok,
+                                     "" if ok else r.stdout[-400:] + r.stderr[-400:]))
+                    else:
+                        goals = "+".join(f"{x}_{y}" for x, y in landmarks)
+                        b = subprocess.run(
+                            ["java", "-cp", f"{args.jade_jar}:{classes}", "jade.Boot", "-container", "-host",
+                             "127.0.0.1", "-port", str(jade.port), "-agents",
+                             f"b:CnpInitiator(df@jadeplat,{jade.url},{n},{goals})"],
+                            capture_output=True, text=True, timeout=300)
+                        line = next((x for x in b.stdout.splitlines() if x.startswith("{")), None)
+                        res = json.loads(line) if line else {"error": b.stdout[-400:]}
+                        ok = res.get("informs") == n and res.get("proposals") == n
+                        rows.append((initiator, responders, res.get("proposals", 0), res.get("round_ms"),
+                                     res.get("all_informed_ms"), ok, "" if ok else json.dumps(res)))
+                finally:
+                    for r in robots:
+                        r.stdin.close()
+                        r.wait(timeout=30)
+                    jade.stop()
+    print(f"\nOne Contract Net round, {n} robots at the stations of coral's arena for {n}, its {n} landmarks "
+          "as goals (ms; the round: cfp to acceptances; all informed: cfp to the last inform, which includes "
+          "the drive):")
+    print("| initiator | responders | proposals | round | all informed | ok |")
+    print("|---|---|---|---|---|---|")
+    good = True
+    for initiator, responders, proposals, round_ms, informed_ms, ok, why in rows:
+        fmt = lambda v: "-" if v is None else f"{v:.1f}"
+        print(f"| {initiator} | {n} {responders} | {proposals} | {fmt(round_ms)} | {fmt(informed_ms)} | "
+              f"{'ok' if ok else 'FAILED ' + why} |")
+        good = good and ok
+    return good
 
 
 def main():
@@ -197,6 +401,7 @@ def main():
     p.add_argument("thesis_classes")
     p.add_argument("--build", default="build")
     p.add_argument("--seconds", type=float, default=75.0)
+    p.add_argument("--count", type=int, default=200, help="DF round trips of each kind")
     args = p.parse_args()
     print(f"The thesis' broker (agents.broker) in JADE, {args.seconds:.0f} s per run; times from the broker's start.")
     print("| robots | informs | 4th inform (two cycles) | cycle times | coral robots left in JADE's DF |")
@@ -205,7 +410,15 @@ def main():
     ok = run("two coral robots (--simulated)", "b:agents.broker", [0, 1], args) and ok
     ok = run("mixed: one JADE, one coral", "r1:agents.robot;b:agents.broker", [1], args) and ok
     ok = restart(args) and ok
-    ok = df_probe(args) and ok
+    ok = killed(args) and ok
+    print("\ncoral's broker (coral demo --broker-df) with the robots of JADE's DF:")
+    print("| robots | mission | landmarks informed | stations informed | broker left in JADE's DF |")
+    print("|---|---|---|---|---|")
+    ok = coral_broker("the thesis' two JADE robots (agents.robot)", "r1:agents.robot;r2:agents.robot", [], args) and ok
+    ok = coral_broker("mixed: one JADE, one coral", "r1:agents.robot", [1], args) and ok
+    ok = coral_broker("two coral robots (--jade-df)", "", [0, 1], args) and ok
+    ok = df_round_trips(args) and ok
+    ok = contract_net(args) and ok
     sys.exit(0 if ok else 1)
 
 

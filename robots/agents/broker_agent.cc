@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "platform/agent_management.h"
@@ -12,6 +13,11 @@
 
 namespace coral::robots::agents {
 
+namespace {
+/// Between the broker's name and the tick in the conversation ids of its DF searches.
+constexpr const char* kSearchInfix = "-search-";
+}  // namespace
+
 BrokerAgent::BrokerAgent(BrokerConfig config,
                          std::function<void(const MissionOutcome&)> on_finished)
     : config_(std::move(config)), on_finished_(std::move(on_finished)) {
@@ -19,7 +25,8 @@ BrokerAgent::BrokerAgent(BrokerConfig config,
   if (config_.tasks.empty()) throw core::Error("broker: the mission has no task");
 }
 
-void register_broker_service(platform::Agent& agent) {
+namespace {
+platform::DfAgentDescription broker_description(const platform::Agent& agent) {
   platform::DfAgentDescription description;
   description.name = agent.aid();
   platform::ServiceDescription service;
@@ -27,33 +34,85 @@ void register_broker_service(platform::Agent& agent) {
   service.type = kBrokerService;
   service.ontologies = {kArenaOntology};
   description.services.push_back(service);
-  agent.send(platform::df_register_request(agent.platform().df_aid(), description));
+  return description;
+}
+}  // namespace
+
+void register_broker_service(platform::Agent& agent) {
+  agent.send(platform::df_register_request(agent.platform().df_aid(), broker_description(agent)));
+}
+
+std::unique_ptr<platform::RemoteDfRegistration> remote_broker_registration(
+    const platform::Agent& agent, const acl::AgentId& df,
+    std::function<void(const std::string&)> on_event, std::function<void()> on_finished) {
+  platform::RemoteDfOptions options;
+  options.df = df;
+  options.description = broker_description(agent);
+  options.description.name = {};  // the agent's AID with its platform's addresses
+  return std::make_unique<platform::RemoteDfRegistration>(options, std::move(on_event),
+                                                          std::move(on_finished));
+}
+
+acl::AgentId BrokerAgent::df() const {
+  return config_.remote_df ? *config_.remote_df : platform().df_aid();
+}
+
+void BrokerAgent::event(const std::string& line) const {
+  if (config_.on_event) config_.on_event(line);
 }
 
 void BrokerAgent::setup() {
-  register_broker_service(*this);
+  if (config_.remote_df) {
+    registration_ =
+        static_cast<platform::RemoteDfRegistration*>(add_behaviour(remote_broker_registration(
+            *this, *config_.remote_df, [this](const std::string& line) { event(line); },
+            [this] {
+              registration_ = nullptr;
+              if (finished_ && on_finished_) on_finished_(outcome_);
+            })));
+  } else {
+    register_broker_service(*this);
+  }
 
   // Search until enough robots are registered.
   struct Search : platform::TickerBehaviour {
     BrokerAgent& broker;
     Search(BrokerAgent& b, std::chrono::milliseconds period) : TickerBehaviour(period), broker(b) {}
+    platform::Clock::time_point deadline{};
     void on_start() override {
       TickerBehaviour::on_start();
+      const auto limit = broker.config_.search_deadline;
+      deadline = limit.count() > 0 ? now() + limit : platform::Clock::time_point::max();
       on_tick();  // the first search at once
     }
     void on_tick() override {
       if (!broker.searching_) return stop();
-      auto request = platform::df_search_request(broker.platform().df_aid(), kRobotService);
-      request.conversation_id = broker.search_conversation_ = broker.new_conversation_id();
+      if (now() >= deadline) {
+        broker.finish(false, fmt::format("found {} of {} robots in {} within {:g} s", broker.found_,
+                                         broker.config_.robots, broker.df().name,
+                                         broker.config_.search_deadline.count() / 1000.0));
+        return stop();
+      }
+      auto request = platform::df_search_request(broker.df(), kRobotService);
+      request.conversation_id = broker.search_conversation_ =
+          broker.local_name() + kSearchInfix + std::to_string(tick_count());
       broker.send(std::move(request));
     }
   };
   add_behaviour(std::make_unique<Search>(*this, config_.search_period));
 
-  const auto df = platform().df_aid();
-  add_behaviour(std::make_unique<platform::LambdaCyclic>([this, df](platform::Behaviour& b) {
-    auto m = receive(acl::MessageTemplate::match_sender(df));
+  // The DF's answers but the remote registration's, and this platform's failures to deliver a
+  // search (an unreachable remote DF: the registration says so once).
+  const std::string searches = local_name() + kSearchInfix;
+  const auto from_df = (acl::MessageTemplate::match_sender(df()) &&
+                        !platform::RemoteDfRegistration::answers_for(local_name())) ||
+                       acl::MessageTemplate::match_custom([searches](const acl::AclMessage& m) {
+                         return m.conversation_id.starts_with(searches);
+                       });
+  add_behaviour(std::make_unique<platform::LambdaCyclic>([this, from_df](platform::Behaviour& b) {
+    auto m = receive(from_df);
     if (!m) return b.block();
+    if (!m->sender || m->sender->name != df().name) return;  // undelivered search
     if (m->performative != acl::Performative::kInform) {
       spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m->performative),
                     m->content);
@@ -67,10 +126,14 @@ void BrokerAgent::search_result(const acl::AclMessage& inform) {
   auto sorted = sorted_search_result(local_name(), inform);
   if (!sorted) return;
   std::vector<acl::AgentId>& found = *sorted;
+  found_ = found.size();
   if (static_cast<int>(found.size()) < config_.robots) return;  // search again at the next tick
   found.resize(static_cast<std::size_t>(config_.robots));
   robots_ = found;
   searching_ = false;
+  std::string names;
+  for (const auto& r : robots_) names += (names.empty() ? "" : ", ") + r.name;
+  event("found " + std::to_string(robots_.size()) + " robots in " + df().name + ": " + names);
   start_task(0);
 }
 
@@ -92,13 +155,20 @@ void BrokerAgent::start_task(std::size_t index) {
         finish(false, name + " answered " + what + " to task " + task + ": " + m.content);
       };
     };
+    auto answered = [this, name, task](const char* what) {
+      return [this, name, task, what](const acl::AclMessage& m) {
+        event(task + ": " + name + " " + what + (m.content.empty() ? "" : " " + m.content));
+      };
+    };
+    h.agree = answered("agree");
     h.refuse = fail("refuse");
     h.not_understood = fail("not-understood");
     h.failure = fail("failure");
     h.timeout = [this, name, task] {
       finish(false, name + " did not answer the " + task + " request in time");
     };
-    h.inform = [this, index](const acl::AclMessage&) {
+    h.inform = [this, index, inform = answered("inform")](const acl::AclMessage& m) {
+      inform(m);
       if (finished_ || index != task_) return;
       if (++informed_ < static_cast<int>(robots_.size())) return;
       if (task_ + 1 < config_.tasks.size()) {
@@ -114,9 +184,12 @@ void BrokerAgent::start_task(std::size_t index) {
 void BrokerAgent::finish(bool success, const std::string& detail) {
   if (finished_) return;
   finished_ = true;
-  MissionOutcome outcome{success, detail, {}};
-  for (const auto& r : robots_) outcome.robots.push_back(r.name);
-  if (on_finished_) on_finished_(outcome);
+  searching_ = false;
+  outcome_ = MissionOutcome{success, detail, {}};
+  for (const auto& r : robots_) outcome_.robots.push_back(r.name);
+  // With a remote DF the end is reported once the broker has left its directory.
+  if (registration_) return registration_->deregister();
+  if (on_finished_) on_finished_(outcome_);
 }
 
 }  // namespace coral::robots::agents

@@ -6,13 +6,22 @@
 /// request (protocol fipa-request, content `navigate`, see mission_content.h) to each robot —
 /// and moves to the next task once every robot has informed. A refuse, not-understood,
 /// failure or missed deadline ends the mission as failed.
+///
+/// With a remote DF (issue 29) the broker registers in another platform's directory — a JADE
+/// platform's df over the HTTP MTP — and finds its robots there: the thesis' JADE robot agents,
+/// which agree to any request and inform "Job is done!", or coral robots registered there. It
+/// stays registered while the mission runs (platform::RemoteDfRegistration) and deregisters
+/// before it reports the end.
 
 #include <chrono>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "platform/agent.h"
+#include "platform/remote_df.h"
 
 namespace coral::robots::agents {
 
@@ -22,6 +31,14 @@ struct BrokerConfig {
   std::vector<std::string> tasks = {"landmarks", "stations"};  ///< run in this order
   std::chrono::milliseconds search_period{100};                ///< between two DF searches
   std::chrono::milliseconds answer_deadline{30000};            ///< reply-by of each request
+  /// The mission fails when the DF has not held enough robots by then; 0: search until it does.
+  std::chrono::milliseconds search_deadline{0};
+  /// The DF to register in and search: unset, this platform's own; else another platform's, with
+  /// an address that reaches it (e.g. df@jadeplat, http://host:7778/acc).
+  std::optional<acl::AgentId> remote_df;
+  /// One line per step, for a timeline: the robots found, each robot's answer with its task
+  /// ("landmarks: robot1@jadeplat agree"), the remote DF's registration events.
+  std::function<void(const std::string&)> on_event;
 };
 
 /// How the mission ended.
@@ -33,6 +50,12 @@ struct MissionOutcome {
 
 /// Registers `agent` with the DF as the `broker` service of the mission's ontology.
 void register_broker_service(platform::Agent& agent);
+
+/// A broker's registration in another platform's DF (BrokerConfig::remote_df), as the `broker`
+/// service of the mission's ontology; `on_event` gets its lines, `on_finished` says it ended.
+std::unique_ptr<platform::RemoteDfRegistration> remote_broker_registration(
+    const platform::Agent& agent, const acl::AgentId& df,
+    std::function<void(const std::string&)> on_event, std::function<void()> on_finished);
 
 /// The broker agent.
 class BrokerAgent : public platform::Agent {
@@ -47,14 +70,19 @@ class BrokerAgent : public platform::Agent {
   void search_result(const acl::AclMessage& inform);
   void start_task(std::size_t index);
   void finish(bool success, const std::string& detail);
+  void event(const std::string& line) const;
+  acl::AgentId df() const;
 
   BrokerConfig config_;
   std::function<void(const MissionOutcome&)> on_finished_;
   std::vector<acl::AgentId> robots_;
+  std::size_t found_ = 0;  ///< robots in the last search result
+  MissionOutcome outcome_;
   std::size_t task_ = 0;
   int informed_ = 0;
   bool searching_ = true, finished_ = false;
   std::string search_conversation_;
+  platform::RemoteDfRegistration* registration_ = nullptr;  ///< with a remote DF, until it ends
 };
 
 }  // namespace coral::robots::agents

@@ -37,8 +37,25 @@ const FleetGoal& FleetBrokerAgent::goal(int id) const {
   throw core::Error("fleet broker: no goal " + std::to_string(id));
 }
 
+acl::AgentId FleetBrokerAgent::df() const {
+  return config_.remote_df ? *config_.remote_df : platform().df_aid();
+}
+
 void FleetBrokerAgent::setup() {
-  register_broker_service(*this);
+  if (config_.remote_df) {
+    registration_ =
+        static_cast<platform::RemoteDfRegistration*>(add_behaviour(remote_broker_registration(
+            *this, *config_.remote_df,
+            [this](const std::string& line) {
+              if (config_.on_event) config_.on_event(line);
+            },
+            [this] {
+              registration_ = nullptr;
+              if (finished_ && on_finished_) on_finished_(outcome_);
+            })));
+  } else {
+    register_broker_service(*this);
+  }
   AclMessage subscribe(Performative::kSubscribe);
   subscribe.receivers = {platform().ams_aid()};
   subscribe.protocol = "fipa-subscribe";
@@ -48,8 +65,10 @@ void FleetBrokerAgent::setup() {
   send(std::move(subscribe));
 
   search_started_ = clock().now();
-  add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) {
-    auto m = receive();
+  // Every message but the remote registration's answers.
+  const auto mine = !platform::RemoteDfRegistration::answers_for(local_name());
+  add_behaviour(std::make_unique<platform::LambdaCyclic>([this, mine](platform::Behaviour& b) {
+    auto m = receive(mine);
     if (!m) return b.block();
     if (!finished_) handle(*m);
   }));
@@ -65,7 +84,7 @@ void FleetBrokerAgent::setup() {
                                  std::to_string(config_.search_deadline.count() / 1000) +
                                  " s, for " + std::to_string(config_.goals.size()) + " goals");
       if (now >= next_search_) {
-        auto request = platform::df_search_request(platform().df_aid(), kRobotService);
+        auto request = platform::df_search_request(df(), kRobotService);
         request.conversation_id = search_conversation_ = new_conversation_id();
         send(std::move(request));
         next_search_ = now + config_.search_period;
@@ -86,7 +105,7 @@ void FleetBrokerAgent::setup() {
 
 void FleetBrokerAgent::handle(const AclMessage& m) {
   const std::string from = m.sender ? m.sender->name : "";
-  if (m.sender && m.sender->name == platform().df_aid().name) {
+  if (m.sender && m.sender->name == df().name) {
     if (m.performative != Performative::kInform) {
       spdlog::error("{}: the DF answered {}: {}", local_name(), acl::to_string(m.performative),
                     m.content);
@@ -165,6 +184,12 @@ void FleetBrokerAgent::search_result(const AclMessage& inform) {
   if (all) found.resize(static_cast<std::size_t>(config_.robots));
   robots_ = found;
   searching_ = false;
+  if (config_.on_event) {
+    std::string names;
+    for (const auto& r : robots_) names += (names.empty() ? "" : ", ") + r.name;
+    config_.on_event("found " + std::to_string(robots_.size()) + " robots in " + df().name + ": " +
+                     names);
+  }
   results_deadline_ = clock().now() + config_.result_deadline;
   start_round();
 }
@@ -335,9 +360,11 @@ void FleetBrokerAgent::finish(bool success, const std::string& detail) {
   if (finished_) return;
   finished_ = true;
   round_.reset();
-  MissionOutcome outcome{success, detail, {}};
-  for (const auto& r : robots_) outcome.robots.push_back(r.name);
-  if (on_finished_) on_finished_(outcome);
+  outcome_ = MissionOutcome{success, detail, {}};
+  for (const auto& r : robots_) outcome_.robots.push_back(r.name);
+  // With a remote DF the end is reported once the broker has left its directory.
+  if (registration_) return registration_->deregister();
+  if (on_finished_) on_finished_(outcome_);
 }
 
 }  // namespace coral::robots::agents

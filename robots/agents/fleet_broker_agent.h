@@ -68,6 +68,11 @@ struct FleetBrokerConfig {
   int max_empty_rounds = 5;
   /// Called on the broker's thread when a round has sent its acceptances.
   std::function<void(const AllocationRound&)> on_round;
+  /// The DF to register in and search, as BrokerConfig::remote_df: another platform's (its
+  /// robots JADE ContractNetResponders or coral robots registered there), or unset, this one's.
+  std::optional<acl::AgentId> remote_df;
+  /// The robots found, and the remote DF's registration events: one line each.
+  std::function<void(const std::string&)> on_event;
 };
 
 /// The fleet broker agent.
@@ -90,6 +95,7 @@ class FleetBrokerAgent : public platform::Agent {
   void goal_returned(int goal, const std::string& why);
   void finish(bool success, const std::string& detail);
   const FleetGoal& goal(int id) const;
+  acl::AgentId df() const;
 
   FleetBrokerConfig config_;
   std::function<void(const MissionOutcome&)> on_finished_;
@@ -104,6 +110,8 @@ class FleetBrokerAgent : public platform::Agent {
   std::string search_conversation_, subscription_conversation_;
   platform::Clock::time_point search_started_, next_search_, results_deadline_, next_round_;
   platform::Behaviour* timer_ = nullptr;
+  platform::RemoteDfRegistration* registration_ = nullptr;  ///< with a remote DF, until it ends
+  MissionOutcome outcome_;
   int empty_rounds_ = 0, found_ = 0;
   // The open round.
   struct Round {

@@ -63,17 +63,24 @@ RobotAgent::RobotAgent(const RobotAgentConfig& config, std::unique_ptr<TaskMotio
   positions_.resize(static_cast<std::size_t>(motion_->robots()));
 }
 
-void register_robot_service(platform::Agent& agent, int robot_index, const std::string& protocol) {
+platform::DfAgentDescription robot_service_description(const std::string& local_name,
+                                                       int robot_index,
+                                                       const std::string& protocol) {
   platform::DfAgentDescription description;
-  description.name = agent.aid();
   platform::ServiceDescription service;
-  service.name = agent.local_name();
+  service.name = local_name;
   service.type = kRobotService;
   service.protocols = {protocol};
   service.ontologies = {kArenaOntology};
   service.languages = {platform::kSlLanguage};
   service.properties = {{"robot-index", std::to_string(robot_index)}};
   description.services.push_back(service);
+  return description;
+}
+
+void register_robot_service(platform::Agent& agent, int robot_index, const std::string& protocol) {
+  auto description = robot_service_description(agent.local_name(), robot_index, protocol);
+  description.name = agent.aid();
   agent.send(platform::df_register_request(agent.platform().df_aid(), description));
 
   // The DF's answers to the registration (a failure is logged; the broker will not find us).

@@ -32,6 +32,7 @@
 
 #include "core/rng.h"
 #include "platform/agent.h"
+#include "platform/df_directory.h"
 #include "platform/protocols/request_responder.h"
 #include "policy/team_policy.h"
 #include "robots/agents/task_motion.h"
@@ -92,6 +93,11 @@ struct RobotStatistics {
   std::size_t escapes = 0;      ///< fleet robots: random moves out of a standstill
 };
 
+/// The description of a `robot` service named `local_name` speaking `protocol` in the mission's
+/// ontology (property robot-index); its AID is left for the caller to set.
+platform::DfAgentDescription robot_service_description(const std::string& local_name,
+                                                       int robot_index,
+                                                       const std::string& protocol);
 /// Registers `agent` with the DF as a `robot` service speaking `protocol` (property
 /// robot-index), and logs the DF's answer when it is not a success.
 void register_robot_service(platform::Agent& agent, int robot_index, const std::string& protocol);

@@ -12,11 +12,14 @@
  *   count        number of timed searches
  *
  * It registers itself as a service of type "robot" named after it, searches the remote DF for
- * that type, times `count` more searches (System.nanoTime around DFService.search), deregisters,
- * and searches once more. It prints one JSON line on stdout:
+ * that type, times `count` more searches (System.nanoTime around DFService.search), then `count`
+ * deregister / register pairs, deregisters, and searches once more. It prints one JSON line:
  *
  *   {"registered":true,"found":[names with their first address],"p50_us":..,"p99_us":..,
+ *    "register_p50_us":..,"register_p99_us":..,"deregister_p50_us":..,"deregister_p99_us":..,
  *    "after_deregister":[names]}
+ *
+ * (p50_us and p99_us are the searches'.)
  *
  * or {"error":"..."} naming the step that failed, and exits the JVM (status 0 on success, 1 on
  * an error).
@@ -41,6 +44,11 @@ public class DfProbe extends Agent {
       out.add("\"" + d.getName().getName() + first + "\"");
     }
     return "[" + String.join(",", out) + "]";
+  }
+
+  /** Nearest rank of a sorted array. */
+  private static long rank(long[] sorted, double q) {
+    return sorted.length > 0 ? sorted[(int) Math.ceil(q * sorted.length) - 1] : 0;
   }
 
   private static DFAgentDescription robots() {
@@ -76,14 +84,28 @@ public class DfProbe extends Agent {
         us[i] = (System.nanoTime() - t0) / 1000;
       }
       Arrays.sort(us);
+      step = "deregister / register pairs";
+      long[] reg = new long[count];
+      long[] dereg = new long[count];
+      for (int i = 0; i < count; ++i) {
+        long t0 = System.nanoTime();
+        DFService.deregister(this, df);
+        long t1 = System.nanoTime();
+        DFService.register(this, df, dfd);
+        dereg[i] = (t1 - t0) / 1000;
+        reg[i] = (System.nanoTime() - t1) / 1000;
+      }
+      Arrays.sort(reg);
+      Arrays.sort(dereg);
       step = "deregister";
       DFService.deregister(this, df);
       step = "search after deregister";
       String after = names(DFService.search(this, df, robots()));
-      long p50 = count > 0 ? us[(int) Math.ceil(0.50 * count) - 1] : 0;
-      long p99 = count > 0 ? us[(int) Math.ceil(0.99 * count) - 1] : 0;
-      System.out.println("{\"registered\":true,\"found\":" + found + ",\"p50_us\":" + p50
-          + ",\"p99_us\":" + p99 + ",\"after_deregister\":" + after + "}");
+      System.out.println("{\"registered\":true,\"found\":" + found + ",\"p50_us\":"
+          + rank(us, 0.50) + ",\"p99_us\":" + rank(us, 0.99) + ",\"register_p50_us\":"
+          + rank(reg, 0.50) + ",\"register_p99_us\":" + rank(reg, 0.99)
+          + ",\"deregister_p50_us\":" + rank(dereg, 0.50) + ",\"deregister_p99_us\":"
+          + rank(dereg, 0.99) + ",\"after_deregister\":" + after + "}");
       status = 0;
     } catch (FIPAException e) {
       System.out.println("{\"error\":\"" + step + ": " + e.getMessage().replace("\"", "'") + "\"}");
