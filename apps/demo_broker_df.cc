@@ -52,6 +52,7 @@ Ended run_thesis_broker(platform::Platform& platform, const acl::AgentId& df,
   robots::agents::BrokerConfig config;
   config.robots = demo.robots;
   config.remote_df = df;
+  config.search_depth = demo.search_depth;
   config.search_period = std::chrono::milliseconds(1000);
   config.search_deadline = demo.search_deadline;
   if (!demo.quiet) config.on_event = [start](const std::string& line) { print_timed(start, line); };
@@ -71,6 +72,7 @@ Ended run_fleet_broker(platform::Platform& platform, const acl::AgentId& df,
   }
   config.robots = demo.robots;
   config.remote_df = df;
+  config.search_depth = demo.search_depth;
   config.search_period = std::chrono::milliseconds(1000);
   config.search_limit = demo.search_deadline;
   config.search_deadline = demo.search_deadline;
@@ -82,7 +84,7 @@ Ended run_fleet_broker(platform::Platform& platform, const acl::AgentId& df,
         awards += fmt::format("{}{} → goal {} ({:.1f})", awards.empty() ? "" : ", ", a.robot,
                               a.goal, a.cost);
       print_timed(start, fmt::format("round {}: {} goals, {} proposed, {} refused, {} silent; "
-                                     "awarded in {:.3f} s: {}",
+                                     "awarded in {:.4f} s: {}",
                                      r.round, r.goals.size(), r.proposed.size(), r.refused.size(),
                                      r.silent.size(), r.seconds, awards));
     };
@@ -109,7 +111,7 @@ void run_broker_df_demo(const BrokerDfDemo& demo) {
   std::fflush(stdout);
   const auto outcome = demo.contract_net ? run_fleet_broker(platform, df, demo)
                                          : run_thesis_broker(platform, df, demo);
-  std::printf("== Result\n%s: %s (%.1f s)\n",
+  std::printf("== Result\n%s: %s (%.2f s)\n",
               outcome.success ? "mission succeeded" : "mission FAILED", outcome.detail.c_str(),
               outcome.seconds);
   std::fflush(stdout);

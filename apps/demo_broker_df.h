@@ -22,8 +22,9 @@ struct BrokerDfDemo {
   /// its messages to them would stay in this platform.
   std::string platform = "coral-broker";
   int robots = 2;
-  bool contract_net = false;                 ///< the fleet's broker (--task any)
-  int goals = 0;                             ///< with contract_net: 0, one per robot
+  bool contract_net = false;  ///< the fleet's broker (--task any)
+  int goals = 0;              ///< with contract_net: 0, one per robot
+  int search_depth = 0;       ///< max-depth of the robots' search (federated DFs from 1)
   std::chrono::seconds search_deadline{60};  ///< for the robots to be in the remote DF
   bool quiet = false;
 };

@@ -44,6 +44,7 @@ struct DemoOptions {
   std::string task = "thesis", policy, camera = "simulated", noise = "none", policy_landmarks,
               policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key, robot_command,
               broker_df, http;
+  int search_depth = 0;
   std::vector<std::string> kills;
   double linger = 0.0;
   std::uint64_t seed = 0;
@@ -93,6 +94,8 @@ std::string thesis_policy(const DemoOptions& o) {
 void check_options(const DemoOptions& o) {
   if (!o.http.empty())
     throw CLI::ValidationError("--http", "--http is the ACC of --broker-df's platform: give both");
+  if (o.search_depth != 0)
+    throw CLI::ValidationError("--search-depth", "--search-depth is --broker-df's: give both");
   const bool fleet = o.task == "any";
   if (fleet && !o.policy.empty())
     throw CLI::ValidationError("--policy",
@@ -491,6 +494,7 @@ void run_broker_df(CLI::App& demo, const DemoOptions& o) {
   d.robots = o.robots;
   d.contract_net = o.task == "any";
   d.goals = o.goals;
+  d.search_depth = o.search_depth;
   d.quiet = o.quiet;
   run_broker_df_demo(d);
 }
@@ -650,6 +654,10 @@ void setup_demo(CLI::App& root) {
                    "the thesis' JADE robot agents, or coral robot --jade-df ones")
       ->check(
           parser_check([](const std::string& t) { transport::http_mtp::parse_agent_address(t); }));
+  demo->add_option("--search-depth", o->search_depth,
+                   "with --broker-df: max-depth of the robots' DF search (default 0; 1 also "
+                   "finds the robots of the DFs federated with that one)")
+      ->check(CLI::Range(0, 8));
   demo->add_option("--http", o->http,
                    "with --broker-df: HOST:PORT of this platform's ACC, the address the remote "
                    "robots answer the broker at")

@@ -1,7 +1,8 @@
 // coral platform main|join: an agent platform whose containers live in several processes or
 // hosts, linked by an MQTT v5 broker (transport/mqtt), optionally reachable from other FIPA
 // platforms over the HTTP MTP (transport/http_mtp).
-//   coral platform main [--mqtt URL] [--name P] [--http HOST:PORT] [--agent NAME[:TYPE]]...
+//   coral platform main [--mqtt URL] [--name P] [--http HOST:PORT [--federate DF@P,URL]...]
+//                       [--agent NAME[:TYPE]]...
 //   coral platform join --mqtt URL --platform P --container NAME [--agent NAME[:TYPE]]...
 // Both print "ready …" once they serve, one "event …" line per join, death or rejection, and
 // read commands from stdin, one per line:
@@ -17,6 +18,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <future>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -29,9 +31,11 @@
 #include "apps/output.h"
 #include "apps/registry.h"
 #include "core/error.h"
+#include "platform/df_federation.h"
 #include "platform/platform.h"
 #include "platform/protocols/request_initiator.h"
 #include "platform/protocols/request_responder.h"
+#include "platform/remote_df.h"
 #include "transport/http_mtp/http_mtp.h"
 #include "transport/mqtt/mqtt_container.h"
 #include "transport/ping_agent.h"
@@ -44,7 +48,7 @@ struct PlatformArgs {
   std::string web;
   std::string name = "coral", http, container;
   BrokerArgs broker;
-  std::vector<std::string> agents;
+  std::vector<std::string> agents, federate;
   double request_timeout = 5.0;
   size_t threads = 2;
 };
@@ -247,8 +251,60 @@ std::shared_ptr<transport::mqtt::MqttContainer> open_link(
                    [](const std::string& line) { print_line("event " + line); });
 }
 
+/// --federate: this platform's DF federated both ways with each remote DF — the remote one in this
+/// directory as a fipa-df, this DF kept registered in the remote one (printing "event federation
+/// …" lines) until leave() deregisters it.
+class Federation {
+ public:
+  Federation(platform::Platform& platform, const std::vector<std::string>& dfs)
+      : platform_(platform), finished_(dfs.size()) {
+    if (dfs.empty()) return;
+    df_agent_ = platform.find_agent("df");
+    std::promise<void> added;
+    df_agent_->post([&] {
+      for (std::size_t i = 0; i < dfs.size(); ++i) {
+        const auto remote = transport::http_mtp::parse_agent_address(dfs[i]);  // checked
+        platform.df().register_agent(platform::df_description(remote));
+        platform::RemoteDfOptions options;
+        options.df = remote;
+        options.description = platform::df_description(platform.df_aid());
+        options.description.name = {};  // the DF's AID with this platform's addresses
+        registrations_.push_back(static_cast<platform::RemoteDfRegistration*>(
+            df_agent_->add_behaviour(std::make_unique<platform::RemoteDfRegistration>(
+                options, [](const std::string& line) { print_line("event federation " + line); },
+                [this, i] { finished_[i].set_value(); }))));
+      }
+      added.set_value();
+    });
+    added.get_future().wait();
+  }
+  Federation(const Federation&) = delete;
+  Federation& operator=(const Federation&) = delete;
+
+  /// Deregisters this DF from the remote ones (each within its answer timeout).
+  void leave() {
+    if (!df_agent_) return;
+    df_agent_->post([this] {
+      for (auto* r : registrations_) r->deregister();
+    });
+    for (auto& f : finished_) f.get_future().wait_for(std::chrono::seconds(10));
+    df_agent_.reset();
+  }
+  ~Federation() { leave(); }
+
+ private:
+  platform::Platform& platform_;
+  std::shared_ptr<platform::Agent> df_agent_;
+  std::vector<platform::RemoteDfRegistration*> registrations_;  // the DF agent's behaviours
+  std::vector<std::promise<void>> finished_;
+};
+
 void run_main(const PlatformArgs& a) {
   auto po = prepare(a);
+  if (!a.federate.empty() && a.http.empty())
+    throw CLI::ValidationError("--federate",
+                               "--federate needs --http HOST:PORT, the ACC the remote DF reaches "
+                               "this one at");
   std::optional<transport::http_mtp::Endpoint> acc;
   if (!a.http.empty()) {
     const auto endpoint = core::parse_host_port(a.http, 1);  // checked by --http
@@ -276,9 +332,11 @@ void run_main(const PlatformArgs& a) {
     dashboard->attach(platform);
     print_line("dashboard " + dashboard->url());
   }
+  Federation federation(platform, a.federate);
   print_line("ready platform " + a.name + " container Main-Container" +
              (http ? " http " + http->address() : std::string()));
   serve(platform, "cli", a.request_timeout);
+  federation.leave();
   if (dashboard) dashboard->detach();
   if (link) link->stop();
   if (http) http->stop();
@@ -321,6 +379,12 @@ void setup_platform(CLI::App& root) {
   main->add_option("--mqtt", args->broker.url, "MQTT v5 broker URL, e.g. tcp://127.0.0.1:1883")
       ->check(broker_url_check());
   main->add_option("--name", args->name, "platform name (default coral)");
+  main->add_option("--federate", args->federate,
+                   "federate this platform's DF both ways with this remote DF "
+                   "(NAME@PLATFORM,ACC-URL, e.g. df@jadeplat,http://127.0.0.1:7778/acc): searches "
+                   "with max-depth >= 1 in either reach the other's registrations; repeatable")
+      ->check(
+          parser_check([](const std::string& t) { transport::http_mtp::parse_agent_address(t); }));
   main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc")
       ->check(host_port_check(1));
   main->add_option("--web", args->web,

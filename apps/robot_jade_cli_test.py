@@ -116,6 +116,33 @@ class RobotInJadeDirectory(unittest.TestCase):
         self.assertRegex(round_line.group(1), r"^robot[01] → goal [01] \(\d+\.\d\), robot[01] → goal [01]")
         self.assertRegex(out, r"mission succeeded: every goal reached: 2 goals, 1 allocation round")
 
+    def test_a_broker_finds_robots_in_both_directories_of_a_federation(self):
+        pa, pb = free_port(), free_port()
+        acc_a, acc_b = f"http://127.0.0.1:{pa}/acc", f"http://127.0.0.1:{pb}/acc"
+        a = self.start("main", "--name", "A", "--http", f"127.0.0.1:{pa}", "--federate", f"df@B,{acc_b}")
+        a.expect(r"^ready platform A")
+        b = self.start("main", "--name", "B", "--http", f"127.0.0.1:{pb}", "--federate", f"df@A,{acc_a}")
+        b.expect(r"^ready platform B")
+        # A registered its DF in B's once B was up (it looks again every 3 s), B in A's at once.
+        a.expect(r"^event federation registered with df@B", timeout=30)
+        b.expect(r"^event federation registered with df@A", timeout=30)
+        robots = [self.start("--jade-df", f"df@{p},{acc}", "--http", f"127.0.0.1:{free_port()}", "--simulated",
+                             "--robot", str(k), command="robot") for k, (p, acc) in enumerate([("A", acc_a), ("B", acc_b)])]
+        for r in robots:
+            r.expect(r'"kind":"ready"')
+        wait_until(lambda: df_search(acc_a, "A") != [] and df_search(acc_b, "B") != [], what="a robot in each DF")
+        self.assertEqual([n for n, _ in df_search(acc_a, "A")], ["robot0@coral"])  # max-depth 0: A's own
+        demo = subprocess.run([CORAL, "demo", "--broker-df", f"df@A,{acc_a}", "--search-depth", "1", "--http",
+                               f"127.0.0.1:{free_port()}"], capture_output=True, text=True, timeout=240)
+        self.assertEqual(demo.returncode, 0, demo.stdout + demo.stderr)
+        self.assertIn("found 2 robots in df@A: robot0@coral, robot1@coral", demo.stdout)
+        self.assertIn("mission succeeded: every task done", demo.stdout)
+        for r in robots:
+            r.quit()
+        a.quit()  # while B is up: A's DF leaves B's directory
+        a.expect(r"^event federation deregistered from df@B")
+        b.quit()
+
     def test_bad_options_are_named(self):
         cases = [
             ((), "give --mqtt (join a coral platform) or --jade-df"),
@@ -145,11 +172,16 @@ class RobotInJadeDirectory(unittest.TestCase):
             (("--broker-df", "df@j,http://127.0.0.1:1/acc", "--http", "127.0.0.1:9", "--goals", "1"),
              "--goals are the fleet's: give --task any"),
             (("--broker-df", "nobody", "--http", "127.0.0.1:9"), "does not start with NAME@PLATFORM"),
+            (("--search-depth", "1"), "--search-depth is --broker-df's"),
         ]
         for args, text in demo_cases:
             r = subprocess.run([CORAL, "demo", *args], capture_output=True, text=True, timeout=30)
             self.assertEqual(r.returncode, 2, (args, r.stdout, r.stderr))
             self.assertIn(text, r.stderr, args)
+        r = subprocess.run([CORAL, "platform", "main", "--federate", "df@j,http://127.0.0.1:1/acc"],
+                           capture_output=True, text=True, timeout=30)
+        self.assertEqual(r.returncode, 2, (r.stdout, r.stderr))
+        self.assertIn("--federate needs --http HOST:PORT", r.stderr)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,12 @@
 #include "platform/df_agent.h"
 
+#include <algorithm>
+
 #include "acl/string_codec.h"
 #include "platform/agent_management.h"
 #include "platform/ams_agent.h"
 #include "platform/platform.h"
+#include "platform/remote_df.h"
 
 namespace coral::platform {
 
@@ -42,8 +45,16 @@ const SlExpression* find_search(const SlExpression& e, int depth = 0) {
 }  // namespace
 
 void DfAgent::setup() {
-  add_behaviour(std::make_unique<LambdaCyclic>([this](Behaviour& self) {
-    auto message = receive();
+  // Everything but the answers open federated searches wait on, and those of this DF's
+  // registrations in other DFs (a federation both ways).
+  const auto mine = !acl::MessageTemplate::match_custom(
+                        [open = federated_](const acl::AclMessage& m) {
+                          return open->count(m.conversation_id) > 0;
+                        },
+                        "an open federated search's") &&
+                    !RemoteDfRegistration::answers_for(aid());
+  add_behaviour(std::make_unique<LambdaCyclic>([this, mine](Behaviour& self) {
+    auto message = receive(mine);
     if (!message) {
       self.block();
       return;
@@ -105,9 +116,7 @@ void DfAgent::handle_request(const acl::AclMessage& request) {
     } else if (parsed.verb == "search") {
       SearchConstraints constraints;
       if (act.items.size() > 2) constraints = search_constraints_from_sl(act.items[2]);
-      reply_management(
-          *this, request, Performative::kInform,
-          result_content(parsed.action, sequence_of(df.search(description, constraints))));
+      search(request, parsed, description, constraints);
     } else {
       reply_management(*this, request, Performative::kRefuse,
                        error_content(parsed.action, "unsupported-act", parsed.verb));
@@ -119,6 +128,46 @@ void DfAgent::handle_request(const acl::AclMessage& request) {
     reply_management(*this, request, Performative::kRefuse,
                      error_content(parsed.action, "unrecognised-value", e.what()));
   }
+}
+
+void DfAgent::search(const acl::AclMessage& request, const ManagementAction& parsed,
+                     const DfAgentDescription& tpl, const SearchConstraints& constraints) {
+  if (!constraints.search_id.empty() && !search_ids_.first_time(constraints.search_id)) {
+    reply_management(*this, request, Performative::kFailure,
+                     error_content(parsed.action, "internal-error", "search-id already served"));
+    return;
+  }
+  DfDirectory& df = platform().df();
+  auto local = df.search(tpl, constraints);
+  const int cap = constraints.max_results.value_or(DfDirectory::kDefaultMaxResults);
+  const int depth = constraints.max_depth.value_or(0);
+  const bool room = cap < 0 || static_cast<int>(local.size()) < cap;
+  auto dfs = depth > 0 && room ? federated_dfs(df, aid().name) : std::vector<acl::AgentId>{};
+  if (dfs.empty()) {
+    reply_management(*this, request, Performative::kInform,
+                     result_content(parsed.action, sequence_of(local)));
+    return;
+  }
+  FederatedSearch::Search s{request, parsed.action, tpl, {}, cap, std::move(local)};
+  s.forwarded.max_depth = depth - 1;
+  s.forwarded.max_results = cap < 0 ? -1 : cap - static_cast<int>(s.results.size());
+  s.forwarded.search_id = constraints.search_id;
+  if (s.forwarded.search_id.empty()) {  // one id for the whole search, known here already
+    s.forwarded.search_id = aid().name + "-" + std::to_string(++searches_) + "-" +
+                            acl::DateTime::relative(std::chrono::milliseconds(0)).to_string();
+    search_ids_.first_time(s.forwarded.search_id);
+  }
+  // The other DFs have until the request's reply-by (less a margin to answer it), at most
+  // kFederationTimeout.
+  Clock::duration timeout = kFederationTimeout;
+  if (request.reply_by) {
+    const auto left = request.reply_by->to_time_point() - std::chrono::system_clock::now() -
+                      std::chrono::milliseconds(200);
+    timeout = std::clamp<Clock::duration>(std::chrono::duration_cast<Clock::duration>(left),
+                                          Clock::duration::zero(), timeout);
+  }
+  add_behaviour(
+      std::make_unique<FederatedSearch>(std::move(s), std::move(dfs), timeout, federated_));
 }
 
 void DfAgent::handle_subscribe(const acl::AclMessage& subscribe) {

@@ -6,12 +6,18 @@
 /// failure/refuse, and unreadable contents with not-understood. A `subscribe` whose content
 /// holds a search action is agreed, answered at once with the current matches, then told by
 /// `inform` of every new or modified matching registration until a `cancel` in the same
-/// conversation ends it.
+/// conversation ends it. A search with `:max-depth` ≥ 1 goes on to the DFs federated with this
+/// one (df_federation.h).
 
+#include <cstdint>
 #include <map>
+#include <memory>
+#include <set>
 #include <string>
 
 #include "platform/agent.h"
+#include "platform/agent_management.h"
+#include "platform/df_federation.h"
 
 namespace coral::platform {
 
@@ -25,8 +31,14 @@ class DfAgent : public Agent {
   void handle_request(const acl::AclMessage& request);
   void handle_subscribe(const acl::AclMessage& subscribe);
   void handle_cancel(const acl::AclMessage& cancel);
+  void search(const acl::AclMessage& request, const ManagementAction& parsed,
+              const DfAgentDescription& tpl, const SearchConstraints& constraints);
   // Subscriptions by "<subscriber name> <conversation-id>".
   std::map<std::string, std::uint64_t> subscriptions_;
+  SearchIdCache search_ids_;
+  std::uint64_t searches_ = 0;
+  // The conversations open federated searches wait on.
+  std::shared_ptr<std::set<std::string>> federated_ = std::make_shared<std::set<std::string>>();
 };
 
 }  // namespace coral::platform

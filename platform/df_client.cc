@@ -38,12 +38,17 @@ acl::AclMessage df_search_request(const acl::AgentId& df, const DfAgentDescripti
       df, SlExpression::list({SlExpression::word("search"), to_sl(tpl), to_sl(constraints)}));
 }
 
-acl::AclMessage df_search_request(const acl::AgentId& df, const std::string& service_type) {
+acl::AclMessage df_search_request(const acl::AgentId& df, const std::string& service_type,
+                                  int max_depth) {
   DfAgentDescription tpl;
   ServiceDescription service;
   service.type = service_type;
   tpl.services.push_back(service);
-  return df_search_request(df, tpl);
+  // Every one: without max-results a FIPA DF (JADE's) answers at most one (SC00023 §6.1.4).
+  SearchConstraints every;
+  every.max_results = -1;
+  if (max_depth > 0) every.max_depth = max_depth;
+  return df_search_request(df, tpl, every);
 }
 
 std::vector<DfAgentDescription> df_search_result(const acl::AclMessage& inform) {

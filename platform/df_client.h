@@ -26,8 +26,10 @@ acl::AclMessage df_deregister_request(const acl::AgentId& df, const acl::AgentId
 /// `(search <template> <constraints>)`.
 acl::AclMessage df_search_request(const acl::AgentId& df, const DfAgentDescription& tpl,
                                   const SearchConstraints& constraints = {});
-/// A search for the agents offering a service of `service_type`.
-acl::AclMessage df_search_request(const acl::AgentId& df, const std::string& service_type);
+/// A search for every agent offering a service of `service_type` (max-results -1: the DF's cap);
+/// `max_depth` ≥ 1 also searches the DFs federated with `df` (df_federation.h).
+acl::AclMessage df_search_request(const acl::AgentId& df, const std::string& service_type,
+                                  int max_depth = 0);
 /// The descriptions in a search's answer; throws core::Error naming what is wrong when the
 /// content is not `((result <action> (sequence …)))` or holds a bad description.
 std::vector<DfAgentDescription> df_search_result(const acl::AclMessage& inform);

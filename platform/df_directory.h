@@ -52,7 +52,7 @@ struct DfAgentDescription {
 
 /// SC00023 search-constraints.
 struct SearchConstraints {
-  /// Federation depth (accepted; this DF has no federation, so it has no effect).
+  /// Federation depth: ≥ 1 passes the search on to the federated DFs (df_federation.h).
   std::optional<int> max_depth;
   /// At most this many results; none = the DF's default cap (100, as JADE).
   std::optional<int> max_results;

@@ -55,7 +55,9 @@ void RemoteDfRegistration::send(Pending what) {
     case Pending::kNone:
       return;
   }
-  conversation_ = agent().local_name() + kConversationInfix + std::to_string(++sequence_);
+  // The agent's full name: the remote DF's own registrations in this platform (a federation both
+  // ways) send requests named alike from their side.
+  conversation_ = agent().aid().name + kConversationInfix + std::to_string(++sequence_);
   request.conversation_id = conversation_;
   request.reply_with = conversation_;
   pending_ = what;
@@ -145,8 +147,8 @@ void RemoteDfRegistration::handle(const acl::AclMessage& reply) {
               ": " + reply.content);
 }
 
-acl::MessageTemplate RemoteDfRegistration::answers_for(const std::string& local_name) {
-  const std::string prefix = local_name + kConversationInfix;
+acl::MessageTemplate RemoteDfRegistration::answers_for(const acl::AgentId& agent) {
+  const std::string prefix = agent.name + kConversationInfix;
   return acl::MessageTemplate::match_custom(
       [prefix](const acl::AclMessage& m) { return m.conversation_id.starts_with(prefix); },
       "remote-df-answers");

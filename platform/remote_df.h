@@ -61,9 +61,9 @@ class RemoteDfRegistration : public Behaviour {
   std::uint64_t registrations() const { return registrations_.load(); }
   /// Requests sent to the DF so far (thread-safe).
   std::uint64_t requests() const { return requests_.load(); }
-  /// The DF's answers to the requests of the registrations of the agent named `local_name`: an
-  /// agent whose other behaviours also read the DF's answers leaves these out.
-  static acl::MessageTemplate answers_for(const std::string& local_name);
+  /// The DF's answers to the requests of the registrations of `agent`: an agent whose other
+  /// behaviours also read the DF's answers leaves these out.
+  static acl::MessageTemplate answers_for(const acl::AgentId& agent);
 
  private:
   enum class Pending { kNone, kRegister, kModify, kSearch, kDeregister };

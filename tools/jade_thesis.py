@@ -164,10 +164,11 @@ def restart(args):
 
 
 def probe_java(args, classes, df_name, df_url):
-    """DfProbe (JADE's DFService) in a JADE main container of its own against df_name at df_url."""
+    """DfProbe (JADE's DFService) in a JADE platform of its own, probeplat, against df_name at
+    df_url."""
     jade_url = f"http://127.0.0.1:{free_port()}/acc"
     r = subprocess.run(
-        ["java", "-cp", f"{args.jade_jar}:{classes}", "jade.Boot", "-platform-id", "jadeplat", "-port",
+        ["java", "-cp", f"{args.jade_jar}:{classes}", "jade.Boot", "-platform-id", "probeplat", "-port",
          str(free_port()), "-mtps", f"jade.mtp.http.MessageTransportProtocol({jade_url})", "-agents",
          f"probe:DfProbe({df_name},{df_url},{args.count})"],
         capture_output=True, text=True, timeout=300)
@@ -214,7 +215,7 @@ def df_round_trips(args):
         try:
             wait_for(lambda: jade.first("Agent container Main-Container") is not None, 60)
             java_coral, jade_url = probe_java(args, classes, "df@coral", coral_main.url)
-            ok = java_coral.get("found") == [f"probe@jadeplat {jade_url}"] and java_coral.get("after_deregister") == []
+            ok = java_coral.get("found") == [f"probe@probeplat {jade_url}"] and java_coral.get("after_deregister") == []
             rows.append(("JADE agent → coral's DF", java_coral["p50_us"], java_coral["p99_us"],
                          java_coral["register_p50_us"], java_coral["register_p99_us"]))
             coral_jade = probe_coral(args, "df@jadeplat", jade.url)
@@ -395,6 +396,9 @@ def contract_net(args, n=8):
     return good
 
 
+PARTS = ["thesis", "restart", "killed", "broker", "df", "cnp"]
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("jade_jar")
@@ -402,23 +406,36 @@ def main():
     p.add_argument("--build", default="build")
     p.add_argument("--seconds", type=float, default=75.0)
     p.add_argument("--count", type=int, default=200, help="DF round trips of each kind")
+    p.add_argument("--only", default="", help=f"some of the parts, comma-separated: {','.join(PARTS)}")
     args = p.parse_args()
-    print(f"The thesis' broker (agents.broker) in JADE, {args.seconds:.0f} s per run; times from the broker's start.")
-    print("| robots | informs | 4th inform (two cycles) | cycle times | coral robots left in JADE's DF |")
-    print("|---|---|---|---|---|")
-    ok = run("JADE's two (agents.robot)", "r1:agents.robot;r2:agents.robot;b:agents.broker", [], args)
-    ok = run("two coral robots (--simulated)", "b:agents.broker", [0, 1], args) and ok
-    ok = run("mixed: one JADE, one coral", "r1:agents.robot;b:agents.broker", [1], args) and ok
-    ok = restart(args) and ok
-    ok = killed(args) and ok
-    print("\ncoral's broker (coral demo --broker-df) with the robots of JADE's DF:")
-    print("| robots | mission | landmarks informed | stations informed | broker left in JADE's DF |")
-    print("|---|---|---|---|---|")
-    ok = coral_broker("the thesis' two JADE robots (agents.robot)", "r1:agents.robot;r2:agents.robot", [], args) and ok
-    ok = coral_broker("mixed: one JADE, one coral", "r1:agents.robot", [1], args) and ok
-    ok = coral_broker("two coral robots (--jade-df)", "", [0, 1], args) and ok
-    ok = df_round_trips(args) and ok
-    ok = contract_net(args) and ok
+    parts = args.only.split(",") if args.only else PARTS
+    unknown = [p for p in parts if p not in PARTS]
+    if unknown:
+        p.error(f"--only: unknown part {unknown[0]!r} (give some of {','.join(PARTS)})")
+    ok = True
+    if "thesis" in parts:
+        print(f"The thesis' broker (agents.broker) in JADE, {args.seconds:.0f} s per run; times from the broker's start.")
+        print("| robots | informs | 4th inform (two cycles) | cycle times | coral robots left in JADE's DF |")
+        print("|---|---|---|---|---|")
+        ok = run("JADE's two (agents.robot)", "r1:agents.robot;r2:agents.robot;b:agents.broker", [], args) and ok
+        ok = run("two coral robots (--simulated)", "b:agents.broker", [0, 1], args) and ok
+        ok = run("mixed: one JADE, one coral", "r1:agents.robot;b:agents.broker", [1], args) and ok
+    if "restart" in parts:
+        ok = restart(args) and ok
+    if "killed" in parts:
+        ok = killed(args) and ok
+    if "broker" in parts:
+        print("\ncoral's broker (coral demo --broker-df) with the robots of JADE's DF:")
+        print("| robots | mission | landmarks informed | stations informed | broker left in JADE's DF |")
+        print("|---|---|---|---|---|")
+        ok = coral_broker("the thesis' two JADE robots (agents.robot)", "r1:agents.robot;r2:agents.robot", [],
+                          args) and ok
+        ok = coral_broker("mixed: one JADE, one coral", "r1:agents.robot", [1], args) and ok
+        ok = coral_broker("two coral robots (--jade-df)", "", [0, 1], args) and ok
+    if "df" in parts:
+        ok = df_round_trips(args) and ok
+    if "cnp" in parts:
+        ok = contract_net(args) and ok
     sys.exit(0 if ok else 1)
 
 

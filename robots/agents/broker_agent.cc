@@ -93,7 +93,8 @@ void BrokerAgent::setup() {
                                          broker.config_.search_deadline.count() / 1000.0));
         return stop();
       }
-      auto request = platform::df_search_request(broker.df(), kRobotService);
+      auto request =
+          platform::df_search_request(broker.df(), kRobotService, broker.config_.search_depth);
       request.conversation_id = broker.search_conversation_ =
           broker.local_name() + kSearchInfix + std::to_string(tick_count());
       broker.send(std::move(request));
@@ -105,7 +106,7 @@ void BrokerAgent::setup() {
   // search (an unreachable remote DF: the registration says so once).
   const std::string searches = local_name() + kSearchInfix;
   const auto from_df = (acl::MessageTemplate::match_sender(df()) &&
-                        !platform::RemoteDfRegistration::answers_for(local_name())) ||
+                        !platform::RemoteDfRegistration::answers_for(aid())) ||
                        acl::MessageTemplate::match_custom([searches](const acl::AclMessage& m) {
                          return m.conversation_id.starts_with(searches);
                        });

@@ -36,6 +36,8 @@ struct BrokerConfig {
   /// The DF to register in and search: unset, this platform's own; else another platform's, with
   /// an address that reaches it (e.g. df@jadeplat, http://host:7778/acc).
   std::optional<acl::AgentId> remote_df;
+  /// The robots' search's max-depth: ≥ 1 also finds those of the DFs federated with that DF.
+  int search_depth = 0;
   /// One line per step, for a timeline: the robots found, each robot's answer with its task
   /// ("landmarks: robot1@jadeplat agree"), the remote DF's registration events.
   std::function<void(const std::string&)> on_event;

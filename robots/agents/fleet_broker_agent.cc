@@ -66,7 +66,7 @@ void FleetBrokerAgent::setup() {
 
   search_started_ = clock().now();
   // Every message but the remote registration's answers.
-  const auto mine = !platform::RemoteDfRegistration::answers_for(local_name());
+  const auto mine = !platform::RemoteDfRegistration::answers_for(aid());
   add_behaviour(std::make_unique<platform::LambdaCyclic>([this, mine](platform::Behaviour& b) {
     auto m = receive(mine);
     if (!m) return b.block();
@@ -84,7 +84,7 @@ void FleetBrokerAgent::setup() {
                                  std::to_string(config_.search_deadline.count() / 1000) +
                                  " s, for " + std::to_string(config_.goals.size()) + " goals");
       if (now >= next_search_) {
-        auto request = platform::df_search_request(df(), kRobotService);
+        auto request = platform::df_search_request(df(), kRobotService, config_.search_depth);
         request.conversation_id = search_conversation_ = new_conversation_id();
         send(std::move(request));
         next_search_ = now + config_.search_period;

@@ -71,6 +71,8 @@ struct FleetBrokerConfig {
   /// The DF to register in and search, as BrokerConfig::remote_df: another platform's (its
   /// robots JADE ContractNetResponders or coral robots registered there), or unset, this one's.
   std::optional<acl::AgentId> remote_df;
+  /// The robots' search's max-depth: ≥ 1 also finds those of the DFs federated with that DF.
+  int search_depth = 0;
   /// The robots found, and the remote DF's registration events: one line each.
   std::function<void(const std::string&)> on_event;
 };
