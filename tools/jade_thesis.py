@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Opt-in check and benchmark (not run by CI): the thesis' own JADE broker with coral robots.
 
-    tools/jade_thesis.py JADE_JAR THESIS_CLASSES [--build build] [--seconds 75]
+    tools/jade_thesis.py JADE_JAR THESIS_CLASSES [--build build] [--seconds 75] [--count 200]
+                         [--only thesis,restart,killed,broker,federation,df,cnp]
 
 JADE_JAR is a jade.jar built from JADE's public source (4.6.5 tested, EnFlexIT/JADE);
 THESIS_CLASSES the thesis author's agents compiled against it (the public repository
@@ -9,20 +10,24 @@ multi-agent-system-with-reinforcement-learning, folder MAS_RL/MainContainer/src:
 agents.robot, behaviours.*; `javac -cp jade.jar -d classes $(find MAS_RL/MainContainer/src -name
 '*.java')`). Nothing of either is copied into this repository.
 
-Three runs of SECONDS each, one JADE main container (HTTP MTP on 127.0.0.1) with the thesis'
-broker `b:agents.broker`, unmodified: with the thesis' two JADE robots; with two coral robots
-(`coral robot --jade-df … --simulated`, each on a platform of its own with its ACC, registered in
-JADE's DF); mixed, one of each. The broker finds two robots in its DF, sends each a request, and
-prints "received -> 'INFORM'" for each inform. Reported per run: the informs, the time of the 4th
-(two full cycles) from the broker's start, and the cycle times (from one cycle's last inform to
-the next's). After the coral robots leave, JADE's DF is searched: it must hold none of them.
-Then JADE restarted under a registered coral robot: the time from JADE's new main container being
-ready until the robot is in its DF again (the robot looks itself up every 3 s). Then JADE's own
-DFService against coral's DF (tools/jade/DfProbe.java, compiled into a temporary
-folder): a JADE agent registers with `coral platform main --http`'s DF, finds itself there with
-its JADE address, times 200 searches (p50/p99) and deregisters.
-Exit status 1 when a run has fewer than 4 informs, a coral robot stays registered, or the probe
-fails."""
+Parts (--only picks some): thesis — three runs of SECONDS each, one JADE main container (HTTP
+MTP on 127.0.0.1) with the thesis' broker `b:agents.broker`, unmodified: with the thesis' two JADE
+robots; with two coral robots (`coral robot --jade-df … --simulated`, each on a platform of its
+own with its ACC, registered in JADE's DF); mixed, one of each. Reported per run: the informs, the
+time of the 4th (two full cycles) from the broker's start, the cycle times, and the coral robots
+left in JADE's DF after they leave (none). restart — JADE restarted under a registered coral
+robot: the time until it is in JADE's DF again. killed — a coral robot killed (SIGKILL) after the
+first cycle: what the thesis' broker does in the next 40 s. broker — `coral demo --broker-df`:
+coral's broker runs the mission with the thesis' JADE robots, mixed, and coral robots in JADE's
+DF. federation — `coral platform main --federate`: searches with max-depth 0 and 1 in either DF,
+and coral's broker with --search-depth 1 over both. df — DF search and register round trips
+(p50/p99): JADE's DFService (tools/jade/DfProbe.java) against coral's DF and JADE's,
+bench/remote_df_bench against JADE's DF and coral's. cnp — one Contract Net round with 8
+responders: coral's fleet broker and JADE's ContractNetInitiator (tools/jade/CnpInitiator.java),
+each with 8 JADE ContractNetResponders (tools/jade/CnpResponder.java) and 8 coral robots
+(`--contract-net`). The Java probes are compiled into temporary folders.
+Exit status 1 when a check of a part fails (a run with fewer than 4 informs, a coral robot left
+registered, a probe or mission that fails, a search that misses a robot)."""
 import argparse
 import json
 import math
@@ -396,7 +401,68 @@ def contract_net(args, n=8):
     return good
 
 
-PARTS = ["thesis", "restart", "killed", "broker", "df", "cnp"]
+def search_text(coral, df, url, service, depth):
+    """The names in df's answer to a search for `service` with max-depth `depth` (coral acl send)."""
+    r = subprocess.run([coral, "acl", "send", "--to", f"{df},{url}", "--protocol", "fipa-request", "--language",
+                        "fipa-sl0", "--ontology", "FIPA-Agent-Management", "--timeout", "20", "--content",
+                        f"((action (agent-identifier :name {df}) (search (df-agent-description :services "
+                        f"(set (service-description :type {service}))) (search-constraints :max-results -1 "
+                        f":max-depth {depth}))))"], capture_output=True, text=True, timeout=60)
+    names = re.findall(r":name ([\w-]+@[\w-]+) :addresses", r.stdout.replace('\\"', '"'))
+    return sorted({n for n in names if not n.startswith(("df@", "sender@"))})  # the answer's own AIDs
+
+
+def federation(args):
+    """coral's DF federated both ways with JADE's (`coral platform main --federate`): the thesis'
+    two JADE robots in JADE's DF, a coral robot in coral's; a search with max-depth 1 in either DF
+    finds all three, and coral's broker (`--search-depth 1`) runs the mission with the three."""
+    coral = os.path.join(args.build, "coral")
+    jade = Jade(args.jade_jar, args.thesis_classes, "r1:agents.robot;r2:agents.robot", free_port())
+    port = free_port()
+    url = f"http://127.0.0.1:{port}/acc"
+    main = robot = None
+    try:
+        wait_for(lambda: jade.first("Agent container Main-Container") is not None, 60)
+        main = subprocess.Popen([coral, "platform", "main", "--name", "coralplat", "--http", f"127.0.0.1:{port}",
+                                 "--federate", f"df@jadeplat,{jade.url}"], stdin=subprocess.PIPE,
+                                stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        main.stdout.readline()  # ready
+        robot = subprocess.Popen([coral, "robot", "--jade-df", f"df@coralplat,{url}", "--http",
+                                  f"127.0.0.1:{free_port()}", "--robot", "0", "--simulated"], stdin=subprocess.PIPE,
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, text=True)
+        wait_for(lambda: search_text(coral, "df@coralplat", url, "robot", 0) == ["robot0@coral"], 30)
+        everyone = ["r1@jadeplat", "r2@jadeplat", "robot0@coral"]
+        rows = []
+        for df, at in (("df@jadeplat", jade.url), ("df@coralplat", url)):
+            for depth in (0, 1):
+                t0 = time.monotonic()
+                found = search_text(coral, df, at, "robot", depth)
+                rows.append((df, depth, found, time.monotonic() - t0))
+        demo = subprocess.run([coral, "demo", "--broker-df", f"df@coralplat,{url}", "--search-depth", "1", "--robots",
+                               "3", "--http", f"127.0.0.1:{free_port()}"], capture_output=True, text=True, timeout=180)
+        result = re.search(r"^mission (succeeded|FAILED): (.*)$", demo.stdout, re.M)
+    finally:
+        if robot:
+            robot.stdin.close()
+            robot.wait(timeout=30)
+        if main:
+            main.stdin.write("quit\n")
+            main.stdin.close()
+            main.wait(timeout=30)
+        jade.stop()
+    print("\ncoral's DF federated both ways with JADE's (coral platform main --federate): robots of type robot found")
+    print("| DF searched | max-depth | found | answered in (s, with coral acl send's start) |")
+    print("|---|---|---|---|")
+    for df, depth, found, took in rows:
+        print(f"| {df} | {depth} | {', '.join(found) or 'none'} | {took:.2f} |")
+    print(f"coral's broker with --search-depth 1 in coral's DF, 3 robots: "
+          f"{result.group(1) + ' (' + result.group(2) + ')' if result else 'no result: ' + demo.stderr[-300:]}")
+    ok = rows[1][2] == everyone and rows[3][2] == everyone and rows[0][2] == ["r1@jadeplat", "r2@jadeplat"] \
+        and rows[2][2] == ["robot0@coral"] and demo.returncode == 0
+    return ok
+
+
+PARTS = ["thesis", "restart", "killed", "broker", "federation", "df", "cnp"]
 
 
 def main():
@@ -432,6 +498,8 @@ def main():
                           args) and ok
         ok = coral_broker("mixed: one JADE, one coral", "r1:agents.robot", [1], args) and ok
         ok = coral_broker("two coral robots (--jade-df)", "", [0, 1], args) and ok
+    if "federation" in parts:
+        ok = federation(args) and ok
     if "df" in parts:
         ok = df_round_trips(args) and ok
     if "cnp" in parts:
