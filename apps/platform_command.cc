@@ -264,7 +264,11 @@ class Federation {
     df_agent_->post([&] {
       for (std::size_t i = 0; i < dfs.size(); ++i) {
         const auto remote = transport::http_mtp::parse_agent_address(dfs[i]);  // checked
-        platform.df().register_agent(platform::df_description(remote));
+        try {
+          platform.df().register_agent(platform::df_description(remote));
+        } catch (const platform::DfError& e) {  // the same DF given twice
+          print_line("event federation " + std::string(e.what()));
+        }
         platform::RemoteDfOptions options;
         options.df = remote;
         options.description = platform::df_description(platform.df_aid());
