@@ -8,6 +8,7 @@
 #include "platform/agent_management.h"
 #include "platform/ams_agent.h"
 #include "platform/ams_orders.h"
+#include "platform/df_client.h"
 #include "platform/platform.h"
 #include "platform/test_util.h"
 
@@ -184,6 +185,19 @@ TEST(DfAgent, RegisterSearchAndSubscribeOverAcl) {
   ASSERT_EQ(noted.items.size(), 2u);
   EXPECT_EQ(df_description_from_sl(noted.items[1]).name.name, "cam@p");
   EXPECT_EQ(platform.df().size(), 2u);
+}
+
+TEST(DfClient, ASearchForAServiceAsksForEveryResult) {
+  // A FIPA DF (JADE's) answers one result to a search without max-results (SC00023 §6.1.4).
+  const auto request = df_search_request(acl::AgentId("df@jadeplat"), "robot", 1);
+  const auto parsed = parse_management_action(request);
+  ASSERT_EQ(parsed.verb, "search");
+  const auto& search = parsed.act();
+  const auto constraints = search_constraints_from_sl(search.items.at(2));
+  EXPECT_EQ(constraints.max_results, -1);
+  EXPECT_EQ(constraints.max_depth, 1);
+  EXPECT_EQ(request.language, kSlLanguage);
+  EXPECT_EQ(request.ontology, kAgentManagementOntology);
 }
 
 TEST(DfAgent, MalformedContentIsNotUnderstood) {
