@@ -29,6 +29,7 @@
 #include "apps/endpoint_options.h"
 #include "apps/mqtt_link.h"
 #include "apps/output.h"
+#include "apps/permissions_option.h"
 #include "apps/registry.h"
 #include "core/error.h"
 #include "platform/df_federation.h"
@@ -49,6 +50,7 @@ struct PlatformArgs {
   std::string name = "coral", http, container;
   BrokerArgs broker;
   std::vector<std::string> agents, federate;
+  std::string permissions;
   double request_timeout = 5.0;
   size_t threads = 2;
 };
@@ -305,6 +307,11 @@ class Federation {
 
 void run_main(const PlatformArgs& a) {
   auto po = prepare(a);
+  transport::http_mtp::HttpMtpOptions mtp_options;
+  mtp_options.permissions = read_permissions(a.permissions);
+  if (mtp_options.permissions && a.http.empty())
+    throw CLI::ValidationError("--permissions",
+                               "--permissions guards the ACC: give --http HOST:PORT too");
   if (!a.federate.empty() && a.http.empty())
     throw CLI::ValidationError("--federate",
                                "--federate needs --http HOST:PORT, the ACC the remote DF reaches "
@@ -320,7 +327,7 @@ void run_main(const PlatformArgs& a) {
   start_agents(platform, a.agents);
   std::unique_ptr<transport::http_mtp::HttpMtp> http;
   if (acc) {
-    http = std::make_unique<transport::http_mtp::HttpMtp>(platform, *acc);
+    http = std::make_unique<transport::http_mtp::HttpMtp>(platform, *acc, mtp_options);
     http->start();
     platform.add_transport(http->transport());
   }
@@ -341,6 +348,10 @@ void run_main(const PlatformArgs& a) {
              (http ? " http " + http->address() : std::string()));
   serve(platform, "cli", a.request_timeout);
   federation.leave();
+  if (mtp_options.permissions)
+    print_line("event permissions permitted " +
+               std::to_string(mtp_options.permissions->permitted()) + " refused " +
+               std::to_string(mtp_options.permissions->refused()));
   if (dashboard) dashboard->detach();
   if (link) link->stop();
   if (http) http->stop();
@@ -389,6 +400,7 @@ void setup_platform(CLI::App& root) {
                    "with max-depth >= 1 in either reach the other's registrations; repeatable")
       ->check(
           parser_check([](const std::string& t) { transport::http_mtp::parse_agent_address(t); }));
+  main->add_option("--permissions", args->permissions, kPermissionsHelp)->check(CLI::ExistingFile);
   main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc")
       ->check(host_port_check(1));
   main->add_option("--web", args->web,

@@ -35,6 +35,7 @@
 #include "apps/fleet_task.h"
 #include "apps/mqtt_link.h"
 #include "apps/output.h"
+#include "apps/permissions_option.h"
 #include "apps/robot_protocol.h"
 #include "core/error.h"
 #include "platform/platform.h"
@@ -61,7 +62,7 @@ namespace {
 struct RobotArgs {
   BrokerArgs broker;
   std::string platform = "coral", policy_landmarks, policy_stations, policy_fleet, policy_shared,
-              sphero_udp, camera_key, led_color, jade_df, name, http;
+              sphero_udp, camera_key, led_color, jade_df, name, http, permissions;
   bool simulated = false, contract_net = false;
   int robot = 0, robots = 0;
   bool service = false;
@@ -226,6 +227,10 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals);
 /// Which of the two ways to run the options ask for, and what each needs (exit status 2).
 void check_mode_options(const RobotArgs& a) {
   if (a.jade_df.empty()) {
+    if (!a.permissions.empty())
+      throw CLI::ValidationError("--permissions",
+                                 "--permissions guards the ACC of --jade-df's platform: give "
+                                 "--jade-df (over --mqtt the platform's containers are trusted)");
     if (a.contract_net)
       throw CLI::ValidationError("--contract-net",
                                  "--contract-net goes with --jade-df (over --mqtt, --policy-fleet "
@@ -436,6 +441,7 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   const auto df = transport::http_mtp::parse_agent_address(a.jade_df);
   const auto acc = transport::http_mtp::parse_endpoint(a.http);
   const std::string name = a.name.empty() ? "robot" + std::to_string(a.robot) : a.name;
+  const auto permissions = read_permissions(a.permissions);
   JadeDrive drive;  // before the platform: outlives the agent
   if (a.contract_net) {
     drive.fleet_policy = load_fleet_policy(a.policy_fleet);
@@ -474,7 +480,9 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
       if (parts.pump) parts.pump->stop();
     }
   } pump_stop{parts};
-  transport::http_mtp::HttpMtp http(platform, acc);
+  transport::http_mtp::HttpMtpOptions mtp_options;
+  mtp_options.permissions = permissions;
+  transport::http_mtp::HttpMtp http(platform, acc, mtp_options);
   http.start();
   platform.add_transport(http.transport());
   const JadeAgent started = start_jade_agent(a, local, parts, platform, drive, lines, name);
@@ -499,6 +507,9 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   parts.pump->stop();
   if (simulated) simulated->stop();
   const auto stats = started.statistics();
+  if (permissions)
+    print_error_line(name + ": permitted " + std::to_string(permissions->permitted()) +
+                     " messages, refused " + std::to_string(permissions->refused()));
   print_line(robot_protocol::to_json_line(robot_protocol::Stats{
       stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed(),
       parts.feed->statistics().inauthentic()}));
@@ -577,6 +588,7 @@ void setup_robot(CLI::App& root) {
                    "with --jade-df: HOST:PORT of this platform's ACC, the address the remote "
                    "platform reaches the agent at")
       ->check(host_port_check(1));
+  robot->add_option("--permissions", a->permissions, kPermissionsHelp)->check(CLI::ExistingFile);
   robot->add_flag("--contract-net", a->contract_net,
                   "with --jade-df: the fleet's robot agent, answering Contract Net calls for "
                   "proposals (a JADE ContractNetInitiator's, or coral demo --task any "

@@ -8,9 +8,12 @@ the robots it finds in that remote DF. The other platform here is a
 `coral platform main --http`, whose DF and stdin requests speak FIPA as JADE's do;
 tools/jade_thesis.sh runs the thesis' own JADE broker against coral robots (opt-in, it needs JADE).
 Every wait is for a line or a DF answer, with a deadline. argv: CORAL_BINARY DATA_DIR."""
+import json
+import os
 import re
 import subprocess
 import sys
+import tempfile
 import unittest
 
 from mosquitto_support import free_port, wait_until
@@ -142,6 +145,45 @@ class RobotInJadeDirectory(unittest.TestCase):
         a.quit()  # while B is up: A's DF leaves B's directory
         a.expect(r"^event federation deregistered from df@B")
         b.quit()
+
+    def test_only_the_permitted_platform_commands_the_robot(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            audit = os.path.join(tmp, "audit.jsonl")
+            rules = os.path.join(tmp, "permissions.json")
+            with open(rules, "w") as f:
+                json.dump({"default": "deny", "audit": {"file": audit, "to": ["robot*"]},
+                           "rules": [{"name": "broker-drives", "from": ["platform:jadeplat"],
+                                      "performatives": ["request"], "to": ["robot*"]}]}, f)
+            pm, pr = free_port(), free_port()
+            acc = f"http://127.0.0.1:{pm}/acc"
+            main = self.start("main", "--name", "jadeplat", "--http", f"127.0.0.1:{pm}")
+            main.expect(r"^ready platform jadeplat")
+            robot = self.start("--jade-df", f"df@jadeplat,{acc}", "--http", f"127.0.0.1:{pr}", "--simulated",
+                               "--permissions", rules, command="robot")
+            robot.expect(r'"kind":"ready"')
+            target = f"robot0@coral,http://127.0.0.1:{pr}/acc"
+            # Another platform (coral acl send's own) is refused, naming why; the robot never moves.
+            r = subprocess.run([CORAL, "acl", "send", "--to", target, "--content", JOB], capture_output=True,
+                               text=True, timeout=30)
+            self.assertTrue(r.stdout.startswith("(refuse :sender (agent-identifier :name robot0@coral"), r.stdout)
+            self.assertIn("(unauthorised \\\"no rule lets sender@coral-cli send request to robot0\\\")", r.stdout)
+            self.assertFalse(any('"state":"TO_LOCATION"' in line for line in robot.lines))
+            # The broker's platform commands it; the order is in the audit file.
+            self.assertEqual(main.request(target, JOB, timeout=60).groups(), ("inform", "Job is done!"))
+            robot.quit()
+            # Permitted: the broker's request and the answers to the robot's own DF requests.
+            self.assertRegex(robot.proc.stderr.read(), r"robot0: permitted \d+ messages, refused 1\n")
+            with open(audit) as f:
+                lines = [json.loads(line) for line in f]
+            self.assertEqual([(x["sender"], x["performative"], x["receiver"], x["rule"]) for x in lines],
+                             [("cli@jadeplat", "request", "robot0", "broker-drives")])
+            bad = os.path.join(tmp, "bad.json")
+            with open(bad, "w") as f:
+                f.write('{"rules": [{"from": ["host:x"], "performatives": ["*"], "to": ["*"]}]}')
+            r = subprocess.run([CORAL, "robot", "--jade-df", f"df@jadeplat,{acc}", "--http", "127.0.0.1:9",
+                                "--simulated", "--permissions", bad], capture_output=True, text=True, timeout=30)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn('rules[0].from holds "host:x"', r.stderr)
 
     def test_bad_options_are_named(self):
         cases = [

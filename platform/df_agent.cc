@@ -132,7 +132,7 @@ void DfAgent::handle_request(const acl::AclMessage& request) {
 
 void DfAgent::search(const acl::AclMessage& request, const ManagementAction& parsed,
                      const DfAgentDescription& tpl, const SearchConstraints& constraints) {
-  if (!constraints.search_id.empty() && !search_ids_.first_time(constraints.search_id)) {
+  if (!constraints.search_id.empty() && !search_ids_.insert(constraints.search_id)) {
     reply_management(*this, request, Performative::kFailure,
                      error_content(parsed.action, "internal-error", "search-id already served"));
     return;
@@ -155,7 +155,7 @@ void DfAgent::search(const acl::AclMessage& request, const ManagementAction& par
   if (s.forwarded.search_id.empty()) {  // one id for the whole search, known here already
     s.forwarded.search_id = aid().name + "-" + std::to_string(++searches_) + "-" +
                             acl::DateTime::relative(std::chrono::milliseconds(0)).to_string();
-    search_ids_.first_time(s.forwarded.search_id);
+    search_ids_.insert(s.forwarded.search_id);
   }
   // The other DFs have until the request's reply-by (less a margin to answer it), at most
   // kFederationTimeout.

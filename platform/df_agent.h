@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 
+#include "core/recent_set.h"
 #include "platform/agent.h"
 #include "platform/agent_management.h"
 #include "platform/df_federation.h"
@@ -35,7 +36,7 @@ class DfAgent : public Agent {
               const DfAgentDescription& tpl, const SearchConstraints& constraints);
   // Subscriptions by "<subscriber name> <conversation-id>".
   std::map<std::string, std::uint64_t> subscriptions_;
-  SearchIdCache search_ids_;
+  core::RecentSet search_ids_;  ///< the search-ids served
   std::uint64_t searches_ = 0;
   // The conversations open federated searches wait on.
   std::shared_ptr<std::set<std::string>> federated_ = std::make_shared<std::set<std::string>>();

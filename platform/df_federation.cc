@@ -26,16 +26,6 @@ acl::SlExpression sequence_of(const std::vector<DfAgentDescription>& found) {
 }
 }  // namespace
 
-bool SearchIdCache::first_time(const std::string& id) {
-  if (!ids_.insert(id).second) return false;
-  order_.push_back(id);
-  if (order_.size() > capacity_) {
-    ids_.erase(order_.front());
-    order_.pop_front();
-  }
-  return true;
-}
-
 DfAgentDescription df_description(const acl::AgentId& df) {
   DfAgentDescription d;
   d.name = df;

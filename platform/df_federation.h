@@ -38,19 +38,6 @@ inline constexpr const char* kDfServiceType = "fipa-df";
 /// How long a federated search waits for the other DFs when the request has no reply-by.
 inline constexpr std::chrono::seconds kFederationTimeout{5};
 
-/// The search-ids a DF has served, the newest `capacity` of them.
-class SearchIdCache {
- public:
-  explicit SearchIdCache(std::size_t capacity = 1024) : capacity_(capacity) {}
-  /// True when `id` is new (and remembers it); false when it was served before.
-  bool first_time(const std::string& id);
-
- private:
-  std::size_t capacity_;
-  std::deque<std::string> order_;
-  std::set<std::string> ids_;
-};
-
 /// The DFs of `directory` to pass a search on to: every description whose first service is of
 /// type fipa-df, but `self`.
 std::vector<acl::AgentId> federated_dfs(DfDirectory& directory, const std::string& self);

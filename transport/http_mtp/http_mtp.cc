@@ -65,8 +65,9 @@ std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url) 
 
 class HttpMtp::Sender : public platform::MessageTransport {
  public:
-  Sender(platform::Platform& platform, const HttpClientOptions& options)
-      : platform_(platform), client_(options) {}
+  Sender(platform::Platform& platform, const HttpClientOptions& options,
+         std::shared_ptr<platform::Permissions> permissions)
+      : platform_(platform), client_(options), permissions_(std::move(permissions)) {}
   ~Sender() override { stop(); }
   void stop() {
     stopped_ = true;
@@ -82,6 +83,7 @@ class HttpMtp::Sender : public platform::MessageTransport {
   platform::DeliveryResult send(const acl::AclMessage& message,
                                 const acl::AgentId& receiver) override {
     if (stopped_) return {false, "the HTTP MTP is stopped"};
+    if (permissions_) permissions_->opened(message);  // its answers may come back in
     auto job = std::make_shared<Job>(Job{message, receiver, 0, {}});
     post_next(std::move(job));
     return {true, {}};
@@ -150,6 +152,7 @@ class HttpMtp::Sender : public platform::MessageTransport {
   }
 
   platform::Platform& platform_;
+  std::shared_ptr<platform::Permissions> permissions_;  ///< set: remembers the conversations opened
   std::atomic<bool> stopped_{false};
   std::atomic<std::uint64_t> sent_{0};
   std::atomic<std::uint64_t> boundary_counter_{0};
@@ -162,13 +165,26 @@ HttpMtp::HttpMtp(platform::Platform& platform, Endpoint endpoint, HttpMtpOptions
     : platform_(platform),
       endpoint_(std::move(endpoint)),
       options_(options),
-      sender_(std::make_shared<Sender>(platform, options.client)) {}
+      sender_(std::make_shared<Sender>(platform, options.client, options.permissions)) {}
 
 HttpMtp::~HttpMtp() { stop(); }
 
 std::shared_ptr<platform::MessageTransport> HttpMtp::transport() { return sender_; }
 
 std::uint64_t HttpMtp::sent_count() const { return sender_->sent(); }
+
+void HttpMtp::refuse(const acl::AclMessage& message, const acl::AgentId& receiver,
+                     const platform::Permissions::Decision& decision) {
+  spdlog::warn("ACC: refused {} from {} for {}: {}", acl::to_string(message.performative),
+               message.sender ? message.sender->name : "?", receiver.name, decision.reason);
+  // An answer is not answered (no refuse for a refuse), nor a message without a sender.
+  using acl::Performative;
+  const auto p = message.performative;
+  if (!message.sender || p == Performative::kRefuse || p == Performative::kFailure ||
+      p == Performative::kNotUnderstood)
+    return;
+  platform_.send(platform::refusal(message, receiver, decision));
+}
 
 AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view body) {
   auto read = read_acc_post(content_type, body);
@@ -178,6 +194,13 @@ AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view
       envelope.intended_receivers.empty() ? envelope.to : envelope.intended_receivers;
   for (const auto& target : targets) {
     auto agent = platform_.find_agent(target.name);
+    if (agent && options_.permissions) {
+      const auto decision = options_.permissions->check(message, agent->local_name());
+      if (!decision.allowed) {
+        refuse(message, agent->aid(), decision);
+        continue;
+      }
+    }
     if (agent) {
       agent->deliver(message);
     } else {

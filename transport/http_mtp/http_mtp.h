@@ -21,6 +21,7 @@
 
 #include "net/http_server.h"
 #include "platform/message_transport.h"
+#include "platform/permissions.h"
 #include "platform/platform.h"
 #include "transport/http_mtp/acc_request.h"
 #include "transport/http_mtp/envelope.h"
@@ -52,6 +53,9 @@ struct HttpMtpOptions {
   /// The ACC's server: limits, deadlines, connection cap (net/http_server.h). A request is at
   /// most 16 MiB by default; JADE keeps its connections alive, so idle ones stay 15 s.
   net::HttpServerOptions server;
+  /// Set: who may send what to which local agent (platform/permissions.h); a message it does not
+  /// permit is answered refuse and never delivered.
+  std::shared_ptr<platform::Permissions> permissions;
 };
 
 /// The HTTP MTP of one platform: ACC server and sender.
@@ -82,6 +86,8 @@ class HttpMtp {
   net::HttpServerStatistics server_statistics() const;
 
  private:
+  void refuse(const acl::AclMessage& message, const acl::AgentId& receiver,
+              const platform::Permissions::Decision& decision);
   class Sender;
   platform::Platform& platform_;
   Endpoint endpoint_;

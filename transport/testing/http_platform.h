@@ -17,11 +17,12 @@ struct HttpPlatform {
   http_mtp::HttpMtp mtp;  ///< declared after the platform: stopped before it goes
 
   /// The platform `name` with one scheduler thread, its ACC at endpoint.url() (on `port`; 0: a
-  /// free one).
-  explicit HttpPlatform(const std::string& name, int port = 0)
+  /// free one) with `mtp_options`.
+  explicit HttpPlatform(const std::string& name, int port = 0,
+                        http_mtp::HttpMtpOptions mtp_options = {})
       : endpoint{"127.0.0.1", port ? port : free_port()},
         platform(options(name, endpoint)),
-        mtp(platform, endpoint) {
+        mtp(platform, endpoint, std::move(mtp_options)) {
     mtp.start();
     platform.add_transport(mtp.transport());
   }
