@@ -8,6 +8,7 @@
 #include "acl/date_time.h"
 #include "acl/sl_expression.h"
 #include "core/error.h"
+#include "platform/agent_management.h"
 
 namespace coral::platform {
 
@@ -223,10 +224,47 @@ Permissions::Decision Permissions::check(const acl::AclMessage& message,
     ++refused_;
     return d;
   }
+  if (const std::string why = ownership(message, receiver); !why.empty()) {
+    ++refused_;
+    return Decision{false, "ownership", why};
+  }
   ++permitted_;
   if (!audit_file_.empty() && any_match(audit_to_, receiver))
     audit(message, receiver, subject, d.rule);
   return d;
+}
+
+std::string Permissions::ownership(const acl::AclMessage& message, const std::string& receiver) {
+  if (message.performative != acl::Performative::kRequest || !message.sender) return "";
+  if (receiver != "df" && receiver != "ams") return "";
+  ManagementAction parsed;
+  try {
+    parsed = parse_management_action(message);
+  } catch (const std::exception&) {
+    return "";  // the agent answers not-understood itself
+  }
+  const std::string& sender = message.sender->name;
+  const std::string_view platform = message.sender->platform();
+  const auto& verb = parsed.verb;
+  if (receiver == "ams") {
+    if (verb != "modify" && verb != "kill-agent" && verb != "deregister" && verb != "create-agent")
+      return "";
+    return "rule ownership: " + sender + " may not " + verb +
+           " in the ams: its agents are this platform's own";
+  }
+  if (verb != "register" && verb != "modify" && verb != "deregister") return "";
+  std::string owned;
+  try {
+    const acl::SlExpression& act = parsed.act();
+    if (act.items.size() < 2) return "";
+    owned = df_description_from_sl(act.items[1]).name.name;
+  } catch (const std::exception&) {
+    return "";  // the DF refuses it itself
+  }
+  const auto at = owned.find('@');
+  if (at != std::string::npos && std::string_view(owned).substr(at + 1) == platform) return "";
+  return "rule ownership: " + sender + " may not " + verb + " " + owned +
+         " in the df: an agent of another platform";
 }
 
 void Permissions::audit(const acl::AclMessage& message, const std::string& receiver,

@@ -23,6 +23,11 @@
 /// matches `audit.to` is appended to the audit file as one JSON line (time, sender, platform,
 /// subject, performative, receiver, conversation-id, rule).
 ///
+/// Ownership: a permitted message may still not change what another platform owns. The DF
+/// refuses (rule `ownership`) a `register`, `modify` or `deregister` of a description whose agent
+/// is not of the sender's platform, and the AMS every `modify`, `kill-agent`, `deregister` and
+/// `create-agent` from another platform (the agents it manages are this platform's own).
+///
 /// Answers always come in: a message of an answering performative (agree, refuse, inform,
 /// inform-if, inform-ref, failure, not-understood, propose, confirm, disconfirm) in a
 /// conversation that the receiving agent opened with a message through this ACC's sender
@@ -85,6 +90,7 @@ class Permissions {
  private:
   Permissions() = default;
   bool answers_own(const acl::AclMessage& message, const std::string& receiver);
+  static std::string ownership(const acl::AclMessage& message, const std::string& receiver);
   void audit(const acl::AclMessage& message, const std::string& receiver,
              const std::string& subject, const std::string& rule);
 

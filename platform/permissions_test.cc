@@ -87,6 +87,46 @@ TEST(Permissions, AnswersComeInToTheConversationsTheAgentOpened) {
   EXPECT_FALSE(p.check(other, "robot0").allowed);
 }
 
+TEST(Permissions, NoPlatformChangesWhatAnotherOwns) {
+  auto p = Permissions::parse(R"({"default": "allow"})", "perm.json");
+  auto request = [](const std::string& sender, const std::string& content) {
+    acl::AclMessage m = from(sender, acl::Performative::kRequest);
+    m.language = "fipa-sl0";
+    m.ontology = "FIPA-Agent-Management";
+    m.content = content;
+    return m;
+  };
+  const std::string own =
+      "((action (agent-identifier :name df@coral) (register (df-agent-description :name "
+      "(agent-identifier :name probe@jadeplat)))))";
+  const std::string hijack =
+      "((action (agent-identifier :name df@coral) (deregister (df-agent-description :name "
+      "(agent-identifier :name robot0@coral)))))";
+  EXPECT_TRUE(p.check(request("probe@jadeplat", own), "df").allowed);
+  const auto d = p.check(request("probe@jadeplat", hijack), "df");
+  EXPECT_FALSE(d.allowed);
+  EXPECT_EQ(d.rule, "ownership");
+  EXPECT_EQ(d.reason,
+            "rule ownership: probe@jadeplat may not deregister robot0@coral in the df: an agent of "
+            "another platform");
+  const auto kill = p.check(
+      request("probe@jadeplat",
+              "((action (agent-identifier :name ams@coral) (kill-agent :agent (agent-identifier "
+              ":name robot0@coral))))"),
+      "ams");
+  EXPECT_FALSE(kill.allowed);
+  EXPECT_EQ(kill.reason,
+            "rule ownership: probe@jadeplat may not kill-agent in the ams: its agents are this "
+            "platform's own");
+  // Searches stay open; an unreadable content is left to the DF, which answers not-understood.
+  EXPECT_TRUE(p.check(request("probe@jadeplat",
+                              "((action (agent-identifier :name df@coral) (search "
+                              "(df-agent-description) (search-constraints))))"),
+                      "df")
+                  .allowed);
+  EXPECT_TRUE(p.check(request("probe@jadeplat", "((unbalanced"), "df").allowed);
+}
+
 TEST(Permissions, PermittedMessagesToAuditedAgentsAreWrittenToTheAuditFile) {
   const auto file = std::filesystem::temp_directory_path() /
                     ("coral_audit_" + std::to_string(::getpid()) + ".jsonl");

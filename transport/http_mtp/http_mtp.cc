@@ -67,7 +67,7 @@ class HttpMtp::Sender : public platform::MessageTransport {
  public:
   Sender(platform::Platform& platform, const HttpClientOptions& options,
          std::shared_ptr<platform::Permissions> permissions)
-      : platform_(platform), client_(options), permissions_(std::move(permissions)) {}
+      : platform_(platform), permissions_(std::move(permissions)), client_(options) {}
   ~Sender() override { stop(); }
   void stop() {
     stopped_ = true;
