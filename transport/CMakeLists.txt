@@ -38,6 +38,11 @@ set_target_properties(transport_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 add_executable(http_ping_bench ${PROJECT_SOURCE_DIR}/bench/http_ping_bench.cc)
 target_link_libraries(http_ping_bench PRIVATE coral_transport)
 set_target_properties(http_ping_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+# The ACC's permission check (bench/permissions_bench.cc; issue 33): per message, and round trips
+# with and without it.
+add_executable(permissions_bench ${PROJECT_SOURCE_DIR}/bench/permissions_bench.cc)
+target_link_libraries(permissions_bench PRIVATE coral_transport coral_transport_testing)
+set_target_properties(permissions_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 # DF register / search / deregister round trips to any platform's DF (bench/remote_df_bench.cc,
 # tools/jade_thesis.py; issue 29).
 add_executable(remote_df_bench ${PROJECT_SOURCE_DIR}/bench/remote_df_bench.cc)

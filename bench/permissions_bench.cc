@@ -1,0 +1,127 @@
+// The cost of the ACC's permission check (platform/permissions.h, issue 33 part 3), side by side
+// in one run: Permissions::check per message with 1, 10 and 100 rules (the message matching the
+// last rule, the worst case), and request→inform round trips over the HTTP MTP to a platform
+// with and without a permissions file (interleaved rounds, median of each).
+// One JSON line per figure. Usage: permissions_bench [COUNT=2000] [ROUNDS=5]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <future>
+#include <string>
+#include <vector>
+
+#include "platform/behaviour.h"
+#include "platform/permissions.h"
+#include "transport/testing/http_platform.h"
+
+namespace {
+
+using namespace coral;
+using Clock = std::chrono::steady_clock;
+
+std::string rules(int n) {
+  std::string r = R"({"default": "deny", "rules": [)";
+  for (int i = 0; i + 1 < n; ++i)
+    r += R"({"name": "r)" + std::to_string(i) + R"(", "from": ["platform:other)" +
+         std::to_string(i) + R"("], "performatives": ["request"], "to": ["robot*"]},)";
+  return r +
+         R"({"name": "broker", "from": ["platform:B"], "performatives": ["request"], "to": ["robot*"]}]})";
+}
+
+double check_ns(int n, int count) {
+  auto p = platform::Permissions::parse(rules(n), "bench");
+  acl::AclMessage m(acl::Performative::kRequest);
+  m.sender = acl::AgentId("broker@B");
+  m.conversation_id = "c";
+  const auto t0 = Clock::now();
+  int allowed = 0;
+  for (int i = 0; i < count; ++i) allowed += p.check(m, "robot7").allowed;
+  const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / count;
+  if (allowed != count) std::fprintf(stderr, "not every check allowed\n");
+  return ns;
+}
+
+// Round trips from an agent of `from` to the echo agent robot0 of `to`: microseconds each.
+std::vector<double> round_trips(transport::testing::HttpPlatform& from,
+                                transport::testing::HttpPlatform& to, int count) {
+  std::promise<std::vector<double>> done;
+  struct Pinger : platform::Agent {
+    acl::AgentId target;
+    int count;
+    std::promise<std::vector<double>>& done;
+    std::vector<double> us;
+    Clock::time_point sent;
+    Pinger(acl::AgentId t, int c, std::promise<std::vector<double>>& d)
+        : target(std::move(t)), count(c), done(d) {}
+    void send_one() {
+      acl::AclMessage m(acl::Performative::kRequest);
+      m.receivers = {target};
+      m.conversation_id = "p" + std::to_string(us.size());
+      sent = Clock::now();
+      send(std::move(m));
+    }
+    void setup() override {
+      send_one();
+      add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) {
+        auto m = receive();
+        if (!m) return b.block();
+        us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
+        if (static_cast<int>(us.size()) == count) return done.set_value(us);
+        send_one();
+      }));
+    }
+  };
+  static int n = 0;
+  const std::string name = "pinger" + std::to_string(++n);
+  from.platform.create_agent<Pinger>(
+      name, acl::AgentId("robot0@" + to.platform.name(), {to.endpoint.url()}), count, done);
+  auto us = done.get_future().get();
+  from.platform.kill_agent(name);
+  return us;
+}
+
+void echo(transport::testing::HttpPlatform& p) {
+  struct Echo : platform::Agent {
+    void setup() override {
+      add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) {
+        auto m = receive();
+        if (!m) return b.block();
+        send(m->create_reply(acl::Performative::kInform));
+      }));
+    }
+  };
+  p.platform.create_agent<Echo>("robot0");
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int count = argc > 1 ? std::stoi(argv[1]) : 2000;
+  const int rounds = argc > 2 ? std::stoi(argv[2]) : 5;
+  for (int n : {1, 10, 100}) {
+    std::vector<double> ns;
+    for (int r = 0; r < rounds; ++r) ns.push_back(check_ns(n, 200000));
+    std::printf("{\"figure\":\"check\",\"rules\":%d,\"ns_per_message\":%.0f}\n", n, median(ns));
+  }
+  transport::http_mtp::HttpMtpOptions guarded;
+  guarded.permissions =
+      std::make_shared<platform::Permissions>(platform::Permissions::parse(rules(10), "bench"));
+  transport::testing::HttpPlatform open_robots("R1"), guarded_robots("R2", 0, guarded), broker("B");
+  echo(open_robots);
+  echo(guarded_robots);
+  std::vector<double> open_p50, guarded_p50;
+  for (int r = 0; r < rounds; ++r) {  // interleaved: the machine's noise falls on both alike
+    open_p50.push_back(median(round_trips(broker, open_robots, count)));
+    guarded_p50.push_back(median(round_trips(broker, guarded_robots, count)));
+  }
+  std::printf(
+      "{\"figure\":\"round_trip\",\"count\":%d,\"rounds\":%d,\"open_p50_us\":%.1f,"
+      "\"guarded_p50_us\":%.1f,\"ratio\":%.3f}\n",
+      count, rounds, median(open_p50), median(guarded_p50), median(guarded_p50) / median(open_p50));
+  return 0;
+}
