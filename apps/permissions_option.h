@@ -26,7 +26,8 @@ inline std::shared_ptr<platform::Permissions> read_permissions(const std::string
 
 /// The help text of --permissions.
 inline constexpr const char* kPermissionsHelp =
-    "who may send what to which agent of this platform over the ACC (JSON rules; see "
-    "platform/permissions.h): a message not permitted is answered refuse and never delivered";
+    "who may send what to which agent of this platform over the ACC (JSON rules, described in "
+    "the README's \"A hostile network\"): a message not permitted is answered refuse and never "
+    "delivered";
 
 }  // namespace coral::apps

@@ -543,8 +543,10 @@ void setup_robot(CLI::App& root) {
                    "arena, and back to its station")
       ->check(CLI::ExistingFile);
   robot
-      ->add_option("--robots", a->robots,
-                   "with --policy-fleet or --policy-shared: the team's size (camera ids)")
+      ->add_option(
+          "--robots", a->robots,
+          "with --policy-fleet or --policy-shared: the team's size (camera ids); with --simulated: "
+          "the arena robot K of which starts at its station")
       ->check(CLI::Range(1, 64));
   robot
       ->add_option("--sphero-udp", a->sphero_udp,
