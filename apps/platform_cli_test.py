@@ -118,6 +118,20 @@ class PlatformCliTest(unittest.TestCase):
         main.expect(r"container c2 joined: .*echo2@P")
         return main, c1, c2
 
+    def test_an_acc_beyond_loopback_says_it_is_unauthenticated(self):
+        port = free_port()
+        p = Coral("main", "--http", f"0.0.0.0:{port}")
+        self.procs.append(p)
+        p.expect(r"^ready platform coral")
+        p.quit()
+        err = p.proc.stderr.read()
+        self.assertIn(f"the ACC at http://0.0.0.0:{port}/acc is plain HTTP and unauthenticated", err)
+        q = Coral("main", "--http", f"127.0.0.1:{free_port()}")
+        self.procs.append(q)
+        q.expect(r"^ready platform coral")
+        q.quit()
+        self.assertNotIn("unauthenticated", q.proc.stderr.read())
+
     def test_request_protocol_across_three_processes(self):
         self.broker = Broker()
         main, c1, c2 = self.three_processes(self.broker)

@@ -242,6 +242,16 @@ void HttpMtp::start() {
     throw core::Error(std::string("the ACC ") + e.what());
   }
   endpoint_.port = server_->port();  // Port 0 asked for any free one: the address names it.
+  const std::string& host = endpoint_.host;
+  const bool loopback = host == "localhost" || host == "::1" || host.starts_with("127.");
+  if (!loopback) {
+    spdlog::warn(
+        "the ACC at {} is plain HTTP and unauthenticated: any host that reaches it can send its "
+        "agents messages{}",
+        address(),
+        options_.permissions ? "; --permissions decides what they may send"
+                             : " (--permissions limits who may command which agent)");
+  }
 }
 
 void HttpMtp::stop() {

@@ -69,6 +69,7 @@ class HttpMtp {
 
   /// Binds (port 0: any free port, then named by address()) and starts serving; throws
   /// core::Error if the address cannot be bound.
+  /// On an address that is not loopback it warns (the log) that the ACC is unauthenticated.
   void start();
   /// Stops serving and sending.
   void stop();
