@@ -652,8 +652,7 @@ void setup_demo(CLI::App& root) {
                    "coral's broker alone, running the mission with the robots it finds in this "
                    "remote DF (NAME@PLATFORM,ACC-URL, e.g. df@jadeplat,http://127.0.0.1:7778/acc): "
                    "the thesis' JADE robot agents, or coral robot --jade-df ones")
-      ->check(
-          parser_check([](const std::string& t) { transport::http_mtp::parse_agent_address(t); }));
+      ->check(agent_address_check());
   demo->add_option("--search-depth", o->search_depth,
                    "with --broker-df: max-depth of the robots' DF search (default 0; 1 also "
                    "finds the robots of the DFs federated with that one)")

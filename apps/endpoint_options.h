@@ -1,9 +1,10 @@
 #pragma once
 /// \file
-/// The endpoint arguments of the command line — HOST:PORT (`--web`, `--http`, `--sphero-udp`) and
-/// MQTT broker URLs (`--mqtt`) — checked by CLI11 as it parses, with core/endpoint.h's parsers:
-/// a bad one exits with status 2 and the option's name. The command then reads the value with
-/// the same parser, which cannot fail on a checked text.
+/// The endpoint arguments of the command line — HOST:PORT (`--web`, `--http`, `--sphero-udp`),
+/// MQTT broker URLs (`--mqtt`) and remote agents' addresses (`--jade-df`, …) — checked by CLI11 as
+/// it parses, with the parsers of core/endpoint.h and the HTTP MTP: a bad one exits with status 2
+/// and the option's name. The command then reads the value with the same parser, which cannot fail
+/// on a checked text.
 
 #include <string>
 
@@ -11,6 +12,7 @@
 
 #include "core/endpoint.h"
 #include "core/error.h"
+#include "transport/http_mtp/http_mtp.h"
 
 namespace coral::apps {
 
@@ -39,6 +41,13 @@ inline CLI::Validator host_port_check(int min_port = 0) {
 /// Accepts what `core::parse_broker_url` accepts.
 inline CLI::Validator broker_url_check() {
   return parser_check([](const std::string& text) { core::parse_broker_url(text); });
+}
+
+/// Accepts what `transport::http_mtp::parse_agent_address` accepts: NAME@PLATFORM,ACC-URL
+/// (`--jade-df`, `--broker-df`, `--federate`).
+inline CLI::Validator agent_address_check() {
+  return parser_check(
+      [](const std::string& text) { transport::http_mtp::parse_agent_address(text); });
 }
 
 }  // namespace coral::apps

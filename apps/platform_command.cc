@@ -259,25 +259,17 @@ std::shared_ptr<transport::mqtt::MqttContainer> open_link(
 class Federation {
  public:
   Federation(platform::Platform& platform, const std::vector<std::string>& dfs)
-      : platform_(platform), finished_(dfs.size()) {
+      : finished_(dfs.size()) {
     if (dfs.empty()) return;
     df_agent_ = platform.find_agent("df");
     std::promise<void> added;
     df_agent_->post([&] {
       for (std::size_t i = 0; i < dfs.size(); ++i) {
         const auto remote = transport::http_mtp::parse_agent_address(dfs[i]);  // checked
-        try {
-          platform.df().register_agent(platform::df_description(remote));
-        } catch (const platform::DfError& e) {  // the same DF given twice
-          print_line("event federation " + std::string(e.what()));
-        }
-        platform::RemoteDfOptions options;
-        options.df = remote;
-        options.description = platform::df_description(platform.df_aid());
-        options.description.name = {};  // the DF's AID with this platform's addresses
         registrations_.push_back(static_cast<platform::RemoteDfRegistration*>(
-            df_agent_->add_behaviour(std::make_unique<platform::RemoteDfRegistration>(
-                options, [](const std::string& line) { print_line("event federation " + line); },
+            df_agent_->add_behaviour(platform::federate(
+                platform, remote,
+                [](const std::string& line) { print_line("event federation " + line); },
                 [this, i] { finished_[i].set_value(); }))));
       }
       added.set_value();
@@ -299,7 +291,6 @@ class Federation {
   ~Federation() { leave(); }
 
  private:
-  platform::Platform& platform_;
   std::shared_ptr<platform::Agent> df_agent_;
   std::vector<platform::RemoteDfRegistration*> registrations_;  // the DF agent's behaviours
   std::vector<std::promise<void>> finished_;
@@ -398,8 +389,7 @@ void setup_platform(CLI::App& root) {
                    "federate this platform's DF both ways with this remote DF "
                    "(NAME@PLATFORM,ACC-URL, e.g. df@jadeplat,http://127.0.0.1:7778/acc): searches "
                    "with max-depth >= 1 in either reach the other's registrations; repeatable")
-      ->check(
-          parser_check([](const std::string& t) { transport::http_mtp::parse_agent_address(t); }));
+      ->check(agent_address_check());
   main->add_option("--permissions", args->permissions, kPermissionsHelp)->check(CLI::ExistingFile);
   main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc")
       ->check(host_port_check(1));

@@ -122,6 +122,15 @@ struct Timeline {
   }
 };
 
+// The broker `B` of `config` started on `p`; the future holds the mission's outcome.
+template <class B, class Config>
+std::future<robots::agents::MissionOutcome> start_broker(platform::Platform& p, Config config) {
+  auto ended = std::make_shared<std::promise<robots::agents::MissionOutcome>>();
+  p.create_agent<B>("broker", std::move(config),
+                    [ended](const robots::agents::MissionOutcome& o) { ended->set_value(o); });
+  return ended->get_future();
+}
+
 std::size_t brokers_in(platform::Platform& p) {
   platform::DfAgentDescription tpl;
   platform::ServiceDescription service;
@@ -139,10 +148,7 @@ TEST(RemoteBroker, RunsTheMissionWithTheRobotsOfAnotherPlatformsDirectory) {
   config.remote_df = acl::AgentId("df@J", {jade.endpoint.url()});
   config.search_deadline = 10s;
   config.on_event = [&timeline](const std::string& line) { timeline.add(line); };
-  std::promise<robots::agents::MissionOutcome> ended;
-  coral.platform.create_agent<robots::agents::BrokerAgent>(
-      "broker", config, [&](const robots::agents::MissionOutcome& o) { ended.set_value(o); });
-  auto future = ended.get_future();
+  auto future = start_broker<robots::agents::BrokerAgent>(coral.platform, config);
   ASSERT_EQ(future.wait_for(20s), std::future_status::ready);
   const auto outcome = future.get();
   EXPECT_TRUE(outcome.success) << outcome.detail;
@@ -177,10 +183,7 @@ TEST(RemoteBroker, TheFleetBrokerAllocatesByContractNetToTheRobotsOfAnotherPlatf
     std::lock_guard lock(rounds_mutex);
     rounds.push_back(r);
   };
-  std::promise<robots::agents::MissionOutcome> ended;
-  coral.platform.create_agent<robots::agents::FleetBrokerAgent>(
-      "broker", config, [&](const robots::agents::MissionOutcome& o) { ended.set_value(o); });
-  auto future = ended.get_future();
+  auto future = start_broker<robots::agents::FleetBrokerAgent>(coral.platform, config);
   ASSERT_EQ(future.wait_for(20s), std::future_status::ready);
   const auto outcome = future.get();
   EXPECT_TRUE(outcome.success) << outcome.detail;
@@ -206,11 +209,8 @@ TEST(RemoteBroker, StaysRegisteredWhileItWaitsAndFailsWhenTooFewRobotsCome) {
   config.remote_df = acl::AgentId("df@J", {jade.endpoint.url()});
   config.search_deadline = 1500ms;
   config.on_event = [&timeline](const std::string& line) { timeline.add(line); };
-  std::promise<robots::agents::MissionOutcome> ended;
-  coral.platform.create_agent<robots::agents::BrokerAgent>(
-      "broker", config, [&](const robots::agents::MissionOutcome& o) { ended.set_value(o); });
+  auto future = start_broker<robots::agents::BrokerAgent>(coral.platform, config);
   EXPECT_TRUE(eventually([&] { return brokers_in(jade.platform) == 1; }, 10s));
-  auto future = ended.get_future();
   ASSERT_EQ(future.wait_for(20s), std::future_status::ready);
   const auto outcome = future.get();
   EXPECT_FALSE(outcome.success);
@@ -226,10 +226,7 @@ TEST(RemoteBroker, AnUnreachableDirectoryEndsTheMissionAtItsSearchDeadline) {
       "df@J", {"http://127.0.0.1:" + std::to_string(transport::testing::free_port()) + "/acc"});
   config.search_deadline = 1s;
   config.on_event = [&timeline](const std::string& line) { timeline.add(line); };
-  std::promise<robots::agents::MissionOutcome> ended;
-  coral.platform.create_agent<robots::agents::BrokerAgent>(
-      "broker", config, [&](const robots::agents::MissionOutcome& o) { ended.set_value(o); });
-  auto future = ended.get_future();
+  auto future = start_broker<robots::agents::BrokerAgent>(coral.platform, config);
   ASSERT_EQ(future.wait_for(30s), std::future_status::ready);
   const auto outcome = future.get();
   EXPECT_FALSE(outcome.success);

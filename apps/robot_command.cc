@@ -118,6 +118,26 @@ void make_clock(const RobotArgs& a, RobotParts& parts) {
   parts.clock = std::make_unique<robots::agents::PlatformSimClock>(*parts.platform_clock);
 }
 
+/// The options of a robot process's platform: named --platform, on the robot's clock, one worker
+/// without an idle spin (one robot agent: its timed steps need no second worker).
+platform::PlatformOptions robot_platform_options(const RobotArgs& a, const RobotParts& parts) {
+  platform::PlatformOptions po;
+  po.name = a.platform;
+  po.scheduler.threads = 1;
+  po.scheduler.spin = std::chrono::microseconds(0);
+  po.clock = parts.platform_clock;
+  return po;
+}
+
+/// Declared after the platform: however the process ends, the feed's reader stops before the
+/// platform (and its agent) go.
+struct PumpStop {
+  RobotParts& parts;
+  ~PumpStop() {
+    if (parts.pump) parts.pump->stop();
+  }
+};
+
 /// The robot's LED colour of --led-color, if given.
 std::optional<std::array<std::uint8_t, 3>> led_color(const RobotArgs& a) {
   if (a.led_color.empty()) return std::nullopt;
@@ -268,83 +288,6 @@ void check_mode_options(const RobotArgs& a) {
                                "give --sphero-udp (the robot's Sphero link) or --simulated");
 }
 
-void run_robot(const RobotArgs& a) {
-  check_mode_options(a);
-  if (a.jade_df.empty() || (!a.simulated && !a.contract_net)) check_policy_options(a);
-  sigset_t stop_signals;
-  if (a.service) block_stop_signals(stop_signals);  // before any thread starts
-  if (!a.jade_df.empty()) return run_jade_robot(a, stop_signals);
-  const bool fleet = !a.policy_fleet.empty(), shared = !a.policy_shared.empty();
-  const Policies policies = fleet || shared ? Policies{} : read_policies(a);
-  std::optional<robots::agents::SharedTasks> shared_tasks;
-  if (shared) shared_tasks = thesis_shared_tasks(a.policy_shared, a.robots);
-  std::optional<policy::FleetPolicy> fleet_policy;
-  if (fleet)
-    fleet_policy.emplace(policy::read_fleet_policy(policy::read_policy_file(a.policy_fleet)));
-  const std::string name = "robot" + std::to_string(a.robot);
-  ProtocolLines lines;  // before the platform: outlives the agent
-  RobotParts parts;     // before the platform: outlives the agent
-  make_clock(a, parts);
-  platform::PlatformOptions po;
-  po.name = a.platform;
-  po.management_agents = false;
-  po.scheduler.threads = 1;  // one robot agent: its timed steps need no second worker
-  po.scheduler.spin = std::chrono::microseconds(0);
-  po.clock = parts.platform_clock;
-  platform::Platform platform(po);
-  // However this ends, the feed's reader stops before the platform (and its agent) go.
-  struct PumpStop {
-    RobotParts& parts;
-    ~PumpStop() {
-      if (parts.pump) parts.pump->stop();
-    }
-  } pump_stop{parts};
-  const auto mqtt = make_link(platform, peripheral_link_options(a.broker, name), "--mqtt");
-  platform.add_transport(mqtt);
-  mqtt->start();  // the main container first knows the container, then the agent (its status)
-  auto observer = [&lines](const robots::agents::RobotEvent& e) {
-    lines.state(robot_protocol::to_json_line(robot_protocol::State{
-        e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time), e.detail}));
-  };
-  using robots::camera::CameraFeedReceiver;
-  using robots::sphero::SpheroLink;
-  std::function<robots::agents::RobotStatistics()> statistics;
-  if (fleet) {
-    robots::agents::FleetRobotConfig rc;
-    rc.robot_index = a.robot;
-    rc.robots = a.robots;
-    rc.seed = a.seed;
-    rc.led_color = led_color(a);
-    auto agent = start_agent<robots::agents::FleetRobotAgent>(
-        a, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
-          return platform.create_agent<robots::agents::FleetRobotAgent>(name, rc, *fleet_policy,
-                                                                        link, feed, observer);
-        });
-    statistics = [agent] { return agent->statistics(); };
-  } else {
-    robots::agents::RobotAgentConfig rc;
-    rc.robot_index = a.robot;
-    rc.seed = a.seed;
-    rc.led_color = led_color(a);
-    auto agent = start_agent<robots::agents::RobotAgent>(
-        a, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
-          auto motion = shared ? robots::agents::shared_motion(*shared_tasks, a.robot)
-                               : robots::agents::team_motion(policies, a.robot, rc.greedy);
-          return platform.create_agent<robots::agents::RobotAgent>(name, rc, std::move(motion),
-                                                                   link, feed, observer);
-        });
-    statistics = [agent] { return agent->statistics(); };
-  }
-  lines.ready(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
-  wait_for_stop(a, stop_signals);
-  parts.pump->stop();
-  const auto stats = statistics();
-  print_line(robot_protocol::to_json_line(robot_protocol::Stats{
-      stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed(),
-      parts.feed->statistics().inauthentic()}));
-  mqtt->stop();
-}
-
 /// --simulated: robot K of the thesis' arena (for --robots robots, or the smallest with robot K)
 /// in a world of its own (camera id 0), its landmark
 /// the one the thesis' allocation gives it, driving with the goal-assigned policy (--policy-shared
@@ -358,6 +301,116 @@ robots::agents::SharedTasks own_world_tasks(const RobotArgs& a) {
   own.landmarks = {arena.landmarks[static_cast<std::size_t>(landmark_of[k])]};
   own.stations = {arena.stations[k]};
   return own;
+}
+
+/// What a robot agent drives with: the thesis' two team policies, the shared policy's tasks
+/// (--policy-shared, or --simulated's own world) or, for a fleet robot, the fleet's policy.
+struct RobotDrive {
+  Policies policies;
+  std::optional<robots::agents::SharedTasks> tasks;
+  std::shared_ptr<const policy::FleetPolicy> fleet_policy;  ///< set: a fleet robot
+};
+
+/// What the options say the robot drives with: the fleet's policy (--policy-fleet, or the
+/// built-in one with --contract-net), --simulated's own world (with --jade-df; its station is
+/// also where a simulated fleet robot starts), the shared policy's tasks (--policy-shared) or
+/// the thesis' two team policies.
+RobotDrive robot_drive(const RobotArgs& a) {
+  RobotDrive drive;
+  const bool fleet = a.contract_net || !a.policy_fleet.empty();
+  if (fleet) drive.fleet_policy = load_fleet_policy(a.policy_fleet);
+  if (a.simulated && !a.jade_df.empty()) {
+    drive.tasks = own_world_tasks(a);  // where it starts (and, not a fleet robot, where it goes)
+  } else if (!fleet && !a.policy_shared.empty()) {
+    drive.tasks = thesis_shared_tasks(a.policy_shared, a.robots);
+  } else if (!fleet) {
+    drive.policies = read_policies(a);
+  }
+  return drive;
+}
+
+/// The agent a robot process runs and its counters.
+struct StartedRobot {
+  std::shared_ptr<platform::Agent> agent;
+  std::function<robots::agents::RobotStatistics()> statistics;
+};
+
+/// Starts on `platform` the fleet's robot agent (drive.fleet_policy set; `fleet_size` camera ids
+/// to avoid) or the thesis' (thesis_jobs: any request is a job, as the thesis' JADE robots take
+/// them), driving robot `local.robot` through `local`'s link and feed; its state lines go to
+/// `lines`.
+StartedRobot start_robot_agent(const RobotArgs& local, int fleet_size, bool thesis_jobs,
+                               RobotParts& parts, platform::Platform& platform,
+                               const RobotDrive& drive, ProtocolLines& lines,
+                               const std::string& name) {
+  auto observer = [&lines](const robots::agents::RobotEvent& e) {
+    lines.state(robot_protocol::to_json_line(robot_protocol::State{
+        e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time), e.detail}));
+  };
+  using robots::camera::CameraFeedReceiver;
+  using robots::sphero::SpheroLink;
+  StartedRobot started;
+  if (drive.fleet_policy) {
+    robots::agents::FleetRobotConfig rc;
+    rc.robot_index = local.robot;
+    rc.robots = fleet_size;
+    rc.seed = local.seed;
+    rc.led_color = led_color(local);
+    auto fleet = start_agent<robots::agents::FleetRobotAgent>(
+        local, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
+          return platform.create_agent<robots::agents::FleetRobotAgent>(
+              name, rc, *drive.fleet_policy, link, feed, observer);
+        });
+    started.statistics = [fleet] { return fleet->statistics(); };
+    started.agent = fleet;
+  } else {
+    robots::agents::RobotAgentConfig rc;
+    rc.robot_index = local.robot;
+    rc.seed = local.seed;
+    rc.led_color = led_color(local);
+    rc.thesis_jobs = thesis_jobs;
+    auto thesis = start_agent<robots::agents::RobotAgent>(
+        local, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
+          auto motion = drive.tasks
+                            ? robots::agents::shared_motion(*drive.tasks, local.robot)
+                            : robots::agents::team_motion(drive.policies, local.robot, rc.greedy);
+          return platform.create_agent<robots::agents::RobotAgent>(name, rc, std::move(motion),
+                                                                   link, feed, observer);
+        });
+    started.statistics = [thesis] { return thesis->statistics(); };
+    started.agent = thesis;
+  }
+  return started;
+}
+
+void run_robot(const RobotArgs& a) {
+  check_mode_options(a);
+  if (a.jade_df.empty() || (!a.simulated && !a.contract_net)) check_policy_options(a);
+  sigset_t stop_signals;
+  if (a.service) block_stop_signals(stop_signals);  // before any thread starts
+  if (!a.jade_df.empty()) return run_jade_robot(a, stop_signals);
+  const RobotDrive drive = robot_drive(a);  // before the platform: outlives the agent
+  const std::string name = "robot" + std::to_string(a.robot);
+  ProtocolLines lines;  // before the platform: outlives the agent
+  RobotParts parts;     // before the platform: outlives the agent
+  make_clock(a, parts);
+  auto po = robot_platform_options(a, parts);
+  po.management_agents = false;
+  platform::Platform platform(po);
+  const PumpStop pump_stop{parts};
+  const auto mqtt = make_link(platform, peripheral_link_options(a.broker, name), "--mqtt");
+  platform.add_transport(mqtt);
+  mqtt->start();  // the main container first knows the container, then the agent (its status)
+  const StartedRobot started =
+      start_robot_agent(a, a.robots, false, parts, platform, drive, lines, name);
+  lines.ready(robot_protocol::to_json_line(robot_protocol::Ready{a.robot, name}));
+  wait_for_stop(a, stop_signals);
+  parts.pump->stop();
+  const auto stats = started.statistics();
+  print_line(robot_protocol::to_json_line(robot_protocol::Stats{
+      stats.actions, stats.stale_stops, stats.collisions, parts.feed->statistics().malformed(),
+      parts.feed->statistics().inauthentic()}));
+  mqtt->stop();
 }
 
 /// The remote DF's registration of the agent `name` as a robot speaking `protocol` (named as the
@@ -376,65 +429,6 @@ std::unique_ptr<platform::RemoteDfRegistration> jade_registration(const acl::Age
       [&finished] { finished.set_value(); });
 }
 
-/// What a --jade-df robot agent drives with: the thesis' two policies, the shared policy's tasks
-/// (--simulated, --policy-shared) or, with --contract-net, the fleet's policy.
-struct JadeDrive {
-  Policies policies;
-  std::optional<robots::agents::SharedTasks> tasks;
-  std::shared_ptr<const policy::FleetPolicy> fleet_policy;
-};
-
-/// The agent a --jade-df robot runs and its counters.
-struct JadeAgent {
-  std::shared_ptr<platform::Agent> agent;
-  std::function<robots::agents::RobotStatistics()> statistics;
-};
-
-/// Starts the thesis' robot agent (thesis_jobs) or, with --contract-net, the fleet's, on
-/// `platform`, driving the robot of `local` (the own simulated one with --simulated).
-JadeAgent start_jade_agent(const RobotArgs& a, const RobotArgs& local, RobotParts& parts,
-                           platform::Platform& platform, const JadeDrive& drive,
-                           ProtocolLines& lines, const std::string& name) {
-  auto observer = [&lines](const robots::agents::RobotEvent& e) {
-    lines.state(robot_protocol::to_json_line(robot_protocol::State{
-        e.agent, e.state, std::chrono::duration_cast<std::chrono::nanoseconds>(e.time), e.detail}));
-  };
-  using robots::camera::CameraFeedReceiver;
-  using robots::sphero::SpheroLink;
-  JadeAgent started;
-  if (a.contract_net) {
-    robots::agents::FleetRobotConfig rc;
-    rc.robot_index = local.robot;
-    rc.robots = a.simulated ? 1 : a.robots;
-    rc.seed = a.seed;
-    rc.led_color = led_color(a);
-    auto fleet = start_agent<robots::agents::FleetRobotAgent>(
-        local, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
-          return platform.create_agent<robots::agents::FleetRobotAgent>(
-              name, rc, *drive.fleet_policy, link, feed, observer);
-        });
-    started.statistics = [fleet] { return fleet->statistics(); };
-    started.agent = fleet;
-  } else {
-    robots::agents::RobotAgentConfig rc;
-    rc.robot_index = local.robot;
-    rc.seed = a.seed;
-    rc.led_color = led_color(a);
-    rc.thesis_jobs = true;
-    auto thesis = start_agent<robots::agents::RobotAgent>(
-        local, parts, [&](SpheroLink& link, CameraFeedReceiver& feed) {
-          auto motion = drive.tasks
-                            ? robots::agents::shared_motion(*drive.tasks, local.robot)
-                            : robots::agents::team_motion(drive.policies, a.robot, rc.greedy);
-          return platform.create_agent<robots::agents::RobotAgent>(name, rc, std::move(motion),
-                                                                   link, feed, observer);
-        });
-    started.statistics = [thesis] { return thesis->statistics(); };
-    started.agent = thesis;
-  }
-  return started;
-}
-
 /// --jade-df: the thesis' robot agent (thesis_jobs) on a platform of its own whose ACC is at
 /// --http, kept registered in the remote DF until it leaves, when it deregisters.
 void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
@@ -442,20 +436,14 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   const auto acc = transport::http_mtp::parse_endpoint(a.http);
   const std::string name = a.name.empty() ? "robot" + std::to_string(a.robot) : a.name;
   const auto permissions = read_permissions(a.permissions);
-  JadeDrive drive;  // before the platform: outlives the agent
-  if (a.contract_net) {
-    drive.fleet_policy = load_fleet_policy(a.policy_fleet);
-  } else if (!a.simulated && a.policy_shared.empty()) {
-    drive.policies = read_policies(a);
-  }
-  ProtocolLines lines;  // before the platform: outlives the agent
-  RobotParts parts;     // before the platform: outlives the agent
+  const RobotDrive drive = robot_drive(a);  // before the platform: outlives the agent
+  ProtocolLines lines;                      // before the platform: outlives the agent
+  RobotParts parts;                         // before the platform: outlives the agent
   make_clock(a, parts);
   std::promise<void> finished;  // the registration ended; before the platform: outlives the agent
   RobotArgs local = a;          // with --simulated, the own robot's ports
   std::unique_ptr<robots::agents::SimulatedRobot> simulated;
   if (a.simulated) {
-    drive.tasks = own_world_tasks(a);
     const auto& start = drive.tasks->stations[0];
     simulated = std::make_unique<robots::agents::SimulatedRobot>(
         robots::sim::Vec2{start.x, start.y}, *parts.platform_clock, *parts.clock,
@@ -464,28 +452,18 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
     local.reply_port = simulated->reply_port();
     local.camera_port = simulated->camera_port();
     local.robot = 0;  // its world's only robot
-  } else if (!a.policy_shared.empty()) {
-    drive.tasks = thesis_shared_tasks(a.policy_shared, a.robots);
   }
-  platform::PlatformOptions po;
-  po.name = a.platform;
+  auto po = robot_platform_options(a, parts);
   po.addresses = {acc.url()};
-  po.scheduler.threads = 1;
-  po.scheduler.spin = std::chrono::microseconds(0);
-  po.clock = parts.platform_clock;
   platform::Platform platform(po);
-  struct PumpStop {
-    RobotParts& parts;
-    ~PumpStop() {
-      if (parts.pump) parts.pump->stop();
-    }
-  } pump_stop{parts};
+  const PumpStop pump_stop{parts};
   transport::http_mtp::HttpMtpOptions mtp_options;
   mtp_options.permissions = permissions;
   transport::http_mtp::HttpMtp http(platform, acc, mtp_options);
   http.start();
   platform.add_transport(http.transport());
-  const JadeAgent started = start_jade_agent(a, local, parts, platform, drive, lines, name);
+  const StartedRobot started = start_robot_agent(local, a.simulated ? 1 : a.robots, true, parts,
+                                                 platform, drive, lines, name);
   const auto& agent = started.agent;
   if (simulated) simulated->start();
   platform::RemoteDfRegistration* registration = nullptr;
@@ -582,8 +560,7 @@ void setup_robot(CLI::App& root) {
                    "instead of --mqtt: the thesis' robot agent on a platform of its own, "
                    "registered as service type robot in this DF (NAME@PLATFORM,ACC-URL, e.g. "
                    "df@jadeplat,http://127.0.0.1:7778/acc), answering the thesis' JADE broker")
-      ->check(
-          parser_check([](const std::string& t) { transport::http_mtp::parse_agent_address(t); }));
+      ->check(agent_address_check());
   robot->add_option("--name", a->name, "with --jade-df: the agent's name (default robotK)");
   robot
       ->add_option("--http", a->http,

@@ -7,15 +7,14 @@
 // The agent keeps at most INFLIGHT requests outstanding (a timed behaviour, no thread blocked);
 // each request's round trip runs from just before it is sent to the moment its reply is taken
 // from the agent's queue; a reply other than inform, or none within 10 s, counts as failed.
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <future>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "bench/percentile.h"
 #include "platform/behaviour.h"
 #include "platform/platform.h"
 #include "transport/http_mtp/http_mtp.h"
@@ -113,13 +112,6 @@ Outcome run(platform::Platform& platform, const std::string& address, const acl:
   return outcome;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];  // Nearest rank, as Pinger.java.
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -141,7 +133,8 @@ int main(int argc, char** argv) {
   if (warmup > 0) run(platform, mtp.address(), target, "warmup", warmup, inflight);
   const Outcome o = run(platform, mtp.address(), target, "pinger", count, inflight);
   std::printf("{\"count\":%d,\"p50_us\":%.0f,\"p99_us\":%.0f,\"msgs_per_s\":%.0f,\"failed\":%d}\n",
-              count, percentile(o.round_trips_us, 0.50), percentile(o.round_trips_us, 0.99),
+              count, bench::nearest_rank(o.round_trips_us, 0.50),
+              bench::nearest_rank(o.round_trips_us, 0.99),
               static_cast<double>(o.round_trips_us.size()) / o.seconds, o.failed);
   mtp.stop();
   return o.failed == 0 ? 0 : 1;

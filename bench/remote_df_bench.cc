@@ -8,18 +8,17 @@
 // Usage: remote_df_bench DF_NAME DF_URL [COUNT=200]
 // One request at a time; a round trip runs from just before the request is sent to the moment
 // its inform is taken from the agent's queue; any other answer, or none within 10 s, is failed.
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <future>
 #include <string>
 #include <vector>
 
+#include "bench/percentile.h"
 #include "platform/behaviour.h"
 #include "platform/df_client.h"
 #include "platform/platform.h"
-#include "transport/http_mtp/http_mtp.h"
+#include "transport/testing/http_platform.h"
 
 namespace {
 
@@ -124,13 +123,6 @@ class DfUser : public platform::Agent {
   Clock::time_point sent_at_;
 };
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];  // nearest rank, as DfProbe
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -139,27 +131,20 @@ int main(int argc, char** argv) {
     return 64;
   }
   const int count = argc > 3 ? std::stoi(argv[3]) : 200;
-  platform::PlatformOptions po;
-  po.name = "coralbench";
-  po.scheduler.threads = 1;
-  platform::Platform platform(po);
-  transport::http_mtp::HttpMtp mtp(platform, {"127.0.0.1", 0});
-  mtp.start();
-  platform.add_transport(mtp.transport());
+  transport::testing::HttpPlatform bench("coralbench");  // its ACC on 127.0.0.1, a free port
   std::promise<Outcome> done;
   auto future = done.get_future();
-  platform.create_agent<DfUser>("dfuser", acl::AgentId(argv[1], {argv[2]}), mtp.address(), count,
-                                done);
+  bench.platform.create_agent<DfUser>("dfuser", acl::AgentId(argv[1], {argv[2]}),
+                                      bench.endpoint.url(), count, done);
   const Outcome o = future.get();
   std::printf(
       "{\"count\":%d,\"search_p50_us\":%.0f,\"search_p99_us\":%.0f,\"register_p50_us\":%.0f,"
       "\"register_p99_us\":%.0f,\"deregister_p50_us\":%.0f,\"deregister_p99_us\":%.0f,"
       "\"found_self\":%s,\"failed\":%d}\n",
-      count, percentile(o.search_us, 0.5), percentile(o.search_us, 0.99),
-      percentile(o.register_us, 0.5), percentile(o.register_us, 0.99),
-      percentile(o.deregister_us, 0.5), percentile(o.deregister_us, 0.99),
+      count, bench::nearest_rank(o.search_us, 0.5), bench::nearest_rank(o.search_us, 0.99),
+      bench::nearest_rank(o.register_us, 0.5), bench::nearest_rank(o.register_us, 0.99),
+      bench::nearest_rank(o.deregister_us, 0.5), bench::nearest_rank(o.deregister_us, 0.99),
       o.found_self ? "true" : "false", o.failed);
-  platform.kill_agent("dfuser");
-  mtp.stop();
+  bench.platform.kill_agent("dfuser");
   return o.failed == 0 && o.found_self ? 0 : 1;
 }

@@ -3,6 +3,7 @@
 #include "acl/lexer.h"
 #include "core/error.h"
 #include "platform/platform.h"
+#include "platform/protocols/request_initiator.h"
 
 namespace coral::platform {
 
@@ -118,6 +119,12 @@ SlExpression to_sl(const DfAgentDescription& d) {
   return term;
 }
 
+SlExpression to_sl(const std::vector<DfAgentDescription>& descriptions) {
+  SlExpression sequence = SlExpression::list({SlExpression::word("sequence")});
+  for (const auto& d : descriptions) sequence.items.push_back(to_sl(d));
+  return sequence;
+}
+
 DfAgentDescription df_description_from_sl(const SlExpression& term) {
   if (term.head() != "df-agent-description") {
     throw core::Error("expected (df-agent-description …), found " + term.to_string().substr(0, 80));
@@ -203,6 +210,16 @@ ManagementAction parse_management_action(const acl::AclMessage& message) {
   if (result.verb.empty())
     throw core::Error("the action has no verb: " + action->to_string().substr(0, 80));
   return result;
+}
+
+acl::AclMessage management_request(const acl::AgentId& actor, const SlExpression& act) {
+  acl::AclMessage m(acl::Performative::kRequest);
+  m.receivers = {actor};
+  m.protocol = kFipaRequest;
+  m.language = kSlLanguage;
+  m.ontology = kAgentManagementOntology;
+  m.content = action_content(actor, act);
+  return m;
 }
 
 std::string action_content(const acl::AgentId& actor, const SlExpression& act) {

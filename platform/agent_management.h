@@ -29,6 +29,8 @@ acl::SlExpression sl_set(const std::vector<std::string>& items);
 
 /// `(df-agent-description :name … :services (set …) …)`.
 acl::SlExpression to_sl(const DfAgentDescription& description);
+/// `(sequence (df-agent-description …) …)`: the value of a DF search's result.
+acl::SlExpression to_sl(const std::vector<DfAgentDescription>& descriptions);
 /// Reads a df-agent-description term; throws core::Error naming the faulty slot.
 DfAgentDescription df_description_from_sl(const acl::SlExpression& term);
 /// `(search-constraints :max-depth … :max-results …)`.
@@ -55,6 +57,9 @@ struct ManagementAction {
 ManagementAction parse_management_action(const acl::AclMessage& message);
 /// `((action <actor> (<verb> …)))`, the content of a management request.
 std::string action_content(const acl::AgentId& actor, const acl::SlExpression& act);
+/// A request to the management agent `actor` (a DF, an AMS) to carry out `act`: fipa-request in
+/// fipa-sl with the agent-management ontology (JADE's DF and AMS ignore any other).
+acl::AclMessage management_request(const acl::AgentId& actor, const acl::SlExpression& act);
 /// `((done <action>))`.
 std::string done_content(const acl::SlExpression& action);
 /// `((result <action> <value>))`.

@@ -4,7 +4,6 @@
 #include "core/error.h"
 #include "platform/agent_management.h"
 #include "platform/platform.h"
-#include "platform/protocols/request_initiator.h"
 
 namespace coral::platform {
 
@@ -36,13 +35,8 @@ acl::AclMessage ams_order_request(const Platform& platform, AmsOrder order,
                          SlExpression::word(order == AmsOrder::kSuspend ? "suspended" : "active"));
     act = SlExpression::list({SlExpression::word("modify"), description});
   }
-  acl::AclMessage request(acl::Performative::kRequest);
+  acl::AclMessage request = management_request(ams, act);
   request.sender = ams;
-  request.receivers = {ams};
-  request.language = kSlLanguage;
-  request.ontology = kAgentManagementOntology;
-  request.protocol = kFipaRequest;
-  request.content = action_content(ams, act);
   return request;
 }
 

@@ -26,12 +26,6 @@ std::string subscription_key(const acl::AclMessage& m) {
   return (m.sender ? m.sender->name : std::string()) + " " + m.conversation_id;
 }
 
-SlExpression sequence_of(const std::vector<DfAgentDescription>& found) {
-  SlExpression sequence = SlExpression::list({SlExpression::word("sequence")});
-  for (const auto& d : found) sequence.items.push_back(to_sl(d));
-  return sequence;
-}
-
 // The (search template constraints) term inside a subscribe content, wherever it sits.
 const SlExpression* find_search(const SlExpression& e, int depth = 0) {
   if (depth > 8 || !e.is_list()) return nullptr;
@@ -145,7 +139,7 @@ void DfAgent::search(const acl::AclMessage& request, const ManagementAction& par
   auto dfs = depth > 0 && room ? federated_dfs(df, aid().name) : std::vector<acl::AgentId>{};
   if (dfs.empty()) {
     reply_management(*this, request, Performative::kInform,
-                     result_content(parsed.action, sequence_of(local)));
+                     result_content(parsed.action, to_sl(local)));
     return;
   }
   FederatedSearch::Search s{request, parsed.action, tpl, {}, cap, std::move(local)};
@@ -206,7 +200,7 @@ void DfAgent::handle_subscribe(const acl::AclMessage& subscribe) {
   auto already = platform().df().search(tpl);
   if (!already.empty()) {
     acl::AclMessage first = notification;
-    first.content = result_content(action, sequence_of(already));
+    first.content = result_content(action, to_sl(already));
     send(std::move(first));
   }
   std::string key = subscription_key(subscribe);
@@ -215,7 +209,7 @@ void DfAgent::handle_subscribe(const acl::AclMessage& subscribe) {
   subscriptions_[key] =
       platform().df().subscribe(tpl, [p, notification, action](const DfAgentDescription& d) {
         acl::AclMessage m = notification;
-        m.content = result_content(action, sequence_of({d}));
+        m.content = result_content(action, to_sl(std::vector<DfAgentDescription>{d}));
         p->send(std::move(m));
       });
 }

@@ -2,39 +2,31 @@
 
 #include "core/error.h"
 #include "platform/agent_management.h"
-#include "platform/protocols/request_initiator.h"
 
 namespace coral::platform {
 
 using acl::SlExpression;
 
-acl::AclMessage df_request(const acl::AgentId& df, const SlExpression& act) {
-  acl::AclMessage m(acl::Performative::kRequest);
-  m.receivers = {df};
-  m.protocol = kFipaRequest;
-  m.language = kSlLanguage;
-  m.ontology = kAgentManagementOntology;
-  m.content = action_content(df, act);
-  return m;
-}
-
 acl::AclMessage df_register_request(const acl::AgentId& df, const DfAgentDescription& description) {
-  return df_request(df, SlExpression::list({SlExpression::word("register"), to_sl(description)}));
+  return management_request(
+      df, SlExpression::list({SlExpression::word("register"), to_sl(description)}));
 }
 
 acl::AclMessage df_modify_request(const acl::AgentId& df, const DfAgentDescription& description) {
-  return df_request(df, SlExpression::list({SlExpression::word("modify"), to_sl(description)}));
+  return management_request(df,
+                            SlExpression::list({SlExpression::word("modify"), to_sl(description)}));
 }
 
 acl::AclMessage df_deregister_request(const acl::AgentId& df, const acl::AgentId& name) {
   DfAgentDescription description;
   description.name = name;
-  return df_request(df, SlExpression::list({SlExpression::word("deregister"), to_sl(description)}));
+  return management_request(
+      df, SlExpression::list({SlExpression::word("deregister"), to_sl(description)}));
 }
 
 acl::AclMessage df_search_request(const acl::AgentId& df, const DfAgentDescription& tpl,
                                   const SearchConstraints& constraints) {
-  return df_request(
+  return management_request(
       df, SlExpression::list({SlExpression::word("search"), to_sl(tpl), to_sl(constraints)}));
 }
 

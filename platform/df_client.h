@@ -15,8 +15,6 @@
 
 namespace coral::platform {
 
-/// A request to `df` to carry out `act`, e.g. `(register (df-agent-description …))`.
-acl::AclMessage df_request(const acl::AgentId& df, const acl::SlExpression& act);
 /// `(register <description>)`.
 acl::AclMessage df_register_request(const acl::AgentId& df, const DfAgentDescription& description);
 /// `(modify <description>)`: replaces the registration of description.name.

@@ -8,6 +8,7 @@
 #include "platform/agent.h"
 #include "platform/ams_agent.h"
 #include "platform/df_client.h"
+#include "platform/platform.h"
 
 namespace coral::platform {
 
@@ -17,12 +18,6 @@ constexpr const char* kConversationPrefix = "df-federation-";
 std::string next_conversation() {
   static std::atomic<std::uint64_t> counter{0};
   return kConversationPrefix + std::to_string(++counter);
-}
-
-acl::SlExpression sequence_of(const std::vector<DfAgentDescription>& found) {
-  acl::SlExpression sequence = acl::SlExpression::list({acl::SlExpression::word("sequence")});
-  for (const auto& d : found) sequence.items.push_back(to_sl(d));
-  return sequence;
 }
 }  // namespace
 
@@ -34,6 +29,22 @@ DfAgentDescription df_description(const acl::AgentId& df) {
   service.type = kDfServiceType;
   d.services = {service};
   return d;
+}
+
+std::unique_ptr<RemoteDfRegistration> federate(Platform& platform, const acl::AgentId& remote,
+                                               std::function<void(const std::string&)> on_event,
+                                               std::function<void()> on_finished) {
+  try {
+    platform.df().register_agent(df_description(remote));
+  } catch (const DfError& e) {  // the same DF federated twice
+    if (on_event) on_event(e.what());
+  }
+  RemoteDfOptions options;
+  options.df = remote;
+  options.description = df_description(platform.df_aid());
+  options.description.name = {};  // the DF's AID with this platform's addresses
+  return std::make_unique<RemoteDfRegistration>(options, std::move(on_event),
+                                                std::move(on_finished));
 }
 
 std::vector<acl::AgentId> federated_dfs(DfDirectory& directory, const std::string& self) {
@@ -88,16 +99,17 @@ void FederatedSearch::reply() {
   finished_ = true;
   for (const auto& c : waiting_) open_->erase(c);  // a late answer goes to the DF's own loop
   reply_management(agent(), search_.request, acl::Performative::kInform,
-                   result_content(search_.action, sequence_of(search_.results)));
+                   result_content(search_.action, to_sl(search_.results)));
 }
 
 void FederatedSearch::action() {
   if (finished_) return;
   if (!started_) start();
+  const auto mine = acl::MessageTemplate::match_custom(
+      [this](const acl::AclMessage& m) { return waiting_.count(m.conversation_id) > 0; },
+      "this federated search");
   while (!waiting_.empty()) {
-    auto answer = agent().receive(acl::MessageTemplate::match_custom(
-        [this](const acl::AclMessage& m) { return waiting_.count(m.conversation_id) > 0; },
-        "this federated search"));
+    auto answer = agent().receive(mine);
     if (!answer) break;
     take(*answer);
   }

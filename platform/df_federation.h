@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <set>
 #include <string>
@@ -30,8 +31,11 @@
 #include "platform/agent_management.h"
 #include "platform/behaviour.h"
 #include "platform/df_directory.h"
+#include "platform/remote_df.h"
 
 namespace coral::platform {
+
+class Platform;
 
 /// The service type of a DF in a directory.
 inline constexpr const char* kDfServiceType = "fipa-df";
@@ -45,6 +49,14 @@ std::vector<acl::AgentId> federated_dfs(DfDirectory& directory, const std::strin
 /// A description of the DF `df` (with an address that reaches it) as a federated DF: a `fipa-df`
 /// service named after it.
 DfAgentDescription df_description(const acl::AgentId& df);
+
+/// Federates `platform`'s DF with `remote` both ways: `remote` is registered in this directory
+/// as a fipa-df (said through `on_event` when it is held already), and the returned behaviour,
+/// for the DF agent to run, keeps this DF registered in the remote one (its lines to `on_event`;
+/// `on_finished` once it has ended after deregister()). Call it on the DF agent's thread.
+std::unique_ptr<RemoteDfRegistration> federate(Platform& platform, const acl::AgentId& remote,
+                                               std::function<void(const std::string&)> on_event,
+                                               std::function<void()> on_finished);
 
 /// One search passed on to the federated DFs; answers `request` once every DF has answered or
 /// the deadline passed.

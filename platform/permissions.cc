@@ -80,10 +80,9 @@ bool any_match(const std::vector<std::string>& patterns, std::string_view text) 
   return false;
 }
 
-bool from_matches(const std::vector<std::string>& patterns, const acl::AclMessage& message,
-                  const std::string& subject) {
-  const std::string sender = message.sender ? message.sender->name : "";
-  const std::string platform = message.sender ? std::string(message.sender->platform()) : "";
+// `sender` and `platform` are the message's sender and its platform, read once per check.
+bool from_matches(const std::vector<std::string>& patterns, std::string_view sender,
+                  std::string_view platform, const std::string& subject) {
   for (const auto& p : patterns) {
     if (p == "*") return true;
     if (p.starts_with("platform:") && glob_match(std::string_view(p).substr(9), platform))
@@ -203,14 +202,16 @@ bool Permissions::answers_own(const acl::AclMessage& message, const std::string&
 
 Permissions::Decision Permissions::check(const acl::AclMessage& message,
                                          const std::string& receiver, const std::string& subject) {
-  const std::string performative(acl::to_string(message.performative));
-  Decision d{default_allow_, "default", ""};
   if (answers_own(message, receiver)) {
     ++permitted_;
     return Decision{true, "answer", ""};
   }
+  const std::string performative(acl::to_string(message.performative));
+  const std::string_view sender = message.sender ? std::string_view(message.sender->name) : "";
+  const std::string_view platform = message.sender ? message.sender->platform() : "";
+  Decision d{default_allow_, "default", ""};
   for (const auto& rule : rules_) {
-    if (!from_matches(rule.from, message, subject) ||
+    if (!from_matches(rule.from, sender, platform, subject) ||
         !any_match(rule.performatives, performative) || !any_match(rule.to, receiver))
       continue;
     d = Decision{rule.allow, rule.name, ""};

@@ -93,15 +93,22 @@ def wait_for(condition, timeout):
     return True
 
 
-def coral_robots_in_df(coral, url):
-    r = subprocess.run([coral, "acl", "send", "--to", f"df@jadeplat,{url}", "--protocol", "fipa-request",
-                        "--language", "fipa-sl0", "--ontology", "FIPA-Agent-Management", "--content",
-                        "((action (agent-identifier :name df@jadeplat) (search (df-agent-description :services "
-                        "(set (service-description :type robot))) (search-constraints :max-results -1))))"],
-                       capture_output=True, text=True, timeout=30)
+def search_text(coral, df, url, service, depth):
+    """The names in df's answer to a search for `service` with max-depth `depth` (coral acl send)."""
+    r = subprocess.run([coral, "acl", "send", "--to", f"{df},{url}", "--protocol", "fipa-request", "--language",
+                        "fipa-sl0", "--ontology", "FIPA-Agent-Management", "--timeout", "20", "--content",
+                        f"((action (agent-identifier :name {df}) (search (df-agent-description :services "
+                        f"(set (service-description :type {service}))) (search-constraints :max-results -1 "
+                        f":max-depth {depth}))))"], capture_output=True, text=True, timeout=60)
     if r.returncode != 0:
-        raise SystemExit("JADE's DF did not answer a search: " + r.stderr)
-    return sorted(set(re.findall(r"(robot\d@coral)", r.stdout)))
+        raise SystemExit(f"{df} did not answer a search: " + r.stderr)
+    names = re.findall(r":name ([\w-]+@[\w-]+) :addresses", r.stdout.replace('\\"', '"'))
+    return sorted({n for n in names if not n.startswith(("df@", "sender@"))})  # the answer's own AIDs
+
+
+def coral_robots_in_df(coral, url):
+    """The coral robots (robotK@coral) in JADE's DF at `url`."""
+    return [n for n in search_text(coral, "df@jadeplat", url, "robot", 0) if n.endswith("@coral")]
 
 
 def run(name, jade_agents, coral_robots, args):
@@ -261,12 +268,7 @@ def coral_broker(name, jade_agents, coral_robots, args):
                 stderr=subprocess.DEVNULL, text=True))
         r = subprocess.run([coral, "demo", "--broker-df", f"df@jadeplat,{jade.url}", "--http",
                             f"127.0.0.1:{free_port()}"], capture_output=True, text=True, timeout=180)
-        brokers = subprocess.run(
-            [coral, "acl", "send", "--to", f"df@jadeplat,{jade.url}", "--protocol", "fipa-request", "--language",
-             "fipa-sl0", "--ontology", "FIPA-Agent-Management", "--content",
-             "((action (agent-identifier :name df@jadeplat) (search (df-agent-description :services "
-             "(set (service-description :type broker))) (search-constraints :max-results -1))))"],
-            capture_output=True, text=True, timeout=30).stdout
+        brokers = search_text(coral, "df@jadeplat", jade.url, "broker", 0)
     finally:
         for p in robots:
             p.stdin.close()
@@ -277,9 +279,9 @@ def coral_broker(name, jade_agents, coral_robots, args):
         times = [float(m.group(1)) for m in re.finditer(rf"^\s*([\d.]+) s  {task}: \S+ inform", r.stdout, re.M)]
         return f"{max(times):.1f} s" if len(times) == 2 else "-"
     result = re.search(r"^mission (succeeded|FAILED): (.*)$", r.stdout, re.M)
-    ok = r.returncode == 0 and "broker@coral" not in brokers
+    ok = r.returncode == 0 and "broker@coral-broker" not in brokers
     print(f"| {name} | {result.group(1) if result else 'no result'} ({result.group(2) if result else r.stderr[-200:]}) "
-          f"| {last('landmarks')} | {last('stations')} | {'no' if 'broker@coral' not in brokers else 'YES'} |")
+          f"| {last('landmarks')} | {last('stations')} | {'no' if 'broker@coral-broker' not in brokers else 'YES'} |")
     return ok
 
 
@@ -399,17 +401,6 @@ def contract_net(args, n=8):
               f"{'ok' if ok else 'FAILED ' + why} |")
         good = good and ok
     return good
-
-
-def search_text(coral, df, url, service, depth):
-    """The names in df's answer to a search for `service` with max-depth `depth` (coral acl send)."""
-    r = subprocess.run([coral, "acl", "send", "--to", f"{df},{url}", "--protocol", "fipa-request", "--language",
-                        "fipa-sl0", "--ontology", "FIPA-Agent-Management", "--timeout", "20", "--content",
-                        f"((action (agent-identifier :name {df}) (search (df-agent-description :services "
-                        f"(set (service-description :type {service}))) (search-constraints :max-results -1 "
-                        f":max-depth {depth}))))"], capture_output=True, text=True, timeout=60)
-    names = re.findall(r":name ([\w-]+@[\w-]+) :addresses", r.stdout.replace('\\"', '"'))
-    return sorted({n for n in names if not n.startswith(("df@", "sender@"))})  # the answer's own AIDs
 
 
 def federation(args):

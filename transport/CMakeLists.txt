@@ -46,5 +46,5 @@ set_target_properties(permissions_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CM
 # DF register / search / deregister round trips to any platform's DF (bench/remote_df_bench.cc,
 # tools/jade_thesis.py; issue 29).
 add_executable(remote_df_bench ${PROJECT_SOURCE_DIR}/bench/remote_df_bench.cc)
-target_link_libraries(remote_df_bench PRIVATE coral_transport)
+target_link_libraries(remote_df_bench PRIVATE coral_transport coral_transport_testing)
 set_target_properties(remote_df_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

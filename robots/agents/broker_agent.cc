@@ -38,19 +38,27 @@ platform::DfAgentDescription broker_description(const platform::Agent& agent) {
 }
 }  // namespace
 
-void register_broker_service(platform::Agent& agent) {
-  agent.send(platform::df_register_request(agent.platform().df_aid(), broker_description(agent)));
-}
-
-std::unique_ptr<platform::RemoteDfRegistration> remote_broker_registration(
-    const platform::Agent& agent, const acl::AgentId& df,
-    std::function<void(const std::string&)> on_event, std::function<void()> on_finished) {
+platform::RemoteDfRegistration* register_broker(platform::Agent& agent,
+                                                const std::optional<acl::AgentId>& remote_df,
+                                                std::function<void(const std::string&)> on_event,
+                                                std::function<void()> on_left) {
+  if (!remote_df) {
+    agent.send(platform::df_register_request(agent.platform().df_aid(), broker_description(agent)));
+    return nullptr;
+  }
   platform::RemoteDfOptions options;
-  options.df = df;
+  options.df = *remote_df;
   options.description = broker_description(agent);
   options.description.name = {};  // the agent's AID with its platform's addresses
-  return std::make_unique<platform::RemoteDfRegistration>(options, std::move(on_event),
-                                                          std::move(on_finished));
+  return static_cast<platform::RemoteDfRegistration*>(
+      agent.add_behaviour(std::make_unique<platform::RemoteDfRegistration>(
+          options, std::move(on_event), std::move(on_left))));
+}
+
+std::string found_robots_line(const std::vector<acl::AgentId>& robots, const std::string& df) {
+  std::string names;
+  for (const auto& r : robots) names += (names.empty() ? "" : ", ") + r.name;
+  return "found " + std::to_string(robots.size()) + " robots in " + df + ": " + names;
 }
 
 acl::AgentId BrokerAgent::df() const {
@@ -62,17 +70,12 @@ void BrokerAgent::event(const std::string& line) const {
 }
 
 void BrokerAgent::setup() {
-  if (config_.remote_df) {
-    registration_ =
-        static_cast<platform::RemoteDfRegistration*>(add_behaviour(remote_broker_registration(
-            *this, *config_.remote_df, [this](const std::string& line) { event(line); },
-            [this] {
-              registration_ = nullptr;
-              if (finished_ && on_finished_) on_finished_(outcome_);
-            })));
-  } else {
-    register_broker_service(*this);
-  }
+  registration_ = register_broker(
+      *this, config_.remote_df, [this](const std::string& line) { event(line); },
+      [this] {
+        registration_ = nullptr;
+        if (finished_ && on_finished_) on_finished_(outcome_);
+      });
 
   // Search until enough robots are registered.
   struct Search : platform::TickerBehaviour {
@@ -132,9 +135,7 @@ void BrokerAgent::search_result(const acl::AclMessage& inform) {
   found.resize(static_cast<std::size_t>(config_.robots));
   robots_ = found;
   searching_ = false;
-  std::string names;
-  for (const auto& r : robots_) names += (names.empty() ? "" : ", ") + r.name;
-  event("found " + std::to_string(robots_.size()) + " robots in " + df().name + ": " + names);
+  event(found_robots_line(robots_, df().name));
   start_task(0);
 }
 

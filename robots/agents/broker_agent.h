@@ -50,14 +50,18 @@ struct MissionOutcome {
   std::vector<std::string> robots;  ///< the robot agents used (full names)
 };
 
-/// Registers `agent` with the DF as the `broker` service of the mission's ontology.
-void register_broker_service(platform::Agent& agent);
+/// Registers `agent` as the `broker` service of the mission's ontology: with this platform's DF,
+/// or, given `remote_df`, with that one, kept by a RemoteDfRegistration the agent runs, which is
+/// returned (nullptr for this platform's DF) so that the broker can deregister() at its end;
+/// `on_event` gets its lines, `on_left` is called once it has ended. Call it on the agent's
+/// thread (its setup()).
+platform::RemoteDfRegistration* register_broker(platform::Agent& agent,
+                                                const std::optional<acl::AgentId>& remote_df,
+                                                std::function<void(const std::string&)> on_event,
+                                                std::function<void()> on_left);
 
-/// A broker's registration in another platform's DF (BrokerConfig::remote_df), as the `broker`
-/// service of the mission's ontology; `on_event` gets its lines, `on_finished` says it ended.
-std::unique_ptr<platform::RemoteDfRegistration> remote_broker_registration(
-    const platform::Agent& agent, const acl::AgentId& df,
-    std::function<void(const std::string&)> on_event, std::function<void()> on_finished);
+/// The timeline's line for the robots a broker found in `df`: "found 2 robots in df@P: a, b".
+std::string found_robots_line(const std::vector<acl::AgentId>& robots, const std::string& df);
 
 /// The broker agent.
 class BrokerAgent : public platform::Agent {

@@ -42,20 +42,15 @@ acl::AgentId FleetBrokerAgent::df() const {
 }
 
 void FleetBrokerAgent::setup() {
-  if (config_.remote_df) {
-    registration_ =
-        static_cast<platform::RemoteDfRegistration*>(add_behaviour(remote_broker_registration(
-            *this, *config_.remote_df,
-            [this](const std::string& line) {
-              if (config_.on_event) config_.on_event(line);
-            },
-            [this] {
-              registration_ = nullptr;
-              if (finished_ && on_finished_) on_finished_(outcome_);
-            })));
-  } else {
-    register_broker_service(*this);
-  }
+  registration_ = register_broker(
+      *this, config_.remote_df,
+      [this](const std::string& line) {
+        if (config_.on_event) config_.on_event(line);
+      },
+      [this] {
+        registration_ = nullptr;
+        if (finished_ && on_finished_) on_finished_(outcome_);
+      });
   AclMessage subscribe(Performative::kSubscribe);
   subscribe.receivers = {platform().ams_aid()};
   subscribe.protocol = "fipa-subscribe";
@@ -184,12 +179,7 @@ void FleetBrokerAgent::search_result(const AclMessage& inform) {
   if (all) found.resize(static_cast<std::size_t>(config_.robots));
   robots_ = found;
   searching_ = false;
-  if (config_.on_event) {
-    std::string names;
-    for (const auto& r : robots_) names += (names.empty() ? "" : ", ") + r.name;
-    config_.on_event("found " + std::to_string(robots_.size()) + " robots in " + df().name + ": " +
-                     names);
-  }
+  if (config_.on_event) config_.on_event(found_robots_line(robots_, df().name));
   results_deadline_ = clock().now() + config_.result_deadline;
   start_round();
 }
