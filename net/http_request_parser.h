@@ -41,6 +41,8 @@ struct HttpRequest {
   std::vector<std::pair<std::string, std::string>> headers;  ///< in order, as sent
   std::string body;
   std::string remote;  ///< the peer's address, "ip:port" (set by the server)
+  /// Over TLS, the subject (RFC 4514) of the client's trusted certificate; empty without one.
+  std::string subject;
 
   /// The value of the first header named `name` (case-insensitive); empty if none.
   std::string_view header(std::string_view name) const;

@@ -84,6 +84,7 @@ struct HttpStream::Shared {
   std::vector<std::pair<std::uint64_t, HttpResponse>> responses;
   std::vector<std::pair<std::uint64_t, std::string>> writes;
   std::vector<std::uint64_t> closes;
+  std::vector<std::pair<std::uint64_t, TlsSession::Status>> handshakes;
   // Under `mutex`.
   void wake() {
     std::uint64_t one = 1;
@@ -118,7 +119,7 @@ void HttpStream::close() {
 
 namespace {
 
-enum class Phase { kReading, kHandling, kWriting, kStreaming, kDraining };
+enum class Phase { kHandshaking, kReading, kHandling, kWriting, kStreaming, kDraining };
 
 struct Connection {
   std::uint64_t id = 0;
@@ -140,6 +141,10 @@ struct Connection {
   std::uint32_t interest = 0;
   std::shared_ptr<HttpStream> stream;
   std::function<void(std::shared_ptr<HttpStream>)> open_stream;
+  std::unique_ptr<TlsSession> tls;
+  std::string subject;           // of the client's certificate (TLS)
+  bool read_wants_write = false;  // TLS: a read waits for the socket to take bytes
+  bool close_pending = false;     // closed by the client while a handshake thread had it
   explicit Connection(HttpLimits limits) : parser(limits) {}
 };
 
@@ -172,12 +177,15 @@ struct HttpServer::Loop {
   std::mutex jobs_mutex;
   std::condition_variable jobs_ready;
   std::deque<std::pair<std::uint64_t, HttpRequest>> jobs;
+  std::vector<std::thread> shakers;
+  std::condition_variable shakes_ready;
+  std::deque<std::pair<std::uint64_t, TlsSession*>> shakes;  // under jobs_mutex
   std::unordered_map<std::uint64_t, std::unique_ptr<Connection>> connections;
   std::unordered_map<int, std::uint64_t> by_fd;
   std::uint64_t next_id = 1;
   struct Counters {
     std::atomic<std::uint64_t> accepted{0}, requests{0}, refused{0}, timed_out{0}, evicted{0},
-        turned_away{0};
+        turned_away{0}, handshakes{0}, tls_failed{0};
     std::atomic<std::size_t> open{0};
   } counters;
 
@@ -257,7 +265,8 @@ struct HttpServer::Loop {
               "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: "
               "40\r\nConnection: close\r\n\r\ntoo many connections open; retry later\r\n";
           ++counters.turned_away;  // Counted first, as the eviction below.
-          [[maybe_unused]] auto n = ::send(fd, kBusy.data(), kBusy.size(), MSG_NOSIGNAL);
+          if (!options.tls)  // A TLS client would read it as garbage: it only sees the close.
+            [[maybe_unused]] auto n = ::send(fd, kBusy.data(), kBusy.size(), MSG_NOSIGNAL);
           ::close(fd);
           continue;
         }
@@ -270,6 +279,7 @@ struct HttpServer::Loop {
       c->id = next_id++;
       c->fd = fd;
       c->remote = address_of(address);
+      if (options.tls) c->tls = std::make_unique<TlsSession>(options.tls, fd);
       c->phase_start = c->progress = Clock::now();
       c->interest = EPOLLIN;
       epoll_event e{};
@@ -284,11 +294,113 @@ struct HttpServer::Loop {
 
   // ---- reading ----
 
+  // Reads what the client sent: > 0 bytes, 0 when it went (or reset, or its TLS failed), -1 when
+  // nothing is there yet.
+  ssize_t receive(Connection& c, char* buffer, std::size_t size) {
+    if (!c.tls) {
+      ssize_t n = ::recv(c.fd, buffer, size, 0);
+      if (n >= 0) return n;
+      return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR ? -1 : 0;
+    }
+    auto r = c.tls->read(buffer, size);
+    switch (r.status) {
+      case TlsSession::Status::kDone:
+        return static_cast<ssize_t>(r.bytes);
+      case TlsSession::Status::kWantRead:
+        return -1;
+      case TlsSession::Status::kWantWrite:  // A key update to answer: read again when writable.
+        c.read_wants_write = true;
+        set_interest(c, c.interest | EPOLLOUT);
+        return -1;
+      case TlsSession::Status::kFailed:
+        ++counters.tls_failed;
+        return 0;
+      case TlsSession::Status::kClosed:
+        return 0;
+    }
+    return 0;
+  }
+
+  // Writes some of `data`: the bytes written (0: try again at once), -1 when the socket is full,
+  // -2 when the connection failed.
+  ssize_t transmit(Connection& c, const char* data, std::size_t size) {
+    if (!c.tls) {
+      ssize_t n = ::send(c.fd, data, size, MSG_NOSIGNAL);
+      if (n >= 0) return n;
+      if (errno == EINTR) return 0;
+      return errno == EAGAIN || errno == EWOULDBLOCK ? -1 : -2;
+    }
+    auto r = c.tls->write(data, size);
+    switch (r.status) {
+      case TlsSession::Status::kDone:
+        return static_cast<ssize_t>(r.bytes);
+      case TlsSession::Status::kWantWrite:
+      case TlsSession::Status::kWantRead:
+        return -1;
+      default:
+        return -2;
+    }
+  }
+
+  // ---- TLS handshakes, on their own threads ----
+
+  void start_handshake(Connection& c) {
+    c.phase = Phase::kHandshaking;
+    set_interest(c, 0);
+    {
+      std::lock_guard lock(jobs_mutex);
+      shakes.emplace_back(c.id, c.tls.get());
+    }
+    shakes_ready.notify_one();
+  }
+
+  void handshake_done(std::uint64_t id, TlsSession::Status status) {
+    auto it = connections.find(id);
+    if (it == connections.end()) return;
+    Connection& c = *it->second;
+    c.phase = Phase::kReading;
+    if (c.close_pending) return close_connection(id);
+    switch (status) {
+      case TlsSession::Status::kDone:
+        ++counters.handshakes;
+        c.subject = c.tls->peer_subject();
+        set_interest(c, EPOLLIN);
+        return on_readable(c);  // The request may have come with the handshake's end.
+      case TlsSession::Status::kWantRead:
+        return set_interest(c, EPOLLIN);
+      case TlsSession::Status::kWantWrite:
+        return set_interest(c, EPOLLOUT);
+      default:
+        ++counters.tls_failed;
+        if (options.on_tls_failure) options.on_tls_failure(c.remote, c.tls->error());
+        return close_connection(id);
+    }
+  }
+
+  void shake() {
+    for (;;) {
+      std::pair<std::uint64_t, TlsSession*> job;
+      {
+        std::unique_lock lock(jobs_mutex);
+        shakes_ready.wait(lock, [&] { return stopping || !shakes.empty(); });
+        if (stopping) return;
+        job = shakes.front();
+        shakes.pop_front();
+      }
+      const auto status = job.second->handshake();
+      std::lock_guard lock(shared->mutex);
+      if (shared->stopped) return;
+      shared->handshakes.emplace_back(job.first, status);
+      shared->wake();
+    }
+  }
+
   void on_readable(Connection& c) {
+    if (c.tls && !c.tls->established()) return start_handshake(c);
     char buffer[64 << 10];
     for (;;) {
-      ssize_t n = ::recv(c.fd, buffer, sizeof buffer, 0);
-      if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
+      ssize_t n = receive(c, buffer, sizeof buffer);
+      if (n == 0) {
         close_connection(c.id);  // The client went (or reset).
         return;
       }
@@ -324,7 +436,7 @@ struct HttpServer::Loop {
     if (state == State::kBody && c.parser.expects_continue() && !c.continue_sent) {
       c.continue_sent = true;
       static constexpr std::string_view kContinue = "HTTP/1.1 100 Continue\r\n\r\n";
-      [[maybe_unused]] auto n = ::send(c.fd, kContinue.data(), kContinue.size(), MSG_NOSIGNAL);
+      [[maybe_unused]] auto n = transmit(c, kContinue.data(), kContinue.size());
     }
     if (state == State::kError) {
       ++counters.refused;
@@ -339,6 +451,7 @@ struct HttpServer::Loop {
       set_interest(c, 0);
       HttpRequest request = std::move(c.parser.request());
       request.remote = c.remote;
+      request.subject = c.subject;
       c.close_after = request.wants_close();
       c.head_request = request.method == "HEAD";
       {
@@ -382,16 +495,12 @@ struct HttpServer::Loop {
   // Writes what is queued; then goes on to the next request, drains, or waits for more.
   void flush(Connection& c) {
     while (c.out_offset < c.out.size()) {
-      ssize_t n =
-          ::send(c.fd, c.out.data() + c.out_offset, c.out.size() - c.out_offset, MSG_NOSIGNAL);
-      if (n < 0) {
-        if (errno == EAGAIN || errno == EWOULDBLOCK) {
-          set_interest(c, EPOLLOUT);
-          return;
-        }
-        if (errno == EINTR) continue;
-        return close_connection(c.id);
+      ssize_t n = transmit(c, c.out.data() + c.out_offset, c.out.size() - c.out_offset);
+      if (n == -1) {
+        set_interest(c, EPOLLOUT);
+        return;
       }
+      if (n < 0) return close_connection(c.id);
       c.out_offset += static_cast<std::size_t>(n);
       c.progress = Clock::now();
       if (c.stream) {
@@ -413,11 +522,14 @@ struct HttpServer::Loop {
     c.continue_sent = false;
     c.phase_start = Clock::now();
     set_interest(c, EPOLLIN);
-    if (!c.inbox.empty()) parse(c);  // A pipelined request.
+    if (!c.inbox.empty() && !parse(c)) return;  // A pipelined request.
+    // TLS may hold decrypted bytes the socket will not announce again.
+    if (c.phase == Phase::kReading && c.tls && c.tls->pending()) on_readable(c);
   }
 
   // Half-closes and drains (so the client reads our answer rather than a reset), then closes.
   void finish(Connection& c) {
+    if (c.tls) c.tls->shutdown();
     ::shutdown(c.fd, SHUT_WR);
     c.phase = Phase::kDraining;
     c.phase_start = Clock::now();
@@ -433,12 +545,15 @@ struct HttpServer::Loop {
     decltype(shared->responses) responses;
     decltype(shared->writes) writes;
     decltype(shared->closes) closes;
+    decltype(shared->handshakes) handshakes;
     {
       std::lock_guard lock(shared->mutex);
       responses.swap(shared->responses);
       writes.swap(shared->writes);
       closes.swap(shared->closes);
+      handshakes.swap(shared->handshakes);
     }
+    for (auto [id, status] : handshakes) handshake_done(id, status);
     for (auto& [id, response] : responses) {
       auto it = connections.find(id);
       if (it == connections.end()) continue;
@@ -488,6 +603,7 @@ struct HttpServer::Loop {
           if (now - c.phase_start > std::chrono::seconds(1)) close.push_back(id);
           break;
         case Phase::kHandling:
+        case Phase::kHandshaking:
           break;
       }
     }
@@ -545,11 +661,27 @@ struct HttpServer::Loop {
           if (ev & (EPOLLERR | EPOLLHUP)) close_connection(c.id);  // Its answer has nowhere to go.
           continue;
         }
+        if (c.phase == Phase::kHandshaking) {  // A handshake thread has its session: close later.
+          if (ev & (EPOLLERR | EPOLLHUP)) {
+            c.close_pending = true;
+            epoll_ctl(epoll_fd, EPOLL_CTL_DEL, c.fd, nullptr);
+            c.interest = 0;
+          }
+          continue;
+        }
+        if ((ev & EPOLLOUT) && c.read_wants_write) {
+          c.read_wants_write = false;
+          set_interest(c, c.interest & ~static_cast<std::uint32_t>(EPOLLOUT));
+          on_readable(c);
+          continue;
+        }
         if ((ev & EPOLLOUT) && (c.phase == Phase::kWriting || c.phase == Phase::kStreaming)) {
           flush(c);
           continue;
         }
-        if (ev & (EPOLLIN | EPOLLERR | EPOLLHUP)) on_readable(c);
+        // (A handshake that waited for the socket to take bytes goes on when it is writable.)
+        if ((ev & (EPOLLIN | EPOLLERR | EPOLLHUP)) || (c.tls && !c.tls->established()))
+          on_readable(c);
       }
       if (Clock::now() >= next_sweep) {
         sweep();
@@ -640,6 +772,9 @@ void HttpServer::start(const std::string& host, int port) {
   }
   for (int i = 0; i < std::max(1, options_.handler_threads); ++i)
     loop.workers.emplace_back([&loop] { loop.work(); });
+  if (options_.tls)
+    for (int i = 0; i < std::max(1, options_.handshake_threads); ++i)
+      loop.shakers.emplace_back([&loop] { loop.shake(); });
   loop.thread = std::thread([&loop] { loop.run(); });
 }
 
@@ -651,12 +786,14 @@ void HttpServer::stop() {
     loop.stopping = true;
   }
   loop.jobs_ready.notify_all();
+  loop.shakes_ready.notify_all();
   {
     std::lock_guard lock(loop.shared->mutex);
     loop.shared->wake();
   }
   if (loop.thread.joinable()) loop.thread.join();
   for (auto& worker : loop.workers) worker.join();
+  for (auto& shaker : loop.shakers) shaker.join();
   // A handler that was running has finished and handed its answer over: write it (a client whose
   // request was handled gets its answer — the ACC's 200 after it delivered the message — even
   // when the process stops because of what that message said). Requests not yet started get none.
@@ -677,7 +814,8 @@ void HttpServer::stop() {
 HttpServerStatistics HttpServer::statistics() const {
   if (!loop_) return {};
   const auto& c = loop_->counters;
-  return {c.accepted, c.requests, c.refused, c.timed_out, c.evicted, c.turned_away, c.open};
+  return {c.accepted,    c.requests,   c.refused,    c.timed_out, c.evicted,
+          c.turned_away, c.handshakes, c.tls_failed, c.open};
 }
 
 }  // namespace coral::net

@@ -24,6 +24,13 @@
 ///   set is a stream: the head is sent (no Content-Length, Connection: close), then `stream` is
 ///   called once (on the loop thread: it must only keep the HttpStream) and whatever the
 ///   stream's writer writes follows, until either side closes.
+/// - TLS (`tls` set, net/tls.h): the handshake runs on `handshake_threads` of its own, never on
+///   the loop, so a flood of handshakes costs the loop nothing while established connections are
+///   served; a handshake counts as the head of the first request: it must end within
+///   `header_timeout` of the accept, and a connection still shaking hands is, under the cap, one
+///   that said nothing yet. A failed handshake (an untrusted or missing client certificate,
+///   garbage, a truncated one) closes the connection and is counted; renegotiation is refused.
+///   A client's trusted certificate's subject reaches the handler as `HttpRequest::subject`.
 /// - Answers `Connection: close` when the client asks for it or after an error; otherwise keeps
 ///   the connection for the next request (pipelined requests are answered in order).
 
@@ -38,6 +45,7 @@
 #include <vector>
 
 #include "net/http_request_parser.h"
+#include "net/tls.h"
 
 namespace coral::net {
 
@@ -93,6 +101,12 @@ struct HttpServerOptions {
   std::size_t max_stream_backlog = 4 << 20;
   /// How often deadlines are checked.
   std::chrono::milliseconds tick{50};
+  /// Set: HTTPS (the context's certificate, key and trust; net/tls.h).
+  std::shared_ptr<TlsContext> tls;
+  /// Threads that run TLS handshakes (with `tls`).
+  int handshake_threads = 1;
+  /// Called (on the loop thread) when a TLS handshake fails: the client's address and why.
+  std::function<void(const std::string& remote, const std::string& error)> on_tls_failure;
 };
 
 /// Counters, for tests and benchmarks.
@@ -103,6 +117,8 @@ struct HttpServerStatistics {
   std::uint64_t timed_out = 0;    ///< closed by a deadline
   std::uint64_t evicted = 0;      ///< closed to make room under the cap
   std::uint64_t turned_away = 0;  ///< answered 503: the cap was full of busy connections
+  std::uint64_t handshakes = 0;   ///< TLS handshakes completed
+  std::uint64_t tls_failed = 0;   ///< TLS handshakes or sessions that failed (closed)
   std::size_t open = 0;
 };
 

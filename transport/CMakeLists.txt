@@ -20,7 +20,7 @@ coral_app_link(coral_transport)
 # Test helpers: a private Mosquitto broker on a free port (tests and benchmarks), HTTP peers that
 # speak exactly as JADE does.
 add_library(coral_transport_testing testing/mosquitto_broker.cc testing/jade_peer.cc)
-target_link_libraries(coral_transport_testing PUBLIC coral_core)
+target_link_libraries(coral_transport_testing PUBLIC coral_core PRIVATE coral_net_testing)
 
 coral_test(transport_test CONCURRENT SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_test.cc
            http_mtp/http_mtp_test.cc http_mtp/http_client_test.cc http_mtp/remote_df_test.cc

@@ -46,27 +46,22 @@ bool RawConnection::send(std::string_view bytes) {
   return true;
 }
 
-namespace {
-
-// Whether `text` holds a whole response: its head and as much body as Content-Length says.
-bool complete(const std::string& text) {
+bool response_complete(const std::string& text) {
   std::size_t end = text.find("\r\n\r\n");
   if (end == std::string::npos) return false;
   std::string head = text.substr(0, end);
   for (auto& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (head.rfind("http/1.1 100", 0) == 0) return complete(text.substr(end + 4));
+  if (head.rfind("http/1.1 100", 0) == 0) return response_complete(text.substr(end + 4));
   std::size_t at = head.find("content-length:");
   if (at == std::string::npos) return false;  // Runs to the close.
   std::size_t length = std::stoul(head.substr(at + 15));
   return text.size() >= end + 4 + length;
 }
 
-}  // namespace
-
 std::optional<std::string> RawConnection::read_response(std::chrono::milliseconds timeout) {
   const auto deadline = Clock::now() + timeout;
   std::string text;
-  while (!complete(text)) {
+  while (!response_complete(text)) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     if (left <= 0) break;

@@ -36,6 +36,9 @@ class RawConnection {
   int fd_ = -1;
 };
 
+/// Whether `text` holds one whole response: its head and as much body as Content-Length says.
+bool response_complete(const std::string& text);
+
 /// The status code of a response ("HTTP/1.1 200 OK…" → 200); 0 if it is none.
 int status_of(std::string_view response);
 

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "net/testing/test_pki.h"
 
 namespace coral::transport::testing {
 namespace {
@@ -27,37 +28,6 @@ bool accepts_connections(int port) {
   bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
   ::close(fd);
   return ok;
-}
-
-void run(const std::string& command, const std::string& what) {
-  core::require(std::system((command + " >/dev/null 2>&1").c_str()) == 0,
-                what + " failed: " + command, "install openssl with scripts/setup");
-}
-
-// A CA, a server certificate for 127.0.0.1/localhost and a client certificate signed by it, and
-// a second, unrelated CA; EC keys, valid for a day.
-void make_certificates(const std::string& dir) {
-  const std::string ssl = "openssl ";
-  for (const char* ca : {"ca", "other-ca"})
-    run(ssl +
-            "req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 -subj "
-            "/CN=coral-test-" +
-            ca + " -keyout " + dir + "/" + ca + ".key -out " + dir + "/" + ca + ".crt",
-        "making the test CA");
-  {
-    std::ofstream ext(dir + "/server.ext");
-    ext << "subjectAltName=IP:127.0.0.1,DNS:localhost\n";
-  }
-  for (const char* who : {"server", "client"}) {
-    std::string base = dir + "/" + who;
-    run(ssl + "req -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -subj /CN=" + who +
-            " -keyout " + base + ".key -out " + base + ".csr",
-        "making a test certificate request");
-    run(ssl + "x509 -req -in " + base + ".csr -CA " + dir + "/ca.crt -CAkey " + dir +
-            "/ca.key -CAcreateserial -days 1 -out " + base + ".crt" +
-            (std::string(who) == "server" ? " -extfile " + dir + "/server.ext" : ""),
-        "signing a test certificate");
-  }
 }
 
 }  // namespace
@@ -106,7 +76,7 @@ MosquittoBroker::MosquittoBroker(BrokerOptions options) : options_(std::move(opt
     core::require(std::system(command.c_str()) == 0, "mosquitto_passwd failed");
   }
   if (options_.tls) {
-    make_certificates(directory_);
+    net::testing::make_test_pki(directory_);
     config << "cafile " << directory_ << "/ca.crt\ncertfile " << directory_
            << "/server.crt\nkeyfile " << directory_ << "/server.key\n"
            << "require_certificate " << (options_.require_client_certificate ? "true" : "false")
