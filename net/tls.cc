@@ -158,6 +158,7 @@ std::shared_ptr<TlsContext> TlsContext::make(const TlsFiles& files, bool server)
                       "give both --tls-cert and --tls-key, or neither");
   std::shared_ptr<TlsContext> context(new TlsContext());
   context->server_ = server;
+  context->require_peer_ = server && files.require_peer;
   SSL_CTX* ctx = SSL_CTX_new(server ? TLS_server_method() : TLS_client_method());
   if (ctx == nullptr) throw core::Error("cannot make a TLS context: " + openssl_errors());
   context->ctx_ = ctx;
@@ -268,7 +269,15 @@ TlsSession::Status TlsSession::status_of(int ret, bool handshaking) {
                      : who + " is not trusted: " + X509_verify_cert_error_string(verified);
         ERR_clear_error();
       } else {
-        error_ = (handshaking ? "the TLS handshake failed: " : "TLS failed: ") + openssl_errors();
+        const int reason = ERR_GET_REASON(ERR_peek_error());
+        const bool ours = reason == SSL_R_SSLV3_ALERT_BAD_CERTIFICATE ||
+                          reason == SSL_R_TLSV13_ALERT_CERTIFICATE_REQUIRED ||
+                          reason == SSL_R_TLSV1_ALERT_UNKNOWN_CA ||
+                          reason == SSL_R_SSLV3_ALERT_CERTIFICATE_UNKNOWN;
+        error_ = (ours ? "the peer refused this side's certificate (or that it showed none): "
+                       : handshaking ? "the TLS handshake failed: "
+                                     : "TLS failed: ") +
+                 openssl_errors();
       }
       return Status::kFailed;
     }

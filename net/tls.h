@@ -54,6 +54,8 @@ class TlsContext {
   TlsContext& operator=(const TlsContext&) = delete;
 
   bool is_server() const { return server_; }
+  /// A server that refuses clients without a trusted certificate.
+  bool requires_peer() const { return require_peer_; }
   /// Whether the peer's certificate is checked against a friend list.
   bool has_friends() const;
   /// Whether the peer's certificate is checked against CAs (a client also checks the host name).
@@ -70,6 +72,7 @@ class TlsContext {
   static std::shared_ptr<TlsContext> make(const TlsFiles& files, bool server);
   SSL_CTX* ctx_ = nullptr;
   bool server_ = false;
+  bool require_peer_ = false;
   bool has_ca_ = false;
   std::string own_subject_;
   std::unique_ptr<Friends> friends_;

@@ -24,7 +24,7 @@ target_link_libraries(coral_transport_testing PUBLIC coral_core PRIVATE coral_ne
 
 coral_test(transport_test CONCURRENT SOURCES mqtt/mqtt_frame_test.cc mqtt/mqtt_container_test.cc
            http_mtp/http_mtp_test.cc http_mtp/http_client_test.cc http_mtp/remote_df_test.cc
-           http_mtp/df_federation_test.cc http_mtp/acc_permissions_test.cc
+           http_mtp/df_federation_test.cc http_mtp/acc_permissions_test.cc http_mtp/https_mtp_test.cc
            LIBS coral_transport coral_transport_testing coral_net_testing PahoMqttCpp::paho-mqttpp3
                 PkgConfig::CPP_HTTPLIB)
 

@@ -37,8 +37,7 @@ void make_test_pki(const std::string& dir) {
             ".csr",
         "making a test certificate request");
     run(ssl + "x509 -req -in " + base + ".csr -CA " + dir + "/ca.crt -CAkey " + dir +
-            "/ca.key -CAcreateserial -days 1 -out " + base + ".crt" +
-            (std::string(who) == "server" ? " -extfile " + names : ""),
+            "/ca.key -CAcreateserial -days 1 -out " + base + ".crt -extfile " + names,
         "signing a test certificate");
   }
   for (const char* who : {"friend", "stranger"})

@@ -6,7 +6,8 @@
 /// Files (`.crt` PEM certificate, `.key` PEM key):
 /// - `ca`, `other-ca`: two unrelated self-signed CAs;
 /// - `server`: signed by `ca`, for 127.0.0.1 and localhost (subjectAltName), CN=server;
-/// - `client`: signed by `ca`, CN=client;
+/// - `client`: signed by `ca`, also for 127.0.0.1 and localhost (a platform's certificate is
+///   both its ACC's and its sender's), CN=client;
 /// - `friend`, `stranger`: self-signed, for 127.0.0.1 and localhost, CN=friend / CN=stranger
 ///   (a friend list holds `friend.crt`; `stranger` is on no list and signed by no CA).
 

@@ -264,7 +264,7 @@ std::string request_bytes(const HttpPost& r) {
 }  // namespace
 
 struct HttpClient::Loop {
-  enum class ConnState { kConnecting, kWriting, kReading, kIdle };
+  enum class ConnState { kConnecting, kHandshaking, kWriting, kReading, kIdle };
   struct Peer;
   struct Connection {
     int fd = -1;
@@ -276,10 +276,13 @@ struct HttpClient::Loop {
     bool reused = false;         // A response was read on it before.
     bool got_bytes = false;      // Bytes arrived since the current request was written.
     Clock::time_point deadline;  // Connect, response or idle deadline, by state.
+    std::unique_ptr<net::TlsSession> tls;
+    bool tls_wants_write = false;  // The handshake waits for the socket to take bytes.
   };
   struct Peer {
     std::string host;
     int port = 0;
+    bool tls = false;
     std::deque<std::unique_ptr<Job>> queue;
     std::vector<std::unique_ptr<Connection>> connections;
     std::set<std::string> busy_keys;
@@ -305,7 +308,82 @@ struct HttpClient::Loop {
   }
 
   std::string url_of(const Peer& p) const {
-    return "http://" + p.host + ":" + std::to_string(p.port);
+    return (p.tls ? "https://" : "http://") + p.host + ":" + std::to_string(p.port);
+  }
+
+  // The context of HTTPS peers: the options', else (made once) one that trusts the system's CAs.
+  const std::shared_ptr<net::TlsContext>& tls_context() {
+    if (!options.tls) options.tls = net::TlsContext::client({});
+    return options.tls;
+  }
+
+  // Bytes from the peer: > 0, 0 at EOF, -1 when none are there yet, -2 when the connection failed
+  // (`error` says why).
+  ssize_t receive(Connection& c, char* data, std::size_t size, std::string& error) {
+    if (!c.tls) {
+      for (;;) {
+        ssize_t n = ::recv(c.fd, data, size, 0);
+        if (n >= 0) return n;
+        if (errno == EINTR) continue;
+        if (errno == EAGAIN || errno == EWOULDBLOCK) return -1;
+        error = std::strerror(errno);
+        return -2;
+      }
+    }
+    auto r = c.tls->read(data, size);
+    switch (r.status) {
+      case net::TlsSession::Status::kDone:
+        return static_cast<ssize_t>(r.bytes);
+      case net::TlsSession::Status::kWantRead:
+      case net::TlsSession::Status::kWantWrite:
+        return -1;
+      case net::TlsSession::Status::kClosed:
+        return 0;
+      case net::TlsSession::Status::kFailed:
+        break;
+    }
+    error = c.tls->error();
+    return -2;
+  }
+
+  // Writes some bytes: how many, -1 when the socket is full, -2 when the connection failed.
+  ssize_t transmit(Connection& c, const char* data, std::size_t size, std::string& error) {
+    if (!c.tls) {
+      for (;;) {
+        ssize_t n = ::send(c.fd, data, size, MSG_NOSIGNAL);
+        if (n >= 0) return n;
+        if (errno == EINTR) continue;
+        if (errno == EAGAIN || errno == EWOULDBLOCK) return -1;
+        error = std::strerror(errno);
+        return -2;
+      }
+    }
+    auto r = c.tls->write(data, size);
+    if (r.status == net::TlsSession::Status::kDone) return static_cast<ssize_t>(r.bytes);
+    if (r.status == net::TlsSession::Status::kWantWrite ||
+        r.status == net::TlsSession::Status::kWantRead)
+      return -1;
+    error = c.tls->error();
+    return -2;
+  }
+
+  // Advances a TLS handshake; once done the request is written.
+  void shake(Peer& p, Connection& c) {
+    switch (c.tls->handshake()) {
+      case net::TlsSession::Status::kDone:
+        c.state = ConnState::kWriting;
+        c.tls_wants_write = false;
+        c.deadline = Clock::now() + options.response_timeout;
+        return on_writable(p, c);
+      case net::TlsSession::Status::kWantRead:
+        c.tls_wants_write = false;
+        return;
+      case net::TlsSession::Status::kWantWrite:
+        c.tls_wants_write = true;
+        return;
+      default:
+        return connection_failed(p, c, c.tls->error());
+    }
   }
 
   static void finish(std::unique_ptr<Job> job, const HttpOutcome& outcome) {
@@ -317,6 +395,8 @@ struct HttpClient::Loop {
   }
 
   void close_connection(Peer& p, Connection& c) {
+    if (c.tls && c.state == ConnState::kIdle) c.tls->shutdown();
+    c.tls.reset();
     if (c.fd >= 0) ::close(c.fd);
     c.fd = -1;
     auto it = std::find_if(p.connections.begin(), p.connections.end(),
@@ -372,8 +452,9 @@ struct HttpClient::Loop {
       connection_failed(p, c, std::strerror(err));
       return;
     }
-    c.state = rc == 0 ? ConnState::kWriting : ConnState::kConnecting;
-    c.deadline = Clock::now() + (rc == 0 ? options.response_timeout : options.connect_timeout);
+    const bool connected = rc == 0 && !p.tls;  // HTTPS shakes hands first (on_writable)
+    c.state = connected ? ConnState::kWriting : ConnState::kConnecting;
+    c.deadline = Clock::now() + (connected ? options.response_timeout : options.connect_timeout);
   }
 
   void start_request(Connection& c, std::unique_ptr<Job> job) {
@@ -419,18 +500,26 @@ struct HttpClient::Loop {
       socklen_t len = sizeof err;
       ::getsockopt(c.fd, SOL_SOCKET, SO_ERROR, &err, &len);
       if (err != 0) return connection_failed(p, c, std::strerror(err));
+      if (p.tls) {  // The connect deadline runs on through the handshake.
+        try {
+          c.tls = std::make_unique<net::TlsSession>(tls_context(), c.fd, p.host);
+        } catch (const std::exception& e) {
+          return connection_failed(p, c, e.what());
+        }
+        c.state = ConnState::kHandshaking;
+        return shake(p, c);
+      }
       c.state = ConnState::kWriting;
       c.deadline = Clock::now() + options.response_timeout;
     }
+    if (c.state == ConnState::kHandshaking) return shake(p, c);
     if (c.state != ConnState::kWriting || !c.job) return;
     const std::string& bytes = c.job->bytes;
     while (c.written < bytes.size()) {
-      ssize_t n = ::send(c.fd, bytes.data() + c.written, bytes.size() - c.written, MSG_NOSIGNAL);
-      if (n < 0) {
-        if (errno == EAGAIN || errno == EWOULDBLOCK) return;
-        if (errno == EINTR) continue;
-        return connection_failed(p, c, std::strerror(errno));
-      }
+      std::string error;
+      ssize_t n = transmit(c, bytes.data() + c.written, bytes.size() - c.written, error);
+      if (n == -1) return;
+      if (n < 0) return connection_failed(p, c, error);
       c.written += static_cast<std::size_t>(n);
     }
     c.state = ConnState::kReading;
@@ -439,14 +528,13 @@ struct HttpClient::Loop {
   }
 
   void on_readable(Peer& p, Connection& c) {
+    if (c.state == ConnState::kHandshaking) return shake(p, c);
     char chunk[16384];
     for (;;) {
-      ssize_t n = ::recv(c.fd, chunk, sizeof chunk, 0);
-      if (n < 0) {
-        if (errno == EAGAIN || errno == EWOULDBLOCK) break;
-        if (errno == EINTR) continue;
-        return connection_failed(p, c, std::strerror(errno));
-      }
+      std::string error;
+      ssize_t n = receive(c, chunk, sizeof chunk, error);
+      if (n == -1) break;
+      if (n < 0) return connection_failed(p, c, error);
       if (n == 0) {  // EOF.
         if (!c.job) return close_connection(p, c);
         if (c.reader.feed(c.in) == HttpResponseReader::State::kComplete ||
@@ -502,9 +590,11 @@ struct HttpClient::Loop {
   void on_deadline(Peer& p, Connection& c) {
     switch (c.state) {
       case ConnState::kConnecting:
+      case ConnState::kHandshaking:
         return connection_failed(
             p, c,
-            "no connection within " + std::to_string(options.connect_timeout.count()) + " ms");
+            std::string(c.state == ConnState::kHandshaking ? "no TLS handshake" : "no connection") +
+                " within " + std::to_string(options.connect_timeout.count()) + " ms");
       case ConnState::kWriting:
       case ConnState::kReading:
         return connection_failed(
@@ -525,10 +615,12 @@ struct HttpClient::Loop {
         while (!incoming.empty()) {
           std::unique_ptr<Job> job = std::move(incoming.front());
           incoming.pop_front();
-          std::string key = job->request.host + ":" + std::to_string(job->request.port);
+          std::string key = (job->request.tls ? "https://" : "http://") + job->request.host +
+                            ":" + std::to_string(job->request.port);
           Peer& p = peers[key];
           p.host = job->request.host;
           p.port = job->request.port;
+          p.tls = job->request.tls;
           p.queue.push_back(std::move(job));
         }
       }
@@ -541,7 +633,8 @@ struct HttpClient::Loop {
       for (auto& [key, p] : peers) {
         for (auto& c : p.connections) {
           short events = POLLIN;
-          if (c->state == ConnState::kConnecting || c->state == ConnState::kWriting)
+          if (c->state == ConnState::kConnecting || c->state == ConnState::kWriting ||
+              (c->state == ConnState::kHandshaking && c->tls_wants_write))
             events = POLLOUT | POLLIN;
           fds.push_back({c->fd, events, 0});
           owners.emplace_back(&p, c.get());

@@ -16,6 +16,9 @@
 ///   line, and what it sends after that (JADE's `<html>…</html>`, with no line end) is skipped up
 ///   to the next `HTTP/1.` status line; with `Connection: close` (or HTTP/1.0) the body runs to
 ///   EOF, as RFC 9112 §6.3 says.
+/// - HTTPS (`HttpPost::tls`): the connection shakes hands (net/tls.h, the options' `tls` context:
+///   its client certificate and whom it trusts; without one, the system's CAs) within
+///   `connect_timeout` of its start; a server that is not trusted fails the request, naming why.
 
 #include <chrono>
 #include <cstdint>
@@ -25,6 +28,8 @@
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "net/tls.h"
 
 namespace coral::transport::http_mtp {
 
@@ -42,6 +47,8 @@ struct HttpClientOptions {
   std::size_t max_header_bytes = 64 << 10;
   /// Largest response body read (bodies are only drained; the MTP ignores them).
   std::size_t max_body_bytes = 1 << 20;
+  /// HTTPS: this side's certificate and whom it trusts (none: the system's CAs, no certificate).
+  std::shared_ptr<net::TlsContext> tls;
 };
 
 /// One POST.
@@ -55,6 +62,8 @@ struct HttpPost {
   std::string body;
   /// Requests with the same key to the same peer are sent one at a time, in order.
   std::string ordering_key;
+  /// HTTPS.
+  bool tls = false;
 };
 
 /// What became of a POST.

@@ -13,7 +13,9 @@
 
 namespace coral::transport::http_mtp {
 
-std::string Endpoint::url() const { return "http://" + host + ":" + std::to_string(port) + "/acc"; }
+std::string Endpoint::url() const {
+  return (tls ? "https://" : "http://") + host + ":" + std::to_string(port) + "/acc";
+}
 
 Endpoint parse_endpoint(std::string_view text) {
   core::HostPort hp = core::parse_host_port(text, 1);
@@ -35,7 +37,8 @@ acl::AgentId parse_agent_address(const std::string& text) {
   while (!rest.empty()) {
     const auto next = rest.find(',');
     const std::string url = rest.substr(0, next);
-    if (!parse_url(url)) throw core::Error("\"" + url + "\" is not an http://HOST:PORT/PATH URL");
+    if (!parse_url(url))
+      throw core::Error("\"" + url + "\" is not an http://HOST:PORT/PATH or https:// URL");
     agent.addresses.push_back(url);
     rest = next == std::string::npos ? "" : rest.substr(next + 1);
   }
@@ -43,15 +46,21 @@ acl::AgentId parse_agent_address(const std::string& text) {
 }
 
 std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url) {
-  if (url.rfind("http://", 0) != 0) return std::nullopt;
-  url.remove_prefix(7);
+  Endpoint e;
+  if (url.rfind("https://", 0) == 0) {
+    e.tls = true;
+    url.remove_prefix(8);
+  } else if (url.rfind("http://", 0) == 0) {
+    url.remove_prefix(7);
+  } else {
+    return std::nullopt;
+  }
   size_t slash = url.find('/');
   std::string path = slash == std::string_view::npos ? "/" : std::string(url.substr(slash));
   std::string_view authority = url.substr(0, slash);
-  Endpoint e;
   size_t colon = authority.rfind(':');
   e.host = std::string(authority.substr(0, colon));
-  e.port = 80;
+  e.port = e.tls ? 443 : 80;
   if (colon != std::string_view::npos) {
     auto digits = authority.substr(colon + 1);
     auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), e.port);
@@ -110,6 +119,7 @@ class HttpMtp::Sender : public platform::MessageTransport {
       post.host = url->first.host;
       post.port = url->first.port;
       post.target = url->second;
+      post.tls = url->first.tls;
       post.body = encode(*job, boundary_counter_.fetch_add(1) + 1, post.headers);
       post.ordering_key = (job->message.sender ? job->message.sender->name : std::string()) + '\n' +
                           job->receiver.name;
@@ -123,7 +133,7 @@ class HttpMtp::Sender : public platform::MessageTransport {
       });
       return;
     }
-    report_failure(*job, job->errors.empty() ? "no http:// address" : job->errors);
+    report_failure(*job, job->errors.empty() ? "no http:// or https:// address" : job->errors);
   }
 
   std::string encode(const Job& job, std::uint64_t id,
@@ -165,7 +175,9 @@ HttpMtp::HttpMtp(platform::Platform& platform, Endpoint endpoint, HttpMtpOptions
     : platform_(platform),
       endpoint_(std::move(endpoint)),
       options_(options),
-      sender_(std::make_shared<Sender>(platform, options.client, options.permissions)) {}
+      sender_(std::make_shared<Sender>(platform, options.client, options.permissions)) {
+  endpoint_.tls = options_.server.tls != nullptr;
+}
 
 HttpMtp::~HttpMtp() { stop(); }
 
@@ -186,7 +198,8 @@ void HttpMtp::refuse(const acl::AclMessage& message, const acl::AgentId& receive
   platform_.send(platform::refusal(message, receiver, decision));
 }
 
-AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view body) {
+AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view body,
+                                 std::string_view subject) {
   auto read = read_acc_post(content_type, body);
   if (auto* refusal = std::get_if<AccResponse>(&read)) return *refusal;
   auto& [envelope, message] = std::get<AccPost>(read);
@@ -195,7 +208,8 @@ AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view
   for (const auto& target : targets) {
     auto agent = platform_.find_agent(target.name);
     if (agent && options_.permissions) {
-      const auto decision = options_.permissions->check(message, agent->local_name());
+      const auto decision =
+          options_.permissions->check(message, agent->local_name(), std::string(subject));
       if (!decision.allowed) {
         refuse(message, agent->aid(), decision);
         continue;
@@ -224,7 +238,7 @@ net::HttpResponse HttpMtp::serve(const net::HttpRequest& request) {
     r.headers.emplace_back("Allow", "POST");
     return r;
   }
-  AccResponse r = handle_post(request.header("Content-Type"), request.body);
+  AccResponse r = handle_post(request.header("Content-Type"), request.body, request.subject);
   if (r.status != 200)
     spdlog::warn("http: refused a POST to /acc from {}: {}", request.remote, r.message);
   // A body whose last line ends: JADE's client reads the answer by lines and never reads a body,
@@ -233,6 +247,24 @@ net::HttpResponse HttpMtp::serve(const net::HttpRequest& request) {
 }
 
 void HttpMtp::start() {
+  if (options_.server.tls && !options_.server.on_tls_failure) {
+    // Why a peer could not connect (not on the friend list, no certificate…), at most one line a
+    // second so that a flood of bad handshakes does not flood the log.
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+    auto quiet = std::make_shared<std::uint64_t>(0);
+    options_.server.on_tls_failure = [last, quiet](const std::string& remote,
+                                                   const std::string& why) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - *last < std::chrono::seconds(1)) {
+        ++*quiet;
+        return;
+      }
+      spdlog::warn("ACC: refused the TLS client {}: {}{}", remote, why,
+                   *quiet ? " (and " + std::to_string(*quiet) + " more since the last line)" : "");
+      *last = now;
+      *quiet = 0;
+    };
+  }
   server_ = std::make_unique<net::HttpServer>(
       [this](const net::HttpRequest& request) { return serve(request); }, options_.server);
   try {
@@ -244,11 +276,12 @@ void HttpMtp::start() {
   endpoint_.port = server_->port();  // Port 0 asked for any free one: the address names it.
   const std::string& host = endpoint_.host;
   const bool loopback = host == "localhost" || host == "::1" || host.starts_with("127.");
-  if (!loopback) {
+  const auto& tls = options_.server.tls;
+  if (!loopback && !(tls && tls->requires_peer())) {
     spdlog::warn(
-        "the ACC at {} is plain HTTP and unauthenticated: any host that reaches it can send its "
-        "agents messages{}",
-        address(),
+        "the ACC at {} is {} and unauthenticated: any host that reaches it can send its agents "
+        "messages{}",
+        address(), tls ? "HTTPS without required client certificates" : "plain HTTP",
         options_.permissions ? "; --permissions decides what they may send"
                              : " (--permissions limits who may command which agent)");
   }

@@ -33,13 +33,14 @@ namespace coral::transport::http_mtp {
 struct Endpoint {
   std::string host;
   int port = 0;
-  /// http://host:port/acc.
+  bool tls = false;
+  /// http://host:port/acc, or https:// with `tls`.
   std::string url() const;
 };
 
 /// Parses "HOST:PORT" (port 1..65535); throws core::Error naming the text.
 Endpoint parse_endpoint(std::string_view text);
-/// Parses an ACC URL "http://host[:port]/path"; nullopt if it is not one.
+/// Parses an ACC URL "http://host[:port]/path" or "https://…" (`tls`); nullopt if it is not one.
 std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url);
 /// Parses "NAME@PLATFORM,URL[,URL…]" — an agent with the ACC addresses that reach it, as
 /// `coral acl send --to` and `coral robot --jade-df` take it (e.g.
@@ -51,7 +52,9 @@ struct HttpMtpOptions {
   /// The sender's.
   HttpClientOptions client;
   /// The ACC's server: limits, deadlines, connection cap (net/http_server.h). A request is at
-  /// most 16 MiB by default; JADE keeps its connections alive, so idle ones stay 15 s.
+  /// most 16 MiB by default; JADE keeps its connections alive, so idle ones stay 15 s. With
+  /// `server.tls` the ACC is https://HOST:PORT/acc; `client.tls` is what the sender shows and
+  /// trusts when it POSTs to https:// addresses (JADE's HTTPS MTP among them).
   net::HttpServerOptions server;
   /// Set: who may send what to which local agent (platform/permissions.h); a message it does not
   /// permit is answered refuse and never delivered.
@@ -69,17 +72,20 @@ class HttpMtp {
 
   /// Binds (port 0: any free port, then named by address()) and starts serving; throws
   /// core::Error if the address cannot be bound.
-  /// On an address that is not loopback it warns (the log) that the ACC is unauthenticated.
+  /// On an address that is not loopback it warns (the log) when the ACC is unauthenticated:
+  /// plain HTTP, or HTTPS without required client certificates.
   void start();
   /// Stops serving and sending.
   void stop();
-  /// The ACC URL, http://host:port/acc.
+  /// The ACC URL, http://host:port/acc (https:// over TLS).
   std::string address() const { return endpoint_.url(); }
   /// The MessageTransport to plug into the Platform (sends to http:// addresses).
   std::shared_ptr<platform::MessageTransport> transport();
 
   /// Handles one POST to the ACC (what the server calls; public for tests).
-  AccResponse handle_post(std::string_view content_type, std::string_view body);
+  /// `subject` is the client certificate's (TLS), for the permissions' `subject:` rules.
+  AccResponse handle_post(std::string_view content_type, std::string_view body,
+                          std::string_view subject = {});
 
   /// Messages POSTed to peers with a 2xx answer.
   std::uint64_t sent_count() const;

@@ -17,10 +17,10 @@ struct HttpPlatform {
   http_mtp::HttpMtp mtp;  ///< declared after the platform: stopped before it goes
 
   /// The platform `name` with one scheduler thread, its ACC at endpoint.url() (on `port`; 0: a
-  /// free one) with `mtp_options`.
+  /// free one) with `mtp_options` (https:// with `mtp_options.server.tls`).
   explicit HttpPlatform(const std::string& name, int port = 0,
                         http_mtp::HttpMtpOptions mtp_options = {})
-      : endpoint{"127.0.0.1", port ? port : free_port()},
+      : endpoint{"127.0.0.1", port ? port : free_port(), mtp_options.server.tls != nullptr},
         platform(options(name, endpoint)),
         mtp(platform, endpoint, std::move(mtp_options)) {
     mtp.start();

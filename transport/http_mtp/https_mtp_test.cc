@@ -1,0 +1,114 @@
+// The HTTP MTP over TLS (issue 33, part 1), platform to platform over real sockets with a
+// throw-away PKI: a request→inform between two HTTPS ACCs that require each other's client
+// certificates; a friend list that lets one platform in and keeps a stranger out (whose agent
+// hears the AMS failure naming why); and a permission rule on the client certificate's subject.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "net/testing/test_pki.h"
+#include "platform/permissions.h"
+#include "platform/test_util.h"
+#include "transport/testing/http_platform.h"
+
+namespace coral::transport::http_mtp {
+namespace {
+
+using namespace std::chrono_literals;
+using net::testing::TestPki;
+using platform::testing::collect_into;
+using platform::testing::Inbox;
+using platform::testing::LambdaAgent;
+using testing::HttpPlatform;
+
+const TestPki& pki() {
+  static TestPki instance;
+  return instance;
+}
+
+// An ACC that shows `name`'s certificate and trusts `ca` / `friends` (files of the test PKI),
+// requiring client certificates; its sender shows the same certificate.
+HttpMtpOptions tls_as(const std::string& name, const std::string& ca, const std::string& friends) {
+  net::TlsFiles files{pki().crt(name), pki().key(name), ca.empty() ? "" : pki().crt(ca),
+                      friends.empty() ? "" : pki().crt(friends), true};
+  HttpMtpOptions options;
+  options.server.tls = net::TlsContext::server(files);
+  files.require_peer = false;
+  options.client.tls = net::TlsContext::client(files);
+  return options;
+}
+
+// robot0 on `platform`, answering every request with an inform.
+void add_robot(HttpPlatform& at) {
+  at.platform.create_agent<LambdaAgent>("robot0", [](platform::Agent& agent) {
+    agent.add_behaviour(std::make_unique<platform::LambdaCyclic>([&agent](platform::Behaviour& b) {
+      auto m = agent.receive();
+      if (!m) return b.block();
+      agent.send(m->create_reply(acl::Performative::kInform));
+    }));
+  });
+}
+
+acl::AclMessage ask(HttpPlatform& from, HttpPlatform& to, const std::string& name) {
+  Inbox inbox;
+  auto client = from.platform.create_agent<LambdaAgent>(name, collect_into(inbox));
+  acl::AclMessage request(acl::Performative::kRequest);
+  request.sender = client->aid();
+  request.receivers = {acl::AgentId("robot0@" + to.platform.name(), {to.endpoint.url()})};
+  request.content = "drive";
+  request.conversation_id = name;
+  from.platform.send(request);
+  EXPECT_TRUE(inbox.wait_for(1, 15s)) << name;
+  auto messages = inbox.messages();
+  return messages.empty() ? acl::AclMessage(acl::Performative::kNotUnderstood) : messages[0];
+}
+
+TEST(HttpsMtp, RequestAndInformBetweenTwoAccsThatRequireClientCertificates) {
+  HttpPlatform robots("R", 0, tls_as("server", "ca", "")), broker("B", 0, tls_as("client", "ca", ""));
+  ASSERT_EQ(robots.endpoint.url().rfind("https://127.0.0.1:", 0), 0u);
+  add_robot(robots);
+  const auto answer = ask(broker, robots, "b1");
+  EXPECT_EQ(answer.performative, acl::Performative::kInform);  // came back over B's HTTPS ACC
+  EXPECT_EQ(robots.mtp.server_statistics().handshakes, 1u);
+  EXPECT_EQ(broker.mtp.server_statistics().handshakes, 1u);
+  // Kept alive: the second round trip needs no handshake.
+  EXPECT_EQ(ask(broker, robots, "b2").performative, acl::Performative::kInform);
+  EXPECT_EQ(robots.mtp.server_statistics().handshakes, 1u);
+}
+
+TEST(HttpsMtp, AFriendListLetsItsFriendInAndAStrangerHearsWhyNot) {
+  // R trusts only the friend's certificate; both callers trust R's through its CA.
+  HttpPlatform robots("R", 0, tls_as("server", "", "friend"));
+  HttpPlatform pal("P", 0, tls_as("friend", "ca", "server")),
+      stranger("S", 0, tls_as("stranger", "ca", "server"));
+  add_robot(robots);
+  EXPECT_EQ(ask(pal, robots, "p1").performative, acl::Performative::kInform);
+  const auto refused = ask(stranger, robots, "s1");
+  EXPECT_EQ(refused.performative, acl::Performative::kFailure);
+  EXPECT_NE(refused.content.find("https://127.0.0.1:"), std::string::npos) << refused.content;
+  EXPECT_NE(refused.content.find("the peer refused this side's certificate"), std::string::npos)
+      << refused.content;
+  EXPECT_EQ(robots.mtp.server_statistics().tls_failed, 1u);
+}
+
+TEST(HttpsMtp, APermissionRuleOnTheCertificatesSubject) {
+  auto options = tls_as("server", "ca", "friend");
+  options.permissions = std::make_shared<platform::Permissions>(platform::Permissions::parse(
+      R"({"default": "deny", "rules": [{"name": "the-broker-drives", "from": ["subject:CN=client"],
+          "performatives": ["request"], "to": ["robot*"]}]})",
+      "test"));
+  HttpPlatform robots("R", 0, options);
+  HttpPlatform broker("B", 0, tls_as("client", "ca", "server")),
+      pal("P", 0, tls_as("friend", "ca", "server"));
+  add_robot(robots);
+  EXPECT_EQ(ask(broker, robots, "b1").performative, acl::Performative::kInform);
+  // The friend is let in by TLS, but no rule lets its certificate command the robot.
+  const auto refused = ask(pal, robots, "p1");
+  EXPECT_EQ(refused.performative, acl::Performative::kRefuse);
+  EXPECT_NE(refused.content.find("no rule lets p1@P send request to robot0"), std::string::npos)
+      << refused.content;
+}
+
+}  // namespace
+}  // namespace coral::transport::http_mtp
