@@ -82,7 +82,8 @@ coral_test(remote_broker_test CONCURRENT SOURCES remote_broker_test.cc
 # containers over MQTT and HTTP, of the ACC and of the dashboard run the threaded parts end to
 # end: label "concurrent" (ThreadSanitizer runs them, CMakeLists.txt).
 set(coral_concurrent_cli_tests demo_cli_test fleet_demo_cli_test mission_robustness_cli_test
-                               platform_cli_test acl_cli_test web_cli_test robot_jade_cli_test)
+                               platform_cli_test acl_cli_test web_cli_test robot_jade_cli_test
+                               tls_cli_test)
 # Under ThreadSanitizer (several times slower) the missions with many robot processes over MQTT
 # need the machine to themselves: beside other tests, robot processes miss their MQTT
 # keep-alives, the broker declares them dead, and the mission fails for lack of time.

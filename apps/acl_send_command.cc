@@ -18,6 +18,7 @@
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
 #include "core/error.h"
+#include "apps/tls_option.h"
 #include "transport/http_mtp/send_once.h"
 
 namespace coral::apps {
@@ -28,6 +29,7 @@ struct SendArgs {
   std::string http = "127.0.0.1:0";
   double timeout = 10.0;
   bool json = false;
+  TlsArgs tls;
 };
 
 acl::AgentId parse_receiver(const std::string& text) {
@@ -56,6 +58,7 @@ void run_send(const SendArgs& a) {
   const auto endpoint = core::parse_host_port(a.http);  // checked by --http
   options.endpoint = {endpoint.host, endpoint.port};
   options.timeout = std::chrono::milliseconds(static_cast<long long>(a.timeout * 1000));
+  apply_tls(a.tls, options.mtp);
   const auto result = transport::http_mtp::send_once(std::move(message), options);
   if (!result.reply)
     throw core::Error("no reply from " + a.to.substr(0, a.to.find(',')) + " within " +
@@ -93,6 +96,7 @@ void setup_acl_send(CLI::App& root) {
       ->check(host_port_check());
   send->add_option("--timeout", a->timeout, "seconds to wait for the reply (default 10)");
   send->add_flag("--json", a->json, "print the reply as one line of JSON");
+  add_tls_options(send, a->tls);
   send->callback([a] { run_send(*a); });
 }
 

@@ -96,12 +96,13 @@ Ended run_fleet_broker(platform::Platform& platform, const acl::AgentId& df,
 
 void run_broker_df_demo(const BrokerDfDemo& demo) {
   const auto df = transport::http_mtp::parse_agent_address(demo.df);
-  const auto acc = transport::http_mtp::parse_endpoint(demo.http);
+  auto acc = transport::http_mtp::parse_endpoint(demo.http);
+  acc.tls = demo.mtp.server.tls != nullptr;
   platform::PlatformOptions options;
   options.name = demo.platform;
   options.addresses = {acc.url()};
   platform::Platform platform(options);
-  transport::http_mtp::HttpMtp http(platform, acc);
+  transport::http_mtp::HttpMtp http(platform, acc, demo.mtp);
   http.start();
   platform.add_transport(http.transport());
 

@@ -13,11 +13,14 @@
 #include <chrono>
 #include <string>
 
+#include "transport/http_mtp/http_mtp.h"
+
 namespace coral::apps {
 
 struct BrokerDfDemo {
   std::string df;    ///< NAME@PLATFORM,ACC-URL of the remote DF (checked by the command line)
   std::string http;  ///< HOST:PORT of this platform's ACC
+  transport::http_mtp::HttpMtpOptions mtp;  ///< its TLS (--tls-*)
   /// This platform's name: not the robots' (`coral robot --jade-df` agents are robotK@coral), or
   /// its messages to them would stay in this platform.
   std::string platform = "coral-broker";

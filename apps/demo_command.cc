@@ -18,6 +18,7 @@
 #include "apps/child_process.h"
 #include "apps/command.h"
 #include "apps/demo_broker_df.h"
+#include "apps/tls_option.h"
 #include "apps/endpoint_options.h"
 #include "apps/fleet_task.h"
 #include "apps/marl_common.h"
@@ -44,6 +45,7 @@ struct DemoOptions {
   std::string task = "thesis", policy, camera = "simulated", noise = "none", policy_landmarks,
               policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key, robot_command,
               broker_df, http;
+  TlsArgs tls;
   int search_depth = 0;
   std::vector<std::string> kills;
   double linger = 0.0;
@@ -491,6 +493,7 @@ void run_broker_df(CLI::App& demo, const DemoOptions& o) {
   BrokerDfDemo d;
   d.df = o.broker_df;
   d.http = o.http;
+  apply_tls(o.tls, d.mtp);
   d.robots = o.robots;
   d.contract_net = o.task == "any";
   d.goals = o.goals;
@@ -661,6 +664,7 @@ void setup_demo(CLI::App& root) {
                    "with --broker-df: HOST:PORT of this platform's ACC, the address the remote "
                    "robots answer the broker at")
       ->check(host_port_check(1));
+  add_tls_options(demo, o->tls);
   demo->callback([o, demo] {
     if (!o->broker_df.empty()) return run_broker_df(*demo, *o);
     run_demo(*o);

@@ -30,6 +30,7 @@
 #include "apps/mqtt_link.h"
 #include "apps/output.h"
 #include "apps/permissions_option.h"
+#include "apps/tls_option.h"
 #include "apps/registry.h"
 #include "core/error.h"
 #include "platform/df_federation.h"
@@ -51,6 +52,7 @@ struct PlatformArgs {
   BrokerArgs broker;
   std::vector<std::string> agents, federate;
   std::string permissions;
+  TlsArgs tls;
   double request_timeout = 5.0;
   size_t threads = 2;
 };
@@ -300,6 +302,9 @@ void run_main(const PlatformArgs& a) {
   auto po = prepare(a);
   transport::http_mtp::HttpMtpOptions mtp_options;
   mtp_options.permissions = read_permissions(a.permissions);
+  apply_tls(a.tls, mtp_options);
+  if (mtp_options.server.tls && a.http.empty())
+    throw CLI::ValidationError("--tls-cert", "--tls-cert makes the ACC HTTPS: give --http too");
   if (mtp_options.permissions && a.http.empty())
     throw CLI::ValidationError("--permissions",
                                "--permissions guards the ACC: give --http HOST:PORT too");
@@ -310,7 +315,8 @@ void run_main(const PlatformArgs& a) {
   std::optional<transport::http_mtp::Endpoint> acc;
   if (!a.http.empty()) {
     const auto endpoint = core::parse_host_port(a.http, 1);  // checked by --http
-    acc = transport::http_mtp::Endpoint{endpoint.host, endpoint.port};
+    acc = transport::http_mtp::Endpoint{endpoint.host, endpoint.port,
+                                        mtp_options.server.tls != nullptr};
     po.addresses.push_back(acc->url());
   }
   platform::Platform platform(po);
@@ -391,8 +397,10 @@ void setup_platform(CLI::App& root) {
                    "with max-depth >= 1 in either reach the other's registrations; repeatable")
       ->check(agent_address_check());
   main->add_option("--permissions", args->permissions, kPermissionsHelp)->check(CLI::ExistingFile);
-  main->add_option("--http", args->http, "expose the ACC at http://HOST:PORT/acc")
+  main->add_option("--http", args->http,
+                   "expose the ACC at http://HOST:PORT/acc (https:// with --tls-cert)")
       ->check(host_port_check(1));
+  add_tls_options(main, args->tls);
   main->add_option("--web", args->web,
                    "serve the dashboard (platform view, message sniffer) at http://HOST:PORT/")
       ->check(host_port_check());

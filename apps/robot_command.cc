@@ -36,6 +36,7 @@
 #include "apps/mqtt_link.h"
 #include "apps/output.h"
 #include "apps/permissions_option.h"
+#include "apps/tls_option.h"
 #include "apps/robot_protocol.h"
 #include "core/error.h"
 #include "platform/platform.h"
@@ -64,6 +65,7 @@ struct RobotArgs {
   std::string platform = "coral", policy_landmarks, policy_stations, policy_fleet, policy_shared,
               sphero_udp, camera_key, led_color, jade_df, name, http, permissions;
   bool simulated = false, contract_net = false;
+  TlsArgs tls;
   int robot = 0, robots = 0;
   bool service = false;
   int reply_port = 0;
@@ -251,6 +253,10 @@ void check_mode_options(const RobotArgs& a) {
       throw CLI::ValidationError("--permissions",
                                  "--permissions guards the ACC of --jade-df's platform: give "
                                  "--jade-df (over --mqtt the platform's containers are trusted)");
+    if (a.tls.given())
+      throw CLI::ValidationError("--tls-cert",
+                                 "the --tls-* options are the ACC's of --jade-df's platform: give "
+                                 "--jade-df (over --mqtt, give the broker's TLS options)");
     if (a.contract_net)
       throw CLI::ValidationError("--contract-net",
                                  "--contract-net goes with --jade-df (over --mqtt, --policy-fleet "
@@ -433,9 +439,13 @@ std::unique_ptr<platform::RemoteDfRegistration> jade_registration(const acl::Age
 /// --http, kept registered in the remote DF until it leaves, when it deregisters.
 void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   const auto df = transport::http_mtp::parse_agent_address(a.jade_df);
-  const auto acc = transport::http_mtp::parse_endpoint(a.http);
+  auto acc = transport::http_mtp::parse_endpoint(a.http);
   const std::string name = a.name.empty() ? "robot" + std::to_string(a.robot) : a.name;
-  const auto permissions = read_permissions(a.permissions);
+  transport::http_mtp::HttpMtpOptions mtp_options;
+  mtp_options.permissions = read_permissions(a.permissions);
+  apply_tls(a.tls, mtp_options);
+  acc.tls = mtp_options.server.tls != nullptr;
+  const auto& permissions = mtp_options.permissions;
   const RobotDrive drive = robot_drive(a);  // before the platform: outlives the agent
   ProtocolLines lines;                      // before the platform: outlives the agent
   RobotParts parts;                         // before the platform: outlives the agent
@@ -457,8 +467,6 @@ void run_jade_robot(const RobotArgs& a, const sigset_t& stop_signals) {
   po.addresses = {acc.url()};
   platform::Platform platform(po);
   const PumpStop pump_stop{parts};
-  transport::http_mtp::HttpMtpOptions mtp_options;
-  mtp_options.permissions = permissions;
   transport::http_mtp::HttpMtp http(platform, acc, mtp_options);
   http.start();
   platform.add_transport(http.transport());
@@ -568,6 +576,7 @@ void setup_robot(CLI::App& root) {
                    "platform reaches the agent at")
       ->check(host_port_check(1));
   robot->add_option("--permissions", a->permissions, kPermissionsHelp)->check(CLI::ExistingFile);
+  add_tls_options(robot, a->tls);
   robot->add_flag("--contract-net", a->contract_net,
                   "with --jade-df: the fleet's robot agent, answering Contract Net calls for "
                   "proposals (a JADE ContractNetInitiator's, or coral demo --task any "

@@ -57,8 +57,7 @@ SendOnceResult send_once(acl::AclMessage message, const SendOnceOptions& options
   po.name = options.platform;
   po.scheduler.threads = 1;
   platform::Platform platform(po);
-  HttpMtpOptions mtp_options;
-  HttpMtp mtp(platform, options.endpoint, mtp_options);
+  HttpMtp mtp(platform, options.endpoint, options.mtp);
   mtp.start();
   platform.add_transport(mtp.transport());
 

@@ -25,6 +25,8 @@ struct SendOnceOptions {
   Endpoint endpoint{"127.0.0.1", 0};
   /// How long to wait for the first reply.
   std::chrono::milliseconds timeout{10000};
+  /// The MTP's knobs: TLS of the ACC (the reply comes back to it) and of the sender.
+  HttpMtpOptions mtp;
 };
 
 /// What came back.
