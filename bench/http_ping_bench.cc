@@ -3,12 +3,14 @@
 // tools/jade/Pinger.java on the JADE side. One JSON line on stdout, the same fields as Pinger:
 //   {"count":N,"p50_us":..,"p99_us":..,"msgs_per_s":..,"failed":F}
 // Usage: http_ping_bench TARGET_NAME TARGET_URL [COUNT=1000] [INFLIGHT=1] [WARMUP=0]
+// (CORAL_TLS_CERT, CORAL_TLS_KEY, CORAL_TLS_CA, CORAL_TLS_FRIENDS: over HTTPS, see main)
 // (no warm-up by default, as Pinger.java in a fresh JVM has none)
 // The agent keeps at most INFLIGHT requests outstanding (a timed behaviour, no thread blocked);
 // each request's round trip runs from just before it is sent to the moment its reply is taken
 // from the agent's queue; a reply other than inform, or none within 10 s, counts as failed.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <map>
 #include <string>
@@ -126,7 +128,19 @@ int main(int argc, char** argv) {
   po.name = "coralbench";
   po.scheduler.threads = 1;
   platform::Platform platform(po);
-  transport::http_mtp::HttpMtp mtp(platform, {"127.0.0.1", 0});
+  // HTTPS (tools/jade_https.py): CORAL_TLS_CERT and CORAL_TLS_KEY make the bench's ACC HTTPS and
+  // are what its sender shows; CORAL_TLS_CA / CORAL_TLS_FRIENDS whom both trust.
+  transport::http_mtp::HttpMtpOptions mtp_options;
+  auto env = [](const char* name) { return std::getenv(name) ? std::getenv(name) : ""; };
+  net::TlsFiles files{env("CORAL_TLS_CERT"), env("CORAL_TLS_KEY"), env("CORAL_TLS_CA"),
+                      env("CORAL_TLS_FRIENDS"), false};
+  if (!files.certificate.empty()) {
+    files.require_peer = true;
+    mtp_options.server.tls = net::TlsContext::server(files);
+    files.require_peer = false;
+    mtp_options.client.tls = net::TlsContext::client(files);
+  }
+  transport::http_mtp::HttpMtp mtp(platform, {"127.0.0.1", 0}, mtp_options);
   mtp.start();
   platform.add_transport(mtp.transport());
   const acl::AgentId target(argv[1], {argv[2]});

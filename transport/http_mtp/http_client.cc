@@ -406,7 +406,8 @@ struct HttpClient::Loop {
 
   // The connection broke: retry its request once if a kept-alive connection was closed by the
   // peer before it answered (not when it timed out), else fail it; then drop the connection.
-  void connection_failed(Peer& p, Connection& c, const std::string& why, bool timed_out = false) {
+  // (`why` by value: it may name a part of the connection that closing frees.)
+  void connection_failed(Peer& p, Connection& c, std::string why, bool timed_out = false) {
     std::unique_ptr<Job> job = std::move(c.job);
     bool retry = job && !timed_out && c.reused && !c.got_bytes && !job->retried;
     close_connection(p, c);
