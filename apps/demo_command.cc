@@ -19,6 +19,7 @@
 #include "apps/command.h"
 #include "apps/demo_broker_df.h"
 #include "apps/tls_option.h"
+#include "apps/web_options.h"
 #include "apps/endpoint_options.h"
 #include "apps/fleet_task.h"
 #include "apps/marl_common.h"
@@ -44,7 +45,7 @@ struct DemoOptions {
   int robots = 2, episodes = 5000, goals = 0;
   std::string task = "thesis", policy, camera = "simulated", noise = "none", policy_landmarks,
               policy_stations, policy_fleet, mqtt, out = "demo", web, camera_key, robot_command,
-              broker_df, http;
+              broker_df, http, web_token;
   TlsArgs tls;
   int search_depth = 0;
   std::vector<std::string> kills;
@@ -96,6 +97,15 @@ std::string thesis_policy(const DemoOptions& o) {
 void check_options(const DemoOptions& o) {
   if (!o.http.empty())
     throw CLI::ValidationError("--http", "--http is the ACC of --broker-df's platform: give both");
+  if (o.web.empty() && (o.tls.given() || !o.web_token.empty()))
+    throw CLI::ValidationError(o.web_token.empty() ? "--tls-cert" : "--web-token",
+                               "the dashboard's --web-token and --tls-* go with --web (or "
+                               "--tls-* with --broker-df)");
+  if (!o.tls.ca.empty() || !o.tls.friends.empty() || o.tls.require_client)
+    throw CLI::ValidationError("--tls-ca",
+                               "the dashboard takes no client certificates (its visitors log in "
+                               "with --web-token): --tls-ca, --tls-friends and "
+                               "--tls-require-client are --broker-df's");
   if (o.search_depth != 0)
     throw CLI::ValidationError("--search-depth", "--search-depth is --broker-df's: give both");
   const bool fleet = o.task == "any";
@@ -477,7 +487,8 @@ void run_broker_df(CLI::App& demo, const DemoOptions& o) {
                                "address the remote robots answer the broker at");
   for (const char* name :
        {"--kill", "--policy", "--policy-fleet", "--policy-landmarks", "--policy-stations",
-        "--camera", "--noise", "--mqtt", "--robot-command", "--camera-key", "--web", "--speed"}) {
+        "--camera", "--noise", "--mqtt", "--robot-command", "--camera-key", "--web", "--speed",
+        "--web-token"}) {
     if (demo.count(name) > 0)
       throw CLI::ValidationError(name,
                                  std::string("--broker-df runs coral's broker alone, the "
@@ -511,7 +522,8 @@ void run_demo(const DemoOptions& o) {
   std::unique_ptr<web::Dashboard> dashboard;
   if (!o.web.empty()) {
     const auto endpoint = core::parse_host_port(o.web);  // checked by --web
-    dashboard = std::make_unique<web::Dashboard>(endpoint.host, endpoint.port);
+    dashboard = std::make_unique<web::Dashboard>(endpoint.host, endpoint.port,
+                                                 dashboard_options(o.tls, o.web_token));
     std::printf("dashboard %s\n", dashboard->url().c_str());
     std::fflush(stdout);
   }
@@ -631,8 +643,9 @@ void setup_demo(CLI::App& root) {
   demo->add_option("--out", o->out, "folder for the trajectory picture (default ./demo)");
   demo->add_option("--web", o->web,
                    "serve the dashboard (arena, sniffer, platform) at http://HOST:PORT/ (PORT 0: "
-                   "any free port)")
+                   "any free port; https:// with --tls-cert)")
       ->check(host_port_check());
+  add_web_token_option(demo, o->web_token);
   demo->add_option("--linger", o->linger,
                    "with --web: keep serving this many seconds after the mission (default 0)")
       ->check(CLI::Range(0.0, 86400.0));

@@ -31,6 +31,7 @@
 #include "apps/output.h"
 #include "apps/permissions_option.h"
 #include "apps/tls_option.h"
+#include "apps/web_options.h"
 #include "apps/registry.h"
 #include "core/error.h"
 #include "platform/df_federation.h"
@@ -51,7 +52,7 @@ struct PlatformArgs {
   std::string name = "coral", http, container;
   BrokerArgs broker;
   std::vector<std::string> agents, federate;
-  std::string permissions;
+  std::string permissions, web_token;
   TlsArgs tls;
   double request_timeout = 5.0;
   size_t threads = 2;
@@ -303,8 +304,12 @@ void run_main(const PlatformArgs& a) {
   transport::http_mtp::HttpMtpOptions mtp_options;
   mtp_options.permissions = read_permissions(a.permissions);
   apply_tls(a.tls, mtp_options);
-  if (mtp_options.server.tls && a.http.empty())
-    throw CLI::ValidationError("--tls-cert", "--tls-cert makes the ACC HTTPS: give --http too");
+  if (mtp_options.server.tls && a.http.empty() && a.web.empty())
+    throw CLI::ValidationError("--tls-cert",
+                               "--tls-cert makes the ACC (--http) or the dashboard (--web) HTTPS: "
+                               "give one of them");
+  if (!a.web_token.empty() && a.web.empty())
+    throw CLI::ValidationError("--web-token", "--web-token guards the dashboard: give --web too");
   if (mtp_options.permissions && a.http.empty())
     throw CLI::ValidationError("--permissions",
                                "--permissions guards the ACC: give --http HOST:PORT too");
@@ -336,7 +341,8 @@ void run_main(const PlatformArgs& a) {
   std::unique_ptr<web::Dashboard> dashboard;  // after the platform: destroyed first
   if (!a.web.empty()) {
     const auto endpoint = core::parse_host_port(a.web);  // checked by --web
-    dashboard = std::make_unique<web::Dashboard>(endpoint.host, endpoint.port);
+    dashboard = std::make_unique<web::Dashboard>(endpoint.host, endpoint.port,
+                                                 dashboard_options(a.tls, a.web_token));
     dashboard->attach(platform);
     print_line("dashboard " + dashboard->url());
   }
@@ -402,8 +408,10 @@ void setup_platform(CLI::App& root) {
       ->check(host_port_check(1));
   add_tls_options(main, args->tls);
   main->add_option("--web", args->web,
-                   "serve the dashboard (platform view, message sniffer) at http://HOST:PORT/")
+                   "serve the dashboard (platform view, message sniffer) at http://HOST:PORT/ "
+                   "(https:// with --tls-cert)")
       ->check(host_port_check());
+  add_web_token_option(main, args->web_token);
   add_common(*main, *args);
   main->callback([args] { run_main(*args); });
 

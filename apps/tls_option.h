@@ -25,13 +25,17 @@ struct TlsArgs {
   }
 };
 
-inline void add_tls_options(CLI::App* app, TlsArgs& a) {
-  app->add_option("--tls-cert", a.cert,
-                  "this platform's certificate (PEM): the ACC serves HTTPS, and the sender shows "
-                  "it to HTTPS peers")
-      ->check(CLI::ExistingFile);
+/// --tls-cert and --tls-key alone (`coral web`: the dashboard's).
+inline void add_certificate_options(CLI::App* app, TlsArgs& a, const char* what) {
+  app->add_option("--tls-cert", a.cert, what)->check(CLI::ExistingFile);
   app->add_option("--tls-key", a.key, "the certificate's private key (PEM, unencrypted)")
       ->check(CLI::ExistingFile);
+}
+
+inline void add_tls_options(CLI::App* app, TlsArgs& a) {
+  add_certificate_options(app, a,
+                          "this platform's certificate (PEM): the ACC (and --web's dashboard) "
+                          "serve HTTPS, and the sender shows it to HTTPS peers");
   app->add_option("--tls-ca", a.ca,
                   "CA certificates (PEM) a peer's certificate must be signed by (default for "
                   "the sender: the system's CAs)")

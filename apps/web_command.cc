@@ -21,6 +21,7 @@
 #include "apps/endpoint_options.h"
 #include "apps/marl_common.h"
 #include "apps/run_folder.h"
+#include "apps/web_options.h"
 #include "core/error.h"
 #include "platform/platform.h"
 #include "robots/agents/showcase.h"
@@ -36,6 +37,8 @@ struct WebArgs {
   int robots = 3;
   double speed = 1;
   double duration = 0;
+  std::string web_token;
+  TlsArgs tls;
 };
 
 /// The showcase's policies: MAAC, 5000 episodes per task, for `robots` robots, trained into
@@ -79,7 +82,8 @@ void run_web(const WebArgs& args) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   platform::Platform platform;  // outlives the dashboard and the scene
-  web::Dashboard dashboard(endpoint.host, endpoint.port);
+  web::Dashboard dashboard(endpoint.host, endpoint.port,
+                           dashboard_options(args.tls, args.web_token));
   for (const auto& folder : args.runs) {
     try {
       dashboard.add_run_folder(folder);
@@ -126,6 +130,8 @@ void setup_web(CLI::App& root) {
   web->add_option("--web", args->web, "HOST:PORT to serve on (PORT 0 = any free port)")
       ->capture_default_str()
       ->check(host_port_check());
+  add_web_token_option(web, args->web_token);
+  add_certificate_options(web, args->tls, "the dashboard's certificate (PEM): it serves HTTPS");
   web->add_option("--runs", args->runs, "Run folders whose learning curves to show");
   web->add_flag("--showcase", args->showcase,
                 "Run the mission of coral demo over and over (policies trained first)");

@@ -17,11 +17,13 @@ add_custom_command(
 
 add_library(coral_web
     dashboard.cc event_stream.cc message_log.cc arena_snapshot.cc platform_view.cc
-    run_curves.cc ${coral_web_assets_cc})
-target_link_libraries(coral_web PUBLIC coral_platform coral_acl coral_net coral_core)
+    run_curves.cc login.cc ${coral_web_assets_cc})
+find_package(OpenSSL REQUIRED)  # the login's random session ids and constant-time compare
+target_link_libraries(coral_web PUBLIC coral_platform coral_acl coral_net coral_core
+                      PRIVATE OpenSSL::Crypto spdlog::spdlog)
 coral_app_link(coral_web)
 
-coral_test(web_test CONCURRENT SOURCES dashboard_test.cc run_curves_test.cc
+coral_test(web_test CONCURRENT SOURCES dashboard_test.cc run_curves_test.cc login_test.cc
            LIBS coral_web coral_net_testing PkgConfig::WEB_HTTPLIB)
 
 # The page in headless Chromium (playwright-core from npm, Debian's /usr/bin/chromium) against a

@@ -1,6 +1,7 @@
 #include "web/dashboard.h"
 
 #include <signal.h>
+#include <spdlog/spdlog.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -96,6 +97,7 @@ struct Dashboard::State {
   std::string host;
   int port = 0;
   std::unique_ptr<net::HttpServer> server;
+  std::unique_ptr<Login> login;  // set: behind a login
   EventStream events;
   MessageLog messages;
   std::atomic<bool> stopped{false};
@@ -183,6 +185,16 @@ struct Dashboard::State {
 };
 
 net::HttpResponse Dashboard::State::serve(const net::HttpRequest& request) {
+  if (login) {
+    if (request.method == "POST" && request.path == "/login") return login->log_in(request);
+    if (request.method == "POST" && request.path == "/logout") return login->log_out(request);
+    if (!login->admits(request)) {
+      if (request.path == "/" || request.path == "/index.html" || request.path == "/login")
+        return Login::page(200, "");
+      return Login::unauthorized();
+    }
+    if (request.path == "/login") return Login::page(200, "");
+  }
   if (request.method != "GET" && request.method != "HEAD") {
     auto r = net::HttpResponse::text(405, "the dashboard takes GET, not " + request.method);
     r.headers.emplace_back("Allow", "GET, HEAD");
@@ -316,6 +328,12 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
   s.options = options;
   s.host = host;
   s.add_routes();
+  if (!options.token.empty()) {
+    LoginOptions login;
+    login.token = options.token;
+    login.secure_cookie = options.server.tls != nullptr;
+    s.login = std::make_unique<Login>(login);
+  }
   net::HttpServerOptions server_options = options.server;
   server_options.handler_threads = std::max(1, options.threads);
   s.server = std::make_unique<net::HttpServer>(
@@ -326,6 +344,15 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
     throw core::Error(std::string("the dashboard ") + e.what());
   }
   s.port = s.server->port();
+  const bool loopback = host == "localhost" || host == "::1" || host.starts_with("127.");
+  if (!loopback && !s.login)
+    spdlog::warn("the dashboard at {} shows every agent and message to anyone who reaches it: "
+                 "give --web-token FILE",
+                 url());
+  else if (!loopback && !options.server.tls)
+    spdlog::warn("the dashboard at {} is plain HTTP: its token and session cross the network in "
+                 "clear (give --tls-cert and --tls-key)",
+                 url());
   s.pump_thread = std::thread([&s] { s.pump_events(); });
   s.platform_thread = std::thread([&s] { s.watch_platform(); });
 }
@@ -350,7 +377,8 @@ void Dashboard::stop() {
 int Dashboard::port() const { return state_->port; }
 
 std::string Dashboard::url() const {
-  return "http://" + state_->host + ":" + std::to_string(state_->port) + "/";
+  return (state_->options.server.tls ? "https://" : "http://") + state_->host + ":" +
+         std::to_string(state_->port) + "/";
 }
 
 void Dashboard::attach(platform::Platform& platform) {

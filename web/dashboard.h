@@ -26,6 +26,12 @@
 ///   /events?after=SEQ     text/event-stream: events hello, arena, message, platform, runs
 /// A bad or unknown query parameter is answered 400 with a plain-text message. The server is
 /// net::HttpServer: slow or hostile clients cannot hold it up, oversize requests get 413/431.
+///
+/// Behind a login (`DashboardOptions::token`, web/login.h; issue 33, part 4): without a session
+/// `/` answers the login page and every other route 401; `POST /login` and `POST /logout` open
+/// and end sessions. Over TLS (`server.tls`) the page is https://HOST:PORT/. Served beyond
+/// loopback, the dashboard warns (the log) when it is open to anyone or its token would cross the
+/// network in clear.
 
 #include <chrono>
 #include <filesystem>
@@ -35,6 +41,7 @@
 #include "net/http_server.h"
 #include "platform/platform.h"
 #include "web/arena_snapshot.h"
+#include "web/login.h"
 
 namespace coral::web {
 
@@ -58,6 +65,8 @@ struct DashboardOptions {
   std::chrono::milliseconds keepalive{1000};
   /// Points kept per robot trail.
   size_t trail_length = 150;
+  /// Set: the dashboard asks for this token (Login::read_token_file); empty: open.
+  std::string token;
 };
 
 /// The dashboard server. Thread-safe; serves from background threads from construction until
@@ -75,7 +84,7 @@ class Dashboard {
 
   /// The port it serves on (the one picked when 0 was asked for).
   int port() const;
-  /// "http://HOST:PORT/".
+  /// "http://HOST:PORT/" ("https://" over TLS).
   std::string url() const;
 
   /// Shows `platform`: every message the MTS routes goes to the sniffer (through
