@@ -56,3 +56,10 @@ add_test(NAME web_fleet_kill_browser_test
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/fleet_kill_browser_test.mjs $<TARGET_FILE:coral>
                  ${CMAKE_BINARY_DIR}/fleet32_dashboard.png)
 set_tests_properties(web_fleet_kill_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 180)
+
+# The dashboard behind a login over HTTPS (issue 33, part 4): only the login page without the
+# token, the arena live with it, a wrong token refused and then throttled; build/login_dashboard.png.
+add_test(NAME web_login_browser_test
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/login_browser_test.mjs $<TARGET_FILE:coral>
+                 ${CMAKE_BINARY_DIR}/login_dashboard.png)
+set_tests_properties(web_login_browser_test PROPERTIES FIXTURES_REQUIRED web_node TIMEOUT 180)

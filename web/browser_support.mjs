@@ -4,7 +4,7 @@
 import { spawn } from 'node:child_process';
 import { chromium } from 'playwright-core';
 
-/// Spawns `coral ARGS` and resolves with [process, url] once it prints "dashboard http://…/".
+/// Spawns `coral ARGS` and resolves with [process, url] once it prints "dashboard http(s)://…/".
 export function startWithDashboard(coral, args, deadline) {
   return new Promise((resolve, reject) => {
     const child = spawn(coral, args, { stdio: ['ignore', 'pipe', 'inherit'] });
@@ -12,16 +12,18 @@ export function startWithDashboard(coral, args, deadline) {
     const timer = setTimeout(() => reject(new Error(`coral ${args[0]} printed no dashboard URL: ${out}`)), deadline);
     child.stdout.on('data', (chunk) => {
       out += chunk;
-      const m = out.match(/dashboard (http:\/\/127\.0\.0\.1:\d+\/)/);
+      const m = out.match(/dashboard (https?:\/\/127\.0\.0\.1:\d+\/)/);
       if (m) { clearTimeout(timer); resolve([child, m[1]]); }
     });
     child.on('exit', (code) => reject(new Error(`coral ${args[0]} exited with ${code}: ${out}`)));
   });
 }
 
-/// Headless Chromium (/usr/bin/chromium) with a fresh profile in `profile`.
-export function launchBrowser(profile) {
+/// Headless Chromium (/usr/bin/chromium) with a fresh profile in `profile`; `options` adds
+/// playwright context options (e.g. ignoreHTTPSErrors for a test's self-signed certificate).
+export function launchBrowser(profile, options = {}) {
   return chromium.launchPersistentContext(profile, {
+    ...options,
     executablePath: '/usr/bin/chromium',
     headless: true,
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',

@@ -34,7 +34,7 @@ struct LoginOptions {
   std::chrono::seconds session_lifetime{12 * 3600};
   std::chrono::seconds failure_window{600};
   int max_failures = 10;
-  std::chrono::milliseconds first_delay{500};
+  std::chrono::milliseconds first_delay{1000};
   bool secure_cookie = false;  ///< over TLS: the cookie is never sent over plain HTTP
   std::size_t max_sessions = 1024;
 };

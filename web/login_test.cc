@@ -95,7 +95,7 @@ TEST(DashboardLogin, FailedLoginsAreSlowedThenRefusedPerAddress) {
   EXPECT_EQ(login.failures(), 3u);
   EXPECT_EQ(login.throttled(), 1u);
 
-  // With the default pause, the second try of an address comes too early.
+  // With a pause, the second try of an address comes too early.
   options.first_delay = std::chrono::milliseconds(500);
   Login slow(options);
   attempt.remote = "10.0.0.9:1";
