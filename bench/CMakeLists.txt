@@ -23,3 +23,9 @@ target_link_libraries(vision_bench PRIVATE coral_vision)
 # each policy option of `coral demo --policy` (MAAC trained for the team, the shared one).
 add_executable(thesis_mission_bench thesis_mission_bench.cc)
 target_link_libraries(thesis_mission_bench PRIVATE coral_apps)
+
+# Issue 33 (bench/tls_bench.cc): TLS on the ACC and the dashboard — HTTPS against HTTP round trips,
+# the handshake's cost, a request→inform beside a flood of handshakes, the dashboard's event rate.
+add_executable(tls_bench tls_bench.cc)
+target_link_libraries(tls_bench PRIVATE coral_transport coral_transport_testing coral_net_testing
+                      coral_web)

@@ -10,13 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "platform/behaviour.h"
+#include "bench/http_round_trips.h"
 #include "platform/permissions.h"
 #include "transport/testing/http_platform.h"
 
 namespace {
 
 using namespace coral;
+using bench::echo;
+using bench::round_trips;
 using Clock = std::chrono::steady_clock;
 
 std::string rules(int n) {
@@ -39,58 +41,6 @@ double check_ns(int n, int count) {
   const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / count;
   if (allowed != count) std::fprintf(stderr, "not every check allowed\n");
   return ns;
-}
-
-// Round trips from an agent of `from` to the echo agent robot0 of `to`: microseconds each.
-std::vector<double> round_trips(transport::testing::HttpPlatform& from,
-                                transport::testing::HttpPlatform& to, int count) {
-  std::promise<std::vector<double>> done;
-  struct Pinger : platform::Agent {
-    acl::AgentId target;
-    int count;
-    std::promise<std::vector<double>>& done;
-    std::vector<double> us;
-    Clock::time_point sent;
-    Pinger(acl::AgentId t, int c, std::promise<std::vector<double>>& d)
-        : target(std::move(t)), count(c), done(d) {}
-    void send_one() {
-      acl::AclMessage m(acl::Performative::kRequest);
-      m.receivers = {target};
-      m.conversation_id = "p" + std::to_string(us.size());
-      sent = Clock::now();
-      send(std::move(m));
-    }
-    void setup() override {
-      send_one();
-      add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) {
-        auto m = receive();
-        if (!m) return b.block();
-        us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - sent).count());
-        if (static_cast<int>(us.size()) == count) return done.set_value(us);
-        send_one();
-      }));
-    }
-  };
-  static int n = 0;
-  const std::string name = "pinger" + std::to_string(++n);
-  from.platform.create_agent<Pinger>(
-      name, acl::AgentId("robot0@" + to.platform.name(), {to.endpoint.url()}), count, done);
-  auto us = done.get_future().get();
-  from.platform.kill_agent(name);
-  return us;
-}
-
-void echo(transport::testing::HttpPlatform& p) {
-  struct Echo : platform::Agent {
-    void setup() override {
-      add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) {
-        auto m = receive();
-        if (!m) return b.block();
-        send(m->create_reply(acl::Performative::kInform));
-      }));
-    }
-  };
-  p.platform.create_agent<Echo>("robot0");
 }
 
 double median(std::vector<double> v) {

@@ -7,6 +7,7 @@
 #include <netinet/tcp.h>
 #include <sys/epoll.h>
 #include <sys/eventfd.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -384,6 +385,9 @@ struct HttpServer::Loop {
   }
 
   void shake() {
+    // Below the loop and the handlers (nice +10, this thread only): a flood of handshakes takes
+    // the CPU the served connections leave, not theirs.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
     for (;;) {
       std::pair<std::uint64_t, TlsSession*> job;
       {

@@ -24,9 +24,9 @@
 ///   set is a stream: the head is sent (no Content-Length, Connection: close), then `stream` is
 ///   called once (on the loop thread: it must only keep the HttpStream) and whatever the
 ///   stream's writer writes follows, until either side closes.
-/// - TLS (`tls` set, net/tls.h): the handshake runs on `handshake_threads` of its own, never on
-///   the loop, so a flood of handshakes costs the loop nothing while established connections are
-///   served; a handshake counts as the head of the first request: it must end within
+/// - TLS (`tls` set, net/tls.h): the handshake runs on `handshake_threads` of its own (at a lower
+///   priority, nice +10), never on the loop, so a flood of handshakes takes only the CPU that
+///   the established connections leave; a handshake counts as the head of the first request: it must end within
 ///   `header_timeout` of the accept, and a connection still shaking hands is, under the cap, one
 ///   that said nothing yet. A failed handshake (an untrusted or missing client certificate,
 ///   garbage, a truncated one) closes the connection and is counted; renegotiation is refused.

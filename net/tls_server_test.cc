@@ -6,12 +6,15 @@
 #include <openssl/ssl.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/error.h"
 #include "net/http_server.h"
+#include "net/testing/handshake_flood.h"
 #include "net/testing/raw_connection.h"
 #include "net/testing/test_pki.h"
 #include "net/testing/tls_connection.h"
@@ -222,6 +225,32 @@ TEST(TlsServer, StalledHandshakesDoNotDelayAnEstablishedClient) {
   EXPECT_EQ(status_of(*response), 200);
   EXPECT_LT(took, 1s);
   EXPECT_EQ(server.server->statistics().open, 201u);
+}
+
+TEST(TlsServer, AFloodOfHandshakesDoesNotDelayAnEstablishedClient) {
+  TlsServer server(server_context(pki().crt("ca"), "", true));  // the flood shows no certificate
+  TlsConnection client(server.port(), client_as("client"));
+  ASSERT_TRUE(client.handshake()) << client.error();
+  ASSERT_TRUE(client.send(kGet));
+  ASSERT_TRUE(client.read_response());
+  testing::HandshakeFlood flood(server.port(), 200, client_as(""));
+  // The flood is at work: the server has refused a good part of its handshakes.
+  const auto until = Clock::now() + 20s;
+  while (server.server->statistics().tls_failed < 200 && Clock::now() < until)
+    std::this_thread::yield();
+  ASSERT_GE(server.server->statistics().tls_failed, 200u) << "the flood did not reach the server";
+  std::vector<Clock::duration> took;
+  for (int i = 0; i < 200; ++i) {  // while it goes on
+    const auto start = Clock::now();
+    ASSERT_TRUE(client.send(kGet));
+    auto response = client.read_response();
+    ASSERT_TRUE(response);
+    ASSERT_EQ(status_of(*response), 200);
+    took.push_back(Clock::now() - start);
+  }
+  std::sort(took.begin(), took.end());
+  EXPECT_LT(took[took.size() / 2], 100ms);  // the median; loopback answers in well under 1 ms
+  EXPECT_LT(took.back(), 2s);
 }
 
 }  // namespace
