@@ -15,7 +15,8 @@ jade_mtp_http_https_needClientAuth yes and FriendListAuthentication (the README'
 JADE" shows the set-up); coral with --tls-require-client.
 
 Checks: `coral acl send` to JADE's PingAgent over HTTPS (pong); JADE's Pinger to coral's ping
-agent over HTTPS (no request lost); a coral client showing `stranger` is refused by JADE; coral
+agent over HTTPS (no request lost); `coral robot --jade-df` registering in JADE's DF over HTTPS
+and deregistering when it leaves; a coral client showing `stranger` is refused by JADE; coral
 refuses JADE's certificate when it is not on coral's friend list, as a sender (naming it) and as
 an ACC (JADE's requests are lost and coral's log names the certificate). Then request→inform
 round trips (COUNT pings, p50/p99 µs, round trips/s) coral → JADE, JADE → coral, JADE → JADE and
@@ -150,6 +151,17 @@ class Setup:
                               errors="replace",
                               timeout=120)
 
+    def df_search(self, url, kind):
+        """The agents of service type `kind` in JADE's DF at `url`, asked over HTTPS."""
+        content = ("((action (agent-identifier :name df@jadeplat) (search (df-agent-description "
+                   f":services (set (service-description :type {kind}))) "
+                   "(search-constraints :max-results -1))))")
+        r = subprocess.run([self.coral, "acl", "send", "--to", f"df@jadeplat,{url}", "--language",
+                            "fipa-sl0", "--ontology", "FIPA-Agent-Management", "--protocol",
+                            "fipa-request", "--content", content, *self.coral_tls()],
+                           capture_output=True, text=True, errors="replace", timeout=60)
+        return r.stdout
+
     def close(self):
         for p in self.procs:
             if p.poll() is None:
@@ -201,6 +213,22 @@ def main():
             check(o.get("failed") == 3 and "(CN=server) is not on the friend list" in text,
                   "coral's ACC refuses JADE's certificate when it is not on coral's friend list",
                   (o, text[-600:]))
+
+            robot = subprocess.Popen(
+                [s.coral, "robot", "--jade-df", f"df@jadeplat,{jade_https}", "--http",
+                 f"127.0.0.1:{free_port()}", "--robot", "0", "--simulated", *s.coral_tls(),
+                 "--tls-require-client"], stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                stderr=subprocess.PIPE, text=True)
+            end = time.monotonic() + 60
+            while "robot0@coral" not in s.df_search(jade_https, "robot") and time.monotonic() < end:
+                time.sleep(0.5)
+            found = "robot0@coral" in s.df_search(jade_https, "robot")
+            robot.stdin.close()  # it leaves: it deregisters from JADE's DF, over HTTPS
+            robot.wait(timeout=30)
+            gone = "robot0@coral" not in s.df_search(jade_https, "robot")
+            check(found and gone, "coral robot --jade-df registers in JADE's DF over HTTPS (JADE's DF "
+                  "answers coral's HTTPS ACC) and deregisters when it leaves",
+                  (found, gone, robot.stderr.read()[-600:]))
 
             jade_http = s.start_jade("jadeplain", "http")
             coral_http, _ = s.start_coral("plain", [])
