@@ -17,8 +17,8 @@
 #include "acl/string_codec.h"
 #include "apps/command.h"
 #include "apps/endpoint_options.h"
-#include "core/error.h"
 #include "apps/tls_option.h"
+#include "core/error.h"
 #include "transport/http_mtp/send_once.h"
 
 namespace coral::apps {

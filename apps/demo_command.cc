@@ -18,8 +18,6 @@
 #include "apps/child_process.h"
 #include "apps/command.h"
 #include "apps/demo_broker_df.h"
-#include "apps/tls_option.h"
-#include "apps/web_options.h"
 #include "apps/endpoint_options.h"
 #include "apps/fleet_task.h"
 #include "apps/marl_common.h"
@@ -27,7 +25,9 @@
 #include "apps/registry.h"
 #include "apps/robot_protocol.h"
 #include "apps/run_folder.h"
+#include "apps/tls_option.h"
 #include "apps/vision_hook.h"
+#include "apps/web_options.h"
 #include "core/error.h"
 #include "policy/team_policy_file.h"
 #include "robots/agents/mission.h"
@@ -485,10 +485,9 @@ void run_broker_df(CLI::App& demo, const DemoOptions& o) {
     throw CLI::ValidationError("--http",
                                "--broker-df needs --http HOST:PORT, this platform's ACC: the "
                                "address the remote robots answer the broker at");
-  for (const char* name :
-       {"--kill", "--policy", "--policy-fleet", "--policy-landmarks", "--policy-stations",
-        "--camera", "--noise", "--mqtt", "--robot-command", "--camera-key", "--web", "--speed",
-        "--web-token"}) {
+  for (const char* name : {"--kill", "--policy", "--policy-fleet", "--policy-landmarks",
+                           "--policy-stations", "--camera", "--noise", "--mqtt", "--robot-command",
+                           "--camera-key", "--web", "--speed", "--web-token"}) {
     if (demo.count(name) > 0)
       throw CLI::ValidationError(name,
                                  std::string("--broker-df runs coral's broker alone, the "

@@ -39,7 +39,9 @@ inline std::vector<double> round_trips(transport::testing::HttpPlatform& from,
       add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) {
         auto m = receive();
         if (!m) return b.block();
-        us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent).count());
+        us.push_back(
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent)
+                .count());
         if (static_cast<int>(us.size()) == count) return done.set_value(us);
         send_one();
       }));

@@ -125,7 +125,8 @@ double request_us(int port, bool tls, bool fresh, int count) {
 void handshake_part(int count) {
   auto ok = [](const net::HttpRequest&) { return net::HttpResponse::text(200, "ok"); };
   net::HttpServerOptions tls_options;
-  tls_options.tls = net::TlsContext::server({pki().crt("server"), pki().key("server"), {}, {}, false});
+  tls_options.tls =
+      net::TlsContext::server({pki().crt("server"), pki().key("server"), {}, {}, false});
   net::HttpServer plain(ok), tls(ok, tls_options);
   plain.start("127.0.0.1", 0);
   tls.start("127.0.0.1", 0);
@@ -136,7 +137,8 @@ void handshake_part(int count) {
   const double http_new = request_us(plain.port(), false, true, n);
   const double http_kept = request_us(plain.port(), false, false, n);
   std::printf(
-      "{\"figure\":\"handshake\",\"requests\":%d,\"https_new_us\":%.1f,\"https_kept_alive_us\":%.1f,"
+      "{\"figure\":\"handshake\",\"requests\":%d,\"https_new_us\":%.1f,\"https_kept_alive_us\":%."
+      "1f,"
       "\"http_new_us\":%.1f,\"http_kept_alive_us\":%.1f,\"handshake_cost_us\":%.1f}\n",
       n, https_new, https_kept, http_new, http_kept, https_new - https_kept);
   std::fflush(stdout);
@@ -199,8 +201,7 @@ void flood_part(int count) {
     const auto before = shaken();
     net::testing::HandshakeFlood flood(robots.endpoint.port, 1000, client_context());
     const auto until = Clock::now() + 5s;  // the flood at full pace before measuring
-    while (shaken() < before + 1000 && Clock::now() < until)
-      std::this_thread::sleep_for(10ms);
+    while (shaken() < before + 1000 && Clock::now() < until) std::this_thread::sleep_for(10ms);
     measure("1000 handshakes in parallel");
   }
 }
@@ -270,9 +271,10 @@ double events_per_s(bool tls) {
 
 void events_part() {
   const double plain = events_per_s(false), tls = events_per_s(true);
-  std::printf("{\"figure\":\"events\",\"robots\":16,\"http_events_per_s\":%.0f,"
-              "\"https_events_per_s\":%.0f,\"ratio\":%.3f}\n",
-              plain, tls, tls / plain);
+  std::printf(
+      "{\"figure\":\"events\",\"robots\":16,\"http_events_per_s\":%.0f,"
+      "\"https_events_per_s\":%.0f,\"ratio\":%.3f}\n",
+      plain, tls, tls / plain);
   std::fflush(stdout);
 }
 

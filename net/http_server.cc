@@ -149,7 +149,7 @@ struct Connection {
   std::shared_ptr<HttpStream> stream;
   std::function<void(std::shared_ptr<HttpStream>)> open_stream;
   std::unique_ptr<TlsSession> tls;
-  std::string subject;           // of the client's certificate (TLS)
+  std::string subject;            // of the client's certificate (TLS)
   bool read_wants_write = false;  // TLS: a read waits for the socket to take bytes
   bool close_pending = false;     // closed by the client while a handshake thread had it
   explicit Connection(HttpLimits limits) : parser(limits) {}
@@ -272,8 +272,9 @@ struct HttpServer::Loop {
               "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: "
               "40\r\nConnection: close\r\n\r\ntoo many connections open; retry later\r\n";
           ++counters.turned_away;  // Counted first, as the eviction below.
-          if (!options.tls)  // A TLS client would read it as garbage: it only sees the close.
-            [[maybe_unused]] auto n = ::send(fd, kBusy.data(), kBusy.size(), MSG_NOSIGNAL);
+          if (!options.tls)        // A TLS client would read it as garbage: it only sees the close.
+              [[maybe_unused]]
+            auto n = ::send(fd, kBusy.data(), kBusy.size(), MSG_NOSIGNAL);
           ::close(fd);
           continue;
         }

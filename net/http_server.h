@@ -26,11 +26,12 @@
 ///   stream's writer writes follows, until either side closes.
 /// - TLS (`tls` set, net/tls.h): the handshake runs on `handshake_threads` of its own (at a lower
 ///   priority, nice +10), never on the loop, so a flood of handshakes takes only the CPU that
-///   the established connections leave; a handshake counts as the head of the first request: it must end within
-///   `header_timeout` of the accept, and a connection still shaking hands is, under the cap, one
-///   that said nothing yet. A failed handshake (an untrusted or missing client certificate,
-///   garbage, a truncated one) closes the connection and is counted; renegotiation is refused.
-///   A client's trusted certificate's subject reaches the handler as `HttpRequest::subject`.
+///   the established connections leave; a handshake counts as the head of the first request: it
+///   must end within `header_timeout` of the accept, and a connection still shaking hands is, under
+///   the cap, one that said nothing yet. A failed handshake (an untrusted or missing client
+///   certificate, garbage, a truncated one) closes the connection and is counted; renegotiation is
+///   refused. A client's trusted certificate's subject reaches the handler as
+///   `HttpRequest::subject`.
 /// - Answers `Connection: close` when the client asks for it or after an error; otherwise keeps
 ///   the connection for the next request (pipelined requests are answered in order).
 

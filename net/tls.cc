@@ -69,13 +69,15 @@ int bio_write(BIO* bio, const char* data, int size) {
   BIO_clear_retry_flags(bio);
   ssize_t n = ::send(static_cast<int>(BIO_get_fd(bio, nullptr)), data, static_cast<size_t>(size),
                      MSG_NOSIGNAL);
-  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) BIO_set_retry_write(bio);
+  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR))
+    BIO_set_retry_write(bio);
   return static_cast<int>(n);
 }
 
 int bio_read(BIO* bio, char* data, int size) {
   BIO_clear_retry_flags(bio);
-  ssize_t n = ::recv(static_cast<int>(BIO_get_fd(bio, nullptr)), data, static_cast<size_t>(size), 0);
+  ssize_t n =
+      ::recv(static_cast<int>(BIO_get_fd(bio, nullptr)), data, static_cast<size_t>(size), 0);
   if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) BIO_set_retry_read(bio);
   return static_cast<int>(n);
 }
@@ -119,10 +121,10 @@ namespace {
 
 // A peer passes when its certificate is a friend, or (with CAs) when its chain verified.
 int verify(int preverified, X509_STORE_CTX* store) {
-  auto* ssl = static_cast<SSL*>(
-      X509_STORE_CTX_get_ex_data(store, SSL_get_ex_data_X509_STORE_CTX_idx()));
-  auto* context = static_cast<const TlsContext*>(
-      SSL_CTX_get_ex_data(SSL_get_SSL_CTX(ssl), context_index()));
+  auto* ssl =
+      static_cast<SSL*>(X509_STORE_CTX_get_ex_data(store, SSL_get_ex_data_X509_STORE_CTX_idx()));
+  auto* context =
+      static_cast<const TlsContext*>(SSL_CTX_get_ex_data(SSL_get_SSL_CTX(ssl), context_index()));
   X509* leaf = X509_STORE_CTX_get0_cert(store);
   if (context->has_friends()) {
     if (leaf != nullptr && context->friend_list()->has(leaf)) return 1;
@@ -170,9 +172,9 @@ std::shared_ptr<TlsContext> TlsContext::make(const TlsFiles& files, bool server)
   if (!files.certificate.empty()) {
     read_certificates(files.certificate, "certificate");  // names a file that is not PEM
     if (SSL_CTX_use_certificate_chain_file(ctx, files.certificate.c_str()) != 1)
-      throw core::Error("cannot use the certificate " + files.certificate.string() + ": " +
-                            openssl_errors(),
-                        "give a PEM certificate (chain)");
+      throw core::Error(
+          "cannot use the certificate " + files.certificate.string() + ": " + openssl_errors(),
+          "give a PEM certificate (chain)");
     EVP_PKEY* key = nullptr;
     if (std::FILE* file = std::fopen(files.key.c_str(), "r")) {
       key = PEM_read_PrivateKey(file, nullptr, nullptr, nullptr);
@@ -263,10 +265,10 @@ TlsSession::Status TlsSession::status_of(int ret, bool handshaking) {
         const std::string who = !refused_subject_.empty()
                                     ? "the peer's certificate (" + refused_subject_ + ")"
                                     : "the peer's certificate";
-        error_ = verified == X509_V_ERR_CERT_UNTRUSTED && context_->has_friends() &&
-                         !context_->has_ca()
-                     ? who + " is not on the friend list"
-                     : who + " is not trusted: " + X509_verify_cert_error_string(verified);
+        error_ =
+            verified == X509_V_ERR_CERT_UNTRUSTED && context_->has_friends() && !context_->has_ca()
+                ? who + " is not on the friend list"
+                : who + " is not trusted: " + X509_verify_cert_error_string(verified);
         ERR_clear_error();
       } else {
         const int reason = ERR_GET_REASON(ERR_peek_error());
@@ -275,8 +277,8 @@ TlsSession::Status TlsSession::status_of(int ret, bool handshaking) {
                           reason == SSL_R_TLSV1_ALERT_UNKNOWN_CA ||
                           reason == SSL_R_SSLV3_ALERT_CERTIFICATE_UNKNOWN;
         error_ = (ours ? "the peer refused this side's certificate (or that it showed none): "
-                       : handshaking ? "the TLS handshake failed: "
-                                     : "TLS failed: ") +
+                  : handshaking ? "the TLS handshake failed: "
+                                : "TLS failed: ") +
                  openssl_errors();
       }
       return Status::kFailed;

@@ -3,8 +3,8 @@
 // required when configured, through a CA or a friend list, and a stranger or a client without
 // one is refused during the handshake; bad TLS files are named; garbage, a truncated handshake,
 // renegotiation and a crowd of stalled handshakes cost the server nothing it cannot spare.
-#include <openssl/ssl.h>
 #include <gtest/gtest.h>
+#include <openssl/ssl.h>
 
 #include <algorithm>
 #include <memory>
@@ -156,17 +156,18 @@ TEST(TlsServer, BadTlsFilesAreNamed) {
                 .find("does not match the certificate"),
             std::string::npos)
       << message({pki().crt("server"), pki().key("client"), {}, {}, false});
-  EXPECT_NE(message({pki().dir() + "/none.crt", pki().key("server"), {}, {}, false})
-                .find("none.crt"),
-            std::string::npos);
+  EXPECT_NE(
+      message({pki().dir() + "/none.crt", pki().key("server"), {}, {}, false}).find("none.crt"),
+      std::string::npos);
   EXPECT_NE(message({pki().key("server"), pki().key("server"), {}, {}, false})
                 .find("holds no PEM certificate"),
             std::string::npos);
-  EXPECT_NE(message({pki().crt("server"), pki().key("server"), {}, {}, true})
-                .find("none is trusted"),
-            std::string::npos);
-  EXPECT_NE(message({pki().crt("server"), {}, {}, {}, false}).find("needs a certificate and its key"),
-            std::string::npos);
+  EXPECT_NE(
+      message({pki().crt("server"), pki().key("server"), {}, {}, true}).find("none is trusted"),
+      std::string::npos);
+  EXPECT_NE(
+      message({pki().crt("server"), {}, {}, {}, false}).find("needs a certificate and its key"),
+      std::string::npos);
 }
 
 TEST(TlsServer, GarbageAndATruncatedHandshakeAreClosedAndCostNothing) {

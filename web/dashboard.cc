@@ -346,13 +346,15 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
   s.port = s.server->port();
   const bool loopback = host == "localhost" || host == "::1" || host.starts_with("127.");
   if (!loopback && !s.login)
-    spdlog::warn("the dashboard at {} shows every agent and message to anyone who reaches it: "
-                 "give --web-token FILE",
-                 url());
+    spdlog::warn(
+        "the dashboard at {} shows every agent and message to anyone who reaches it: "
+        "give --web-token FILE",
+        url());
   else if (!loopback && !options.server.tls)
-    spdlog::warn("the dashboard at {} is plain HTTP: its token and session cross the network in "
-                 "clear (give --tls-cert and --tls-key)",
-                 url());
+    spdlog::warn(
+        "the dashboard at {} is plain HTTP: its token and session cross the network in "
+        "clear (give --tls-cert and --tls-key)",
+        url());
   s.pump_thread = std::thread([&s] { s.pump_events(); });
   s.platform_thread = std::thread([&s] { s.watch_platform(); });
 }

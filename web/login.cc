@@ -104,8 +104,7 @@ std::string Login::session_of(const net::HttpRequest& request) const {
 
 bool Login::admits(const net::HttpRequest& request) {
   const std::string_view authorization = request.header("Authorization");
-  if (authorization.rfind("Bearer ", 0) == 0 && token_matches(authorization.substr(7)))
-    return true;
+  if (authorization.rfind("Bearer ", 0) == 0 && token_matches(authorization.substr(7))) return true;
   const std::string id = session_of(request);
   if (id.empty()) return false;
   std::lock_guard lock(mutex_);
@@ -156,13 +155,15 @@ net::HttpResponse Login::log_in(const net::HttpRequest& request) {
     const int n = static_cast<int>(f.size());
     const auto delay = std::min<std::chrono::milliseconds>(
         options_.first_delay * (1LL << std::min(n - 1, 20)), std::chrono::minutes(1));
-    address.next_try = n >= options_.max_failures ? f.front() + options_.failure_window : now + delay;
+    address.next_try =
+        n >= options_.max_failures ? f.front() + options_.failure_window : now + delay;
     return page(401, "That is not the token.");
   }
   address.failures.clear();
   if (sessions_.size() >= options_.max_sessions) {  // the one that expires first goes
-    sessions_.erase(std::min_element(sessions_.begin(), sessions_.end(),
-                                     [](const auto& a, const auto& b) { return a.second < b.second; }));
+    sessions_.erase(
+        std::min_element(sessions_.begin(), sessions_.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; }));
   }
   const std::string id = random_id();
   sessions_[id] = now + options_.session_lifetime;
@@ -204,7 +205,9 @@ display:grid;gap:.8em;min-width:20em}input,button{font:inherit;padding:.5em}
 <label for="token">Token</label>
 <input id="token" name="token" type="password" autocomplete="current-password" autofocus required>
 <button type="submit">Log in</button>
-)" + (message.empty() ? std::string() : "<p id=\"login-error\">" + escape_html(message) + "</p>\n") +
+)" +
+           (message.empty() ? std::string()
+                            : "<p id=\"login-error\">" + escape_html(message) + "</p>\n") +
            "</form></body></html>\n";
   return r;
 }

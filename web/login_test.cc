@@ -130,7 +130,8 @@ TEST(DashboardLogin, ASessionCookieAdmitsUntilLogout) {
 TEST(DashboardLogin, OverTlsTheCookieIsSecure) {
   net::testing::TestPki pki;
   DashboardOptions options = guarded();
-  options.server.tls = net::TlsContext::server({pki.crt("server"), pki.key("server"), {}, {}, false});
+  options.server.tls =
+      net::TlsContext::server({pki.crt("server"), pki.key("server"), {}, {}, false});
   Dashboard dashboard("127.0.0.1", 0, options);
   EXPECT_EQ(dashboard.url(), "https://127.0.0.1:" + std::to_string(dashboard.port()) + "/");
   net::TlsFiles trust;
@@ -138,9 +139,10 @@ TEST(DashboardLogin, OverTlsTheCookieIsSecure) {
   net::testing::TlsConnection c(dashboard.port(), net::TlsContext::client(trust));
   ASSERT_TRUE(c.handshake()) << c.error();
   const std::string body = "token=" + kToken;
-  ASSERT_TRUE(c.send("POST /login HTTP/1.1\r\nHost: x\r\nContent-Type: "
-                     "application/x-www-form-urlencoded\r\nContent-Length: " +
-                     std::to_string(body.size()) + "\r\n\r\n" + body));
+  ASSERT_TRUE(
+      c.send("POST /login HTTP/1.1\r\nHost: x\r\nContent-Type: "
+             "application/x-www-form-urlencoded\r\nContent-Length: " +
+             std::to_string(body.size()) + "\r\n\r\n" + body));
   auto response = c.read_response();
   ASSERT_TRUE(response);
   EXPECT_NE(response->find("HTTP/1.1 303"), std::string::npos) << *response;

@@ -28,8 +28,8 @@ void make_test_pki(const std::string& dir) {
     ext << "subjectAltName=IP:127.0.0.1,DNS:localhost\n";
   }
   for (const char* ca : {"ca", "other-ca"})
-    run(ssl + "req -x509 " + kKey + "-days 1 -subj /CN=coral-test-" + ca + " -keyout " + dir +
-            "/" + ca + ".key -out " + dir + "/" + ca + ".crt",
+    run(ssl + "req -x509 " + kKey + "-days 1 -subj /CN=coral-test-" + ca + " -keyout " + dir + "/" +
+            ca + ".key -out " + dir + "/" + ca + ".crt",
         "making a test CA");
   for (const char* who : {"server", "client"}) {
     const std::string base = dir + "/" + who;

@@ -616,8 +616,8 @@ struct HttpClient::Loop {
         while (!incoming.empty()) {
           std::unique_ptr<Job> job = std::move(incoming.front());
           incoming.pop_front();
-          std::string key = (job->request.tls ? "https://" : "http://") + job->request.host +
-                            ":" + std::to_string(job->request.port);
+          std::string key = (job->request.tls ? "https://" : "http://") + job->request.host + ":" +
+                            std::to_string(job->request.port);
           Peer& p = peers[key];
           p.host = job->request.host;
           p.port = job->request.port;

@@ -65,7 +65,8 @@ acl::AclMessage ask(HttpPlatform& from, HttpPlatform& to, const std::string& nam
 }
 
 TEST(HttpsMtp, RequestAndInformBetweenTwoAccsThatRequireClientCertificates) {
-  HttpPlatform robots("R", 0, tls_as("server", "ca", "")), broker("B", 0, tls_as("client", "ca", ""));
+  HttpPlatform robots("R", 0, tls_as("server", "ca", "")),
+      broker("B", 0, tls_as("client", "ca", ""));
   ASSERT_EQ(robots.endpoint.url().rfind("https://127.0.0.1:", 0), 0u);
   add_robot(robots);
   const auto answer = ask(broker, robots, "b1");
