@@ -185,8 +185,10 @@ void flood_part(int count) {
       slow.back().send("POST /acc HTTP/1.1\r\nHost: x\r\nX-a: ");
     }
     bench::round_trips(plain_broker, plain_robots, 50);
-    report("plain HTTP ACC, 1000 half-open requests",
-           bench::round_trips(plain_broker, plain_robots, count), 0, 1);
+    const auto t0 = Clock::now();
+    const auto us = bench::round_trips(plain_broker, plain_robots, count);
+    report("plain HTTP ACC, 1000 half-open requests", us, 0,
+           std::chrono::duration<double>(Clock::now() - t0).count());
   }
   measure("nothing");
   {
