@@ -2,7 +2,8 @@
 // PKI: HTTPS is served and the client's subject reaches the handler; client certificates are
 // required when configured, through a CA or a friend list, and a stranger or a client without
 // one is refused during the handshake; bad TLS files are named; garbage, a truncated handshake,
-// renegotiation and a crowd of stalled handshakes cost the server nothing it cannot spare.
+// a renegotiation storm, a crowd of stalled handshakes and a flood of them cost the server nothing
+// it cannot spare.
 #include <gtest/gtest.h>
 #include <openssl/ssl.h>
 
@@ -188,25 +189,33 @@ TEST(TlsServer, GarbageAndATruncatedHandshakeAreClosedAndCostNothing) {
   EXPECT_EQ(stats.handshakes, 1u);
 }
 
-TEST(TlsServer, RenegotiationIsRefusedAndTheSessionServesNoMore) {
-  TlsServer server(server_context("", "", false));
+// One client's attempt at renegotiating (TLS 1.2; 1.3 has none): whether it was refused.
+bool renegotiation_refused(int port) {
   SSL_CTX* ctx = SSL_CTX_new(TLS_client_method());
-  SSL_CTX_set_max_proto_version(ctx, TLS1_2_VERSION);  // TLS 1.3 has no renegotiation
+  SSL_CTX_set_max_proto_version(ctx, TLS1_2_VERSION);
   SSL_CTX_set_verify(ctx, SSL_VERIFY_NONE, nullptr);
-  RawConnection raw(server.port());
+  RawConnection raw(port);
   SSL* ssl = SSL_new(ctx);
   SSL_set_fd(ssl, raw.fd());
-  ASSERT_EQ(SSL_connect(ssl), 1);
-  ASSERT_EQ(SSL_renegotiate(ssl), 1);
-  SSL_do_handshake(ssl);  // sends the new ClientHello
-  char buffer[256];
-  // The server answers a no_renegotiation alert or closes; either way no second handshake.
-  const int got = SSL_read(ssl, buffer, sizeof buffer);
-  EXPECT_LE(got, 0);
+  bool refused = false;
+  if (SSL_connect(ssl) == 1 && SSL_renegotiate(ssl) == 1) {
+    SSL_do_handshake(ssl);  // sends the new ClientHello
+    char buffer[256];
+    // The server answers a no_renegotiation alert or closes; either way no second handshake.
+    refused = SSL_read(ssl, buffer, sizeof buffer) <= 0;
+  }
   SSL_free(ssl);
   SSL_CTX_free(ctx);
+  return refused;
+}
+
+TEST(TlsServer, ARenegotiationStormIsRefusedAndCostsNoHandshake) {
+  TlsServer server(server_context("", "", false));
+  int refused = 0;
+  for (int i = 0; i < 50; ++i) refused += renegotiation_refused(server.port());
+  EXPECT_EQ(refused, 50);
   EXPECT_NE(ask(server.port(), client_as("")).find("200 OK"), std::string::npos);
-  EXPECT_EQ(server.server->statistics().handshakes, 2u);
+  EXPECT_EQ(server.server->statistics().handshakes, 51u);  // one each, none renegotiated
 }
 
 TEST(TlsServer, StalledHandshakesDoNotDelayAnEstablishedClient) {
