@@ -314,6 +314,10 @@ void Dashboard::State::add_routes() {
     return json_response(runs_json(per_block));
   });
   routes["/events"] = plain([this](const Query& query) { return serve_events(query); });
+  routes["/api/session"] = plain([this](const Query& query) {
+    allow_only(query, {});
+    return json_response({{"login", login != nullptr}});
+  });
 }
 
 Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options)

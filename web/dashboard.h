@@ -23,6 +23,7 @@
 ///   /api/messages?agent=A&conversation=C&after=SEQ&limit=N   sniffer rows, oldest first
 ///   /api/agents           {"agents": […], "conversations": […]} seen by the sniffer
 ///   /api/runs?episodes_per_block=N   learning curves of the run folders added
+///   /api/session          {"login": whether the dashboard is behind a login} (the page's log-out)
 ///   /events?after=SEQ     text/event-stream: events hello, arena, message, platform, runs
 /// A bad or unknown query parameter is answered 400 with a plain-text message. The server is
 /// net::HttpServer: slow or hostile clients cannot hold it up, oversize requests get 413/431.

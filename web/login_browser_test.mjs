@@ -2,8 +2,9 @@
 // `coral web --showcase` with a self-signed certificate (made here with openssl) and a token
 // file; in headless Chromium the page is the login form and nothing else — the API and the
 // event stream answer 401 to the page's own fetches; the token logs in and the arena goes live
-// with the robots moving; a second browser with a wrong token is told so, and its next try at
-// once (even with the right token) is refused as too many failed logins. Every wait is for a condition, with a deadline.
+// with the robots moving, and its log-out button leads back to the login page; a second browser
+// with a wrong token is told so, and its next try at once (even with the right token) is
+// refused as too many failed logins. Every wait is for a condition, with a deadline.
 //   node web/login_browser_test.mjs CORAL_BINARY SCREENSHOT.png
 import { execFileSync } from 'node:child_process';
 import { chmodSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
@@ -65,8 +66,14 @@ try {
   const open = await page.evaluate(async () => (await fetch('/api/messages')).status);
   check(open === 200, 'with a session /api/messages answered ' + open);
   console.log('logged in; robots moved from', JSON.stringify(first));
+  check(await page.isVisible('#logout button'), 'no log-out button behind the login');
   mkdirSync(dirname(screenshot), { recursive: true });
   await page.screenshot({ path: screenshot, fullPage: true });
+  // Logging out: the login page again, and the API closed to this browser.
+  await Promise.all([page.waitForNavigation({ timeout: DEADLINE }), page.click('#logout button')]);
+  await page.waitForSelector('#login', { timeout: DEADLINE });
+  const after = await page.evaluate(async () => (await fetch('/api/messages')).status);
+  check(after === 401, 'after logging out /api/messages answered ' + after);
 
   // Another browser with a wrong token: told so; trying again at once is refused.
   stranger = await launchBrowser(join(work, 'stranger'), { ignoreHTTPSErrors: true });

@@ -43,8 +43,9 @@ TEST(DashboardLogin, WithoutASessionOnlyTheLoginPageIsServed) {
   EXPECT_EQ(page->status, 200);
   EXPECT_NE(page->body.find("id=\"login\""), std::string::npos);
   EXPECT_EQ(page->body.find("dashboard.js"), std::string::npos);
-  for (const char* path : {"/api/messages", "/api/platform", "/api/arena", "/api/agents",
-                           "/api/runs", "/events", "/dashboard.js", "/dashboard.css"}) {
+  for (const char* path :
+       {"/api/messages", "/api/platform", "/api/arena", "/api/agents", "/api/runs", "/api/session",
+        "/events", "/dashboard.js", "/dashboard.css"}) {
     auto r = client.Get(path);
     ASSERT_TRUE(r) << path;
     EXPECT_EQ(r->status, 401) << path;
@@ -121,6 +122,7 @@ TEST(DashboardLogin, ASessionCookieAdmitsUntilLogout) {
   EXPECT_NE(page->body.find("dashboard.js"), std::string::npos);  // the dashboard itself
   EXPECT_EQ(client.Get("/api/platform", cookie)->status, 200);
   EXPECT_EQ(client.Get("/dashboard.js", cookie)->status, 200);
+  EXPECT_EQ(client.Get("/api/session", cookie)->body, R"({"login":true})");
   EXPECT_EQ(client.Post("/api/messages", cookie, "x", "text/plain")->status, 405);  // read-only
   EXPECT_EQ(client.Post("/logout", cookie, "", "text/plain")->status, 303);
   EXPECT_EQ(client.Get("/api/platform", cookie)->status, 401);

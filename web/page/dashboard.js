@@ -224,6 +224,7 @@ const loadCurves = () => getJson('/api/runs').then(drawCurves).catch(console.err
 // ---- live ----
 async function start() {
   $('filter-agent').onchange = $('filter-conversation').onchange = drawSequence;
+  getJson('/api/session').then((s) => { $('logout').hidden = !s.login; }).catch(console.error);
   const [arena, platform, messages] = await Promise.all([getJson('/api/arena'), getJson('/api/platform'), getJson('/api/messages?limit=1000')]);
   state.trails = {};
   for (const [id, points] of Object.entries(arena.trails)) state.trails[id] = points;
@@ -232,7 +233,11 @@ async function start() {
   const last = messages.messages.length ? messages.messages[messages.messages.length - 1].seq : 0;
   const events = new EventSource('/events');
   events.onopen = () => { $('status').textContent = 'live'; $('status').className = 'live'; };
-  events.onerror = () => { $('status').textContent = 'reconnecting…'; $('status').className = 'offline'; };
+  events.onerror = () => {
+    $('status').textContent = 'reconnecting…'; $('status').className = 'offline';
+    // Behind a login, a session that ended (logged out elsewhere, expired): back to the login page.
+    fetch('/api/session', { cache: 'no-store' }).then((r) => { if (r.status === 401) location.reload(); }).catch(() => {});
+  };
   events.addEventListener('arena', (e) => onArena(JSON.parse(e.data)));
   events.addEventListener('message', (e) => { const row = JSON.parse(e.data); if (row.seq > last || !state.seen.has(row.seq)) onMessage(row); });
   events.addEventListener('platform', (e) => onPlatform(JSON.parse(e.data)));
