@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """CLI tests of TLS on the ACC (issue 33, part 1): `coral platform main --http … --tls-*` and
-`coral acl send --tls-*`, over real sockets with a throw-away PKI (tls_support.py).
+`coral acl send --tls-*`, and the dashboard of `--web` over HTTPS behind `--web-token`, over real
+sockets with a throw-away PKI (tls_support.py).
 
 argv[1] = the coral binary. Two HTTPS platforms that require each other's client certificates
 exchange request→inform; `coral acl send` reaches one with a trusted certificate and is refused
@@ -102,6 +103,33 @@ class TlsCliTest(unittest.TestCase):
             else:
                 self.assertNotIn("unauthenticated", err)
 
+    def test_the_dashboard_over_https_behind_its_token(self):
+        token = os.path.join(self.folder.name, "web.token")
+        with open(token, "w") as f:
+            f.write("s3cret-token-for-the-test\n")
+        port = free_port()
+        p = Coral("main", "--web", f"127.0.0.1:{port}", "--web-token", token,
+                  *self.tls("server", ca=False, require=False))
+        self.procs.append(p)
+        p.expect(rf"^dashboard https://127.0.0.1:{port}/")
+        context = ssl.create_default_context(cafile=self.pki("ca")[0])
+        url = f"https://127.0.0.1:{port}/api/platform"
+        with self.assertRaises(urllib.error.HTTPError) as e:
+            urllib.request.urlopen(url, context=context, timeout=20)
+        self.assertEqual(e.exception.code, 401)
+        request = urllib.request.Request(url, headers={
+            "Authorization": "Bearer s3cret-token-for-the-test"})
+        with urllib.request.urlopen(request, context=context, timeout=20) as r:
+            self.assertIn('"containers"', r.read().decode())
+        with open(token, "w") as f:
+            f.write("short\n")
+        for args, said in ((["--web", "127.0.0.1:0", "--web-token", token], "at least 8 are needed"),
+                           (["--web-token", token], "give --web too")):
+            r = subprocess.run([CORAL, "platform", "main", *args], capture_output=True, text=True,
+                               timeout=60)
+            self.assertEqual(r.returncode, 2, f"{args}: {r.stderr}")
+            self.assertIn(said, r.stderr, args)
+
     def test_wrong_tls_options_exit_2_naming_the_option(self):
         crt, key = self.pki("server")
         ca = self.pki("ca")[0]
@@ -113,7 +141,7 @@ class TlsCliTest(unittest.TestCase):
                 ([*http, "--tls-cert", key, "--tls-key", key], "holds no PEM certificate"),
                 ([*http, "--tls-cert", crt, "--tls-key", key, "--tls-require-client"],
                  "none is trusted"),
-                (["--tls-cert", crt, "--tls-key", key], "give --http too"),
+                (["--tls-cert", crt, "--tls-key", key], "give one of them"),
                 ([*http, "--tls-require-client", "--tls-ca", ca], "--tls-require-client guards"),
                 ([*http, "--tls-ca", "/nonexistent.pem"], "--tls-ca")):
             r = subprocess.run([CORAL, "platform", "main", *args], capture_output=True, text=True,

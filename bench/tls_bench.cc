@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
@@ -59,6 +60,14 @@ std::shared_ptr<net::TlsContext> client_context() {
   net::TlsFiles files;
   files.ca = pki().crt("ca");
   return net::TlsContext::client(files);
+}
+
+long rss_kb() {  // this process's resident set (both ends of every connection are in it)
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return 0;
 }
 
 double median(std::vector<double> v) {
@@ -179,6 +188,7 @@ void flood_part(int count) {
     HttpPlatform plain_robots("P"), plain_broker("Q");
     bench::echo(plain_robots);
     bench::round_trips(plain_broker, plain_robots, 20);
+    const long rss = rss_kb();
     std::vector<net::testing::RawConnection> slow;
     for (int i = 0; i < 1000; ++i) {
       slow.emplace_back(plain_robots.endpoint.port);
@@ -189,15 +199,24 @@ void flood_part(int count) {
     const auto us = bench::round_trips(plain_broker, plain_robots, count);
     report("plain HTTP ACC, 1000 half-open requests", us, 0,
            std::chrono::duration<double>(Clock::now() - t0).count());
+    std::printf(
+        "{\"figure\":\"memory\",\"beside\":\"plain HTTP ACC, 1000 half-open requests\","
+        "\"rss_added_kb_per_connection\":%.2f}\n",
+        static_cast<double>(rss_kb() - rss) / 1000);
   }
   measure("nothing");
   {
+    const long rss = rss_kb();
     std::vector<net::testing::RawConnection> stalled;
     for (int i = 0; i < 1000; ++i) {
       stalled.emplace_back(robots.endpoint.port);
       stalled.back().send(std::string("\x16\x03\x01\x02\x00", 5));
     }
     measure("1000 stalled handshakes");
+    std::printf(
+        "{\"figure\":\"memory\",\"beside\":\"1000 stalled handshakes\","
+        "\"rss_added_kb_per_connection\":%.2f}\n",
+        static_cast<double>(rss_kb() - rss) / 1000);
   }
   {
     const auto before = shaken();

@@ -7,6 +7,7 @@
 #include <netinet/tcp.h>
 #include <sys/epoll.h>
 #include <sys/eventfd.h>
+#include <sys/ioctl.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -287,7 +288,6 @@ struct HttpServer::Loop {
       c->id = next_id++;
       c->fd = fd;
       c->remote = address_of(address);
-      if (options.tls) c->tls = std::make_unique<TlsSession>(options.tls, fd);
       c->phase_start = c->progress = Clock::now();
       c->interest = EPOLLIN;
       epoll_event e{};
@@ -406,7 +406,36 @@ struct HttpServer::Loop {
     }
   }
 
+  // TLS: whether the client's first record (its ClientHello) is all there, peeked, not read: a
+  // client that stalls before it costs the kernel's socket buffer, as a slowloris does, and no
+  // TLS session. Until then the socket is watched edge-triggered (its bytes stay unread).
+  // Something that is not a TLS record goes to OpenSSL at once, to be refused.
+  bool client_hello_ready(Connection& c) {
+    unsigned char head[5];
+    const ssize_t n = ::recv(c.fd, head, sizeof head, MSG_PEEK);
+    if (n == 0) {
+      close_connection(c.id);
+      return false;
+    }
+    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+      close_connection(c.id);
+      return false;
+    }
+    if (n >= 1 && head[0] != 0x16) return true;
+    if (n == 5) {
+      const int length = head[3] << 8 | head[4];
+      int available = 0;
+      if (::ioctl(c.fd, FIONREAD, &available) != 0 || available >= 5 + length) return true;
+    }
+    set_interest(c, EPOLLIN | EPOLLET);
+    return false;
+  }
+
   void on_readable(Connection& c) {
+    if (options.tls && !c.tls) {
+      if (!client_hello_ready(c)) return;
+      c.tls = std::make_unique<TlsSession>(options.tls, c.fd);
+    }
     if (c.tls && !c.tls->established()) return start_handshake(c);
     char buffer[64 << 10];
     for (;;) {
@@ -691,7 +720,8 @@ struct HttpServer::Loop {
           continue;
         }
         // (A handshake that waited for the socket to take bytes goes on when it is writable.)
-        if ((ev & (EPOLLIN | EPOLLERR | EPOLLHUP)) || (c.tls && !c.tls->established()))
+        if ((ev & (EPOLLIN | EPOLLERR | EPOLLHUP)) ||
+            (c.tls && !c.tls->established() && (ev & EPOLLOUT)))
           on_readable(c);
       }
       if (Clock::now() >= next_sweep) {

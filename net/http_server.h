@@ -26,8 +26,10 @@
 ///   stream's writer writes follows, until either side closes.
 /// - TLS (`tls` set, net/tls.h): the handshake runs on `handshake_threads` of its own (at a lower
 ///   priority, nice +10), never on the loop, so a flood of handshakes takes only the CPU that
-///   the established connections leave; a handshake counts as the head of the first request: it
-///   must end within `header_timeout` of the accept, and a connection still shaking hands is, under
+///   the established connections leave; a client's TLS session begins only once its whole
+///   ClientHello has arrived (until then its bytes stay in the kernel, as a slowloris's do); a
+///   handshake counts as the head of the first request: it must end within `header_timeout` of
+///   the accept, and a connection still shaking hands is, under
 ///   the cap, one that said nothing yet. A failed handshake (an untrusted or missing client
 ///   certificate, garbage, a truncated one) closes the connection and is counted; renegotiation is
 ///   refused. A client's trusted certificate's subject reaches the handler as
