@@ -13,6 +13,7 @@ coral_fuzz_replay(http_mtp_request_fuzz LIBS coral_transport coral_net)
 coral_fuzz_replay(camera_frame_fuzz LIBS coral_robots)
 coral_fuzz_replay(sphero_response_fuzz LIBS coral_robots)
 coral_fuzz_replay(policy_file_fuzz LIBS coral_policy_team)
+coral_fuzz_replay(tls_handshake_fuzz LIBS coral_net coral_net_testing)
 
 find_program(CORAL_CLANGXX clang++)
 if(CORAL_CLANGXX)

@@ -5,6 +5,7 @@
 #   camera_frame_fuzz      the camera datagrams (legacy, v1 with and without key) and receiver
 #   sphero_response_fuzz   the Sphero API v1 response, async and command decoders
 #   policy_file_fuzz       the policy-file readers (every kind)
+#   tls_handshake_fuzz     a client's TLS handshake bytes to the ACC's server session (net/tls.h)
 # Usage: fuzz/build.sh [OUT] [TARGET...]   then  fuzz/run.sh (see fuzz/README.md)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,10 +30,11 @@ declare -A sources=(
     $root/policy/mlp.cc $root/policy/function_policy_file.cc $root/policy/shared_actor_file.cc
     $root/policy/team_features.cc $root/policy/team_policy.cc $root/policy/team_policy_file.cc
     $root/policy/fleet_policy.cc"
+  [tls_handshake_fuzz]="$root/net/tls.cc $root/net/testing/test_pki.cc -lssl -lcrypto"
 )
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(acl_codec_fuzz http_mtp_request_fuzz camera_frame_fuzz
-                                     sphero_response_fuzz policy_file_fuzz)
+                                     sphero_response_fuzz policy_file_fuzz tls_handshake_fuzz)
 pids=()
 for target in "${targets[@]}"; do
   [ -n "${sources[$target]+x}" ] || { echo "fuzz/build.sh: unknown target $target" >&2; exit 2; }

@@ -7,7 +7,9 @@ import hashlib
 import hmac
 import json
 import pathlib
+import socket
 import struct
+import subprocess
 
 root = pathlib.Path(__file__).resolve().parent.parent
 corpora = root / "fuzz" / "corpora"
@@ -86,8 +88,43 @@ def sphero_seeds():
             n += 1
 
 
+def client_hello(*options):
+    """The first record `openssl s_client OPTIONS` sends to a listener: its ClientHello."""
+    with socket.socket() as listener:
+        listener.bind(("127.0.0.1", 0))
+        listener.listen(1)
+        client = subprocess.Popen(["openssl", "s_client", "-connect",
+                                   f"127.0.0.1:{listener.getsockname()[1]}", *options],
+                                  stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
+        connection, _ = listener.accept()
+        connection.settimeout(5)
+        data = b""
+        while len(data) < 5 or len(data) < 5 + int.from_bytes(data[3:5], "big"):
+            chunk = connection.recv(65536)
+            if not chunk:
+                break
+            data += chunk
+        connection.close()
+        client.kill()
+        client.wait()
+        return data
+
+
+def tls_seeds():
+    # The first byte cuts the stream in pieces of 8k+1 bytes: 0x7f whole, 0x02 17 at a time.
+    for name, options in (("tls13", ["-tls1_3", "-servername", "localhost"]),
+                          ("tls12", ["-tls1_2"]), ("any", [])):
+        hello = client_hello(*options)
+        write("tls_handshake_fuzz", f"client_hello_{name}", b"\x7f" + hello)
+        write("tls_handshake_fuzz", f"client_hello_{name}_in_pieces", b"\x02" + hello)
+    write("tls_handshake_fuzz", "plain_http", b"\x7fGET / HTTP/1.1\r\nHost: x\r\n\r\n")
+    write("tls_handshake_fuzz", "truncated_record", b"\x00\x16\x03\x01\x02\x00\x01\x00\x01\xfc\x03\x03")
+
+
 http_seeds()
 camera_seeds()
 sphero_seeds()
+tls_seeds()
 for folder in sorted(corpora.iterdir()):
     print(folder.relative_to(root), len(list(folder.iterdir())), "seeds")

@@ -11,7 +11,7 @@ runs="$2"
 shift 2
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(acl_codec_fuzz http_mtp_request_fuzz camera_frame_fuzz
-                                     sphero_response_fuzz policy_file_fuzz)
+                                     sphero_response_fuzz policy_file_fuzz tls_handshake_fuzz)
 for target in "${targets[@]}"; do
   seeds="$root/fuzz/corpora/$target"
   extra=()
