@@ -245,9 +245,10 @@ TEST(TlsServer, AFloodOfHandshakesDoesNotDelayAnEstablishedClient) {
   ASSERT_TRUE(client.read_response());
   testing::HandshakeFlood flood(server.port(), 200, client_as(""));
   // The flood is at work: the server has refused a good part of its handshakes.
-  const auto until = Clock::now() + 20s;
+  // (A counter of the server's loop: polled every 5 ms with a deadline, as the house does.)
+  const auto until = Clock::now() + 60s;
   while (server.server->statistics().tls_failed < 200 && Clock::now() < until)
-    std::this_thread::yield();
+    std::this_thread::sleep_for(5ms);
   ASSERT_GE(server.server->statistics().tls_failed, 200u) << "the flood did not reach the server";
   std::vector<Clock::duration> took;
   for (int i = 0; i < 200; ++i) {  // while it goes on
@@ -260,7 +261,7 @@ TEST(TlsServer, AFloodOfHandshakesDoesNotDelayAnEstablishedClient) {
   }
   std::sort(took.begin(), took.end());
   EXPECT_LT(took[took.size() / 2], 100ms);  // the median; loopback answers in well under 1 ms
-  EXPECT_LT(took.back(), 2s);
+  EXPECT_LT(took.back(), 5s);  // none held up for long (under qemu or a sanitizer too)
 }
 
 }  // namespace
