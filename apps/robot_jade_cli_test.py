@@ -190,7 +190,7 @@ class RobotInJadeDirectory(unittest.TestCase):
             ((), "give --mqtt (join a coral platform) or --jade-df"),
             (("--jade-df", "df@jadeplat"), "has no ACC URL after the name"),
             (("--jade-df", "nobody,http://127.0.0.1:1/acc"), "does not start with NAME@PLATFORM"),
-            (("--jade-df", "df@j,ftp://x/acc"), "is not an http://HOST:PORT/PATH URL"),
+            (("--jade-df", "df@j,ftp://x/acc"), "is not an http://HOST:PORT/PATH or https:// URL"),
             (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--simulated"), "--jade-df needs --http HOST:PORT"),
             (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--http", "127.0.0.1:9"), "or --simulated"),
             (("--jade-df", "df@j,http://127.0.0.1:1/acc", "--http", "127.0.0.1:9", "--simulated", "--sphero-udp",
