@@ -261,7 +261,7 @@ TEST(TlsServer, AFloodOfHandshakesDoesNotDelayAnEstablishedClient) {
   }
   std::sort(took.begin(), took.end());
   EXPECT_LT(took[took.size() / 2], 100ms);  // the median; loopback answers in well under 1 ms
-  EXPECT_LT(took.back(), 5s);  // none held up for long (under qemu or a sanitizer too)
+  EXPECT_LT(took.back(), 5s);               // none held up for long (under qemu or a sanitizer too)
 }
 
 }  // namespace
