@@ -90,7 +90,9 @@ TEST(HttpsMtp, AFriendListLetsItsFriendInAndAStrangerHearsWhyNot) {
   EXPECT_NE(refused.content.find("https://127.0.0.1:"), std::string::npos) << refused.content;
   EXPECT_NE(refused.content.find("the peer refused this side's certificate"), std::string::npos)
       << refused.content;
-  EXPECT_EQ(robots.mtp.server_statistics().tls_failed, 1u);
+  // The stranger heard the alert as soon as R's handshake thread sent it; R counts it after.
+  EXPECT_TRUE(platform::testing::eventually(
+      [&] { return robots.mtp.server_statistics().tls_failed == 1; }));
 }
 
 TEST(HttpsMtp, APermissionRuleOnTheCertificatesSubject) {
