@@ -378,10 +378,10 @@ struct HttpServer::Loop {
         return set_interest(c, EPOLLIN);
       case TlsSession::Status::kWantWrite:
         return set_interest(c, EPOLLOUT);
-      default:
+      default:  // The alert is sent: closed gently, so that the client reads it, not a reset.
         ++counters.tls_failed;
         if (options.on_tls_failure) options.on_tls_failure(c.remote, c.tls->error());
-        return close_connection(id);
+        return finish(c);
     }
   }
 
@@ -431,7 +431,22 @@ struct HttpServer::Loop {
     return false;
   }
 
+  // Reads and drops what a closing connection's client still sends (raw: over TLS too), until it
+  // closes or has sent more than a MiB.
+  void drain(Connection& c) {
+    char buffer[16 << 10];
+    for (;;) {
+      const ssize_t n = ::recv(c.fd, buffer, sizeof buffer, 0);
+      if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR))
+        return close_connection(c.id);
+      if (n < 0) return;
+      c.discarded += static_cast<std::size_t>(n);
+      if (c.discarded > (1u << 20)) return close_connection(c.id);
+    }
+  }
+
   void on_readable(Connection& c) {
+    if (c.phase == Phase::kDraining) return drain(c);
     if (options.tls && !c.tls) {
       if (!client_hello_ready(c)) return;
       c.tls = std::make_unique<TlsSession>(options.tls, c.fd);
@@ -445,11 +460,6 @@ struct HttpServer::Loop {
         return;
       }
       if (n < 0) break;
-      if (c.phase == Phase::kDraining) {
-        c.discarded += static_cast<std::size_t>(n);
-        if (c.discarded > (1u << 20)) return close_connection(c.id);
-        continue;
-      }
       if (c.phase == Phase::kStreaming) continue;  // A stream's client has nothing to say.
       c.inbox.append(buffer, static_cast<std::size_t>(n));
       if (!parse(c)) return;
@@ -570,6 +580,7 @@ struct HttpServer::Loop {
   // Half-closes and drains (so the client reads our answer rather than a reset), then closes.
   void finish(Connection& c) {
     if (c.tls) c.tls->shutdown();
+    c.tls.reset();  // Nothing more is read or written through it: its memory goes now.
     ::shutdown(c.fd, SHUT_WR);
     c.phase = Phase::kDraining;
     c.phase_start = Clock::now();
