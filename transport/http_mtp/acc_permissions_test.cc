@@ -2,6 +2,7 @@
 // whose robot only the broker's platform may command.
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <memory>
 #include <string>
 
@@ -21,7 +22,10 @@ using testing::HttpPlatform;
 
 // Sends a request from a new agent of `from` to robot0 of `robots`; returns the answer.
 acl::AclMessage ask(HttpPlatform& from, HttpPlatform& robots, const std::string& name) {
-  Inbox inbox;
+  // Outlives the agent, which stays on its platform: a message may still reach it after its
+  // answer (the failure of a request whose 200 the answer overtook, when the platform stops).
+  static std::deque<Inbox> inboxes;
+  Inbox& inbox = inboxes.emplace_back();
   auto client = from.platform.create_agent<LambdaAgent>(name, collect_into(inbox));
   acl::AclMessage request(acl::Performative::kRequest);
   request.sender = client->aid();

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,8 @@ struct Answer {
 Answer search(HttpPlatform& asker, HttpPlatform& p, platform::SearchConstraints constraints,
               std::chrono::milliseconds reply_by = 0ms) {
   static int n = 0;
-  Inbox inbox;
+  static std::deque<Inbox> inboxes;  // outlive the agents, which stay on their platforms
+  Inbox& inbox = inboxes.emplace_back();
   const std::string name = "asker" + std::to_string(++n);
   auto agent = asker.platform.create_agent<LambdaAgent>(name, collect_into(inbox));
   platform::DfAgentDescription tpl;

@@ -94,12 +94,12 @@ TEST(HttpMtp, HandlePostDeliversTheCaptureToItsReceiver) {
 }
 
 TEST(HttpMtp, RequestBetweenTwoPlatformsAndMalformedBodies) {
+  Inbox inbox;  // Outlives the platforms whose agent fills it.
   testing::HttpPlatform http_a("A"), http_b("B");
   platform::Platform& a = http_a.platform;
   platform::Platform& b = http_b.platform;
   const Endpoint& eb = http_b.endpoint;
   b.create_agent<PingAgent>("ping");
-  Inbox inbox;
   auto client = a.create_agent<LambdaAgent>("client", collect_into(inbox));
   acl::AclMessage request(acl::Performative::kRequest);
   request.sender = client->aid();
@@ -161,9 +161,9 @@ TEST(HttpMtp, RequestBetweenTwoPlatformsAndMalformedBodies) {
 // cpp-httplib's ACC entirely; a valid request→inform must still come back at once, and a POST
 // announcing an absurd Content-Length is refused on its head.
 TEST(HttpMtp, HalfOpenConnectionsDoNotSilenceTheAcc) {
+  Inbox inbox;  // Outlives the platforms whose agent fills it.
   testing::HttpPlatform http_a("A"), http_b("B");
   http_b.platform.create_agent<PingAgent>("ping");
-  Inbox inbox;
   auto client = http_a.platform.create_agent<LambdaAgent>("client", collect_into(inbox));
   std::vector<net::testing::RawConnection> slow;
   for (int i = 0; i < 20; ++i) {

@@ -4,6 +4,7 @@
 // hears the AMS failure naming why); and a permission rule on the client certificate's subject.
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <memory>
 #include <string>
 
@@ -51,7 +52,10 @@ void add_robot(HttpPlatform& at) {
 }
 
 acl::AclMessage ask(HttpPlatform& from, HttpPlatform& to, const std::string& name) {
-  Inbox inbox;
+  // Outlives the agent, which stays on its platform: a message may still reach it after its
+  // answer (the failure of a request whose 200 the answer overtook, when the platform stops).
+  static std::deque<Inbox> inboxes;
+  Inbox& inbox = inboxes.emplace_back();
   auto client = from.platform.create_agent<LambdaAgent>(name, collect_into(inbox));
   acl::AclMessage request(acl::Performative::kRequest);
   request.sender = client->aid();

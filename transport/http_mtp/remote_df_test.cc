@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -96,7 +97,8 @@ TEST(RemoteDf, RegistersReachablyReregistersAfterARestartAndDeregisters) {
   const auto found = *lookup(b->platform, "robot1@A");
   ASSERT_EQ(found.name.addresses, std::vector<std::string>{a.endpoint.url()});
   EXPECT_EQ(found.services.at(0).type, "robot");
-  Inbox inbox;
+  static std::deque<Inbox> inboxes;  // outlive the agents, which stay on their platforms
+  Inbox& inbox = inboxes.emplace_back();
   auto client = b->platform.create_agent<LambdaAgent>("client", collect_into(inbox));
   acl::AclMessage ping(acl::Performative::kRequest);
   ping.sender = client->aid();
