@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/http_round_trips.h"
+#include "bench/percentile.h"
 #include "platform/permissions.h"
 #include "transport/testing/http_platform.h"
 
@@ -18,6 +19,7 @@ namespace {
 
 using namespace coral;
 using bench::echo;
+using bench::median;
 using bench::round_trips;
 using Clock = std::chrono::steady_clock;
 
@@ -41,11 +43,6 @@ double check_ns(int n, int count) {
   const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / count;
   if (allowed != count) std::fprintf(stderr, "not every check allowed\n");
   return ns;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
 }
 
 }  // namespace

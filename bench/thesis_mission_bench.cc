@@ -22,22 +22,18 @@
 #include "apps/marl_common.h"
 #include "apps/run_folder.h"
 #include "bench/args.h"
+#include "bench/percentile.h"
 #include "robots/agents/mission.h"
 
 namespace {
 
 using namespace coral;
+using bench::median;
 
 struct Row {
   int succeeded = 0, with_contact = 0, runs = 0;
   std::vector<double> sim_seconds, wall_seconds;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 void add(Row& row, const robots::agents::MissionResult& r) {
   ++row.runs;

@@ -39,6 +39,7 @@ namespace {
 
 using namespace coral;
 using namespace std::chrono_literals;
+using bench::median;
 using Clock = std::chrono::steady_clock;
 using transport::testing::HttpPlatform;
 
@@ -68,11 +69,6 @@ long rss_kb() {  // this process's resident set (both ends of every connection a
   while (std::getline(in, line))
     if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
   return 0;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
 }
 
 void round_trip_part(int count, int rounds) {

@@ -20,6 +20,10 @@ int port_of(std::string_view digits, int min_port) {
 
 std::string HostPort::to_string() const { return host + ":" + std::to_string(port); }
 
+bool is_loopback(std::string_view host) {
+  return host == "localhost" || host == "::1" || host.starts_with("127.");
+}
+
 HostPort parse_host_port(std::string_view text, int min_port) {
   const auto colon = text.rfind(':');
   const int port = colon == std::string_view::npos ? -1 : port_of(text.substr(colon + 1), min_port);

@@ -22,6 +22,10 @@ struct HostPort {
 /// valid one looks like.
 HostPort parse_host_port(std::string_view text, int min_port = 0);
 
+/// Whether `host` names this machine only: localhost, ::1 or 127.x.x.x (what listens there
+/// cannot be reached from the network).
+bool is_loopback(std::string_view host);
+
 /// An MQTT broker's address.
 struct BrokerUrl {
   bool tls = false;  ///< ssl:// (or mqtts://) rather than tcp:// (or mqtt://)

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/endpoint.h"
 #include "core/error.h"
 #include "net/http_server.h"
 #include "web/assets.h"
@@ -348,7 +349,7 @@ Dashboard::Dashboard(const std::string& host, int port, DashboardOptions options
     throw core::Error(std::string("the dashboard ") + e.what());
   }
   s.port = s.server->port();
-  const bool loopback = host == "localhost" || host == "::1" || host.starts_with("127.");
+  const bool loopback = core::is_loopback(host);
   if (!loopback && !s.login)
     spdlog::warn(
         "the dashboard at {} shows every agent and message to anyone who reaches it: "

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "core/markup.h"
 
 namespace coral::web {
 
@@ -24,29 +25,6 @@ std::string random_id() {
     id += kHex[b & 15];
   }
   return id;
-}
-
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -207,7 +185,7 @@ display:grid;gap:.8em;min-width:20em}input,button{font:inherit;padding:.5em}
 <button type="submit">Log in</button>
 )" +
            (message.empty() ? std::string()
-                            : "<p id=\"login-error\">" + escape_html(message) + "</p>\n") +
+                            : "<p id=\"login-error\">" + core::escape_markup(message) + "</p>\n") +
            "</form></body></html>\n";
   return r;
 }

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "core/error.h"
+#include "core/markup.h"
 
 namespace coral::transport::http_mtp {
 namespace {
@@ -181,34 +182,13 @@ std::vector<acl::AgentId> aids_in(const Node& node) {
   return aids;
 }
 
-std::string escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using core::escape_markup;
 
 void write_aid(const acl::AgentId& aid, std::string& out) {
-  out += "<agent-identifier><name>" + escape(aid.name) + "</name>";
+  out += "<agent-identifier><name>" + escape_markup(aid.name) + "</name>";
   if (!aid.addresses.empty()) {
     out += "<addresses>";
-    for (const auto& url : aid.addresses) out += "<url>" + escape(url) + "</url>";
+    for (const auto& url : aid.addresses) out += "<url>" + escape_markup(url) + "</url>";
     out += "</addresses>";
   }
   if (!aid.resolvers.empty()) {
@@ -233,13 +213,13 @@ std::string envelope_to_xml(const Envelope& e) {
     write_aid(*e.from, out);
     out += "</from>";
   }
-  if (!e.comments.empty()) out += "<comments>" + escape(e.comments) + "</comments>";
-  out += "<acl-representation>" + escape(e.acl_representation) + "</acl-representation>";
+  if (!e.comments.empty()) out += "<comments>" + escape_markup(e.comments) + "</comments>";
+  out += "<acl-representation>" + escape_markup(e.acl_representation) + "</acl-representation>";
   if (e.payload_length)
     out += "<payload-length>" + std::to_string(*e.payload_length) + "</payload-length>";
   if (!e.payload_encoding.empty())
-    out += "<payload-encoding>" + escape(e.payload_encoding) + "</payload-encoding>";
-  if (!e.date.empty()) out += "<date>" + escape(e.date) + "</date>";
+    out += "<payload-encoding>" + escape_markup(e.payload_encoding) + "</payload-encoding>";
+  if (!e.date.empty()) out += "<date>" + escape_markup(e.date) + "</date>";
   if (!e.intended_receivers.empty()) {
     out += "<intended-receiver>";
     for (const auto& aid : e.intended_receivers) write_aid(aid, out);

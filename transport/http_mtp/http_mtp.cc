@@ -274,8 +274,7 @@ void HttpMtp::start() {
     throw core::Error(std::string("the ACC ") + e.what());
   }
   endpoint_.port = server_->port();  // Port 0 asked for any free one: the address names it.
-  const std::string& host = endpoint_.host;
-  const bool loopback = host == "localhost" || host == "::1" || host.starts_with("127.");
+  const bool loopback = core::is_loopback(endpoint_.host);
   const auto& tls = options_.server.tls;
   if (!loopback && !(tls && tls->requires_peer())) {
     spdlog::warn(
