@@ -305,12 +305,7 @@ struct HttpServer::Loop {
   // Reads what the client sent: > 0 bytes, 0 when it went (or reset, or its TLS failed), -1 when
   // nothing is there yet.
   ssize_t receive(Connection& c, char* buffer, std::size_t size) {
-    if (!c.tls) {
-      ssize_t n = ::recv(c.fd, buffer, size, 0);
-      if (n >= 0) return n;
-      return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR ? -1 : 0;
-    }
-    auto r = c.tls->read(buffer, size);
+    const auto r = socket_read(c.fd, c.tls.get(), buffer, size);
     switch (r.status) {
       case TlsSession::Status::kDone:
         return static_cast<ssize_t>(r.bytes);
@@ -321,7 +316,7 @@ struct HttpServer::Loop {
         set_interest(c, c.interest | EPOLLOUT);
         return -1;
       case TlsSession::Status::kFailed:
-        ++counters.tls_failed;
+        if (c.tls) ++counters.tls_failed;
         return 0;
       case TlsSession::Status::kClosed:
         return 0;
@@ -329,16 +324,10 @@ struct HttpServer::Loop {
     return 0;
   }
 
-  // Writes some of `data`: the bytes written (0: try again at once), -1 when the socket is full,
-  // -2 when the connection failed.
+  // Writes some of `data`: the bytes written, -1 when the socket is full, -2 when the connection
+  // failed.
   ssize_t transmit(Connection& c, const char* data, std::size_t size) {
-    if (!c.tls) {
-      ssize_t n = ::send(c.fd, data, size, MSG_NOSIGNAL);
-      if (n >= 0) return n;
-      if (errno == EINTR) return 0;
-      return errno == EAGAIN || errno == EWOULDBLOCK ? -1 : -2;
-    }
-    auto r = c.tls->write(data, size);
+    const auto r = socket_write(c.fd, c.tls.get(), data, size);
     switch (r.status) {
       case TlsSession::Status::kDone:
         return static_cast<ssize_t>(r.bytes);

@@ -329,6 +329,46 @@ std::string TlsSession::protocol() const {
   return std::string(SSL_get_version(ssl_)) + " " + SSL_get_cipher_name(ssl_);
 }
 
+namespace {
+
+// A plain recv's or send's outcome: `n` bytes (none read: the peer's end), or errno's.
+TlsSession::Result plain(ssize_t n, bool reading, std::string* error) {
+  using Status = TlsSession::Status;
+  if (n == 0 && reading) return {Status::kClosed, 0};
+  if (n >= 0) return {Status::kDone, static_cast<std::size_t>(n)};
+  if (errno == EAGAIN || errno == EWOULDBLOCK)
+    return {reading ? Status::kWantRead : Status::kWantWrite, 0};
+  if (error) *error = std::strerror(errno);
+  return {Status::kFailed, 0};
+}
+
+TlsSession::Result tls_outcome(TlsSession& tls, TlsSession::Result r, std::string* error) {
+  if (r.status == TlsSession::Status::kFailed && error) *error = tls.error();
+  return r;
+}
+
+}  // namespace
+
+TlsSession::Result socket_read(int fd, TlsSession* tls, char* data, std::size_t size,
+                               std::string* error) {
+  if (tls) return tls_outcome(*tls, tls->read(data, size), error);
+  for (;;) {
+    const ssize_t n = ::recv(fd, data, size, 0);
+    if (n < 0 && errno == EINTR) continue;
+    return plain(n, true, error);
+  }
+}
+
+TlsSession::Result socket_write(int fd, TlsSession* tls, const char* data, std::size_t size,
+                                std::string* error) {
+  if (tls) return tls_outcome(*tls, tls->write(data, size), error);
+  for (;;) {
+    const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    return plain(n, false, error);
+  }
+}
+
 std::string certificate_subject(const std::filesystem::path& pem) {
   auto certificates = read_certificates(pem, "certificate");
   return subject_of(certificates.front().get());

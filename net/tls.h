@@ -127,6 +127,15 @@ class TlsSession {
   std::string refused_subject_;
 };
 
+/// One read or write on a non-blocking socket that may carry TLS (`tls` null: plain), in the
+/// terms of TlsSession: kDone with the bytes moved, kWantRead / kWantWrite when the socket must
+/// be readable / writable first, kClosed at the end of the peer's stream, kFailed with `error`
+/// (when given) saying why. An interrupted call is retried.
+TlsSession::Result socket_read(int fd, TlsSession* tls, char* data, std::size_t size,
+                               std::string* error = nullptr);
+TlsSession::Result socket_write(int fd, TlsSession* tls, const char* data, std::size_t size,
+                                std::string* error = nullptr);
+
 /// The RFC 4514 text of a certificate file's subject (for the permissions and the log); throws
 /// core::Error naming the file.
 std::string certificate_subject(const std::filesystem::path& pem);

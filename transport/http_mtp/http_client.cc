@@ -319,52 +319,25 @@ struct HttpClient::Loop {
 
   // Bytes from the peer: > 0, 0 at EOF, -1 when none are there yet, -2 when the connection failed
   // (`error` says why).
-  ssize_t receive(Connection& c, char* data, std::size_t size, std::string& error) {
-    if (!c.tls) {
-      for (;;) {
-        ssize_t n = ::recv(c.fd, data, size, 0);
-        if (n >= 0) return n;
-        if (errno == EINTR) continue;
-        if (errno == EAGAIN || errno == EWOULDBLOCK) return -1;
-        error = std::strerror(errno);
-        return -2;
-      }
-    }
-    auto r = c.tls->read(data, size);
+  static ssize_t receive(Connection& c, char* data, std::size_t size, std::string& error) {
+    const auto r = net::socket_read(c.fd, c.tls.get(), data, size, &error);
     switch (r.status) {
       case net::TlsSession::Status::kDone:
         return static_cast<ssize_t>(r.bytes);
-      case net::TlsSession::Status::kWantRead:
-      case net::TlsSession::Status::kWantWrite:
-        return -1;
       case net::TlsSession::Status::kClosed:
         return 0;
       case net::TlsSession::Status::kFailed:
-        break;
+        return -2;
+      default:
+        return -1;
     }
-    error = c.tls->error();
-    return -2;
   }
 
   // Writes some bytes: how many, -1 when the socket is full, -2 when the connection failed.
-  ssize_t transmit(Connection& c, const char* data, std::size_t size, std::string& error) {
-    if (!c.tls) {
-      for (;;) {
-        ssize_t n = ::send(c.fd, data, size, MSG_NOSIGNAL);
-        if (n >= 0) return n;
-        if (errno == EINTR) continue;
-        if (errno == EAGAIN || errno == EWOULDBLOCK) return -1;
-        error = std::strerror(errno);
-        return -2;
-      }
-    }
-    auto r = c.tls->write(data, size);
+  static ssize_t transmit(Connection& c, const char* data, std::size_t size, std::string& error) {
+    const auto r = net::socket_write(c.fd, c.tls.get(), data, size, &error);
     if (r.status == net::TlsSession::Status::kDone) return static_cast<ssize_t>(r.bytes);
-    if (r.status == net::TlsSession::Status::kWantWrite ||
-        r.status == net::TlsSession::Status::kWantRead)
-      return -1;
-    error = c.tls->error();
-    return -2;
+    return r.status == net::TlsSession::Status::kFailed ? -2 : -1;
   }
 
   // Advances a TLS handshake; once done the request is written.
