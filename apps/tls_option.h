@@ -25,6 +25,13 @@ struct TlsArgs {
   }
 };
 
+/// Refuses (exit status 2) a certificate without its key or a key without its certificate.
+inline void check_certificate_pair(const TlsArgs& a) {
+  if (a.cert.empty() != a.key.empty())
+    throw CLI::ValidationError(a.cert.empty() ? "--tls-key" : "--tls-cert",
+                               "--tls-cert and --tls-key go together: the certificate and its key");
+}
+
 /// --tls-cert and --tls-key alone (`coral web`: the dashboard's).
 inline void add_certificate_options(CLI::App* app, TlsArgs& a, const char* what) {
   app->add_option("--tls-cert", a.cert, what)->check(CLI::ExistingFile);
@@ -52,16 +59,12 @@ inline void add_tls_options(CLI::App* app, TlsArgs& a) {
 /// Sets the ACC's and the sender's TLS of `options` from `a` (nothing when no --tls-* is given).
 inline void apply_tls(const TlsArgs& a, transport::http_mtp::HttpMtpOptions& options) {
   if (!a.given()) return;
-  net::TlsFiles files{a.cert, a.key, a.ca, a.friends, a.require_client};
+  check_certificate_pair(a);
   const char* option = a.cert.empty() ? "--tls-key" : "--tls-cert";
   try {
-    if (a.cert.empty() != a.key.empty())
-      throw core::Error("--tls-cert and --tls-key go together: the certificate and its key");
     if (a.require_client && a.cert.empty())
       throw core::Error("--tls-require-client guards an HTTPS ACC: give --tls-cert and --tls-key");
-    if (!a.cert.empty()) options.server.tls = net::TlsContext::server(files);
-    files.require_peer = false;
-    options.client.tls = net::TlsContext::client(files);
+    transport::http_mtp::use_tls(options, {a.cert, a.key, a.ca, a.friends, a.require_client});
   } catch (const core::Error& e) {
     throw CLI::ValidationError(option, e.what());
   }

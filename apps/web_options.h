@@ -32,8 +32,7 @@ inline web::DashboardOptions dashboard_options(const TlsArgs& tls, const std::st
   } catch (const core::Error& e) {
     throw CLI::ValidationError("--web-token", e.what());
   }
-  if (tls.cert.empty() != tls.key.empty())
-    throw CLI::ValidationError("--tls-cert", "--tls-cert and --tls-key go together");
+  check_certificate_pair(tls);
   if (!tls.cert.empty()) {
     try {
       options.server.tls = net::TlsContext::server({tls.cert, tls.key, {}, {}, false});

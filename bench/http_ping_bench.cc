@@ -134,12 +134,8 @@ int main(int argc, char** argv) {
   auto env = [](const char* name) { return std::getenv(name) ? std::getenv(name) : ""; };
   net::TlsFiles files{env("CORAL_TLS_CERT"), env("CORAL_TLS_KEY"), env("CORAL_TLS_CA"),
                       env("CORAL_TLS_FRIENDS"), false};
-  if (!files.certificate.empty()) {
-    files.require_peer = true;
-    mtp_options.server.tls = net::TlsContext::server(files);
-    files.require_peer = false;
-    mtp_options.client.tls = net::TlsContext::client(files);
-  }
+  files.require_peer = true;
+  if (!files.certificate.empty()) transport::http_mtp::use_tls(mtp_options, files);
   transport::http_mtp::HttpMtp mtp(platform, {"127.0.0.1", 0}, mtp_options);
   mtp.start();
   platform.add_transport(mtp.transport());

@@ -49,11 +49,9 @@ const net::testing::TestPki& pki() {
 }
 
 transport::http_mtp::HttpMtpOptions tls_as(const std::string& name) {
-  net::TlsFiles files{pki().crt(name), pki().key(name), pki().crt("ca"), {}, true};
   transport::http_mtp::HttpMtpOptions options;
-  options.server.tls = net::TlsContext::server(files);
-  files.require_peer = false;
-  options.client.tls = net::TlsContext::client(files);
+  transport::http_mtp::use_tls(options,
+                               {pki().crt(name), pki().key(name), pki().crt("ca"), {}, true});
   return options;
 }
 

@@ -70,6 +70,12 @@ std::optional<std::pair<Endpoint, std::string>> parse_url(std::string_view url) 
   return std::make_pair(e, path);
 }
 
+void use_tls(HttpMtpOptions& options, net::TlsFiles files) {
+  if (!files.certificate.empty()) options.server.tls = net::TlsContext::server(files);
+  files.require_peer = false;
+  options.client.tls = net::TlsContext::client(files);
+}
+
 // ---- sending ----
 
 class HttpMtp::Sender : public platform::MessageTransport {

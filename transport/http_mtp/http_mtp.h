@@ -61,6 +61,12 @@ struct HttpMtpOptions {
   std::shared_ptr<platform::Permissions> permissions;
 };
 
+/// Sets the ACC's and the sender's TLS of `options` from one set of files: with a certificate the
+/// ACC serves HTTPS (refusing clients without a trusted certificate when `files.require_peer`),
+/// and the sender shows that certificate (if any) to HTTPS peers, both trusting the same CAs and
+/// friends. Throws core::Error naming a file that is missing or wrong.
+void use_tls(HttpMtpOptions& options, net::TlsFiles files);
+
 /// The HTTP MTP of one platform: ACC server and sender.
 class HttpMtp {
  public:

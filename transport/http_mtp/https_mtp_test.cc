@@ -31,12 +31,9 @@ const TestPki& pki() {
 // An ACC that shows `name`'s certificate and trusts `ca` / `friends` (files of the test PKI),
 // requiring client certificates; its sender shows the same certificate.
 HttpMtpOptions tls_as(const std::string& name, const std::string& ca, const std::string& friends) {
-  net::TlsFiles files{pki().crt(name), pki().key(name), ca.empty() ? "" : pki().crt(ca),
-                      friends.empty() ? "" : pki().crt(friends), true};
   HttpMtpOptions options;
-  options.server.tls = net::TlsContext::server(files);
-  files.require_peer = false;
-  options.client.tls = net::TlsContext::client(files);
+  use_tls(options, {pki().crt(name), pki().key(name), ca.empty() ? "" : pki().crt(ca),
+                    friends.empty() ? "" : pki().crt(friends), true});
   return options;
 }
 
