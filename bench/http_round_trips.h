@@ -56,18 +56,4 @@ inline std::vector<double> round_trips(transport::testing::HttpPlatform& from,
   return us;
 }
 
-/// robot0 on `p`: answers every message with an inform.
-inline void echo(transport::testing::HttpPlatform& p) {
-  struct Echo : platform::Agent {
-    void setup() override {
-      add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) {
-        auto m = receive();
-        if (!m) return b.block();
-        send(m->create_reply(acl::Performative::kInform));
-      }));
-    }
-  };
-  p.platform.create_agent<Echo>("robot0");
-}
-
 }  // namespace coral::bench

@@ -18,7 +18,6 @@
 namespace {
 
 using namespace coral;
-using bench::echo;
 using bench::median;
 using bench::round_trips;
 using Clock = std::chrono::steady_clock;
@@ -59,8 +58,8 @@ int main(int argc, char** argv) {
   guarded.permissions =
       std::make_shared<platform::Permissions>(platform::Permissions::parse(rules(10), "bench"));
   transport::testing::HttpPlatform open_robots("R1"), guarded_robots("R2", 0, guarded), broker("B");
-  echo(open_robots);
-  echo(guarded_robots);
+  transport::testing::add_echo_robot(open_robots);
+  transport::testing::add_echo_robot(guarded_robots);
   std::vector<double> open_p50, guarded_p50;
   for (int r = 0; r < rounds; ++r) {  // interleaved: the machine's noise falls on both alike
     open_p50.push_back(median(round_trips(broker, open_robots, count)));

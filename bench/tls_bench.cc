@@ -72,8 +72,8 @@ long rss_kb() {  // this process's resident set (both ends of every connection a
 void round_trip_part(int count, int rounds) {
   HttpPlatform plain_robots("R1"), plain_broker("B1");
   HttpPlatform tls_robots("R2", 0, tls_as("server")), tls_broker("B2", 0, tls_as("client"));
-  bench::echo(plain_robots);
-  bench::echo(tls_robots);
+  transport::testing::add_echo_robot(plain_robots);
+  transport::testing::add_echo_robot(tls_robots);
   bench::round_trips(plain_broker, plain_robots, 20);  // warm: connections open
   bench::round_trips(tls_broker, tls_robots, 20);
   std::vector<double> all_plain, all_tls;
@@ -153,7 +153,7 @@ void flood_part(int count) {
   auto options = tls_as("server");
   options.server.max_connections = 4096;
   HttpPlatform robots("R", 0, options), broker("B", 0, tls_as("client"));
-  bench::echo(robots);
+  transport::testing::add_echo_robot(robots);
   bench::round_trips(broker, robots, 20);
   auto report = [&](const char* beside, const std::vector<double>& us, std::uint64_t shakes,
                     double seconds) {
@@ -180,7 +180,7 @@ void flood_part(int count) {
   };
   {  // The plain ACC beside 1 000 half-open requests: the limits of today, for comparison.
     HttpPlatform plain_robots("P"), plain_broker("Q");
-    bench::echo(plain_robots);
+    transport::testing::add_echo_robot(plain_robots);
     bench::round_trips(plain_broker, plain_robots, 20);
     const long rss = rss_kb();
     std::vector<net::testing::RawConnection> slow;

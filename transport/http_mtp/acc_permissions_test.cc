@@ -2,41 +2,21 @@
 // whose robot only the broker's platform may command.
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <memory>
 #include <string>
 
 #include "platform/permissions.h"
 #include "platform/test_util.h"
+#include "transport/testing/ask_robot.h"
 #include "transport/testing/http_platform.h"
 
 namespace coral::transport::http_mtp {
 namespace {
 
-using namespace std::chrono_literals;
-using platform::testing::collect_into;
 using platform::testing::Counter;
-using platform::testing::Inbox;
 using platform::testing::LambdaAgent;
+using testing::ask_robot;
 using testing::HttpPlatform;
-
-// Sends a request from a new agent of `from` to robot0 of `robots`; returns the answer.
-acl::AclMessage ask(HttpPlatform& from, HttpPlatform& robots, const std::string& name) {
-  // Outlives the agent, which stays on its platform: a message may still reach it after its
-  // answer (the failure of a request whose 200 the answer overtook, when the platform stops).
-  static std::deque<Inbox> inboxes;
-  Inbox& inbox = inboxes.emplace_back();
-  auto client = from.platform.create_agent<LambdaAgent>(name, collect_into(inbox));
-  acl::AclMessage request(acl::Performative::kRequest);
-  request.sender = client->aid();
-  request.receivers = {acl::AgentId("robot0@R", {robots.endpoint.url()})};
-  request.content = "drive";
-  request.conversation_id = name;
-  from.platform.send(request);
-  EXPECT_TRUE(inbox.wait_for(1, 10s)) << name;
-  auto messages = inbox.messages();
-  return messages.empty() ? acl::AclMessage(acl::Performative::kNotUnderstood) : messages[0];
-}
 
 TEST(AccPermissions, OnlyThePermittedPlatformCommandsTheRobot) {
   HttpMtpOptions options;
@@ -54,15 +34,15 @@ TEST(AccPermissions, OnlyThePermittedPlatformCommandsTheRobot) {
       agent.send(m->create_reply(acl::Performative::kInform));
     }));
   });
-  const auto allowed = ask(broker, robots, "b1");
+  const auto allowed = ask_robot(broker, robots, "b1");
   EXPECT_EQ(allowed.performative, acl::Performative::kInform);
-  const auto refused = ask(stranger, robots, "s1");
+  const auto refused = ask_robot(stranger, robots, "s1");
   EXPECT_EQ(refused.performative, acl::Performative::kRefuse);
   EXPECT_EQ(refused.sender->name, "robot0@R");
   EXPECT_EQ(refused.conversation_id, "s1");
   EXPECT_EQ(refused.content, "((unauthorised \"no rule lets s1@S send request to robot0\"))");
   // The refused request never reached the robot; the next permitted one does.
-  EXPECT_EQ(ask(broker, robots, "b2").performative, acl::Performative::kInform);
+  EXPECT_EQ(ask_robot(broker, robots, "b2").performative, acl::Performative::kInform);
   EXPECT_EQ(heard.value(), 2);
   EXPECT_EQ(options.permissions->permitted(), 2u);
   EXPECT_EQ(options.permissions->refused(), 1u);

@@ -4,23 +4,20 @@
 // hears the AMS failure naming why); and a permission rule on the client certificate's subject.
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <memory>
 #include <string>
 
 #include "net/testing/test_pki.h"
 #include "platform/permissions.h"
 #include "platform/test_util.h"
+#include "transport/testing/ask_robot.h"
 #include "transport/testing/http_platform.h"
 
 namespace coral::transport::http_mtp {
 namespace {
 
-using namespace std::chrono_literals;
 using net::testing::TestPki;
-using platform::testing::collect_into;
-using platform::testing::Inbox;
-using platform::testing::LambdaAgent;
+using testing::ask_robot;
 using testing::HttpPlatform;
 
 const TestPki& pki() {
@@ -37,45 +34,17 @@ HttpMtpOptions tls_as(const std::string& name, const std::string& ca, const std:
   return options;
 }
 
-// robot0 on `platform`, answering every request with an inform.
-void add_robot(HttpPlatform& at) {
-  at.platform.create_agent<LambdaAgent>("robot0", [](platform::Agent& agent) {
-    agent.add_behaviour(std::make_unique<platform::LambdaCyclic>([&agent](platform::Behaviour& b) {
-      auto m = agent.receive();
-      if (!m) return b.block();
-      agent.send(m->create_reply(acl::Performative::kInform));
-    }));
-  });
-}
-
-acl::AclMessage ask(HttpPlatform& from, HttpPlatform& to, const std::string& name) {
-  // Outlives the agent, which stays on its platform: a message may still reach it after its
-  // answer (the failure of a request whose 200 the answer overtook, when the platform stops).
-  static std::deque<Inbox> inboxes;
-  Inbox& inbox = inboxes.emplace_back();
-  auto client = from.platform.create_agent<LambdaAgent>(name, collect_into(inbox));
-  acl::AclMessage request(acl::Performative::kRequest);
-  request.sender = client->aid();
-  request.receivers = {acl::AgentId("robot0@" + to.platform.name(), {to.endpoint.url()})};
-  request.content = "drive";
-  request.conversation_id = name;
-  from.platform.send(request);
-  EXPECT_TRUE(inbox.wait_for(1, 15s)) << name;
-  auto messages = inbox.messages();
-  return messages.empty() ? acl::AclMessage(acl::Performative::kNotUnderstood) : messages[0];
-}
-
 TEST(HttpsMtp, RequestAndInformBetweenTwoAccsThatRequireClientCertificates) {
   HttpPlatform robots("R", 0, tls_as("server", "ca", "")),
       broker("B", 0, tls_as("client", "ca", ""));
   ASSERT_EQ(robots.endpoint.url().rfind("https://127.0.0.1:", 0), 0u);
-  add_robot(robots);
-  const auto answer = ask(broker, robots, "b1");
+  testing::add_echo_robot(robots);
+  const auto answer = ask_robot(broker, robots, "b1");
   EXPECT_EQ(answer.performative, acl::Performative::kInform);  // came back over B's HTTPS ACC
   EXPECT_EQ(robots.mtp.server_statistics().handshakes, 1u);
   EXPECT_EQ(broker.mtp.server_statistics().handshakes, 1u);
   // Kept alive: the second round trip needs no handshake.
-  EXPECT_EQ(ask(broker, robots, "b2").performative, acl::Performative::kInform);
+  EXPECT_EQ(ask_robot(broker, robots, "b2").performative, acl::Performative::kInform);
   EXPECT_EQ(robots.mtp.server_statistics().handshakes, 1u);
 }
 
@@ -84,9 +53,9 @@ TEST(HttpsMtp, AFriendListLetsItsFriendInAndAStrangerHearsWhyNot) {
   HttpPlatform robots("R", 0, tls_as("server", "", "friend"));
   HttpPlatform pal("P", 0, tls_as("friend", "ca", "server")),
       stranger("S", 0, tls_as("stranger", "ca", "server"));
-  add_robot(robots);
-  EXPECT_EQ(ask(pal, robots, "p1").performative, acl::Performative::kInform);
-  const auto refused = ask(stranger, robots, "s1");
+  testing::add_echo_robot(robots);
+  EXPECT_EQ(ask_robot(pal, robots, "p1").performative, acl::Performative::kInform);
+  const auto refused = ask_robot(stranger, robots, "s1");
   EXPECT_EQ(refused.performative, acl::Performative::kFailure);
   EXPECT_NE(refused.content.find("https://127.0.0.1:"), std::string::npos) << refused.content;
   EXPECT_NE(refused.content.find("the peer refused this side's certificate"), std::string::npos)
@@ -105,10 +74,10 @@ TEST(HttpsMtp, APermissionRuleOnTheCertificatesSubject) {
   HttpPlatform robots("R", 0, options);
   HttpPlatform broker("B", 0, tls_as("client", "ca", "server")),
       pal("P", 0, tls_as("friend", "ca", "server"));
-  add_robot(robots);
-  EXPECT_EQ(ask(broker, robots, "b1").performative, acl::Performative::kInform);
+  testing::add_echo_robot(robots);
+  EXPECT_EQ(ask_robot(broker, robots, "b1").performative, acl::Performative::kInform);
   // The friend is let in by TLS, but no rule lets its certificate command the robot.
-  const auto refused = ask(pal, robots, "p1");
+  const auto refused = ask_robot(pal, robots, "p1");
   EXPECT_EQ(refused.performative, acl::Performative::kRefuse);
   EXPECT_NE(refused.content.find("no rule lets p1@P send request to robot0"), std::string::npos)
       << refused.content;

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "platform/behaviour.h"
 #include "platform/platform.h"
 #include "transport/http_mtp/http_mtp.h"
 #include "transport/testing/mosquitto_broker.h"
@@ -37,5 +38,19 @@ struct HttpPlatform {
     return o;
   }
 };
+
+/// robot0 on `at`: answers every message with an inform.
+inline void add_echo_robot(HttpPlatform& at) {
+  struct Echo : platform::Agent {
+    void setup() override {
+      add_behaviour(std::make_unique<platform::LambdaCyclic>([this](platform::Behaviour& b) {
+        auto m = receive();
+        if (!m) return b.block();
+        send(m->create_reply(acl::Performative::kInform));
+      }));
+    }
+  };
+  at.platform.create_agent<Echo>("robot0");
+}
 
 }  // namespace coral::transport::testing
