@@ -26,7 +26,6 @@ plain HTTP: JADE cannot mix http and https MTPs in one JVM). Exit status 1 when 
 import argparse
 import json
 import os
-import socket
 import subprocess
 import sys
 import tempfile
@@ -34,15 +33,10 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "apps"))
+from mosquitto_support import free_port  # noqa: E402
 from tls_support import make_pki  # noqa: E402
 
 PASS = "changeit"
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def wait_for(path, text, seconds=90):

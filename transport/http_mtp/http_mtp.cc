@@ -205,7 +205,7 @@ void HttpMtp::refuse(const acl::AclMessage& message, const acl::AgentId& receive
 }
 
 AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view body,
-                                 std::string_view subject) {
+                                 const std::string& subject) {
   auto read = read_acc_post(content_type, body);
   if (auto* refusal = std::get_if<AccResponse>(&read)) return *refusal;
   auto& [envelope, message] = std::get<AccPost>(read);
@@ -214,8 +214,7 @@ AccResponse HttpMtp::handle_post(std::string_view content_type, std::string_view
   for (const auto& target : targets) {
     auto agent = platform_.find_agent(target.name);
     if (agent && options_.permissions) {
-      const auto decision =
-          options_.permissions->check(message, agent->local_name(), std::string(subject));
+      const auto decision = options_.permissions->check(message, agent->local_name(), subject);
       if (!decision.allowed) {
         refuse(message, agent->aid(), decision);
         continue;
@@ -256,19 +255,18 @@ void HttpMtp::start() {
   if (options_.server.tls && !options_.server.on_tls_failure) {
     // Why a peer could not connect (not on the friend list, no certificate…), at most one line a
     // second so that a flood of bad handshakes does not flood the log.
-    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-    auto quiet = std::make_shared<std::uint64_t>(0);
-    options_.server.on_tls_failure = [last, quiet](const std::string& remote,
-                                                   const std::string& why) {
+    options_.server.on_tls_failure = [last = std::chrono::steady_clock::time_point{},
+                                      quiet = std::uint64_t{0}](const std::string& remote,
+                                                                const std::string& why) mutable {
       const auto now = std::chrono::steady_clock::now();
-      if (now - *last < std::chrono::seconds(1)) {
-        ++*quiet;
+      if (now - last < std::chrono::seconds(1)) {
+        ++quiet;
         return;
       }
       spdlog::warn("ACC: refused the TLS client {}: {}{}", remote, why,
-                   *quiet ? " (and " + std::to_string(*quiet) + " more since the last line)" : "");
-      *last = now;
-      *quiet = 0;
+                   quiet ? " (and " + std::to_string(quiet) + " more since the last line)" : "");
+      last = now;
+      quiet = 0;
     };
   }
   server_ = std::make_unique<net::HttpServer>(

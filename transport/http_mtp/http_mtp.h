@@ -91,7 +91,7 @@ class HttpMtp {
   /// Handles one POST to the ACC (what the server calls; public for tests).
   /// `subject` is the client certificate's (TLS), for the permissions' `subject:` rules.
   AccResponse handle_post(std::string_view content_type, std::string_view body,
-                          std::string_view subject = {});
+                          const std::string& subject = {});
 
   /// Messages POSTed to peers with a 2xx answer.
   std::uint64_t sent_count() const;
