@@ -273,9 +273,9 @@ struct HttpServer::Loop {
               "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: "
               "40\r\nConnection: close\r\n\r\ntoo many connections open; retry later\r\n";
           ++counters.turned_away;  // Counted first, as the eviction below.
-          if (!options.tls)        // A TLS client would read it as garbage: it only sees the close.
-              [[maybe_unused]]
-            auto n = ::send(fd, kBusy.data(), kBusy.size(), MSG_NOSIGNAL);
+          if (!options.tls) {      // A TLS client would read it as garbage: it only sees the close.
+            [[maybe_unused]] auto n = ::send(fd, kBusy.data(), kBusy.size(), MSG_NOSIGNAL);
+          }
           ::close(fd);
           continue;
         }
@@ -402,12 +402,8 @@ struct HttpServer::Loop {
   bool client_hello_ready(Connection& c) {
     unsigned char head[5];
     const ssize_t n = ::recv(c.fd, head, sizeof head, MSG_PEEK);
-    if (n == 0) {
-      close_connection(c.id);
-      return false;
-    }
-    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
-      close_connection(c.id);
+    if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
+      close_connection(c.id);  // The client went (or reset).
       return false;
     }
     if (n >= 1 && head[0] != 0x16) return true;
