@@ -20,10 +20,12 @@ int pool_size(int threads, int envs) {
 Batch::Batch(std::shared_ptr<const Scenario> scenario, int envs, std::uint64_t seed, int threads)
     : scenario_(std::move(scenario)),
       worlds_(scenario_->world(), envs),
+      per_env_(scenario_->observation_total()),
       pool_(pool_size(threads, envs)) {
   seeds_.reserve(static_cast<std::size_t>(envs));
   for (int e = 0; e < envs; ++e)
     seeds_.push_back(core::Rng::stream(seed, "mpe.batch", static_cast<std::uint64_t>(e)));
+  draws_.assign(static_cast<std::size_t>(envs), core::Rng(0));
   steps_.assign(static_cast<std::size_t>(envs), 0);
   episodes_.assign(static_cast<std::size_t>(envs), 0);
 }
@@ -43,15 +45,19 @@ std::vector<std::uint64_t> Batch::episode_seeds(std::uint64_t seed, int e, int c
 }
 
 std::size_t Batch::observation_count() const {
-  return static_cast<std::size_t>(envs()) * static_cast<std::size_t>(agents()) *
-         static_cast<std::size_t>(observation_size());
+  return static_cast<std::size_t>(envs()) * static_cast<std::size_t>(per_env_);
+}
+
+void Batch::set_curriculum_stage(int stage) {
+  worlds_.set_stage(std::clamp(stage, 0, scenario_->stages() - 1));
 }
 
 void Batch::begin_episode(int e) {
   const auto k = static_cast<std::size_t>(e);
-  core::Rng rng(seeds_[k].next());
-  for (int m = 0; m < worlds_.entities(); ++m) worlds_.set_velocity(e, m, {});
-  scenario_->reset(worlds_, e, rng);
+  draws_[k] = core::Rng(seeds_[k].next());
+  worlds_.clear(e);
+  scenario_->reset(worlds_, e, draws_[k]);
+  scenario_->prepare(worlds_, e);
   steps_[k] = 0;
   ++episodes_[k];
 }
@@ -60,8 +66,7 @@ void Batch::reset(std::span<float> observations) {
   core::require(observations.size() == observation_count(),
                 "mpe batch: the observation buffer needs " + std::to_string(observation_count()) +
                     " floats, not " + std::to_string(observations.size()));
-  const auto per_env =
-      static_cast<std::size_t>(agents()) * static_cast<std::size_t>(observation_size());
+  const auto per_env = static_cast<std::size_t>(per_env_);
   pool_.run([&](int part) {
     const auto [begin, end] = core::WorkerPool::range(envs(), pool_.threads(), part);
     for (int e = begin; e < end; ++e) {
@@ -107,15 +112,16 @@ void Batch::step(std::span<const int> actions, const BatchOutput& out) {
     throw core::Error("mpe batch: " + std::to_string(flags) +
                       " discrete actions (envs × agents), not " + std::to_string(actions.size()));
   check_output(out);
-  check_discrete(actions, agents());
+  check_discrete(actions, worlds_);
   for_each_chunk([&](int begin, int end) { step_range(begin, end, actions.data(), nullptr, out); });
 }
 
 void Batch::step_continuous(std::span<const float> actions, const BatchOutput& out) {
-  const auto count = 5 * static_cast<std::size_t>(envs()) * static_cast<std::size_t>(agents());
+  const auto count =
+      static_cast<std::size_t>(envs()) * static_cast<std::size_t>(worlds_.action_width());
   if (actions.size() != count)
-    throw core::Error("mpe batch: " + std::to_string(count) +
-                      " continuous action values (envs × agents × 5), not " +
+    throw core::Error("mpe batch: " + std::to_string(count) + " continuous action values (envs × " +
+                      std::to_string(worlds_.action_width()) + "), not " +
                       std::to_string(actions.size()));
   check_output(out);
   for_each_chunk([&](int begin, int end) { step_range(begin, end, nullptr, actions.data(), out); });
@@ -124,20 +130,25 @@ void Batch::step_continuous(std::span<const float> actions, const BatchOutput& o
 void Batch::step_range(int begin, int end, const int* discrete, const float* continuous,
                        const BatchOutput& out) {
   const auto n = static_cast<std::size_t>(agents());
-  const auto per_env = n * static_cast<std::size_t>(observation_size());
+  const auto per_env = static_cast<std::size_t>(per_env_);
+  const auto width = static_cast<std::size_t>(worlds_.action_width());
   const int max_cycles = scenario_->max_cycles();
   for (int e = begin; e < end; ++e) {
     const auto k = static_cast<std::size_t>(e);
     if (discrete != nullptr) {
       worlds_.set_discrete(e, discrete + n * k);
     } else {
-      worlds_.set_continuous(e, continuous + 5 * n * k);
+      worlds_.set_continuous(e, continuous + width * k);
     }
     worlds_.step(e);
+    RngDraws draws(draws_[k]);
+    scenario_->post_step(worlds_, e, draws);
     scenario_->reward(worlds_, e, out.rewards.data() + n * k);
-    const bool ended = ++steps_[k] >= max_cycles;
-    std::fill_n(out.terminations.data() + n * k, n, std::uint8_t{0});
-    std::fill_n(out.truncations.data() + n * k, n, static_cast<std::uint8_t>(ended));
+    const bool truncated = ++steps_[k] >= max_cycles;
+    const bool terminated = !truncated && scenario_->terminal(worlds_, e);
+    const bool ended = truncated || terminated;
+    std::fill_n(out.terminations.data() + n * k, n, static_cast<std::uint8_t>(terminated));
+    std::fill_n(out.truncations.data() + n * k, n, static_cast<std::uint8_t>(truncated));
     float* obs = out.observations.data() + per_env * k;
     if (ended) {
       if (!out.final_observations.empty())

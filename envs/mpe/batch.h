@@ -5,13 +5,17 @@
 ///
 /// - Storage is the world's structure of arrays (world.h); `step` writes observations, rewards
 ///   and flags into caller-owned buffers and allocates nothing.
-/// - Layout: observations [env][agent][observation_size()] float32, rewards [env][agent] float64
-///   (MPE2's numbers), terminations and truncations [env][agent] bytes (0/1; a numpy bool view).
-///   Discrete actions [env][agent] int, continuous [env][agent][5] float32.
-/// - Auto-reset, in the same step: when environment e's episode ends, its rewards and flags are
-///   the final step's, its final observation goes to `final_observations` (when given) and
-///   `observations` holds the first observation of its next episode. MPE2 ends every episode at
-///   max_cycles, so with one reset all environments end together.
+/// - Layout: observations [env][the agents' observations one after another] float32 (each env
+///   observation_total() numbers, agent i's at the scenario's observation_offset(i); with agents
+///   of one size that is [env][agent][observation_size()]), rewards [env][agent] float64 (MPE2's
+///   numbers), terminations and truncations [env][agent] bytes (0/1; a numpy bool view).
+///   Discrete actions [env][agent] int, continuous [env][the world's action_width()] float32.
+/// - Auto-reset, in the same step: when environment e's episode ends (max_cycles, or the
+///   scenario's terminal()), its rewards and flags are the final step's, its final observation
+///   goes to `final_observations` (when given) and `observations` holds the first observation of
+///   its next episode.
+/// - The scenario's draws during an episode (collect_treasure's respawns) continue the stream
+///   its reset drew from.
 /// - Seeds: environment e draws its episodes' seeds from its own stream,
 ///   core::Rng::stream(seed, "mpe.batch", e) — episode k is reset from the k-th number of it —
 ///   so its episodes are the same whatever E's cut into threads and equal those of an Env reset
@@ -63,16 +67,23 @@ class Batch {
   int envs() const { return worlds_.count(); }
   int agents() const { return scenario_->agents(); }
   int observation_size() const { return scenario_->observation_size(); }
+  /// Numbers of one environment's observations (all its agents').
+  int observation_total() const { return per_env_; }
+  /// Continuous action numbers of one environment.
+  int action_width() const { return worlds_.action_width(); }
+  /// The curriculum stage of every environment (clamped to the scenario's stages); MPE2 reads it
+  /// at the next reset (simple_tag) or step (simple_spread).
+  void set_curriculum_stage(int stage);
   int threads() const { return pool_.threads(); }
-  /// Numbers in the observation buffer (envs × agents × observation_size()).
+  /// Numbers in the observation buffer (envs × observation_total()).
   std::size_t observation_count() const;
 
   /// A new episode in every environment (its next seed); writes the first observations.
   void reset(std::span<float> observations);
   /// One step of every environment with discrete actions (envs × agents); throws core::Error
-  /// naming the environment and agent for an action outside 0..4, before anything moves.
+  /// naming the environment and agent for an action outside its choices, before anything moves.
   void step(std::span<const int> actions, const BatchOutput& out);
-  /// One step with continuous actions (envs × agents × 5).
+  /// One step with continuous actions (envs × action_width()).
   void step_continuous(std::span<const float> actions, const BatchOutput& out);
 
   /// Steps of environment e's current episode.
@@ -94,9 +105,10 @@ class Batch {
 
   std::shared_ptr<const Scenario> scenario_;
   Worlds worlds_;
-  std::vector<core::Rng> seeds_;
+  std::vector<core::Rng> seeds_, draws_;  // per env: episode seeds, the episode's own stream
   std::vector<int> steps_;
   std::vector<std::uint64_t> episodes_;
+  int per_env_ = 0;
   core::WorkerPool pool_;
 };
 

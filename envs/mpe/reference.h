@@ -1,10 +1,15 @@
 #pragma once
 /// \file
-/// Reference episodes of MPE2's simple_spread_v3 (the format of data/mpe/*.json): `params` {N,
-/// local_ratio, max_cycles, continuous_actions}, `initial_state` {agent_pos, agent_vel,
-/// landmark_pos} and `steps[].actions` are what a replay reads. The replay writes the same
-/// structure with coral's numbers: `reset_obs` and, per step, `t`, `actions`, `u`, `obs`,
-/// `rewards`, `collisions`, `terminations`, `truncations`, `state_after` {agent_pos, agent_vel}.
+/// Reference episodes of MPE2 (data/mpe/*.json; the format is tools/mpe2_episodes.py's,
+/// "mpe2-reference/2", and the older simple_spread files' without its format field): `env` (MPE2's
+/// name, simple_spread_v3 if absent), `params` (MPE2's constructor options), `curriculum_stage`
+/// (if any), `initial_state` {agent_pos, agent_vel, agent_c (optional), landmark_pos, memory (the
+/// scenario's, by name: Scenario::memory)} and per step `actions` (an integer or the continuous
+/// numbers per agent) and `draws` (the numbers MPE2's scenario drew in the step, where it draws)
+/// are what a replay reads. The replay writes the same structure with coral's numbers:
+/// `reset_obs` and, per step, `t`, `actions`, `u`, `obs`, `rewards`, `collisions`,
+/// `terminations`, `truncations`, `state_after` {agent_pos, agent_vel, agent_c, landmark_pos,
+/// memory}.
 
 #include <string>
 

@@ -2,6 +2,7 @@
 #include "envs/mpe/exact_fp.h"
 
 #include "core/error.h"
+#include "envs/mpe/options.h"
 
 namespace coral::envs::mpe {
 
@@ -18,6 +19,11 @@ SimpleScenario::SimpleScenario(SimpleConfig config) : config_(config) {
 
 std::shared_ptr<const SimpleScenario> simple(SimpleConfig config) {
   return std::make_shared<const SimpleScenario>(config);
+}
+
+std::shared_ptr<const Scenario> make_simple(Options& options) {
+  const auto common = options.common();
+  return simple({common.max_cycles, common.continuous_actions});
 }
 
 void SimpleScenario::reset(Worlds& worlds, int e, core::Rng& rng) const {

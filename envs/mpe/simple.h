@@ -24,7 +24,8 @@ class SimpleScenario final : public Scenario {
 
   std::string name() const override { return "simple_v3"; }
   const WorldSpec& world() const override { return world_; }
-  int observation_size() const override { return 4; }
+  int observation_size(int) const override { return 4; }
+  using Scenario::observation_size;
   int max_cycles() const override { return config_.max_cycles; }
   bool continuous_actions() const override { return config_.continuous_actions; }
   void reset(Worlds& worlds, int e, core::Rng& rng) const override;
@@ -37,5 +38,9 @@ class SimpleScenario final : public Scenario {
 };
 
 std::shared_ptr<const SimpleScenario> simple(SimpleConfig config = {});
+
+class Options;
+/// From MPE2's options (max_cycles, continuous_actions, …; registry.h).
+std::shared_ptr<const Scenario> make_simple(Options& options);
 
 }  // namespace coral::envs::mpe

@@ -25,15 +25,19 @@ double penetration(double y, double margin) {
   return softplus * margin;
 }
 
-void check_discrete(std::span<const int> actions, int agents) {
+void check_discrete(std::span<const int> actions, const Worlds& worlds) {
+  const auto agents = static_cast<std::size_t>(worlds.agents());
   for (std::size_t k = 0; k < actions.size(); ++k) {
-    if (actions[k] >= 0 && actions[k] <= 4) continue;
-    const auto a = static_cast<std::size_t>(agents);
+    const int i = static_cast<int>(k % agents);
+    const int n = worlds.discrete_actions(i);
+    if (actions[k] >= 0 && actions[k] < n) continue;
     throw core::Error(
-        "mpe: action " + std::to_string(actions[k]) + " of agent " + std::to_string(k % a) +
-            (actions.size() > a ? " in environment " + std::to_string(k / a) : std::string()) +
-            " is not 0..4",
-        "discrete actions are 0 none, 1 −x, 2 +x, 3 −y, 4 +y");
+        "mpe: action " + std::to_string(actions[k]) + " of agent " + std::to_string(i) +
+            (actions.size() > agents ? " in environment " + std::to_string(k / agents)
+                                     : std::string()) +
+            " is not 0.." + std::to_string(n - 1),
+        n == 5 ? "discrete actions are 0 none, 1 −x, 2 +x, 3 −y, 4 +y"
+               : "a discrete action is movement + 5 × word (MPE2's Discrete(moves × words))");
   }
 }
 
@@ -55,6 +59,22 @@ Worlds::Worlds(WorldSpec spec, int count) : spec_(std::move(spec)), count_(count
       if (eb.movable) pushed_[static_cast<std::size_t>(b)] = 1;
     }
   }
+  core::require(spec_.dim_c >= 0 && spec_.memory_ints >= 0 && spec_.memory_reals >= 0,
+                "mpe world: counts are not negative");
+  offset_.assign(1, 0);
+  for (int i = 0; i < spec_.agents; ++i) {
+    const auto& agent = spec_.entities[static_cast<std::size_t>(i)];
+    int choices = agent.movable ? 5 : 1, width = agent.movable ? 5 : 0;
+    if (!agent.silent) {
+      choices *= spec_.dim_c;
+      width += spec_.dim_c;
+      speaks_.push_back(i);
+    }
+    discrete_.push_back(choices);
+    width_.push_back(width);
+    offset_.push_back(offset_.back() + width);
+  }
+  for (const auto& entity : spec_.entities) any_max_speed_ = any_max_speed_ || entity.max_speed > 0;
   auto whole_lines = [](int n) { return (static_cast<std::size_t>(n) + 7) / 8 * 8; };
   stride_ = whole_lines(entities_);
   agent_stride_ = whole_lines(spec_.agents);
@@ -63,6 +83,43 @@ Worlds::Worlds(WorldSpec spec, int count) : spec_(std::move(spec)), count_(count
   for (auto* v : {&px_, &py_, &vx_, &vy_, &fx_, &fy_}) v->assign(n);
   ux_.assign(u);
   uy_.assign(u);
+  c_.assign(u * static_cast<std::size_t>(spec_.dim_c), 0.0);
+  action_c_ = c_;
+  accel_.assign(u, 0.0);
+  max_speed_.assign(u, 0.0);
+  for (int e = 0; e < count_; ++e) {
+    for (int i = 0; i < spec_.agents; ++i) {
+      const auto& agent = spec_.entities[static_cast<std::size_t>(i)];
+      set_motion(e, i, agent.accel, agent.max_speed);
+    }
+  }
+  ints_stride_ = static_cast<std::size_t>(spec_.memory_ints);
+  reals_stride_ = static_cast<std::size_t>(spec_.memory_reals);
+  ints_.assign(static_cast<std::size_t>(count_) * ints_stride_, 0);
+  reals_.assign(static_cast<std::size_t>(count_) * reals_stride_, 0.0);
+}
+
+void Worlds::clear(int e) {
+  for (int m = 0; m < entities_; ++m) set_velocity(e, m, {});
+  const auto dim_c = static_cast<std::size_t>(spec_.dim_c);
+  std::fill_n(c_.data() + comm_index(e, 0), dim_c * agent_stride_, 0.0);
+  std::fill_n(action_c_.data() + comm_index(e, 0), dim_c * agent_stride_, 0.0);
+  for (int i = 0; i < spec_.agents; ++i) {
+    const auto& agent = spec_.entities[static_cast<std::size_t>(i)];
+    set_motion(e, i, agent.accel, agent.max_speed);
+  }
+  std::fill_n(ints(e), ints_stride_, 0);
+  std::fill_n(reals(e), reals_stride_, 0.0);
+}
+
+void Worlds::set_comm(int e, int i, const double* c) {
+  std::copy_n(c, spec_.dim_c, c_.data() + comm_index(e, i));
+}
+
+void Worlds::set_motion(int e, int i, double accel, double max_speed) {
+  accel_[agent_index(e, i)] = accel;
+  max_speed_[agent_index(e, i)] = max_speed;
+  any_max_speed_ = any_max_speed_ || max_speed > 0;
 }
 
 void Worlds::set_position(int e, int m, Vec2 p) {
@@ -82,24 +139,48 @@ Vec2 Worlds::action_force(int e, int i) const {
 
 void Worlds::set_discrete(int e, const int* actions) {
   const auto base = agent_index(e, 0);
+  const auto dim_c = static_cast<std::size_t>(spec_.dim_c);
   for (int i = 0; i < spec_.agents; ++i) {
-    const double accel = spec_.entities[static_cast<std::size_t>(i)].accel;
-    const int a = actions[i];
-    ux_[base + static_cast<std::size_t>(i)] = kDiscreteUx[a] * accel;
-    uy_[base + static_cast<std::size_t>(i)] = kDiscreteUy[a] * accel;
+    const auto k = base + static_cast<std::size_t>(i);
+    const auto& agent = spec_.entities[static_cast<std::size_t>(i)];
+    int a = actions[i];
+    ux_[k] = uy_[k] = 0.0;
+    if (agent.movable) {
+      const int move = a % 5;
+      a /= 5;
+      ux_[k] = kDiscreteUx[move] * accel_[k];
+      uy_[k] = kDiscreteUy[move] * accel_[k];
+    }
+    if (!agent.silent) {
+      double* c = action_c_.data() + k * dim_c;
+      std::fill_n(c, dim_c, 0.0);
+      c[a] = 1.0;
+    }
   }
 }
 
 void Worlds::set_continuous(int e, const float* actions) {
   const auto base = agent_index(e, 0);
+  const auto dim_c = static_cast<std::size_t>(spec_.dim_c);
   for (int i = 0; i < spec_.agents; ++i) {
-    float a[5];
-    for (int k = 0; k < 5; ++k) a[k] = std::clamp(actions[5 * i + k], 0.0f, 1.0f);
-    const float ux = a[2] - a[1], uy = a[4] - a[3];  // in float32, the action's type
-    const double accel = spec_.entities[static_cast<std::size_t>(i)].accel;
-    // MPE2: u = zeros; u[0] += a[2] − a[1] (0.0 + the widened float32); u *= sensitivity.
-    ux_[base + static_cast<std::size_t>(i)] = (0.0 + static_cast<double>(ux)) * accel;
-    uy_[base + static_cast<std::size_t>(i)] = (0.0 + static_cast<double>(uy)) * accel;
+    const auto k = base + static_cast<std::size_t>(i);
+    const auto& agent = spec_.entities[static_cast<std::size_t>(i)];
+    const float* a = actions + offset_[static_cast<std::size_t>(i)];
+    ux_[k] = uy_[k] = 0.0;
+    if (agent.movable) {
+      float m[5];
+      for (int q = 0; q < 5; ++q) m[q] = std::clamp(a[q], 0.0f, 1.0f);
+      const float ux = m[2] - m[1], uy = m[4] - m[3];  // in float32, the action's type
+      // MPE2: u = zeros; u[0] += a[2] − a[1] (0.0 + the widened float32); u *= sensitivity.
+      ux_[k] = (0.0 + static_cast<double>(ux)) * accel_[k];
+      uy_[k] = (0.0 + static_cast<double>(uy)) * accel_[k];
+      a += 5;
+    }
+    if (!agent.silent) {  // MPE2: c = the action's float32 numbers (+ 0.0 of no noise)
+      double* c = action_c_.data() + k * dim_c;
+      for (std::size_t q = 0; q < dim_c; ++q)
+        c[q] = static_cast<double>(std::clamp(a[q], 0.0f, 1.0f)) + 0.0;
+    }
   }
 }
 
@@ -164,7 +245,19 @@ void Worlds::step(int e) {
       vx[m] = vx[m] + (fx[m] / entity.mass) * dt;
       vy[m] = vy[m] + (fy[m] / entity.mass) * dt;
     }
+    if (!any_max_speed_) continue;
+    const double limit = m < agents ? max_speed_[agent_index(e, m)] : entity.max_speed;
+    if (limit > 0) {
+      const double speed = std::sqrt(vx[m] * vx[m] + vy[m] * vy[m]);
+      if (speed > limit) {
+        vx[m] = (vx[m] / speed) * limit;
+        vy[m] = (vy[m] / speed) * limit;
+      }
+    }
   }
+  const auto dim_c = static_cast<std::size_t>(spec_.dim_c);
+  for (const int i : speaks_)
+    std::copy_n(action_c_.data() + comm_index(e, i), dim_c, c_.data() + comm_index(e, i));
 }
 
 }  // namespace coral::envs::mpe

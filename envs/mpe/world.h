@@ -11,7 +11,17 @@
 /// d_min)/k)·k` (delta = p_a − p_b, c = 100, k = 1e-3, d_min the sum of the sizes) is added,
 /// `F_a = f + F_a` and `F_b = (−f) + F_b`, to those of the two that move; then every moving
 /// entity integrates `p = p + v·dt` (the old velocity), `v = v·(1 − damping)`, `v = v + (F/m)·dt`
-/// (dt 0.1, damping 0.25).
+/// (dt 0.1, damping 0.25); then an entity with a max speed whose speed |v| exceeds it gets
+/// `v = (v / |v|)·max_speed`; then every agent's communication state becomes its action's
+/// (zeros for a silent agent).
+///
+/// Actions (MPE2's SimpleEnv): an agent that moves has 5 movement choices (or 5 continuous
+/// numbers), one that speaks has dim_c words (or dim_c numbers). A discrete action is one integer
+/// in [0, moves·words): movement `a % 5`, word `a / 5` (a word alone for an agent that does not
+/// move); a continuous action is the movement's 5 numbers then the word's dim_c numbers.
+///
+/// Scenario memory: what a scenario keeps per world beside the entities (a goal's index, the
+/// treasure a collector holds, …), integers and doubles in WorldSpec's counts.
 ///
 /// Storage is a structure of arrays: positions, velocities and forces are separate arrays of
 /// doubles, entity m of world e at index e·S + m, with S = M rounded up to a whole 64-byte cache
@@ -41,6 +51,10 @@ struct EntitySpec {
   bool collide = false;
   /// Agents: the factor from an action to its force (MPE's sensitivity 5, or the agent's accel).
   double accel = 5.0;
+  /// The speed a moving entity is clamped to after each step; 0 for none (MPE2's None).
+  double max_speed = 0.0;
+  /// Agents: says nothing (MPE2's silent); its communication state stays zero.
+  bool silent = true;
 };
 
 /// A discrete action's direction u (MPE's Discrete(5): 0 none, 1 −x, 2 +x, 3 −y, 4 +y), before
@@ -56,6 +70,9 @@ struct WorldSpec {
   double damping = 0.25;
   double contact_force = 1e2;
   double contact_margin = 1e-3;
+  int dim_c = 0;         ///< words of the communication channel
+  int memory_ints = 0;   ///< the scenario's integers per world
+  int memory_reals = 0;  ///< the scenario's doubles per world
 };
 
 /// E worlds of one spec.
@@ -68,6 +85,18 @@ class Worlds {
   int entities() const { return entities_; }
   int agents() const { return spec_.agents; }
   const WorldSpec& spec() const { return spec_; }
+  int dim_c() const { return spec_.dim_c; }
+
+  /// Agent i's action space: discrete choices, continuous numbers and where its numbers start in
+  /// a world's continuous action (action_width() numbers in all).
+  int discrete_actions(int i) const { return discrete_[static_cast<std::size_t>(i)]; }
+  int action_width(int i) const { return width_[static_cast<std::size_t>(i)]; }
+  int action_offset(int i) const { return offset_[static_cast<std::size_t>(i)]; }
+  int action_width() const { return offset_.back(); }
+
+  /// Readies world e for a new episode: every velocity and communication 0, the agents' motion
+  /// the spec's, the memory 0 (positions are the scenario's to place).
+  void clear(int e);
 
   /// Entity m of world e.
   Vec2 position(int e, int m) const { return {px_[index(e, m)], py_[index(e, m)]}; }
@@ -80,14 +109,33 @@ class Worlds {
   const double* vxs(int e) const { return vx_.data() + index(e, 0); }
   const double* vys(int e) const { return vy_.data() + index(e, 0); }
 
+  /// Agent i's communication state in world e (dim_c numbers).
+  const double* comm(int e, int i) const { return c_.data() + comm_index(e, i); }
+  void set_comm(int e, int i, const double* c);
+  /// Agent i's accel and max speed in world e (the spec's until a scenario changes them).
+  double accel(int e, int i) const { return accel_[agent_index(e, i)]; }
+  double max_speed(int e, int i) const { return max_speed_[agent_index(e, i)]; }
+  void set_motion(int e, int i, double accel, double max_speed);
+  /// World e's scenario memory (WorldSpec::memory_ints / memory_reals numbers).
+  int* ints(int e) { return ints_.data() + static_cast<std::size_t>(e) * ints_stride_; }
+  const int* ints(int e) const { return ints_.data() + static_cast<std::size_t>(e) * ints_stride_; }
+  double* reals(int e) { return reals_.data() + static_cast<std::size_t>(e) * reals_stride_; }
+  const double* reals(int e) const {
+    return reals_.data() + static_cast<std::size_t>(e) * reals_stride_;
+  }
+  /// The curriculum stage the scenario reads (MPE2's curriculum_stage), the same for every world.
+  int stage() const { return stage_; }
+  void set_stage(int stage) { stage_ = stage; }
+
   /// The force of agent i's last action in world e (u × accel).
   Vec2 action_force(int e, int i) const;
 
-  /// Sets world e's actions. Discrete (MPE's Discrete(5)): 0 none, 1 −x, 2 +x, 3 −y, 4 +y; the
-  /// values must already be checked (check_discrete).
+  /// Sets world e's actions, one integer per agent, already checked (check_discrete). Movement
+  /// 0 none, 1 −x, 2 +x, 3 −y, 4 +y; a word w is the one-hot communication e_w.
   void set_discrete(int e, const int* actions);
-  /// Continuous, 5 float32 numbers per agent: u = (a[2] − a[1], a[4] − a[3]) computed in float32
-  /// after clipping to [0, 1] (a[0] is ignored), then widened.
+  /// Continuous, action_width() float32 numbers: each clipped to [0, 1]; the movement's u =
+  /// (a[2] − a[1], a[4] − a[3]) computed in float32 (a[0] is ignored), then widened; the word's
+  /// numbers are the communication as they are.
   void set_continuous(int e, const float* actions);
   /// One physics step of world e with the actions set.
   void step(int e);
@@ -98,6 +146,9 @@ class Worlds {
   }
   std::size_t agent_index(int e, int i) const {
     return static_cast<std::size_t>(e) * agent_stride_ + static_cast<std::size_t>(i);
+  }
+  std::size_t comm_index(int e, int i) const {
+    return agent_index(e, i) * static_cast<std::size_t>(spec_.dim_c);
   }
 
   /// Doubles starting on a 64-byte line.
@@ -126,15 +177,24 @@ class Worlds {
 
   WorldSpec spec_;
   int count_ = 0, entities_ = 0;
-  std::size_t stride_ = 0, agent_stride_ = 0;  // doubles per world, whole cache lines
-  std::vector<Pair> pairs_;                    // colliding pairs, in MPE's loop order
-  std::vector<std::uint8_t> pushed_;           // per entity: gets a force each step (integrates F)
+  std::size_t stride_ = 0, agent_stride_ = 0;   // doubles per world, whole cache lines
+  std::vector<Pair> pairs_;                     // colliding pairs, in MPE's loop order
+  std::vector<std::uint8_t> pushed_;            // per entity: gets a force each step (integrates F)
+  std::vector<int> discrete_, width_, offset_;  // per agent; offset_ has agents + 1 entries
+  std::vector<int> speaks_;                     // agents that are not silent
+  bool any_max_speed_ = false;
   Lines px_, py_, vx_, vy_, fx_, fy_, ux_, uy_;
+  std::vector<double> c_, action_c_;  // per agent dim_c: the state, the last action's
+  std::vector<double> accel_, max_speed_;
+  std::vector<int> ints_;
+  std::vector<double> reals_;
+  std::size_t ints_stride_ = 0, reals_stride_ = 0;
+  int stage_ = 0;
 };
 
-/// Throws core::Error naming the world, the agent and the value when a discrete action is not
-/// 0..4.
-void check_discrete(std::span<const int> actions, int agents);
+/// Throws core::Error naming the environment, the agent and the value when a discrete action
+/// is outside the agent's choices (actions: worlds × agents).
+void check_discrete(std::span<const int> actions, const Worlds& worlds);
 
 /// softplus(y)·k for the contact penetration, exactly numpy's logaddexp(0, y) (log1p(exp(y)) for
 /// y < 0, y + log1p(exp(−y)) for y > 0, ln 2 at 0) with two shortcuts that give the same bits:
