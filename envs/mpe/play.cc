@@ -62,4 +62,80 @@ PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int ep
   return result;
 }
 
+namespace {
+
+void snapshot(const Env& env, double episode_return, SceneTrace& trace) {
+  const Worlds& w = env.world();
+  const Scenario& scenario = env.scenario();
+  std::vector<Vec2> where;
+  std::vector<Colour> colours;
+  for (int m = 0; m < w.entities(); ++m) {
+    const bool shown = scenario.visible(w, 0, m);
+    const double nan = std::nan("");
+    where.push_back(shown ? env.position(m) : Vec2{nan, nan});
+    colours.push_back(scenario.colour(w, 0, m));
+  }
+  std::vector<int> words;
+  for (int i = 0; i < w.agents(); ++i) {
+    const double* c = w.comm(0, i);
+    int loudest = -1;
+    for (int k = 0; k < w.dim_c(); ++k)
+      if (c[k] != 0 && (loudest < 0 || c[k] > c[loudest])) loudest = k;
+    words.push_back(w.spec().entities[static_cast<std::size_t>(i)].silent ? -1 : loudest);
+  }
+  trace.entities.push_back(std::move(where));
+  trace.colours.push_back(std::move(colours));
+  trace.words.push_back(std::move(words));
+  trace.returns.push_back(episode_return / w.agents());
+}
+
+}  // namespace
+
+DiscretePolicy random_policy(core::Rng& rng) {
+  return [&rng](const Env& env, std::span<int> actions) {
+    for (std::size_t i = 0; i < actions.size(); ++i)
+      actions[i] = rng.uniform_int(0, env.world().discrete_actions(static_cast<int>(i)) - 1);
+  };
+}
+
+ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
+                                 const DiscretePolicy& policy, int episodes, std::uint64_t seed,
+                                 SceneTrace* trace) {
+  core::require(episodes >= 1, "mpe play: episodes must be at least 1");
+  core::require(!scenario->continuous_actions(),
+                "mpe play: " + scenario->name() + " with continuous_actions plays discrete "
+                "policies only; leave continuous_actions false");
+  Env env(std::move(scenario));
+  const auto n = static_cast<std::size_t>(env.num_agents());
+  core::Rng seeds(seed);
+  std::vector<int> actions(n);
+  ScenarioPlayResult result;
+  result.episodes = episodes;
+  result.returns.assign(n, 0.0);
+  long long steps = 0;
+  for (int e = 0; e < episodes; ++e) {
+    env.reset(seeds.next());
+    const bool record = trace != nullptr && e == 0;
+    double episode_return = 0.0;
+    if (record) {
+      *trace = {};
+      for (const auto& entity : env.world().spec().entities) trace->sizes.push_back(entity.size);
+      snapshot(env, 0.0, *trace);
+    }
+    while (!env.done()) {
+      policy(env, actions);
+      env.step(actions);
+      for (std::size_t i = 0; i < n; ++i) {
+        result.returns[i] += env.rewards()[i];
+        episode_return += env.rewards()[i];
+      }
+      ++steps;
+      if (record) snapshot(env, episode_return, *trace);
+    }
+  }
+  for (double& r : result.returns) r /= episodes;
+  result.steps = static_cast<double>(steps) / episodes;
+  return result;
+}
+
 }  // namespace coral::envs::mpe

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "core/rng.h"
 #include "envs/mpe/env.h"
 #include "envs/mpe/simple_spread.h"
 
@@ -41,5 +42,33 @@ struct EpisodeTrace {
 /// one into `trace` when given.
 PlayResult play(const SpreadConfig& config, const DiscretePolicy& policy, int episodes,
                 std::uint64_t seed, EpisodeTrace* trace = nullptr);
+
+/// What `play_scenario` measured, for any scenario: each agent's mean return per episode and the
+/// mean episode length (shorter than max_cycles where the scenario terminates).
+struct ScenarioPlayResult {
+  int episodes = 0;
+  std::vector<double> returns;  ///< per agent
+  double steps = 0;
+};
+
+/// The first episode of a `play_scenario`, for drawing it: every entity's position per frame
+/// (reset, then each step; NaN where the scenario hides it), its size and colour, and what each
+/// agent says per frame (the index of its loudest word, −1 for silence).
+struct SceneTrace {
+  std::vector<std::vector<Vec2>> entities;  ///< per frame, per entity
+  std::vector<std::vector<int>> words;      ///< per frame, per agent
+  std::vector<double> sizes;
+  std::vector<std::vector<Colour>> colours;  ///< per frame, per entity
+  std::vector<double> returns;               ///< per frame, the mean per-agent return so far
+};
+
+/// Plays `episodes` episodes of `scenario` (discrete actions), episode k reset with a seed drawn
+/// from `seed`; records the first one into `trace` when given.
+ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
+                                 const DiscretePolicy& policy, int episodes, std::uint64_t seed,
+                                 SceneTrace* trace = nullptr);
+
+/// Uniform random discrete actions, each agent over its own choices.
+DiscretePolicy random_policy(core::Rng& rng);
 
 }  // namespace coral::envs::mpe

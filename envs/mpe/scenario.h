@@ -46,6 +46,11 @@ class RngDraws final : public Draws {
   core::Rng& rng_;
 };
 
+/// An entity's colour as MPE2 draws it (each channel 0..1; MPE2's `color`).
+struct Colour {
+  double r = 0.25, g = 0.25, b = 0.25;
+};
+
 /// A named part of the scenario's memory (world.h), as an episode file gives it.
 struct MemoryField {
   std::string name;
@@ -97,6 +102,13 @@ class Scenario {
   virtual std::vector<MemoryField> memory() const { return {}; }
   /// Curriculum stages (MPE2's CURRICULUM_STAGES; 1 for a scenario without curriculum).
   virtual int stages() const { return 1; }
+  /// Entity m's colour in world e (MPE2's colours; they may depend on the reset's draws). By
+  /// default MPE's blue for agents and dark grey for landmarks.
+  virtual Colour colour(const Worlds& /*worlds*/, int /*e*/, int m) const {
+    return m < agents() ? Colour{0.35, 0.35, 0.85} : Colour{0.25, 0.25, 0.25};
+  }
+  /// Whether entity m of world e is shown (collect_treasure hides a treasure that was taken).
+  virtual bool visible(const Worlds& /*worlds*/, int /*e*/, int /*m*/) const { return true; }
   /// What MPE2's benchmark_data counts for agent i, where the scenario has it (simple_spread:
   /// the other agents it collides with); 0 otherwise.
   virtual int collisions(const Worlds& /*worlds*/, int /*e*/, int /*agent*/) const { return 0; }
