@@ -1,13 +1,16 @@
-// coral mpe: MPE's cooperative navigation, simple_spread_v3 (envs/mpe).
+// coral mpe: MPE2's particle environments, every scenario (envs/mpe; --scenario NAME and
+// --option key=value choose one and its options, apps/mpe_scenes.h; simple_spread_v3 by default).
 //   coral mpe replay FILE.json --out OUT.json   plays a reference episode (envs/mpe/reference.h:
 //     params, initial_state, steps[].actions, the format of data/mpe/) from its initial state and
 //     writes the same structure with coral's numbers (shortest round-trip text);
-//   coral mpe play --agents N --policy random|noop|assignment|FILE [--episodes K] [--seed S]
-//     [--json]   the mean per-agent return, the share of landmarks occupied at the end, the
-//     collisions per agent and the final distances (envs/mpe/play.h; assignment is
-//     envs/mpe/assignment_baseline.h);
-//   coral mpe bench --agents N [--envs E] [--steps S] [--threads T] [--json]   steps per second
-//     of a batch of E environments on T threads (envs/mpe/speed.h).
+//   coral mpe play [--scenario NAME --option K=V…] --policy random|noop|assignment|FILE
+//     [--episodes K] [--seed S] [--json] [--png F --gif F]   simple_spread: the mean per-agent
+//     return, the share of landmarks occupied at the end, the collisions per agent and the final
+//     distances (envs/mpe/play.h; assignment is envs/mpe/assignment_baseline.h); another
+//     scenario: each role's mean return per agent and the episodes' length;
+//   coral mpe bench [--scenario NAME --option K=V…] [--envs E] [--steps S] [--threads T] [--json]
+//     steps per second of a batch of E environments on T threads (envs/mpe/speed.h);
+//   coral mpe train / eval   MAPPO / IPPO on simple_spread_v3 (algos/marl/mappo.h).
 
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +19,7 @@
 #include "algos/marl/mappo.h"
 #include "algos/marl/presets.h"
 #include "apps/command.h"
+#include "apps/mpe_scenes.h"
 #include "apps/run_folder.h"
 #include "core/error.h"
 #include "core/json.h"
@@ -46,7 +50,8 @@ void run_replay(const ReplayArgs& a) {
 }
 
 struct PlayArgs {
-  int agents = 3;
+  ScenarioArgs scenario;
+  std::optional<int> agents;
   std::string policy = "random";
   int episodes = 1000;
   std::uint64_t seed = 0;
@@ -56,9 +61,10 @@ struct PlayArgs {
 };
 
 // The first episode of a play as viz draws it.
-viz::ParticleEpisode episode_picture(const envs::mpe::EpisodeTrace& trace, const PlayArgs& a) {
+viz::ParticleEpisode episode_picture(const envs::mpe::EpisodeTrace& trace, const PlayArgs& a,
+                                     int agents) {
   viz::ParticleEpisode picture;
-  picture.title = "simple_spread, N = " + std::to_string(a.agents) + ", policy " +
+  picture.title = "simple_spread, N = " + std::to_string(agents) + ", policy " +
                   std::filesystem::path(a.policy).filename().string() + ", seed " +
                   std::to_string(a.seed);
   for (const auto& frame : trace.agents) {
@@ -104,9 +110,7 @@ envs::mpe::DiscretePolicy file_policy(const std::string& path,
   };
 }
 
-void run_play(const PlayArgs& a) {
-  envs::mpe::SpreadConfig config;
-  config.agents = a.agents;
+void run_spread_play(const PlayArgs& a, const envs::mpe::SpreadConfig& config) {
   core::Rng rng(a.seed ^ 0x9e3779b97f4a7c15ULL);  // the actions' own stream
   envs::mpe::DiscretePolicy policy;
   if (a.file_only) {
@@ -128,32 +132,100 @@ void run_play(const PlayArgs& a) {
   envs::mpe::EpisodeTrace trace;
   const auto result = envs::mpe::play(config, policy, a.episodes, a.seed, draw ? &trace : nullptr);
   if (draw) {
-    const auto picture = episode_picture(trace, a);
+    const auto picture = episode_picture(trace, a, config.agents);
     for (const auto& path : {a.gif, a.png})
       if (!path.empty()) viz::render_episode(path, picture);
   }
   if (a.json) {
-    core::Json line = {{"agents", a.agents},
-                       {"policy", a.policy},
-                       {"episodes", result.episodes},
-                       {"seed", a.seed},
-                       {"mean_return", result.mean_return},
-                       {"occupied", result.occupied},
-                       {"collisions", result.collisions},
-                       {"final_distance", result.final_distance}};
+    core::Json line = {
+        {"agents", config.agents},           {"policy", a.policy},
+        {"episodes", result.episodes},       {"seed", a.seed},
+        {"mean_return", result.mean_return}, {"occupied", result.occupied},
+        {"collisions", result.collisions},   {"final_distance", result.final_distance}};
     std::printf("%s\n", line.dump().c_str());
   } else {
     std::printf(
         "simple_spread, %d agents, policy %s, %d episodes: mean per-agent return %.2f, "
         "landmarks occupied at the end %.1f %% (closest agent %.3f away), collisions per agent "
         "%.2f\n",
-        a.agents, a.policy.c_str(), result.episodes, result.mean_return, 100 * result.occupied,
+        config.agents, a.policy.c_str(), result.episodes, result.mean_return, 100 * result.occupied,
         result.final_distance, result.collisions);
   }
 }
 
+// "adversary_0" → "adversary": the agents of one role share the name before the index.
+std::string role(const std::string& name) { return name.substr(0, name.rfind('_')); }
+
+// Any other scenario: each role's mean return per agent, the episodes' length.
+void run_scene_play(const PlayArgs& a, std::shared_ptr<const envs::mpe::Scenario> scenario) {
+  if (a.file_only || (a.policy != "random" && a.policy != "noop"))
+    throw CLI::ValidationError("--policy " + a.policy + " plays simple_spread_v3; " +
+                               scenario->name() + " plays random or noop");
+  core::Rng rng(a.seed ^ 0x9e3779b97f4a7c15ULL);  // the actions' own stream
+  envs::mpe::DiscretePolicy policy = envs::mpe::random_policy(rng);
+  if (a.policy == "noop")
+    policy = [](const envs::mpe::Env&, std::span<int> actions) {
+      std::fill(actions.begin(), actions.end(), 0);
+    };
+  const bool draw = !a.gif.empty() || !a.png.empty();
+  envs::mpe::SceneTrace trace;
+  const auto result =
+      envs::mpe::play_scenario(scenario, policy, a.episodes, a.seed, draw ? &trace : nullptr);
+  if (draw) {
+    const auto picture = scene_picture(
+        trace, *scenario,
+        scenario->name() + ", policy " + a.policy + ", seed " + std::to_string(a.seed));
+    for (const auto& path : {a.gif, a.png})
+      if (!path.empty()) viz::render_episode(path, picture);
+  }
+  std::vector<std::string> roles;
+  std::vector<double> sums, counts;
+  for (int i = 0; i < scenario->agents(); ++i) {
+    const std::string r = role(scenario->agent_name(i));
+    auto it = std::find(roles.begin(), roles.end(), r);
+    if (it == roles.end()) {
+      roles.push_back(r);
+      sums.push_back(0);
+      counts.push_back(0);
+      it = roles.end() - 1;
+    }
+    const auto k = static_cast<std::size_t>(it - roles.begin());
+    sums[k] += result.returns[static_cast<std::size_t>(i)];
+    counts[k] += 1;
+  }
+  core::Json returns = core::Json::object();
+  std::string text;
+  for (std::size_t k = 0; k < roles.size(); ++k) {
+    returns[roles[k]] = sums[k] / counts[k];
+    char part[96];
+    std::snprintf(part, sizeof part, "%s%s %.3f", text.empty() ? "" : ", ", roles[k].c_str(),
+                  sums[k] / counts[k]);
+    text += part;
+  }
+  if (a.json) {
+    const core::Json line = {{"scenario", scenario->name()}, {"policy", a.policy},
+                             {"episodes", result.episodes},  {"seed", a.seed},
+                             {"returns", returns},           {"episode_steps", result.steps}};
+    std::printf("%s\n", line.dump().c_str());
+  } else {
+    std::printf("%s, policy %s, %d episodes of %.1f steps: mean return per agent: %s\n",
+                scenario->name().c_str(), a.policy.c_str(), result.episodes, result.steps,
+                text.c_str());
+  }
+}
+
+void run_play(const PlayArgs& a) {
+  const auto scenario = make_scenario(a.scenario, a.agents);
+  if (const auto* spread = dynamic_cast<const envs::mpe::SpreadScenario*>(scenario.get())) {
+    run_spread_play(a, spread->config());
+  } else {
+    run_scene_play(a, scenario);
+  }
+}
+
 struct BenchArgs {
-  int agents = 3;
+  ScenarioArgs scenario;
+  std::optional<int> agents;
   int envs = 1;
   long long steps = 0;  // 0: 500 000 environment steps in all
   int threads = 1;
@@ -162,13 +234,11 @@ struct BenchArgs {
 };
 
 void run_bench(const BenchArgs& a) {
-  envs::mpe::SpreadConfig config;
-  config.agents = a.agents;
+  const auto scenario = make_scenario(a.scenario, a.agents);
   const long long steps = a.steps > 0 ? a.steps : (500000 + a.envs - 1) / a.envs;
-  const auto r =
-      envs::mpe::measure_speed(envs::mpe::simple_spread(config), a.envs, a.threads, steps, a.seed);
+  const auto r = envs::mpe::measure_speed(scenario, a.envs, a.threads, steps, a.seed);
   if (a.json) {
-    const core::Json line = {{"scenario", "simple_spread_v3"},
+    const core::Json line = {{"scenario", scenario->name()},
                              {"agents", r.agents},
                              {"envs", r.envs},
                              {"threads", r.threads},
@@ -179,20 +249,21 @@ void run_bench(const BenchArgs& a) {
     std::printf("%s\n", line.dump().c_str());
   } else {
     std::printf(
-        "simple_spread, %d agents, %d environments on %d thread(s): %.0f environment steps/s, "
+        "%s, %d agents, %d environments on %d thread(s): %.0f environment steps/s, "
         "%.0f agent steps/s (%.3f µs per agent step; %lld batch steps in %.2f s)\n",
-        r.agents, r.envs, r.threads, r.env_steps_per_s, r.agent_steps_per_s,
-        1e6 / r.agent_steps_per_s, r.steps, r.seconds);
+        scenario->name().c_str(), r.agents, r.envs, r.threads, r.env_steps_per_s,
+        r.agent_steps_per_s, 1e6 / r.agent_steps_per_s, r.steps, r.seconds);
   }
 }
 
 /// What `coral mpe train` was told: the preset, and every setting given on the command line
 /// (unset: the preset's, algos/marl/presets.h).
 struct TrainArgs {
+  ScenarioArgs scenario;
   std::string preset = "coral";
   std::string algo = "mappo";
   std::string critic = "concat";
-  int agents = 3;
+  std::optional<int> agents;
   std::optional<long long> steps;
   std::optional<int> envs, epochs, minibatches, hidden;
   std::optional<float> lr, entropy;
@@ -208,7 +279,19 @@ algos::marl::MappoConfig train_config(const TrainArgs& a) {
   algos::marl::MappoConfig config = algos::marl::mappo_preset(a.preset);
   config.variant = algos::marl::ppo_variant_from_name(a.algo);
   config.critic = algos::marl::critic_kind_from_name(a.critic);
-  config.env.agents = a.agents;
+  const auto scenario = make_scenario(a.scenario, a.agents);
+  const auto* spread = dynamic_cast<const envs::mpe::SpreadScenario*>(scenario.get());
+  if (spread == nullptr)
+    throw CLI::ValidationError("coral mpe train learns simple_spread_v3; " + scenario->name() +
+                               " plays, replays and benches (coral mpe play / replay / bench)");
+  const auto& c = spread->config();
+  if (c.continuous_actions || c.curriculum || c.terminate_on_success || c.agent_neighbors ||
+      c.landmark_neighbors)
+    throw CLI::ValidationError(
+        "coral mpe train takes simple_spread_v3's N, local_ratio and max_cycles; "
+        "continuous_actions, curriculum, terminate_on_success and the neighbour options are "
+        "for play, replay and bench");
+  config.env = c;
   config.env_steps = a.steps.value_or(config.env_steps);
   config.envs = a.envs.value_or(config.envs);
   config.epochs = a.epochs.value_or(config.epochs);
@@ -289,7 +372,9 @@ void setup_mpe(CLI::App& root) {
   auto p = std::make_shared<PlayArgs>();
   CLI::App* play = mpe.add_subcommand(
       "play", "episodes with a fixed policy: mean per-agent return, landmarks occupied");
-  play->add_option("--agents", p->agents, "agents (and landmarks), default 3")
+  add_scenario_options(*play, p->scenario);
+  play->add_option("--agents", p->agents,
+                   "the scenario's N (simple_spread: agents and landmarks, default 3)")
       ->check(CLI::Range(1, 1000));
   play->add_option("--policy", p->policy,
                    "random (uniform actions), noop, assignment (MPE.md's centralized baseline: "
@@ -314,7 +399,10 @@ void setup_mpe(CLI::App& root) {
   auto b = std::make_shared<BenchArgs>();
   CLI::App* bench = mpe.add_subcommand(
       "bench", "steps per second of a batch of environments with random actions");
-  bench->add_option("--agents", b->agents, "agents (and landmarks), default 3")
+  add_scenario_options(*bench, b->scenario);
+  bench
+      ->add_option("--agents", b->agents,
+                   "the scenario's N (simple_spread: agents and landmarks, default 3)")
       ->check(CLI::Range(1, 1000));
   bench->add_option("--envs", b->envs, "environments stepped together, default 1")
       ->check(CLI::Range(1, 1000000));
@@ -335,6 +423,7 @@ void setup_mpe(CLI::App& root) {
   eval->add_option("--policy", ev->policy, "the policy file (DIR/policy.json of mpe train)")
       ->required()
       ->check(CLI::ExistingFile);
+  add_scenario_options(*eval, ev->scenario);
   eval->add_option("--agents", ev->agents, "agents (and landmarks), default 3")
       ->check(CLI::Range(1, 1000));
   eval->add_option("--episodes", ev->episodes, "episodes, default 200")
@@ -353,6 +442,7 @@ void setup_mpe(CLI::App& root) {
                    "MAPPO's critic: concat (every observation concatenated, the paper's) or "
                    "pooled (entities pooled: any order and count), default concat")
       ->check(CLI::IsMember({"concat", "pooled"}));
+  add_scenario_options(*train, tr->scenario);
   train->add_option("--agents", tr->agents, "agents (and landmarks), default 3")
       ->check(CLI::Range(1, 64));
   train

@@ -1,4 +1,5 @@
-set(CORAL_MPE_SCENARIOS mpe/simple.cc
+set(CORAL_MPE_SCENARIOS mpe/simple.cc mpe/simple_adversary.cc
+                        mpe/simple_push.cc
                         mpe/simple_spread.cc)
 set(CORAL_MPE_SOURCES mpe/world.cc mpe/scenario.cc mpe/neighbours.cc mpe/options.cc mpe/registry.cc
                       mpe/env.cc mpe/batch.cc ${CORAL_MPE_SCENARIOS} mpe/reference.cc mpe/play.cc

@@ -54,6 +54,19 @@ double agent_size(const ParticleEpisode& e, std::size_t i) {
   return e.agent_sizes.empty() ? kMpeAgentSize : e.agent_sizes[i];
 }
 
+Rgb colour_of(const ParticleEpisode& e, std::size_t i) {
+  return e.agent_colours.empty() ? agent_colour(i) : e.agent_colours[i];
+}
+
+double landmark_radius(const ParticleEpisode& e, std::size_t l) {
+  return e.landmark_sizes.empty() ? e.landmark_size : e.landmark_sizes[l];
+}
+
+// Where landmark l is at frame t (non-finite: not shown).
+ParticleEpisode::Point landmark_at(const ParticleEpisode& e, std::size_t l, std::size_t t) {
+  return e.landmark_frames.empty() ? e.landmarks[l] : e.landmark_frames[t][l];
+}
+
 std::size_t agent_count(const ParticleEpisode& e) {
   return e.frames.empty() ? 0 : e.frames.front().size();
 }
@@ -96,6 +109,26 @@ void check_episode(const std::filesystem::path& path, const ParticleEpisode& e) 
     core::require(finite(e.landmarks[l]),
                   what + "landmark " + std::to_string(l) + " is not at a finite position");
   }
+  const std::size_t landmarks = e.landmarks.size();
+  core::require(e.agent_colours.empty() || e.agent_colours.size() == n,
+                what + std::to_string(e.agent_colours.size()) + " agent colours for " +
+                    std::to_string(n) + " agents");
+  core::require(e.landmark_colours.empty() || e.landmark_colours.size() == landmarks,
+                what + std::to_string(e.landmark_colours.size()) + " landmark colours for " +
+                    std::to_string(landmarks) + " landmarks");
+  core::require(e.landmark_sizes.empty() || e.landmark_sizes.size() == landmarks,
+                what + std::to_string(e.landmark_sizes.size()) + " landmark sizes for " +
+                    std::to_string(landmarks) + " landmarks");
+  for (double size : e.landmark_sizes)
+    core::require(std::isfinite(size) && size >= 0,
+                  what + "a landmark size is " + format_number(size));
+  core::require(e.landmark_frames.empty() || e.landmark_frames.size() == e.frames.size(),
+                what + std::to_string(e.landmark_frames.size()) + " landmark frames for " +
+                    std::to_string(e.frames.size()) + " frames");
+  for (const auto& frame : e.landmark_frames)
+    core::require(frame.size() == landmarks, what + "a landmark frame has " +
+                                                 std::to_string(frame.size()) + " landmarks, not " +
+                                                 std::to_string(landmarks));
   core::require(e.captions.empty() || e.captions.size() == e.frames.size(),
                 what + std::to_string(e.captions.size()) + " captions for " +
                     std::to_string(e.frames.size()) + " frames",
@@ -172,11 +205,17 @@ void draw_scene(cairo_t* cr, const ParticleEpisode& e, const ParticleView& v, st
   cairo_rectangle(cr, left, top, side, side);
   cairo_clip(cr);
   const double scale = v.pixels_per_unit();
-  set_grey(cr, kLandmarkGrey);
-  for (const auto& [x, y] : e.landmarks) {
-    const auto [px, py] = v.to_pixel(x, y);
+  for (std::size_t l = 0; l < e.landmarks.size(); ++l) {
+    const auto at = landmark_at(e, l, last);
+    if (!finite(at)) continue;
+    const auto [px, py] = v.to_pixel(at.first, at.second);
+    if (e.landmark_colours.empty()) {
+      set_grey(cr, kLandmarkGrey);
+    } else {
+      set_colour(cr, e.landmark_colours[l]);
+    }
     cairo_new_path(cr);
-    cairo_arc(cr, px, py, std::max(e.landmark_size * scale, 2 * k), 0, 2 * M_PI);
+    cairo_arc(cr, px, py, std::max(landmark_radius(e, l) * scale, 2 * k), 0, 2 * M_PI);
     cairo_fill(cr);
   }
   const std::size_t n = agent_count(e);
@@ -187,14 +226,14 @@ void draw_scene(cairo_t* cr, const ParticleEpisode& e, const ParticleView& v, st
   cairo_set_line_width(cr, 1.5 * k);
   for (std::size_t i = 0; i < n; ++i) {  // starts: a dashed ring of the agent's size
     const auto [px, py] = v.to_pixel(e.frames[0][i].first, e.frames[0][i].second);
-    set_colour(cr, agent_colour(i));
+    set_colour(cr, colour_of(e, i));
     cairo_new_path(cr);
     cairo_arc(cr, px, py, agent_size(e, i) * scale, 0, 2 * M_PI);
     cairo_stroke(cr);
   }
   cairo_set_dash(cr, nullptr, 0, 0);
   for (std::size_t i = 0; i < n; ++i) {  // trails
-    set_colour(cr, agent_colour(i));
+    set_colour(cr, colour_of(e, i));
     cairo_set_line_width(cr, 2 * k);
     cairo_new_path(cr);
     for (std::size_t t = 0; t <= last; ++t) {
@@ -207,18 +246,20 @@ void draw_scene(cairo_t* cr, const ParticleEpisode& e, const ParticleView& v, st
     const auto [px, py] = v.to_pixel(e.frames[last][i].first, e.frames[last][i].second);
     cairo_new_path(cr);
     cairo_arc(cr, px, py, agent_size(e, i) * scale, 0, 2 * M_PI);
-    set_colour(cr, agent_colour(i));
+    set_colour(cr, colour_of(e, i));
     cairo_fill_preserve(cr);
-    set_colour(cr, agent_colour(i), 0.6);
+    set_colour(cr, colour_of(e, i), 0.6);
     cairo_set_line_width(cr, k);
     cairo_stroke(cr);
   }
   set_grey(cr, kInk);  // landmark crosses over everything, so a covered landmark still shows
   cairo_set_line_width(cr, 1.5 * k);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-  for (const auto& [x, y] : e.landmarks) {
-    const auto [px, py] = v.to_pixel(x, y);
-    const double arm = std::max(e.landmark_size * scale, 4 * k);
+  for (std::size_t l = 0; l < e.landmarks.size(); ++l) {
+    const auto at = landmark_at(e, l, last);
+    if (!finite(at)) continue;
+    const auto [px, py] = v.to_pixel(at.first, at.second);
+    const double arm = std::max(landmark_radius(e, l) * scale, 4 * k);
     cairo_move_to(cr, px - arm, py - arm);
     cairo_line_to(cr, px + arm, py + arm);
     cairo_move_to(cr, px - arm, py + arm);
@@ -454,7 +495,11 @@ ParticleView::ParticleView(const ParticleEpisode& e, int pixels) {
       include(frame[i], i < e.agent_sizes.size() ? e.agent_sizes[i] : kMpeAgentSize);
     }
   }
-  for (const auto& landmark : e.landmarks) include(landmark, e.landmark_size);
+  for (std::size_t l = 0; l < e.landmarks.size(); ++l)
+    include(e.landmarks[l], landmark_radius(e, l));
+  for (const auto& frame : e.landmark_frames)
+    for (std::size_t l = 0; l < frame.size(); ++l)
+      if (finite(frame[l])) include(frame[l], landmark_radius(e, l));
   double extent = std::max(x_high - x_low, y_high - y_low);
   if (!(extent > 0) || !std::isfinite(extent)) {  // nothing drawn, or one point
     const bool empty = !std::isfinite(x_low);

@@ -26,6 +26,12 @@
 
 namespace coral::viz {
 
+/// An 8-bit sRGB colour.
+struct Rgb {
+  std::uint8_t r = 0, g = 0, b = 0;
+  friend bool operator==(const Rgb&, const Rgb&) = default;
+};
+
 /// One episode to draw.
 struct ParticleEpisode {
   /// (x, y) in world units, y up.
@@ -37,8 +43,18 @@ struct ParticleEpisode {
   std::vector<std::vector<Point>> frames;
   /// Radius of each agent (world units, > 0); empty: every agent has MPE's 0.15.
   std::vector<double> agent_sizes;
+  /// Colour of each agent; empty: agent_colour(i).
+  std::vector<Rgb> agent_colours;
   std::vector<Point> landmarks;
   double landmark_size = 0.05;  ///< radius of every landmark (world units, ≥ 0)
+  /// Radius of each landmark; empty: landmark_size for all.
+  std::vector<double> landmark_sizes;
+  /// Colour of each landmark; empty: grey.
+  std::vector<Rgb> landmark_colours;
+  /// Landmarks that move or vanish (MPE's treasures): where each is at every frame (one entry
+  /// per frame, as many landmarks as `landmarks`; a non-finite position hides it in that frame).
+  /// Empty: the landmarks stay where `landmarks` puts them.
+  std::vector<std::vector<Point>> landmark_frames;
   /// Below each GIF frame: empty, or one per frame (an empty string leaves that frame without);
   /// empty captions mean "t = k / T" under frame k.
   std::vector<std::string> captions;
@@ -59,12 +75,6 @@ void render_episode(const std::filesystem::path& path, const ParticleEpisode& ep
 /// as Gymnasium's and PettingZoo's render() "rgb_array" returns it. Throws `core::Error` for an
 /// episode render_episode would refuse.
 std::vector<std::uint8_t> render_rgb(const ParticleEpisode& episode);
-
-/// An 8-bit sRGB colour.
-struct Rgb {
-  std::uint8_t r = 0, g = 0, b = 0;
-  friend bool operator==(const Rgb&, const Rgb&) = default;
-};
 
 /// The colour of agent `i`: 20 distinct hand-picked colours, then golden-angle hues. Every one
 /// is a colour of `gif_palette()`, so the GIF shows agents in the same colours as the still.

@@ -103,8 +103,9 @@ ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
                                  SceneTrace* trace) {
   core::require(episodes >= 1, "mpe play: episodes must be at least 1");
   core::require(!scenario->continuous_actions(),
-                "mpe play: " + scenario->name() + " with continuous_actions plays discrete "
-                "policies only; leave continuous_actions false");
+                "mpe play: " + scenario->name() +
+                    " with continuous_actions plays discrete "
+                    "policies only; leave continuous_actions false");
   Env env(std::move(scenario));
   const auto n = static_cast<std::size_t>(env.num_agents());
   core::Rng seeds(seed);

@@ -3,6 +3,8 @@
 #include "core/error.h"
 #include "envs/mpe/options.h"
 #include "envs/mpe/simple.h"
+#include "envs/mpe/simple_adversary.h"
+#include "envs/mpe/simple_push.h"
 #include "envs/mpe/simple_spread.h"
 
 namespace coral::envs::mpe {
@@ -16,6 +18,8 @@ struct Entry {
 
 constexpr Entry kScenarios[] = {
     {"simple_v3", make_simple},
+    {"simple_adversary_v3", make_simple_adversary},
+    {"simple_push_v3", make_simple_push},
     {"simple_spread_v3", make_simple_spread},
 };
 

@@ -51,7 +51,13 @@ TEST(AllScenarios, EveryRecordedEpisodeIsReproducedNumberForNumber) {
     ++files_of[ref.value("env", "simple_spread_v3")];
     if (ref.value("format", "") != "mpe2-reference/2") continue;  // mpe_test's Replay reads them
     SCOPED_TRACE(file);
-    const core::Json got = replay_reference(ref, file);
+    core::Json got;
+    try {
+      got = replay_reference(ref, file);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << file << ": " << e.what();
+      continue;
+    }
     const long numbers = compare_episode(ref, got, file);
     EXPECT_GT(numbers, 0) << file;
     total += numbers;

@@ -31,6 +31,10 @@ class SimpleScenario final : public Scenario {
   void reset(Worlds& worlds, int e, core::Rng& rng) const override;
   void observe(const Worlds& worlds, int e, float* out) const override;
   void reward(const Worlds& worlds, int e, double* out) const override;
+  /// MPE2's: a dark grey agent, a red landmark.
+  Colour colour(const Worlds&, int, int m) const override {
+    return m == 0 ? Colour{0.25, 0.25, 0.25} : Colour{0.75, 0.25, 0.25};
+  }
 
  private:
   SimpleConfig config_;

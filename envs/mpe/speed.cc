@@ -21,13 +21,15 @@ SpeedResult measure_speed(std::shared_ptr<const Scenario> scenario, int envs, in
   const BatchOutput out = buffers.output();
   constexpr std::size_t kTable = 64;
   core::Rng rng = core::Rng::stream(seed, "mpe.bench.actions");
-  const auto width = static_cast<std::size_t>(batch.envs()) *
-                     static_cast<std::size_t>(batch.action_width());
+  const auto width =
+      static_cast<std::size_t>(batch.envs()) * static_cast<std::size_t>(batch.action_width());
   std::vector<int> discrete(continuous ? 0 : kTable * flags);
   std::vector<float> values(continuous ? kTable * width : 0);
   const Worlds& worlds = batch.worlds();
   for (std::size_t k = 0; k < discrete.size(); ++k)
-    discrete[k] = rng.uniform_int(0, worlds.discrete_actions(static_cast<int>(k % static_cast<std::size_t>(batch.agents()))) - 1);
+    discrete[k] = rng.uniform_int(
+        0, worlds.discrete_actions(static_cast<int>(k % static_cast<std::size_t>(batch.agents()))) -
+               1);
   for (float& v : values) v = static_cast<float>(rng.uniform());
   auto step = [&](long long t) {
     const auto row = static_cast<std::size_t>(t) % kTable;

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
-/// How fast a batch of an MPE scenario's environments steps (`coral mpe bench`): E environments on T
-/// threads with uniform random actions (each agent's own choices) drawn before the clock starts (a table of 64
-/// steps' actions, cycled), so the figure is the environment's alone, as the MPE2 baseline
-/// (bench/mpe2_speed.py) measures MPE2's.
+/// How fast a batch of an MPE scenario's environments steps (`coral mpe bench`): E environments on
+/// T threads with uniform random actions (each agent's own choices) drawn before the clock starts
+/// (a table of 64 steps' actions, cycled), so the figure is the environment's alone, as the MPE2
+/// baseline (bench/mpe2_speed.py) measures MPE2's.
 
 #include <cstdint>
 #include <memory>

@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// What `coral mpe` shares between its subcommands for any MPE2 scenario (envs/mpe/registry.h):
+/// `--scenario NAME --option key=value …` read into a scenario, and a played episode drawn as a
+/// picture (agents in their colours and sizes, landmarks, treasures that come and go, what the
+/// speakers say in the captions).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "envs/mpe/play.h"
+#include "envs/mpe/scenario.h"
+#include "viz/particles.h"
+
+namespace coral::apps {
+
+struct ScenarioArgs {
+  std::string name = "simple_spread_v3";
+  std::vector<std::string> options;  ///< key=value
+};
+
+/// Adds --scenario and --option to `command`.
+void add_scenario_options(CLI::App& command, ScenarioArgs& args);
+
+/// The scenario the arguments name, `agents` (the command's --agents, where given) as its N;
+/// throws CLI::ValidationError (exit 2) naming a wrong scenario or option and the accepted ones.
+std::shared_ptr<const envs::mpe::Scenario> make_scenario(const ScenarioArgs& args,
+                                                         std::optional<int> agents);
+
+/// The first episode of a play as viz draws it.
+viz::ParticleEpisode scene_picture(const envs::mpe::SceneTrace& trace,
+                                   const envs::mpe::Scenario& scenario, const std::string& title);
+
+}  // namespace coral::apps
