@@ -1,6 +1,6 @@
 set(CORAL_MPE_SCENARIOS mpe/simple.cc mpe/simple_adversary.cc
                         mpe/simple_push.cc
-                        mpe/simple_spread.cc)
+                        mpe/simple_spread.cc mpe/simple_tag.cc mpe/simple_world_comm.cc)
 set(CORAL_MPE_SOURCES mpe/world.cc mpe/scenario.cc mpe/neighbours.cc mpe/options.cc mpe/registry.cc
                       mpe/env.cc mpe/batch.cc ${CORAL_MPE_SCENARIOS} mpe/reference.cc mpe/play.cc
                       mpe/spread_env.cc mpe/speed.cc mpe/assignment_baseline.cc)

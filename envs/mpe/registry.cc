@@ -6,6 +6,8 @@
 #include "envs/mpe/simple_adversary.h"
 #include "envs/mpe/simple_push.h"
 #include "envs/mpe/simple_spread.h"
+#include "envs/mpe/simple_tag.h"
+#include "envs/mpe/simple_world_comm.h"
 
 namespace coral::envs::mpe {
 
@@ -21,6 +23,8 @@ constexpr Entry kScenarios[] = {
     {"simple_adversary_v3", make_simple_adversary},
     {"simple_push_v3", make_simple_push},
     {"simple_spread_v3", make_simple_spread},
+    {"simple_tag_v3", make_simple_tag},
+    {"simple_world_comm_v3", make_simple_world_comm},
 };
 
 // "simple_tag" for "simple_tag_v3".
