@@ -1,5 +1,5 @@
-set(CORAL_MPE_SCENARIOS mpe/simple.cc mpe/simple_adversary.cc
-                        mpe/simple_push.cc
+set(CORAL_MPE_SCENARIOS mpe/simple.cc mpe/simple_adversary.cc mpe/simple_crypto.cc
+                        mpe/simple_push.cc mpe/simple_reference.cc mpe/simple_speaker_listener.cc
                         mpe/simple_spread.cc mpe/simple_tag.cc mpe/simple_world_comm.cc)
 set(CORAL_MPE_SOURCES mpe/world.cc mpe/scenario.cc mpe/neighbours.cc mpe/options.cc mpe/registry.cc
                       mpe/env.cc mpe/batch.cc ${CORAL_MPE_SCENARIOS} mpe/reference.cc mpe/play.cc

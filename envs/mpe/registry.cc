@@ -4,7 +4,10 @@
 #include "envs/mpe/options.h"
 #include "envs/mpe/simple.h"
 #include "envs/mpe/simple_adversary.h"
+#include "envs/mpe/simple_crypto.h"
 #include "envs/mpe/simple_push.h"
+#include "envs/mpe/simple_reference.h"
+#include "envs/mpe/simple_speaker_listener.h"
 #include "envs/mpe/simple_spread.h"
 #include "envs/mpe/simple_tag.h"
 #include "envs/mpe/simple_world_comm.h"
@@ -21,7 +24,10 @@ struct Entry {
 constexpr Entry kScenarios[] = {
     {"simple_v3", make_simple},
     {"simple_adversary_v3", make_simple_adversary},
+    {"simple_crypto_v3", make_simple_crypto},
     {"simple_push_v3", make_simple_push},
+    {"simple_reference_v3", make_simple_reference},
+    {"simple_speaker_listener_v4", make_simple_speaker_listener},
     {"simple_spread_v3", make_simple_spread},
     {"simple_tag_v3", make_simple_tag},
     {"simple_world_comm_v3", make_simple_world_comm},

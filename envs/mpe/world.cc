@@ -27,6 +27,11 @@ double penetration(double y, double margin) {
 
 void check_discrete(std::span<const int> actions, const Worlds& worlds) {
   const auto agents = static_cast<std::size_t>(worlds.agents());
+  if (worlds.moves_only()) {  // the common case, one comparison per action
+    bool all = true;
+    for (const int a : actions) all &= static_cast<unsigned>(a) <= 4u;
+    if (all) return;
+  }
   for (std::size_t k = 0; k < actions.size(); ++k) {
     const int i = static_cast<int>(k % agents);
     const int n = worlds.discrete_actions(i);
@@ -70,6 +75,7 @@ Worlds::Worlds(WorldSpec spec, int count) : spec_(std::move(spec)), count_(count
       width += spec_.dim_c;
       speaks_.push_back(i);
     }
+    moves_only_ = moves_only_ && agent.movable && agent.silent;
     discrete_.push_back(choices);
     width_.push_back(width);
     offset_.push_back(offset_.back() + width);
@@ -139,6 +145,14 @@ Vec2 Worlds::action_force(int e, int i) const {
 
 void Worlds::set_discrete(int e, const int* actions) {
   const auto base = agent_index(e, 0);
+  if (moves_only_) {
+    for (int i = 0; i < spec_.agents; ++i) {
+      const auto k = base + static_cast<std::size_t>(i);
+      ux_[k] = kDiscreteUx[actions[i]] * accel_[k];
+      uy_[k] = kDiscreteUy[actions[i]] * accel_[k];
+    }
+    return;
+  }
   const auto dim_c = static_cast<std::size_t>(spec_.dim_c);
   for (int i = 0; i < spec_.agents; ++i) {
     const auto k = base + static_cast<std::size_t>(i);
@@ -245,14 +259,17 @@ void Worlds::step(int e) {
       vx[m] = vx[m] + (fx[m] / entity.mass) * dt;
       vy[m] = vy[m] + (fy[m] / entity.mass) * dt;
     }
-    if (!any_max_speed_) continue;
+  }
+  // The speed limit after the integration (each entity's own numbers: MPE2 clamps each right
+  // after integrating it, the same values).
+  for (int m = 0; any_max_speed_ && m < entities_; ++m) {
+    const auto& entity = spec_.entities[static_cast<std::size_t>(m)];
     const double limit = m < agents ? max_speed_[agent_index(e, m)] : entity.max_speed;
-    if (limit > 0) {
-      const double speed = std::sqrt(vx[m] * vx[m] + vy[m] * vy[m]);
-      if (speed > limit) {
-        vx[m] = (vx[m] / speed) * limit;
-        vy[m] = (vy[m] / speed) * limit;
-      }
+    if (!entity.movable || !(limit > 0)) continue;
+    const double speed = std::sqrt(vx[m] * vx[m] + vy[m] * vy[m]);
+    if (speed > limit) {
+      vx[m] = (vx[m] / speed) * limit;
+      vy[m] = (vy[m] / speed) * limit;
     }
   }
   const auto dim_c = static_cast<std::size_t>(spec_.dim_c);

@@ -93,6 +93,8 @@ class Worlds {
   int action_width(int i) const { return width_[static_cast<std::size_t>(i)]; }
   int action_offset(int i) const { return offset_[static_cast<std::size_t>(i)]; }
   int action_width() const { return offset_.back(); }
+  /// Every agent moves and none speaks (simple_spread, simple_tag, …): actions are 0..4.
+  bool moves_only() const { return moves_only_; }
 
   /// Readies world e for a new episode: every velocity and communication 0, the agents' motion
   /// the spec's, the memory 0 (positions are the scenario's to place).
@@ -183,6 +185,7 @@ class Worlds {
   std::vector<int> discrete_, width_, offset_;  // per agent; offset_ has agents + 1 entries
   std::vector<int> speaks_;                     // agents that are not silent
   bool any_max_speed_ = false;
+  bool moves_only_ = true;  // every agent moves and none speaks: an action is a movement 0..4
   Lines px_, py_, vx_, vy_, fx_, fy_, ux_, uy_;
   std::vector<double> c_, action_c_;  // per agent dim_c: the state, the last action's
   std::vector<double> accel_, max_speed_;
