@@ -796,10 +796,10 @@ def episodes():
         _e("collect_treasure_v1", "c3_d3_t4_cycles60_on_targets", 155,
            {"num_collectors": 3, "num_deposits": 3, "num_treasures": 4, "max_cycles": 60},
            start="on_targets"),
-        # success (every agent within 0.05 of its target) is out of reach of random actions
         # An agent that says nothing (an all-zero word): MPE2's rewards skip it.
         _e("simple_crypto_v3", "continuous_wide_eve_silent", 154, C, wide=True),
         _e("simple_crypto_v3", "continuous_wide_bob_silent", 176, C, wide=True),
+        # success (every agent within 0.05 of its target) is out of reach of random actions
         _e("simple_formation_v1", "N6_terminate", 4, {"N": 6, "terminate_on_success": True}),
         _e("simple_formation_v1", "N6_terminate_on_targets", 5,
            {"N": 6, "terminate_on_success": True}, start="on_targets"),

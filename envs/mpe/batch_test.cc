@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "envs/mpe/batch.h"
+#include "envs/mpe/registry.h"
 #include "envs/mpe/env.h"
 #include "envs/mpe/simple_spread.h"
 
@@ -35,19 +36,20 @@ namespace {
 
 // Plays `steps` steps of a batch with actions from `seed`'s stream and checks every env against
 // a single Env; returns the concatenated outputs (for comparisons across thread counts).
-std::vector<double> play_and_check(const SpreadConfig& config, int envs, int threads, int steps,
-                                   std::uint64_t seed) {
-  auto scenario = simple_spread(config);
+std::vector<double> play_and_check(std::shared_ptr<const Scenario> scenario, int envs, int threads,
+                                   int steps, std::uint64_t seed) {
   Batch batch(scenario, envs, seed, threads);
   BatchBuffers b(batch);
   batch.reset(b.observations);
-  const int n = config.agents;
-  const auto per_env = static_cast<std::size_t>(n * 6 * n);
+  const int n = scenario->agents();
+  const bool continuous = scenario->continuous_actions();
+  const auto per_env = static_cast<std::size_t>(scenario->observation_total());
+  const auto width = static_cast<std::size_t>(batch.action_width());
   std::vector<Env> singles;
   std::vector<std::vector<std::uint64_t>> seeds;
   for (int e = 0; e < envs; ++e) {
     singles.emplace_back(scenario);
-    seeds.push_back(Batch::episode_seeds(seed, e, steps / config.max_cycles + 2));
+    seeds.push_back(Batch::episode_seeds(seed, e, steps + 2));
     singles.back().reset(seeds.back()[0]);
   }
   std::vector<int> episode(static_cast<std::size_t>(envs), 0);
@@ -61,32 +63,36 @@ std::vector<double> play_and_check(const SpreadConfig& config, int envs, int thr
                singles[static_cast<std::size_t>(e)], "reset " + std::to_string(e));
   core::Rng rng = core::Rng::stream(seed, "test.actions");
   std::vector<int> discrete(static_cast<std::size_t>(envs * n));
-  std::vector<float> continuous(static_cast<std::size_t>(envs * n * 5));
+  std::vector<float> values(static_cast<std::size_t>(envs) * width);
   std::vector<double> trace;
   for (int t = 0; t < steps; ++t) {
-    if (config.continuous_actions) {
-      for (float& a : continuous) a = static_cast<float>(rng.uniform(-0.2, 1.2));
-      batch.step_continuous(continuous, b.output());
+    if (continuous) {
+      for (float& a : values) a = static_cast<float>(rng.uniform(-0.2, 1.2));
+      batch.step_continuous(values, b.output());
     } else {
-      for (int& a : discrete) a = rng.uniform_int(0, 4);
+      for (std::size_t k = 0; k < discrete.size(); ++k)
+        discrete[k] = rng.uniform_int(
+            0, batch.worlds().discrete_actions(static_cast<int>(k % static_cast<std::size_t>(n))) - 1);
       batch.step(discrete, b.output());
     }
     for (int e = 0; e < envs; ++e) {
       const auto k = static_cast<std::size_t>(e);
       Env& env = singles[k];
-      const std::string what = "env " + std::to_string(e) + " step " + std::to_string(t);
-      if (config.continuous_actions) {
-        env.step_continuous(std::span<const float>(continuous).subspan(5 * n * k, 5 * n));
+      const std::string what =
+          scenario->name() + " env " + std::to_string(e) + " step " + std::to_string(t);
+      if (continuous) {
+        env.step_continuous(std::span<const float>(values).subspan(width * k, width));
       } else {
-        env.step(std::span<const int>(discrete).subspan(n * k, n));
+        env.step(std::span<const int>(discrete).subspan(static_cast<std::size_t>(n) * k,
+                                                         static_cast<std::size_t>(n)));
       }
       for (int i = 0; i < n; ++i) {
-        const auto f = n * k + static_cast<std::size_t>(i);
+        const auto f = static_cast<std::size_t>(n) * k + static_cast<std::size_t>(i);
         EXPECT_EQ(b.rewards[f], env.rewards()[static_cast<std::size_t>(i)]) << what;
         EXPECT_EQ(b.truncations[f], env.truncated() ? 1 : 0) << what;
-        EXPECT_EQ(b.terminations[f], 0) << what;
+        EXPECT_EQ(b.terminations[f], env.terminated() ? 1 : 0) << what;
       }
-      if (env.truncated()) {
+      if (env.done()) {
         expect_obs(b.final_observations.data() + per_env * k, env, what + " final");
         env.reset(seeds[k][static_cast<std::size_t>(++episode[k])]);
       }
@@ -100,6 +106,52 @@ std::vector<double> play_and_check(const SpreadConfig& config, int envs, int thr
     EXPECT_EQ(batch.episodes(e),
               static_cast<std::uint64_t>(episode[static_cast<std::size_t>(e)] + 1));
   return trace;
+}
+
+std::vector<double> play_and_check(const SpreadConfig& config, int envs, int threads, int steps,
+                                   std::uint64_t seed) {
+  return play_and_check(simple_spread(config), envs, threads, steps, seed);
+}
+
+// Every scenario at its defaults, with discrete and with continuous actions.
+std::vector<std::shared_ptr<const Scenario>> every_scenario(int max_cycles) {
+  std::vector<std::shared_ptr<const Scenario>> out;
+  for (const auto& name : scenario_names()) {
+    for (const bool continuous : {false, true}) {
+      core::Json options = {{"continuous_actions", continuous}, {"max_cycles", max_cycles}};
+      out.push_back(make_scenario(name, options));
+    }
+  }
+  return out;
+}
+
+TEST(Batch, EveryScenarioEqualsSingleEnvsWhateverTheThreadCount) {
+  for (const auto& scenario : every_scenario(7)) {
+    SCOPED_TRACE(scenario->name());
+    const auto one = play_and_check(scenario, 5, 1, 16, 11);
+    EXPECT_EQ(play_and_check(scenario, 5, 2, 16, 11), one);
+  }
+}
+
+TEST(Batch, EveryScenarioStepsWithoutAllocating) {
+  for (const auto& scenario : every_scenario(5)) {
+    Batch batch(scenario, 16, 3, 2);
+    BatchBuffers b(batch);
+    batch.reset(b.observations);
+    std::vector<int> actions(static_cast<std::size_t>(16 * batch.agents()), 0);
+    std::vector<float> values(static_cast<std::size_t>(16 * batch.action_width()), 0.7f);
+    auto step = [&] {
+      if (scenario->continuous_actions()) {
+        batch.step_continuous(values, b.output());
+      } else {
+        batch.step(actions, b.output());
+      }
+    };
+    step();  // warm
+    const long before = allocations.load();
+    for (int t = 0; t < 12; ++t) step();  // two auto-resets included
+    EXPECT_EQ(allocations.load() - before, 0) << scenario->name();
+  }
 }
 
 TEST(Batch, EachEnvironmentEqualsASingleEnvThroughAutoResetsWhateverTheThreadCount) {

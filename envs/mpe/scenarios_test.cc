@@ -48,8 +48,8 @@ TEST(AllScenarios, EveryRecordedEpisodeIsReproducedNumberForNumber) {
   for (const auto& path : recorded()) {
     const core::Json ref = core::read_json_file(path.string());
     const std::string file = path.filename().string();
-    ++files_of[ref.value("env", "simple_spread_v3")];
     if (ref.value("format", "") != "mpe2-reference/2") continue;  // mpe_test's Replay reads them
+    ++files_of[ref["env"].get<std::string>()];
     SCOPED_TRACE(file);
     core::Json got;
     try {
@@ -64,7 +64,7 @@ TEST(AllScenarios, EveryRecordedEpisodeIsReproducedNumberForNumber) {
   }
   std::cout << "compared " << total << " numbers of " << files_of.size() << " scenarios\n";
   for (const auto& name : scenario_names())
-    EXPECT_GE(files_of[name], 1) << name << ": a recorded episode";
+    EXPECT_GE(files_of[name], 3) << name << ": discrete, continuous and wide continuous episodes";
 }
 
 }  // namespace
