@@ -15,6 +15,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <set>
+#include <sstream>
 
 #include "algos/marl/mappo.h"
 #include "algos/marl/presets.h"
@@ -27,6 +29,7 @@
 #include "envs/mpe/assignment_baseline.h"
 #include "envs/mpe/play.h"
 #include "envs/mpe/reference.h"
+#include "envs/mpe/scripted.h"
 #include "envs/mpe/simple_spread.h"
 #include "envs/mpe/speed.h"
 #include "policy/policy_file.h"
@@ -123,7 +126,7 @@ void run_spread_play(const PlayArgs& a, const envs::mpe::SpreadConfig& config) {
     policy = [](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = 0;
     };
-  } else if (a.policy == "assignment") {
+  } else if (a.policy == "assignment" || a.policy == "scripted") {  // simple_spread's scripted
     policy = envs::mpe::AssignmentBaseline();
   } else {
     policy = file_policy(a.policy, config, rng);
@@ -153,20 +156,30 @@ void run_spread_play(const PlayArgs& a, const envs::mpe::SpreadConfig& config) {
   }
 }
 
-// "adversary_0" → "adversary": the agents of one role share the name before the index.
-std::string role(const std::string& name) { return name.substr(0, name.rfind('_')); }
+// random, noop, scripted (every agent) or scripted:ROLE+ROLE (those roles, the others random).
+envs::mpe::DiscretePolicy scene_policy(const PlayArgs& a, const envs::mpe::Scenario& scenario,
+                                       core::Rng& rng) {
+  try {
+    if (a.policy == "random") return envs::mpe::random_policy(rng);
+    if (a.policy == "noop") return envs::mpe::noop_policy();
+    if (a.policy == "scripted") return envs::mpe::scripted_policy(scenario);
+    if (a.policy.starts_with("scripted:")) {
+      std::set<std::string> roles;
+      std::stringstream list(a.policy.substr(9));
+      for (std::string r; std::getline(list, r, '+');) roles.insert(r);
+      return envs::mpe::team_policy(scenario, roles, rng);
+    }
+  } catch (const core::Error& e) {
+    throw CLI::ValidationError(std::string("--policy: ") + e.what());
+  }
+  throw CLI::ValidationError("--policy " + a.policy + " plays simple_spread_v3; " +
+                             scenario.name() + " plays random, noop, scripted or scripted:ROLE");
+}
 
 // Any other scenario: each role's mean return per agent, the episodes' length.
 void run_scene_play(const PlayArgs& a, std::shared_ptr<const envs::mpe::Scenario> scenario) {
-  if (a.file_only || (a.policy != "random" && a.policy != "noop"))
-    throw CLI::ValidationError("--policy " + a.policy + " plays simple_spread_v3; " +
-                               scenario->name() + " plays random or noop");
   core::Rng rng(a.seed ^ 0x9e3779b97f4a7c15ULL);  // the actions' own stream
-  envs::mpe::DiscretePolicy policy = envs::mpe::random_policy(rng);
-  if (a.policy == "noop")
-    policy = [](const envs::mpe::Env&, std::span<int> actions) {
-      std::fill(actions.begin(), actions.end(), 0);
-    };
+  const envs::mpe::DiscretePolicy policy = scene_policy(a, *scenario, rng);
   const bool draw = !a.gif.empty() || !a.png.empty();
   envs::mpe::SceneTrace trace;
   const auto result =
@@ -178,28 +191,12 @@ void run_scene_play(const PlayArgs& a, std::shared_ptr<const envs::mpe::Scenario
     for (const auto& path : {a.gif, a.png})
       if (!path.empty()) viz::render_episode(path, picture);
   }
-  std::vector<std::string> roles;
-  std::vector<double> sums, counts;
-  for (int i = 0; i < scenario->agents(); ++i) {
-    const std::string r = role(scenario->agent_name(i));
-    auto it = std::find(roles.begin(), roles.end(), r);
-    if (it == roles.end()) {
-      roles.push_back(r);
-      sums.push_back(0);
-      counts.push_back(0);
-      it = roles.end() - 1;
-    }
-    const auto k = static_cast<std::size_t>(it - roles.begin());
-    sums[k] += result.returns[static_cast<std::size_t>(i)];
-    counts[k] += 1;
-  }
   core::Json returns = core::Json::object();
   std::string text;
-  for (std::size_t k = 0; k < roles.size(); ++k) {
-    returns[roles[k]] = sums[k] / counts[k];
+  for (const auto& [name, value] : envs::mpe::returns_per_role(*scenario, result)) {
+    returns[name] = value;
     char part[96];
-    std::snprintf(part, sizeof part, "%s%s %.3f", text.empty() ? "" : ", ", roles[k].c_str(),
-                  sums[k] / counts[k]);
+    std::snprintf(part, sizeof part, "%s%s %.3f", text.empty() ? "" : ", ", name.c_str(), value);
     text += part;
   }
   if (a.json) {
@@ -377,10 +374,20 @@ void setup_mpe(CLI::App& root) {
                    "the scenario's N (simple_spread: agents and landmarks, default 3)")
       ->check(CLI::Range(1, 1000));
   play->add_option("--policy", p->policy,
-                   "random (uniform actions), noop, assignment (MPE.md's centralized baseline: "
-                   "Hungarian assignment at the reset, 3-step lookahead), or a shared-actor "
-                   "policy file")
-      ->check(CLI::IsMember({"random", "noop", "assignment"}) | CLI::ExistingFile);
+                   "random (uniform actions), noop, scripted (the scenario's hand-written "
+                   "baseline, envs/mpe/scripted.h; simple_spread's is assignment), "
+                   "scripted:ROLE[+ROLE] (those roles scripted, the others random), assignment "
+                   "(MPE.md's centralized baseline for simple_spread: Hungarian assignment at the "
+                   "reset, 3-step lookahead), or a shared-actor policy file (simple_spread)")
+      ->check([](const std::string& p) {
+        const bool named = p == "random" || p == "noop" || p == "assignment" || p == "scripted" ||
+                           p.starts_with("scripted:");
+        return named || std::filesystem::is_regular_file(p)
+                   ? std::string()
+                   : "--policy " + p +
+                         ": not random, noop, scripted, scripted:ROLE, assignment "
+                         "or a policy file";
+      });
   play->add_option("--episodes", p->episodes, "episodes, default 1000")
       ->check(CLI::Range(1, 100000000));
   play->add_option("--seed", p->seed, "seed of the resets and the random actions, default 0");

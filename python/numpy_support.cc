@@ -68,7 +68,7 @@ py::array integer_array(const py::handle& value, const std::string& what, const 
   const char kind = array.dtype().kind();
   if (kind != 'i' && kind != 'u') {
     throw py::type_error(what + ": got " + describe(array) + ", expected an " + form +
-                         " (discrete actions are integers 0 to 4)");
+                         " (discrete actions are integers, one per agent)");
   }
   return array;
 }

@@ -14,8 +14,8 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "envs/mpe/batch.h"
-#include "envs/mpe/registry.h"
 #include "envs/mpe/env.h"
+#include "envs/mpe/registry.h"
 #include "envs/mpe/simple_spread.h"
 
 // Counts the allocations of this test binary (the no-allocation test reads the difference).
@@ -72,7 +72,8 @@ std::vector<double> play_and_check(std::shared_ptr<const Scenario> scenario, int
     } else {
       for (std::size_t k = 0; k < discrete.size(); ++k)
         discrete[k] = rng.uniform_int(
-            0, batch.worlds().discrete_actions(static_cast<int>(k % static_cast<std::size_t>(n))) - 1);
+            0,
+            batch.worlds().discrete_actions(static_cast<int>(k % static_cast<std::size_t>(n))) - 1);
       batch.step(discrete, b.output());
     }
     for (int e = 0; e < envs; ++e) {
@@ -84,7 +85,7 @@ std::vector<double> play_and_check(std::shared_ptr<const Scenario> scenario, int
         env.step_continuous(std::span<const float>(values).subspan(width * k, width));
       } else {
         env.step(std::span<const int>(discrete).subspan(static_cast<std::size_t>(n) * k,
-                                                         static_cast<std::size_t>(n)));
+                                                        static_cast<std::size_t>(n)));
       }
       for (int i = 0; i < n; ++i) {
         const auto f = static_cast<std::size_t>(n) * k + static_cast<std::size_t>(i);

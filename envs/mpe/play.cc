@@ -91,6 +91,23 @@ void snapshot(const Env& env, double episode_return, SceneTrace& trace) {
 
 }  // namespace
 
+std::string role(const std::string& agent_name) {
+  return agent_name.substr(0, agent_name.rfind('_'));
+}
+
+std::map<std::string, double> returns_per_role(const Scenario& scenario,
+                                               const ScenarioPlayResult& result) {
+  std::map<std::string, double> sum;
+  std::map<std::string, int> count;
+  for (int i = 0; i < scenario.agents(); ++i) {
+    const std::string r = role(scenario.agent_name(i));
+    sum[r] += result.returns[static_cast<std::size_t>(i)];
+    ++count[r];
+  }
+  for (auto& [name, value] : sum) value /= count[name];
+  return sum;
+}
+
 DiscretePolicy random_policy(core::Rng& rng) {
   return [&rng](const Env& env, std::span<int> actions) {
     for (std::size_t i = 0; i < actions.size(); ++i)

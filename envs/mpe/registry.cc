@@ -1,10 +1,13 @@
 #include "envs/mpe/registry.h"
 
 #include "core/error.h"
+#include "envs/mpe/collect_treasure.h"
 #include "envs/mpe/options.h"
 #include "envs/mpe/simple.h"
 #include "envs/mpe/simple_adversary.h"
 #include "envs/mpe/simple_crypto.h"
+#include "envs/mpe/simple_formation.h"
+#include "envs/mpe/simple_line.h"
 #include "envs/mpe/simple_push.h"
 #include "envs/mpe/simple_reference.h"
 #include "envs/mpe/simple_speaker_listener.h"
@@ -31,6 +34,9 @@ constexpr Entry kScenarios[] = {
     {"simple_spread_v3", make_simple_spread},
     {"simple_tag_v3", make_simple_tag},
     {"simple_world_comm_v3", make_simple_world_comm},
+    {"collect_treasure_v1", make_collect_treasure},
+    {"simple_formation_v1", make_simple_formation},
+    {"simple_line_v1", make_simple_line},
 };
 
 // "simple_tag" for "simple_tag_v3".

@@ -154,4 +154,11 @@ void AdversaryScenario::reward(const Worlds& worlds, int e, double* out) const {
   for (int i = 1; i < agents; ++i) out[i] = good;
 }
 
+Colour AdversaryScenario::colour(const Worlds& worlds, int e, int m) const {
+  const int agents = world_.agents;
+  if (m == 0) return {0.85, 0.35, 0.35};
+  if (m < agents) return {0.35, 0.35, 0.85};
+  return m == agents + worlds.ints(e)[0] ? Colour{0.15, 0.65, 0.15} : Colour{0.15, 0.15, 0.15};
+}
+
 }  // namespace coral::envs::mpe

@@ -63,6 +63,9 @@ class AdversaryScenario final : public Scenario {
   void reward(const Worlds& worlds, int e, double* out) const override;
   /// "goal": the goal landmark's index.
   std::vector<MemoryField> memory() const override;
+  /// MPE2's: the adversary (0.85, 0.35, 0.35), the good agents (0.35, 0.35, 0.85), the landmarks
+  /// (0.15, 0.15, 0.15) but the goal (0.15, 0.65, 0.15).
+  Colour colour(const Worlds& worlds, int e, int m) const override;
 
  private:
   int landmark_slots() const;

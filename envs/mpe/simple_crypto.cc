@@ -113,4 +113,16 @@ void CryptoScenario::reward(const Worlds& worlds, int e, double* out) const {
   out[kBob] = out[kAlice] = adversary + good;
 }
 
+Colour CryptoScenario::colour(const Worlds& worlds, int e, int m) const {
+  // Landmark j is the one-hot e_j of dim_c, drawn by its first three numbers; bob wears the
+  // goal's, eve red, alice grey.
+  const auto landmark = [](int j) {
+    return Colour{j == 0 ? 1.0 : 0.0, j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0};
+  };
+  if (m >= agents()) return landmark(m - agents());
+  if (m == 0) return {0.75, 0.25, 0.25};
+  if (m == 1) return landmark(worlds.ints(e)[kGoal]);
+  return {0.25, 0.25, 0.25};
+}
+
 }  // namespace coral::envs::mpe

@@ -55,6 +55,8 @@ class CryptoScenario final : public Scenario {
   void prepare(Worlds& worlds, int e) const override;
   void observe(const Worlds& worlds, int e, float* out) const override;
   void reward(const Worlds& worlds, int e, double* out) const override;
+  /// MPE2's colours (drawing only).
+  Colour colour(const Worlds& worlds, int e, int m) const override;
   /// "goal": the goal landmark; "key": the landmark whose colour is the key.
   std::vector<MemoryField> memory() const override;
 

@@ -116,4 +116,16 @@ void PushScenario::reward(const Worlds& worlds, int e, double* out) const {
   out[kGood] = -good;
 }
 
+Colour PushScenario::colour(const Worlds& worlds, int e, int m) const {
+  if (m == kAdversary) return {0.75, 0.25, 0.25};
+  if (m == kGood) {
+    double c[3] = {0.25, 0.25, 0.25};
+    const int j = worlds.ints(e)[0] + 1;
+    c[j] = c[j] + 0.5;
+    return {c[0], c[1], c[2]};
+  }
+  const double* c = landmark_color_[m - 2];
+  return {c[0], c[1], c[2]};
+}
+
 }  // namespace coral::envs::mpe

@@ -58,6 +58,8 @@ class PushScenario final : public Scenario {
   void reward(const Worlds& worlds, int e, double* out) const override;
   /// "goal": the goal landmark's index (0 or 1).
   std::vector<MemoryField> memory() const override;
+  /// MPE2's: the adversary (0.75, 0.25, 0.25), the good agent and the landmarks as above.
+  Colour colour(const Worlds& worlds, int e, int m) const override;
 
  private:
   PushConfig config_;

@@ -104,4 +104,10 @@ void ReferenceScenario::reward(const Worlds& worlds, int e, double* out) const {
   for (int i = 0; i < kAgents; ++i) out[i] = global * (1 - lambda) + own[i] * lambda;
 }
 
+Colour ReferenceScenario::colour(const Worlds& worlds, int e, int m) const {
+  // Agent i is the other's goal_a, so it wears the colour of the other's goal landmark.
+  const int j = m < kAgents ? worlds.ints(e)[1 - m] : m - kAgents;
+  return {kColor[j][0], kColor[j][1], kColor[j][2]};
+}
+
 }  // namespace coral::envs::mpe

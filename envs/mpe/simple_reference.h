@@ -52,6 +52,8 @@ class ReferenceScenario final : public Scenario {
   void prepare(Worlds& worlds, int e) const override;
   void observe(const Worlds& worlds, int e, float* out) const override;
   void reward(const Worlds& worlds, int e, double* out) const override;
+  /// MPE2's colours (drawing only).
+  Colour colour(const Worlds& worlds, int e, int m) const override;
   /// "goal": agent 0's goal landmark, then agent 1's.
   std::vector<MemoryField> memory() const override;
 

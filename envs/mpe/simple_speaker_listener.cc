@@ -93,4 +93,12 @@ void SpeakerListenerScenario::reward(const Worlds& worlds, int e, double* out) c
   out[kListener] = r;
 }
 
+Colour SpeakerListenerScenario::colour(const Worlds& worlds, int e, int m) const {
+  const auto landmark = [](int j) { return Colour{kColor[j][0], kColor[j][1], kColor[j][2]}; };
+  if (m >= agents()) return landmark(m - agents());
+  if (m == kSpeaker) return {0.25, 0.25, 0.25};
+  const Colour goal = landmark(worlds.ints(e)[0]);  // the listener: its goal's, lightened
+  return {goal.r + 0.45, goal.g + 0.45, goal.b + 0.45};
+}
+
 }  // namespace coral::envs::mpe

@@ -53,6 +53,8 @@ class SpeakerListenerScenario final : public Scenario {
   void prepare(Worlds& worlds, int e) const override;
   void observe(const Worlds& worlds, int e, float* out) const override;
   void reward(const Worlds& worlds, int e, double* out) const override;
+  /// MPE2's colours (drawing only).
+  Colour colour(const Worlds& worlds, int e, int m) const override;
   /// "goal": the index of the goal landmark.
   std::vector<MemoryField> memory() const override;
 

@@ -220,4 +220,9 @@ int TagScenario::collisions(const Worlds& worlds, int e, int agent) const {
   return hits;
 }
 
+Colour TagScenario::colour(const Worlds&, int, int m) const {
+  if (m >= agents_) return {0.25, 0.25, 0.25};
+  return adversary(m) ? Colour{0.85, 0.35, 0.35} : Colour{0.35, 0.85, 0.35};
+}
+
 }  // namespace coral::envs::mpe

@@ -69,6 +69,8 @@ class TagScenario final : public Scenario {
   bool terminal(const Worlds& worlds, int e) const override;
   int stages() const override { return config_.curriculum ? 3 : 1; }
   int collisions(const Worlds& worlds, int e, int agent) const override;
+  /// MPE2's: predators (0.85, 0.35, 0.35), prey (0.35, 0.85, 0.35), obstacles (0.25, 0.25, 0.25).
+  Colour colour(const Worlds& worlds, int e, int m) const override;
 
   bool adversary(int i) const { return i < config_.adversaries; }
 

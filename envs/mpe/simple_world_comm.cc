@@ -230,4 +230,15 @@ int WorldCommScenario::collisions(const Worlds& worlds, int e, int agent) const 
   return hits;
 }
 
+Colour WorldCommScenario::colour(const Worlds&, int, int m) const {
+  if (m < agents_) {
+    Colour c = adversary(m) ? Colour{0.95, 0.45, 0.45} : Colour{0.45, 0.95, 0.45};
+    if (m == 0) c = {c.r - 0.3, c.g - 0.3, c.b - 0.3};
+    return c;
+  }
+  if (m >= first_forest()) return {0.6, 0.9, 0.6};
+  if (m >= first_food()) return {0.15, 0.15, 0.65};
+  return {0.25, 0.25, 0.25};
+}
+
 }  // namespace coral::envs::mpe

@@ -63,6 +63,10 @@ class WorldCommScenario final : public Scenario {
   void observe(const Worlds& worlds, int e, float* out) const override;
   void reward(const Worlds& worlds, int e, double* out) const override;
   int collisions(const Worlds& worlds, int e, int agent) const override;
+  /// MPE2's: predators (0.95, 0.45, 0.45), prey (0.45, 0.95, 0.45), the leader 0.3 darker in
+  /// each channel (in float64, 0.95 − 0.3 …; a prey-bodied leader's green too), obstacles (0.25,
+  /// 0.25, 0.25), food (0.15, 0.15, 0.65), forests (0.6, 0.9, 0.6).
+  Colour colour(const Worlds& worlds, int e, int m) const override;
 
   bool adversary(int i) const { return i < config_.adversaries; }
   /// The leader (agent 0) and the predators observe the predators' way (with the leader's words).

@@ -5,7 +5,7 @@ Drop-in for MPE2 and PettingZoo/Gymnasium users::
     from coral.mpe import simple_spread_v3        # instead of: from mpe2 import simple_spread_v3
     env = simple_spread_v3.parallel_env(N=3)
 
-Subpackages: ``coral.mpe`` (simple_spread_v3, simple_v3: parallel_env, env, vector_env),
+Subpackages: ``coral.mpe`` (every MPE2 module: parallel_env, env, raw_env, vector_env),
 ``coral.gym`` (GridWorld), ``coral.coverage`` (multigrid_v0, arena_v0), ``coral.policy``
 (policy files of the command line) and ``coral.acl`` (FIPA ACL parse/format). Only numpy is
 needed; gymnasium and pettingzoo are used when importable (their spaces and base classes),

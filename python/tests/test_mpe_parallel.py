@@ -1,11 +1,13 @@
-"""coral.mpe's parallel_env and env against the PettingZoo API contract (the parallel and AEC
-API documentation): agents and spaces, reset/step return types, shapes and dtypes, seeding,
-truncation at max_cycles emptying the agents list, state(), render(), and the errors of bad
-input."""
+"""coral.mpe's simple_spread_v3 and simple_v3 parallel_env and env against the PettingZoo API
+contract (the parallel and AEC API documentation): agents and spaces, reset/step return types,
+shapes and dtypes, seeding, truncation at max_cycles emptying the agents list, state(), render(),
+and the errors of bad input. mpe_api.py holds the checks test_mpe_scenarios.py runs on every
+MPE2 module."""
 import numpy as np
 import pytest
 
 import coral
+import mpe_api
 from coral import spaces
 from coral.mpe import simple_spread_v3, simple_v3
 
@@ -48,24 +50,7 @@ def test_reset_and_step_follow_the_parallel_api(n):
 
 
 def test_same_seed_same_episode_and_none_continues_the_stream():
-    def episode(env, seed):
-        observations, _ = env.reset(seed=seed)
-        trace = [np.stack(list(observations.values()))]
-        rng = np.random.default_rng(7)
-        while env.agents:
-            observations, rewards, *_ = env.step(random_actions(env, rng))
-            trace.append(np.stack(list(observations.values())))
-            trace.append(np.array(list(rewards.values())))
-        return trace
-
-    a, b = simple_spread_v3.parallel_env(), simple_spread_v3.parallel_env()
-    first = episode(a, 3)
-    assert all(np.array_equal(x, y) for x, y in zip(first, episode(b, 3)))
-    other = episode(a, 4)
-    assert not np.array_equal(first[0], other[0])
-    # reset() without a seed goes on from the last seed: the same for both environments.
-    a.reset(seed=9), b.reset(seed=9)
-    assert all(np.array_equal(x, y) for x, y in zip(episode(a, None), episode(b, None)))
+    mpe_api.check_seeding(simple_spread_v3.parallel_env)
 
 
 def test_observations_are_new_arrays_every_step():
@@ -80,12 +65,8 @@ def test_observations_are_new_arrays_every_step():
 
 def test_state_is_the_observations_concatenated():
     env = simple_spread_v3.parallel_env(N=3)
-    observations, _ = env.reset(seed=5)
-    state = env.state()
-    assert state.shape == (54,) and state.dtype == np.float32
-    assert env.state_space.contains(state)
-    assert np.array_equal(state, np.concatenate([observations[a] for a in env.agents]))
-    assert np.array_equal(env.observe("agent_1"), observations["agent_1"])
+    assert env.state_space.shape == (54,)
+    mpe_api.check_state(env)
 
 
 def test_continuous_actions_take_five_floats():
@@ -123,28 +104,40 @@ def test_bad_actions_raise_clear_errors():
 
 
 def test_options_and_arguments_are_checked():
-    with pytest.raises(coral.Error, match="local_ratio must lie in"):
+    with pytest.raises(coral.Error, match=r"option local_ratio is 1.5, not a number in \[0.0, 1.0\]"):
         simple_spread_v3.parallel_env(local_ratio=1.5)
-    with pytest.raises(NotImplementedError, match="terminate_on_success"):
-        simple_spread_v3.parallel_env(terminate_on_success=True)
+    with pytest.raises(coral.Error, match="option N is 2.5, not an integer"):
+        simple_spread_v3.parallel_env(N=2.5)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'n'.*N, local_ratio"):
+        simple_spread_v3.parallel_env(n=3)
     with pytest.raises(ValueError, match="rgb_array"):
-        simple_spread_v3.parallel_env(render_mode="human")
+        simple_spread_v3.parallel_env(render_mode="ansi")
+    # every MPE2 option is implemented: none is refused at a value other than its default
+    env = simple_spread_v3.parallel_env(terminate_on_success=True, curriculum=True,
+                                        num_agent_neighbors=1, num_landmark_neighbors=2,
+                                        dynamic_rescaling=True, benchmark_data=True)
+    assert env.observation_space("agent_0").shape == (2 + 2 + 2 * 2 + 2 * 1 + 2 * 1,)
     env = simple_spread_v3.parallel_env()
     env.reset(seed=0, options={"options": 1})  # unknown options are ignored, as PettingZoo tests
     with pytest.raises(ValueError, match=r"agent_pos must be 3 \(x, y\) pairs"):
         env.reset(options={"initial_state": {"agent_pos": [[0, 0]], "agent_vel": np.zeros((3, 2)),
                                              "landmark_pos": np.zeros((3, 2))}})
+    with pytest.raises(ValueError, match="initial_state lacks \\['agent_vel'\\]"):
+        env.reset(options={"initial_state": {"agent_pos": np.zeros((3, 2)),
+                                             "landmark_pos": np.zeros((3, 2))}})
 
 
-def test_render_returns_an_rgb_image():
+def test_render_returns_the_frame_mpe2_draws():
     env = simple_spread_v3.parallel_env(render_mode="rgb_array")
     env.reset(seed=0)
     for _ in range(3):
         env.step({a: 2 for a in env.agents})
     image = env.render()
     assert image.shape == (700, 700, 3) and image.dtype == np.uint8
-    assert image.min() < 100 and image.max() == 255  # a white page with dark drawing on it
-    assert len(np.unique(image.reshape(-1, 3), axis=0)) > 10  # the agents' colours
+    colours = {tuple(c) for c in np.unique(image.reshape(-1, 3), axis=0)}
+    # a white screen, agents in MPE2's (0.35, 0.35, 0.85) × 200, landmarks in 0.25 × 200, black
+    # borders
+    assert {(255, 255, 255), (70, 70, 170), (50, 50, 50), (0, 0, 0)} <= colours
     with pytest.warns(UserWarning, match="render_mode"):
         assert simple_spread_v3.parallel_env().render() is None
 

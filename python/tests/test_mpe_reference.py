@@ -1,7 +1,11 @@
 """coral.mpe through its Python API reproduces the episodes recorded from MPE2 (data/mpe, the
-format of MPE.md) bit for bit: from each file's initial state, its actions give its
-observations, rewards, flags and states exactly (float64 bits, -0.0 included). And vector_env's
-environment e plays the episodes a parallel_env reset with e's episode seeds plays."""
+format of MPE.md, and every file of format "mpe2-reference/2", tools/mpe2_episodes.py's, of
+every scenario that is built) bit for bit: from each file's initial state (positions,
+velocities, communication, the scenario's memory), its actions (and collect_treasure's recorded
+draws) give its observations, rewards, flags and states exactly (float64 bits, -0.0 included).
+And vector_env's environment e plays the episodes a parallel_env reset with e's episode seeds
+plays."""
+import importlib
 import json
 
 import numpy as np
@@ -9,9 +13,21 @@ import pytest
 
 from coral import _coral
 from coral.mpe import simple_spread_v3, simple_v3
+from conftest import DATA
+from mpe_cases import need
 
 FILES = ["spread_N3_seed0.json", "spread_N3_seed0_continuous.json", "spread_N5_seed2_lr1.json",
          "spread_N8_seed1_continuous_crowded.json", "simple_seed1.json"]
+
+
+def reference_2_files():
+    """The names of data/mpe's files of format mpe2-reference/2."""
+    names = []
+    for path in sorted((DATA / "mpe").glob("*.json")):
+        with open(path) as file:
+            if json.load(file).get("format") == "mpe2-reference/2":
+                names.append(path.name)
+    return names
 
 
 def exact(values, dtype=np.float64):
@@ -93,3 +109,50 @@ def test_vector_env_plays_the_parallel_envs_episodes(continuous):
             else:
                 assert not infos["_final_obs"][e]
             assert np.array_equal(observations[e], np.stack(list(obs.values())))
+
+
+def state_bits(value):
+    return bits(np.asarray(value, dtype=np.float64).reshape(-1))
+
+
+@pytest.mark.parametrize("name", reference_2_files())
+def test_parallel_env_replays_mpe2_reference_2_bit_for_bit(data_dir, name):
+    reference = json.loads((data_dir / "mpe" / name).read_text())
+    module = reference["env"]
+    need(module)
+    env = importlib.import_module(f"coral.mpe.{module}").parallel_env(**reference["params"])
+    agents = env.possible_agents
+    assert agents == reference["agents"]
+    assert [env.observation_space(a).shape[0] for a in agents] == reference["observation_sizes"]
+    spaces = [{"box": env.action_space(a).shape[0]} if env.continuous_actions
+              else {"discrete": int(env.action_space(a).n)} for a in agents]
+    assert spaces == reference["action_spaces"]
+    if "curriculum_stage" in reference:
+        env.unwrapped.set_curriculum_stage(reference["curriculum_stage"])
+    observations, _ = env.reset(options={"initial_state": reference["initial_state"]})
+    for agent, expected in zip(agents, reference["reset_obs"]):
+        assert np.array_equal(bits(observations[agent]), bits(exact(expected, np.float32))), agent
+    continuous = reference["params"]["continuous_actions"]
+    for step in reference["steps"]:
+        t = step["t"]
+        actions = {a: (np.array(x, dtype=np.float32) if continuous else x)
+                   for a, x in zip(agents, step["actions"])}
+        env._core.set_draws(step.get("draws"))  # the numbers MPE2 drew in the step, if any
+        observations, rewards, terminations, truncations, _ = env.step(actions)
+        for agent, expected in zip(agents, step["obs"]):
+            assert np.array_equal(bits(observations[agent]),
+                                  bits(exact(expected, np.float32))), f"obs of {agent} at step {t}"
+        assert np.array_equal(bits(np.array([rewards[a] for a in agents])),
+                              bits(exact(step["rewards"]))), f"rewards at step {t}"
+        assert [terminations[a] for a in agents] == step["terminations"], t
+        assert [truncations[a] for a in agents] == step["truncations"], t
+        ended = any(step["terminations"]) or any(step["truncations"])
+        assert (env.agents == []) is ended
+        after = step["state_after"]
+        n = len(agents)
+        positions = env._core.positions()
+        for got, key in ((positions[:n], "agent_pos"), (env._core.velocities(), "agent_vel"),
+                         (positions[n:], "landmark_pos"), (env._core.comm(), "agent_c")):
+            assert np.array_equal(state_bits(got), state_bits(after[key])), f"{key} at step {t}"
+        assert env._core.memory() == after["memory"], f"memory at step {t}"
+    assert env.agents == []
