@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -14,20 +12,14 @@
 #include "core/json.h"
 #include "envs/mpe/collect_treasure.h"
 #include "envs/mpe/env.h"
-#include "envs/mpe/reference.h"
 #include "envs/mpe/registry.h"
-#include "envs/mpe/testing/compare_json.h"
+#include "envs/mpe/testing/scenario_checks.h"
 
 namespace coral::envs::mpe {
 namespace {
 
 std::string error_of(const core::Json& options) {
-  try {
-    make_scenario("collect_treasure_v1", options);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  return option_error("collect_treasure_v1", options);
 }
 
 // Hands out fixed numbers and logs what was asked for.
@@ -324,29 +316,6 @@ TEST(CollectTreasure, AGivenStartMustNameTypesThatExist) {
   }
   start.ints = {-1, 0, 2};
   EXPECT_THROW(start.set(env), core::Error);
-}
-
-// This scenario's recorded episodes alone (AllScenarios replays every file of data/mpe).
-TEST(CollectTreasure, ReplaysMpe2sEpisodesNumberForNumber) {
-  int files = 0;
-  long numbers = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(CORAL_DATA_DIR) + "/mpe")) {
-    const std::string file = entry.path().filename().string();
-    if (!file.starts_with("collect_treasure_v1_") || entry.path().extension() != ".json") continue;
-    SCOPED_TRACE(file);
-    const core::Json ref = core::read_json_file(entry.path().string());
-    const core::Json got = replay_reference(ref, file);
-    numbers += compare_json(ref["reset_obs"], got["reset_obs"], file + " reset_obs");
-    ASSERT_EQ(got["steps"].size(), ref["steps"].size());
-    for (std::size_t t = 0; t < ref["steps"].size(); ++t)
-      for (const char* key : {"obs", "rewards", "terminations", "truncations", "state_after"})
-        numbers += compare_json(ref["steps"][t][key], got["steps"][t][key],
-                                file + " step " + std::to_string(t + 1) + " " + key);
-    ++files;
-  }
-  EXPECT_GE(files, 2);
-  std::cout << "collect_treasure_v1: " << numbers << " numbers of " << files << " files\n";
 }
 
 }  // namespace

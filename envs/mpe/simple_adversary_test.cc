@@ -4,29 +4,21 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/json.h"
 #include "envs/mpe/env.h"
-#include "envs/mpe/reference.h"
 #include "envs/mpe/registry.h"
 #include "envs/mpe/simple_adversary.h"
-#include "envs/mpe/testing/compare_json.h"
+#include "envs/mpe/testing/scenario_checks.h"
 
 namespace coral::envs::mpe {
 namespace {
 
 std::string error_of(const core::Json& options) {
-  try {
-    make_scenario("simple_adversary_v3", options);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  return option_error("simple_adversary_v3", options);
 }
 
 TEST(SimpleAdversary, OptionsAreMpe2sAndErrorsNameTheOption) {
@@ -122,12 +114,6 @@ StartState hand_state() {
   return s;
 }
 
-std::vector<float> observation(const Env& env, int agent) {
-  std::vector<float> o(static_cast<std::size_t>(env.observation_size(agent)));
-  env.observe(agent, o);
-  return o;
-}
-
 // Adversary −1.25; the good agents −min(1, 5) + 1.25 = 0.25, both.
 TEST(SimpleAdversary, RewardsComputedByHand) {
   Env env(simple_adversary());
@@ -165,30 +151,6 @@ TEST(SimpleAdversary, AGoalThatIsNoLandmarkIsRefused) {
   const std::vector<int> goal = {2};
   s.ints = goal;
   EXPECT_THROW(env.set_state(s), core::Error);
-}
-
-// MPE2's recorded episodes of this scenario (data/mpe/simple_adversary_v3_*.json), on their own:
-// the same comparison as AllScenarios, which stops at the first scenario it cannot replay.
-TEST(SimpleAdversary, ReproducesItsRecordedEpisodesNumberForNumber) {
-  int files = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(CORAL_DATA_DIR) + "/mpe")) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind("simple_adversary_v3_", 0) != 0 || entry.path().extension() != ".json") continue;
-    SCOPED_TRACE(file);
-    const core::Json ref = core::read_json_file(entry.path().string());
-    const core::Json got = replay_reference(ref, file);
-    long numbers = compare_json(ref["reset_obs"], got["reset_obs"], file + " reset_obs");
-    ASSERT_EQ(got["steps"].size(), ref["steps"].size());
-    for (std::size_t t = 0; t < ref["steps"].size(); ++t)
-      for (const char* key : {"obs", "rewards", "terminations", "truncations", "state_after"})
-        numbers += compare_json(ref["steps"][t][key], got["steps"][t][key],
-                                file + " step " + std::to_string(t + 1) + " " + key);
-    EXPECT_GT(numbers, 1000);
-    std::cout << file << ": " << numbers << " numbers compared\n";
-    ++files;
-  }
-  EXPECT_GE(files, 2);
 }
 
 }  // namespace

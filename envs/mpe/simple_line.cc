@@ -14,13 +14,10 @@ namespace {
 constexpr double kTotalSep = 1.25;
 constexpr double kPi = 3.141592653589793;    // np.pi
 constexpr double kTurn = 5 * (kPi / 180.0);  // np.radians(5): 5 · (π/180), 0.08726646259971647
-constexpr int kMaxAgents = 1000;
 
 }  // namespace
 
-LineScenario::LineScenario(LineConfig config) : config_(config) {
-  core::require(config_.agents >= 1, "simple_line: N must be at least 1");
-  core::require(config_.max_cycles >= 1, "simple_line: max_cycles must be at least 1");
+LineScenario::LineScenario(LineConfig config) : TargetScenario(config, "simple_line") {
   world_.agents = config_.agents;
   world_.dim_c = 0;
   world_.memory_reals = 2;  // direction
@@ -42,13 +39,7 @@ std::shared_ptr<const LineScenario> simple_line(LineConfig config) {
 }
 
 std::shared_ptr<const Scenario> make_simple_line(Options& options) {
-  LineConfig c;
-  c.agents = options.integer("N", 4, 1, kMaxAgents);
-  const auto common = options.common();
-  c.max_cycles = common.max_cycles;
-  c.continuous_actions = common.continuous_actions;
-  c.terminate_on_success = options.flag("terminate_on_success", false);
-  return simple_line(c);
+  return simple_line(read_targets_config(options));
 }
 
 std::vector<MemoryField> LineScenario::memory() const { return {{"direction", false, 0, 2}}; }
@@ -80,23 +71,6 @@ void LineScenario::reset(Worlds& worlds, int e, core::Rng& rng) const {
   worlds.reals(e)[1] = dy;
 }
 
-void LineScenario::observe(const Worlds& worlds, int e, float* out) const {
-  const int n = config_.agents;
-  const double* px = worlds.xs(e);
-  const double* py = worlds.ys(e);
-  for (int i = 0; i < n; ++i) {
-    float* o = out + static_cast<std::ptrdiff_t>(8) * i;
-    o[0] = static_cast<float>(worlds.vxs(e)[i]);
-    o[1] = static_cast<float>(worlds.vys(e)[i]);
-    o[2] = static_cast<float>(px[i]);
-    o[3] = static_cast<float>(py[i]);
-    o[4] = static_cast<float>(px[n] - px[i]);
-    o[5] = static_cast<float>(py[n] - py[i]);
-    o[6] = static_cast<float>(px[n + 1] - px[i]);
-    o[7] = static_cast<float>(py[n + 1] - py[i]);
-  }
-}
-
 Vec2 LineScenario::target(const Worlds& worlds, int e, int k) const {
   const int n = config_.agents;
   const double along = static_cast<double>(k) * ideal_sep_;  // i * ideal_sep, then * direction
@@ -104,21 +78,8 @@ Vec2 LineScenario::target(const Worlds& worlds, int e, int k) const {
           worlds.ys(e)[n] + along * worlds.reals(e)[1]};
 }
 
-Matching LineScenario::evaluate(const Worlds& worlds, int e) const {
-  TargetMatcher matcher(config_.agents);
-  for (int k = 0; k < config_.agents; ++k) matcher.targets()[k] = target(worlds, e, k);
-  return matcher.match(worlds, e);
-}
-
-void LineScenario::reward(const Worlds& worlds, int e, double* out) const {
-  // SimpleEnv with local_ratio 0: global · (1 − 0) + 0.0 · 0 (scenario.reward is 0.0).
-  const double shared = evaluate(worlds, e).reward + 0.0;
-  for (int i = 0; i < config_.agents; ++i) out[i] = shared;
-}
-
-bool LineScenario::terminal(const Worlds& worlds, int e) const {
-  // MPE2 tests the distances its reward matched at this step; the same numbers again.
-  return config_.terminate_on_success && evaluate(worlds, e).success;
+void LineScenario::targets(const Worlds& worlds, int e, Vec2* out) const {
+  for (int k = 0; k < config_.agents; ++k) out[k] = target(worlds, e, k);
 }
 
 }  // namespace coral::envs::mpe

@@ -24,44 +24,28 @@
 
 #include <memory>
 
-#include "envs/mpe/scenario.h"
-#include "envs/mpe/simple_formation.h"  // Matching, the assignment shared with it
+#include "envs/mpe/targets.h"
 
 namespace coral::envs::mpe {
 
 /// Options of the scenario (MPE2's defaults).
-struct LineConfig {
-  int agents = 4;
-  int max_cycles = 25;
-  bool continuous_actions = false;
-  bool terminate_on_success = false;
-};
+using LineConfig = TargetsConfig;
 
-class LineScenario final : public Scenario {
+class LineScenario final : public TargetScenario {
  public:
   /// Throws core::Error for fewer than 1 agent or max_cycles < 1.
   explicit LineScenario(LineConfig config);
 
-  const LineConfig& config() const { return config_; }
   std::string name() const override { return "simple_line_v1"; }
   const WorldSpec& world() const override { return world_; }
-  int observation_size(int) const override { return 8; }
-  using Scenario::observation_size;
-  int max_cycles() const override { return config_.max_cycles; }
-  bool continuous_actions() const override { return config_.continuous_actions; }
   void reset(Worlds& worlds, int e, core::Rng& rng) const override;
-  void observe(const Worlds& worlds, int e, float* out) const override;
-  void reward(const Worlds& worlds, int e, double* out) const override;
-  bool terminal(const Worlds& worlds, int e) const override;
+  void targets(const Worlds& worlds, int e, Vec2* out) const override;
   std::vector<MemoryField> memory() const override;
 
   /// Target k of world e (from landmark 0 and the memory's direction).
   Vec2 target(const Worlds& worlds, int e, int k) const;
 
  private:
-  Matching evaluate(const Worlds& worlds, int e) const;
-
-  LineConfig config_;
   WorldSpec world_;
   double ideal_sep_ = 0;
 };

@@ -5,30 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/json.h"
 #include "envs/mpe/env.h"
-#include "envs/mpe/reference.h"
 #include "envs/mpe/registry.h"
 #include "envs/mpe/simple_line.h"
-#include "envs/mpe/testing/compare_json.h"
+#include "envs/mpe/testing/scenario_checks.h"
 
 namespace coral::envs::mpe {
 namespace {
 
-std::string error_of(const core::Json& options) {
-  try {
-    make_scenario("simple_line_v1", options);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const core::Json& options) { return option_error("simple_line_v1", options); }
 
 TEST(SimpleLine, OptionsAreMpe2sAndErrorsNameTheOption) {
   const auto s = make_scenario("simple_line", core::Json::object());
@@ -150,29 +140,6 @@ TEST(SimpleLine, TargetsRewardsAndSuccessComputedByHand) {
   single.set(one);
   one.step(std::vector<int>{0});
   EXPECT_EQ(one.rewards()[0], -2.0);  // 4 away, clipped to 2
-}
-
-// This scenario's recorded episodes alone (AllScenarios replays every file of data/mpe).
-TEST(SimpleLine, ReplaysMpe2sEpisodesNumberForNumber) {
-  int files = 0;
-  long numbers = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(CORAL_DATA_DIR) + "/mpe")) {
-    const std::string file = entry.path().filename().string();
-    if (!file.starts_with("simple_line_v1_") || entry.path().extension() != ".json") continue;
-    SCOPED_TRACE(file);
-    const core::Json ref = core::read_json_file(entry.path().string());
-    const core::Json got = replay_reference(ref, file);
-    numbers += compare_json(ref["reset_obs"], got["reset_obs"], file + " reset_obs");
-    ASSERT_EQ(got["steps"].size(), ref["steps"].size());
-    for (std::size_t t = 0; t < ref["steps"].size(); ++t)
-      for (const char* key : {"obs", "rewards", "terminations", "truncations", "state_after"})
-        numbers += compare_json(ref["steps"][t][key], got["steps"][t][key],
-                                file + " step " + std::to_string(t + 1) + " " + key);
-    ++files;
-  }
-  EXPECT_GE(files, 2);
-  std::cout << "simple_line_v1: " << numbers << " numbers of " << files << " files\n";
 }
 
 }  // namespace

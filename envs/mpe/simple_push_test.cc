@@ -5,30 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/json.h"
 #include "envs/mpe/env.h"
-#include "envs/mpe/reference.h"
 #include "envs/mpe/registry.h"
 #include "envs/mpe/simple_push.h"
-#include "envs/mpe/testing/compare_json.h"
+#include "envs/mpe/testing/scenario_checks.h"
 
 namespace coral::envs::mpe {
 namespace {
 
-std::string error_of(const core::Json& options) {
-  try {
-    make_scenario("simple_push_v3", options);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const core::Json& options) { return option_error("simple_push_v3", options); }
 
 TEST(SimplePush, OptionsAreMpe2sAndErrorsNameTheOption) {
   const auto s = make_scenario("simple_push", core::Json::object());
@@ -155,30 +145,6 @@ TEST(SimplePush, TheAgentsPushEachOther) {
   env.step(std::vector<int>{0, 0});
   EXPECT_GT(env.velocity(0).x, 0.0);
   EXPECT_EQ(env.velocity(1).x, -env.velocity(0).x);
-}
-
-// MPE2's recorded episodes of this scenario (data/mpe/simple_push_v3_*.json), on their own: the
-// same comparison as AllScenarios, which stops at the first scenario it cannot replay.
-TEST(SimplePush, ReproducesItsRecordedEpisodesNumberForNumber) {
-  int files = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(CORAL_DATA_DIR) + "/mpe")) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind("simple_push_v3_", 0) != 0 || entry.path().extension() != ".json") continue;
-    SCOPED_TRACE(file);
-    const core::Json ref = core::read_json_file(entry.path().string());
-    const core::Json got = replay_reference(ref, file);
-    long numbers = compare_json(ref["reset_obs"], got["reset_obs"], file + " reset_obs");
-    ASSERT_EQ(got["steps"].size(), ref["steps"].size());
-    for (std::size_t t = 0; t < ref["steps"].size(); ++t)
-      for (const char* key : {"obs", "rewards", "terminations", "truncations", "state_after"})
-        numbers += compare_json(ref["steps"][t][key], got["steps"][t][key],
-                                file + " step " + std::to_string(t + 1) + " " + key);
-    EXPECT_GT(numbers, 1000);
-    std::cout << file << ": " << numbers << " numbers compared\n";
-    ++files;
-  }
-  EXPECT_GE(files, 2);
 }
 
 }  // namespace

@@ -6,29 +6,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/json.h"
 #include "envs/mpe/env.h"
-#include "envs/mpe/reference.h"
 #include "envs/mpe/registry.h"
 #include "envs/mpe/simple_reference.h"
-#include "envs/mpe/testing/compare_json.h"
+#include "envs/mpe/testing/scenario_checks.h"
 
 namespace coral::envs::mpe {
 namespace {
 
 std::string error_of(const core::Json& options) {
-  try {
-    make_scenario("simple_reference_v3", options);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  return option_error("simple_reference_v3", options);
 }
 
 TEST(SimpleReference, OptionsAreMpe2sAndErrorsNameTheOption) {
@@ -160,27 +152,6 @@ TEST(SimpleReference, AZeroRewardIsPositiveAsPythonsSumMakesIt) {
     EXPECT_EQ(env.rewards()[i], 0.0);
     EXPECT_FALSE(std::signbit(env.rewards()[i])) << i;
   }
-}
-
-TEST(SimpleReference, EveryRecordedEpisodeIsMpe2sNumberForNumber) {
-  int files = 0;
-  long numbers = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(CORAL_DATA_DIR) + "/mpe")) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind("simple_reference_v3_", 0) != 0) continue;
-    const core::Json ref = core::read_json_file(entry.path().string());
-    const core::Json got = replay_reference(ref, file);
-    numbers += compare_json(ref["reset_obs"], got["reset_obs"], file + " reset_obs");
-    ASSERT_EQ(got["steps"].size(), ref["steps"].size()) << file;
-    for (std::size_t t = 0; t < ref["steps"].size(); ++t)
-      for (const char* key : {"obs", "rewards", "terminations", "truncations", "state_after"})
-        numbers += compare_json(ref["steps"][t][key], got["steps"][t][key],
-                                file + " step " + std::to_string(t + 1) + " " + key);
-    ++files;
-  }
-  std::cout << "simple_reference_v3: " << files << " files, " << numbers << " numbers compared\n";
-  EXPECT_GE(files, 2);
 }
 
 }  // namespace

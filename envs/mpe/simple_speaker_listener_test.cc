@@ -4,29 +4,21 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/json.h"
 #include "envs/mpe/env.h"
-#include "envs/mpe/reference.h"
 #include "envs/mpe/registry.h"
 #include "envs/mpe/simple_speaker_listener.h"
-#include "envs/mpe/testing/compare_json.h"
+#include "envs/mpe/testing/scenario_checks.h"
 
 namespace coral::envs::mpe {
 namespace {
 
 std::string error_of(const core::Json& options) {
-  try {
-    make_scenario("simple_speaker_listener_v4", options);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
+  return option_error("simple_speaker_listener_v4", options);
 }
 
 TEST(SimpleSpeakerListener, OptionsAreMpe2sAndErrorsNameTheOption) {
@@ -152,28 +144,6 @@ TEST(SimpleSpeakerListener, AContinuousWordIsHeardAsItsNumbers) {
   EXPECT_EQ(env.world().comm(0, 0)[0], static_cast<double>(0.3f));
   EXPECT_EQ(env.velocity(1).x, 0.5);
   EXPECT_EQ(env.rewards()[0], -(0.25 + 0.25));  // goal 0 (the memory's zero) at (1, 0)
-}
-
-TEST(SimpleSpeakerListener, EveryRecordedEpisodeIsMpe2sNumberForNumber) {
-  int files = 0;
-  long numbers = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(CORAL_DATA_DIR) + "/mpe")) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind("simple_speaker_listener_v4_", 0) != 0) continue;
-    const core::Json ref = core::read_json_file(entry.path().string());
-    const core::Json got = replay_reference(ref, file);
-    numbers += compare_json(ref["reset_obs"], got["reset_obs"], file + " reset_obs");
-    ASSERT_EQ(got["steps"].size(), ref["steps"].size()) << file;
-    for (std::size_t t = 0; t < ref["steps"].size(); ++t)
-      for (const char* key : {"obs", "rewards", "terminations", "truncations", "state_after"})
-        numbers += compare_json(ref["steps"][t][key], got["steps"][t][key],
-                                file + " step " + std::to_string(t + 1) + " " + key);
-    ++files;
-  }
-  std::cout << "simple_speaker_listener_v4: " << files << " files, " << numbers
-            << " numbers compared\n";
-  EXPECT_GE(files, 2);
 }
 
 }  // namespace

@@ -5,79 +5,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
-#include "core/error.h"
 #include "core/json.h"
 #include "envs/mpe/env.h"
-#include "envs/mpe/reference.h"
 #include "envs/mpe/registry.h"
 #include "envs/mpe/simple_world_comm.h"
-#include "envs/mpe/testing/compare_json.h"
+#include "envs/mpe/testing/scenario_checks.h"
 
 namespace coral::envs::mpe {
 namespace {
 
 std::string error_of(const core::Json& options) {
-  try {
-    make_scenario("simple_world_comm_v3", options);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::vector<float> observation(const Env& env, int agent) {
-  std::vector<float> out(static_cast<std::size_t>(env.observation_size(agent)));
-  env.observe(agent, out);
-  return out;
-}
-
-// Replays every recorded episode of `env` (files <env>_*.json of format mpe2-reference/2 in
-// data/mpe, and in the folders of MPE_EXTRA_REFERENCES, colon separated, if set) and compares
-// every number (AllScenarios does the same for every scenario at once); returns the files.
-int replay_recorded(const std::string& env, long& numbers) {
-  std::vector<std::string> dirs = {std::string(CORAL_DATA_DIR) + "/mpe"};
-  if (const char* extra = std::getenv("MPE_EXTRA_REFERENCES")) {
-    std::string rest = extra;
-    for (std::size_t at; (at = rest.find(':')) != std::string::npos; rest.erase(0, at + 1))
-      dirs.push_back(rest.substr(0, at));
-    if (!rest.empty()) dirs.push_back(rest);
-  }
-  std::vector<std::filesystem::path> files;
-  for (const auto& dir : dirs)
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-      if (entry.path().extension() == ".json" && entry.path().filename().string().starts_with(env))
-        files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  int count = 0;
-  for (const auto& path : files) {
-    const core::Json ref = core::read_json_file(path.string());
-    if (ref.value("format", "") != "mpe2-reference/2" || ref.value("env", "") != env) continue;
-    const std::string file = path.filename().string();
-    SCOPED_TRACE(file);
-    const core::Json got = replay_reference(ref, file);
-    numbers += compare_json(ref["reset_obs"], got["reset_obs"], file + " reset_obs");
-    EXPECT_EQ(got["steps"].size(), ref["steps"].size()) << file;
-    const auto steps = std::min(got["steps"].size(), ref["steps"].size());
-    for (std::size_t t = 0; t < steps; ++t)
-      for (const char* key : {"obs", "rewards", "terminations", "truncations", "state_after"})
-        numbers += compare_json(ref["steps"][t][key], got["steps"][t][key],
-                                file + " step " + std::to_string(t + 1) + " " + key);
-    ++count;
-  }
-  return count;
-}
-
-TEST(SimpleWorldComm, ReproducesEveryRecordedEpisode) {
-  long numbers = 0;
-  const int files = replay_recorded("simple_world_comm_v3", numbers);
-  std::cout << "simple_world_comm_v3: " << files << " files, " << numbers << " numbers compared\n";
-  EXPECT_GE(files, 2);
+  return option_error("simple_world_comm_v3", options);
 }
 
 TEST(SimpleWorldComm, OptionErrorsNameTheOption) {
