@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """End-to-end tests of `coral mpe`: every episode recorded from MPE2 (data/mpe/) replayed by the
-binary gives the same numbers, every one; a broken file is named with its field; `play` with
-random, no-op and shared-actor policy files; `bench` prints its JSON line; wrong arguments exit
-2. argv: CORAL_BINARY DATA_DIR."""
+binary gives the same numbers, every one, for every scenario; a broken file is named with its
+field; `play` with random, no-op, scripted and shared-actor policy files, on every scenario with
+its options, drawn; `bench` prints its JSON line; wrong arguments, scenarios and options exit 2
+naming what was wrong. argv: CORAL_BINARY DATA_DIR."""
 import json
 import os
 import sys
@@ -26,6 +27,12 @@ FIELDS = ("u", "obs", "rewards", "collisions", "terminations", "truncations",
           "agents_alive_after", "state_after")
 EPISODES = ("spread_N3_seed0.json", "spread_N3_seed0_continuous.json", "spread_N5_seed2_lr1.json",
             "spread_N8_seed1_continuous_crowded.json", "simple_seed1.json")
+
+
+SCENARIOS = ("simple_v3", "simple_adversary_v3", "simple_crypto_v3", "simple_push_v3",
+             "simple_reference_v3", "simple_speaker_listener_v4", "simple_spread_v3",
+             "simple_tag_v3", "simple_world_comm_v3", "collect_treasure_v1", "simple_formation_v1",
+             "simple_line_v1")
 
 
 def same_bits(a, b):
@@ -90,6 +97,26 @@ class MpeReplay(unittest.TestCase):
                     self.assertEqual(g["t"], w["t"])
                     for field in FIELDS:
                         self.assertTrue(same_bits(w[field], g[field]), f"{name} step {w['t']} {field}")
+
+    def test_every_scenarios_recorded_episodes_are_reproduced_through_the_binary(self):
+        files = sorted(f for f in os.listdir(os.path.join(DATA, "mpe")) if f.endswith(".json"))
+        seen = set()
+        with tempfile.TemporaryDirectory() as tmp:
+            for name in files:
+                reference = os.path.join(DATA, "mpe", name)
+                want = load(reference)
+                if want.get("format") != "mpe2-reference/2":
+                    continue
+                out = os.path.join(tmp, name)
+                coral("mpe", "replay", reference, "--out", out)
+                got = load(out)
+                self.assertTrue(same_bits(want["reset_obs"], got["reset_obs"]), name)
+                self.assertEqual(len(got["steps"]), len(want["steps"]), name)
+                for w, g in zip(want["steps"], got["steps"]):
+                    for field in ("obs", "rewards", "terminations", "truncations", "state_after"):
+                        self.assertTrue(same_bits(w[field], g[field]), f"{name} step {w['t']} {field}")
+                seen.add(want["env"])
+        self.assertEqual(seen, set(SCENARIOS))
 
     def test_a_broken_file_is_named_with_its_field(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -284,6 +311,57 @@ class MpeReplay(unittest.TestCase):
                      ["--agents", "3", "--bogus"]):
             r = coral("mpe", "bench", *args, check=False)
             self.assertEqual(r.returncode, 2, (args, r.stderr))
+
+    def test_play_and_bench_run_every_scenario_and_draw_it(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for name in SCENARIOS:
+                lines = {policy: json.loads(coral("mpe", "play", "--scenario", name, "--policy",
+                                                  policy, "--episodes", "60", "--json").stdout)
+                         for policy in ("random", "scripted")}
+                if name == "simple_spread_v3":
+                    self.assertGreater(lines["scripted"]["mean_return"],
+                                       lines["random"]["mean_return"] + 5, name)
+                else:
+                    random, scripted = lines["random"]["returns"], lines["scripted"]["returns"]
+                    self.assertEqual(set(random), set(scripted), name)
+                    self.assertEqual(lines["random"]["scenario"], name)
+                png = os.path.join(tmp, name + ".png")
+                coral("mpe", "play", "--scenario", name, "--episodes", "1", "--png", png)
+                with open(png, "rb") as f:
+                    self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", name)
+                line = json.loads(coral("mpe", "bench", "--scenario", name, "--envs", "4",
+                                        "--steps", "50", "--threads", "2", "--json").stdout)
+                self.assertEqual((line["scenario"], line["envs"], line["threads"]), (name, 4, 2))
+        tag = json.loads(coral("mpe", "play", "--scenario", "simple_tag", "--option", "num_good=2",
+                               "--option", "num_adversaries=2", "--policy", "scripted:adversary",
+                               "--episodes", "100", "--json").stdout)["returns"]
+        self.assertGreater(tag["adversary"], 10)  # predators that chase catch random prey
+        gif = os.path.join(tempfile.gettempdir(), "coral_mpe_cli_test_treasure.gif")
+        try:
+            coral("mpe", "play", "--scenario", "collect_treasure_v1", "--policy", "scripted",
+                  "--option", "max_cycles=30", "--episodes", "1", "--gif", gif)
+            self.assertEqual(gif_images(gif)[2], 31)  # the reset and 30 steps
+        finally:
+            if os.path.exists(gif):
+                os.remove(gif)
+
+    def test_wrong_scenarios_options_and_policies_exit_2_naming_them(self):
+        for args, says in (
+                (["--scenario", "simple_nope"], "simple_tag_v3"),  # the known ones listed
+                (["--scenario", "simple_tag", "--option", "N=3"], "num_good"),
+                (["--scenario", "simple_tag", "--option", "num_good=-1"], "num_good"),
+                (["--option", "local_ratio=2"], "local_ratio"),
+                (["--option", "N"], "key=value"),
+                (["--scenario", "simple_tag", "--policy", "scripted:prey"], "adversary, agent"),
+                (["--scenario", "simple_tag", "--policy", "assignment"], "scripted"),
+                (["--scenario", "simple_push", "--option", "continuous_actions=true"],
+                 "continuous")):
+            r = coral("mpe", "play", *args, check=False)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
+            self.assertIn(says, r.stderr, args)
+        r = coral("mpe", "train", "--scenario", "simple_tag", "--out", "x", check=False)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("simple_spread_v3", r.stderr)
 
     def test_wrong_arguments_exit_2(self):
         for args in (["mpe", "replay"], ["mpe", "replay", "/no/such/file.json", "--out", "x.json"],
