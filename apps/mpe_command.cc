@@ -214,8 +214,9 @@ void run_scene_play(const PlayArgs& a, std::shared_ptr<const envs::mpe::Scenario
 void run_play(const PlayArgs& a) {
   const auto scenario = make_scenario(a.scenario, a.agents);
   if (scenario->continuous_actions())
-    throw CLI::ValidationError("--option continuous_actions=true: coral mpe play drives discrete "
-                               "actions; continuous ones are for replay, bench and Python");
+    throw CLI::ValidationError(
+        "--option continuous_actions=true: coral mpe play drives discrete "
+        "actions; continuous ones are for replay, bench and Python");
   if (const auto* spread = dynamic_cast<const envs::mpe::SpreadScenario*>(scenario.get())) {
     run_spread_play(a, spread->config());
   } else {

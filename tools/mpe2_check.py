@@ -20,7 +20,7 @@ python3-cloudpickle (farama-notifications is optional); pygame (rendering only) 
 stand-in when it cannot be imported. E.g. (2026-12-25, a 2-core AVX-512 VM, about 90 s):
 
   /usr/bin/python3 tools/mpe2_check.py --coral build/coral --episodes 8 \\
-      --peer /work/scratch/peers/MPE2:/work/scratch/peers/PettingZoo:/work/scratch/peers/Gymnasium
+      --peer PEERS/MPE2:PEERS/PettingZoo:PEERS/Gymnasium   # PEERS: where they were fetched
 
 gave "SUMMARY: 824 of 824 episodes equal bit for bit in 12 scenarios (2942274 numbers compared)"
 (103 variants x 8 seeds; --seed-offset 100: 824 of 824, 2949829 numbers); with --numpy-simd

@@ -6,7 +6,7 @@
 
 PEER_PATH (colon separated) must reach the package folders of PettingZoo (pettingzoo/) and
 Gymnasium (gymnasium/), e.g. the roots of their source trees:
-/work/scratch/peers/PettingZoo:/work/scratch/peers/Gymnasium. BUILD (default: the repository's
+PEERS/PettingZoo:PEERS/Gymnasium (PEERS: where they were fetched). BUILD (default: the repository's
 build/) is the build folder whose python/ holds the package coral. With pettingzoo and gymnasium
 importable, coral's environments subclass their base classes and use gymnasium's spaces, so
 PettingZoo's tests see them as they see MPE2's. Debian's /usr/bin/python3 (numpy, pygame) runs
