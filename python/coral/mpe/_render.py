@@ -114,6 +114,12 @@ class Renderer:
         """Shows `image` in the window (opened on first use), at the metadata's render_fps."""
         pygame = pygame_module()
         if self.window is None:
+            # An icon of our own before set_mode: pygame 2.1 (Debian 12's) otherwise loads its
+            # default icon from a path it has already freed (a use-after-free AddressSanitizer
+            # reports in display.set_mode).
+            icon = pygame.Surface((32, 32))
+            icon.fill((89, 89, 217))  # MPE's agent blue, 0.35/0.35/0.85
+            pygame.display.set_icon(icon)
             try:
                 self.window = pygame.display.set_mode((WIDTH, HEIGHT))
             except pygame.error as error:
