@@ -123,9 +123,12 @@ void Worlds::set_comm(int e, int i, const double* c) {
 }
 
 void Worlds::set_motion(int e, int i, double accel, double max_speed) {
+  // any_max_speed_ is the spec's (fixed at construction: worlds are stepped on many threads).
+  if (max_speed > 0 && !any_max_speed_)  // (no message built unless it is thrown)
+    throw core::Error("mpe world: a max speed for an agent whose spec's entities have none",
+                      "give the entity a max speed in the WorldSpec");
   accel_[agent_index(e, i)] = accel;
   max_speed_[agent_index(e, i)] = max_speed;
-  any_max_speed_ = any_max_speed_ || max_speed > 0;
 }
 
 void Worlds::set_position(int e, int m, Vec2 p) {

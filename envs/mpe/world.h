@@ -114,7 +114,8 @@ class Worlds {
   /// Agent i's communication state in world e (dim_c numbers).
   const double* comm(int e, int i) const { return c_.data() + comm_index(e, i); }
   void set_comm(int e, int i, const double* c);
-  /// Agent i's accel and max speed in world e (the spec's until a scenario changes them).
+  /// Agent i's accel and max speed in world e (the spec's until a scenario changes them; a max
+  /// speed only where some entity of the spec has one, else core::Error).
   double accel(int e, int i) const { return accel_[agent_index(e, i)]; }
   double max_speed(int e, int i) const { return max_speed_[agent_index(e, i)]; }
   void set_motion(int e, int i, double accel, double max_speed);
