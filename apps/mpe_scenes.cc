@@ -78,15 +78,11 @@ viz::ParticleEpisode scene_picture(const mpe::SceneTrace& trace, const mpe::Scen
   viz::ParticleEpisode picture;
   picture.title = title;
   const auto& colours = trace.colours.back();  // as the episode ends (a holder's colour, …)
-  bool still = true;
   for (std::size_t t = 0; t < trace.entities.size(); ++t) {
     const auto& frame = trace.entities[t];
     std::vector<viz::ParticleEpisode::Point> a, l;
     for (std::size_t m = 0; m < entities; ++m) {
       (m < agents ? a : l).push_back(point(frame[m]));
-      if (m >= agents && (frame[m].x != trace.entities[0][m].x ||
-                          frame[m].y != trace.entities[0][m].y || !std::isfinite(frame[m].x)))
-        still = false;
     }
     picture.frames.push_back(std::move(a));
     picture.landmark_frames.push_back(std::move(l));
@@ -96,12 +92,11 @@ viz::ParticleEpisode scene_picture(const mpe::SceneTrace& trace, const mpe::Scen
     (m < agents ? picture.agent_sizes : picture.landmark_sizes).push_back(trace.sizes[m]);
     (m < agents ? picture.agent_colours : picture.landmark_colours).push_back(rgb(colours[m]));
   }
-  for (std::size_t m = agents; m < entities; ++m) {
+  for (std::size_t m = agents; m < entities; ++m) {  // where each is drawn: landmark_frames
     const auto& first = trace.entities[0][m];
     picture.landmarks.push_back(std::isfinite(first.x) ? point(first)
                                                        : viz::ParticleEpisode::Point{0, 0});
   }
-  if (still) picture.landmark_frames.clear();
   picture.caption = picture.captions.back();
   return picture;
 }
