@@ -20,34 +20,28 @@ namespace coral::python {
 namespace mpe = envs::mpe;
 
 /// A scenario made once and shared by the environments that play it, with its agents' spaces
-/// read once (world.h: discrete choices, continuous numbers and where they start).
+/// (world.h's action_layout: discrete choices, continuous numbers and where they start).
 class ScenarioHandle {
  public:
   /// `options`: MPE2's constructor keywords but render_mode (a dict of JSON values); throws
   /// coral.Error for an unknown scenario, an option it does not have or a value it refuses, and
   /// TypeError for a value with no JSON form.
   ScenarioHandle(const std::string& name, const pybind11::dict& options)
-      : scenario_(mpe::make_scenario(name, to_json(options, name + " options"))) {
-    const mpe::Worlds worlds(scenario_->world(), 1);
-    for (int i = 0; i < scenario_->agents(); ++i) {
-      discrete_.push_back(worlds.discrete_actions(i));
-      width_.push_back(worlds.action_width(i));
-      offset_.push_back(worlds.action_offset(i));
-    }
-    action_width_ = worlds.action_width();
-  }
+      : scenario_(mpe::make_scenario(name, to_json(options, name + " options"))),
+        layout_(mpe::action_layout(scenario_->world())),
+        offsets_(layout_.offset.begin(), layout_.offset.end() - 1) {}
 
   const std::shared_ptr<const mpe::Scenario>& get() const { return scenario_; }
   const mpe::Scenario& operator*() const { return *scenario_; }
   const mpe::Scenario* operator->() const { return scenario_.get(); }
 
-  int discrete_actions(int i) const { return discrete_[static_cast<std::size_t>(i)]; }
-  int action_width(int i) const { return width_[static_cast<std::size_t>(i)]; }
-  int action_offset(int i) const { return offset_[static_cast<std::size_t>(i)]; }
-  const std::vector<int>& discrete_actions() const { return discrete_; }
-  const std::vector<int>& action_widths() const { return width_; }
-  const std::vector<int>& action_offsets() const { return offset_; }
-  int action_width() const { return action_width_; }
+  int discrete_actions(int i) const { return layout_.discrete[static_cast<std::size_t>(i)]; }
+  int action_width(int i) const { return layout_.width[static_cast<std::size_t>(i)]; }
+  int action_offset(int i) const { return layout_.offset[static_cast<std::size_t>(i)]; }
+  const std::vector<int>& discrete_actions() const { return layout_.discrete; }
+  const std::vector<int>& action_widths() const { return layout_.width; }
+  const std::vector<int>& action_offsets() const { return offsets_; }  // one per agent
+  int action_width() const { return layout_.offset.back(); }
 
   /// Every agent observes as many numbers and has the same action space.
   bool homogeneous() const {
@@ -61,8 +55,8 @@ class ScenarioHandle {
 
  private:
   std::shared_ptr<const mpe::Scenario> scenario_;
-  std::vector<int> discrete_, width_, offset_;
-  int action_width_ = 0;
+  mpe::ActionLayout layout_;
+  std::vector<int> offsets_;  // layout_.offset without the whole width, as Python reads it
 };
 
 /// `_coral.mpe.Scenario` and `scenario_names` (called by bind_mpe).

@@ -46,6 +46,23 @@ void check_discrete(std::span<const int> actions, const Worlds& worlds) {
   }
 }
 
+ActionLayout action_layout(const WorldSpec& spec) {
+  ActionLayout out;
+  out.offset.assign(1, 0);
+  for (int i = 0; i < spec.agents; ++i) {
+    const auto& agent = spec.entities[static_cast<std::size_t>(i)];
+    int choices = agent.movable ? 5 : 1, width = agent.movable ? 5 : 0;
+    if (!agent.silent) {
+      choices *= spec.dim_c;
+      width += spec.dim_c;
+    }
+    out.discrete.push_back(choices);
+    out.width.push_back(width);
+    out.offset.push_back(out.offset.back() + width);
+  }
+  return out;
+}
+
 Worlds::Worlds(WorldSpec spec, int count) : spec_(std::move(spec)), count_(count) {
   entities_ = static_cast<int>(spec_.entities.size());
   core::require(spec_.agents >= 1, "mpe world: at least one agent");
@@ -66,19 +83,11 @@ Worlds::Worlds(WorldSpec spec, int count) : spec_(std::move(spec)), count_(count
   }
   core::require(spec_.dim_c >= 0 && spec_.memory_ints >= 0 && spec_.memory_reals >= 0,
                 "mpe world: counts are not negative");
-  offset_.assign(1, 0);
+  actions_ = action_layout(spec_);
   for (int i = 0; i < spec_.agents; ++i) {
     const auto& agent = spec_.entities[static_cast<std::size_t>(i)];
-    int choices = agent.movable ? 5 : 1, width = agent.movable ? 5 : 0;
-    if (!agent.silent) {
-      choices *= spec_.dim_c;
-      width += spec_.dim_c;
-      speaks_.push_back(i);
-    }
+    if (!agent.silent) speaks_.push_back(i);
     moves_only_ = moves_only_ && agent.movable && agent.silent;
-    discrete_.push_back(choices);
-    width_.push_back(width);
-    offset_.push_back(offset_.back() + width);
   }
   for (const auto& entity : spec_.entities) any_max_speed_ = any_max_speed_ || entity.max_speed > 0;
   auto whole_lines = [](int n) { return (static_cast<std::size_t>(n) + 7) / 8 * 8; };
@@ -182,7 +191,7 @@ void Worlds::set_continuous(int e, const float* actions) {
   for (int i = 0; i < spec_.agents; ++i) {
     const auto k = base + static_cast<std::size_t>(i);
     const auto& agent = spec_.entities[static_cast<std::size_t>(i)];
-    const float* a = actions + offset_[static_cast<std::size_t>(i)];
+    const float* a = actions + actions_.offset[static_cast<std::size_t>(i)];
     ux_[k] = uy_[k] = 0.0;
     if (agent.movable) {
       float m[5];

@@ -75,6 +75,14 @@ struct WorldSpec {
   int memory_reals = 0;  ///< the scenario's doubles per world
 };
 
+/// Each agent's action space (the actions above): its discrete choices, its continuous numbers,
+/// and where they start in a world's continuous action (`offset` has one entry more than there
+/// are agents: the whole width).
+struct ActionLayout {
+  std::vector<int> discrete, width, offset;
+};
+ActionLayout action_layout(const WorldSpec& spec);
+
 /// E worlds of one spec.
 class Worlds {
  public:
@@ -89,10 +97,10 @@ class Worlds {
 
   /// Agent i's action space: discrete choices, continuous numbers and where its numbers start in
   /// a world's continuous action (action_width() numbers in all).
-  int discrete_actions(int i) const { return discrete_[static_cast<std::size_t>(i)]; }
-  int action_width(int i) const { return width_[static_cast<std::size_t>(i)]; }
-  int action_offset(int i) const { return offset_[static_cast<std::size_t>(i)]; }
-  int action_width() const { return offset_.back(); }
+  int discrete_actions(int i) const { return actions_.discrete[static_cast<std::size_t>(i)]; }
+  int action_width(int i) const { return actions_.width[static_cast<std::size_t>(i)]; }
+  int action_offset(int i) const { return actions_.offset[static_cast<std::size_t>(i)]; }
+  int action_width() const { return actions_.offset.back(); }
   /// Every agent moves and none speaks (simple_spread, simple_tag, …): actions are 0..4.
   bool moves_only() const { return moves_only_; }
 
@@ -180,11 +188,11 @@ class Worlds {
 
   WorldSpec spec_;
   int count_ = 0, entities_ = 0;
-  std::size_t stride_ = 0, agent_stride_ = 0;   // doubles per world, whole cache lines
-  std::vector<Pair> pairs_;                     // colliding pairs, in MPE's loop order
-  std::vector<std::uint8_t> pushed_;            // per entity: gets a force each step (integrates F)
-  std::vector<int> discrete_, width_, offset_;  // per agent; offset_ has agents + 1 entries
-  std::vector<int> speaks_;                     // agents that are not silent
+  std::size_t stride_ = 0, agent_stride_ = 0;  // doubles per world, whole cache lines
+  std::vector<Pair> pairs_;                    // colliding pairs, in MPE's loop order
+  std::vector<std::uint8_t> pushed_;           // per entity: gets a force each step (integrates F)
+  ActionLayout actions_;
+  std::vector<int> speaks_;  // agents that are not silent
   bool any_max_speed_ = false;
   bool moves_only_ = true;  // every agent moves and none speaks: an action is a movement 0..4
   Lines px_, py_, vx_, vy_, fx_, fy_, ux_, uy_;
