@@ -24,7 +24,7 @@ constexpr int kInline = 64;   // entities whose observation's sort needs no heap
 
 // Sorts order[0..n) by keys (Python's sorted: stable, by `<`) without allocating: insertion sort
 // for short runs, then bottom-up merges through spare[0..n) (the left run first on equal keys).
-void stable_sort_by(int* order, const double* keys, int n, int* spare) {
+void merge_sort_by(int* order, const double* keys, int n, int* spare) {
   constexpr int kRun = 16;
   for (int first = 0; first < n; first += kRun) {
     const int end = std::min(n, first + kRun);
@@ -51,6 +51,34 @@ void stable_sort_by(int* order, const double* keys, int n, int* spare) {
     std::swap(from, to);
   }
   if (from != order) std::copy(from, from + n, order);
+}
+
+// Python's sorted for keys without NaN (a total order, where every stable sort agrees): each
+// item's place is the count of items before it, so no branch depends on the keys (their order
+// is random from one environment to the next). False, and nothing changed, if a key is NaN.
+constexpr int kRanked = 16;
+bool ranked_sort(int* order, const double* keys, int n, int* spare) {
+  double k[kRanked];
+  bool ordered = true;
+  for (int a = 0; a < n; ++a) {
+    k[a] = keys[order[a]];
+    ordered = ordered && !std::isnan(k[a]);
+  }
+  if (!ordered) return false;
+  for (int a = 0; a < n; ++a) {
+    int place = 0;  // the items before a that are not larger, after a that are smaller
+    for (int b = 0; b < a; ++b) place += static_cast<int>(k[b] <= k[a]);
+    for (int b = a + 1; b < n; ++b) place += static_cast<int>(k[b] < k[a]);
+    spare[place] = order[a];
+  }
+  std::copy(spare, spare + n, order);
+  return true;
+}
+
+// Python's sorted without allocating: ranked_sort for a few keys, else merge_sort_by.
+void stable_sort_by(int* order, const double* keys, int n, int* spare) {
+  if (n <= kRanked && ranked_sort(order, keys, n, spare)) return;
+  merge_sort_by(order, keys, n, spare);
 }
 
 // n floats of the one-hot of `hot` (none when hot is outside 0..n−1: MPE2's `arange(n) == None`).

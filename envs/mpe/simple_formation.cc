@@ -1,6 +1,7 @@
 #include "envs/mpe/simple_formation.h"
 #include "envs/mpe/exact_fp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -20,6 +21,19 @@ double find_angle(double dx, double dy) {
   double angle = std::atan2(dy, dx);
   if (angle < 0) angle += kTwoPi;
   return angle;
+}
+
+// A number in [0, 4) that grows with find_angle(dx, dy) (the "diamond angle": one division, no
+// atan2), by at most as much: in each quadrant its derivative by the angle is in [1/2, 1]. Like
+// find_angle, dy = −0.0 counts as dy ≥ 0. NaN for dx = dy = 0 and for NaN.
+double diamond(double dx, double dy) {
+  // Quadrants 0 … 3 counterclockwise from +x; in each, the share of |dx| + |dy| that the angle
+  // has passed. Without branches: the quadrant of an agent is random.
+  const double ax = std::fabs(dx), ay = std::fabs(dy);
+  const bool upper = !(dy < 0), right = dx >= 0;
+  const double quadrant = upper ? (right ? 0.0 : 1.0) : (right ? 3.0 : 2.0);
+  const double passed = upper == right ? ay : ax;
+  return quadrant + passed / (ax + ay);
 }
 
 }  // namespace
@@ -59,13 +73,34 @@ void FormationScenario::reset(Worlds& worlds, int e, core::Rng& rng) const {
 }
 
 double FormationScenario::theta_min(const Worlds& worlds, int e) const {
+  // Python's min of every agent's find_angle, with atan2 for only the agents that can hold it:
+  // those whose diamond angle is within kNear of the smallest, or NaN (an agent on the
+  // landmark). Any other agent's angle is more than kNear larger, far beyond atan2's error, so
+  // min would not take it. min starts from agent 0's angle: NaN there stays; NaN later is never
+  // taken.
+  constexpr double kNear = 1e-9;
+  constexpr int kKept = 16;  // diamonds kept on the stack, computed again beyond
   const int n = config_.agents;
   const double* px = worlds.xs(e);
   const double* py = worlds.ys(e);
+  if (std::isnan(px[0] - px[n]) || std::isnan(py[0] - py[n]))
+    return find_angle(px[0] - px[n], py[0] - py[n]);
+  double kept[kKept];
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const double d = diamond(px[i] - px[n], py[i] - py[n]);
+    if (i < kKept) kept[i] = d;
+    lowest = std::min(lowest, d);
+  }
   double theta = 0;
+  bool first = true;
   for (int i = 0; i < n; ++i) {  // Python's min: the first of equal angles
-    const double angle = find_angle(px[i] - px[n], py[i] - py[n]);
-    if (i == 0 || angle < theta) theta = angle;
+    const double dx = px[i] - px[n], dy = py[i] - py[n];
+    const double d = i < kKept ? kept[i] : diamond(dx, dy);
+    if (d > lowest + kNear || std::isnan(dx) || std::isnan(dy)) continue;
+    const double angle = find_angle(dx, dy);
+    if (first || angle < theta) theta = angle;
+    first = false;
   }
   return theta;
 }

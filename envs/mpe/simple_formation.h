@@ -47,9 +47,11 @@ class FormationScenario final : public TargetScenario {
 
   /// Target k of world e's present state (the circle anchored at θ_min).
   Vec2 target(const Worlds& worlds, int e, int k) const;
+  /// θ_min: Python's min of every agent's angle around the landmark, bit for bit, with atan2 for
+  /// only the agents near the smallest (a cheaper angle sorts out the rest).
+  double theta_min(const Worlds& worlds, int e) const;
 
  private:
-  double theta_min(const Worlds& worlds, int e) const;
   Vec2 target_at(const Worlds& worlds, int e, double theta_min, int k) const;
 
   WorldSpec world_;

@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/json.h"
+#include "core/rng.h"
 #include "envs/mpe/env.h"
 #include "envs/mpe/registry.h"
 #include "envs/mpe/simple_formation.h"
@@ -81,6 +84,81 @@ TEST(SimpleFormation, AmongEqualAssignmentsScipysIsChosen) {
   EXPECT_EQ(assign({5}, 1), (std::vector<int>{0}));
   // A unique optimum away from the diagonal.
   EXPECT_EQ(assign({4, 1, 3, 2, 0, 5, 3, 2, 2}, 3), (std::vector<int>{1, 0, 2}));
+}
+
+// The shortcut for n ≤ 4 (every assignment tried, a clear optimum taken) answers as scipy's own
+// method does on every table: random reals (where it decides), small integers with many ties and
+// near ties 1e-12 apart (where it must leave the table to the augmenting paths).
+TEST(SimpleFormation, TryingEveryAssignmentAnswersAsTheAugmentingPaths) {
+  core::Rng rng(17);
+  ScipyAssignment solver;
+  double reals[12];
+  int ints[16];
+  char flags[8];
+  int decided = 0;
+  for (int n = 1; n <= 4; ++n) {
+    const AssignmentWork work{reals,        reals + n,    reals + 2 * n, ints,     ints + n,
+                              ints + 2 * n, ints + 3 * n, flags,         flags + n};
+    for (int table = 0; table < 60000; ++table) {
+      std::vector<double> costs(static_cast<std::size_t>(n * n));
+      for (double& c : costs) {
+        switch (table % 3) {
+          case 0:
+            c = rng.uniform(0.0, 3.0);
+            break;
+          case 1:
+            c = static_cast<double>(rng.uniform_int(0, 2));
+            break;
+          default:
+            c = static_cast<double>(rng.uniform_int(0, 2)) + 1e-12 * rng.uniform_int(0, 1);
+        }
+      }
+      std::vector<int> fast(static_cast<std::size_t>(n)), paths(fast.size());
+      assign_like_scipy(costs.data(), n, fast.data(), work);
+      assign_by_augmenting_paths(costs.data(), n, paths.data(), work);
+      ASSERT_EQ(fast, paths) << "n = " << n << ", table " << table;
+      decided += table % 3 == 0;
+    }
+  }
+  EXPECT_EQ(decided, 4 * 20000);
+}
+
+// θ_min with atan2 for the few agents near the smallest diamond angle equals Python's min over
+// every agent's angle, bit for bit: random places, equal directions at other distances, agents
+// on the landmark, signed zeros, the wrap at 2π, NaN.
+TEST(SimpleFormation, SmallestAngleAsPythonsMinOfEveryAngle) {
+  const int n = 5;
+  Env env(simple_formation({.agents = n}));
+  const auto& scenario = static_cast<const FormationScenario&>(env.scenario());
+  core::Rng rng(3);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> special = {0.0, -0.0, 1e-300, -1e-300, 0.25, -0.25, nan};
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::vector<Vec2> pos, vel(n, Vec2{0, 0}), landmark{{0.0, 0.0}};
+    for (int i = 0; i < n; ++i) {
+      Vec2 p{rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)};
+      if (trial % 2 == 1) {
+        p.x = special[static_cast<std::size_t>(rng.uniform_int(0, 6))];
+        p.y = special[static_cast<std::size_t>(rng.uniform_int(0, 6))];
+      }
+      if (i > 0 && trial % 5 == 0) p = {pos[0].x * 2, pos[0].y * 2};
+      pos.push_back(p);
+    }
+    StartState s;
+    s.agent_pos = pos;
+    s.agent_vel = vel;
+    s.other_pos = landmark;
+    env.set_state(s);
+    double want = 0;
+    for (int i = 0; i < n; ++i) {
+      double angle = std::atan2(pos[i].y, pos[i].x);
+      if (angle < 0) angle += 2 * 3.141592653589793;
+      if (i == 0 || angle < want) want = angle;
+    }
+    const double got = scenario.theta_min(env.world(), 0);
+    ASSERT_TRUE(std::memcmp(&got, &want, sizeof got) == 0 || (std::isnan(got) && std::isnan(want)))
+        << "trial " << trial << ": " << got << " against " << want;
+  }
 }
 
 // numpy's pairwise float64 sum: of these 9 numbers 4.19, where adding them in order gives

@@ -1,6 +1,8 @@
 #include "envs/mpe/targets.h"
 #include "envs/mpe/exact_fp.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -38,9 +40,90 @@ double pairwise(const double* a, int n) {
   return pairwise(a, half) + pairwise(a + half, n - half);
 }
 
+// Every permutation of 0 … N − 1, in lexicographic order.
+template <int N>
+constexpr auto permutations() {
+  constexpr int count = [] {
+    int f = 1;
+    for (int k = 2; k <= N; ++k) f *= k;
+    return f;
+  }();
+  std::array<std::array<signed char, N>, count> out{};
+  std::array<signed char, N> p{};
+  for (int k = 0; k < N; ++k) p[k] = static_cast<signed char>(k);
+  for (auto& row : out) {
+    row = p;
+    std::next_permutation(p.begin(), p.end());
+  }
+  return out;
+}
+
+// The optimum of an N × N table by trying every assignment, when it is clear: every cost
+// finite and the second best at least kClear·(1 + the largest cost) more. Then it is scipy's
+// answer too (scipy's is optimal up to its rounding, some 1e-15 of the costs); otherwise false
+// and the caller runs the augmenting paths.
+template <int N>
+bool clear_optimum(const double* costs, int* column_of_row) {
+  static constexpr auto kOrders = permutations<N>();
+  constexpr double kClear = 1e-9;
+  double largest = 0;
+  for (int k = 0; k < N * N; ++k) {
+    if (!std::isfinite(costs[k])) return false;
+    largest = std::max(largest, std::fabs(costs[k]));
+  }
+  // Every assignment's sum, padded to lanes of 4 with +inf; the least in 4 independent lanes
+  // (no chain of dependent comparisons); clear when no other sum is within the margin of it.
+  constexpr std::size_t kCount = kOrders.size(), kPadded = (kCount + 3) / 4 * 4;
+  double sums[kPadded];
+  for (std::size_t q = 0; q < kCount; ++q) {
+    double sum = 0;
+    for (int r = 0; r < N; ++r) sum += costs[r * N + kOrders[q][static_cast<std::size_t>(r)]];
+    sums[q] = sum;
+  }
+  for (std::size_t q = kCount; q < kPadded; ++q) sums[q] = std::numeric_limits<double>::infinity();
+  double lanes[4] = {sums[0], sums[1], sums[2], sums[3]};
+  for (std::size_t q = 4; q < kPadded; q += 4)
+    for (std::size_t l = 0; l < 4; ++l) lanes[l] = std::min(lanes[l], sums[q + l]);
+  const double best = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
+  const double within = best + kClear * (1 + largest);
+  int near = 0;
+  std::size_t pick = 0;
+  for (std::size_t q = 0; q < kCount; ++q) {
+    near += sums[q] <= within;
+    pick = sums[q] == best ? q : pick;
+  }
+  if (near != 1) return false;
+  for (int r = 0; r < N; ++r) column_of_row[r] = kOrders[pick][static_cast<std::size_t>(r)];
+  return true;
+}
+
 }  // namespace
 
 void assign_like_scipy(const double* costs, int n, int* column_of_row, const AssignmentWork& w) {
+  switch (n) {
+    case 1:
+      if (std::isfinite(costs[0])) {
+        column_of_row[0] = 0;
+        return;
+      }
+      break;
+    case 2:
+      if (clear_optimum<2>(costs, column_of_row)) return;
+      break;
+    case 3:
+      if (clear_optimum<3>(costs, column_of_row)) return;
+      break;
+    case 4:
+      if (clear_optimum<4>(costs, column_of_row)) return;
+      break;
+    default:
+      break;
+  }
+  assign_by_augmenting_paths(costs, n, column_of_row, w);
+}
+
+void assign_by_augmenting_paths(const double* costs, int n, int* column_of_row,
+                                const AssignmentWork& w) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   for (int k = 0; k < n; ++k) {
     w.u[k] = 0.0;

@@ -20,15 +20,21 @@ struct AssignmentWork {
   char *row_seen, *col_seen;
 };
 
-/// scipy 1.10.1's `linear_sum_assignment` for a square table, number for number: the shortest
+/// scipy 1.10.1's `linear_sum_assignment` for a square table, number for number: for n ≤ 4 every
+/// assignment is tried and a clear optimum (the second best more than 1e-9 of the costs worse)
+/// returned; otherwise, and for larger tables, assign_by_augmenting_paths. Writes the column of
+/// each row (n entries) for the n × n row-major costs; throws core::Error for a NaN or infinite
+/// cost that leaves no finite assignment.
+void assign_like_scipy(const double* costs, int n, int* column_of_row, const AssignmentWork& work);
+
+/// scipy 1.10.1's own method, step for step: the shortest
 /// augmenting path method of Crouse (2016) as scipy implements it, rows in order, the columns
 /// still to scan kept in scipy's order (reverse, a scanned one replaced by the last), the reduced
 /// cost minVal + c − u_i − v_j evaluated left to right, ties going to an unassigned column, and no
 /// shift of the costs; so that among equal or nearly equal optima it picks scipy's. Checked
 /// against scipy on 90 000 tables (random, small integers, many ties, constant, the scenarios').
-/// Writes the column of each row (n entries) for the n × n row-major costs; throws core::Error
-/// for a NaN or infinite cost that leaves no finite assignment.
-void assign_like_scipy(const double* costs, int n, int* column_of_row, const AssignmentWork& work);
+void assign_by_augmenting_paths(const double* costs, int n, int* column_of_row,
+                                const AssignmentWork& work);
 
 /// assign_like_scipy with its own scratch.
 class ScipyAssignment {

@@ -228,7 +228,7 @@ void Worlds::step(int e) {
   // The pairs in blocks: first every distance and exponent of a block (vectorizable), then the
   // penetrations (scalar libm calls), then the forces (vectorizable), then their sums in MPE's
   // order. Each number is the same IEEE operation on the same operands as MPE's loop computes.
-  const double c = spec_.contact_force, k = spec_.contact_margin;
+  const double c = spec_.contact_force, k = spec_.contact_margin, inverse_k = 1 / k;
   constexpr std::size_t kBlock = 64;
   double bx[kBlock], by[kBlock], bd[kBlock], bp[kBlock];
   const std::size_t count = pairs_.size();
@@ -240,9 +240,12 @@ void Worlds::step(int e) {
       bx[q] = dx;
       by[q] = dy;
       bd[q] = std::sqrt(dx * dx + dy * dy);
-      bp[q] = -(bd[q] - block[q].dist_min) / k;
+      bp[q] = -(bd[q] - block[q].dist_min) * inverse_k;  // the exponent, to 1e-15
     }
-    for (std::size_t q = 0; q < size; ++q) bp[q] = penetration(bp[q], k);
+    // Far apart (the exponent below −747, so surely below −746) the penetration is 0 whatever
+    // the exponent's last bits; nearer, the exponent exactly as MPE divides it.
+    for (std::size_t q = 0; q < size; ++q)
+      bp[q] = bp[q] < -747.0 ? 0.0 : penetration(-(bd[q] - block[q].dist_min) / k, k);
     for (std::size_t q = 0; q < size; ++q) {
       bx[q] = ((c * bx[q]) / bd[q]) * bp[q];
       by[q] = ((c * by[q]) / bd[q]) * bp[q];
