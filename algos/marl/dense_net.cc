@@ -1,7 +1,6 @@
 #include "algos/marl/dense_net.h"
 
 #include <cmath>
-#include <mutex>
 
 #include <cblas.h>
 #include <Eigen/QR>
@@ -17,7 +16,20 @@ std::vector<int> hidden_layer_sizes(int inputs, int hidden, int layers, int outp
   return sizes;
 }
 
+// OpenBLAS's own worker threads, stopped before main: coral runs BLAS on one thread (the
+// learners shard the work themselves, gemm below), and Debian's pthread build starts a worker
+// at load time that spins for its first ~0.1 s — a core taken from the other threads of a
+// 2-core machine (measured: `coral mpe bench --threads 2` at 8 M instead of 46 M agent-steps/s
+// in short runs). Called with one thread, OpenBLAS never starts them again.
+extern "C" int blas_thread_shutdown_(void);
+
 namespace {
+
+const bool kBlasOnOneThread = [] {
+  openblas_set_num_threads(1);
+  blas_thread_shutdown_();
+  return true;
+}();
 
 // c (m × n) = α·op(a)·op(b) + β·c, column-major, through OpenBLAS's sgemm: it picks the
 // processor's kernels at run time (AVX-512 here), about 4× Eigen's SSE2 build on PPO's shapes
@@ -25,8 +37,6 @@ namespace {
 // the same whatever the thread count.
 void gemm(bool ta, bool tb, int m, int n, int k, float alpha, const float* a, long lda,
           const float* b, long ldb, float beta, float* c, long ldc) {
-  static std::once_flag single;
-  std::call_once(single, [] { openblas_set_num_threads(1); });
   cblas_sgemm(CblasColMajor, ta ? CblasTrans : CblasNoTrans, tb ? CblasTrans : CblasNoTrans, m, n,
               k, alpha, a, static_cast<int>(lda), b, static_cast<int>(ldb), beta, c,
               static_cast<int>(ldc));

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <iterator>
 #include <string>
 
 namespace coral::algos::marl {
@@ -14,6 +16,23 @@ namespace {
 // L = Σ_batch Σ_out c_o·y_o (a fixed linear read-out of the outputs).
 double loss(DenseNet& net, const Eigen::MatrixXf& x, const Eigen::MatrixXf& c) {
   return static_cast<double>((net.forward(x).array() * c.array()).sum());
+}
+
+// OpenBLAS's pthread build starts worker threads when it loads; dense_net.cc stops them before
+// main, so a process that links the learners runs no thread of its own but the main one (no test
+// of this binary leaves a thread behind: their pools join when they end) — also after a product.
+TEST(DenseNet, OpenBlasRunsNoThreadOfItsOwn) {
+  const auto threads = [] {
+    return std::distance(std::filesystem::directory_iterator("/proc/self/task"),
+                         std::filesystem::directory_iterator{});
+  };
+  EXPECT_EQ(threads(), 1);
+  DenseNet net({64, 256, 64}, policy::Activation::kRelu);
+  core::Rng rng(1);
+  net.initialize(rng, 1.0f, 1.0f);
+  const Eigen::MatrixXf x = Eigen::MatrixXf::Ones(64, 512);
+  EXPECT_TRUE(std::isfinite(net.forward(x).sum()));
+  EXPECT_EQ(threads(), 1);
 }
 
 TEST(DenseNet, GradientsMatchFiniteDifferences) {
