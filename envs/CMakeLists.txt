@@ -6,7 +6,7 @@ set(CORAL_MPE_SOURCES mpe/world.cc mpe/scenario.cc mpe/neighbours.cc mpe/options
                       mpe/env.cc mpe/batch.cc ${CORAL_MPE_SCENARIOS} mpe/targets.cc mpe/reference.cc mpe/play.cc mpe/scripted.cc
                       mpe/spread_env.cc mpe/speed.cc mpe/assignment_baseline.cc)
 add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigrid/multigrid.cc
-                       arena/arena.cc fleet/fleet.cc ${CORAL_MPE_SOURCES})
+                       arena/arena.cc fleet/fleet.cc fleet/fleet_agents.cc coverage/coverage_batch.cc ${CORAL_MPE_SOURCES})
 target_link_libraries(coral_envs PUBLIC coral_rl coral_core)
 # MPE is reproduced bit for bit: no fused multiply-add and no fast-math in its unit, whatever
 # the flags elsewhere (MPE2 evaluates every product and sum separately).

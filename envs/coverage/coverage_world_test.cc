@@ -1,4 +1,6 @@
 #include "envs/coverage/coverage_world.h"
+#include "envs/coverage/coverage_batch.h"
+#include "rl/batch_conformance.h"
 
 #include <array>
 
@@ -187,6 +189,46 @@ TEST(Coverage, ConfigErrorsAndJson) {
   world.reset(1);
   const std::vector<int> one_action = {0};
   EXPECT_THROW(world.step(one_action), core::Error);
+}
+
+}  // namespace
+}  // namespace coral::envs
+
+namespace coral::envs {
+namespace {
+
+// The learners' interface (rl/multi_agent_batch.h) over the thesis' arena (random starts) and
+// its gridworld (fixed starts: another seed may give the same run), and the observation by hand.
+TEST(CoverageBatch, ConformsToTheLearnersInterface) {
+  CoverageConfig arena = thesis_arena(ArenaTask::kLandmarks);
+  arena.max_steps = 15;
+  rl::check_batch_conformance([&](std::uint64_t seed, int envs, int) {
+    return std::make_unique<CoverageBatch>(arena, envs, seed);
+  });
+  CoverageConfig grid = thesis_multigrid();
+  grid.max_steps = 9;
+  rl::check_batch_conformance(
+      [&](std::uint64_t seed, int envs, int) {
+        return std::make_unique<CoverageBatch>(grid, envs, seed);
+      },
+      5, -1, false);
+
+  CoverageConfig c;
+  c.width = 5;
+  c.height = 3;
+  c.goals = {{5, 3}, {1, 1}};
+  c.starts = {{1, 1}, {3, 2}};
+  c.max_steps = 4;
+  CoverageBatch batch(c, 1, 0);
+  rl::BatchBuffers buffers(batch.spec());
+  batch.reset(buffers.observations);
+  EXPECT_EQ(buffers.observations,
+            (std::vector<float>{0, 0, 1, 1, 0, 0, 0.5f, 0.5f,  // agent 0
+                                0.5f, 0.5f, 0.5f, 0.5f, -0.5f, -0.5f, -0.5f, -0.5f}));
+  std::vector<float> state(8);
+  batch.state(state);
+  EXPECT_EQ(state, (std::vector<float>{0, 0, 0.5f, 0.5f, 1, 1, 0, 0}));
+  EXPECT_THROW(batch.step(std::vector<int>{0, 4}, buffers.output()), core::Error);
 }
 
 }  // namespace

@@ -473,6 +473,8 @@ void FleetBatch::step(std::span<const int> actions, const FleetStep& out) {
     out.ends[static_cast<std::size_t>(e)] = ended;
     out.outcomes[static_cast<std::size_t>(e)] = outcome;
     out.lengths[static_cast<std::size_t>(e)] = ended ? steps : 0;
+    if (ended && !out.final_observations.empty())
+      observe(e, out.final_observations.data() + static_cast<std::ptrdiff_t>(per_env) * e);
     if (ended) new_episode(e);
     observe(e, out.observations.data() + static_cast<std::ptrdiff_t>(per_env) * e);
   }

@@ -119,6 +119,9 @@ struct FleetStep {
   std::span<std::uint8_t> ends;   ///< [env]: 1 where an episode ended in this step
   std::span<Outcome> outcomes;    ///< [env]: how it ended (kRunning where it did not)
   std::span<int> lengths;         ///< [env]: the ended episode's steps (0 where it did not)
+  /// [env][robot][observation_size]: where an episode ended, its last observation (before the
+  /// next episode's first goes to `observations`); empty: not written.
+  std::span<float> final_observations = {};
 };
 
 class FleetBatch {

@@ -3,6 +3,8 @@
 // keep their spacing, shaping that telescopes, and errors naming what was wrong.
 
 #include "envs/fleet/fleet.h"
+#include "envs/fleet/fleet_agents.h"
+#include "rl/batch_conformance.h"
 
 #include <gtest/gtest.h>
 
@@ -404,6 +406,42 @@ TEST(Fleet, BadActionsAndCrowdedArenasAreRefusedWithTheReason) {
   auto crowded = small(Task::kAny, 400);
   EXPECT_THROW(FleetBatch(crowded, 1, 1), core::Error);
   EXPECT_THROW(task_from_name("some"), core::Error);
+}
+
+}  // namespace
+}  // namespace coral::envs::fleet
+
+namespace coral::envs::fleet {
+namespace {
+
+// The learners' interface (rl/multi_agent_batch.h): rl/batch_conformance.h's checks on both
+// tasks, with and without the shield; the final observation is the ended episode's last.
+TEST(FleetAgents, ConformsToTheLearnersInterface) {
+  for (const Task task : {Task::kAny, Task::kAssigned}) {
+    for (const bool shield : {false, true}) {
+      FleetConfig c = small(task, 3);
+      c.max_steps = 12;
+      c.shield = shield;
+      rl::check_batch_conformance([&](std::uint64_t seed, int envs, int) {
+        return std::make_unique<FleetAgents>(c, envs, seed);
+      });
+    }
+  }
+  FleetConfig c = small(Task::kAssigned, 2);
+  c.max_steps = 3;
+  FleetAgents agents(c, 1, 5);
+  rl::BatchBuffers buffers(agents.spec());
+  agents.reset(buffers.observations);
+  const std::vector<int> stay(2, 4);
+  for (int t = 0; t < 2; ++t) agents.step(stay, buffers.output());
+  const std::vector<float> before = buffers.observations;  // staying: the last observation
+  agents.step(stay, buffers.output());
+  EXPECT_EQ(buffers.final_observations, before);
+  EXPECT_EQ(buffers.truncations, (std::vector<std::uint8_t>{1, 1}));
+  EXPECT_EQ(agents.outcomes()[0], Outcome::kTimeout);
+  EXPECT_EQ(agents.spec().groups[0].name, "robot");
+  EXPECT_EQ(agents.spec().state_size, FleetBatch::kTeamFeatures);
+  EXPECT_THROW(agents.step_continuous(std::vector<float>(10), buffers.output()), core::Error);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ int pool_size(int threads, int envs) {
 
 Batch::Batch(std::shared_ptr<const Scenario> scenario, int envs, std::uint64_t seed, int threads)
     : scenario_(std::move(scenario)),
+      spec_(batch_spec(*scenario_, envs)),
       worlds_(scenario_->world(), envs),
       per_env_(scenario_->observation_total()),
       pool_(pool_size(threads, envs)) {
@@ -31,11 +32,42 @@ Batch::Batch(std::shared_ptr<const Scenario> scenario, int envs, std::uint64_t s
 }
 
 BatchBuffers::BatchBuffers(const Batch& batch, bool final)
-    : observations(batch.observation_count()),
-      final_observations(final ? batch.observation_count() : 0),
-      rewards(static_cast<std::size_t>(batch.envs()) * static_cast<std::size_t>(batch.agents())),
-      terminations(rewards.size()),
-      truncations(rewards.size()) {}
+    : rl::BatchBuffers(batch.spec(), final) {}
+
+rl::BatchSpec batch_spec(const Scenario& scenario, int envs) {
+  rl::BatchSpec spec;
+  spec.envs = envs;
+  spec.agents = scenario.agents();
+  const ActionLayout layout = action_layout(scenario.world());
+  for (int i = 0; i < spec.agents; ++i) {
+    const std::string name = role(scenario.agent_name(i));
+    if (spec.groups.empty() || spec.groups.back().name != name) {
+      rl::AgentGroup group;
+      group.name = name;
+      group.observation_size = scenario.observation_size(i);
+      group.actions = layout.discrete[static_cast<std::size_t>(i)];
+      group.action_width =
+          scenario.continuous_actions() ? layout.width[static_cast<std::size_t>(i)] : 0;
+      spec.groups.push_back(group);
+    }
+    spec.groups.back().agents.push_back(i);
+    spec.observation_offset.push_back(scenario.observation_offset(i));
+  }
+  spec.observation_offset.push_back(scenario.observation_total());
+  spec.state_size = scenario.observation_total();
+  spec.max_steps = scenario.max_cycles();
+  spec.continuous = scenario.continuous_actions();
+  return spec;
+}
+
+void Batch::state(std::span<float> out) const {
+  core::require(out.size() == observation_count(),
+                "mpe batch: the state buffer needs " + std::to_string(observation_count()) +
+                    " floats, not " + std::to_string(out.size()));
+  const auto per_env = static_cast<std::size_t>(per_env_);
+  for (int e = 0; e < envs(); ++e)
+    scenario_->observe(worlds_, e, out.data() + per_env * static_cast<std::size_t>(e));
+}
 
 std::vector<std::uint64_t> Batch::episode_seeds(std::uint64_t seed, int e, int count) {
   core::Rng stream = core::Rng::stream(seed, "mpe.batch", static_cast<std::uint64_t>(e));

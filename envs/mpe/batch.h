@@ -32,37 +32,31 @@
 #include "core/rng.h"
 #include "core/worker_pool.h"
 #include "envs/mpe/scenario.h"
+#include "rl/multi_agent_batch.h"
 
 namespace coral::envs::mpe {
 
 /// Where `Batch::step` writes (sizes as the layout above; final_observations may be empty).
-struct BatchOutput {
-  std::span<float> observations;
-  std::span<double> rewards;
-  std::span<std::uint8_t> terminations;
-  std::span<std::uint8_t> truncations;
-  std::span<float> final_observations = {};
-};
+using BatchOutput = rl::BatchStep;
 
 class Batch;
 
 /// Buffers sized for a batch's outputs, and the BatchOutput over them. Without
 /// `final_observations` the batch writes no final observation at an episode's end.
-struct BatchBuffers {
+struct BatchBuffers : rl::BatchBuffers {
   explicit BatchBuffers(const Batch& batch, bool final_observations = true);
-  std::vector<float> observations, final_observations;
-  std::vector<double> rewards;
-  std::vector<std::uint8_t> terminations, truncations;
-  BatchOutput output() {
-    return {observations, rewards, terminations, truncations, final_observations};
-  }
 };
 
-class Batch {
+/// The interface's description of E environments of a scenario: one group per role (agent name
+/// without its index: "adversary", "agent"), the global state every agent's observation.
+rl::BatchSpec batch_spec(const Scenario& scenario, int envs);
+
+class Batch final : public rl::MultiAgentBatch {
  public:
   /// Throws core::Error for envs < 1 or threads outside 1..1024.
   Batch(std::shared_ptr<const Scenario> scenario, int envs, std::uint64_t seed, int threads = 1);
 
+  const rl::BatchSpec& spec() const override { return spec_; }
   const Scenario& scenario() const { return *scenario_; }
   int envs() const { return worlds_.count(); }
   int agents() const { return scenario_->agents(); }
@@ -79,12 +73,14 @@ class Batch {
   std::size_t observation_count() const;
 
   /// A new episode in every environment (its next seed); writes the first observations.
-  void reset(std::span<float> observations);
+  void reset(std::span<float> observations) override;
   /// One step of every environment with discrete actions (envs × agents); throws core::Error
   /// naming the environment and agent for an action outside its choices, before anything moves.
-  void step(std::span<const int> actions, const BatchOutput& out);
+  void step(std::span<const int> actions, const BatchOutput& out) override;
   /// One step with continuous actions (envs × action_width()).
-  void step_continuous(std::span<const float> actions, const BatchOutput& out);
+  void step_continuous(std::span<const float> actions, const BatchOutput& out) override;
+  /// Every agent's observation of the present state, concatenated (MAPPO's share_obs for MPE).
+  void state(std::span<float> out) const override;
 
   /// Steps of environment e's current episode.
   int steps(int e) const { return steps_[static_cast<std::size_t>(e)]; }
@@ -104,6 +100,7 @@ class Batch {
                   const BatchOutput& out);
 
   std::shared_ptr<const Scenario> scenario_;
+  rl::BatchSpec spec_;
   Worlds worlds_;
   std::vector<core::Rng> seeds_, draws_;  // per env: episode seeds, the episode's own stream
   std::vector<int> steps_;

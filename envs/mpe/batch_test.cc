@@ -17,6 +17,7 @@
 #include "envs/mpe/env.h"
 #include "envs/mpe/registry.h"
 #include "envs/mpe/simple_spread.h"
+#include "rl/batch_conformance.h"
 
 // Counts the allocations of this test binary (the no-allocation test reads the difference).
 namespace {
@@ -218,6 +219,41 @@ TEST(Batch, BadActionsAndBuffersAreNamedAndMoveNothing) {
   EXPECT_THROW(batch.step(actions, out), core::Error);
   EXPECT_THROW(Batch(simple_spread({}), 4, 0, 0), core::Error);
   EXPECT_THROW(Batch(simple_spread({}), 0, 0, 1), core::Error);
+}
+
+}  // namespace
+}  // namespace coral::envs::mpe
+
+namespace coral::envs::mpe {
+namespace {
+
+// The learners' interface (rl/multi_agent_batch.h) on every scenario, discrete and continuous:
+// rl/batch_conformance.h's checks, and the groups MPE2's agent names make.
+TEST(Batch, EveryScenarioConformsToTheLearnersInterface) {
+  for (const std::string& name : scenario_names()) {
+    for (const bool continuous : {false, true}) {
+      SCOPED_TRACE(name + (continuous ? " continuous" : " discrete"));
+      core::Json options = core::Json::object();
+      options["continuous_actions"] = continuous;
+      const auto scenario = make_scenario(name, options);
+      rl::check_batch_conformance([&](std::uint64_t seed, int envs, int threads) {
+        return std::make_unique<Batch>(scenario, envs, seed, threads);
+      });
+    }
+  }
+  const rl::BatchSpec tag = batch_spec(*make_scenario("simple_tag_v3", core::Json::object()), 2);
+  ASSERT_EQ(tag.groups.size(), 2u);
+  EXPECT_EQ(tag.groups[0].name, "adversary");
+  EXPECT_EQ(tag.groups[0].agents, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(tag.groups[1].name, "agent");
+  EXPECT_EQ(tag.groups[1].observation_size, 14);
+  EXPECT_EQ(tag.state_size, 3 * 16 + 14);
+  const rl::BatchSpec sl =
+      batch_spec(*make_scenario("simple_speaker_listener_v4", core::Json::object()), 1);
+  ASSERT_EQ(sl.groups.size(), 2u);
+  EXPECT_EQ(sl.groups[0].name, "speaker");
+  EXPECT_EQ(sl.groups[0].actions, 3);
+  EXPECT_EQ(sl.groups[1].actions, 5);
 }
 
 }  // namespace

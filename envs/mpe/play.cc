@@ -91,10 +91,6 @@ void snapshot(const Env& env, double episode_return, SceneTrace& trace) {
 
 }  // namespace
 
-std::string role(const std::string& agent_name) {
-  return agent_name.substr(0, agent_name.rfind('_'));
-}
-
 std::map<std::string, double> returns_per_role(const Scenario& scenario,
                                                const ScenarioPlayResult& result) {
   std::map<std::string, double> sum;

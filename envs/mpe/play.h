@@ -73,9 +73,6 @@ ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
 /// Uniform random discrete actions, each agent over its own choices.
 DiscretePolicy random_policy(core::Rng& rng);
 
-/// An agent's role: its name without the trailing index ("adversary_0" → "adversary").
-std::string role(const std::string& agent_name);
-
 /// Each role's mean return per agent per episode, by role name.
 std::map<std::string, double> returns_per_role(const Scenario& scenario,
                                                const ScenarioPlayResult& result);

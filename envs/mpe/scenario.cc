@@ -22,4 +22,8 @@ int Scenario::observation_size() const {
   return size;
 }
 
+std::string role(const std::string& agent_name) {
+  return agent_name.substr(0, agent_name.rfind('_'));
+}
+
 }  // namespace coral::envs::mpe

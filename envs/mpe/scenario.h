@@ -114,4 +114,7 @@ class Scenario {
   virtual int collisions(const Worlds& /*worlds*/, int /*e*/, int /*agent*/) const { return 0; }
 };
 
+/// An agent's role: its name without the trailing index ("adversary_0" → "adversary").
+std::string role(const std::string& agent_name);
+
 }  // namespace coral::envs::mpe
