@@ -20,6 +20,7 @@
 
 #include "algos/marl/mappo.h"
 #include "algos/marl/presets.h"
+#include "apps/mpe_value_train.h"
 #include "apps/command.h"
 #include "apps/mpe_scenes.h"
 #include "apps/run_folder.h"
@@ -266,7 +267,7 @@ struct TrainArgs {
   std::string critic = "concat";
   std::optional<int> agents;
   std::optional<long long> steps;
-  std::optional<int> envs, epochs, minibatches, hidden;
+  std::optional<int> envs, epochs, minibatches, hidden, batch;
   std::optional<float> lr, entropy;
   std::optional<bool> time_feature, assigned_landmark;
   int threads = 1;
@@ -314,7 +315,36 @@ core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
           {"continuous_actions", c.continuous_actions}};
 }
 
+// iql, vdn, qmix: the value-based learners on any scenario (apps/mpe_value_train.h).
+void run_value_based(const TrainArgs& a) {
+  const bool ppo_only = a.epochs || a.minibatches || a.entropy || a.time_feature ||
+                        a.assigned_landmark || a.critic != "concat" || a.preset != "coral";
+  if (ppo_only)
+    throw CLI::ValidationError(
+        "--critic, --preset, --epochs, --minibatches, --entropy, --time-feature and "
+        "--assigned-landmark are MAPPO's and IPPO's; --algo " + a.algo +
+        " takes --steps, --envs, --lr, --hidden, --batch, --threads and --seed");
+  ValueTrainArgs v;
+  v.algo = a.algo;
+  v.scenario = a.scenario;
+  v.agents = a.agents;
+  v.steps = a.steps;
+  v.envs = a.envs;
+  v.hidden = a.hidden;
+  v.batch = a.batch;
+  v.lr = a.lr;
+  v.threads = a.threads;
+  v.seed = a.seed;
+  v.out = a.out;
+  v.json = a.json;
+  run_value_train(v);
+}
+
 void run_train(const TrainArgs& a) {
+  if (a.algo != "mappo" && a.algo != "ippo") return run_value_based(a);
+  if (a.batch)
+    throw CLI::ValidationError("--batch is the value-based learners' (iql, vdn, qmix); PPO's "
+                               "minibatches are --minibatches");
   const algos::marl::MappoConfig config = train_config(a);
   const RunFolder folder(a.out);
   folder.write_config("coral mpe train", config.to_json(), "simple_spread_v3",
@@ -445,9 +475,14 @@ void setup_mpe(CLI::App& root) {
 
   auto tr = std::make_shared<TrainArgs>();
   CLI::App* train = mpe.add_subcommand(
-      "train", "MAPPO or IPPO with a shared actor on a batch of environments (algos/marl/mappo.h)");
-  train->add_option("--algo", tr->algo, "mappo (centralized critic) or ippo")
-      ->check(CLI::IsMember({"mappo", "ippo"}));
+      "train",
+      "MAPPO or IPPO with a shared actor (simple_spread_v3; algos/marl/mappo.h), or IQL, VDN or "
+      "QMIX on any scenario with discrete actions (algos/marl/value_decomposition.h)");
+  train
+      ->add_option("--algo", tr->algo,
+                   "mappo (centralized critic), ippo, iql (independent Q), vdn (Q summed) or "
+                   "qmix (Q mixed on the global state), default mappo")
+      ->check(CLI::IsMember({"mappo", "ippo", "iql", "vdn", "qmix"}));
   train
       ->add_option("--critic", tr->critic,
                    "MAPPO's critic: concat (every observation concatenated, the paper's) or "
@@ -480,6 +515,10 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(0.0f, 10.0f));
   train->add_option("--hidden", tr->hidden, "units per hidden layer, default 64")
       ->check(CLI::Range(1, 4096));
+  train
+      ->add_option("--batch", tr->batch,
+                   "iql, vdn, qmix: transitions per minibatch, default 256")
+      ->check(CLI::Range(1, 1 << 20));
   add_preset_flag(
       *train, "time-feature", tr->time_feature,
       "the critic also reads the elapsed fraction of the episode (coral on, paper off)");

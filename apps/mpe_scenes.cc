@@ -22,8 +22,7 @@ void add_scenario_options(CLI::App& command, ScenarioArgs& args) {
                      "repeatable");
 }
 
-std::shared_ptr<const mpe::Scenario> make_scenario(const ScenarioArgs& args,
-                                                   std::optional<int> agents) {
+core::Json scenario_options(const ScenarioArgs& args, std::optional<int> agents) {
   try {
     core::Json options = core::Json::object();
     for (const auto& text : args.options) {
@@ -36,6 +35,16 @@ std::shared_ptr<const mpe::Scenario> make_scenario(const ScenarioArgs& args,
         throw core::Error("--agents and --option N both give N", "give one of them");
       options["N"] = *agents;
     }
+    return options;
+  } catch (const core::Error& e) {
+    throw CLI::ValidationError(e.what());
+  }
+}
+
+std::shared_ptr<const mpe::Scenario> make_scenario(const ScenarioArgs& args,
+                                                   std::optional<int> agents) {
+  const core::Json options = scenario_options(args, agents);
+  try {
     return mpe::make_scenario(args.name, options, "--option ");
   } catch (const core::Error& e) {
     throw CLI::ValidationError(e.what());

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/json.h"
 #include "envs/mpe/play.h"
 #include "envs/mpe/scenario.h"
 #include "viz/particles.h"
@@ -25,6 +26,10 @@ struct ScenarioArgs {
 
 /// Adds --scenario and --option to `command`.
 void add_scenario_options(CLI::App& command, ScenarioArgs& args);
+
+/// The --option pairs (and --agents as N) as MPE2's keyword arguments; throws
+/// CLI::ValidationError naming an option given twice or malformed.
+core::Json scenario_options(const ScenarioArgs& args, std::optional<int> agents);
 
 /// The scenario the arguments name, `agents` (the command's --agents, where given) as its N;
 /// throws CLI::ValidationError (exit 2) naming a wrong scenario or option and the accepted ones.

@@ -4,7 +4,7 @@
 /// each implementation's tests: a well-formed spec; the same seed gives the same run bit for bit
 /// whatever the thread count, another seed another; flags are 0/1, never both for one agent;
 /// an episode is truncated exactly at the cap and restarts in the same step, its final
-/// observation written only where one ended; observations, states and rewards finite; masks
+/// observation and state written only where one ended; observations, states and rewards finite; masks
 /// allow at least one action of each agent's own; a bad action or buffer throws core::Error
 /// naming it, and the batch steps on as if it had not been given.
 
@@ -97,6 +97,7 @@ inline BatchTrace batch_trace(MultiAgentBatch& batch, std::uint64_t action_seed,
     }
     for (float& v : values) v = static_cast<float>(rng.uniform());
     std::fill(buffers.final_observations.begin(), buffers.final_observations.end(), unwritten);
+    std::fill(buffers.final_states.begin(), buffers.final_states.end(), unwritten);
     if (spec.continuous) {
       batch.step_continuous(values, buffers.output());
     } else {
@@ -128,6 +129,11 @@ inline BatchTrace batch_trace(MultiAgentBatch& batch, std::uint64_t action_seed,
       for (const float x : final) {
         EXPECT_EQ(std::isnan(x), !ended)
             << "a final observation must be written where, and only where, an episode ended";
+        if (ended) trace.numbers.push_back(x);
+      }
+      const auto size = static_cast<std::size_t>(spec.state_size);
+      for (const float x : std::span<const float>(buffers.final_states).subspan(e * size, size)) {
+        EXPECT_EQ(std::isnan(x), !ended) << "a final state must be written where, and only where, an episode ended";
         if (ended) trace.numbers.push_back(x);
       }
       if (ended) lengths[e] = 0;

@@ -12,8 +12,9 @@
 ///   truncations [env][agent] bytes (0/1; truncation at the step cap is not termination), and
 ///   allocates nothing.
 /// - Auto-reset in the same step: where environment e's episode ended, its rewards and flags
-///   are the final step's, its final observation goes to `final_observations` (when given) and
-///   `observations` holds the first observation of its next episode.
+///   are the final step's, its final observation goes to `final_observations` and its final
+///   global state to `final_states` (each when given), and `observations` holds the first
+///   observation of its next episode.
 /// - A global state per environment for centralized critics (state_size numbers; MPE's is every
 ///   agent's observation, MAPPO's "share_obs"; the arena's is pooled, the same size for any N).
 /// - Action masks where an environment has them (spec().masks): 1 where a discrete action is
@@ -73,13 +74,15 @@ struct BatchSpec {
   }
 };
 
-/// Where a step writes (sizes as BatchSpec says; final_observations may be empty: not written).
+/// Where a step writes (sizes as BatchSpec says; final_observations and final_states, [env]
+/// [state_size], may be empty: not written).
 struct BatchStep {
   std::span<float> observations;
   std::span<double> rewards;
   std::span<std::uint8_t> terminations;
   std::span<std::uint8_t> truncations;
   std::span<float> final_observations = {};
+  std::span<float> final_states = {};
 };
 
 class MultiAgentBatch {
@@ -110,8 +113,8 @@ class MultiAgentBatch {
   }
 };
 
-/// Buffers sized for a batch's outputs, and the BatchStep over them (final observations only
-/// when asked for).
+/// Buffers sized for a batch's outputs, and the BatchStep over them (final observations and
+/// states only when asked for).
 struct BatchBuffers {
   explicit BatchBuffers(const BatchSpec& spec, bool final_observations = true)
       : observations(static_cast<std::size_t>(spec.envs) *
@@ -119,12 +122,16 @@ struct BatchBuffers {
         final_observations(final_observations ? observations.size() : 0),
         rewards(static_cast<std::size_t>(spec.envs) * static_cast<std::size_t>(spec.agents)),
         terminations(rewards.size()),
-        truncations(rewards.size()) {}
+        truncations(rewards.size()),
+        final_states(final_observations ? static_cast<std::size_t>(spec.envs) *
+                                              static_cast<std::size_t>(spec.state_size)
+                                        : 0) {}
   std::vector<float> observations, final_observations;
   std::vector<double> rewards;
   std::vector<std::uint8_t> terminations, truncations;
+  std::vector<float> final_states;
   BatchStep output() {
-    return {observations, rewards, terminations, truncations, final_observations};
+    return {observations, rewards, terminations, truncations, final_observations, final_states};
   }
 };
 

@@ -92,6 +92,10 @@ void CoverageBatch::step(std::span<const int> actions, const rl::BatchStep& out)
   if (!out.final_observations.empty())
     require_size(out.final_observations.size(), worlds_.size() * per_env, config_.name,
                  "final observation");
+  const auto state_size = static_cast<std::size_t>(spec_.state_size);
+  if (!out.final_states.empty())
+    require_size(out.final_states.size(), worlds_.size() * state_size, config_.name,
+                 "final state");
   for (std::size_t k = 0; k < flags; ++k)
     if (actions[k] < 0 || actions[k] >= kActions)
       throw core::Error(config_.name + ": action " + std::to_string(actions[k]) + " of agent " +
@@ -107,6 +111,8 @@ void CoverageBatch::step(std::span<const int> actions, const rl::BatchStep& out)
     }
     if (ended && !out.final_observations.empty())
       observe(static_cast<int>(e), out.final_observations.data() + per_env * e);
+    if (ended && !out.final_states.empty())
+      state_of(e, out.final_states.data() + state_size * e);
     if (ended) worlds_[e].reset();
     observe(static_cast<int>(e), out.observations.data() + per_env * e);
   }
@@ -117,22 +123,23 @@ void CoverageBatch::step_continuous(std::span<const float>, const rl::BatchStep&
                     "step with one action per agent");
 }
 
+void CoverageBatch::state_of(std::size_t e, float* o) const {
+  const float sx = config_.width > 1 ? 1.0f / static_cast<float>(config_.width - 1) : 1.0f;
+  const float sy = config_.height > 1 ? 1.0f / static_cast<float>(config_.height - 1) : 1.0f;
+  for (const Point p : worlds_[e].positions()) {
+    *o++ = static_cast<float>(p.x - 1) * sx;
+    *o++ = static_cast<float>(p.y - 1) * sy;
+  }
+  for (const Point g : config_.goals) {
+    *o++ = static_cast<float>(g.x - 1) * sx;
+    *o++ = static_cast<float>(g.y - 1) * sy;
+  }
+}
+
 void CoverageBatch::state(std::span<float> out) const {
   const auto size = static_cast<std::size_t>(spec_.state_size);
   require_size(out.size(), worlds_.size() * size, config_.name, "state");
-  const float sx = config_.width > 1 ? 1.0f / static_cast<float>(config_.width - 1) : 1.0f;
-  const float sy = config_.height > 1 ? 1.0f / static_cast<float>(config_.height - 1) : 1.0f;
-  float* o = out.data();
-  for (const auto& world : worlds_) {
-    for (const Point p : world.positions()) {
-      *o++ = static_cast<float>(p.x - 1) * sx;
-      *o++ = static_cast<float>(p.y - 1) * sy;
-    }
-    for (const Point g : config_.goals) {
-      *o++ = static_cast<float>(g.x - 1) * sx;
-      *o++ = static_cast<float>(g.y - 1) * sy;
-    }
-  }
+  for (std::size_t e = 0; e < worlds_.size(); ++e) state_of(e, out.data() + size * e);
 }
 
 }  // namespace coral::envs

@@ -39,6 +39,7 @@ class CoverageBatch final : public rl::MultiAgentBatch {
 
  private:
   void observe(int e, float* out) const;
+  void state_of(std::size_t e, float* out) const;
 
   CoverageConfig config_;
   std::vector<CoverageWorld> worlds_;

@@ -475,6 +475,9 @@ void FleetBatch::step(std::span<const int> actions, const FleetStep& out) {
     out.lengths[static_cast<std::size_t>(e)] = ended ? steps : 0;
     if (ended && !out.final_observations.empty())
       observe(e, out.final_observations.data() + static_cast<std::ptrdiff_t>(per_env) * e);
+    if (ended && !out.final_team_features.empty())
+      team_features(e, out.final_team_features.subspan(static_cast<std::size_t>(e) * kTeamFeatures,
+                                                       kTeamFeatures));
     if (ended) new_episode(e);
     observe(e, out.observations.data() + static_cast<std::ptrdiff_t>(per_env) * e);
   }

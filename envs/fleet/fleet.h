@@ -122,6 +122,8 @@ struct FleetStep {
   /// [env][robot][observation_size]: where an episode ended, its last observation (before the
   /// next episode's first goes to `observations`); empty: not written.
   std::span<float> final_observations = {};
+  /// [env][kTeamFeatures]: where an episode ended, its last team features; empty: not written.
+  std::span<float> final_team_features = {};
 };
 
 class FleetBatch {

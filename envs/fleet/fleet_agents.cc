@@ -57,8 +57,12 @@ void FleetAgents::step(std::span<const int> actions, const rl::BatchStep& out) {
   require_size(out.truncations.size(), rewards_.size(), "truncation");
   if (!out.final_observations.empty())
     require_size(out.final_observations.size(), obs, "final observation");
+  if (!out.final_states.empty())
+    require_size(out.final_states.size(),
+                 static_cast<std::size_t>(spec_.envs) * FleetBatch::kTeamFeatures, "final state");
   batch_.step(actions,
-              {out.observations, rewards_, ends_, outcomes_, lengths_, out.final_observations});
+              {out.observations, rewards_, ends_, outcomes_, lengths_, out.final_observations,
+               out.final_states});
   const auto n = static_cast<std::size_t>(spec_.agents);
   for (std::size_t k = 0; k < rewards_.size(); ++k) {
     const Outcome outcome = outcomes_[k / n];

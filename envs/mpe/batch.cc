@@ -136,6 +136,7 @@ void Batch::check_output(const BatchOutput& out) const {
   need(out.truncations.size(), flags, "truncation");
   if (!out.final_observations.empty())
     need(out.final_observations.size(), observation_count(), "final observation");
+  if (!out.final_states.empty()) need(out.final_states.size(), observation_count(), "final state");
 }
 
 void Batch::step(std::span<const int> actions, const BatchOutput& out) {
@@ -185,6 +186,8 @@ void Batch::step_range(int begin, int end, const int* discrete, const float* con
     if (ended) {
       if (!out.final_observations.empty())
         scenario_->observe(worlds_, e, out.final_observations.data() + per_env * k);
+      if (!out.final_states.empty())  // the state: every agent's observation
+        scenario_->observe(worlds_, e, out.final_states.data() + per_env * k);
       begin_episode(e);
     }
     scenario_->observe(worlds_, e, obs);
