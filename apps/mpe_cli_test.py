@@ -255,11 +255,53 @@ class MpeReplay(unittest.TestCase):
             played = json.loads(coral("mpe", "play", "--policy", policy, "--agents", "2",
                                       "--episodes", "50", "--seed", "1", "--json").stdout)
             self.assertEqual(played["mean_return"], line["mean_return"])
-            for args in (["--algo", "qmix"], ["--agents", "0"], ["--steps", "0"]):
+            for args in (["--algo", "qtran"], ["--agents", "0"], ["--steps", "0"]):
                 r = coral("mpe", "train", "--out", os.path.join(tmp, "x"), *args, check=False)
                 self.assertEqual(r.returncode, 2, (args, r.stderr))
             r = coral("mpe", "eval", "--policy", "/no/such.json", check=False)
             self.assertEqual(r.returncode, 2)
+
+    def test_value_based_training_writes_a_greedy_policy_per_group(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            runs = {}
+            for threads in ("1", "2"):
+                out = os.path.join(tmp, "qmix" + threads)
+                summary = json.loads(coral("mpe", "train", "--algo", "qmix", "--agents", "2",
+                                           "--steps", "3000", "--envs", "8", "--batch", "64",
+                                           "--threads", threads, "--seed", "3", "--out", out,
+                                           "--json").stdout)
+                self.assertEqual(summary["env_steps"], 3000)
+                self.assertGreater(summary["updates"], 0)
+                self.assertEqual(summary["policies"], ["policy.json"])
+                with open(os.path.join(out, "metrics.csv")) as f:
+                    rows = f.read().splitlines()
+                self.assertEqual(rows[0], "env_steps,updates,episodes,mean_return,epsilon,loss")
+                document = load(os.path.join(out, "policy.json"))
+                self.assertEqual(document["kind"], "shared-actor")
+                self.assertEqual(document["policy"]["action_rule"], "greedy")
+                self.assertEqual(document["config"]["algo"], "qmix")
+                runs[threads] = (json.dumps(document["policy"]), rows)
+            self.assertEqual(runs["1"], runs["2"])  # the same run whatever --threads
+            line = json.loads(coral("mpe", "eval", "--policy", os.path.join(tmp, "qmix1", "policy.json"),
+                                    "--agents", "2", "--episodes", "20", "--json").stdout)
+            self.assertEqual(line["episodes"], 20)
+            # Two groups: a policy each, of the group's own sizes.
+            out = os.path.join(tmp, "sl")
+            summary = json.loads(coral("mpe", "train", "--algo", "vdn", "--scenario",
+                                       "simple_speaker_listener_v4", "--steps", "1000", "--envs", "4",
+                                       "--out", out, "--json").stdout)
+            self.assertEqual(summary["policies"], ["policy_speaker.json", "policy_listener.json"])
+            speaker = load(os.path.join(out, "policy_speaker.json"))["policy"]
+            self.assertEqual((speaker["observation_size"], speaker["num_actions"]), (3, 3))
+            for args in (["--epochs", "2"], ["--option", "continuous_actions=true"], ["--steps", "0"]):
+                r = coral("mpe", "train", "--algo", "iql", "--out", os.path.join(tmp, "x"), *args,
+                          check=False)
+                self.assertEqual(r.returncode, 2, (args, r.stderr))
+            r = coral("mpe", "train", "--algo", "iql", "--epochs", "2", "--out", tmp, check=False)
+            self.assertIn("--epochs", r.stderr)
+            r = coral("mpe", "train", "--batch", "64", "--out", tmp, check=False)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("--batch", r.stderr)
 
     def test_train_starts_from_its_preset_and_the_command_line_overrides_it(self):
         def learner(*args):

@@ -4,12 +4,6 @@
 
 namespace coral::algos::marl {
 
-namespace {
-
-float sign(float x) { return x > 0 ? 1.0f : x < 0 ? -1.0f : 0.0f; }
-
-}  // namespace
-
 QmixMixer::QmixMixer(int agents, int state_size, int embed, int hyper_embed)
     : agents_(agents),
       embed_(embed),
@@ -19,49 +13,42 @@ QmixMixer::QmixMixer(int agents, int state_size, int embed, int hyper_embed)
       v_({state_size, embed, 1}, policy::Activation::kRelu) {}
 
 void QmixMixer::initialize(core::Rng& rng) {
-  for (DenseNet* net : networks()) net->initialize(rng, 1.0f, 0.1f);
+  for (DenseNet* net : networks()) net->initialize(rng, 1.0f, kOutputGain);
 }
 
 const Eigen::RowVectorXf& QmixMixer::forward(const Eigen::Ref<const Eigen::MatrixXf>& qs,
                                              const Eigen::Ref<const Eigen::MatrixXf>& states) {
-  const Eigen::Index batch = qs.cols(), e = embed_;
+  const Eigen::Index e = embed_;
   qs_ = qs;
   a_ = w1_.forward(states);
-  const Eigen::MatrixXf& b1 = b1_.forward(states);
+  pre_ = b1_.forward(states);
   c_ = w2_.forward(states);
-  const Eigen::MatrixXf& v = v_.forward(states);
-  pre_ = b1;
-  for (Eigen::Index b = 0; b < batch; ++b)
-    for (int i = 0; i < agents_; ++i)
-      for (Eigen::Index k = 0; k < e; ++k) pre_(k, b) += qs(i, b) * std::fabs(a_(i * e + k, b));
+  for (int i = 0; i < agents_; ++i)  // pre += q_i·|W1|_{i,·}, column by column
+    pre_.array() += a_.middleRows(i * e, e).array().abs().rowwise() * qs.row(i).array();
   h_ = pre_.unaryExpr([](float x) { return x > 0 ? x : std::expm1(x); });
-  total_ = v.row(0);
-  for (Eigen::Index b = 0; b < batch; ++b)
-    for (Eigen::Index k = 0; k < e; ++k) total_(b) += h_(k, b) * std::fabs(c_(k, b));
+  total_ = (h_.array() * c_.array().abs()).colwise().sum().matrix() + v_.forward(states).row(0);
   return total_;
 }
 
 void QmixMixer::backward(const Eigen::Ref<const Eigen::RowVectorXf>& g) {
-  const Eigen::Index batch = g.cols(), e = embed_;
+  const Eigen::Index e = embed_;
   v_.backward(g);
-  Eigen::MatrixXf dc(e, batch), dpre(e, batch), da(agents_ * e, batch);
-  for (Eigen::Index b = 0; b < batch; ++b)
-    for (Eigen::Index k = 0; k < e; ++k) {
-      dc(k, b) = g(b) * h_(k, b) * sign(c_(k, b));
-      const float dh = g(b) * std::fabs(c_(k, b));
-      dpre(k, b) = pre_(k, b) > 0 ? dh : dh * std::exp(pre_(k, b));  // ELU′
-    }
-  w2_.backward(dc);
-  b1_.backward(dpre);
-  dq_.setZero(agents_, batch);
-  for (Eigen::Index b = 0; b < batch; ++b)
-    for (int i = 0; i < agents_; ++i)
-      for (Eigen::Index k = 0; k < e; ++k) {
-        const float w = a_(i * e + k, b);
-        da(i * e + k, b) = dpre(k, b) * qs_(i, b) * sign(w);
-        dq_(i, b) += dpre(k, b) * std::fabs(w);
-      }
-  w1_.backward(da);
+  const auto sign = [](float x) { return x > 0 ? 1.0f : x < 0 ? -1.0f : 0.0f; };
+  dc_ = (h_.array() * c_.unaryExpr(sign).array()).rowwise() * g.array();
+  // ∂L/∂pre = g·|w2|·ELU′(pre), ELU′ = 1 above 0, exp(pre) below.
+  dpre_ = (c_.array().abs().rowwise() * g.array()) *
+          pre_.unaryExpr([](float x) { return x > 0 ? 1.0f : std::exp(x); }).array();
+  w2_.backward(dc_);
+  b1_.backward(dpre_);
+  da_.resize(agents_ * e, g.cols());
+  dq_.resize(agents_, g.cols());
+  for (int i = 0; i < agents_; ++i) {
+    const auto w = a_.middleRows(i * e, e).array();
+    da_.middleRows(i * e, e).array() =
+        (dpre_.array() * w.unaryExpr(sign)).rowwise() * qs_.row(i).array();
+    dq_.row(i) = (dpre_.array() * w.abs()).colwise().sum().matrix();
+  }
+  w1_.backward(da_);
 }
 
 void QmixMixer::copy_parameters_from(const QmixMixer& other) {

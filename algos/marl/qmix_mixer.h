@@ -24,8 +24,14 @@ class QmixMixer {
  public:
   QmixMixer(int agents, int state_size, int embed, int hyper_embed);
 
-  /// Orthogonal weights (gain 1), biases 0.
+  /// Orthogonal weights, gain 1 in the hidden layers and kOutputGain in the output layers,
+  /// biases 0. The small output gain keeps the mixer's initial ∂Q_tot/∂q_i near 1 rather than
+  /// hundreds (|W1|·|w2| summed over the embedding, from hypernetworks of ~8-unit-norm hidden
+  /// activations): with gain 1 the mixer amplified the agents' max-over-actions bias until
+  /// Q_tot diverged on simple_spread (measured: loss 391 → 1 930 over 100 000 steps, return
+  /// −71 against random's −26).
   void initialize(core::Rng& rng);
+  static constexpr float kOutputGain = 0.1f;
   int agents() const { return agents_; }
 
   /// Q_tot (B) for the agents' Q values (agents × B) and the states (state_size × B); kept for
@@ -44,7 +50,7 @@ class QmixMixer {
  private:
   int agents_, embed_;
   DenseNet w1_, b1_, w2_, v_;
-  Eigen::MatrixXf qs_, a_, c_, pre_, h_, dq_;
+  Eigen::MatrixXf qs_, a_, c_, pre_, h_, dq_, dc_, dpre_, da_;
   Eigen::RowVectorXf total_;
 };
 

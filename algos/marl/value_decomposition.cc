@@ -142,6 +142,8 @@ class Learner {
       online_.back().initialize(init, std::sqrt(2.0f), 1.0f);
       target_.emplace_back(sizes, policy::Activation::kRelu);
       target_.back().copy_parameters_from(online_.back());
+      acting_.emplace_back(sizes, policy::Activation::kRelu);
+      acting_.back().copy_parameters_from(online_.back());
     }
     if (config.mixer == ValueMixer::kQmix) {
       mixer_ = std::make_unique<QmixMixer>(spec.agents, spec.state_size, config.mixing_embed,
@@ -162,8 +164,8 @@ class Learner {
     const auto stride = static_cast<std::size_t>(spec_.max_actions());
     for (std::size_t g = 0; g < spec_.groups.size(); ++g) {
       const auto& group = spec_.groups[g];
-      gather(obs.data(), group, static_cast<std::size_t>(spec_.envs), inputs_);
-      const Eigen::MatrixXf& q = online_[g].forward(inputs_);
+      gather(obs.data(), group, static_cast<std::size_t>(spec_.envs), acting_inputs_);
+      const Eigen::MatrixXf& q = acting_[g].forward(acting_inputs_);
       for (int e = 0; e < spec_.envs; ++e)
         for (std::size_t j = 0; j < group.agents.size(); ++j) {
           const auto agent = static_cast<std::size_t>(group.agents[j]);
@@ -192,6 +194,7 @@ class Learner {
                                                             : mix_independent();
     for (std::size_t g = 0; g < spec_.groups.size(); ++g) backward_group(g);
     step_optimizer();
+    for (std::size_t g = 0; g < online_.size(); ++g) acting_[g].copy_parameters_from(online_[g]);
     if (++updates_ % config_.target_interval == 0) {
       for (std::size_t g = 0; g < online_.size(); ++g) target_[g].copy_parameters_from(online_[g]);
       if (mixer_) target_mixer_->copy_parameters_from(*mixer_);
@@ -372,13 +375,15 @@ class Learner {
   const rl::BatchSpec& spec_;
   const ValueDecompositionConfig& config_;
   Transitions replay_;
-  std::vector<DenseNet> online_, target_;
+  // acting_: the online networks' copies that choose the actions (E columns where the updates'
+  // have B: each network keeps buffers of one width, so nothing is reallocated per step).
+  std::vector<DenseNet> online_, target_, acting_;
   std::unique_ptr<QmixMixer> mixer_, target_mixer_;
   long long updates_ = 0;
   std::vector<std::size_t> picks_;
   std::vector<int> choice_;
   std::vector<float> rows_;
-  Eigen::MatrixXf inputs_, next_inputs_, q_, q2_, dq_, states_, next_states_, output_gradient_;
+  Eigen::MatrixXf acting_inputs_, inputs_, next_inputs_, q_, q2_, dq_, states_, next_states_, output_gradient_;
 };
 
 // The run's loop state: the batch's buffers and each environment's episode so far.
