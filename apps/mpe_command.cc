@@ -20,9 +20,9 @@
 
 #include "algos/marl/mappo.h"
 #include "algos/marl/presets.h"
-#include "apps/mpe_value_train.h"
 #include "apps/command.h"
 #include "apps/mpe_scenes.h"
+#include "apps/mpe_value_train.h"
 #include "apps/run_folder.h"
 #include "core/error.h"
 #include "core/json.h"
@@ -322,8 +322,8 @@ void run_value_based(const TrainArgs& a) {
   if (ppo_only)
     throw CLI::ValidationError(
         "--critic, --preset, --epochs, --minibatches, --entropy, --time-feature and "
-        "--assigned-landmark are MAPPO's and IPPO's; --algo " + a.algo +
-        " takes --steps, --envs, --lr, --hidden, --batch, --threads and --seed");
+        "--assigned-landmark are MAPPO's and IPPO's; --algo " +
+        a.algo + " takes --steps, --envs, --lr, --hidden, --batch, --threads and --seed");
   ValueTrainArgs v;
   v.algo = a.algo;
   v.scenario = a.scenario;
@@ -343,8 +343,9 @@ void run_value_based(const TrainArgs& a) {
 void run_train(const TrainArgs& a) {
   if (a.algo != "mappo" && a.algo != "ippo") return run_value_based(a);
   if (a.batch)
-    throw CLI::ValidationError("--batch is the value-based learners' (iql, vdn, qmix); PPO's "
-                               "minibatches are --minibatches");
+    throw CLI::ValidationError(
+        "--batch is the value-based learners' (iql, vdn, qmix); PPO's "
+        "minibatches are --minibatches");
   const algos::marl::MappoConfig config = train_config(a);
   const RunFolder folder(a.out);
   folder.write_config("coral mpe train", config.to_json(), "simple_spread_v3",
@@ -515,9 +516,7 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(0.0f, 10.0f));
   train->add_option("--hidden", tr->hidden, "units per hidden layer, default 64")
       ->check(CLI::Range(1, 4096));
-  train
-      ->add_option("--batch", tr->batch,
-                   "iql, vdn, qmix: transitions per minibatch, default 256")
+  train->add_option("--batch", tr->batch, "iql, vdn, qmix: transitions per minibatch, default 256")
       ->check(CLI::Range(1, 1 << 20));
   add_preset_flag(
       *train, "time-feature", tr->time_feature,

@@ -36,9 +36,10 @@ void run_value_train(const ValueTrainArgs& a) {
                       r.episodes, r.mean_return, r.epsilon, r.loss);
         csv += row;
         if (!a.json) {
-          std::printf("%lld steps, %lld updates: mean per-agent return %.2f, ε %.3f, loss %.4f, "
-                      "%.0f s\n",
-                      r.env_steps, r.updates, r.mean_return, r.epsilon, r.loss, r.seconds);
+          std::printf(
+              "%lld steps, %lld updates: mean per-agent return %.2f, ε %.3f, loss %.4f, "
+              "%.0f s\n",
+              r.env_steps, r.updates, r.mean_return, r.epsilon, r.loss, r.seconds);
           std::fflush(stdout);
         }
       });
@@ -59,9 +60,11 @@ void run_value_train(const ValueTrainArgs& a) {
     written.push_back(name);
   }
   const auto& last = result.reports.back();
-  const core::Json summary = {{"env_steps", last.env_steps}, {"updates", last.updates},
+  const core::Json summary = {{"env_steps", last.env_steps},
+                              {"updates", last.updates},
                               {"final_mean_return", last.mean_return},
-                              {"seconds", last.seconds}, {"policies", written}};
+                              {"seconds", last.seconds},
+                              {"policies", written}};
   folder.write_summary(summary);
   if (a.json) {
     std::printf("%s\n", summary.dump().c_str());

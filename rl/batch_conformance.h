@@ -4,8 +4,8 @@
 /// each implementation's tests: a well-formed spec; the same seed gives the same run bit for bit
 /// whatever the thread count, another seed another; flags are 0/1, never both for one agent;
 /// an episode is truncated exactly at the cap and restarts in the same step, its final
-/// observation and state written only where one ended; observations, states and rewards finite; masks
-/// allow at least one action of each agent's own; a bad action or buffer throws core::Error
+/// observation and state written only where one ended; observations, states and rewards finite;
+/// masks allow at least one action of each agent's own; a bad action or buffer throws core::Error
 /// naming it, and the batch steps on as if it had not been given.
 
 #include <cmath>
@@ -133,7 +133,8 @@ inline BatchTrace batch_trace(MultiAgentBatch& batch, std::uint64_t action_seed,
       }
       const auto size = static_cast<std::size_t>(spec.state_size);
       for (const float x : std::span<const float>(buffers.final_states).subspan(e * size, size)) {
-        EXPECT_EQ(std::isnan(x), !ended) << "a final state must be written where, and only where, an episode ended";
+        EXPECT_EQ(std::isnan(x), !ended)
+            << "a final state must be written where, and only where, an episode ended";
         if (ended) trace.numbers.push_back(x);
       }
       if (ended) lengths[e] = 0;

@@ -19,10 +19,11 @@ struct Case {
     core::Rng rng(5);
     mixer.initialize(rng);
     for (DenseNet* net : mixer.networks())  // biases away from 0, so every kink is exercised
-      for (int l = 0; l < static_cast<int>(net->sizes().size()) - 1; ++l)
-        net->bias(l).setRandom();
+      for (int l = 0; l < static_cast<int>(net->sizes().size()) - 1; ++l) net->bias(l).setRandom();
   }
-  double loss() { return static_cast<double>((mixer.forward(qs, states).array() * c.array()).sum()); }
+  double loss() {
+    return static_cast<double>((mixer.forward(qs, states).array() * c.array()).sum());
+  }
 };
 
 TEST(QmixMixer, GradientsMatchFiniteDifferences) {

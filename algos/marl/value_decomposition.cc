@@ -40,8 +40,7 @@ void ValueDecompositionConfig::validate() const {
   need(epsilon_steps >= 1, "epsilon_steps", "must be at least 1");
   need(target_interval >= 1, "target_interval", "must be at least 1");
   need(hidden >= 1 && layers >= 1, "hidden and layers", "must be at least 1");
-  need(mixing_embed >= 1 && hyper_embed >= 1, "mixing_embed and hyper_embed",
-       "must be at least 1");
+  need(mixing_embed >= 1 && hyper_embed >= 1, "mixing_embed and hyper_embed", "must be at least 1");
   need(report_every >= 1, "report_every", "must be at least 1");
 }
 
@@ -136,8 +135,8 @@ class Learner {
     replay_.standardize = config.standardize_rewards;
     core::Rng init = core::Rng::stream(config.seed, "value.init");
     for (const auto& g : spec.groups) {
-      const auto sizes = hidden_layer_sizes(g.observation_size, config.hidden, config.layers,
-                                            g.actions);
+      const auto sizes =
+          hidden_layer_sizes(g.observation_size, config.hidden, config.layers, g.actions);
       online_.emplace_back(sizes, policy::Activation::kRelu);
       online_.back().initialize(init, std::sqrt(2.0f), 1.0f);
       target_.emplace_back(sizes, policy::Activation::kRelu);
@@ -149,8 +148,8 @@ class Learner {
       mixer_ = std::make_unique<QmixMixer>(spec.agents, spec.state_size, config.mixing_embed,
                                            config.hyper_embed);
       mixer_->initialize(init);
-      target_mixer_ = std::make_unique<QmixMixer>(spec.agents, spec.state_size,
-                                                  config.mixing_embed, config.hyper_embed);
+      target_mixer_ = std::make_unique<QmixMixer>(spec.agents, spec.state_size, config.mixing_embed,
+                                                  config.hyper_embed);
       target_mixer_->copy_parameters_from(*mixer_);
     }
   }
@@ -171,10 +170,11 @@ class Learner {
           const auto agent = static_cast<std::size_t>(group.agents[j]);
           const std::size_t k = static_cast<std::size_t>(e) * n + agent;
           const std::uint8_t* mask = masks.data() + k * stride;
-          const auto col = static_cast<Eigen::Index>(static_cast<std::size_t>(e) * group.agents.size() + j);
+          const auto col =
+              static_cast<Eigen::Index>(static_cast<std::size_t>(e) * group.agents.size() + j);
           const double u = rng.uniform();
-          actions[k] = u < epsilon ? random_allowed(mask, group.actions, rng)
-                                   : best_allowed(q, col, mask);
+          actions[k] =
+              u < epsilon ? random_allowed(mask, group.actions, rng) : best_allowed(q, col, mask);
         }
     }
   }
@@ -189,7 +189,7 @@ class Learner {
     q_.resize(n, static_cast<Eigen::Index>(b));
     q2_.resize(n, static_cast<Eigen::Index>(b));
     for (std::size_t g = 0; g < spec_.groups.size(); ++g) evaluate_group(g);
-    const double loss = config_.mixer == ValueMixer::kQmix ? mix_qmix()
+    const double loss = config_.mixer == ValueMixer::kQmix  ? mix_qmix()
                         : config_.mixer == ValueMixer::kSum ? mix_sum()
                                                             : mix_independent();
     for (std::size_t g = 0; g < spec_.groups.size(); ++g) backward_group(g);
@@ -231,8 +231,10 @@ class Learner {
     for (std::size_t r = 0; r < rows; ++r)
       for (std::size_t j = 0; j < m; ++j) {
         const float* src = rows_data + r * per_row +
-                           static_cast<std::size_t>(spec_.observation_offset[static_cast<std::size_t>(group.agents[j])]);
-        std::copy_n(src, group.observation_size, out.col(static_cast<Eigen::Index>(r * m + j)).data());
+                           static_cast<std::size_t>(
+                               spec_.observation_offset[static_cast<std::size_t>(group.agents[j])]);
+        std::copy_n(src, group.observation_size,
+                    out.col(static_cast<Eigen::Index>(r * m + j)).data());
       }
   }
 
@@ -274,7 +276,8 @@ class Learner {
       for (std::size_t j = 0; j < m; ++j) {
         const auto agent = static_cast<std::size_t>(group.agents[j]);
         const int a = replay_.a[picks_[k] * replay_.agents + agent];
-        q_(group.agents[j], static_cast<Eigen::Index>(k)) = q(a, static_cast<Eigen::Index>(k * m + j));
+        q_(group.agents[j], static_cast<Eigen::Index>(k)) =
+            q(a, static_cast<Eigen::Index>(k * m + j));
       }
     // forward(inputs_) stays this group's online network's last pass: backward_group's.
   }
@@ -282,7 +285,8 @@ class Learner {
   // The team's numbers of pick k: mean reward, whether the episode terminated.
   double team_reward(std::size_t k) const {
     double sum = 0;
-    for (std::size_t i = 0; i < replay_.agents; ++i) sum += replay_.reward(picks_[k] * replay_.agents + i);
+    for (std::size_t i = 0; i < replay_.agents; ++i)
+      sum += replay_.reward(picks_[k] * replay_.agents + i);
     return sum / static_cast<double>(replay_.agents);
   }
   bool team_terminated(std::size_t k) const {
@@ -298,8 +302,10 @@ class Learner {
     const double scale = 2.0 / static_cast<double>(q_.rows() * b);
     for (Eigen::Index k = 0; k < b; ++k)
       for (Eigen::Index i = 0; i < q_.rows(); ++i) {
-        const std::size_t t = picks_[static_cast<std::size_t>(k)] * replay_.agents + static_cast<std::size_t>(i);
-        const double y = replay_.reward(t) + config_.gamma * (replay_.terminated[t] ? 0.0 : q2_(i, k));
+        const std::size_t t =
+            picks_[static_cast<std::size_t>(k)] * replay_.agents + static_cast<std::size_t>(i);
+        const double y =
+            replay_.reward(t) + config_.gamma * (replay_.terminated[t] ? 0.0 : q2_(i, k));
         const double d = q_(i, k) - y;
         loss += d * d;
         dq_(i, k) = static_cast<float>(scale * d);
@@ -314,7 +320,8 @@ class Learner {
     for (Eigen::Index k = 0; k < b; ++k) {
       const auto pick = static_cast<std::size_t>(k);
       const double next = team_terminated(pick) ? 0.0 : static_cast<double>(q2_.col(k).sum());
-      const double d = static_cast<double>(q_.col(k).sum()) - (team_reward(pick) + config_.gamma * next);
+      const double d =
+          static_cast<double>(q_.col(k).sum()) - (team_reward(pick) + config_.gamma * next);
       loss += d * d;
       dq_.col(k).setConstant(static_cast<float>(2.0 * d / static_cast<double>(b)));
     }
@@ -383,7 +390,8 @@ class Learner {
   std::vector<std::size_t> picks_;
   std::vector<int> choice_;
   std::vector<float> rows_;
-  Eigen::MatrixXf acting_inputs_, inputs_, next_inputs_, q_, q2_, dq_, states_, next_states_, output_gradient_;
+  Eigen::MatrixXf acting_inputs_, inputs_, next_inputs_, q_, q2_, dq_, states_, next_states_,
+      output_gradient_;
 };
 
 // The run's loop state: the batch's buffers and each environment's episode so far.
@@ -466,7 +474,8 @@ ValueDecompositionResult train_value_decomposition(
     pending.updates = learner.updates();
     pending.mean_return = pending.episodes > 0 ? return_sum / pending.episodes : 0.0;
     pending.loss = losses > 0 ? loss_sum / static_cast<double>(losses) : 0.0;
-    pending.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    pending.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     result.reports.push_back(pending);
     if (on_report) on_report(pending);
     pending = ValueReport{};
@@ -474,7 +483,8 @@ ValueDecompositionResult train_value_decomposition(
     losses = 0;
   };
   while (steps < config.env_steps) {
-    const double progress = std::min(1.0, static_cast<double>(steps) / static_cast<double>(config.epsilon_steps));
+    const double progress =
+        std::min(1.0, static_cast<double>(steps) / static_cast<double>(config.epsilon_steps));
     pending.epsilon = config.epsilon_start + (config.epsilon_end - config.epsilon_start) * progress;
     learner.act(run.buffers.observations, run.masks, pending.epsilon, explore, run.actions);
     // The step writes the next observations beside the current ones, which the replay keeps.

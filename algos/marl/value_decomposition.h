@@ -21,9 +21,9 @@
 /// Targets: y = r + γ·(1 − terminated)·Q′(o′, a′), double Q (van Hasselt et al. 2016): the online
 /// networks choose a′ among the allowed actions, the target networks value it; the step cap ends
 /// the return like a termination unless `bootstrap_truncation` (then the final observation
-/// bootstraps it: Pardo et al. 2018, "Time Limits in Reinforcement Learning"); the target networks are copies refreshed every `target_interval`
-/// updates. Loss: the mean squared TD error; Adam; the gradient's norm over every network
-/// together clipped to `max_grad_norm`.
+/// bootstraps it: Pardo et al. 2018, "Time Limits in Reinforcement Learning"); the target networks
+/// are copies refreshed every `target_interval` updates. Loss: the mean squared TD error; Adam; the
+/// gradient's norm over every network together clipped to `max_grad_norm`.
 ///
 /// Exploration: ε-greedy over each agent's allowed actions (the batch's masks), ε linear from
 /// `epsilon_start` to `epsilon_end` over `epsilon_steps` environment steps. Replay: the last
@@ -93,11 +93,11 @@ struct ValueDecompositionConfig {
 struct ValueReport {
   long long env_steps = 0;
   long long updates = 0;
-  int episodes = 0;          ///< episodes that ended since the last report
-  double mean_return = 0;    ///< per agent per episode, of those (ε-greedy behaviour)
+  int episodes = 0;        ///< episodes that ended since the last report
+  double mean_return = 0;  ///< per agent per episode, of those (ε-greedy behaviour)
   double epsilon = 0;
-  double loss = 0;           ///< mean TD loss of the updates since the last report
-  double seconds = 0;        ///< wall time so far
+  double loss = 0;     ///< mean TD loss of the updates since the last report
+  double seconds = 0;  ///< wall time so far
 };
 
 struct ValueDecompositionResult {

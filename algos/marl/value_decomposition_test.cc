@@ -131,7 +131,7 @@ double greedy_return(const std::shared_ptr<const envs::mpe::Scenario>& s,
   return total / (spec.envs * spec.agents);
 }
 
-TEST(ValueDecomposition, ShortRunsLearnBeyondChance) {
+TEST(ValueDecomposition, EachShortRunLearnsBeyondChance) {
   const auto simple = scenario("simple_v3");
   auto iql = train_value_decomposition(*std::make_unique<envs::mpe::Batch>(simple, 8, 1),
                                        small(ValueMixer::kIndependent, 30'000));
@@ -145,7 +145,8 @@ TEST(ValueDecomposition, ShortRunsLearnBeyondChance) {
     envs::mpe::Batch batch(spread, 8, 1);
     auto result = train_value_decomposition(batch, small(mixer, 40'000));
     const double learned = greedy_return(spread, &result.actors, 200);
-    EXPECT_GT(learned, random_spread + 3) << value_mixer_name(mixer) << ", random " << random_spread;
+    EXPECT_GT(learned, random_spread + 3)
+        << value_mixer_name(mixer) << ", random " << random_spread;
   }
 }
 

@@ -94,8 +94,7 @@ void CoverageBatch::step(std::span<const int> actions, const rl::BatchStep& out)
                  "final observation");
   const auto state_size = static_cast<std::size_t>(spec_.state_size);
   if (!out.final_states.empty())
-    require_size(out.final_states.size(), worlds_.size() * state_size, config_.name,
-                 "final state");
+    require_size(out.final_states.size(), worlds_.size() * state_size, config_.name, "final state");
   for (std::size_t k = 0; k < flags; ++k)
     if (actions[k] < 0 || actions[k] >= kActions)
       throw core::Error(config_.name + ": action " + std::to_string(actions[k]) + " of agent " +
@@ -111,8 +110,7 @@ void CoverageBatch::step(std::span<const int> actions, const rl::BatchStep& out)
     }
     if (ended && !out.final_observations.empty())
       observe(static_cast<int>(e), out.final_observations.data() + per_env * e);
-    if (ended && !out.final_states.empty())
-      state_of(e, out.final_states.data() + state_size * e);
+    if (ended && !out.final_states.empty()) state_of(e, out.final_states.data() + state_size * e);
     if (ended) worlds_[e].reset();
     observe(static_cast<int>(e), out.observations.data() + per_env * e);
   }

@@ -60,9 +60,8 @@ void FleetAgents::step(std::span<const int> actions, const rl::BatchStep& out) {
   if (!out.final_states.empty())
     require_size(out.final_states.size(),
                  static_cast<std::size_t>(spec_.envs) * FleetBatch::kTeamFeatures, "final state");
-  batch_.step(actions,
-              {out.observations, rewards_, ends_, outcomes_, lengths_, out.final_observations,
-               out.final_states});
+  batch_.step(actions, {out.observations, rewards_, ends_, outcomes_, lengths_,
+                        out.final_observations, out.final_states});
   const auto n = static_cast<std::size_t>(spec_.agents);
   for (std::size_t k = 0; k < rewards_.size(); ++k) {
     const Outcome outcome = outcomes_[k / n];
