@@ -19,20 +19,26 @@ double loss(DenseNet& net, const Eigen::MatrixXf& x, const Eigen::MatrixXf& c) {
 }
 
 // OpenBLAS's pthread build starts worker threads when it loads; dense_net.cc stops them before
-// main, so a process that links the learners runs no thread of its own but the main one (no test
-// of this binary leaves a thread behind: their pools join when they end) — also after a product.
+// main, so a process that links the learners runs no thread of its own but the main one (ctest
+// runs each test in a process of its own) — also after a product. ThreadSanitizer adds one: its
+// background thread, started by the first thread created (OpenBLAS's, at load).
+#if defined(__SANITIZE_THREAD__)
+constexpr long kRuntimeThreads = 1;
+#else
+constexpr long kRuntimeThreads = 0;
+#endif
 TEST(DenseNet, OpenBlasRunsNoThreadOfItsOwn) {
   const auto threads = [] {
     return std::distance(std::filesystem::directory_iterator("/proc/self/task"),
                          std::filesystem::directory_iterator{});
   };
-  EXPECT_EQ(threads(), 1);
+  EXPECT_EQ(threads(), 1 + kRuntimeThreads);
   DenseNet net({64, 256, 64}, policy::Activation::kRelu);
   core::Rng rng(1);
   net.initialize(rng, 1.0f, 1.0f);
   const Eigen::MatrixXf x = Eigen::MatrixXf::Ones(64, 512);
   EXPECT_TRUE(std::isfinite(net.forward(x).sum()));
-  EXPECT_EQ(threads(), 1);
+  EXPECT_EQ(threads(), 1 + kRuntimeThreads);
 }
 
 TEST(DenseNet, GradientsMatchFiniteDifferences) {
