@@ -293,6 +293,24 @@ class MpeReplay(unittest.TestCase):
             self.assertEqual(summary["policies"], ["policy_speaker.json", "policy_listener.json"])
             speaker = load(os.path.join(out, "policy_speaker.json"))["policy"]
             self.assertEqual((speaker["observation_size"], speaker["num_actions"]), (3, 3))
+            # Each role its own policy, as eval and play take them (repeated or comma-separated).
+            given = ["--policy", "speaker=" + os.path.join(out, "policy_speaker.json"),
+                     "--policy", "listener=" + os.path.join(out, "policy_listener.json")]
+            line = json.loads(coral("mpe", "eval", "--scenario", "simple_speaker_listener_v4", *given,
+                                    "--episodes", "10", "--json").stdout)
+            self.assertEqual(sorted(line["returns"]), ["listener", "speaker"])
+            joined = ",".join(given[1::2])
+            again = json.loads(coral("mpe", "play", "--scenario", "simple_speaker_listener_v4",
+                                     "--policy", joined, "--episodes", "10", "--json").stdout)
+            self.assertEqual(again["returns"], line["returns"])
+            r = coral("mpe", "eval", "--scenario", "simple_speaker_listener_v4", *given[:2],
+                      "--episodes", "2", check=False)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("no policy for listener", r.stderr)
+            r = coral("mpe", "eval", "--scenario", "simple_speaker_listener_v4", "--policy",
+                      os.path.join(out, "policy_speaker.json"), "--episodes", "2", check=False)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("listener_0", r.stderr)
             for args in (["--epochs", "2"], ["--option", "continuous_actions=true"], ["--steps", "0"]):
                 r = coral("mpe", "train", "--algo", "iql", "--out", os.path.join(tmp, "x"), *args,
                           check=False)

@@ -57,12 +57,19 @@ struct PlayArgs {
   ScenarioArgs scenario;
   std::optional<int> agents;
   std::string policy = "random";
+  std::vector<std::string> policies;  ///< --policy's entries (policy: them joined by commas)
   int episodes = 1000;
   std::uint64_t seed = 0;
   bool json = false;
   std::string gif, png;    // the first episode drawn
   bool file_only = false;  // eval: --policy is a file even when it is named like a built-in
 };
+
+std::string join_policies(const std::vector<std::string>& policies) {
+  std::string out;
+  for (const auto& p : policies) out += (out.empty() ? "" : ",") + p;
+  return out;
+}
 
 // The first episode of a play as viz draws it.
 viz::ParticleEpisode episode_picture(const envs::mpe::EpisodeTrace& trace, const PlayArgs& a,
@@ -160,6 +167,8 @@ void run_spread_play(const PlayArgs& a, const envs::mpe::SpreadConfig& config) {
 // random, noop, scripted (every agent) or scripted:ROLE+ROLE (those roles, the others random).
 envs::mpe::DiscretePolicy scene_policy(const PlayArgs& a, const envs::mpe::Scenario& scenario,
                                        core::Rng& rng) {
+  if (a.file_only || names_group_policies(a.policies) || std::filesystem::is_regular_file(a.policy))
+    return group_policy(scenario, a.policies, rng);
   try {
     if (a.policy == "random") return envs::mpe::random_policy(rng);
     if (a.policy == "noop") return envs::mpe::noop_policy();
@@ -218,7 +227,8 @@ void run_play(const PlayArgs& a) {
     throw CLI::ValidationError(
         "--option continuous_actions=true: coral mpe play drives discrete "
         "actions; continuous ones are for replay, bench and Python");
-  if (const auto* spread = dynamic_cast<const envs::mpe::SpreadScenario*>(scenario.get())) {
+  const auto* spread = dynamic_cast<const envs::mpe::SpreadScenario*>(scenario.get());
+  if (spread != nullptr && !names_group_policies(a.policies)) {
     run_spread_play(a, spread->config());
   } else {
     run_scene_play(a, scenario);
@@ -408,20 +418,24 @@ void setup_mpe(CLI::App& root) {
   play->add_option("--agents", p->agents,
                    "the scenario's N (simple_spread: agents and landmarks, default 3)")
       ->check(CLI::Range(1, 1000));
-  play->add_option("--policy", p->policy,
+  play->add_option("--policy", p->policies,
                    "random (uniform actions), noop, scripted (the scenario's hand-written "
                    "baseline, envs/mpe/scripted.h; simple_spread's is assignment), "
                    "scripted:ROLE[+ROLE] (those roles scripted, the others random), assignment "
                    "(MPE.md's centralized baseline for simple_spread: Hungarian assignment at the "
-                   "reset, 3-step lookahead), or a shared-actor policy file (simple_spread)")
+                   "reset, 3-step lookahead), a shared-actor policy file every agent runs, or "
+                   "ROLE=FILE for each role (repeatable, or comma-separated)")
+      ->delimiter(',')
       ->check([](const std::string& p) {
         const bool named = p == "random" || p == "noop" || p == "assignment" || p == "scripted" ||
                            p.starts_with("scripted:");
-        return named || std::filesystem::is_regular_file(p)
+        const auto eq = p.find('=');
+        const std::string file = eq == std::string::npos ? p : p.substr(eq + 1);
+        return named || std::filesystem::is_regular_file(file)
                    ? std::string()
                    : "--policy " + p +
-                         ": not random, noop, scripted, scripted:ROLE, assignment "
-                         "or a policy file";
+                         ": not random, noop, scripted, scripted:ROLE, assignment, "
+                         "a policy file or ROLE=FILE";
       });
   play->add_option("--episodes", p->episodes, "episodes, default 1000")
       ->check(CLI::Range(1, 100000000));
@@ -436,7 +450,14 @@ void setup_mpe(CLI::App& root) {
         const auto ext = viz::lower_extension(path);
         return ext == ".png" || ext == ".svg" ? std::string() : "--png wants a .png or .svg file";
       });
-  play->callback([p] { run_play(*p); });
+  play->callback([p] {
+    if (p->policies.empty()) {
+      p->policies = {p->policy};
+    } else {
+      p->policy = join_policies(p->policies);
+    }
+    run_play(*p);
+  });
 
   auto b = std::make_shared<BenchArgs>();
   CLI::App* bench = mpe.add_subcommand(
@@ -462,9 +483,17 @@ void setup_mpe(CLI::App& root) {
   ev->file_only = true;
   CLI::App* eval = mpe.add_subcommand(
       "eval", "a trained shared actor, every agent on its own observation (decentralized)");
-  eval->add_option("--policy", ev->policy, "the policy file (DIR/policy.json of mpe train)")
+  eval->add_option("--policy", ev->policies,
+                   "the policy file (DIR/policy.json of mpe train), or ROLE=FILE for each role "
+                   "(DIR/policy_ROLE.json; repeatable, or comma-separated)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->delimiter(',')
+      ->check([](const std::string& p) {
+        const auto eq = p.find('=');
+        const std::string file = eq == std::string::npos ? p : p.substr(eq + 1);
+        return std::filesystem::is_regular_file(file) ? std::string()
+                                                      : "--policy " + p + ": no such file " + file;
+      });
   add_scenario_options(*eval, ev->scenario);
   eval->add_option("--agents", ev->agents, "agents (and landmarks), default 3")
       ->check(CLI::Range(1, 1000));
@@ -472,7 +501,10 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(1, 100000000));
   eval->add_option("--seed", ev->seed, "seed of the resets, default 0");
   eval->add_flag("--json", ev->json, "print one JSON line");
-  eval->callback([ev] { run_play(*ev); });
+  eval->callback([ev] {
+    ev->policy = join_policies(ev->policies);
+    run_play(*ev);
+  });
 
   auto tr = std::make_shared<TrainArgs>();
   CLI::App* train = mpe.add_subcommand(

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "core/error.h"
 #include "envs/mpe/options.h"
 #include "envs/mpe/registry.h"
+#include "policy/shared_actor_file.h"
 
 namespace coral::apps {
 
@@ -49,6 +51,82 @@ std::shared_ptr<const mpe::Scenario> make_scenario(const ScenarioArgs& args,
   } catch (const core::Error& e) {
     throw CLI::ValidationError(e.what());
   }
+}
+
+bool names_group_policies(const std::vector<std::string>& policies) {
+  return policies.size() > 1 ||
+         (policies.size() == 1 && policies[0].find('=') != std::string::npos);
+}
+
+namespace {
+
+// The file's actor, checked against the agents of `role` (their observation and actions).
+std::shared_ptr<policy::SharedActorPolicy> role_actor(const mpe::Scenario& scenario,
+                                                      const std::string& role,
+                                                      const std::string& path) {
+  const auto document = policy::read_policy_file(path);
+  auto actor = std::make_shared<policy::SharedActorPolicy>(policy::read_shared_actor(document));
+  const mpe::ActionLayout layout = mpe::action_layout(scenario.world());
+  for (int i = 0; i < scenario.agents(); ++i) {
+    if (!role.empty() && mpe::role(scenario.agent_name(i)) != role) continue;
+    const int obs = scenario.observation_size(i),
+              actions = layout.discrete[static_cast<std::size_t>(i)];
+    if (actor->observation_size() != obs || actor->num_actions() != actions)
+      throw core::Error(path + ": policy.observation_size is " +
+                            std::to_string(actor->observation_size()) + " and num_actions " +
+                            std::to_string(actor->num_actions()) + "; " + scenario.agent_name(i) +
+                            " of " + scenario.name() + " observes " + std::to_string(obs) +
+                            " numbers and has " + std::to_string(actions) + " actions",
+                        "give each role the policy trained for it (ROLE=FILE)");
+  }
+  return actor;
+}
+
+}  // namespace
+
+mpe::DiscretePolicy group_policy(const mpe::Scenario& scenario,
+                                 const std::vector<std::string>& policies, core::Rng& rng) {
+  const int n = scenario.agents();
+  std::vector<std::shared_ptr<policy::SharedActorPolicy>> of_agent(static_cast<std::size_t>(n));
+  if (!names_group_policies(policies)) {
+    of_agent.assign(of_agent.size(), role_actor(scenario, "", policies.at(0)));
+  } else {
+    for (const auto& entry : policies) {
+      const auto eq = entry.find('=');
+      if (eq == std::string::npos)
+        throw core::Error("--policy " + entry + ": with several policies each is ROLE=FILE");
+      const std::string role = entry.substr(0, eq);
+      const auto actor = role_actor(scenario, role, entry.substr(eq + 1));
+      bool found = false;
+      for (int i = 0; i < n; ++i)
+        if (mpe::role(scenario.agent_name(i)) == role) {
+          of_agent[static_cast<std::size_t>(i)] = actor;
+          found = true;
+        }
+      if (!found)
+        throw core::Error("--policy " + entry + ": " + scenario.name() + " has no role " + role);
+    }
+    std::set<std::string> missing;
+    for (int i = 0; i < n; ++i)
+      if (!of_agent[static_cast<std::size_t>(i)]) missing.insert(mpe::role(scenario.agent_name(i)));
+    if (!missing.empty()) {
+      std::string list;
+      for (const auto& r : missing) list += (list.empty() ? "" : ", ") + r;
+      throw core::Error("--policy: no policy for " + list, "give ROLE=FILE for every role");
+    }
+  }
+  std::vector<int> offsets;
+  for (int i = 0; i <= n; ++i) offsets.push_back(scenario.observation_offset(i));
+  auto obs = std::make_shared<std::vector<float>>(static_cast<std::size_t>(offsets.back()));
+  return [of_agent, offsets, obs, &rng](const mpe::Env& env, std::span<int> actions) {
+    env.observe_all(*obs);  // every agent's at once, then each acts on its own
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      const auto begin = static_cast<std::size_t>(offsets[i]);
+      actions[i] = of_agent[i]->act(std::span<const float>(*obs).subspan(
+                                        begin, static_cast<std::size_t>(offsets[i + 1]) - begin),
+                                    rng);
+    }
+  };
 }
 
 namespace {

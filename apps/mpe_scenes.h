@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/json.h"
+#include "core/rng.h"
 #include "envs/mpe/play.h"
 #include "envs/mpe/scenario.h"
 #include "viz/particles.h"
@@ -35,6 +36,18 @@ core::Json scenario_options(const ScenarioArgs& args, std::optional<int> agents)
 /// throws CLI::ValidationError (exit 2) naming a wrong scenario or option and the accepted ones.
 std::shared_ptr<const envs::mpe::Scenario> make_scenario(const ScenarioArgs& args,
                                                          std::optional<int> agents);
+
+/// Whether `--policy` names trained policies for groups of agents: several entries, or
+/// ROLE=FILE.
+bool names_group_policies(const std::vector<std::string>& policies);
+
+/// Every agent runs a shared-actor policy file on its own observation (decentralized): `FILE`
+/// for every agent, or ROLE=FILE for each role of the scenario (agent names without their
+/// index: adversary, agent, speaker, …; as `coral mpe train --algo iql|vdn|qmix` writes
+/// policy_ROLE.json). Throws core::Error naming the file, the role and the sizes when a policy
+/// does not fit its agents, and the roles still to give when one is missing.
+envs::mpe::DiscretePolicy group_policy(const envs::mpe::Scenario& scenario,
+                                       const std::vector<std::string>& policies, core::Rng& rng);
 
 /// The first episode of a play as viz draws it.
 viz::ParticleEpisode scene_picture(const envs::mpe::SceneTrace& trace,
