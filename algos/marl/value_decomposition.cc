@@ -152,6 +152,9 @@ class Learner {
                                                   config.hyper_embed);
       target_mixer_->copy_parameters_from(*mixer_);
     }
+    for (auto& net : online_) trained_.push_back(&net);
+    if (mixer_)
+      for (DenseNet* net : mixer_->networks()) trained_.push_back(net);
   }
 
   Transitions& replay() { return replay_; }
@@ -163,7 +166,9 @@ class Learner {
     const auto stride = static_cast<std::size_t>(spec_.max_actions());
     for (std::size_t g = 0; g < spec_.groups.size(); ++g) {
       const auto& group = spec_.groups[g];
-      gather(obs.data(), group, static_cast<std::size_t>(spec_.envs), acting_inputs_);
+      const auto per_env = static_cast<std::size_t>(spec_.observation_total());
+      gather([&obs, per_env](std::size_t e) { return obs.data() + e * per_env; }, group,
+             static_cast<std::size_t>(spec_.envs), acting_inputs_);
       const Eigen::MatrixXf& q = acting_[g].forward(acting_inputs_);
       for (int e = 0; e < spec_.envs; ++e)
         for (std::size_t j = 0; j < group.agents.size(); ++j) {
@@ -221,28 +226,35 @@ class Learner {
     return 0;
   }
 
-  // The group's agents' observations of `rows` rows of [row][observation_total] into columns
-  // (row-major: row r, the group's j-th agent at column r·m + j).
-  void gather(const float* rows_data, const rl::AgentGroup& group, std::size_t rows,
-              Eigen::MatrixXf& out) const {
+  // The group's agents' observations of `rows` rows ([observation_total] numbers each, row r at
+  // row(r)) into columns (row r, the group's j-th agent at column r·m + j).
+  template <class Row>
+  void gather(Row row, const rl::AgentGroup& group, std::size_t rows, Eigen::MatrixXf& out) const {
     const auto m = group.agents.size();
-    const auto per_row = static_cast<std::size_t>(spec_.observation_total());
     out.resize(group.observation_size, static_cast<Eigen::Index>(rows * m));
     for (std::size_t r = 0; r < rows; ++r)
       for (std::size_t j = 0; j < m; ++j) {
-        const float* src = rows_data + r * per_row +
-                           static_cast<std::size_t>(
-                               spec_.observation_offset[static_cast<std::size_t>(group.agents[j])]);
+        const float* src =
+            row(r) + spec_.observation_offset[static_cast<std::size_t>(group.agents[j])];
         std::copy_n(src, group.observation_size,
                     out.col(static_cast<Eigen::Index>(r * m + j)).data());
       }
   }
 
-  // The minibatch's rows of a [slot][width] array, in pick order.
-  void rows_of(const std::vector<float>& source, std::size_t width, std::vector<float>& out) const {
-    out.resize(picks_.size() * width);
+  // The minibatch's observations before (o) or after (o2) its steps, as gather's rows.
+  auto picked(const std::vector<float>& observations) const {
+    return [this, &observations](std::size_t k) {
+      return observations.data() + picks_[k] * replay_.obs;
+    };
+  }
+
+  // The minibatch's rows of a [slot][width] array as the columns of `out`, in pick order.
+  void picked_columns(const std::vector<float>& source, std::size_t width,
+                      Eigen::MatrixXf& out) const {
+    out.resize(static_cast<Eigen::Index>(width), static_cast<Eigen::Index>(picks_.size()));
     for (std::size_t k = 0; k < picks_.size(); ++k)
-      std::copy_n(source.data() + picks_[k] * width, width, out.data() + k * width);
+      std::copy_n(source.data() + picks_[k] * width, width,
+                  out.col(static_cast<Eigen::Index>(k)).data());
   }
 
   // Group g's chosen Q (q_) and the target's value of the next step (q2_) for the minibatch.
@@ -250,8 +262,7 @@ class Learner {
     const auto& group = spec_.groups[g];
     const auto m = group.agents.size();
     const auto stride = static_cast<std::size_t>(spec_.max_actions());
-    rows_of(replay_.o2, replay_.obs, rows_);
-    gather(rows_.data(), group, picks_.size(), next_inputs_);
+    gather(picked(replay_.o2), group, picks_.size(), next_inputs_);
     const Eigen::MatrixXf& online_next = online_[g].forward(next_inputs_);
     choice_.resize(picks_.size() * m);
     for (std::size_t k = 0; k < picks_.size(); ++k)
@@ -269,8 +280,7 @@ class Learner {
         const int a = config_.double_q ? choice_[k * m + j] : best_allowed(target_next, col, mask);
         q2_(group.agents[j], static_cast<Eigen::Index>(k)) = target_next(a, col);
       }
-    rows_of(replay_.o, replay_.obs, rows_);
-    gather(rows_.data(), group, picks_.size(), inputs_);
+    gather(picked(replay_.o), group, picks_.size(), inputs_);
     const Eigen::MatrixXf& q = online_[g].forward(inputs_);
     for (std::size_t k = 0; k < picks_.size(); ++k)
       for (std::size_t j = 0; j < m; ++j) {
@@ -330,13 +340,13 @@ class Learner {
 
   double mix_qmix() {
     const auto b = static_cast<Eigen::Index>(picks_.size());
-    rows_of(replay_.s2, replay_.state, rows_);
-    next_states_ = Eigen::Map<const Eigen::MatrixXf>(rows_.data(), spec_.state_size, b);
-    const Eigen::RowVectorXf next = target_mixer_->forward(q2_, next_states_);
-    rows_of(replay_.s, replay_.state, rows_);
-    states_ = Eigen::Map<const Eigen::MatrixXf>(rows_.data(), spec_.state_size, b);
+    picked_columns(replay_.s2, replay_.state, next_states_);
+    next_total_ = target_mixer_->forward(q2_, next_states_);
+    const Eigen::RowVectorXf& next = next_total_;
+    picked_columns(replay_.s, replay_.state, states_);
     const Eigen::RowVectorXf& total = mixer_->forward(q_, states_);
-    Eigen::RowVectorXf g(b);
+    Eigen::RowVectorXf& g = total_gradient_;
+    g.resize(b);
     double loss = 0;
     for (Eigen::Index k = 0; k < b; ++k) {
       const auto pick = static_cast<std::size_t>(k);
@@ -366,17 +376,13 @@ class Learner {
   }
 
   void step_optimizer() {
-    std::vector<DenseNet*> nets;
-    for (auto& net : online_) nets.push_back(&net);
-    if (mixer_)
-      for (DenseNet* net : mixer_->networks()) nets.push_back(net);
     double squares = 0;
-    for (const DenseNet* net : nets) {
+    for (const DenseNet* net : trained_) {
       const double norm = net->gradient_norm();
       squares += norm * norm;
     }
     const float scale = clip_scale(static_cast<float>(std::sqrt(squares)), config_.max_grad_norm);
-    for (DenseNet* net : nets) net->scaled_adam_step(config_.lr, scale);
+    for (DenseNet* net : trained_) net->scaled_adam_step(config_.lr, scale);
   }
 
   const rl::BatchSpec& spec_;
@@ -389,9 +395,10 @@ class Learner {
   long long updates_ = 0;
   std::vector<std::size_t> picks_;
   std::vector<int> choice_;
-  std::vector<float> rows_;
+  std::vector<DenseNet*> trained_;  // every network the optimizer steps, clipped together
   Eigen::MatrixXf acting_inputs_, inputs_, next_inputs_, q_, q2_, dq_, states_, next_states_,
       output_gradient_;
+  Eigen::RowVectorXf next_total_, total_gradient_;
 };
 
 // The run's loop state: the batch's buffers and each environment's episode so far.
