@@ -22,7 +22,7 @@
 #include "algos/marl/presets.h"
 #include "apps/command.h"
 #include "apps/mpe_scenes.h"
-#include "apps/mpe_value_train.h"
+#include "apps/mpe_train.h"
 #include "apps/run_folder.h"
 #include "core/error.h"
 #include "core/json.h"
@@ -56,8 +56,13 @@ void run_replay(const ReplayArgs& a) {
 struct PlayArgs {
   ScenarioArgs scenario;
   std::optional<int> agents;
-  std::string policy = "random";
-  std::vector<std::string> policies;  ///< --policy's entries (policy: them joined by commas)
+  std::vector<std::string> policies = {"random"};  ///< --policy's entries
+  /// The entries joined by commas (what the output names).
+  std::string policy() const {
+    std::string out;
+    for (const auto& p : policies) out += (out.empty() ? "" : ",") + p;
+    return out;
+  }
   int episodes = 1000;
   std::uint64_t seed = 0;
   bool json = false;
@@ -65,18 +70,12 @@ struct PlayArgs {
   bool file_only = false;  // eval: --policy is a file even when it is named like a built-in
 };
 
-std::string join_policies(const std::vector<std::string>& policies) {
-  std::string out;
-  for (const auto& p : policies) out += (out.empty() ? "" : ",") + p;
-  return out;
-}
-
 // The first episode of a play as viz draws it.
 viz::ParticleEpisode episode_picture(const envs::mpe::EpisodeTrace& trace, const PlayArgs& a,
                                      int agents) {
   viz::ParticleEpisode picture;
   picture.title = "simple_spread, N = " + std::to_string(agents) + ", policy " +
-                  std::filesystem::path(a.policy).filename().string() + ", seed " +
+                  std::filesystem::path(a.policy()).filename().string() + ", seed " +
                   std::to_string(a.seed);
   for (const auto& frame : trace.agents) {
     std::vector<viz::ParticleEpisode::Point> points;
@@ -125,19 +124,19 @@ void run_spread_play(const PlayArgs& a, const envs::mpe::SpreadConfig& config) {
   core::Rng rng(a.seed ^ 0x9e3779b97f4a7c15ULL);  // the actions' own stream
   envs::mpe::DiscretePolicy policy;
   if (a.file_only) {
-    policy = file_policy(a.policy, config, rng);
-  } else if (a.policy == "random") {
+    policy = file_policy(a.policy(), config, rng);
+  } else if (a.policy() == "random") {
     policy = [&rng](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = rng.uniform_int(0, 4);
     };
-  } else if (a.policy == "noop") {
+  } else if (a.policy() == "noop") {
     policy = [](const envs::mpe::Env&, std::span<int> actions) {
       for (int& action : actions) action = 0;
     };
-  } else if (a.policy == "assignment" || a.policy == "scripted") {  // simple_spread's scripted
+  } else if (a.policy() == "assignment" || a.policy() == "scripted") {  // simple_spread's scripted
     policy = envs::mpe::AssignmentBaseline();
   } else {
-    policy = file_policy(a.policy, config, rng);
+    policy = file_policy(a.policy(), config, rng);
   }
   const bool draw = !a.gif.empty() || !a.png.empty();
   envs::mpe::EpisodeTrace trace;
@@ -149,7 +148,7 @@ void run_spread_play(const PlayArgs& a, const envs::mpe::SpreadConfig& config) {
   }
   if (a.json) {
     core::Json line = {
-        {"agents", config.agents},           {"policy", a.policy},
+        {"agents", config.agents},           {"policy", a.policy()},
         {"episodes", result.episodes},       {"seed", a.seed},
         {"mean_return", result.mean_return}, {"occupied", result.occupied},
         {"collisions", result.collisions},   {"final_distance", result.final_distance}};
@@ -159,30 +158,31 @@ void run_spread_play(const PlayArgs& a, const envs::mpe::SpreadConfig& config) {
         "simple_spread, %d agents, policy %s, %d episodes: mean per-agent return %.2f, "
         "landmarks occupied at the end %.1f %% (closest agent %.3f away), collisions per agent "
         "%.2f\n",
-        config.agents, a.policy.c_str(), result.episodes, result.mean_return, 100 * result.occupied,
-        result.final_distance, result.collisions);
+        config.agents, a.policy().c_str(), result.episodes, result.mean_return,
+        100 * result.occupied, result.final_distance, result.collisions);
   }
 }
 
 // random, noop, scripted (every agent) or scripted:ROLE+ROLE (those roles, the others random).
 envs::mpe::DiscretePolicy scene_policy(const PlayArgs& a, const envs::mpe::Scenario& scenario,
                                        core::Rng& rng) {
-  if (a.file_only || names_group_policies(a.policies) || std::filesystem::is_regular_file(a.policy))
+  if (a.file_only || names_group_policies(a.policies) ||
+      std::filesystem::is_regular_file(a.policy()))
     return group_policy(scenario, a.policies, rng);
   try {
-    if (a.policy == "random") return envs::mpe::random_policy(rng);
-    if (a.policy == "noop") return envs::mpe::noop_policy();
-    if (a.policy == "scripted") return envs::mpe::scripted_policy(scenario);
-    if (a.policy.starts_with("scripted:")) {
+    if (a.policy() == "random") return envs::mpe::random_policy(rng);
+    if (a.policy() == "noop") return envs::mpe::noop_policy();
+    if (a.policy() == "scripted") return envs::mpe::scripted_policy(scenario);
+    if (a.policy().starts_with("scripted:")) {
       std::set<std::string> roles;
-      std::stringstream list(a.policy.substr(9));
+      std::stringstream list(a.policy().substr(9));
       for (std::string r; std::getline(list, r, '+');) roles.insert(r);
       return envs::mpe::team_policy(scenario, roles, rng);
     }
   } catch (const core::Error& e) {
     throw CLI::ValidationError(std::string("--policy: ") + e.what());
   }
-  throw CLI::ValidationError("--policy " + a.policy + " plays simple_spread_v3; " +
+  throw CLI::ValidationError("--policy " + a.policy() + " plays simple_spread_v3; " +
                              scenario.name() + " plays random, noop, scripted or scripted:ROLE");
 }
 
@@ -197,7 +197,7 @@ void run_scene_play(const PlayArgs& a, std::shared_ptr<const envs::mpe::Scenario
   if (draw) {
     const auto picture = scene_picture(
         trace, *scenario,
-        scenario->name() + ", policy " + a.policy + ", seed " + std::to_string(a.seed));
+        scenario->name() + ", policy " + a.policy() + ", seed " + std::to_string(a.seed));
     for (const auto& path : {a.gif, a.png})
       if (!path.empty()) viz::render_episode(path, picture);
   }
@@ -210,13 +210,13 @@ void run_scene_play(const PlayArgs& a, std::shared_ptr<const envs::mpe::Scenario
     text += part;
   }
   if (a.json) {
-    const core::Json line = {{"scenario", scenario->name()}, {"policy", a.policy},
+    const core::Json line = {{"scenario", scenario->name()}, {"policy", a.policy()},
                              {"episodes", result.episodes},  {"seed", a.seed},
                              {"returns", returns},           {"episode_steps", result.steps}};
     std::printf("%s\n", line.dump().c_str());
   } else {
     std::printf("%s, policy %s, %d episodes of %.1f steps: mean return per agent: %s\n",
-                scenario->name().c_str(), a.policy.c_str(), result.episodes, result.steps,
+                scenario->name().c_str(), a.policy().c_str(), result.episodes, result.steps,
                 text.c_str());
   }
 }
@@ -268,24 +268,6 @@ void run_bench(const BenchArgs& a) {
   }
 }
 
-/// What `coral mpe train` was told: the preset, and every setting given on the command line
-/// (unset: the preset's, algos/marl/presets.h).
-struct TrainArgs {
-  ScenarioArgs scenario;
-  std::string preset = "coral";
-  std::string algo = "mappo";
-  std::string critic = "concat";
-  std::optional<int> agents;
-  std::optional<long long> steps;
-  std::optional<int> envs, epochs, minibatches, hidden, batch;
-  std::optional<float> lr, entropy;
-  std::optional<bool> time_feature, assigned_landmark;
-  int threads = 1;
-  std::uint64_t seed = 0;
-  std::string out;
-  bool json = false;
-};
-
 /// The preset's settings with what the command line gave over them.
 algos::marl::MappoConfig train_config(const TrainArgs& a) {
   algos::marl::MappoConfig config = algos::marl::mappo_preset(a.preset);
@@ -325,33 +307,8 @@ core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
           {"continuous_actions", c.continuous_actions}};
 }
 
-// iql, vdn, qmix: the value-based learners on any scenario (apps/mpe_value_train.h).
-void run_value_based(const TrainArgs& a) {
-  const bool ppo_only = a.epochs || a.minibatches || a.entropy || a.time_feature ||
-                        a.assigned_landmark || a.critic != "concat" || a.preset != "coral";
-  if (ppo_only)
-    throw CLI::ValidationError(
-        "--critic, --preset, --epochs, --minibatches, --entropy, --time-feature and "
-        "--assigned-landmark are MAPPO's and IPPO's; --algo " +
-        a.algo + " takes --steps, --envs, --lr, --hidden, --batch, --threads and --seed");
-  ValueTrainArgs v;
-  v.algo = a.algo;
-  v.scenario = a.scenario;
-  v.agents = a.agents;
-  v.steps = a.steps;
-  v.envs = a.envs;
-  v.hidden = a.hidden;
-  v.batch = a.batch;
-  v.lr = a.lr;
-  v.threads = a.threads;
-  v.seed = a.seed;
-  v.out = a.out;
-  v.json = a.json;
-  run_value_train(v);
-}
-
 void run_train(const TrainArgs& a) {
-  if (a.algo != "mappo" && a.algo != "ippo") return run_value_based(a);
+  if (a.algo != "mappo" && a.algo != "ippo") return run_value_train(a);
   if (a.batch)
     throw CLI::ValidationError(
         "--batch is the value-based learners' (iql, vdn, qmix); PPO's "
@@ -450,14 +407,7 @@ void setup_mpe(CLI::App& root) {
         const auto ext = viz::lower_extension(path);
         return ext == ".png" || ext == ".svg" ? std::string() : "--png wants a .png or .svg file";
       });
-  play->callback([p] {
-    if (p->policies.empty()) {
-      p->policies = {p->policy};
-    } else {
-      p->policy = join_policies(p->policies);
-    }
-    run_play(*p);
-  });
+  play->callback([p] { run_play(*p); });
 
   auto b = std::make_shared<BenchArgs>();
   CLI::App* bench = mpe.add_subcommand(
@@ -501,10 +451,7 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(1, 100000000));
   eval->add_option("--seed", ev->seed, "seed of the resets, default 0");
   eval->add_flag("--json", ev->json, "print one JSON line");
-  eval->callback([ev] {
-    ev->policy = join_policies(ev->policies);
-    run_play(*ev);
-  });
+  eval->callback([ev] { run_play(*ev); });
 
   auto tr = std::make_shared<TrainArgs>();
   CLI::App* train = mpe.add_subcommand(

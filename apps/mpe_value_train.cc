@@ -1,4 +1,4 @@
-#include "apps/mpe_value_train.h"
+#include "apps/mpe_train.h"
 
 #include <cstdio>
 
@@ -9,7 +9,14 @@
 
 namespace coral::apps {
 
-void run_value_train(const ValueTrainArgs& a) {
+void run_value_train(const TrainArgs& a) {
+  const bool ppo_only = a.epochs || a.minibatches || a.entropy || a.time_feature ||
+                        a.assigned_landmark || a.critic != "concat" || a.preset != "coral";
+  if (ppo_only)
+    throw CLI::ValidationError(
+        "--critic, --preset, --epochs, --minibatches, --entropy, --time-feature and "
+        "--assigned-landmark are MAPPO's and IPPO's; --algo " +
+        a.algo + " takes --steps, --envs, --lr, --hidden, --batch, --threads and --seed");
   algos::marl::ValueDecompositionConfig config;
   config.mixer = algos::marl::value_mixer_from_name(a.algo);
   config.env_steps = a.steps.value_or(config.env_steps);

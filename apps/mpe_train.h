@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// What `coral mpe train` was told (TrainArgs, for every --algo), and its value-based half:
+/// `--algo iql|vdn|qmix` (algos/marl/value_decomposition.h) on any MPE scenario with discrete
+/// actions, through the learners' interface (mpe::Batch). run_value_train writes the run folder:
+/// config.json, metrics.csv (one row per report: env_steps, updates, episodes, mean_return,
+/// epsilon, loss), summary.json, and one greedy shared-actor policy per group of agents:
+/// policy.json where every agent is of one group, else policy_GROUP.json for each.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "apps/mpe_scenes.h"
+
+namespace coral::apps {
+
+/// The preset, and every setting given on the command line (unset: the preset's,
+/// algos/marl/presets.h, or the value-based learners' defaults).
+struct TrainArgs {
+  ScenarioArgs scenario;
+  std::string preset = "coral";
+  std::string algo = "mappo";
+  std::string critic = "concat";
+  std::optional<int> agents;
+  std::optional<long long> steps;
+  std::optional<int> envs, epochs, minibatches, hidden, batch;
+  std::optional<float> lr, entropy;
+  std::optional<bool> time_feature, assigned_landmark;
+  int threads = 1;
+  std::uint64_t seed = 0;
+  std::string out;
+  bool json = false;
+};
+
+/// --algo iql, vdn or qmix; throws CLI::ValidationError naming an option that is PPO's.
+void run_value_train(const TrainArgs& args);
+
+}  // namespace coral::apps
