@@ -10,6 +10,9 @@ namespace {
 
 constexpr int kActions = 4;
 
+// 1 / (side − 1): a length in the observation's units (1 for a side of one cell).
+float unit(int side) { return side > 1 ? 1.0f / static_cast<float>(side - 1) : 1.0f; }
+
 rl::BatchSpec coverage_spec(const CoverageConfig& config, int envs) {
   rl::BatchSpec spec;
   spec.envs = envs;
@@ -44,24 +47,24 @@ CoverageBatch::CoverageBatch(const CoverageConfig& config, int envs, std::uint64
   worlds_.reserve(static_cast<std::size_t>(envs));
   for (int e = 0; e < envs; ++e) worlds_.emplace_back(config_);
   spec_ = coverage_spec(config_, envs);
+  sx_ = unit(config_.width);
+  sy_ = unit(config_.height);
 }
 
 void CoverageBatch::observe(int e, float* out) const {
   const Positions& p = worlds_[static_cast<std::size_t>(e)].positions();
-  const float sx = config_.width > 1 ? 1.0f / static_cast<float>(config_.width - 1) : 1.0f;
-  const float sy = config_.height > 1 ? 1.0f / static_cast<float>(config_.height - 1) : 1.0f;
   for (int i = 0; i < config_.num_agents; ++i) {
     const Point me = p[static_cast<std::size_t>(i)];
-    *out++ = static_cast<float>(me.x - 1) * sx;
-    *out++ = static_cast<float>(me.y - 1) * sy;
+    *out++ = static_cast<float>(me.x - 1) * sx_;
+    *out++ = static_cast<float>(me.y - 1) * sy_;
     for (const Point g : config_.goals) {
-      *out++ = static_cast<float>(g.x - me.x) * sx;
-      *out++ = static_cast<float>(g.y - me.y) * sy;
+      *out++ = static_cast<float>(g.x - me.x) * sx_;
+      *out++ = static_cast<float>(g.y - me.y) * sy_;
     }
     for (int q = 0; q < config_.num_agents; ++q) {
       if (q == i) continue;
-      *out++ = static_cast<float>(p[static_cast<std::size_t>(q)].x - me.x) * sx;
-      *out++ = static_cast<float>(p[static_cast<std::size_t>(q)].y - me.y) * sy;
+      *out++ = static_cast<float>(p[static_cast<std::size_t>(q)].x - me.x) * sx_;
+      *out++ = static_cast<float>(p[static_cast<std::size_t>(q)].y - me.y) * sy_;
     }
   }
 }
@@ -122,15 +125,13 @@ void CoverageBatch::step_continuous(std::span<const float>, const rl::BatchStep&
 }
 
 void CoverageBatch::state_of(std::size_t e, float* o) const {
-  const float sx = config_.width > 1 ? 1.0f / static_cast<float>(config_.width - 1) : 1.0f;
-  const float sy = config_.height > 1 ? 1.0f / static_cast<float>(config_.height - 1) : 1.0f;
   for (const Point p : worlds_[e].positions()) {
-    *o++ = static_cast<float>(p.x - 1) * sx;
-    *o++ = static_cast<float>(p.y - 1) * sy;
+    *o++ = static_cast<float>(p.x - 1) * sx_;
+    *o++ = static_cast<float>(p.y - 1) * sy_;
   }
   for (const Point g : config_.goals) {
-    *o++ = static_cast<float>(g.x - 1) * sx;
-    *o++ = static_cast<float>(g.y - 1) * sy;
+    *o++ = static_cast<float>(g.x - 1) * sx_;
+    *o++ = static_cast<float>(g.y - 1) * sy_;
   }
 }
 

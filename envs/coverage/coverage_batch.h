@@ -45,6 +45,7 @@ class CoverageBatch final : public rl::MultiAgentBatch {
   std::vector<CoverageWorld> worlds_;
   rl::BatchSpec spec_;
   std::uint64_t seed_;
+  float sx_ = 1, sy_ = 1;  // 1 / (W − 1), 1 / (H − 1)
   bool started_ = false;
 };
 
