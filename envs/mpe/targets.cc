@@ -100,25 +100,10 @@ bool clear_optimum(const double* costs, int* column_of_row) {
 }  // namespace
 
 void assign_like_scipy(const double* costs, int n, int* column_of_row, const AssignmentWork& w) {
-  switch (n) {
-    case 1:
-      if (std::isfinite(costs[0])) {
-        column_of_row[0] = 0;
-        return;
-      }
-      break;
-    case 2:
-      if (clear_optimum<2>(costs, column_of_row)) return;
-      break;
-    case 3:
-      if (clear_optimum<3>(costs, column_of_row)) return;
-      break;
-    case 4:
-      if (clear_optimum<4>(costs, column_of_row)) return;
-      break;
-    default:
-      break;
-  }
+  using Tried = bool (*)(const double*, int*);
+  static constexpr Tried kTried[] = {clear_optimum<1>, clear_optimum<2>, clear_optimum<3>,
+                                     clear_optimum<4>};
+  if (n >= 1 && n <= 4 && kTried[n - 1](costs, column_of_row)) return;
   assign_by_augmenting_paths(costs, n, column_of_row, w);
 }
 
