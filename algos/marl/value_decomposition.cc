@@ -1,11 +1,11 @@
 #include "algos/marl/value_decomposition.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <memory>
 
 #include "algos/marl/dense_net.h"
+#include "algos/marl/off_policy.h"
 #include "algos/marl/qmix_mixer.h"
 #include "core/error.h"
 #include "core/rng.h"
@@ -71,55 +71,6 @@ core::Json ValueDecompositionConfig::to_json() const {
 
 namespace {
 
-// The last `capacity` transitions, in arrays allocated once. Slot k holds one environment's
-// step: the observations before and after (the final observation where the episode ended), the
-// global states likewise, the actions, rewards, terminations, and the masks after.
-struct Transitions {
-  Transitions(const rl::BatchSpec& spec, int capacity)
-      : capacity(capacity),
-        obs(static_cast<std::size_t>(spec.observation_total())),
-        state(static_cast<std::size_t>(spec.state_size)),
-        agents(static_cast<std::size_t>(spec.agents)),
-        masks(agents * static_cast<std::size_t>(spec.max_actions())) {
-    const auto c = static_cast<std::size_t>(capacity);
-    o.resize(c * obs);
-    o2.resize(c * obs);
-    s.resize(c * state);
-    s2.resize(c * state);
-    a.resize(c * agents);
-    r.resize(c * agents);
-    terminated.resize(c * agents);
-    m2.resize(c * masks);
-  }
-  // The slot the next transition goes to (the oldest once full).
-  std::size_t push() {
-    const int slot = next;
-    next = next + 1 == capacity ? 0 : next + 1;
-    size = std::min(size + 1, capacity);
-    return static_cast<std::size_t>(slot);
-  }
-  // Reward k as the updates read it: standardized by the running mean and deviation of every
-  // reward stored so far (when `standardize`).
-  double reward(std::size_t k) const {
-    if (!standardize || seen < 2) return r[k];
-    const double sd = std::sqrt(squares / (seen - 1));
-    return sd > 0 ? (r[k] - mean) / sd : r[k] - mean;
-  }
-  void saw(double x) {  // Welford's running moments
-    seen += 1;
-    const double d = x - mean;
-    mean += d / seen;
-    squares += d * (x - mean);
-  }
-  int capacity, size = 0, next = 0;
-  std::size_t obs, state, agents, masks;
-  bool standardize = false;
-  double seen = 0, mean = 0, squares = 0;
-  std::vector<float> o, o2, s, s2, r;
-  std::vector<int> a;
-  std::vector<std::uint8_t> terminated, m2;
-};
-
 // The best allowed action of column `col` of q (actions × columns), the first on ties.
 int best_allowed(const Eigen::MatrixXf& q, Eigen::Index col, const std::uint8_t* mask) {
   int best = -1;
@@ -128,11 +79,18 @@ int best_allowed(const Eigen::MatrixXf& q, Eigen::Index col, const std::uint8_t*
   return best < 0 ? 0 : best;
 }
 
-class Learner {
+class Learner final : public OffPolicyLearner {
  public:
-  Learner(const rl::BatchSpec& spec, const ValueDecompositionConfig& config)
-      : spec_(spec), config_(config), replay_(spec, config.buffer) {
-    replay_.standardize = config.standardize_rewards;
+  Learner(const rl::BatchSpec& spec, const ValueDecompositionConfig& config,
+          const MultiAgentReplay& replay, ValueDecompositionResult& result,
+          const std::function<void(const ValueReport&)>& on_report)
+      : spec_(spec),
+        config_(config),
+        replay_(replay),
+        result_(result),
+        on_report_(on_report),
+        explore_(core::Rng::stream(config.seed, "value.explore")),
+        sample_(core::Rng::stream(config.seed, "value.minibatch")) {
     core::Rng init = core::Rng::stream(config.seed, "value.init");
     for (const auto& g : spec.groups) {
       const auto sizes =
@@ -157,11 +115,15 @@ class Learner {
       for (DenseNet* net : mixer_->networks()) trained_.push_back(net);
   }
 
-  Transitions& replay() { return replay_; }
-
   // ε-greedy actions for every environment's agents from their observations and masks.
-  void act(const std::vector<float>& obs, const std::vector<std::uint8_t>& masks, double epsilon,
-           core::Rng& rng, std::vector<int>& actions) {
+  void act(long long env_steps, std::span<const float> obs, std::span<const float>,
+           std::span<const std::uint8_t> masks, std::span<int> actions,
+           std::span<float>) override {
+    const double progress = std::min(
+        1.0, static_cast<double>(env_steps) / static_cast<double>(config_.epsilon_steps));
+    epsilon_ = config_.epsilon_start + (config_.epsilon_end - config_.epsilon_start) * progress;
+    const double epsilon = epsilon_;
+    core::Rng& rng = explore_;
     const auto n = static_cast<std::size_t>(spec_.agents);
     const auto stride = static_cast<std::size_t>(spec_.max_actions());
     for (std::size_t g = 0; g < spec_.groups.size(); ++g) {
@@ -184,8 +146,9 @@ class Learner {
     }
   }
 
-  // One minibatch update; returns its loss.
-  double update(core::Rng& rng) {
+  // One minibatch update.
+  void update(const MultiAgentReplay&) override {
+    core::Rng& rng = sample_;
     const auto b = static_cast<std::size_t>(config_.batch);
     picks_.resize(b);
     for (auto& p : picks_)
@@ -204,10 +167,24 @@ class Learner {
       for (std::size_t g = 0; g < online_.size(); ++g) target_[g].copy_parameters_from(online_[g]);
       if (mixer_) target_mixer_->copy_parameters_from(*mixer_);
     }
-    return loss;
+    loss_sum_ += loss;
+    ++losses_;
   }
 
-  long long updates() const { return updates_; }
+  void report(const OffPolicyProgress& progress) override {
+    ValueReport r;
+    r.env_steps = progress.env_steps;
+    r.updates = updates_;
+    r.episodes = progress.episodes;
+    r.mean_return = progress.mean_return;
+    r.epsilon = epsilon_;
+    r.loss = losses_ > 0 ? loss_sum_ / static_cast<double>(losses_) : 0.0;
+    r.seconds = progress.seconds;
+    result_.reports.push_back(r);
+    if (on_report_) on_report_(r);
+    loss_sum_ = 0;
+    losses_ = 0;
+  }
 
   std::vector<policy::SharedActorPolicy> actors() const {
     std::vector<policy::SharedActorPolicy> out;
@@ -387,7 +364,12 @@ class Learner {
 
   const rl::BatchSpec& spec_;
   const ValueDecompositionConfig& config_;
-  Transitions replay_;
+  const MultiAgentReplay& replay_;
+  ValueDecompositionResult& result_;
+  const std::function<void(const ValueReport&)>& on_report_;
+  core::Rng explore_, sample_;
+  double epsilon_ = 0, loss_sum_ = 0;
+  long long losses_ = 0;
   // acting_: the online networks' copies that choose the actions (E columns where the updates'
   // have B: each network keeps buffers of one width, so nothing is reallocated per step).
   std::vector<DenseNet> online_, target_, acting_;
@@ -400,54 +382,6 @@ class Learner {
       output_gradient_;
   Eigen::RowVectorXf next_total_, total_gradient_;
 };
-
-// The run's loop state: the batch's buffers and each environment's episode so far.
-struct Rollout {
-  explicit Rollout(const rl::BatchSpec& spec)
-      : buffers(spec),
-        next_obs(buffers.observations.size()),
-        state(static_cast<std::size_t>(spec.envs) * static_cast<std::size_t>(spec.state_size)),
-        next_state(state.size()),
-        final_state(state.size()),
-        masks(static_cast<std::size_t>(spec.envs) * static_cast<std::size_t>(spec.agents) *
-              static_cast<std::size_t>(spec.max_actions())),
-        next_masks(masks.size()),
-        actions(static_cast<std::size_t>(spec.envs) * static_cast<std::size_t>(spec.agents)),
-        returns(static_cast<std::size_t>(spec.envs), 0.0) {}
-  rl::BatchBuffers buffers;
-  std::vector<float> next_obs, state, next_state, final_state;
-  std::vector<std::uint8_t> masks, next_masks;
-  std::vector<int> actions;
-  std::vector<double> returns;  // per environment: the episode's mean-over-agents return so far
-};
-
-// Stores every environment's transition of the step just made (a truncation as an end, unless
-// `bootstrap`).
-void store(const rl::BatchSpec& spec, Rollout& run, bool bootstrap, Transitions& replay) {
-  const auto n = static_cast<std::size_t>(spec.agents);
-  const auto obs = replay.obs, state = replay.state, masks = replay.masks;
-  const auto& out = run.buffers;
-  for (std::size_t e = 0; e < static_cast<std::size_t>(spec.envs); ++e) {
-    bool ended = false;
-    for (std::size_t i = 0; i < n; ++i)
-      ended = ended || out.terminations[e * n + i] || out.truncations[e * n + i];
-    const std::size_t slot = replay.push();
-    std::copy_n(out.observations.data() + e * obs, obs, replay.o.data() + slot * obs);
-    const auto& next = ended ? out.final_observations : run.next_obs;
-    std::copy_n(next.data() + e * obs, obs, replay.o2.data() + slot * obs);
-    std::copy_n(run.state.data() + e * state, state, replay.s.data() + slot * state);
-    const auto& next_state = ended ? run.final_state : run.next_state;
-    std::copy_n(next_state.data() + e * state, state, replay.s2.data() + slot * state);
-    std::copy_n(run.next_masks.data() + e * masks, masks, replay.m2.data() + slot * masks);
-    for (std::size_t i = 0; i < n; ++i) {
-      replay.a[slot * n + i] = run.actions[e * n + i];
-      replay.r[slot * n + i] = static_cast<float>(out.rewards[e * n + i]);
-      replay.saw(replay.r[slot * n + i]);
-      replay.terminated[slot * n + i] =
-          out.terminations[e * n + i] || (!bootstrap && out.truncations[e * n + i]);
-    }
-  }
-}
 
 }  // namespace
 
@@ -463,72 +397,13 @@ ValueDecompositionResult train_value_decomposition(
   if (spec.envs != config.envs)
     throw core::Error(name + ": the batch has " + std::to_string(spec.envs) +
                       " environments, the config's envs is " + std::to_string(config.envs));
-  const auto started = std::chrono::steady_clock::now();
-  Learner learner(spec, config);
-  Rollout run(spec);
-  core::Rng explore = core::Rng::stream(config.seed, "value.explore");
-  core::Rng sample = core::Rng::stream(config.seed, "value.minibatch");
-  batch.reset(run.buffers.observations);
-  batch.state(run.state);
-  batch.action_masks(run.masks);
+  MultiAgentReplay replay(spec, config.buffer, config.standardize_rewards);
   ValueDecompositionResult result;
-  ValueReport pending;
-  double return_sum = 0, loss_sum = 0;
-  long long losses = 0, steps = 0;
-  const auto n = static_cast<std::size_t>(spec.agents);
-  auto report = [&] {
-    pending.env_steps = steps;
-    pending.updates = learner.updates();
-    pending.mean_return = pending.episodes > 0 ? return_sum / pending.episodes : 0.0;
-    pending.loss = losses > 0 ? loss_sum / static_cast<double>(losses) : 0.0;
-    pending.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    result.reports.push_back(pending);
-    if (on_report) on_report(pending);
-    pending = ValueReport{};
-    return_sum = loss_sum = 0;
-    losses = 0;
-  };
-  while (steps < config.env_steps) {
-    const double progress =
-        std::min(1.0, static_cast<double>(steps) / static_cast<double>(config.epsilon_steps));
-    pending.epsilon = config.epsilon_start + (config.epsilon_end - config.epsilon_start) * progress;
-    learner.act(run.buffers.observations, run.masks, pending.epsilon, explore, run.actions);
-    // The step writes the next observations beside the current ones, which the replay keeps.
-    rl::BatchStep out = run.buffers.output();
-    out.observations = run.next_obs;
-    out.final_states = run.final_state;
-    batch.step(run.actions, out);
-    batch.state(run.next_state);
-    batch.action_masks(run.next_masks);
-    store(spec, run, config.bootstrap_truncation, learner.replay());
-    for (std::size_t e = 0; e < static_cast<std::size_t>(spec.envs); ++e) {
-      double mean = 0;
-      bool ended = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        mean += run.buffers.rewards[e * n + i];
-        ended = ended || run.buffers.terminations[e * n + i] || run.buffers.truncations[e * n + i];
-      }
-      run.returns[e] += mean / static_cast<double>(n);
-      if (ended) {
-        return_sum += run.returns[e];
-        ++pending.episodes;
-        run.returns[e] = 0;
-      }
-    }
-    std::swap(run.buffers.observations, run.next_obs);
-    std::swap(run.state, run.next_state);
-    std::swap(run.masks, run.next_masks);
-    const long long before = steps;
-    steps += spec.envs;
-    const int held = learner.replay().size;
-    if (held >= config.batch && held >= config.warmup) {
-      loss_sum += learner.update(sample);
-      ++losses;
-    }
-    if (steps / config.report_every != before / config.report_every || steps >= config.env_steps)
-      report();
-  }
+  Learner learner(spec, config, replay, result, on_report);
+  run_off_policy(batch,
+                 {config.env_steps, config.batch, config.warmup, config.report_every,
+                  config.bootstrap_truncation},
+                 learner, replay);
   result.actors = learner.actors();
   return result;
 }

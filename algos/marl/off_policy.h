@@ -1,0 +1,85 @@
+#pragma once
+/// \file
+/// What every off-policy learner on an rl::MultiAgentBatch shares (value decomposition,
+/// algos/marl/value_decomposition.h; the actor–critics, algos/marl/actor_critic.h): the replay of
+/// the last transitions, and the loop that steps the batch, stores each environment's step,
+/// updates once per batch step and reports.
+///
+/// Replay (MultiAgentReplay): arrays allocated once; slot k holds one environment's step: the
+/// observations before and after it (the final observation where the episode ended), the global
+/// states likewise, the actions (discrete [agent] or continuous [action_total]), every agent's
+/// reward, whether each agent's return ends there (a termination, or the step cap unless the
+/// truncation bootstraps: Pardo et al. 2018, "Time Limits in Reinforcement Learning"), and the
+/// action masks after it. Rewards can be read standardized by the running mean and deviation of
+/// every reward stored so far (EPyMARL's standardise_rewards, Papoudakis et al. 2021).
+///
+/// Loop (run_off_policy): per batch step, the learner acts on every environment's observations,
+/// the batch steps (auto-reset), the step is stored, episodes that ended add their mean-over-agents
+/// return to the report; once the replay holds a minibatch and the warm-up, one update; a report
+/// every `report_every` environment steps and at the end. Allocates nothing per step.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "rl/multi_agent_batch.h"
+
+namespace coral::algos::marl {
+
+struct MultiAgentReplay {
+  MultiAgentReplay(const rl::BatchSpec& spec, int capacity, bool standardize);
+  /// The slot the next transition goes to (the oldest once full).
+  std::size_t push();
+  /// Reward k ([slot][agent]) as the updates read it.
+  double reward(std::size_t k) const;
+  /// Adds a reward to the running moments (Welford).
+  void saw(double x);
+
+  int capacity, size = 0, next = 0;
+  /// Numbers per slot: observations, state, agents, masks, continuous actions.
+  std::size_t obs, state, agents, masks, width;
+  bool standardize;
+  double seen = 0, mean = 0, squares = 0;
+  std::vector<float> o, o2, s, s2, r, continuous;
+  std::vector<int> a;
+  std::vector<std::uint8_t> terminated, m2;
+};
+
+/// How long, and when to update and report.
+struct OffPolicySchedule {
+  long long env_steps = 0;
+  int batch = 0;   ///< transitions per minibatch: no update before the replay holds one
+  int warmup = 0;  ///< transitions before the first update
+  long long report_every = 0;
+  bool bootstrap_truncation = false;
+};
+
+/// What the loop measured since its last report.
+struct OffPolicyProgress {
+  long long env_steps = 0;
+  int episodes = 0;        ///< episodes that ended since the last report
+  double mean_return = 0;  ///< per agent per episode, of those (the behaviour's)
+  double seconds = 0;      ///< wall time so far
+};
+
+/// A learner the loop drives.
+class OffPolicyLearner {
+ public:
+  virtual ~OffPolicyLearner() = default;
+  /// Actions for every environment ([env][agent] for a discrete batch into `discrete`, [env]
+  /// [action_total] for a continuous one into `continuous`) from the observations, states and
+  /// masks now; `env_steps` so far (for schedules).
+  virtual void act(long long env_steps, std::span<const float> observations,
+                   std::span<const float> states, std::span<const std::uint8_t> masks,
+                   std::span<int> discrete, std::span<float> continuous) = 0;
+  /// One update from the replay.
+  virtual void update(const MultiAgentReplay& replay) = 0;
+  /// The loop's measurements at a report.
+  virtual void report(const OffPolicyProgress& progress) = 0;
+};
+
+/// Runs the schedule on `batch`, storing into `replay` (built for the batch's spec).
+void run_off_policy(rl::MultiAgentBatch& batch, const OffPolicySchedule& schedule,
+                    OffPolicyLearner& learner, MultiAgentReplay& replay);
+
+}  // namespace coral::algos::marl
