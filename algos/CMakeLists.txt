@@ -31,7 +31,7 @@ find_path(CORAL_OPENBLAS_INCLUDE cblas.h PATH_SUFFIXES openblas-pthread openblas
 find_library(CORAL_OPENBLAS openblas
              PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-pthread REQUIRED)
 add_library(coral_algos_ppo marl/ppo.cc marl/dense_net.cc marl/pooled_critic.cc marl/mappo.cc
-            marl/fleet_ppo.cc marl/presets.cc marl/qmix_mixer.cc marl/off_policy.cc
+            marl/fleet_ppo.cc marl/presets.cc marl/qmix_mixer.cc marl/off_policy.cc marl/actor_critic.cc
             marl/value_decomposition.cc)
 target_link_libraries(coral_algos_ppo PUBLIC coral_envs coral_policy_approx coral_policy_team
                       PRIVATE ${CORAL_OPENBLAS})

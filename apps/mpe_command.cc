@@ -104,6 +104,9 @@ envs::mpe::DiscretePolicy file_policy(const std::string& path,
   auto actor = std::make_shared<policy::SharedActorPolicy>(policy::read_shared_actor(document));
   if (!document.env_name.empty() && document.env_name != "simple_spread_v3")
     throw core::Error(path + ": env.name is \"" + document.env_name + "\", not simple_spread_v3");
+  if (actor->is_continuous())
+    throw core::Error(path + ": a continuous policy (action_rule deterministic)",
+                      "play it with --option continuous_actions=true");
   if (actor->observation_size() != 6 * config.agents || actor->num_actions() != 5)
     throw core::Error(path + ": policy.observation_size is " +
                           std::to_string(actor->observation_size()) + " and num_actions " +
@@ -186,14 +189,30 @@ envs::mpe::DiscretePolicy scene_policy(const PlayArgs& a, const envs::mpe::Scena
                              scenario.name() + " plays random, noop, scripted or scripted:ROLE");
 }
 
+// A scenario with continuous_actions: a continuous policy file (or files), random (uniform
+// numbers), or any discrete choice of scene_policy played as its one-hot continuous actions.
+envs::mpe::ContinuousPolicy continuous_scene_policy(const PlayArgs& a,
+                                                    const envs::mpe::Scenario& scenario,
+                                                    core::Rng& rng) {
+  if (a.file_only || names_group_policies(a.policies) ||
+      std::filesystem::is_regular_file(a.policy()))
+    return group_continuous_policy(scenario, a.policies);
+  if (a.policy() == "random") return envs::mpe::random_continuous_policy(rng);
+  return envs::mpe::one_hot_policy(scenario, scene_policy(a, scenario, rng));
+}
+
 // Any other scenario: each role's mean return per agent, the episodes' length.
 void run_scene_play(const PlayArgs& a, std::shared_ptr<const envs::mpe::Scenario> scenario) {
   core::Rng rng(a.seed ^ 0x9e3779b97f4a7c15ULL);  // the actions' own stream
-  const envs::mpe::DiscretePolicy policy = scene_policy(a, *scenario, rng);
   const bool draw = !a.gif.empty() || !a.png.empty();
   envs::mpe::SceneTrace trace;
   const auto result =
-      envs::mpe::play_scenario(scenario, policy, a.episodes, a.seed, draw ? &trace : nullptr);
+      scenario->continuous_actions()
+          ? envs::mpe::play_scenario(scenario, continuous_scene_policy(a, *scenario, rng),
+                                     a.episodes, a.seed, draw ? &trace : nullptr)
+          : envs::mpe::play_scenario(scenario, scene_policy(a, *scenario, rng), a.episodes, a.seed,
+                                     draw ? &trace : nullptr);
+
   if (draw) {
     const auto picture = scene_picture(
         trace, *scenario,
@@ -221,14 +240,28 @@ void run_scene_play(const PlayArgs& a, std::shared_ptr<const envs::mpe::Scenario
   }
 }
 
-void run_play(const PlayArgs& a) {
+// Whether --policy's first file is a continuous actor (its scenario then plays continuous
+// actions unless --option says otherwise).
+bool continuous_policy_file(const PlayArgs& a) {
+  const std::string& first = a.policies.front();
+  const auto eq = first.find('=');
+  const std::string path = eq == std::string::npos ? first : first.substr(eq + 1);
+  if (!std::filesystem::is_regular_file(path)) return false;
+  const auto document = policy::read_policy_file(path);
+  return document.kind == policy::kSharedActorKind &&
+         core::get_field_or<std::string>(document.body, "action_rule", path, "greedy") ==
+             "deterministic";
+}
+
+void run_play(const PlayArgs& given) {
+  PlayArgs a = given;
+  bool stated = false;
+  for (const auto& option : a.scenario.options)
+    stated = stated || option.starts_with("continuous_actions=");
+  if (!stated && continuous_policy_file(a)) a.scenario.options.push_back("continuous_actions=true");
   const auto scenario = make_scenario(a.scenario, a.agents);
-  if (scenario->continuous_actions())
-    throw CLI::ValidationError(
-        "--option continuous_actions=true: coral mpe play drives discrete "
-        "actions; continuous ones are for replay, bench and Python");
   const auto* spread = dynamic_cast<const envs::mpe::SpreadScenario*>(scenario.get());
-  if (spread != nullptr && !names_group_policies(a.policies)) {
+  if (spread != nullptr && !names_group_policies(a.policies) && !scenario->continuous_actions()) {
     run_spread_play(a, spread->config());
   } else {
     run_scene_play(a, scenario);
@@ -308,10 +341,11 @@ core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
 }
 
 void run_train(const TrainArgs& a) {
-  if (a.algo != "mappo" && a.algo != "ippo") return run_value_train(a);
+  if (a.algo == "iql" || a.algo == "vdn" || a.algo == "qmix") return run_value_train(a);
+  if (a.algo != "mappo" && a.algo != "ippo") return run_actor_critic_train(a);
   if (a.batch)
     throw CLI::ValidationError(
-        "--batch is the value-based learners' (iql, vdn, qmix); PPO's "
+        "--batch is the off-policy learners' (iql, vdn, qmix, maddpg, …); PPO's "
         "minibatches are --minibatches");
   const algos::marl::MappoConfig config = train_config(a);
   const RunFolder folder(a.out);
@@ -456,13 +490,19 @@ void setup_mpe(CLI::App& root) {
   auto tr = std::make_shared<TrainArgs>();
   CLI::App* train = mpe.add_subcommand(
       "train",
-      "MAPPO or IPPO with a shared actor (simple_spread_v3; algos/marl/mappo.h), or IQL, VDN or "
-      "QMIX on any scenario with discrete actions (algos/marl/value_decomposition.h)");
+      "MAPPO or IPPO with a shared actor (simple_spread_v3; algos/marl/mappo.h), IQL, VDN or "
+      "QMIX on any scenario with discrete actions (algos/marl/value_decomposition.h), or MADDPG, "
+      "MATD3, MASAC and their independent forms on any scenario with continuous actions "
+      "(algos/marl/actor_critic.h)");
   train
       ->add_option("--algo", tr->algo,
-                   "mappo (centralized critic), ippo, iql (independent Q), vdn (Q summed) or "
-                   "qmix (Q mixed on the global state), default mappo")
-      ->check(CLI::IsMember({"mappo", "ippo", "iql", "vdn", "qmix"}));
+                   "mappo (centralized critic), ippo, iql (independent Q), vdn (Q summed), "
+                   "qmix (Q mixed on the global state); continuous: maddpg, matd3 (twin "
+                   "critics, delayed actor), masac (soft actor-critic), iddpg, itd3, isac "
+                   "(critics on the agent's own observation); default mappo")
+      ->check(CLI::IsMember(
+          {"mappo", "ippo", "iql", "vdn", "qmix", "maddpg", "matd3", "masac", "iddpg", "itd3",
+           "isac"}));
   train
       ->add_option("--critic", tr->critic,
                    "MAPPO's critic: concat (every observation concatenated, the paper's) or "
@@ -495,7 +535,7 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(0.0f, 10.0f));
   train->add_option("--hidden", tr->hidden, "units per hidden layer, default 64")
       ->check(CLI::Range(1, 4096));
-  train->add_option("--batch", tr->batch, "iql, vdn, qmix: transitions per minibatch, default 256")
+  train->add_option("--batch", tr->batch, "off-policy learners: transitions per minibatch, default 256")
       ->check(CLI::Range(1, 1 << 20));
   add_preset_flag(
       *train, "time-feature", tr->time_feature,

@@ -66,26 +66,36 @@ std::shared_ptr<policy::SharedActorPolicy> role_actor(const mpe::Scenario& scena
                                                       const std::string& path) {
   const auto document = policy::read_policy_file(path);
   auto actor = std::make_shared<policy::SharedActorPolicy>(policy::read_shared_actor(document));
+  const bool continuous = scenario.continuous_actions();
+  if (actor->is_continuous() != continuous)
+    throw core::Error(path + ": a " + (actor->is_continuous() ? "continuous" : "discrete") +
+                          " policy (action_rule " + (actor->is_continuous() ? "deterministic" : "greedy or sample") +
+                          "), and " + scenario.name() + "'s actions are " +
+                          (continuous ? "continuous" : "discrete"),
+                      actor->is_continuous() ? "play it with --option continuous_actions=true"
+                                             : "drop continuous_actions=true");
   const mpe::ActionLayout layout = mpe::action_layout(scenario.world());
   for (int i = 0; i < scenario.agents(); ++i) {
     if (!role.empty() && mpe::role(scenario.agent_name(i)) != role) continue;
     const int obs = scenario.observation_size(i),
-              actions = layout.discrete[static_cast<std::size_t>(i)];
+              actions = continuous ? layout.width[static_cast<std::size_t>(i)]
+                                   : layout.discrete[static_cast<std::size_t>(i)];
     if (actor->observation_size() != obs || actor->num_actions() != actions)
       throw core::Error(path + ": policy.observation_size is " +
                             std::to_string(actor->observation_size()) + " and num_actions " +
                             std::to_string(actor->num_actions()) + "; " + scenario.agent_name(i) +
                             " of " + scenario.name() + " observes " + std::to_string(obs) +
-                            " numbers and has " + std::to_string(actions) + " actions",
+                            " numbers and has " + std::to_string(actions) +
+                            (continuous ? " action numbers" : " actions"),
                         "give each role the policy trained for it (ROLE=FILE)");
   }
   return actor;
 }
 
-}  // namespace
+using Actors = std::vector<std::shared_ptr<policy::SharedActorPolicy>>;
 
-mpe::DiscretePolicy group_policy(const mpe::Scenario& scenario,
-                                 const std::vector<std::string>& policies, core::Rng& rng) {
+// Each agent's actor from --policy FILE or ROLE=FILE entries.
+Actors agent_actors(const mpe::Scenario& scenario, const std::vector<std::string>& policies) {
   const int n = scenario.agents();
   std::vector<std::shared_ptr<policy::SharedActorPolicy>> of_agent(static_cast<std::size_t>(n));
   if (!names_group_policies(policies)) {
@@ -115,8 +125,21 @@ mpe::DiscretePolicy group_policy(const mpe::Scenario& scenario,
       throw core::Error("--policy: no policy for " + list, "give ROLE=FILE for every role");
     }
   }
+  return of_agent;
+}
+
+std::vector<int> observation_offsets(const mpe::Scenario& scenario) {
   std::vector<int> offsets;
-  for (int i = 0; i <= n; ++i) offsets.push_back(scenario.observation_offset(i));
+  for (int i = 0; i <= scenario.agents(); ++i) offsets.push_back(scenario.observation_offset(i));
+  return offsets;
+}
+
+}  // namespace
+
+mpe::DiscretePolicy group_policy(const mpe::Scenario& scenario,
+                                 const std::vector<std::string>& policies, core::Rng& rng) {
+  const Actors of_agent = agent_actors(scenario, policies);
+  const std::vector<int> offsets = observation_offsets(scenario);
   auto obs = std::make_shared<std::vector<float>>(static_cast<std::size_t>(offsets.back()));
   return [of_agent, offsets, obs, &rng](const mpe::Env& env, std::span<int> actions) {
     env.observe_all(*obs);  // every agent's at once, then each acts on its own
@@ -125,6 +148,25 @@ mpe::DiscretePolicy group_policy(const mpe::Scenario& scenario,
       actions[i] = of_agent[i]->act(std::span<const float>(*obs).subspan(
                                         begin, static_cast<std::size_t>(offsets[i + 1]) - begin),
                                     rng);
+    }
+  };
+}
+
+mpe::ContinuousPolicy group_continuous_policy(const mpe::Scenario& scenario,
+                                              const std::vector<std::string>& policies) {
+  const Actors of_agent = agent_actors(scenario, policies);
+  const std::vector<int> offsets = observation_offsets(scenario);
+  const mpe::ActionLayout layout = mpe::action_layout(scenario.world());
+  auto obs = std::make_shared<std::vector<float>>(static_cast<std::size_t>(offsets.back()));
+  return [of_agent, offsets, layout, obs](const mpe::Env& env, std::span<float> actions) {
+    env.observe_all(*obs);
+    for (std::size_t i = 0; i < of_agent.size(); ++i) {
+      const auto begin = static_cast<std::size_t>(offsets[i]);
+      of_agent[i]->act_continuous(
+          std::span<const float>(*obs).subspan(begin,
+                                               static_cast<std::size_t>(offsets[i + 1]) - begin),
+          actions.subspan(static_cast<std::size_t>(layout.offset[i]),
+                          static_cast<std::size_t>(layout.width[i])));
     }
   };
 }

@@ -48,6 +48,10 @@ bool names_group_policies(const std::vector<std::string>& policies);
 /// does not fit its agents, and the roles still to give when one is missing.
 envs::mpe::DiscretePolicy group_policy(const envs::mpe::Scenario& scenario,
                                        const std::vector<std::string>& policies, core::Rng& rng);
+/// The same for a scenario with continuous_actions and deterministic (continuous) actors, as
+/// `coral mpe train --algo maddpg|matd3|masac|…` writes them.
+envs::mpe::ContinuousPolicy group_continuous_policy(const envs::mpe::Scenario& scenario,
+                                                    const std::vector<std::string>& policies);
 
 /// The first episode of a play as viz draws it.
 viz::ParticleEpisode scene_picture(const envs::mpe::SceneTrace& trace,

@@ -1,10 +1,14 @@
 #pragma once
 /// \file
-/// What `coral mpe train` was told (TrainArgs, for every --algo), and its value-based half:
-/// `--algo iql|vdn|qmix` (algos/marl/value_decomposition.h) on any MPE scenario with discrete
-/// actions, through the learners' interface (mpe::Batch). run_value_train writes the run folder:
-/// config.json, metrics.csv (one row per report: env_steps, updates, episodes, mean_return,
-/// epsilon, loss), summary.json, and one greedy shared-actor policy per group of agents:
+/// What `coral mpe train` was told (TrainArgs, for every --algo), and its off-policy half on any
+/// MPE scenario, through the learners' interface (mpe::Batch):
+///  - `--algo iql|vdn|qmix` (algos/marl/value_decomposition.h), discrete actions; metrics.csv has
+///    env_steps, updates, episodes, mean_return, epsilon, loss;
+///  - `--algo maddpg|matd3|masac|iddpg|itd3|isac` (algos/marl/actor_critic.h), continuous actions
+///    (continuous_actions=true is implied); metrics.csv has env_steps, updates, episodes,
+///    mean_return, critic_loss, actor_loss, alpha.
+/// Both write the run folder: config.json, metrics.csv (one row per report), summary.json, and one
+/// shared-actor policy per group of agents (greedy, or deterministic for continuous actions):
 /// policy.json where every agent is of one group, else policy_GROUP.json for each.
 
 #include <cstdint>
@@ -35,5 +39,7 @@ struct TrainArgs {
 
 /// --algo iql, vdn or qmix; throws CLI::ValidationError naming an option that is PPO's.
 void run_value_train(const TrainArgs& args);
+/// --algo maddpg, matd3, masac, iddpg, itd3 or isac; likewise.
+void run_actor_critic_train(const TrainArgs& args);
 
 }  // namespace coral::apps

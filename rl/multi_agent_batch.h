@@ -39,6 +39,8 @@ struct AgentGroup {
   int observation_size = 0;
   int actions = 0;       ///< discrete choices
   int action_width = 0;  ///< continuous numbers of one action (0: discrete only)
+  /// Every continuous number's bounds (MPE2's Box(0, 1)); a step clips to them.
+  float action_low = 0.0f, action_high = 1.0f;
 };
 
 struct BatchSpec {

@@ -180,6 +180,13 @@ void DenseNet::copy_parameters_from(const DenseNet& other) {
   }
 }
 
+void DenseNet::soft_update_from(const DenseNet& other, float tau) {
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    layers_[l].w = tau * other.layers_[l].w + (1.0f - tau) * layers_[l].w;
+    layers_[l].b = tau * other.layers_[l].b + (1.0f - tau) * layers_[l].b;
+  }
+}
+
 void DenseNet::add_gradients_from(const DenseNet& other) {
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     layers_[l].gw += other.layers_[l].gw;

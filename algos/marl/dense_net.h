@@ -59,6 +59,9 @@ class DenseNet {
   void zero_gradients();
   /// Copies the weights and biases of `other` (same sizes): a replica for a shard of a batch.
   void copy_parameters_from(const DenseNet& other);
+  /// θ ← τ·θ_other + (1 − τ)·θ for every weight and bias (Polyak averaging of a target network,
+  /// Lillicrap et al. 2016, §3).
+  void soft_update_from(const DenseNet& other, float tau);
   /// Adds `other`'s gradients (same sizes) to this network's.
   void add_gradients_from(const DenseNet& other);
 

@@ -49,6 +49,28 @@ void MultiAgentReplay::saw(double x) {
   squares += d * (x - mean);
 }
 
+void gather_observations(const rl::BatchSpec& spec, const rl::AgentGroup& group, const float* base,
+                         std::span<const std::size_t> picks, std::size_t rows,
+                         Eigen::MatrixXf& out) {
+  const auto m = group.agents.size();
+  const auto per_row = static_cast<std::size_t>(spec.observation_total());
+  out.resize(group.observation_size, static_cast<Eigen::Index>(rows * m));
+  for (std::size_t r = 0; r < rows; ++r) {
+    const float* row = base + (picks.empty() ? r : picks[r]) * per_row;
+    for (std::size_t j = 0; j < m; ++j)
+      std::copy_n(row + spec.observation_offset[static_cast<std::size_t>(group.agents[j])],
+                  group.observation_size, out.col(static_cast<Eigen::Index>(r * m + j)).data());
+  }
+}
+
+void picked_columns(const std::vector<float>& source, std::size_t width,
+                    std::span<const std::size_t> picks, Eigen::MatrixXf& out) {
+  out.resize(static_cast<Eigen::Index>(width), static_cast<Eigen::Index>(picks.size()));
+  for (std::size_t k = 0; k < picks.size(); ++k)
+    std::copy_n(source.data() + picks[k] * width, width,
+                out.col(static_cast<Eigen::Index>(k)).data());
+}
+
 namespace {
 
 // The loop's buffers: the batch's outputs and each environment's episode so far.

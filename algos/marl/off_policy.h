@@ -22,6 +22,8 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "rl/multi_agent_batch.h"
 
 namespace coral::algos::marl {
@@ -77,6 +79,16 @@ class OffPolicyLearner {
   /// The loop's measurements at a report.
   virtual void report(const OffPolicyProgress& progress) = 0;
 };
+
+/// The observations of `group`'s agents in `rows` rows into columns (row r, the group's j-th
+/// agent at column r·m + j); row r's observations (observation_total() numbers) start at
+/// base + index·observation_total(), index picks[r], or r where `picks` is empty.
+void gather_observations(const rl::BatchSpec& spec, const rl::AgentGroup& group, const float* base,
+                         std::span<const std::size_t> picks, std::size_t rows,
+                         Eigen::MatrixXf& out);
+/// The rows picks[k] of a [slot][width] array as the columns of `out`, in pick order.
+void picked_columns(const std::vector<float>& source, std::size_t width,
+                    std::span<const std::size_t> picks, Eigen::MatrixXf& out);
 
 /// Runs the schedule on `batch`, storing into `replay` (built for the batch's spec).
 void run_off_policy(rl::MultiAgentBatch& batch, const OffPolicySchedule& schedule,

@@ -128,9 +128,8 @@ class Learner final : public OffPolicyLearner {
     const auto stride = static_cast<std::size_t>(spec_.max_actions());
     for (std::size_t g = 0; g < spec_.groups.size(); ++g) {
       const auto& group = spec_.groups[g];
-      const auto per_env = static_cast<std::size_t>(spec_.observation_total());
-      gather([&obs, per_env](std::size_t e) { return obs.data() + e * per_env; }, group,
-             static_cast<std::size_t>(spec_.envs), acting_inputs_);
+      gather_observations(spec_, group, obs.data(), {}, static_cast<std::size_t>(spec_.envs),
+                          acting_inputs_);
       const Eigen::MatrixXf& q = acting_[g].forward(acting_inputs_);
       for (int e = 0; e < spec_.envs; ++e)
         for (std::size_t j = 0; j < group.agents.size(); ++j) {
@@ -203,43 +202,12 @@ class Learner final : public OffPolicyLearner {
     return 0;
   }
 
-  // The group's agents' observations of `rows` rows ([observation_total] numbers each, row r at
-  // row(r)) into columns (row r, the group's j-th agent at column r·m + j).
-  template <class Row>
-  void gather(Row row, const rl::AgentGroup& group, std::size_t rows, Eigen::MatrixXf& out) const {
-    const auto m = group.agents.size();
-    out.resize(group.observation_size, static_cast<Eigen::Index>(rows * m));
-    for (std::size_t r = 0; r < rows; ++r)
-      for (std::size_t j = 0; j < m; ++j) {
-        const float* src =
-            row(r) + spec_.observation_offset[static_cast<std::size_t>(group.agents[j])];
-        std::copy_n(src, group.observation_size,
-                    out.col(static_cast<Eigen::Index>(r * m + j)).data());
-      }
-  }
-
-  // The minibatch's observations before (o) or after (o2) its steps, as gather's rows.
-  auto picked(const std::vector<float>& observations) const {
-    return [this, &observations](std::size_t k) {
-      return observations.data() + picks_[k] * replay_.obs;
-    };
-  }
-
-  // The minibatch's rows of a [slot][width] array as the columns of `out`, in pick order.
-  void picked_columns(const std::vector<float>& source, std::size_t width,
-                      Eigen::MatrixXf& out) const {
-    out.resize(static_cast<Eigen::Index>(width), static_cast<Eigen::Index>(picks_.size()));
-    for (std::size_t k = 0; k < picks_.size(); ++k)
-      std::copy_n(source.data() + picks_[k] * width, width,
-                  out.col(static_cast<Eigen::Index>(k)).data());
-  }
-
   // Group g's chosen Q (q_) and the target's value of the next step (q2_) for the minibatch.
   void evaluate_group(std::size_t g) {
     const auto& group = spec_.groups[g];
     const auto m = group.agents.size();
     const auto stride = static_cast<std::size_t>(spec_.max_actions());
-    gather(picked(replay_.o2), group, picks_.size(), next_inputs_);
+    gather_observations(spec_, group, replay_.o2.data(), picks_, picks_.size(), next_inputs_);
     const Eigen::MatrixXf& online_next = online_[g].forward(next_inputs_);
     choice_.resize(picks_.size() * m);
     for (std::size_t k = 0; k < picks_.size(); ++k)
@@ -257,7 +225,7 @@ class Learner final : public OffPolicyLearner {
         const int a = config_.double_q ? choice_[k * m + j] : best_allowed(target_next, col, mask);
         q2_(group.agents[j], static_cast<Eigen::Index>(k)) = target_next(a, col);
       }
-    gather(picked(replay_.o), group, picks_.size(), inputs_);
+    gather_observations(spec_, group, replay_.o.data(), picks_, picks_.size(), inputs_);
     const Eigen::MatrixXf& q = online_[g].forward(inputs_);
     for (std::size_t k = 0; k < picks_.size(); ++k)
       for (std::size_t j = 0; j < m; ++j) {
@@ -317,10 +285,10 @@ class Learner final : public OffPolicyLearner {
 
   double mix_qmix() {
     const auto b = static_cast<Eigen::Index>(picks_.size());
-    picked_columns(replay_.s2, replay_.state, next_states_);
+    picked_columns(replay_.s2, replay_.state, picks_, next_states_);
     next_total_ = target_mixer_->forward(q2_, next_states_);
     const Eigen::RowVectorXf& next = next_total_;
-    picked_columns(replay_.s, replay_.state, states_);
+    picked_columns(replay_.s, replay_.state, picks_, states_);
     const Eigen::RowVectorXf& total = mixer_->forward(q_, states_);
     Eigen::RowVectorXf& g = total_gradient_;
     g.resize(b);

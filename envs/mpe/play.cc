@@ -1,6 +1,9 @@
 #include "envs/mpe/play.h"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.h"
@@ -111,18 +114,25 @@ DiscretePolicy random_policy(core::Rng& rng) {
   };
 }
 
-ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
-                                 const DiscretePolicy& policy, int episodes, std::uint64_t seed,
-                                 SceneTrace* trace) {
+namespace {
+
+// The episodes of play_scenario, with actions of type Action (int: discrete, float: continuous).
+template <class Action, class Policy>
+ScenarioPlayResult play_episodes(std::shared_ptr<const Scenario> scenario, const Policy& policy,
+                                 int episodes, std::uint64_t seed, SceneTrace* trace) {
   core::require(episodes >= 1, "mpe play: episodes must be at least 1");
-  core::require(!scenario->continuous_actions(),
+  constexpr bool continuous = std::is_same_v<Action, float>;
+  core::require(scenario->continuous_actions() == continuous,
                 "mpe play: " + scenario->name() +
-                    " with continuous_actions plays discrete "
-                    "policies only; leave continuous_actions false");
+                    (continuous ? " has discrete actions; a continuous policy plays it with "
+                                  "continuous_actions=true"
+                                : " with continuous_actions plays continuous policies; a "
+                                  "discrete one plays it with continuous_actions false"));
   Env env(std::move(scenario));
   const auto n = static_cast<std::size_t>(env.num_agents());
   core::Rng seeds(seed);
-  std::vector<int> actions(n);
+  std::vector<Action> actions(continuous ? static_cast<std::size_t>(env.world().action_width())
+                                         : n);
   ScenarioPlayResult result;
   result.episodes = episodes;
   result.returns.assign(n, 0.0);
@@ -137,8 +147,12 @@ ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
       snapshot(env, 0.0, *trace);
     }
     while (!env.done()) {
-      policy(env, actions);
-      env.step(actions);
+      policy(env, std::span<Action>(actions));
+      if constexpr (continuous) {
+        env.step_continuous(actions);
+      } else {
+        env.step(actions);
+      }
       for (std::size_t i = 0; i < n; ++i) {
         result.returns[i] += env.rewards()[i];
         episode_return += env.rewards()[i];
@@ -150,6 +164,48 @@ ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
   for (double& r : result.returns) r /= episodes;
   result.steps = static_cast<double>(steps) / episodes;
   return result;
+}
+
+}  // namespace
+
+ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
+                                 const DiscretePolicy& policy, int episodes, std::uint64_t seed,
+                                 SceneTrace* trace) {
+  return play_episodes<int>(std::move(scenario), policy, episodes, seed, trace);
+}
+
+ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
+                                 const ContinuousPolicy& policy, int episodes, std::uint64_t seed,
+                                 SceneTrace* trace) {
+  return play_episodes<float>(std::move(scenario), policy, episodes, seed, trace);
+}
+
+ContinuousPolicy one_hot_policy(const Scenario& scenario, DiscretePolicy discrete) {
+  const WorldSpec& spec = scenario.world();
+  const ActionLayout layout = action_layout(spec);
+  auto chosen = std::make_shared<std::vector<int>>(static_cast<std::size_t>(spec.agents));
+  return [spec, layout, chosen, discrete = std::move(discrete)](const Env& env,
+                                                                std::span<float> actions) {
+    discrete(env, *chosen);
+    std::fill(actions.begin(), actions.end(), 0.0f);
+    for (std::size_t i = 0; i < chosen->size(); ++i) {
+      const auto& agent = spec.entities[i];
+      int a = (*chosen)[i];
+      float* out = actions.data() + layout.offset[i];
+      if (agent.movable) {
+        out[a % 5] = 1.0f;
+        a /= 5;
+        out += 5;
+      }
+      if (!agent.silent) out[a] = 1.0f;
+    }
+  };
+}
+
+ContinuousPolicy random_continuous_policy(core::Rng& rng) {
+  return [&rng](const Env&, std::span<float> actions) {
+    for (float& a : actions) a = static_cast<float>(rng.uniform());
+  };
 }
 
 }  // namespace coral::envs::mpe

@@ -31,6 +31,9 @@ struct PlayResult {
 
 /// Chooses every agent's discrete action (0..4) for the state `env` is in.
 using DiscretePolicy = std::function<void(const Env& env, std::span<int> actions)>;
+/// Chooses the world's continuous action (world().action_width() numbers, each in [0, 1]) for a
+/// scenario with continuous_actions.
+using ContinuousPolicy = std::function<void(const Env& env, std::span<float> actions)>;
 
 /// The first episode of a `play`, for drawing it: the agents' positions after the reset and
 /// after every step, the landmarks, the team's return (per agent) so far at each of them.
@@ -70,8 +73,20 @@ ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
                                  const DiscretePolicy& policy, int episodes, std::uint64_t seed,
                                  SceneTrace* trace = nullptr);
 
+/// The same with continuous actions (a scenario with continuous_actions; throws core::Error for
+/// one without, and play_scenario of a DiscretePolicy for one with).
+ScenarioPlayResult play_scenario(std::shared_ptr<const Scenario> scenario,
+                                 const ContinuousPolicy& policy, int episodes, std::uint64_t seed,
+                                 SceneTrace* trace = nullptr);
+
 /// Uniform random discrete actions, each agent over its own choices.
 DiscretePolicy random_policy(core::Rng& rng);
+/// A discrete policy on a scenario with continuous_actions: each agent's choice as the one-hot
+/// continuous action that moves and speaks the same (movement k → number k, word w → the word's
+/// number w: the same forces and communication to the bit, world.h).
+ContinuousPolicy one_hot_policy(const Scenario& scenario, DiscretePolicy discrete);
+/// Uniform random continuous actions, every number in [0, 1].
+ContinuousPolicy random_continuous_policy(core::Rng& rng);
 
 /// Each role's mean return per agent per episode, by role name.
 std::map<std::string, double> returns_per_role(const Scenario& scenario,

@@ -1,0 +1,156 @@
+#include <cstdio>
+
+#include "algos/marl/actor_critic.h"
+#include "algos/marl/value_decomposition.h"
+#include "apps/mpe_train.h"
+#include "apps/run_folder.h"
+#include "envs/mpe/batch.h"
+#include "policy/policy_file.h"
+
+namespace coral::apps {
+
+namespace {
+
+// Throws for an option that is MAPPO's and IPPO's only.
+void refuse_ppo_options(const TrainArgs& a, const std::string& takes) {
+  const bool ppo_only = a.epochs || a.minibatches || a.entropy || a.time_feature ||
+                        a.assigned_landmark || a.critic != "concat" || a.preset != "coral";
+  if (ppo_only)
+    throw CLI::ValidationError(
+        "--critic, --preset, --epochs, --minibatches, --entropy, --time-feature and "
+        "--assigned-landmark are MAPPO's and IPPO's; --algo " +
+        a.algo + " takes " + takes);
+}
+
+// One shared-actor policy per group of agents: policy.json where every agent is of one group,
+// else policy_GROUP.json for each; returns the names written.
+core::Json write_group_policies(const RunFolder& folder, const rl::BatchSpec& spec,
+                                const envs::mpe::Scenario& scenario, const core::Json& options,
+                                const core::Json& learner_config,
+                                const std::vector<policy::SharedActorPolicy>& actors) {
+  core::Json written = core::Json::array();
+  for (std::size_t g = 0; g < spec.groups.size(); ++g) {
+    policy::PolicyDocument document;
+    document.kind = policy::kSharedActorKind;
+    document.env_name = scenario.name();
+    document.env_config = options;
+    document.learner_config = learner_config;
+    document.learner_config["group"] = spec.groups[g].name;
+    document.body = actors[g].to_json();
+    const std::string name =
+        spec.groups.size() == 1 ? RunFolder::kPolicy : "policy_" + spec.groups[g].name + ".json";
+    policy::write_policy_file(folder.file(name), document);
+    written.push_back(name);
+  }
+  return written;
+}
+
+// summary.json, and the last line of the run.
+void finish(const TrainArgs& a, const RunFolder& folder, long long env_steps, long long updates,
+            double mean_return, double seconds, const core::Json& written) {
+  const core::Json summary = {{"env_steps", env_steps},
+                              {"updates", updates},
+                              {"final_mean_return", mean_return},
+                              {"seconds", seconds},
+                              {"policies", written}};
+  folder.write_summary(summary);
+  if (a.json) {
+    std::printf("%s\n", summary.dump().c_str());
+  } else {
+    std::printf("policies written to %s\n", folder.path().string().c_str());
+  }
+}
+
+}  // namespace
+
+void run_value_train(const TrainArgs& a) {
+  refuse_ppo_options(a, "--steps, --envs, --lr, --hidden, --batch, --threads and --seed");
+  algos::marl::ValueDecompositionConfig config;
+  config.mixer = algos::marl::value_mixer_from_name(a.algo);
+  config.env_steps = a.steps.value_or(config.env_steps);
+  config.envs = a.envs.value_or(config.envs);
+  config.hidden = a.hidden.value_or(config.hidden);
+  config.batch = a.batch.value_or(config.batch);
+  config.lr = a.lr.value_or(config.lr);
+  config.seed = a.seed;
+  config.validate();
+  const core::Json options = scenario_options(a.scenario, a.agents);
+  const auto scenario = make_scenario(a.scenario, a.agents);
+  if (scenario->continuous_actions())
+    throw CLI::ValidationError("--algo " + a.algo +
+                               " learns discrete actions; drop continuous_actions=true");
+  envs::mpe::Batch batch(scenario, config.envs, config.seed, a.threads);
+  const RunFolder folder(a.out);
+  folder.write_config("coral mpe train", config.to_json(), scenario->name(), options);
+  // metrics.csv and the policies are the same whatever --threads (timings: summary.json).
+  std::string csv = "env_steps,updates,episodes,mean_return,epsilon,loss\n";
+  const auto result =
+      algos::marl::train_value_decomposition(batch, config, [&](const algos::marl::ValueReport& r) {
+        char row[200];
+        std::snprintf(row, sizeof row, "%lld,%lld,%d,%.17g,%.17g,%.17g\n", r.env_steps, r.updates,
+                      r.episodes, r.mean_return, r.epsilon, r.loss);
+        csv += row;
+        if (!a.json) {
+          std::printf(
+              "%lld steps, %lld updates: mean per-agent return %.2f, ε %.3f, loss %.4f, "
+              "%.0f s\n",
+              r.env_steps, r.updates, r.mean_return, r.epsilon, r.loss, r.seconds);
+          std::fflush(stdout);
+        }
+      });
+  folder.write_metrics(csv);
+  const core::Json written = write_group_policies(folder, batch.spec(), *scenario, options,
+                                                  config.to_json(), result.actors);
+  const auto& last = result.reports.back();
+  finish(a, folder, last.env_steps, last.updates, last.mean_return, last.seconds, written);
+}
+
+void run_actor_critic_train(const TrainArgs& a) {
+  refuse_ppo_options(a, "--steps, --envs, --lr, --hidden, --batch, --threads and --seed");
+  const auto name = algos::marl::actor_critic_from_name(a.algo);
+  algos::marl::ActorCriticConfig config;
+  config.kind = name.kind;
+  config.centralized = name.centralized;
+  config.env_steps = a.steps.value_or(config.env_steps);
+  config.envs = a.envs.value_or(config.envs);
+  config.hidden = a.hidden.value_or(config.hidden);
+  config.batch = a.batch.value_or(config.batch);
+  if (a.lr) config.actor_lr = config.critic_lr = *a.lr;
+  config.seed = a.seed;
+  config.validate();
+  // Continuous actions unless told otherwise: these learners have no discrete form.
+  core::Json options = scenario_options(a.scenario, a.agents);
+  if (options.contains("continuous_actions") && !options["continuous_actions"].get<bool>())
+    throw CLI::ValidationError("--algo " + a.algo +
+                               " learns continuous actions; drop continuous_actions=false");
+  ScenarioArgs continuous = a.scenario;
+  if (!options.contains("continuous_actions"))
+    continuous.options.push_back("continuous_actions=true");
+  options = scenario_options(continuous, a.agents);
+  const auto scenario = make_scenario(continuous, a.agents);
+  envs::mpe::Batch batch(scenario, config.envs, config.seed, a.threads);
+  const RunFolder folder(a.out);
+  folder.write_config("coral mpe train", config.to_json(), scenario->name(), options);
+  std::string csv = "env_steps,updates,episodes,mean_return,critic_loss,actor_loss,alpha\n";
+  const auto result =
+      algos::marl::train_actor_critic(batch, config, [&](const algos::marl::ActorCriticReport& r) {
+        char row[240];
+        std::snprintf(row, sizeof row, "%lld,%lld,%d,%.17g,%.17g,%.17g,%.17g\n", r.env_steps,
+                      r.updates, r.episodes, r.mean_return, r.critic_loss, r.actor_loss, r.alpha);
+        csv += row;
+        if (!a.json) {
+          std::printf(
+              "%lld steps, %lld updates: mean per-agent return %.2f, critic loss %.4f, "
+              "actor loss %.3f, %.0f s\n",
+              r.env_steps, r.updates, r.mean_return, r.critic_loss, r.actor_loss, r.seconds);
+          std::fflush(stdout);
+        }
+      });
+  folder.write_metrics(csv);
+  const core::Json written = write_group_policies(folder, batch.spec(), *scenario, options,
+                                                  config.to_json(), result.actors);
+  const auto& last = result.reports.back();
+  finish(a, folder, last.env_steps, last.updates, last.mean_return, last.seconds, written);
+}
+
+}  // namespace coral::apps
