@@ -39,5 +39,5 @@ target_include_directories(coral_algos_ppo PRIVATE ${CORAL_OPENBLAS_INCLUDE})
 coral_app_link(coral_algos_ppo)
 coral_test(ppo_test CONCURRENT SOURCES marl/ppo_test.cc marl/dense_net_test.cc marl/pooled_critic_test.cc
            marl/mappo_test.cc marl/fleet_ppo_test.cc marl/presets_test.cc marl/qmix_mixer_test.cc
-           marl/value_decomposition_test.cc
+           marl/value_decomposition_test.cc marl/actor_critic_test.cc
            LIBS coral_algos_ppo coral_policy_team)

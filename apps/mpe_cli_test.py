@@ -321,6 +321,78 @@ class MpeReplay(unittest.TestCase):
             self.assertEqual(r.returncode, 2)
             self.assertIn("--batch", r.stderr)
 
+    def test_actor_critic_training_writes_a_continuous_policy_per_group(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            runs = {}
+            for threads in ("1", "2"):
+                out = os.path.join(tmp, "maddpg" + threads)
+                summary = json.loads(coral("mpe", "train", "--algo", "maddpg", "--agents", "2",
+                                           "--steps", "3000", "--envs", "8", "--batch", "64",
+                                           "--warmup", "1000", "--threads", threads, "--seed", "3",
+                                           "--out", out, "--json").stdout)
+                self.assertGreater(summary["updates"], 0)
+                with open(os.path.join(out, "metrics.csv")) as f:
+                    rows = f.read().splitlines()
+                self.assertEqual(rows[0], "env_steps,updates,episodes,mean_return,critic_loss,"
+                                          "actor_loss,alpha")
+                document = load(os.path.join(out, "policy.json"))
+                self.assertEqual(document["policy"]["action_rule"], "deterministic")
+                self.assertEqual(document["policy"]["num_actions"], 5)
+                self.assertEqual(document["env"]["config"]["continuous_actions"], True)
+                self.assertEqual(document["config"]["warmup"], 1000)
+                runs[threads] = (json.dumps(document["policy"]), rows)
+            self.assertEqual(runs["1"], runs["2"])  # the same run whatever --threads
+            policy = os.path.join(tmp, "maddpg1", "policy.json")
+            # The file's continuous actions are implied; saying otherwise is refused.
+            line = json.loads(coral("mpe", "eval", "--policy", policy, "--agents", "2",
+                                    "--episodes", "20", "--json").stdout)
+            self.assertEqual((line["episodes"], line["episode_steps"]), (20, 25.0))
+            stated = json.loads(coral("mpe", "eval", "--policy", policy, "--agents", "2",
+                                      "--option", "continuous_actions=true", "--episodes", "20",
+                                      "--json").stdout)
+            self.assertEqual(stated["returns"], line["returns"])
+            r = coral("mpe", "eval", "--policy", policy, "--agents", "2", "--option",
+                      "continuous_actions=false", "--episodes", "2", check=False)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("continuous_actions=true", r.stderr)
+            r = coral("mpe", "train", "--algo", "matd3", "--option", "continuous_actions=false",
+                      "--out", os.path.join(tmp, "x"), check=False)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("continuous", r.stderr)
+            r = coral("mpe", "train", "--algo", "masac", "--entropy", "0.1", "--out",
+                      os.path.join(tmp, "x"), check=False)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("--entropy", r.stderr)
+            # Two groups: a continuous actor each, of the group's own sizes.
+            out = os.path.join(tmp, "sl")
+            summary = json.loads(coral("mpe", "train", "--algo", "masac", "--scenario",
+                                       "simple_speaker_listener_v4", "--steps", "1000", "--envs",
+                                       "4", "--warmup", "300", "--out", out, "--json").stdout)
+            self.assertEqual(summary["policies"], ["policy_speaker.json", "policy_listener.json"])
+            speaker = load(os.path.join(out, "policy_speaker.json"))["policy"]
+            self.assertEqual((speaker["observation_size"], speaker["num_actions"]), (3, 3))
+            given = ["--policy", "speaker=" + os.path.join(out, "policy_speaker.json"),
+                     "--policy", "listener=" + os.path.join(out, "policy_listener.json")]
+            line = json.loads(coral("mpe", "eval", "--scenario", "simple_speaker_listener_v4",
+                                    *given, "--episodes", "10", "--json").stdout)
+            self.assertEqual(sorted(line["returns"]), ["listener", "speaker"])
+
+    def test_continuous_scenarios_play_random_numbers_and_one_hot_scripted_choices(self):
+        for scenario in ("simple_push_v3", "simple_speaker_listener_v4", "simple_spread_v3"):
+            plays = [json.loads(coral("mpe", "play", "--scenario", scenario, "--policy",
+                                      "scripted", "--option", "continuous_actions=" + flag,
+                                      "--episodes", "30", "--json").stdout)
+                     for flag in ("false", "true")]
+            # simple_spread's discrete play reports its team's mean return, summed in another order
+            plays = [p.get("returns") or {"agent": p["mean_return"]} for p in plays]
+            for role in plays[0]:
+                self.assertAlmostEqual(plays[0][role], plays[1][role], places=9)
+            random = json.loads(coral("mpe", "play", "--scenario", scenario, "--option",
+                                      "continuous_actions=true", "--episodes", "30",
+                                      "--json").stdout)
+            self.assertEqual(random["policy"], "random")
+            self.assertEqual(sorted(random["returns"]), sorted(plays[0]))
+
     def test_train_starts_from_its_preset_and_the_command_line_overrides_it(self):
         def learner(*args):
             with tempfile.TemporaryDirectory() as tmp:
@@ -413,9 +485,7 @@ class MpeReplay(unittest.TestCase):
                 (["--option", "local_ratio=2"], "local_ratio"),
                 (["--option", "N"], "key=value"),
                 (["--scenario", "simple_tag", "--policy", "scripted:prey"], "adversary, agent"),
-                (["--scenario", "simple_tag", "--policy", "assignment"], "scripted"),
-                (["--scenario", "simple_push", "--option", "continuous_actions=true"],
-                 "continuous")):
+                (["--scenario", "simple_tag", "--policy", "assignment"], "scripted")):
             r = coral("mpe", "play", *args, check=False)
             self.assertEqual(r.returncode, 2, (args, r.stderr))
             self.assertIn(says, r.stderr, args)

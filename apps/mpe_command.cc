@@ -343,6 +343,8 @@ core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
 void run_train(const TrainArgs& a) {
   if (a.algo == "iql" || a.algo == "vdn" || a.algo == "qmix") return run_value_train(a);
   if (a.algo != "mappo" && a.algo != "ippo") return run_actor_critic_train(a);
+  if (a.warmup)
+    throw CLI::ValidationError("--warmup is the off-policy learners' (iql, vdn, qmix, maddpg, …)");
   if (a.batch)
     throw CLI::ValidationError(
         "--batch is the off-policy learners' (iql, vdn, qmix, maddpg, …); PPO's "
@@ -500,9 +502,8 @@ void setup_mpe(CLI::App& root) {
                    "qmix (Q mixed on the global state); continuous: maddpg, matd3 (twin "
                    "critics, delayed actor), masac (soft actor-critic), iddpg, itd3, isac "
                    "(critics on the agent's own observation); default mappo")
-      ->check(CLI::IsMember(
-          {"mappo", "ippo", "iql", "vdn", "qmix", "maddpg", "matd3", "masac", "iddpg", "itd3",
-           "isac"}));
+      ->check(CLI::IsMember({"mappo", "ippo", "iql", "vdn", "qmix", "maddpg", "matd3", "masac",
+                             "iddpg", "itd3", "isac"}));
   train
       ->add_option("--critic", tr->critic,
                    "MAPPO's critic: concat (every observation concatenated, the paper's) or "
@@ -535,8 +536,15 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(0.0f, 10.0f));
   train->add_option("--hidden", tr->hidden, "units per hidden layer, default 64")
       ->check(CLI::Range(1, 4096));
-  train->add_option("--batch", tr->batch, "off-policy learners: transitions per minibatch, default 256")
+  train
+      ->add_option("--batch", tr->batch,
+                   "off-policy learners: transitions per minibatch, default 256")
       ->check(CLI::Range(1, 1 << 20));
+  train
+      ->add_option("--warmup", tr->warmup,
+                   "off-policy learners: transitions collected before the first update "
+                   "(iql, vdn, qmix 2 000; maddpg, matd3, masac 10 000, with random actions)")
+      ->check(CLI::Range(0, 1 << 30));
   add_preset_flag(
       *train, "time-feature", tr->time_feature,
       "the critic also reads the elapsed fraction of the episode (coral on, paper off)");

@@ -64,13 +64,14 @@ void finish(const TrainArgs& a, const RunFolder& folder, long long env_steps, lo
 }  // namespace
 
 void run_value_train(const TrainArgs& a) {
-  refuse_ppo_options(a, "--steps, --envs, --lr, --hidden, --batch, --threads and --seed");
+  refuse_ppo_options(a, "--steps, --envs, --lr, --hidden, --batch, --warmup, --threads and --seed");
   algos::marl::ValueDecompositionConfig config;
   config.mixer = algos::marl::value_mixer_from_name(a.algo);
   config.env_steps = a.steps.value_or(config.env_steps);
   config.envs = a.envs.value_or(config.envs);
   config.hidden = a.hidden.value_or(config.hidden);
   config.batch = a.batch.value_or(config.batch);
+  config.warmup = a.warmup.value_or(config.warmup);
   config.lr = a.lr.value_or(config.lr);
   config.seed = a.seed;
   config.validate();
@@ -106,7 +107,7 @@ void run_value_train(const TrainArgs& a) {
 }
 
 void run_actor_critic_train(const TrainArgs& a) {
-  refuse_ppo_options(a, "--steps, --envs, --lr, --hidden, --batch, --threads and --seed");
+  refuse_ppo_options(a, "--steps, --envs, --lr, --hidden, --batch, --warmup, --threads and --seed");
   const auto name = algos::marl::actor_critic_from_name(a.algo);
   algos::marl::ActorCriticConfig config;
   config.kind = name.kind;
@@ -115,6 +116,7 @@ void run_actor_critic_train(const TrainArgs& a) {
   config.envs = a.envs.value_or(config.envs);
   config.hidden = a.hidden.value_or(config.hidden);
   config.batch = a.batch.value_or(config.batch);
+  config.warmup = a.warmup.value_or(config.warmup);
   if (a.lr) config.actor_lr = config.critic_lr = *a.lr;
   config.seed = a.seed;
   config.validate();

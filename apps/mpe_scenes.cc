@@ -69,7 +69,8 @@ std::shared_ptr<policy::SharedActorPolicy> role_actor(const mpe::Scenario& scena
   const bool continuous = scenario.continuous_actions();
   if (actor->is_continuous() != continuous)
     throw core::Error(path + ": a " + (actor->is_continuous() ? "continuous" : "discrete") +
-                          " policy (action_rule " + (actor->is_continuous() ? "deterministic" : "greedy or sample") +
+                          " policy (action_rule " +
+                          (actor->is_continuous() ? "deterministic" : "greedy or sample") +
                           "), and " + scenario.name() + "'s actions are " +
                           (continuous ? "continuous" : "discrete"),
                       actor->is_continuous() ? "play it with --option continuous_actions=true"
@@ -162,11 +163,10 @@ mpe::ContinuousPolicy group_continuous_policy(const mpe::Scenario& scenario,
     env.observe_all(*obs);
     for (std::size_t i = 0; i < of_agent.size(); ++i) {
       const auto begin = static_cast<std::size_t>(offsets[i]);
-      of_agent[i]->act_continuous(
-          std::span<const float>(*obs).subspan(begin,
-                                               static_cast<std::size_t>(offsets[i + 1]) - begin),
-          actions.subspan(static_cast<std::size_t>(layout.offset[i]),
-                          static_cast<std::size_t>(layout.width[i])));
+      of_agent[i]->act_continuous(std::span<const float>(*obs).subspan(
+                                      begin, static_cast<std::size_t>(offsets[i + 1]) - begin),
+                                  actions.subspan(static_cast<std::size_t>(layout.offset[i]),
+                                                  static_cast<std::size_t>(layout.width[i])));
     }
   };
 }

@@ -28,7 +28,7 @@ struct TrainArgs {
   std::string critic = "concat";
   std::optional<int> agents;
   std::optional<long long> steps;
-  std::optional<int> envs, epochs, minibatches, hidden, batch;
+  std::optional<int> envs, epochs, minibatches, hidden, batch, warmup;
   std::optional<float> lr, entropy;
   std::optional<bool> time_feature, assigned_landmark;
   int threads = 1;

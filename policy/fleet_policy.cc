@@ -160,6 +160,10 @@ FleetPolicy::FleetPolicy(SharedActorPolicy actor, FleetObservationSpec spec)
     : actor_(std::move(actor)),
       spec_(spec),
       observation_(static_cast<std::size_t>(spec.observation_size())) {
+  if (actor_.is_continuous())
+    throw core::Error(
+        "fleet policy: a continuous actor (action_rule deterministic)",
+        "a robot takes one of the fleet arena's 5 moves: train with coral arena train");
   if (actor_.observation_size() != spec_.observation_size())
     throw core::Error(
         "fleet policy: the network reads " + std::to_string(actor_.observation_size()) +

@@ -44,8 +44,8 @@ void SharedActorPolicy::act_continuous(std::span<const float> observation,
   const double half = 0.5 * (static_cast<double>(high_) - static_cast<double>(low_));
   for (std::size_t k = 0; k < action.size(); ++k) {
     const double a = static_cast<double>(low_) + half * (y[static_cast<Eigen::Index>(k)] + 1.0);
-    action[k] = static_cast<float>(std::clamp(a, static_cast<double>(low_),
-                                              static_cast<double>(high_)));
+    action[k] =
+        static_cast<float>(std::clamp(a, static_cast<double>(low_), static_cast<double>(high_)));
   }
 }
 
@@ -90,7 +90,7 @@ core::Json SharedActorPolicy::to_json() const {
   core::Json body = mlp_to_json(network_);
   body["observation_size"] = observation_size();
   body["num_actions"] = num_actions();
-  body["action_rule"] = rule_ == Rule::kGreedy    ? "greedy"
+  body["action_rule"] = rule_ == Rule::kGreedy   ? "greedy"
                         : rule_ == Rule::kSample ? "sample"
                                                  : "deterministic";
   if (rule_ == Rule::kDeterministic) {

@@ -13,7 +13,8 @@
 /// the actions; "action_rule" is "greedy" (the most probable action, the first on ties) or
 /// "sample" (drawn from softmax(logits)). For continuous actions (MADDPG, MATD3, MASAC)
 /// "action_rule" is "deterministic": the outputs (tanh, in [−1, 1]) are the action's numbers
-/// mapped onto ["action_low", "action_high"] (MPE2's Box(0, 1)), and "num_actions" is how many. The envelope's "env" names what the observation is (e.g.
+/// mapped onto ["action_low", "action_high"] (MPE2's Box(0, 1)), and "num_actions" is how many. The
+/// envelope's "env" names what the observation is (e.g.
 /// {"name": "simple_spread_v3", "config": {"N": 3, ...}}). Reading names the file and the field.
 
 #include <span>

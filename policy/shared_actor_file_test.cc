@@ -127,5 +127,55 @@ TEST(SharedActor, BadBodiesAreNamed) {
   EXPECT_THROW(read_shared_actor(document), core::Error);
 }
 
+// A deterministic continuous actor: tanh outputs mapped onto its bounds, a round trip that acts
+// the same, and what it refuses.
+TEST(SharedActor, AContinuousActorMapsItsTanhOntoTheBounds) {
+  Mlp network({2, 2}, Activation::kIdentity, Activation::kTanh);
+  network.weight(0) << 1, 0, 0, -2;
+  network.bias(0) << 0, 0.5;
+  auto actor = SharedActorPolicy::continuous(std::move(network), -1.0f, 3.0f);
+  EXPECT_TRUE(actor.is_continuous());
+  std::vector<float> action(2);
+  actor.act_continuous(std::vector<float>{0.4f, 0.1f}, action);
+  EXPECT_NEAR(action[0], -1 + 2 * (std::tanh(0.4) + 1), 1e-6);
+  EXPECT_NEAR(action[1], -1 + 2 * (std::tanh(0.5 - 0.2) + 1), 1e-6);
+  core::Rng rng(1);
+  EXPECT_THROW(actor.act(std::vector<float>{0.4f, 0.1f}, rng), core::Error);
+  std::vector<float> narrow(1);
+  EXPECT_THROW(actor.act_continuous(std::vector<float>{0.4f, 0.1f}, narrow), core::Error);
+  auto discrete = linear(SharedActorPolicy::Rule::kGreedy);
+  std::vector<float> three(3);
+  EXPECT_THROW(discrete.act_continuous(std::vector<float>{0, 1}, three), core::Error);
+
+  PolicyDocument document;
+  document.kind = kSharedActorKind;
+  document.body = actor.to_json();
+  EXPECT_EQ(document.body.at("action_rule"), "deterministic");
+  auto back = read_shared_actor(policy_from_json(to_json(document), "actor.json"));
+  EXPECT_EQ(back.action_low(), -1.0f);
+  EXPECT_EQ(back.action_high(), 3.0f);
+  std::vector<float> again(2);
+  back.act_continuous(std::vector<float>{0.4f, 0.1f}, again);
+  EXPECT_EQ(again, action);
+
+  auto message = [](const core::Json& body) {
+    try {
+      SharedActorPolicy::from_json(body, "actor.json");
+    } catch (const core::Error& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  core::Json body = document.body;
+  body.erase("action_high");
+  EXPECT_NE(message(body).find("action_high"), std::string::npos) << message(body);
+  body = document.body;
+  body["action_low"] = 5;
+  EXPECT_NE(message(body).find("action_low 5"), std::string::npos) << message(body);
+  body = document.body;
+  body["input"] = "assigned-landmark";
+  EXPECT_NE(message(body).find("input"), std::string::npos) << message(body);
+}
+
 }  // namespace
 }  // namespace coral::policy

@@ -2,8 +2,9 @@
 /// `_coral.policy`: a policy file the command line wrote (policy/policy_file.h), read with the
 /// rule its kind has, and acted with from Python:
 ///
-/// - "shared-actor" (coral mpe train): an observation of observation_size floats → an action;
-///   an (M, observation_size) array → M actions; a dict {agent: observation} → {agent: action}
+/// - "shared-actor" (coral mpe train): an observation of observation_size floats → an action
+///   (an int; for a continuous actor, num_actions float32 numbers); an (M, observation_size)
+///   array → M actions; a dict {agent: observation} → {agent: action}
 ///   (what a PettingZoo parallel_env's step takes).
 /// - the gridworld kinds ("tabular", "linear-q", "softmax-linear", "mlp-q"; coral grid learn):
 ///   a state (int) → an action, on the grid the file names (GridPolicy).
@@ -82,8 +83,11 @@ class Policy {
   std::string description() const {
     if (grid_) return grid_->description();
     if (actor_) {
+      const auto rule = actor_->rule();
       return std::string("shared-actor, ") +
-             (actor_->rule() == policy::SharedActorPolicy::Rule::kGreedy ? "greedy" : "sampled");
+             (rule == policy::SharedActorPolicy::Rule::kGreedy   ? "greedy"
+              : rule == policy::SharedActorPolicy::Rule::kSample ? "sampled"
+                                                                 : "deterministic continuous");
     }
     return "team-linear (" + team_->algo() + "), " + std::to_string(team_->num_agents()) +
            " agents" + (greedy_ ? ", greedy" : "");
@@ -107,11 +111,25 @@ class Policy {
                             std::to_string(size) + ",) or (M, " + std::to_string(size) + ")");
     }
     const float* data = contiguous_as<float>(array, floats_);
+    if (actor_->is_continuous()) return act_continuous(data, one ? 1 : array.shape(0), one);
     if (one) return py::int_(actor_->act({data, static_cast<std::size_t>(size)}, rng_));
     py::array_t<std::int64_t> actions(array.shape(0));
     for (py::ssize_t m = 0; m < array.shape(0); ++m) {
       actions.mutable_at(m) = actor_->act({data + m * size, static_cast<std::size_t>(size)}, rng_);
     }
+    return actions;
+  }
+
+  // A continuous actor's actions: (width,) float32 for one observation, (M, width) for M.
+  py::object act_continuous(const float* data, py::ssize_t rows, bool one) {
+    const auto size = static_cast<std::size_t>(actor_->observation_size());
+    const auto width = static_cast<py::ssize_t>(actor_->num_actions());
+    py::array_t<float> actions =
+        one ? py::array_t<float>({width}) : py::array_t<float>({rows, width});
+    float* out = actions.mutable_data();
+    for (py::ssize_t m = 0; m < rows; ++m)
+      actor_->act_continuous({data + static_cast<std::size_t>(m) * size, size},
+                             {out + m * width, static_cast<std::size_t>(width)});
     return actions;
   }
 

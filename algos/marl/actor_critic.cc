@@ -22,7 +22,7 @@ ActorCriticName actor_critic_from_name(const std::string& name) {
 }
 
 std::string actor_critic_name(ActorCriticKind kind, bool centralized) {
-  const char* base = kind == ActorCriticKind::kMaddpg ? "ddpg"
+  const char* base = kind == ActorCriticKind::kMaddpg  ? "ddpg"
                      : kind == ActorCriticKind::kMatd3 ? "td3"
                                                        : "sac";
   return std::string(centralized ? "ma" : "i") + base;
@@ -83,10 +83,29 @@ core::Json ActorCriticConfig::to_json() const {
   return out;
 }
 
+SquashedNumber squashed_number(float mean, float log_std, float eps, float low, float high) {
+  const float h = high - low;
+  const float sigma = std::exp(log_std);
+  const float t = std::tanh(mean + sigma * eps);
+  SquashedNumber out;
+  out.action = low + 0.5f * h * (t + 1.0f);
+  const double slope = 0.5 * static_cast<double>(h) * (1.0 - static_cast<double>(t) * t);
+  out.action_by_mean = slope;
+  out.action_by_log_std = slope * static_cast<double>(sigma * eps);
+  constexpr double kHalfLog2Pi = 0.91893853320467274178;
+  out.log_prob =
+      -0.5 * static_cast<double>(eps) * eps - log_std - kHalfLog2Pi - std::log(slope + 1e-6);
+  // ∂/∂x of −log(slope + 1e-6): h·t·(1 − t²)/(slope + 1e-6).
+  const double by_x =
+      static_cast<double>(h) * t * (1.0 - static_cast<double>(t) * t) / (slope + 1e-6);
+  out.log_prob_by_mean = by_x;
+  out.log_prob_by_log_std = -1.0 + by_x * static_cast<double>(sigma * eps);
+  return out;
+}
+
 namespace {
 
 constexpr float kLogStdMin = -20.0f, kLogStdMax = 2.0f;
-constexpr double kHalfLog2Pi = 0.91893853320467274178;
 
 // One group's networks: its actor (with a target copy and an acting copy of E columns), its one
 // or two critics with their targets, and MASAC's temperature (log α with Adam's moments).
@@ -104,16 +123,6 @@ struct GroupNets {
   std::vector<DenseNet> critic, target_critic;
   double log_alpha = 0, alpha_m = 0, alpha_v = 0;
   long long alpha_steps = 0;
-};
-
-// The squash of one number: a = low + h·(tanh(u) + 1)/2; `t` gets tanh(u).
-struct Squash {
-  float low, h;
-  float operator()(float u, float& t) const {
-    t = std::tanh(u);
-    return low + 0.5f * h * (t + 1.0f);
-  }
-  float slope(float t) const { return 0.5f * h * (1.0f - t * t); }  // da/du
 };
 
 class Learner final : public OffPolicyLearner {
@@ -163,7 +172,6 @@ class Learner final : public OffPolicyLearner {
       const auto& group = spec_.groups[g];
       const auto m = group.agents.size();
       const auto w = static_cast<std::size_t>(group.action_width);
-      const Squash squash{group.action_low, group.action_high - group.action_low};
       const Eigen::MatrixXf* u = nullptr;
       if (!random) {
         gather_observations(spec_, group, obs.data(), {}, static_cast<std::size_t>(spec_.envs),
@@ -172,14 +180,14 @@ class Learner final : public OffPolicyLearner {
       }
       for (std::size_t e = 0; e < static_cast<std::size_t>(spec_.envs); ++e)
         for (std::size_t j = 0; j < m; ++j) {
-          float* out = actions.data() + e * width +
-                       static_cast<std::size_t>(action_offset_[static_cast<std::size_t>(
-                           group.agents[j])]);
+          float* out =
+              actions.data() + e * width +
+              static_cast<std::size_t>(action_offset_[static_cast<std::size_t>(group.agents[j])]);
           const auto col = static_cast<Eigen::Index>(e * m + j);
           for (std::size_t d = 0; d < w; ++d)
-            out[d] = random ? static_cast<float>(explore_.uniform(group.action_low,
-                                                                  group.action_high))
-                            : behaviour(*u, group, col, static_cast<Eigen::Index>(d), squash);
+            out[d] = random
+                         ? static_cast<float>(explore_.uniform(group.action_low, group.action_high))
+                         : behaviour(*u, group, col, static_cast<Eigen::Index>(d));
         }
     }
   }
@@ -239,8 +247,8 @@ class Learner final : public OffPolicyLearner {
         mlp.weight(l) = full.weight(l).topRows(mlp.weight(l).rows());
         mlp.bias(l) = full.bias(l).head(mlp.bias(l).size());
       }
-      out.push_back(
-          policy::SharedActorPolicy::continuous(std::move(mlp), group.action_low, group.action_high));
+      out.push_back(policy::SharedActorPolicy::continuous(std::move(mlp), group.action_low,
+                                                          group.action_high));
     }
     return out;
   }
@@ -255,17 +263,17 @@ class Learner final : public OffPolicyLearner {
   // The behaviour's number d of column col of group g's acting pass: MADDPG's and MATD3's with
   // Gaussian noise, MASAC's drawn from its policy.
   float behaviour(const Eigen::MatrixXf& u, const rl::AgentGroup& group, Eigen::Index col,
-                  Eigen::Index d, const Squash& squash) {
-    float t = 0;
+                  Eigen::Index d) {
+    const float low = group.action_low, high = group.action_high;
     if (sac_) {
-      const float log_std =
-          std::clamp(u(d + group.action_width, col), kLogStdMin, kLogStdMax);
-      const float x = u(d, col) + std::exp(log_std) * static_cast<float>(explore_.normal());
-      return squash(x, t);
+      const float log_std = std::clamp(u(d + group.action_width, col), kLogStdMin, kLogStdMax);
+      return squashed_number(u(d, col), log_std, static_cast<float>(explore_.normal()), low, high)
+          .action;
     }
-    const float a = squash(u(d, col), t) +
-                    static_cast<float>(explore_.normal()) * config_.exploration_noise * squash.h;
-    return std::clamp(a, group.action_low, group.action_high);
+    const float a =
+        squashed_number(u(d, col), 0.0f, 0.0f, low, high).action +
+        static_cast<float>(explore_.normal()) * config_.exploration_noise * (high - low);
+    return std::clamp(a, low, high);
   }
 
   // Every group's next action of the minibatch into next_joint_ (the target actors' with MATD3's
@@ -279,7 +287,7 @@ class Learner final : public OffPolicyLearner {
       gather_observations(spec_, group, replay_.o2.data(), picks_, picks_.size(), inputs_);
       DenseNet& net = sac_ ? nets_[g].actor : nets_[g].target_actor;
       const Eigen::MatrixXf& u = net.forward(inputs_);
-      const Squash squash{group.action_low, group.action_high - group.action_low};
+      const float low = group.action_low, high = group.action_high;
       const auto m = group.agents.size();
       next_log_prob_[g].resize(static_cast<Eigen::Index>(picks_.size() * m));
       for (std::size_t k = 0; k < picks_.size(); ++k)
@@ -289,23 +297,22 @@ class Learner final : public OffPolicyLearner {
               static_cast<Eigen::Index>(action_offset_[static_cast<std::size_t>(group.agents[j])]);
           double log_prob = 0;
           for (Eigen::Index d = 0; d < group.action_width; ++d) {
-            float t = 0;
             float a = 0;
             if (sac_) {
-              const float log_std = std::clamp(u(d + group.action_width, col), kLogStdMin,
-                                               kLogStdMax);
-              const float eps = static_cast<float>(noise_.normal());
-              a = squash(u(d, col) + std::exp(log_std) * eps, t);
-              log_prob += -0.5 * eps * eps - log_std - kHalfLog2Pi -
-                          std::log(static_cast<double>(squash.slope(t)) + 1e-6);
+              const float log_std =
+                  std::clamp(u(d + group.action_width, col), kLogStdMin, kLogStdMax);
+              const SquashedNumber x = squashed_number(
+                  u(d, col), log_std, static_cast<float>(noise_.normal()), low, high);
+              a = x.action;
+              log_prob += x.log_prob;
             } else {
-              a = squash(u(d, col), t);
+              a = squashed_number(u(d, col), 0.0f, 0.0f, low, high).action;
               if (config_.kind == ActorCriticKind::kMatd3) {
-                const float clip = config_.target_noise_clip * squash.h;
+                const float clip = config_.target_noise_clip * (high - low);
                 const float n = std::clamp(
-                    static_cast<float>(noise_.normal()) * config_.target_noise * squash.h, -clip,
-                    clip);
-                a = std::clamp(a + n, group.action_low, group.action_high);
+                    static_cast<float>(noise_.normal()) * config_.target_noise * (high - low),
+                    -clip, clip);
+                a = std::clamp(a + n, low, high);
               }
             }
             next_joint_(row + d, static_cast<Eigen::Index>(k)) = a;
@@ -407,13 +414,13 @@ class Learner final : public OffPolicyLearner {
     const auto m = group.agents.size();
     const auto w = group.action_width;
     gather_observations(spec_, group, replay_.o.data(), picks_, picks_.size(), actor_inputs_);
-    actor_out_ = &nets_[g].actor.forward(actor_inputs_);
-    const Eigen::MatrixXf& u = *actor_out_;
-    const Squash squash{group.action_low, group.action_high - group.action_low};
+    const Eigen::MatrixXf& u = nets_[g].actor.forward(actor_inputs_);
     actor_joint_ = joint_;
     const auto cols = static_cast<Eigen::Index>(picks_.size() * m);
-    tanh_.resize(w, cols);
-    eps_.resize(w, cols);
+    by_mean_.resize(w, cols);
+    by_log_std_.resize(w, cols);
+    log_prob_by_mean_.resize(w, cols);
+    log_prob_by_log_std_.resize(w, cols);
     log_prob_.setZero(cols);
     for (std::size_t k = 0; k < picks_.size(); ++k)
       for (std::size_t j = 0; j < m; ++j) {
@@ -421,20 +428,20 @@ class Learner final : public OffPolicyLearner {
         const auto row =
             static_cast<Eigen::Index>(action_offset_[static_cast<std::size_t>(group.agents[j])]);
         for (Eigen::Index d = 0; d < w; ++d) {
-          float x = u(d, col);
-          if (sac_) {
-            const float log_std = std::clamp(u(d + w, col), kLogStdMin, kLogStdMax);
-            eps_(d, col) = static_cast<float>(noise_.normal());
-            x += std::exp(log_std) * eps_(d, col);
-            log_prob_(col) += static_cast<float>(-0.5 * eps_(d, col) * eps_(d, col) - log_std -
-                                                 kHalfLog2Pi);
-          }
-          float t = 0;
-          actor_joint_(row + d, static_cast<Eigen::Index>(k)) = squash(x, t);
-          tanh_(d, col) = t;
-          if (sac_)
-            log_prob_(col) -=
-                static_cast<float>(std::log(static_cast<double>(squash.slope(t)) + 1e-6));
+          const float raw = sac_ ? u(d + w, col) : 0.0f;
+          const float log_std = std::clamp(raw, kLogStdMin, kLogStdMax);
+          const float eps = sac_ ? static_cast<float>(noise_.normal()) : 0.0f;
+          const SquashedNumber x =
+              squashed_number(u(d, col), log_std, eps, group.action_low, group.action_high);
+          actor_joint_(row + d, static_cast<Eigen::Index>(k)) = x.action;
+          log_prob_(col) += static_cast<float>(x.log_prob);
+          // The actor loss's numbers per output: ∂L/∂a times ∂a/∂output, then α·∂log π/∂output
+          // (update_actor); the log-std clamped is a constant.
+          const bool clamped = raw < kLogStdMin || raw > kLogStdMax;
+          by_mean_(d, col) = static_cast<float>(x.action_by_mean);
+          log_prob_by_mean_(d, col) = static_cast<float>(x.log_prob_by_mean);
+          by_log_std_(d, col) = clamped ? 0.0f : static_cast<float>(x.action_by_log_std);
+          log_prob_by_log_std_(d, col) = clamped ? 0.0f : static_cast<float>(x.log_prob_by_log_std);
         }
       }
   }
@@ -458,7 +465,8 @@ class Learner final : public OffPolicyLearner {
       gradient_.resize(cols);
       for (Eigen::Index col = 0; col < cols; ++col) {
         // The column's smaller twin (the first on ties) carries its gradient.
-        const bool owner = used == 1 || (c == 0 ? q_(0, col) <= q_(1, col) : q_(1, col) < q_(0, col));
+        const bool owner =
+            used == 1 || (c == 0 ? q_(0, col) <= q_(1, col) : q_(1, col) < q_(0, col));
         gradient_(col) = owner ? -1.0f / static_cast<float>(cols) : 0.0f;
         if (owner) q_mean_ += static_cast<double>(q_(static_cast<Eigen::Index>(c), col));
       }
@@ -500,28 +508,16 @@ class Learner final : public OffPolicyLearner {
     current_actions(g);
     action_gradient(g);
     GroupNets& nets = nets_[g];
-    const float h = group.action_high - group.action_low;
     const auto cols = action_gradient_.cols();
     const double alpha = std::exp(nets.log_alpha);
-    actor_gradient_.resize(sac_ ? 2 * w : w, cols);
-    const Eigen::MatrixXf& u = *actor_out_;  // the actor's last pass, which backward goes through
     const float a_scale = static_cast<float>(alpha) / static_cast<float>(cols);
-    for (Eigen::Index col = 0; col < cols; ++col)
-      for (Eigen::Index d = 0; d < w; ++d) {
-        const float t = tanh_(d, col);
-        const float through = action_gradient_(d, col) * 0.5f * h * (1.0f - t * t);
-        if (!sac_) {
-          actor_gradient_(d, col) = through;
-          continue;
-        }
-        // log π's own gradient: ∂/∂x of −log(1 − tanh²x) is 2·tanh x (x = μ + σε).
-        const float raw = u(d + w, col);
-        const float sigma_eps = std::exp(std::clamp(raw, kLogStdMin, kLogStdMax)) * eps_(d, col);
-        actor_gradient_(d, col) = through + a_scale * 2.0f * t;
-        const bool clamped = raw < kLogStdMin || raw > kLogStdMax;
-        actor_gradient_(d + w, col) =
-            clamped ? 0.0f : through * sigma_eps + a_scale * (-1.0f + 2.0f * t * sigma_eps);
-      }
+    actor_gradient_.resize(sac_ ? 2 * w : w, cols);
+    actor_gradient_.topRows(w) = action_gradient_.cwiseProduct(by_mean_);
+    if (sac_) {  // L = (α·log π − Q)/cols per column
+      actor_gradient_.topRows(w) += a_scale * log_prob_by_mean_;
+      actor_gradient_.bottomRows(w) =
+          action_gradient_.cwiseProduct(by_log_std_) + a_scale * log_prob_by_log_std_;
+    }
     nets.actor.backward(actor_gradient_);
     nets.actor.adam_step(config_.actor_lr, config_.max_grad_norm);
     const double mean_log_prob = sac_ ? static_cast<double>(log_prob_.mean()) : 0.0;
@@ -553,10 +549,10 @@ class Learner final : public OffPolicyLearner {
   long long updates_ = 0, critic_updates_ = 0, actor_updates_ = 0;
   double critic_loss_ = 0, actor_loss_ = 0, q_mean_ = 0;
   std::vector<std::size_t> picks_;
-  const Eigen::MatrixXf* actor_out_ = nullptr;
   std::vector<Eigen::RowVectorXf> next_log_prob_;
   Eigen::MatrixXf acting_inputs_, inputs_, actor_inputs_, critic_inputs_, joint_, next_joint_,
-      actor_joint_, states_, next_states_, tanh_, eps_, q_, action_gradient_, actor_gradient_;
+      actor_joint_, states_, next_states_, q_, action_gradient_, actor_gradient_, by_mean_,
+      by_log_std_, log_prob_by_mean_, log_prob_by_log_std_;
   Eigen::RowVectorXf target_, y_, gradient_, log_prob_;
 };
 

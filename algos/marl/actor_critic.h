@@ -110,6 +110,18 @@ struct ActorCriticResult {
   std::vector<ActorCriticReport> reports;
 };
 
+/// One number of an actor's action: x = mean + e^{log_std}·eps (eps 0: MADDPG's and MATD3's
+/// deterministic action), a = low + (high − low)·(tanh x + 1)/2, and for MASAC its term of
+/// log π: log N(eps; 0, 1) − log_std − log(∂a/∂x + 1e-6) (Haarnoja et al. 2018, Eq. 26, with the
+/// bounds' scale), with the derivatives the actor's gradient needs.
+struct SquashedNumber {
+  float action = 0;
+  double log_prob = 0;
+  double action_by_mean = 0, action_by_log_std = 0;
+  double log_prob_by_mean = 0, log_prob_by_log_std = 0;
+};
+SquashedNumber squashed_number(float mean, float log_std, float eps, float low, float high);
+
 /// Trains on `batch` (continuous actions; its spec().envs must be config.envs). Throws
 /// core::Error for a discrete batch or a config that does not fit it.
 ActorCriticResult train_actor_critic(

@@ -176,8 +176,7 @@ void run_off_policy(rl::MultiAgentBatch& batch, const OffPolicySchedule& schedul
     return_sum = 0;
   };
   while (steps < schedule.env_steps) {
-    learner.act(steps, run.buffers.observations, run.state, run.masks, run.actions,
-                run.continuous);
+    learner.act(steps, run.buffers.observations, run.state, run.masks, run.actions, run.continuous);
     // The step writes the next observations beside the current ones, which the replay keeps.
     rl::BatchStep out = run.buffers.output();
     out.observations = run.next_obs;

@@ -117,10 +117,9 @@ class Learner final : public OffPolicyLearner {
 
   // ε-greedy actions for every environment's agents from their observations and masks.
   void act(long long env_steps, std::span<const float> obs, std::span<const float>,
-           std::span<const std::uint8_t> masks, std::span<int> actions,
-           std::span<float>) override {
-    const double progress = std::min(
-        1.0, static_cast<double>(env_steps) / static_cast<double>(config_.epsilon_steps));
+           std::span<const std::uint8_t> masks, std::span<int> actions, std::span<float>) override {
+    const double progress =
+        std::min(1.0, static_cast<double>(env_steps) / static_cast<double>(config_.epsilon_steps));
     epsilon_ = config_.epsilon_start + (config_.epsilon_end - config_.epsilon_start) * progress;
     const double epsilon = epsilon_;
     core::Rng& rng = explore_;

@@ -250,5 +250,26 @@ TEST(Scripted, EveryTeamBeatsRandomActionsByItsMargin) {
   }
 }
 
+// A discrete policy played as one-hot continuous actions (one_hot_policy) moves and speaks the
+// same: every scenario's scripted episodes give the same returns to the bit.
+TEST(Scripted, OneHotContinuousActionsPlayTheDiscreteEpisodesToTheBit) {
+  for (const auto& name : scenario_names()) {
+    const auto discrete = make(name);
+    core::Json options = core::Json::object();
+    options["continuous_actions"] = true;
+    const auto continuous = make(name, options);
+    core::Rng a(7), b(7);  // the first agent's role scripted, the others random
+    const std::set<std::string> first = {role(*discrete, 0)};
+    const auto chosen = play_scenario(discrete, team_policy(*discrete, first, a), 40, 3);
+    const auto one_hot = play_scenario(
+        continuous, one_hot_policy(*continuous, team_policy(*continuous, first, b)), 40, 3);
+    EXPECT_EQ(chosen.returns, one_hot.returns) << name;
+    EXPECT_EQ(chosen.steps, one_hot.steps) << name;
+    core::Rng c(7);
+    EXPECT_THROW(play_scenario(discrete, random_continuous_policy(c), 1, 3), core::Error) << name;
+    EXPECT_THROW(play_scenario(continuous, random_policy(c), 1, 3), core::Error) << name;
+  }
+}
+
 }  // namespace
 }  // namespace coral::envs::mpe

@@ -7,8 +7,9 @@ acted with from Python::
 What ``act`` takes depends on the file's kind (``policy.kind``):
 
 - "shared-actor" (``coral mpe train``): one agent's observation (a float array) → its action
-  (int); an (M, D) array → M actions; a dict {agent: observation} → {agent: action}, which is
-  what a coral.mpe (or MPE2) parallel_env's step takes.
+  (an int; for a continuous actor of ``--algo maddpg|matd3|masac|…``, a float32 array of the
+  action's numbers in its bounds); an (M, D) array → M actions; a dict {agent: observation} →
+  {agent: action}, which is what a coral.mpe (or MPE2) parallel_env's step takes.
 - "tabular", "linear-q", "softmax-linear", "mlp-q" (``coral grid learn``): a GridWorld state
   (int) → an action, with the file's rule (ε-greedy by the file's ε, or `epsilon`).
 - "team-linear" (``coral marl train``, ``coral arena train``, ``coral arena import-table``): the

@@ -56,6 +56,29 @@ def test_a_shared_actor_acts_on_parallel_env_observations(coral_cli, tmp_path):
         policy.act(np.zeros(18, np.float32))
 
 
+def test_a_continuous_actor_acts_on_a_continuous_parallel_env(coral_cli, tmp_path):
+    out = tmp_path / "maddpg"
+    coral_cli("mpe", "train", "--algo", "maddpg", "--agents", "2", "--steps", "2000", "--envs",
+              "8", "--seed", "3", "--out", out)
+    policy = coral.policy.load(out / "policy.json")
+    assert "deterministic continuous" in repr(policy)
+    assert policy.env["config"]["continuous_actions"] is True
+    env = simple_spread_v3.parallel_env(N=2, continuous_actions=True)
+    observations, _ = env.reset(seed=0)
+    steps = 0
+    while env.agents:
+        actions = policy.act(observations)
+        for agent, action in actions.items():
+            assert action.dtype == np.float32 and action.shape == (5,)
+            assert env.action_space(agent).contains(action)
+        batch = policy.act(np.stack([observations[a] for a in env.possible_agents]))
+        assert batch.shape == (2, 5)
+        assert np.array_equal(batch, np.stack([actions[a] for a in env.possible_agents]))
+        observations, *_ = env.step(actions)
+        steps += 1
+    assert steps == 25
+
+
 def test_a_corrupt_or_foreign_file_names_the_file(tmp_path):
     broken = tmp_path / "broken.json"
     broken.write_text('{"format": "coral-policy", "version": 1, "kind": ')
