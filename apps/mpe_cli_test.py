@@ -377,6 +377,50 @@ class MpeReplay(unittest.TestCase):
                                     *given, "--episodes", "10", "--json").stdout)
             self.assertEqual(sorted(line["returns"]), ["listener", "speaker"])
 
+    def test_a_team_trains_against_an_opponent_and_any_two_teams_play(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for algo in ("qmix", "maddpg"):
+                out = os.path.join(tmp, algo)
+                summary = json.loads(coral("mpe", "train", "--algo", algo, "--scenario",
+                                           "simple_tag_v3", "--opponent", "agent=scripted",
+                                           "--steps", "1500", "--envs", "4", "--warmup", "500",
+                                           "--batch", "32", "--out", out, "--json").stdout)
+                self.assertEqual(summary["policies"], ["policy_adversary.json"])
+                self.assertGreater(summary["updates"], 0)
+                document = load(os.path.join(out, "policy_adversary.json"))
+                self.assertEqual(document["config"]["opponents"], ["agent=scripted"])
+                self.assertEqual(document["config"]["group"], "adversary")
+                predators = os.path.join(out, "policy_adversary.json")
+                for prey in ("scripted", "random"):
+                    line = json.loads(coral("mpe", "eval", "--scenario", "simple_tag_v3",
+                                            "--policy", "adversary=" + predators, "--policy",
+                                            "agent=" + prey, "--episodes", "5", "--json").stdout)
+                    self.assertEqual(sorted(line["returns"]), ["adversary", "agent"])
+            # Both teams at once: a policy each.
+            out = os.path.join(tmp, "together")
+            summary = json.loads(coral("mpe", "train", "--algo", "vdn", "--scenario",
+                                       "simple_tag_v3", "--steps", "1000", "--envs", "4",
+                                       "--warmup", "300", "--out", out, "--json").stdout)
+            self.assertEqual(summary["policies"], ["policy_adversary.json", "policy_agent.json"])
+            line = json.loads(coral("mpe", "eval", "--scenario", "simple_tag_v3", "--policy",
+                                    "adversary=scripted", "--policy",
+                                    "agent=" + os.path.join(out, "policy_agent.json"),
+                                    "--episodes", "5", "--json").stdout)
+            self.assertEqual(line["episodes"], 5)
+            for args, says in ((["--opponent", "prey=scripted"], "no role prey"),
+                               (["--opponent", "agent=scripted", "--opponent",
+                                 "adversary=scripted"], "0 of"),
+                               (["--opponent", "agent"], "ROLE=FILE"),
+                               (["--opponent", "agent=/no/such.json"], "such.json")):
+                r = coral("mpe", "train", "--algo", "iql", "--scenario", "simple_tag_v3", *args,
+                          "--steps", "100", "--out", os.path.join(tmp, "x"), check=False)
+                self.assertNotEqual(r.returncode, 0, args)
+                self.assertIn(says, r.stderr, args)
+            r = coral("mpe", "train", "--opponent", "agent=scripted", "--out",
+                      os.path.join(tmp, "x"), check=False)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("--opponent", r.stderr)
+
     def test_continuous_scenarios_play_random_numbers_and_one_hot_scripted_choices(self):
         for scenario in ("simple_push_v3", "simple_speaker_listener_v4", "simple_spread_v3"):
             plays = [json.loads(coral("mpe", "play", "--scenario", scenario, "--policy",

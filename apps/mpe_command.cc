@@ -196,7 +196,7 @@ envs::mpe::ContinuousPolicy continuous_scene_policy(const PlayArgs& a,
                                                     core::Rng& rng) {
   if (a.file_only || names_group_policies(a.policies) ||
       std::filesystem::is_regular_file(a.policy()))
-    return group_continuous_policy(scenario, a.policies);
+    return group_continuous_policy(scenario, a.policies, rng);
   if (a.policy() == "random") return envs::mpe::random_continuous_policy(rng);
   return envs::mpe::one_hot_policy(scenario, scene_policy(a, scenario, rng));
 }
@@ -343,8 +343,9 @@ core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
 void run_train(const TrainArgs& a) {
   if (a.algo == "iql" || a.algo == "vdn" || a.algo == "qmix") return run_value_train(a);
   if (a.algo != "mappo" && a.algo != "ippo") return run_actor_critic_train(a);
-  if (a.warmup)
-    throw CLI::ValidationError("--warmup is the off-policy learners' (iql, vdn, qmix, maddpg, …)");
+  if (a.warmup || !a.opponents.empty())
+    throw CLI::ValidationError(
+        "--warmup and --opponent are the off-policy learners' (iql, vdn, qmix, maddpg, …)");
   if (a.batch)
     throw CLI::ValidationError(
         "--batch is the off-policy learners' (iql, vdn, qmix, maddpg, …); PPO's "
@@ -471,14 +472,17 @@ void setup_mpe(CLI::App& root) {
       "eval", "a trained shared actor, every agent on its own observation (decentralized)");
   eval->add_option("--policy", ev->policies,
                    "the policy file (DIR/policy.json of mpe train), or ROLE=FILE for each role "
-                   "(DIR/policy_ROLE.json; repeatable, or comma-separated)")
+                   "(DIR/policy_ROLE.json), ROLE=scripted or ROLE=random (one team against "
+                   "another: a cross-play); repeatable, or comma-separated")
       ->required()
       ->delimiter(',')
       ->check([](const std::string& p) {
         const auto eq = p.find('=');
         const std::string file = eq == std::string::npos ? p : p.substr(eq + 1);
-        return std::filesystem::is_regular_file(file) ? std::string()
-                                                      : "--policy " + p + ": no such file " + file;
+        const bool builtin = eq != std::string::npos && (file == "scripted" || file == "random");
+        return builtin || std::filesystem::is_regular_file(file)
+                   ? std::string()
+                   : "--policy " + p + ": no such file " + file;
       });
   add_scenario_options(*eval, ev->scenario);
   eval->add_option("--agents", ev->agents, "agents (and landmarks), default 3")
@@ -545,6 +549,10 @@ void setup_mpe(CLI::App& root) {
                    "off-policy learners: transitions collected before the first update "
                    "(iql, vdn, qmix 2 000; maddpg, matd3, masac 10 000, with random actions)")
       ->check(CLI::Range(0, 1 << 30));
+  train->add_option("--opponent", tr->opponents,
+                    "off-policy learners: ROLE=FILE|scripted|random plays that role (a frozen "
+                    "policy file, the scripted baseline, random actions) while the other roles "
+                    "learn; repeatable. Without it every team learns at once");
   add_preset_flag(
       *train, "time-feature", tr->time_feature,
       "the critic also reads the elapsed fraction of the episode (coral on, paper off)");

@@ -1,10 +1,13 @@
 #include <cstdio>
+#include <memory>
+#include <set>
 
 #include "algos/marl/actor_critic.h"
 #include "algos/marl/value_decomposition.h"
 #include "apps/mpe_train.h"
 #include "apps/run_folder.h"
 #include "envs/mpe/batch.h"
+#include "envs/mpe/team_batch.h"
 #include "policy/policy_file.h"
 
 namespace coral::apps {
@@ -22,13 +25,76 @@ void refuse_ppo_options(const TrainArgs& a, const std::string& takes) {
         a.algo + " takes " + takes);
 }
 
-// One shared-actor policy per group of agents: policy.json where every agent is of one group,
-// else policy_GROUP.json for each; returns the names written.
+// The batch the learners train on: every agent (mpe::Batch), or with --opponent the others
+// against it (TeamBatch; each environment's opponent its own policy and random stream).
+std::unique_ptr<rl::MultiAgentBatch> training_batch(
+    const TrainArgs& a, const std::shared_ptr<const envs::mpe::Scenario>& scenario, int envs,
+    std::uint64_t seed) {
+  if (a.opponents.empty())
+    return std::make_unique<envs::mpe::Batch>(scenario, envs, seed, a.threads);
+  std::set<std::string> roles, opponent_roles;
+  for (int i = 0; i < scenario->agents(); ++i)
+    roles.insert(envs::mpe::role(scenario->agent_name(i)));
+  for (const auto& entry : a.opponents) {
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos)
+      throw CLI::ValidationError("--opponent " + entry +
+                                 ": give ROLE=FILE, ROLE=scripted or ROLE=random");
+    const std::string role = entry.substr(0, eq);
+    if (!roles.contains(role)) {
+      std::string known;
+      for (const auto& r : roles) known += (known.empty() ? "" : ", ") + r;
+      throw CLI::ValidationError("--opponent " + entry + ": " + scenario->name() + " has no role " +
+                                 role + " (its roles: " + known + ")");
+    }
+    opponent_roles.insert(role);
+  }
+  std::set<std::string> learning;
+  std::vector<std::string> entries = a.opponents;
+  for (const auto& r : roles)
+    if (!opponent_roles.contains(r)) {
+      learning.insert(r);
+      entries.push_back(r + "=random");  // the learners' own actions replace these
+    }
+  auto made = std::make_shared<std::uint64_t>(0);
+  envs::mpe::Opponent opponent;
+  opponent.discrete = [=] {
+    auto rng = std::make_shared<core::Rng>(core::Rng::stream(seed, "mpe.opponent", (*made)++));
+    auto policy = group_policy(*scenario, entries, *rng);
+    return envs::mpe::DiscretePolicy(
+        [policy, rng](const envs::mpe::Env& env, std::span<int> actions) mutable {
+          policy(env, actions);
+        });
+  };
+  opponent.continuous = [=] {
+    auto rng = std::make_shared<core::Rng>(core::Rng::stream(seed, "mpe.opponent", (*made)++));
+    auto policy = group_continuous_policy(*scenario, entries, *rng);
+    return envs::mpe::ContinuousPolicy(
+        [policy, rng](const envs::mpe::Env& env, std::span<float> actions) mutable {
+          policy(env, actions);
+        });
+  };
+  try {
+    return std::make_unique<envs::mpe::TeamBatch>(scenario, learning, opponent, envs, seed);
+  } catch (const core::Error& e) {
+    throw CLI::ValidationError(std::string("--opponent: ") + e.what());
+  }
+}
+
+// The learner's configuration with the opponents (config.json's and the policy files').
+core::Json with_opponents(core::Json config, const TrainArgs& a) {
+  if (!a.opponents.empty()) config["opponents"] = a.opponents;
+  return config;
+}
+
+// One shared-actor policy per learning group of agents: policy.json where the scenario's agents
+// are all of one group, else policy_GROUP.json for each; returns the names written.
 core::Json write_group_policies(const RunFolder& folder, const rl::BatchSpec& spec,
                                 const envs::mpe::Scenario& scenario, const core::Json& options,
                                 const core::Json& learner_config,
                                 const std::vector<policy::SharedActorPolicy>& actors) {
   core::Json written = core::Json::array();
+  const bool one_role = batch_spec(scenario, 1).groups.size() == 1;
   for (std::size_t g = 0; g < spec.groups.size(); ++g) {
     policy::PolicyDocument document;
     document.kind = policy::kSharedActorKind;
@@ -38,21 +104,20 @@ core::Json write_group_policies(const RunFolder& folder, const rl::BatchSpec& sp
     document.learner_config["group"] = spec.groups[g].name;
     document.body = actors[g].to_json();
     const std::string name =
-        spec.groups.size() == 1 ? RunFolder::kPolicy : "policy_" + spec.groups[g].name + ".json";
+        one_role ? RunFolder::kPolicy : "policy_" + spec.groups[g].name + ".json";
     policy::write_policy_file(folder.file(name), document);
     written.push_back(name);
   }
   return written;
 }
 
-// summary.json, and the last line of the run.
-void finish(const TrainArgs& a, const RunFolder& folder, long long env_steps, long long updates,
-            double mean_return, double seconds, const core::Json& written) {
-  const core::Json summary = {{"env_steps", env_steps},
-                              {"updates", updates},
-                              {"final_mean_return", mean_return},
-                              {"seconds", seconds},
-                              {"policies", written}};
+// summary.json (the last report's numbers), and the last line of the run.
+template <class Report>
+void finish(const TrainArgs& a, const RunFolder& folder, const Report& last,
+            const core::Json& written) {
+  const core::Json summary = {{"env_steps", last.env_steps},           {"updates", last.updates},
+                              {"final_mean_return", last.mean_return}, {"seconds", last.seconds},
+                              {"update_seconds", last.update_seconds}, {"policies", written}};
   folder.write_summary(summary);
   if (a.json) {
     std::printf("%s\n", summary.dump().c_str());
@@ -80,13 +145,14 @@ void run_value_train(const TrainArgs& a) {
   if (scenario->continuous_actions())
     throw CLI::ValidationError("--algo " + a.algo +
                                " learns discrete actions; drop continuous_actions=true");
-  envs::mpe::Batch batch(scenario, config.envs, config.seed, a.threads);
+  const auto batch = training_batch(a, scenario, config.envs, config.seed);
+  const core::Json learner = with_opponents(config.to_json(), a);
   const RunFolder folder(a.out);
-  folder.write_config("coral mpe train", config.to_json(), scenario->name(), options);
+  folder.write_config("coral mpe train", learner, scenario->name(), options);
   // metrics.csv and the policies are the same whatever --threads (timings: summary.json).
   std::string csv = "env_steps,updates,episodes,mean_return,epsilon,loss\n";
-  const auto result =
-      algos::marl::train_value_decomposition(batch, config, [&](const algos::marl::ValueReport& r) {
+  const auto result = algos::marl::train_value_decomposition(
+      *batch, config, [&](const algos::marl::ValueReport& r) {
         char row[200];
         std::snprintf(row, sizeof row, "%lld,%lld,%d,%.17g,%.17g,%.17g\n", r.env_steps, r.updates,
                       r.episodes, r.mean_return, r.epsilon, r.loss);
@@ -100,10 +166,9 @@ void run_value_train(const TrainArgs& a) {
         }
       });
   folder.write_metrics(csv);
-  const core::Json written = write_group_policies(folder, batch.spec(), *scenario, options,
-                                                  config.to_json(), result.actors);
-  const auto& last = result.reports.back();
-  finish(a, folder, last.env_steps, last.updates, last.mean_return, last.seconds, written);
+  const core::Json written =
+      write_group_policies(folder, batch->spec(), *scenario, options, learner, result.actors);
+  finish(a, folder, result.reports.back(), written);
 }
 
 void run_actor_critic_train(const TrainArgs& a) {
@@ -130,12 +195,13 @@ void run_actor_critic_train(const TrainArgs& a) {
     continuous.options.push_back("continuous_actions=true");
   options = scenario_options(continuous, a.agents);
   const auto scenario = make_scenario(continuous, a.agents);
-  envs::mpe::Batch batch(scenario, config.envs, config.seed, a.threads);
+  const auto batch = training_batch(a, scenario, config.envs, config.seed);
+  const core::Json learner = with_opponents(config.to_json(), a);
   const RunFolder folder(a.out);
-  folder.write_config("coral mpe train", config.to_json(), scenario->name(), options);
+  folder.write_config("coral mpe train", learner, scenario->name(), options);
   std::string csv = "env_steps,updates,episodes,mean_return,critic_loss,actor_loss,alpha\n";
   const auto result =
-      algos::marl::train_actor_critic(batch, config, [&](const algos::marl::ActorCriticReport& r) {
+      algos::marl::train_actor_critic(*batch, config, [&](const algos::marl::ActorCriticReport& r) {
         char row[240];
         std::snprintf(row, sizeof row, "%lld,%lld,%d,%.17g,%.17g,%.17g,%.17g\n", r.env_steps,
                       r.updates, r.episodes, r.mean_return, r.critic_loss, r.actor_loss, r.alpha);
@@ -149,10 +215,9 @@ void run_actor_critic_train(const TrainArgs& a) {
         }
       });
   folder.write_metrics(csv);
-  const core::Json written = write_group_policies(folder, batch.spec(), *scenario, options,
-                                                  config.to_json(), result.actors);
-  const auto& last = result.reports.back();
-  finish(a, folder, last.env_steps, last.updates, last.mean_return, last.seconds, written);
+  const core::Json written =
+      write_group_policies(folder, batch->spec(), *scenario, options, learner, result.actors);
+  finish(a, folder, result.reports.back(), written);
 }
 
 }  // namespace coral::apps

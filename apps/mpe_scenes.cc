@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "envs/mpe/options.h"
 #include "envs/mpe/registry.h"
+#include "envs/mpe/scripted.h"
 #include "policy/shared_actor_file.h"
 
 namespace coral::apps {
@@ -93,40 +94,55 @@ std::shared_ptr<policy::SharedActorPolicy> role_actor(const mpe::Scenario& scena
   return actor;
 }
 
-using Actors = std::vector<std::shared_ptr<policy::SharedActorPolicy>>;
+// Where each agent's actions come from: a policy file's actor, the scenario's scripted policy, or
+// uniformly random choices.
+struct AgentSources {
+  std::vector<std::shared_ptr<policy::SharedActorPolicy>> actor;  // null: scripted or random
+  std::vector<char> scripted;
+  bool any_scripted = false;
+};
 
-// Each agent's actor from --policy FILE or ROLE=FILE entries.
-Actors agent_actors(const mpe::Scenario& scenario, const std::vector<std::string>& policies) {
-  const int n = scenario.agents();
-  std::vector<std::shared_ptr<policy::SharedActorPolicy>> of_agent(static_cast<std::size_t>(n));
+// Each agent's source from --policy FILE, or ROLE=FILE|scripted|random entries (every role named).
+AgentSources agent_sources(const mpe::Scenario& scenario,
+                           const std::vector<std::string>& policies) {
+  const auto n = static_cast<std::size_t>(scenario.agents());
+  AgentSources out;
+  out.actor.resize(n);
+  out.scripted.assign(n, 0);
   if (!names_group_policies(policies)) {
-    of_agent.assign(of_agent.size(), role_actor(scenario, "", policies.at(0)));
-  } else {
-    for (const auto& entry : policies) {
-      const auto eq = entry.find('=');
-      if (eq == std::string::npos)
-        throw core::Error("--policy " + entry + ": with several policies each is ROLE=FILE");
-      const std::string role = entry.substr(0, eq);
-      const auto actor = role_actor(scenario, role, entry.substr(eq + 1));
-      bool found = false;
-      for (int i = 0; i < n; ++i)
-        if (mpe::role(scenario.agent_name(i)) == role) {
-          of_agent[static_cast<std::size_t>(i)] = actor;
-          found = true;
-        }
-      if (!found)
-        throw core::Error("--policy " + entry + ": " + scenario.name() + " has no role " + role);
-    }
-    std::set<std::string> missing;
-    for (int i = 0; i < n; ++i)
-      if (!of_agent[static_cast<std::size_t>(i)]) missing.insert(mpe::role(scenario.agent_name(i)));
-    if (!missing.empty()) {
-      std::string list;
-      for (const auto& r : missing) list += (list.empty() ? "" : ", ") + r;
-      throw core::Error("--policy: no policy for " + list, "give ROLE=FILE for every role");
-    }
+    out.actor.assign(n, role_actor(scenario, "", policies.at(0)));
+    return out;
   }
-  return of_agent;
+  std::vector<char> given(n, 0);
+  for (const auto& entry : policies) {
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos)
+      throw core::Error("--policy " + entry +
+                        ": with several policies each is ROLE=FILE, ROLE=scripted or ROLE=random");
+    const std::string role = entry.substr(0, eq), source = entry.substr(eq + 1);
+    std::shared_ptr<policy::SharedActorPolicy> actor;
+    if (source != "scripted" && source != "random") actor = role_actor(scenario, role, source);
+    bool found = false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (mpe::role(scenario.agent_name(static_cast<int>(i))) == role) {
+        out.actor[i] = actor;
+        out.scripted[i] = source == "scripted";
+        out.any_scripted = out.any_scripted || source == "scripted";
+        given[i] = found = true;
+      }
+    if (!found)
+      throw core::Error("--policy " + entry + ": " + scenario.name() + " has no role " + role);
+  }
+  std::set<std::string> missing;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!given[i]) missing.insert(mpe::role(scenario.agent_name(static_cast<int>(i))));
+  if (!missing.empty()) {
+    std::string list;
+    for (const auto& r : missing) list += (list.empty() ? "" : ", ") + r;
+    throw core::Error("--policy: no policy for " + list,
+                      "give ROLE=FILE, ROLE=scripted or ROLE=random for every role");
+  }
+  return out;
 }
 
 std::vector<int> observation_offsets(const mpe::Scenario& scenario) {
@@ -135,38 +151,63 @@ std::vector<int> observation_offsets(const mpe::Scenario& scenario) {
   return offsets;
 }
 
+// Agent i's observation out of every agent's.
+std::span<const float> own(const std::vector<float>& all, const std::vector<int>& offsets,
+                           std::size_t i) {
+  const auto begin = static_cast<std::size_t>(offsets[i]);
+  return std::span<const float>(all).subspan(begin,
+                                             static_cast<std::size_t>(offsets[i + 1]) - begin);
+}
+
 }  // namespace
 
 mpe::DiscretePolicy group_policy(const mpe::Scenario& scenario,
                                  const std::vector<std::string>& policies, core::Rng& rng) {
-  const Actors of_agent = agent_actors(scenario, policies);
+  const AgentSources sources = agent_sources(scenario, policies);
   const std::vector<int> offsets = observation_offsets(scenario);
   auto obs = std::make_shared<std::vector<float>>(static_cast<std::size_t>(offsets.back()));
-  return [of_agent, offsets, obs, &rng](const mpe::Env& env, std::span<int> actions) {
+  auto chosen = std::make_shared<std::vector<int>>(sources.actor.size());
+  mpe::DiscretePolicy scripted;
+  if (sources.any_scripted) scripted = mpe::scripted_policy(scenario);
+  return [sources, offsets, obs, chosen, scripted, &rng](const mpe::Env& env,
+                                                         std::span<int> actions) mutable {
     env.observe_all(*obs);  // every agent's at once, then each acts on its own
+    if (scripted) scripted(env, *chosen);
     for (std::size_t i = 0; i < actions.size(); ++i) {
-      const auto begin = static_cast<std::size_t>(offsets[i]);
-      actions[i] = of_agent[i]->act(std::span<const float>(*obs).subspan(
-                                        begin, static_cast<std::size_t>(offsets[i + 1]) - begin),
-                                    rng);
+      if (sources.actor[i]) {
+        actions[i] = sources.actor[i]->act(own(*obs, offsets, i), rng);
+      } else {
+        actions[i] =
+            sources.scripted[i]
+                ? (*chosen)[i]
+                : rng.uniform_int(0, env.world().discrete_actions(static_cast<int>(i)) - 1);
+      }
     }
   };
 }
 
 mpe::ContinuousPolicy group_continuous_policy(const mpe::Scenario& scenario,
-                                              const std::vector<std::string>& policies) {
-  const Actors of_agent = agent_actors(scenario, policies);
+                                              const std::vector<std::string>& policies,
+                                              core::Rng& rng) {
+  const AgentSources sources = agent_sources(scenario, policies);
   const std::vector<int> offsets = observation_offsets(scenario);
   const mpe::ActionLayout layout = mpe::action_layout(scenario.world());
   auto obs = std::make_shared<std::vector<float>>(static_cast<std::size_t>(offsets.back()));
-  return [of_agent, offsets, layout, obs](const mpe::Env& env, std::span<float> actions) {
+  mpe::ContinuousPolicy scripted;
+  if (sources.any_scripted)
+    scripted = mpe::one_hot_policy(scenario, mpe::scripted_policy(scenario));
+  return [sources, offsets, layout, obs, scripted, &rng](const mpe::Env& env,
+                                                         std::span<float> actions) mutable {
     env.observe_all(*obs);
-    for (std::size_t i = 0; i < of_agent.size(); ++i) {
-      const auto begin = static_cast<std::size_t>(offsets[i]);
-      of_agent[i]->act_continuous(std::span<const float>(*obs).subspan(
-                                      begin, static_cast<std::size_t>(offsets[i + 1]) - begin),
-                                  actions.subspan(static_cast<std::size_t>(layout.offset[i]),
-                                                  static_cast<std::size_t>(layout.width[i])));
+    if (scripted) scripted(env, actions);
+    for (std::size_t i = 0; i < sources.actor.size(); ++i) {
+      const auto action = actions.subspan(static_cast<std::size_t>(layout.offset[i]),
+                                          static_cast<std::size_t>(layout.width[i]));
+      if (sources.actor[i]) {
+        sources.actor[i]->act_continuous(own(*obs, offsets, i), action);
+      } else if (!sources.scripted[i]) {
+        for (float& a : action) a = static_cast<float>(rng.uniform());
+      }
     }
   };
 }

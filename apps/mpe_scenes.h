@@ -42,16 +42,19 @@ std::shared_ptr<const envs::mpe::Scenario> make_scenario(const ScenarioArgs& arg
 bool names_group_policies(const std::vector<std::string>& policies);
 
 /// Every agent runs a shared-actor policy file on its own observation (decentralized): `FILE`
-/// for every agent, or ROLE=FILE for each role of the scenario (agent names without their
-/// index: adversary, agent, speaker, …; as `coral mpe train --algo iql|vdn|qmix` writes
-/// policy_ROLE.json). Throws core::Error naming the file, the role and the sizes when a policy
-/// does not fit its agents, and the roles still to give when one is missing.
+/// for every agent, or ROLE=SOURCE for each role of the scenario (agent names without their
+/// index: adversary, agent, speaker, …; as `coral mpe train` writes policy_ROLE.json), SOURCE a
+/// policy file, `scripted` (the scenario's scripted policy for that role's agents) or `random`:
+/// any pair of teams plays (a cross-play). Throws core::Error naming the file, the role and the
+/// sizes when a policy does not fit its agents, and the roles still to give when one is missing.
+/// The returned policy keeps its own state (the scripted one's): one per environment.
 envs::mpe::DiscretePolicy group_policy(const envs::mpe::Scenario& scenario,
                                        const std::vector<std::string>& policies, core::Rng& rng);
 /// The same for a scenario with continuous_actions and deterministic (continuous) actors, as
 /// `coral mpe train --algo maddpg|matd3|masac|…` writes them.
 envs::mpe::ContinuousPolicy group_continuous_policy(const envs::mpe::Scenario& scenario,
-                                                    const std::vector<std::string>& policies);
+                                                    const std::vector<std::string>& policies,
+                                                    core::Rng& rng);
 
 /// The first episode of a play as viz draws it.
 viz::ParticleEpisode scene_picture(const envs::mpe::SceneTrace& trace,

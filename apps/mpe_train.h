@@ -8,12 +8,16 @@
 ///    (continuous_actions=true is implied); metrics.csv has env_steps, updates, episodes,
 ///    mean_return, critic_loss, actor_loss, alpha.
 /// Both write the run folder: config.json, metrics.csv (one row per report), summary.json, and one
-/// shared-actor policy per group of agents (greedy, or deterministic for continuous actions):
-/// policy.json where every agent is of one group, else policy_GROUP.json for each.
+/// shared-actor policy per learning group of agents (greedy, or deterministic for continuous
+/// actions): policy.json where every agent is of one group, else policy_GROUP.json for each.
+/// With --opponent ROLE=SOURCE… those roles are played by SOURCE and only the others learn; in
+/// the mixed and competitive scenarios without it every team learns at once, each on its own
+/// rewards (VDN's and QMIX's team reward is the mean of the team's agents').
 
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "apps/mpe_scenes.h"
 
@@ -31,6 +35,9 @@ struct TrainArgs {
   std::optional<int> envs, epochs, minibatches, hidden, batch, warmup;
   std::optional<float> lr, entropy;
   std::optional<bool> time_feature, assigned_landmark;
+  /// --opponent ROLE=SOURCE entries: those roles played by SOURCE (a policy file, scripted or
+  /// random) while the others learn (envs/mpe/team_batch.h).
+  std::vector<std::string> opponents;
   int threads = 1;
   std::uint64_t seed = 0;
   std::string out;

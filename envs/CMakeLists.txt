@@ -3,7 +3,7 @@ set(CORAL_MPE_SCENARIOS mpe/simple.cc mpe/simple_adversary.cc mpe/simple_crypto.
                         mpe/simple_spread.cc mpe/simple_tag.cc mpe/simple_world_comm.cc
                         mpe/collect_treasure.cc mpe/simple_formation.cc mpe/simple_line.cc)
 set(CORAL_MPE_SOURCES mpe/world.cc mpe/scenario.cc mpe/neighbours.cc mpe/options.cc mpe/registry.cc
-                      mpe/env.cc mpe/batch.cc ${CORAL_MPE_SCENARIOS} mpe/targets.cc mpe/reference.cc mpe/play.cc mpe/scripted.cc
+                      mpe/env.cc mpe/batch.cc mpe/team_batch.cc ${CORAL_MPE_SCENARIOS} mpe/targets.cc mpe/reference.cc mpe/play.cc mpe/scripted.cc
                       mpe/spread_env.cc mpe/speed.cc mpe/assignment_baseline.cc)
 add_library(coral_envs gridworld/gridworld.cc coverage/coverage_world.cc multigrid/multigrid.cc
                        arena/arena.cc fleet/fleet.cc fleet/fleet_agents.cc coverage/coverage_batch.cc ${CORAL_MPE_SOURCES})

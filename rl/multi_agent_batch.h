@@ -41,6 +41,9 @@ struct AgentGroup {
   int action_width = 0;  ///< continuous numbers of one action (0: discrete only)
   /// Every continuous number's bounds (MPE2's Box(0, 1)); a step clips to them.
   float action_low = 0.0f, action_high = 1.0f;
+  /// The side the group plays for: groups of one team pursue one purpose (a team reward is
+  /// theirs); in MPE's mixed and competitive scenarios the adversaries are team 1, the others 0.
+  int team = 0;
 };
 
 struct BatchSpec {
@@ -66,6 +69,17 @@ struct BatchSpec {
     int most = 0;
     for (const auto& g : groups) most = g.actions > most ? g.actions : most;
     return most;
+  }
+  /// Each team's agents (ascending), teams in the order of their numbers, none empty.
+  std::vector<std::vector<int>> teams() const {
+    std::vector<std::vector<int>> out;
+    for (int i = 0; i < agents; ++i) {
+      const auto t = static_cast<std::size_t>(group_of(i).team);
+      if (out.size() <= t) out.resize(t + 1);
+      out[t].push_back(i);
+    }
+    std::erase_if(out, [](const std::vector<int>& team) { return team.empty(); });
+    return out;
   }
   /// The group agent i is in.
   const AgentGroup& group_of(int agent) const {

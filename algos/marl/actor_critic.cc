@@ -226,6 +226,7 @@ class Learner final : public OffPolicyLearner {
     r.episodes = progress.episodes;
     r.mean_return = progress.mean_return;
     r.seconds = progress.seconds;
+    r.update_seconds = progress.update_seconds;
     r.critic_loss = critic_updates_ > 0 ? critic_loss_ / static_cast<double>(critic_updates_) : 0;
     r.actor_loss = actor_updates_ > 0 ? actor_loss_ / static_cast<double>(actor_updates_) : 0;
     r.alpha = sac_ ? std::exp(nets_.front().log_alpha) : 0.0;

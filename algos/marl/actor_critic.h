@@ -102,6 +102,7 @@ struct ActorCriticReport {
   double actor_loss = 0;   ///< mean of the actors' losses since the last report
   double alpha = 0;        ///< MASAC: the first group's temperature now
   double seconds = 0;
+  double update_seconds = 0;  ///< of which in updates
 };
 
 struct ActorCriticResult {

@@ -164,13 +164,14 @@ void run_off_policy(rl::MultiAgentBatch& batch, const OffPolicySchedule& schedul
   batch.state(run.state);
   batch.action_masks(run.masks);
   OffPolicyProgress pending;
-  double return_sum = 0;
+  double return_sum = 0, update_seconds = 0;
   long long steps = 0;
   auto report = [&] {
     pending.env_steps = steps;
     pending.mean_return = pending.episodes > 0 ? return_sum / pending.episodes : 0.0;
     pending.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    pending.update_seconds = update_seconds;
     learner.report(pending);
     pending = OffPolicyProgress{};
     return_sum = 0;
@@ -195,7 +196,12 @@ void run_off_policy(rl::MultiAgentBatch& batch, const OffPolicySchedule& schedul
     std::swap(run.masks, run.next_masks);
     const long long before = steps;
     steps += spec.envs;
-    if (replay.size >= schedule.batch && replay.size >= schedule.warmup) learner.update(replay);
+    if (replay.size >= schedule.batch && replay.size >= schedule.warmup) {
+      const auto before_update = std::chrono::steady_clock::now();
+      learner.update(replay);
+      update_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - before_update).count();
+    }
     if (steps / schedule.report_every != before / schedule.report_every ||
         steps >= schedule.env_steps)
       report();

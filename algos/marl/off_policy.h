@@ -59,9 +59,10 @@ struct OffPolicySchedule {
 /// What the loop measured since its last report.
 struct OffPolicyProgress {
   long long env_steps = 0;
-  int episodes = 0;        ///< episodes that ended since the last report
-  double mean_return = 0;  ///< per agent per episode, of those (the behaviour's)
-  double seconds = 0;      ///< wall time so far
+  int episodes = 0;           ///< episodes that ended since the last report
+  double mean_return = 0;     ///< per agent per episode, of those (the behaviour's)
+  double seconds = 0;         ///< wall time so far
+  double update_seconds = 0;  ///< of which in the learner's updates
 };
 
 /// A learner the loop drives.

@@ -86,6 +86,7 @@ class Learner final : public OffPolicyLearner {
           const std::function<void(const ValueReport&)>& on_report)
       : spec_(spec),
         config_(config),
+        teams_(spec.teams()),
         replay_(replay),
         result_(result),
         on_report_(on_report),
@@ -102,17 +103,18 @@ class Learner final : public OffPolicyLearner {
       acting_.emplace_back(sizes, policy::Activation::kRelu);
       acting_.back().copy_parameters_from(online_.back());
     }
-    if (config.mixer == ValueMixer::kQmix) {
-      mixer_ = std::make_unique<QmixMixer>(spec.agents, spec.state_size, config.mixing_embed,
-                                           config.hyper_embed);
-      mixer_->initialize(init);
-      target_mixer_ = std::make_unique<QmixMixer>(spec.agents, spec.state_size, config.mixing_embed,
-                                                  config.hyper_embed);
-      target_mixer_->copy_parameters_from(*mixer_);
-    }
     for (auto& net : online_) trained_.push_back(&net);
-    if (mixer_)
-      for (DenseNet* net : mixer_->networks()) trained_.push_back(net);
+    if (config.mixer == ValueMixer::kQmix)
+      for (const auto& team : teams_) {
+        const int n = static_cast<int>(team.size());
+        mixers_.push_back(std::make_unique<QmixMixer>(n, spec.state_size, config.mixing_embed,
+                                                      config.hyper_embed));
+        mixers_.back()->initialize(init);
+        target_mixers_.push_back(std::make_unique<QmixMixer>(
+            n, spec.state_size, config.mixing_embed, config.hyper_embed));
+        target_mixers_.back()->copy_parameters_from(*mixers_.back());
+        for (DenseNet* net : mixers_.back()->networks()) trained_.push_back(net);
+      }
   }
 
   // ε-greedy actions for every environment's agents from their observations and masks.
@@ -163,7 +165,8 @@ class Learner final : public OffPolicyLearner {
     for (std::size_t g = 0; g < online_.size(); ++g) acting_[g].copy_parameters_from(online_[g]);
     if (++updates_ % config_.target_interval == 0) {
       for (std::size_t g = 0; g < online_.size(); ++g) target_[g].copy_parameters_from(online_[g]);
-      if (mixer_) target_mixer_->copy_parameters_from(*mixer_);
+      for (std::size_t t = 0; t < mixers_.size(); ++t)
+        target_mixers_[t]->copy_parameters_from(*mixers_[t]);
     }
     loss_sum_ += loss;
     ++losses_;
@@ -178,6 +181,7 @@ class Learner final : public OffPolicyLearner {
     r.epsilon = epsilon_;
     r.loss = losses_ > 0 ? loss_sum_ / static_cast<double>(losses_) : 0.0;
     r.seconds = progress.seconds;
+    r.update_seconds = progress.update_seconds;
     result_.reports.push_back(r);
     if (on_report_) on_report_(r);
     loss_sum_ = 0;
@@ -236,17 +240,24 @@ class Learner final : public OffPolicyLearner {
     // forward(inputs_) stays this group's online network's last pass: backward_group's.
   }
 
-  // The team's numbers of pick k: mean reward, whether the episode terminated.
-  double team_reward(std::size_t k) const {
+  // Team t's numbers of pick k: its agents' mean reward, whether the episode terminated.
+  double team_reward(std::size_t k, std::size_t t) const {
     double sum = 0;
-    for (std::size_t i = 0; i < replay_.agents; ++i)
-      sum += replay_.reward(picks_[k] * replay_.agents + i);
-    return sum / static_cast<double>(replay_.agents);
+    for (const int i : teams_[t])
+      sum += replay_.reward(picks_[k] * replay_.agents + static_cast<std::size_t>(i));
+    return sum / static_cast<double>(teams_[t].size());
   }
-  bool team_terminated(std::size_t k) const {
-    for (std::size_t i = 0; i < replay_.agents; ++i)
-      if (replay_.terminated[picks_[k] * replay_.agents + i]) return true;
+  bool team_terminated(std::size_t k, std::size_t t) const {
+    for (const int i : teams_[t])
+      if (replay_.terminated[picks_[k] * replay_.agents + static_cast<std::size_t>(i)]) return true;
     return false;
+  }
+
+  // Team t's rows of q (its agents', ascending) into `out`.
+  void team_rows(const Eigen::MatrixXf& q, std::size_t t, Eigen::MatrixXf& out) const {
+    out.resize(static_cast<Eigen::Index>(teams_[t].size()), q.cols());
+    for (std::size_t j = 0; j < teams_[t].size(); ++j)
+      out.row(static_cast<Eigen::Index>(j)) = q.row(teams_[t][j]);
   }
 
   double mix_independent() {
@@ -267,41 +278,56 @@ class Learner final : public OffPolicyLearner {
     return loss / static_cast<double>(q_.rows() * b);
   }
 
+  // VDN: each team's Q_tot = Σ of its agents' Q on its mean reward; the teams' mean loss.
   double mix_sum() {
     const auto b = static_cast<Eigen::Index>(picks_.size());
     dq_.resize(q_.rows(), b);
     double loss = 0;
-    for (Eigen::Index k = 0; k < b; ++k) {
-      const auto pick = static_cast<std::size_t>(k);
-      const double next = team_terminated(pick) ? 0.0 : static_cast<double>(q2_.col(k).sum());
-      const double d =
-          static_cast<double>(q_.col(k).sum()) - (team_reward(pick) + config_.gamma * next);
-      loss += d * d;
-      dq_.col(k).setConstant(static_cast<float>(2.0 * d / static_cast<double>(b)));
+    for (std::size_t t = 0; t < teams_.size(); ++t) {
+      team_rows(q_, t, team_q_);
+      team_rows(q2_, t, team_q2_);
+      for (Eigen::Index k = 0; k < b; ++k) {
+        const auto pick = static_cast<std::size_t>(k);
+        const double next =
+            team_terminated(pick, t) ? 0.0 : static_cast<double>(team_q2_.col(k).sum());
+        const double d = static_cast<double>(team_q_.col(k).sum()) -
+                         (team_reward(pick, t) + config_.gamma * next);
+        loss += d * d;
+        for (const int i : teams_[t])
+          dq_(i, k) = static_cast<float>(2.0 * d / static_cast<double>(b));
+      }
     }
-    return loss / static_cast<double>(b);
+    return loss / static_cast<double>(b) / static_cast<double>(teams_.size());
   }
 
+  // QMIX: each team's own mixer on the global state.
   double mix_qmix() {
     const auto b = static_cast<Eigen::Index>(picks_.size());
     picked_columns(replay_.s2, replay_.state, picks_, next_states_);
-    next_total_ = target_mixer_->forward(q2_, next_states_);
-    const Eigen::RowVectorXf& next = next_total_;
     picked_columns(replay_.s, replay_.state, picks_, states_);
-    const Eigen::RowVectorXf& total = mixer_->forward(q_, states_);
-    Eigen::RowVectorXf& g = total_gradient_;
-    g.resize(b);
+    dq_.resize(q_.rows(), b);
     double loss = 0;
-    for (Eigen::Index k = 0; k < b; ++k) {
-      const auto pick = static_cast<std::size_t>(k);
-      const double y = team_reward(pick) + config_.gamma * (team_terminated(pick) ? 0.0 : next(k));
-      const double d = total(k) - y;
-      loss += d * d;
-      g(k) = static_cast<float>(2.0 * d / static_cast<double>(b));
+    for (std::size_t t = 0; t < teams_.size(); ++t) {
+      team_rows(q2_, t, team_q2_);
+      next_total_ = target_mixers_[t]->forward(team_q2_, next_states_);
+      const Eigen::RowVectorXf& next = next_total_;
+      team_rows(q_, t, team_q_);
+      const Eigen::RowVectorXf& total = mixers_[t]->forward(team_q_, states_);
+      Eigen::RowVectorXf& g = total_gradient_;
+      g.resize(b);
+      for (Eigen::Index k = 0; k < b; ++k) {
+        const auto pick = static_cast<std::size_t>(k);
+        const double y =
+            team_reward(pick, t) + config_.gamma * (team_terminated(pick, t) ? 0.0 : next(k));
+        const double d = total(k) - y;
+        loss += d * d;
+        g(k) = static_cast<float>(2.0 * d / static_cast<double>(b));
+      }
+      mixers_[t]->backward(g);
+      for (std::size_t j = 0; j < teams_[t].size(); ++j)
+        dq_.row(teams_[t][j]) = mixers_[t]->q_gradient().row(static_cast<Eigen::Index>(j));
     }
-    mixer_->backward(g);
-    dq_ = mixer_->q_gradient();
-    return loss / static_cast<double>(b);
+    return loss / static_cast<double>(b) / static_cast<double>(teams_.size());
   }
 
   // ∂L/∂q of group g's agents into its online network's chosen outputs.
@@ -331,6 +357,7 @@ class Learner final : public OffPolicyLearner {
 
   const rl::BatchSpec& spec_;
   const ValueDecompositionConfig& config_;
+  std::vector<std::vector<int>> teams_;  // VDN's and QMIX's: each team's agents
   const MultiAgentReplay& replay_;
   ValueDecompositionResult& result_;
   const std::function<void(const ValueReport&)>& on_report_;
@@ -340,13 +367,13 @@ class Learner final : public OffPolicyLearner {
   // acting_: the online networks' copies that choose the actions (E columns where the updates'
   // have B: each network keeps buffers of one width, so nothing is reallocated per step).
   std::vector<DenseNet> online_, target_, acting_;
-  std::unique_ptr<QmixMixer> mixer_, target_mixer_;
+  std::vector<std::unique_ptr<QmixMixer>> mixers_, target_mixers_;  // QMIX's, one per team
   long long updates_ = 0;
   std::vector<std::size_t> picks_;
   std::vector<int> choice_;
   std::vector<DenseNet*> trained_;  // every network the optimizer steps, clipped together
   Eigen::MatrixXf acting_inputs_, inputs_, next_inputs_, q_, q2_, dq_, states_, next_states_,
-      output_gradient_;
+      output_gradient_, team_q_, team_q2_;
   Eigen::RowVectorXf next_total_, total_gradient_;
 };
 

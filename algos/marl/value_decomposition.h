@@ -96,8 +96,9 @@ struct ValueReport {
   int episodes = 0;        ///< episodes that ended since the last report
   double mean_return = 0;  ///< per agent per episode, of those (ε-greedy behaviour)
   double epsilon = 0;
-  double loss = 0;     ///< mean TD loss of the updates since the last report
-  double seconds = 0;  ///< wall time so far
+  double loss = 0;            ///< mean TD loss of the updates since the last report
+  double seconds = 0;         ///< wall time so far
+  double update_seconds = 0;  ///< of which in updates
 };
 
 struct ValueDecompositionResult {

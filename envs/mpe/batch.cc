@@ -44,6 +44,7 @@ rl::BatchSpec batch_spec(const Scenario& scenario, int envs) {
     if (spec.groups.empty() || spec.groups.back().name != name) {
       rl::AgentGroup group;
       group.name = name;
+      group.team = adversary_role(name) ? 1 : 0;
       group.observation_size = scenario.observation_size(i);
       group.actions = layout.discrete[static_cast<std::size_t>(i)];
       group.action_width =

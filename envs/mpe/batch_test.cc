@@ -248,12 +248,16 @@ TEST(Batch, EveryScenarioConformsToTheLearnersInterface) {
   EXPECT_EQ(tag.groups[1].name, "agent");
   EXPECT_EQ(tag.groups[1].observation_size, 14);
   EXPECT_EQ(tag.state_size, 3 * 16 + 14);
+  EXPECT_EQ(tag.groups[0].team, 1);  // the adversaries play against the others
+  EXPECT_EQ(tag.groups[1].team, 0);
+  EXPECT_EQ(tag.teams(), (std::vector<std::vector<int>>{{3}, {0, 1, 2}}));
   const rl::BatchSpec sl =
       batch_spec(*make_scenario("simple_speaker_listener_v4", core::Json::object()), 1);
   ASSERT_EQ(sl.groups.size(), 2u);
   EXPECT_EQ(sl.groups[0].name, "speaker");
   EXPECT_EQ(sl.groups[0].actions, 3);
   EXPECT_EQ(sl.groups[1].actions, 5);
+  EXPECT_EQ(sl.teams(), (std::vector<std::vector<int>>{{0, 1}}));  // one team of two groups
 }
 
 }  // namespace

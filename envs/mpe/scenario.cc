@@ -26,4 +26,8 @@ std::string role(const std::string& agent_name) {
   return agent_name.substr(0, agent_name.rfind('_'));
 }
 
+bool adversary_role(const std::string& role) {
+  return role == "adversary" || role == "leadadversary" || role == "eve";
+}
+
 }  // namespace coral::envs::mpe

@@ -116,5 +116,9 @@ class Scenario {
 
 /// An agent's role: its name without the trailing index ("adversary_0" → "adversary").
 std::string role(const std::string& agent_name);
+/// Whether a role is MPE2's adversary (agent.adversary: adversary, leadadversary, and
+/// simple_crypto's eve): the team that plays against the others in the mixed and competitive
+/// scenarios.
+bool adversary_role(const std::string& role);
 
 }  // namespace coral::envs::mpe
