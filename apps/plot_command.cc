@@ -4,7 +4,10 @@
 //  - a gridworld run folder with a linear, actor–critic or DQN policy: the histogram of steps to
 //    the goal over 200 evaluation episodes from (5,5) (Figs 2.10, 2.12, 2.13);
 //  - multi-agent folders (`coral marl train --out DIR`, or one seed's run folder): Fig 3.2, one
-//    curve per folder (mean ± std of the return per block of 200 episodes).
+//    curve per folder (mean ± std of the return per block of 200 episodes);
+//  - `coral mpe train` folders: learning curves, one per method (its folders' mean return and
+//    95 % interval, apps/learning_curves.h), against environment steps or (--x wall-time) wall
+//    time.
 // Figs 2.3–2.5 come from `coral grid dp --plot`.
 
 #include <algorithm>
@@ -15,6 +18,7 @@
 
 #include "apps/command.h"
 #include "apps/grid_common.h"
+#include "apps/learning_curves.h"
 #include "apps/marl_common.h"
 #include "apps/run_folder.h"
 #include "policy/policy_file.h"
@@ -29,6 +33,7 @@ struct PlotOptions {
   std::string out;
   int episodes = 200;
   std::uint64_t seed = 0;
+  std::string x = "env-steps";  // learning curves: env-steps or wall-time
 };
 
 std::string command_of(const fs::path& dir) {
@@ -88,11 +93,38 @@ bool is_multi_agent(const fs::path& dir) {
   return command == "marl train" || command == "arena train";
 }
 
+// Learning curves of `coral mpe train` folders, one per method.
+void plot_learning_curves(const PlotOptions& o) {
+  std::vector<RunCurve> runs;
+  std::string scenario;
+  for (const auto& dir : o.runs) {
+    if (!is_mpe_training(dir))
+      throw CLI::ValidationError("RUN_DIR", dir +
+                                                " is not a run folder of coral mpe train, and "
+                                                "the others are");
+    runs.push_back(read_run_curve(dir));
+    const auto config = core::read_json_file(fs::path(dir) / RunFolder::kConfig);
+    if (config.contains("env") && config["env"].contains("name"))
+      scenario = config["env"]["name"].get<std::string>();
+  }
+  const bool wall = o.x == "wall-time";
+  viz::LineChart chart;
+  chart.title =
+      scenario + ": mean return per agent per episode (behaviour), mean and 95 % interval";
+  chart.x_label = wall ? "wall time (s)" : "environment steps";
+  chart.y_label = "return";
+  chart.series = method_series(runs, wall);
+  viz::write_line_chart(chart, o.out);
+  std::cout << chart.series.size() << " learning curve(s) from " << runs.size()
+            << " run folder(s) written to " << o.out << "\n";
+}
+
 void run_plot(const PlotOptions& o) {
   check_plot_option(o.out);
   for (const auto& run : o.runs) {
     if (!fs::is_directory(run)) throw CLI::ValidationError("RUN_DIR", run + " is not a folder");
   }
+  if (is_mpe_training(o.runs.front())) return plot_learning_curves(o);
   bool all_multi = true, any_multi = false;
   for (const auto& run : o.runs) {
     const bool multi = is_multi_agent(run);
@@ -145,13 +177,21 @@ void run_plot(const PlotOptions& o) {
 void setup_plot(CLI::App& root) {
   auto o = std::make_shared<PlotOptions>();
   CLI::App* plot =
-      root.add_subcommand("plot", "the thesis' figures (2.7-2.13, 3.2) from run folders");
-  plot->add_option("RUN_DIR", o->runs, "run folders (several multi-agent folders: one curve each)")
+      root.add_subcommand("plot",
+                          "the thesis' figures (2.7-2.13, 3.2) from run folders, and learning "
+                          "curves of coral mpe train folders");
+  plot->add_option("RUN_DIR", o->runs,
+                   "run folders (several multi-agent folders: one curve each; coral mpe train "
+                   "folders: one curve per method, over its folders)")
       ->required();
   plot->add_option("--out", o->out, "the figure (.png or .svg)")->required();
   plot->add_option("--episodes", o->episodes, "evaluation episodes for histograms (default 200)")
       ->check(CLI::PositiveNumber);
   plot->add_option("--seed", o->seed, "evaluation seed (default 0)");
+  plot->add_option("--x", o->x,
+                   "coral mpe train folders: the curves against env-steps (default) or "
+                   "wall-time")
+      ->check(CLI::IsMember({"env-steps", "wall-time"}));
   plot->callback([o] { run_plot(*o); });
 }
 
