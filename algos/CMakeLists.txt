@@ -31,7 +31,7 @@ find_path(CORAL_OPENBLAS_INCLUDE cblas.h PATH_SUFFIXES openblas-pthread openblas
 find_library(CORAL_OPENBLAS openblas
              PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-pthread REQUIRED)
 add_library(coral_algos_ppo marl/ppo.cc marl/dense_net.cc marl/pooled_critic.cc marl/mappo.cc
-            marl/fleet_ppo.cc marl/presets.cc marl/qmix_mixer.cc marl/off_policy.cc marl/actor_critic.cc
+            marl/fleet_ppo.cc marl/presets.cc marl/qmix_mixer.cc marl/off_policy.cc marl/actor_critic.cc marl/ppo_learner.cc
             marl/value_decomposition.cc)
 target_link_libraries(coral_algos_ppo PUBLIC coral_envs coral_policy_approx coral_policy_team
                       PRIVATE ${CORAL_OPENBLAS})
@@ -39,5 +39,5 @@ target_include_directories(coral_algos_ppo PRIVATE ${CORAL_OPENBLAS_INCLUDE})
 coral_app_link(coral_algos_ppo)
 coral_test(ppo_test CONCURRENT SOURCES marl/ppo_test.cc marl/dense_net_test.cc marl/pooled_critic_test.cc
            marl/mappo_test.cc marl/fleet_ppo_test.cc marl/presets_test.cc marl/qmix_mixer_test.cc
-           marl/value_decomposition_test.cc marl/actor_critic_test.cc
+           marl/value_decomposition_test.cc marl/actor_critic_test.cc marl/ppo_learner_test.cc
            LIBS coral_algos_ppo coral_policy_team)

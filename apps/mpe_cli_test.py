@@ -377,6 +377,24 @@ class MpeReplay(unittest.TestCase):
                                     *given, "--episodes", "10", "--json").stdout)
             self.assertEqual(sorted(line["returns"]), ["listener", "speaker"])
 
+    def test_ppo_on_the_learners_interface_trains_any_scenario(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "sl")
+            summary = json.loads(coral("mpe", "train", "--algo", "mappo", "--scenario",
+                                       "simple_speaker_listener_v4", "--steps", "800", "--envs",
+                                       "4", "--out", out, "--json").stdout)
+            self.assertEqual(summary["policies"], ["policy_speaker.json", "policy_listener.json"])
+            self.assertEqual(summary["updates"], 8)  # 4 environments × 25 steps per update
+            with open(os.path.join(out, "metrics.csv")) as f:
+                self.assertEqual(f.readline().strip(), "update,env_steps,episodes,mean_return,entropy")
+            document = load(os.path.join(out, "policy_listener.json"))
+            self.assertEqual(document["config"]["critic"], "global state and agent index")
+            out = os.path.join(tmp, "tag")
+            summary = json.loads(coral("mpe", "train", "--algo", "ippo", "--scenario",
+                                       "simple_tag_v3", "--opponent", "agent=scripted", "--steps",
+                                       "500", "--envs", "4", "--out", out, "--json").stdout)
+            self.assertEqual(summary["policies"], ["policy_adversary.json"])
+
     def test_a_team_trains_against_an_opponent_and_any_two_teams_play(self):
         with tempfile.TemporaryDirectory() as tmp:
             for algo in ("qmix", "maddpg"):
@@ -533,9 +551,10 @@ class MpeReplay(unittest.TestCase):
             r = coral("mpe", "play", *args, check=False)
             self.assertEqual(r.returncode, 2, (args, r.stderr))
             self.assertIn(says, r.stderr, args)
-        r = coral("mpe", "train", "--scenario", "simple_tag", "--out", "x", check=False)
+        r = coral("mpe", "train", "--scenario", "simple_tag", "--time-feature", "--out", "x",
+                  check=False)
         self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("simple_spread_v3", r.stderr)
+        self.assertIn("simple_spread's recipe", r.stderr)
 
     def test_wrong_arguments_exit_2(self):
         for args in (["mpe", "replay"], ["mpe", "replay", "/no/such/file.json", "--out", "x.json"],

@@ -343,9 +343,12 @@ core::Json spread_env_json(const envs::mpe::SpreadConfig& c) {
 void run_train(const TrainArgs& a) {
   if (a.algo == "iql" || a.algo == "vdn" || a.algo == "qmix") return run_value_train(a);
   if (a.algo != "mappo" && a.algo != "ippo") return run_actor_critic_train(a);
-  if (a.warmup || !a.opponents.empty())
-    throw CLI::ValidationError(
-        "--warmup and --opponent are the off-policy learners' (iql, vdn, qmix, maddpg, …)");
+  // simple_spread keeps its recipe's trainer (algos/marl/mappo.h); every other scenario, and
+  // a team against an opponent, the PPO learner on the learners' interface.
+  if (!a.opponents.empty() || make_scenario(a.scenario, a.agents)->name() != "simple_spread_v3")
+    return run_ppo_train(a);
+  if (a.warmup)
+    throw CLI::ValidationError("--warmup is the off-policy learners' (iql, vdn, qmix, maddpg, …)");
   if (a.batch)
     throw CLI::ValidationError(
         "--batch is the off-policy learners' (iql, vdn, qmix, maddpg, …); PPO's "

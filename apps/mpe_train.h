@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// What `coral mpe train` was told (TrainArgs, for every --algo), and its off-policy half on any
-/// MPE scenario, through the learners' interface (mpe::Batch):
+/// What `coral mpe train` was told (TrainArgs, for every --algo), and the learners that run on
+/// any MPE scenario through the learners' interface (mpe::Batch, or TeamBatch with opponents):
+///  - `--algo mappo|ippo` beyond simple_spread (algos/marl/ppo_learner.h);
 ///  - `--algo iql|vdn|qmix` (algos/marl/value_decomposition.h), discrete actions; metrics.csv has
 ///    env_steps, updates, episodes, mean_return, epsilon, loss;
 ///  - `--algo maddpg|matd3|masac|iddpg|itd3|isac` (algos/marl/actor_critic.h), continuous actions
@@ -48,5 +49,9 @@ struct TrainArgs {
 void run_value_train(const TrainArgs& args);
 /// --algo maddpg, matd3, masac, iddpg, itd3 or isac; likewise.
 void run_actor_critic_train(const TrainArgs& args);
+/// --algo mappo or ippo on any scenario but simple_spread's recipe (or with --opponent): the PPO
+/// learner on the interface (algos/marl/ppo_learner.h); metrics.csv has update, env_steps,
+/// episodes, mean_return, entropy.
+void run_ppo_train(const TrainArgs& args);
 
 }  // namespace coral::apps

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "algos/marl/actor_critic.h"
+#include "algos/marl/ppo_learner.h"
 #include "algos/marl/value_decomposition.h"
 #include "apps/mpe_train.h"
 #include "apps/run_folder.h"
@@ -218,6 +219,61 @@ void run_actor_critic_train(const TrainArgs& a) {
   const core::Json written =
       write_group_policies(folder, batch->spec(), *scenario, options, learner, result.actors);
   finish(a, folder, result.reports.back(), written);
+}
+
+void run_ppo_train(const TrainArgs& a) {
+  if (a.time_feature || a.assigned_landmark || a.critic != "concat" || a.preset != "coral" ||
+      a.batch || a.warmup)
+    throw CLI::ValidationError(
+        "--algo " + a.algo + " on " + a.scenario.name +
+        " (the learners' interface) takes --steps, --envs, --epochs, --minibatches, --lr, "
+        "--entropy, --hidden, --opponent, --threads and --seed; --critic, --preset, "
+        "--time-feature and --assigned-landmark are simple_spread's recipe, --batch and "
+        "--warmup the off-policy learners'");
+  algos::marl::PpoLearnerConfig config;
+  config.variant = algos::marl::ppo_variant_from_name(a.algo);
+  config.env_steps = a.steps.value_or(config.env_steps);
+  config.envs = a.envs.value_or(config.envs);
+  config.epochs = a.epochs.value_or(config.epochs);
+  config.minibatches = a.minibatches.value_or(config.minibatches);
+  config.hidden = a.hidden.value_or(config.hidden);
+  config.entropy = a.entropy.value_or(config.entropy);
+  if (a.lr) config.actor_lr = config.critic_lr = *a.lr;
+  config.seed = a.seed;
+  config.validate();
+  const core::Json options = scenario_options(a.scenario, a.agents);
+  const auto scenario = make_scenario(a.scenario, a.agents);
+  if (scenario->continuous_actions())
+    throw CLI::ValidationError("--algo " + a.algo +
+                               " learns discrete actions; drop continuous_actions=true");
+  const auto batch = training_batch(a, scenario, config.envs, config.seed);
+  const core::Json learner = with_opponents(config.to_json(), a);
+  const RunFolder folder(a.out);
+  folder.write_config("coral mpe train", learner, scenario->name(), options);
+  std::string csv = "update,env_steps,episodes,mean_return,entropy\n";
+  const auto result =
+      algos::marl::train_ppo_learner(*batch, config, [&](const algos::marl::PpoLearnerReport& r) {
+        char row[200];
+        std::snprintf(row, sizeof row, "%d,%lld,%d,%.17g,%.17g\n", r.update, r.env_steps,
+                      r.episodes, r.mean_return, r.entropy);
+        csv += row;
+        if (r.update % 100 == 0) folder.write_metrics(csv);  // a long run can be watched
+        if (!a.json && (r.update % 50 == 0 || r.update == 1)) {
+          std::printf("update %d, %lld steps: mean per-agent return %.2f, entropy %.3f, %.0f s\n",
+                      r.update, r.env_steps, r.mean_return, r.entropy, r.seconds);
+          std::fflush(stdout);
+        }
+      });
+  folder.write_metrics(csv);
+  const core::Json written =
+      write_group_policies(folder, batch->spec(), *scenario, options, learner, result.actors);
+  const auto& last = result.reports.back();
+  const core::Json summary = {{"env_steps", last.env_steps},           {"updates", last.update},
+                              {"final_mean_return", last.mean_return}, {"seconds", last.seconds},
+                              {"update_seconds", last.update_seconds}, {"policies", written}};
+  folder.write_summary(summary);
+  std::printf("%s\n", a.json ? summary.dump().c_str()
+                             : ("policies written to " + folder.path().string()).c_str());
 }
 
 }  // namespace coral::apps
