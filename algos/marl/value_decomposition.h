@@ -15,8 +15,10 @@
 ///
 /// Agents: one Q network per group of the batch (parameter sharing within a group: an MLP on the
 /// agent's own observation, one output per action of the group's), so a group of N agents trains
-/// one network for any N. The team reward of VDN and QMIX is the mean of every agent's reward in
-/// the step (the per-agent scale of the reported returns).
+/// one network for any N. VDN and QMIX decompose each team's value (rl::AgentGroup::team: one
+/// team in the cooperative scenarios, the adversaries and the others in the mixed and competitive
+/// ones), on the team's reward, the mean of its agents' rewards in the step (the per-agent scale
+/// of the reported returns); QMIX has one mixer per team, each on the global state.
 ///
 /// Targets: y = r + γ·(1 − terminated)·Q′(o′, a′), double Q (van Hasselt et al. 2016): the online
 /// networks choose a′ among the allowed actions, the target networks value it; the step cap ends
