@@ -531,11 +531,15 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::Range(1LL, 10'000'000'000LL));
   train->add_option("--envs", tr->envs, "rollout environments (coral 32, paper 128)")
       ->check(CLI::Range(1, 65536));
-  train->add_option("--epochs", tr->epochs, "PPO epochs per rollout (coral 5, paper 10)")
+  train
+      ->add_option("--epochs", tr->epochs,
+                   "PPO epochs per rollout (simple_spread: coral 5, paper 10; other scenarios 10)")
       ->check(CLI::Range(1, 1000));
   train
-      ->add_option("--minibatches", tr->minibatches,
-                   "minibatches per epoch (they must divide envs × 25 × agents), default 1")
+      ->add_option(
+          "--minibatches", tr->minibatches,
+          "minibatches per epoch (simple_spread: 1, they must divide envs × 25 × agents; other "
+          "scenarios 4)")
       ->check(CLI::Range(1, 4096));
   train->add_option("--lr", tr->lr, "Adam's learning rate, actor and critic, default 7e-4")
       ->check(CLI::Range(1e-6f, 1.0f));

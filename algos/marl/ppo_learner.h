@@ -16,9 +16,12 @@
 ///
 /// Defaults: the MAPPO paper's MPE settings where they carry over (mappo.h names them: learning
 /// rates 7e-4, clip 0.2, value clip 0.2, entropy 0.01, γ 0.99, λ 0.95, Huber δ 10, gradient norm
-/// 10, 2 × 64 ReLU units, orthogonal initialization) with coral's recipe's 32 environments and
-/// 5 epochs of one minibatch (algos/marl/presets.h); a rollout is one episode (the batch's step
-/// cap), and an episode's end, cap or termination, ends its returns.
+/// 10, 2 × 64 ReLU units, orthogonal initialization, 10 epochs) with coral's recipe's 32
+/// environments (algos/marl/presets.h) and 4 minibatches per epoch, measured (bench/RESULTS.md):
+/// on simple_speaker_listener 3 M steps gave −15.7 per agent with 5 epochs of one minibatch (the
+/// simple_spread recipe's), −16.8 with the paper's 128 environments and 10 epochs, −7.7 with
+/// these (simple_reference: −18.3 and −18.9, one seed each). A rollout is one episode (the
+/// batch's step cap), and an episode's end, cap or termination, ends its returns.
 ///
 /// Reproducible: actions drawn from a stream per environment, minibatches from one stream, the
 /// learner on one thread: the same seed gives the same networks whatever the batch's threads.
@@ -39,8 +42,8 @@ struct PpoLearnerConfig {
   long long env_steps = 3'000'000;
   int envs = 32;    ///< the batch's environments
   int rollout = 0;  ///< steps per rollout; 0: the batch's step cap (one episode)
-  int epochs = 5;
-  int minibatches = 1;
+  int epochs = 10;
+  int minibatches = 4;
   float actor_lr = 7e-4f;
   float critic_lr = 7e-4f;
   float clip = 0.2f;
