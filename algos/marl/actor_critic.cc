@@ -448,7 +448,7 @@ class Learner final : public OffPolicyLearner {
   }
 
   // ∂(−Σ Q)/∂a of the group's current actions (per column, w × cols) through its critics (the
-  // smaller of the twins for MASAC, the first otherwise); the critics' own gradients discarded.
+  // smaller of the twins for MASAC, the first otherwise); the critics' parameters untouched.
   void action_gradient(std::size_t g) {
     const auto& group = spec_.groups[g];
     const auto m = group.agents.size();
@@ -473,10 +473,9 @@ class Learner final : public OffPolicyLearner {
       }
       DenseNet& critic = nets.critic[c];  // its last forward: these inputs
       critic.want_input_gradient(true);
-      critic.backward(gradient_);
+      critic.backward(gradient_, false);  // the critic is not trained by the actor's loss
       critic.want_input_gradient(false);
       add_action_rows(g, critic.input_gradient());
-      critic.zero_gradients();
     }
     q_mean_ /= static_cast<double>(cols);
   }

@@ -102,7 +102,8 @@ const Eigen::MatrixXf& DenseNet::forward(const Eigen::Ref<const Eigen::MatrixXf>
   return layers_.back().a;
 }
 
-void DenseNet::backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient) {
+void DenseNet::backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient,
+                        bool parameter_gradients) {
   for (std::size_t l = layers_.size(); l-- > 0;) {
     Layer& layer = layers_[l];
     if (l + 1 == layers_.size()) {
@@ -120,6 +121,7 @@ void DenseNet::backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient
         layer.delta.array() *= 1.0f - layer.a.array().square();
       }
     }
+    if (!parameter_gradients) continue;
     const Eigen::MatrixXf& below = l == 0 ? input_ : layers_[l - 1].a;
     const auto rows = static_cast<int>(layer.gw.rows()), cols = static_cast<int>(layer.gw.cols());
     gemm(false, true, rows, cols, static_cast<int>(below.cols()), 1.0f, layer.delta.data(), rows,

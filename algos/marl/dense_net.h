@@ -42,8 +42,11 @@ class DenseNet {
 
   /// Outputs (outputs × batch) for inputs (inputs × batch); kept for `backward`.
   const Eigen::MatrixXf& forward(const Eigen::Ref<const Eigen::MatrixXf>& inputs);
-  /// Adds the gradients of Σ_batch L for ∂L/∂outputs (outputs × batch) of the last forward.
-  void backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient);
+  /// Adds the gradients of Σ_batch L for ∂L/∂outputs (outputs × batch) of the last forward;
+  /// without `parameter_gradients` only the input gradient is computed (a net that is not being
+  /// trained, through which another's gradient passes), the parameters' left as they are.
+  void backward(const Eigen::Ref<const Eigen::MatrixXf>& output_gradient,
+                bool parameter_gradients = true);
   /// ∂L/∂inputs (inputs × batch) of the last `backward`, computed there when `want` (for a net
   /// that feeds on another's outputs).
   void want_input_gradient(bool want) { want_input_gradient_ = want; }
