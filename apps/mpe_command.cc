@@ -499,10 +499,10 @@ void setup_mpe(CLI::App& root) {
   auto tr = std::make_shared<TrainArgs>();
   CLI::App* train = mpe.add_subcommand(
       "train",
-      "MAPPO or IPPO with a shared actor (simple_spread_v3; algos/marl/mappo.h), IQL, VDN or "
-      "QMIX on any scenario with discrete actions (algos/marl/value_decomposition.h), or MADDPG, "
-      "MATD3, MASAC and their independent forms on any scenario with continuous actions "
-      "(algos/marl/actor_critic.h)");
+      "MAPPO or IPPO (simple_spread's recipe: algos/marl/mappo.h; any other scenario: "
+      "algos/marl/ppo_learner.h), IQL, VDN or QMIX (algos/marl/value_decomposition.h) with "
+      "discrete actions, or MADDPG, MATD3, MASAC and their independent forms with continuous "
+      "actions (algos/marl/actor_critic.h), on any MPE scenario, teams against --opponent");
   train
       ->add_option("--algo", tr->algo,
                    "mappo (centralized critic), ippo, iql (independent Q), vdn (Q summed), "
@@ -527,7 +527,8 @@ void setup_mpe(CLI::App& root) {
       ->check(CLI::IsMember({"coral", "paper"}));
   train
       ->add_option("--steps", tr->steps,
-                   "environment steps in all (coral 3 000 000, paper 2 000 000)")
+                   "environment steps in all (mappo, ippo: coral 3 000 000, paper 2 000 000; the "
+                   "off-policy learners 500 000)")
       ->check(CLI::Range(1LL, 10'000'000'000LL));
   train->add_option("--envs", tr->envs, "rollout environments (coral 32, paper 128)")
       ->check(CLI::Range(1, 65536));
@@ -557,9 +558,10 @@ void setup_mpe(CLI::App& root) {
                    "(iql, vdn, qmix 2 000; maddpg, matd3, masac 10 000, with random actions)")
       ->check(CLI::Range(0, 1 << 30));
   train->add_option("--opponent", tr->opponents,
-                    "off-policy learners: ROLE=FILE|scripted|random plays that role (a frozen "
-                    "policy file, the scripted baseline, random actions) while the other roles "
-                    "learn; repeatable. Without it every team learns at once");
+                    "ROLE=FILE|scripted|random plays that role (a frozen policy file, the "
+                    "scripted baseline, random actions) while the other roles learn (every algo "
+                    "but simple_spread's MAPPO recipe); repeatable. Without it every team learns "
+                    "at once");
   add_preset_flag(
       *train, "time-feature", tr->time_feature,
       "the critic also reads the elapsed fraction of the episode (coral on, paper off)");
