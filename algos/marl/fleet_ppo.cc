@@ -36,32 +36,23 @@ void FleetPpoConfig::validate() const {
 }
 
 core::Json FleetPpoConfig::to_json() const {
-  return {{"algo", ppo_variant_name(variant)},
-          {"task", fleet::task_name(env.task)},
-          {"robots", env.robots},
-          {"curriculum", curriculum},
-          {"robot_steps", robot_steps},
-          {"robots_per_step", robots_per_step},
-          {"rollout", rollout},
-          {"epochs", epochs},
-          {"minibatches", minibatches},
-          {"actor_lr", actor_lr},
-          {"critic_lr", critic_lr},
-          {"clip", clip},
-          {"value_clip", value_clip},
-          {"entropy", entropy},
-          {"gamma", gamma},
-          {"lambda", lambda},
-          {"huber_delta", huber_delta},
-          {"max_grad_norm", max_grad_norm},
-          {"hidden", hidden},
-          {"layers", layers},
-          {"activation", "relu"},
-          {"critic", variant == PpoVariant::kIppo ? "own observation"
-                                                  : "own observation + team features (pooled)"},
-          {"env", env.to_json()},  // as trained: the shaping and the collision reward too
-          {"seed", seed},
-          {"threads", threads}};
+  core::Json out = {
+      {"algo", ppo_variant_name(variant)},
+      {"task", fleet::task_name(env.task)},
+      {"robots", env.robots},
+      {"curriculum", curriculum},
+      {"robot_steps", robot_steps},
+      {"robots_per_step", robots_per_step},
+      {"rollout", rollout},
+      {"epochs", epochs},
+      {"minibatches", minibatches},
+      {"critic", variant == PpoVariant::kIppo ? "own observation"
+                                              : "own observation + team features (pooled)"},
+      {"env", env.to_json()},  // as trained: the shaping and the collision reward too
+      {"seed", seed},
+      {"threads", threads}};
+  add_to(out);
+  return out;
 }
 
 core::Json FleetEvaluation::to_json() const {

@@ -39,7 +39,7 @@
 
 namespace coral::algos::marl {
 
-struct FleetPpoConfig {
+struct FleetPpoConfig : PpoSettings {
   PpoVariant variant = PpoVariant::kMappo;
   envs::fleet::FleetConfig env;  ///< env.robots is the last stage's team size
   /// Team sizes trained before env.robots, in order (empty: no curriculum).
@@ -49,17 +49,6 @@ struct FleetPpoConfig {
   int rollout = 64;                   ///< steps per rollout
   int epochs = 5;
   int minibatches = 4;
-  float actor_lr = 7e-4f;
-  float critic_lr = 7e-4f;
-  float clip = 0.2f;
-  float value_clip = 0.2f;
-  float entropy = 0.01f;
-  float gamma = 0.99f;
-  float lambda = 0.95f;
-  float huber_delta = 10.0f;
-  float max_grad_norm = 10.0f;
-  int hidden = 64;
-  int layers = 2;
   std::uint64_t seed = 0;
   int threads = 1;
   /// Throws core::Error naming the field that is wrong.

@@ -35,32 +35,22 @@ std::string critic_kind_name(CriticKind kind) {
 }
 
 core::Json MappoConfig::to_json() const {
-  return {{"algo", ppo_variant_name(variant)},
-          {"env_steps", env_steps},
-          {"envs", envs},
-          {"episode_length", env.max_cycles},
-          {"epochs", epochs},
-          {"minibatches", minibatches},
-          {"actor_lr", actor_lr},
-          {"critic_lr", critic_lr},
-          {"clip", clip},
-          {"value_clip", value_clip},
-          {"entropy", entropy},
-          {"gamma", gamma},
-          {"lambda", lambda},
-          {"huber_delta", huber_delta},
-          {"max_grad_norm", max_grad_norm},
-          {"hidden", hidden},
-          {"layers", layers},
-          {"activation", "relu"},
-          {"value_norm", value_norm},
-          {"time_feature", time_feature},
-          {"assigned_landmark", assigned_landmark},
-          {"critic", variant == PpoVariant::kIppo    ? "own observation"
-                     : critic == CriticKind::kConcat ? "global state, concatenated"
-                                                     : "global state, entities pooled"},
-          {"seed", seed},
-          {"threads", threads}};
+  core::Json out = {{"algo", ppo_variant_name(variant)},
+                    {"env_steps", env_steps},
+                    {"envs", envs},
+                    {"episode_length", env.max_cycles},
+                    {"epochs", epochs},
+                    {"minibatches", minibatches},
+                    {"value_norm", value_norm},
+                    {"time_feature", time_feature},
+                    {"assigned_landmark", assigned_landmark},
+                    {"critic", variant == PpoVariant::kIppo    ? "own observation"
+                               : critic == CriticKind::kConcat ? "global state, concatenated"
+                                                               : "global state, entities pooled"},
+                    {"seed", seed},
+                    {"threads", threads}};
+  add_to(out);
+  return out;
 }
 
 namespace {

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "algos/marl/dense_net.h"
+#include "algos/marl/ppo.h"
 #include "core/json.h"
 #include "envs/mpe/simple_spread.h"
 #include "policy/shared_actor_file.h"
@@ -50,7 +51,7 @@ std::string critic_kind_name(CriticKind kind);
 PpoVariant ppo_variant_from_name(const std::string& name);
 std::string ppo_variant_name(PpoVariant variant);
 
-struct MappoConfig {
+struct MappoConfig : PpoSettings {
   PpoVariant variant = PpoVariant::kMappo;
   CriticKind critic = CriticKind::kConcat;  ///< MAPPO's; IPPO's critic is on the own observation
   envs::mpe::SpreadConfig env;
@@ -58,17 +59,6 @@ struct MappoConfig {
   int envs = 128;                   ///< rollout environments
   int epochs = 10;
   int minibatches = 1;
-  float actor_lr = 7e-4f;
-  float critic_lr = 7e-4f;
-  float clip = 0.2f;
-  float value_clip = 0.2f;
-  float entropy = 0.01f;
-  float gamma = 0.99f;
-  float lambda = 0.95f;
-  float huber_delta = 10.0f;
-  float max_grad_norm = 10.0f;
-  int hidden = 64;
-  int layers = 2;
   bool value_norm = true;
   /// The critic also reads the episode's elapsed fraction t/25 (Pardo et al. 2018, "Time Limits
   /// in Reinforcement Learning"): the 25-step end is in the returns but not in the observations,

@@ -8,6 +8,21 @@
 
 namespace coral::algos::marl {
 
+void PpoSettings::add_to(core::Json& out) const {
+  out.update({{"actor_lr", actor_lr},
+              {"critic_lr", critic_lr},
+              {"clip", clip},
+              {"value_clip", value_clip},
+              {"entropy", entropy},
+              {"gamma", gamma},
+              {"lambda", lambda},
+              {"huber_delta", huber_delta},
+              {"max_grad_norm", max_grad_norm},
+              {"hidden", hidden},
+              {"layers", layers},
+              {"activation", "relu"}});
+}
+
 void gae(int steps, int streams, std::span<const float> rewards, std::span<const float> values,
          std::span<const std::uint8_t> ends, float gamma, float lambda, std::span<float> advantages,
          std::span<float> returns) {

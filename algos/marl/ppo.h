@@ -14,9 +14,29 @@
 #include <cstdint>
 #include <span>
 
+#include "core/json.h"
 #include "core/rng.h"
 
 namespace coral::algos::marl {
+
+/// The settings every PPO trainer of the family shares, at the MAPPO paper's MPE values (mappo.h
+/// names their sources): learning rates, the surrogate's and the value's clip, the entropy bonus,
+/// γ, λ, the Huber threshold, the gradient-norm clip and the networks' hidden layers (ReLU).
+struct PpoSettings {
+  float actor_lr = 7e-4f;
+  float critic_lr = 7e-4f;
+  float clip = 0.2f;
+  float value_clip = 0.2f;
+  float entropy = 0.01f;
+  float gamma = 0.99f;
+  float lambda = 0.95f;
+  float huber_delta = 10.0f;
+  float max_grad_norm = 10.0f;
+  int hidden = 64;
+  int layers = 2;
+  /// The settings as a configuration's JSON entries, added to `out`.
+  void add_to(core::Json& out) const;
+};
 
 /// GAE over `steps` steps of `streams` parallel streams, every array laid out [t][stream]:
 ///   δ_t = r_t + γ·m_t·V_{t+1} − V_t,   A_t = δ_t + γ·λ·m_t·A_{t+1},   R_t = A_t + V_t,

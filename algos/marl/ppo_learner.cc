@@ -30,27 +30,17 @@ void PpoLearnerConfig::validate() const {
 }
 
 core::Json PpoLearnerConfig::to_json() const {
-  return {{"algo", ppo_variant_name(variant)},
-          {"critic",
-           variant == PpoVariant::kMappo ? "global state and agent index" : "own observation"},
-          {"env_steps", env_steps},
-          {"envs", envs},
-          {"rollout", rollout},
-          {"epochs", epochs},
-          {"minibatches", minibatches},
-          {"actor_lr", actor_lr},
-          {"critic_lr", critic_lr},
-          {"clip", clip},
-          {"value_clip", value_clip},
-          {"entropy", entropy},
-          {"gamma", gamma},
-          {"lambda", lambda},
-          {"huber_delta", huber_delta},
-          {"max_grad_norm", max_grad_norm},
-          {"hidden", hidden},
-          {"layers", layers},
-          {"activation", "relu"},
-          {"seed", seed}};
+  core::Json out = {{"algo", ppo_variant_name(variant)},
+                    {"critic", variant == PpoVariant::kMappo ? "global state and agent index"
+                                                             : "own observation"},
+                    {"env_steps", env_steps},
+                    {"envs", envs},
+                    {"rollout", rollout},
+                    {"epochs", epochs},
+                    {"minibatches", minibatches},
+                    {"seed", seed}};
+  add_to(out);
+  return out;
 }
 
 namespace {

@@ -37,24 +37,13 @@
 
 namespace coral::algos::marl {
 
-struct PpoLearnerConfig {
+struct PpoLearnerConfig : PpoSettings {
   PpoVariant variant = PpoVariant::kMappo;
   long long env_steps = 3'000'000;
   int envs = 32;    ///< the batch's environments
   int rollout = 0;  ///< steps per rollout; 0: the batch's step cap (one episode)
   int epochs = 10;
   int minibatches = 4;
-  float actor_lr = 7e-4f;
-  float critic_lr = 7e-4f;
-  float clip = 0.2f;
-  float value_clip = 0.2f;
-  float entropy = 0.01f;
-  float gamma = 0.99f;
-  float lambda = 0.95f;
-  float huber_delta = 10.0f;
-  float max_grad_norm = 10.0f;
-  int hidden = 64;
-  int layers = 2;
   std::uint64_t seed = 0;
   void validate() const;  ///< throws core::Error naming the field
   core::Json to_json() const;
