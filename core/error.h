@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace coral::core {
 
@@ -21,5 +22,18 @@ class Error : public std::runtime_error {
 inline void require(bool condition, const std::string& what, const std::string& hint = "") {
   if (!condition) throw Error(what, hint);
 }
+
+/// A configuration's field checks: check(ok, field, rule) throws Error("OWNER: FIELD RULE")
+/// unless `ok` ("qmix: buffer must hold at least one minibatch (batch)").
+class FieldCheck {
+ public:
+  explicit FieldCheck(std::string owner) : owner_(std::move(owner)) {}
+  void operator()(bool ok, const std::string& field, const std::string& rule) const {
+    if (!ok) throw Error(owner_ + ": " + field + " " + rule);
+  }
+
+ private:
+  std::string owner_;
+};
 
 }  // namespace coral::core

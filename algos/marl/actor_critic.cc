@@ -29,45 +29,23 @@ std::string actor_critic_name(ActorCriticKind kind, bool centralized) {
 }
 
 void ActorCriticConfig::validate() const {
-  const std::string name = actor_critic_name(kind, centralized);
-  auto need = [&](bool ok, const std::string& field, const std::string& rule) {
-    if (!ok) throw core::Error(name + ": " + field + " " + rule);
-  };
-  need(env_steps >= 1, "env_steps", "must be at least 1");
-  need(envs >= 1, "envs", "must be at least 1");
-  need(batch >= 1, "batch", "must be at least 1");
-  need(buffer >= batch, "buffer", "must hold at least one minibatch (batch)");
-  need(warmup >= 0, "warmup", "must not be negative");
+  const core::FieldCheck need(actor_critic_name(kind, centralized));
+  check_shared_fields(*this, need);
   need(actor_lr > 0 && critic_lr > 0, "actor_lr and critic_lr", "must be positive");
-  need(gamma >= 0 && gamma <= 1, "gamma", "must be in [0, 1]");
   need(tau > 0 && tau <= 1, "tau", "must be in (0, 1]");
   need(exploration_noise >= 0 && target_noise >= 0 && target_noise_clip >= 0,
        "exploration_noise, target_noise and target_noise_clip", "must not be negative");
   need(policy_delay >= 1, "policy_delay", "must be at least 1");
   need(alpha > 0, "alpha", "must be positive");
   need(alpha_lr > 0, "alpha_lr", "must be positive");
-  need(hidden >= 1 && layers >= 1, "hidden and layers", "must be at least 1");
-  need(report_every >= 1, "report_every", "must be at least 1");
 }
 
 core::Json ActorCriticConfig::to_json() const {
   core::Json out = {{"algo", actor_critic_name(kind, centralized)},
-                    {"env_steps", env_steps},
-                    {"envs", envs},
-                    {"buffer", buffer},
-                    {"batch", batch},
-                    {"warmup", warmup},
                     {"actor_lr", actor_lr},
                     {"critic_lr", critic_lr},
-                    {"gamma", gamma},
-                    {"tau", tau},
-                    {"max_grad_norm", max_grad_norm},
-                    {"hidden", hidden},
-                    {"layers", layers},
-                    {"activation", "relu"},
-                    {"standardize_rewards", standardize_rewards},
-                    {"bootstrap_truncation", bootstrap_truncation},
-                    {"seed", seed}};
+                    {"tau", tau}};
+  add_shared_fields(*this, out);
   if (kind != ActorCriticKind::kMasac) out["exploration_noise"] = exploration_noise;
   if (kind == ActorCriticKind::kMatd3) {
     out["policy_delay"] = policy_delay;
@@ -573,10 +551,7 @@ ActorCriticResult train_actor_critic(
   MultiAgentReplay replay(spec, config.buffer, config.standardize_rewards);
   ActorCriticResult result;
   Learner learner(spec, config, replay, result, on_report);
-  run_off_policy(batch,
-                 {config.env_steps, config.batch, std::max(config.batch, config.warmup),
-                  config.report_every, config.bootstrap_truncation},
-                 learner, replay);
+  run_off_policy(batch, schedule_of(config), learner, replay);
   result.actors = learner.actors();
   return result;
 }

@@ -24,6 +24,8 @@
 
 #include <Eigen/Core>
 
+#include "core/error.h"
+#include "core/json.h"
 #include "rl/multi_agent_batch.h"
 
 namespace coral::algos::marl {
@@ -90,6 +92,42 @@ void gather_observations(const rl::BatchSpec& spec, const rl::AgentGroup& group,
 /// The rows picks[k] of a [slot][width] array as the columns of `out`, in pick order.
 void picked_columns(const std::vector<float>& source, std::size_t width,
                     std::span<const std::size_t> picks, Eigen::MatrixXf& out);
+
+/// What every off-policy configuration (ValueDecompositionConfig, ActorCriticConfig) shares:
+/// its schedule, and the checks and JSON entries of its common fields (env_steps, envs, buffer,
+/// batch, warmup, gamma, max_grad_norm, hidden, layers, standardize_rewards,
+/// bootstrap_truncation, report_every, seed).
+template <class Config>
+OffPolicySchedule schedule_of(const Config& c) {
+  return {c.env_steps, c.batch, c.warmup, c.report_every, c.bootstrap_truncation};
+}
+template <class Config>
+void check_shared_fields(const Config& c, const core::FieldCheck& need) {
+  need(c.env_steps >= 1, "env_steps", "must be at least 1");
+  need(c.envs >= 1, "envs", "must be at least 1");
+  need(c.batch >= 1, "batch", "must be at least 1");
+  need(c.buffer >= c.batch, "buffer", "must hold at least one minibatch (batch)");
+  need(c.warmup >= 0, "warmup", "must not be negative");
+  need(c.gamma >= 0 && c.gamma <= 1, "gamma", "must be in [0, 1]");
+  need(c.hidden >= 1 && c.layers >= 1, "hidden and layers", "must be at least 1");
+  need(c.report_every >= 1, "report_every", "must be at least 1");
+}
+template <class Config>
+void add_shared_fields(const Config& c, core::Json& out) {
+  out.update({{"env_steps", c.env_steps},
+              {"envs", c.envs},
+              {"buffer", c.buffer},
+              {"batch", c.batch},
+              {"warmup", c.warmup},
+              {"gamma", c.gamma},
+              {"max_grad_norm", c.max_grad_norm},
+              {"hidden", c.hidden},
+              {"layers", c.layers},
+              {"activation", "relu"},
+              {"standardize_rewards", c.standardize_rewards},
+              {"bootstrap_truncation", c.bootstrap_truncation},
+              {"seed", c.seed}});
+}
 
 /// Runs the schedule on `batch`, storing into `replay` (built for the batch's spec).
 void run_off_policy(rl::MultiAgentBatch& batch, const OffPolicySchedule& schedule,

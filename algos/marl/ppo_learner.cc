@@ -13,10 +13,7 @@
 namespace coral::algos::marl {
 
 void PpoLearnerConfig::validate() const {
-  const std::string name = ppo_variant_name(variant);
-  auto need = [&](bool ok, const std::string& field, const std::string& rule) {
-    if (!ok) throw core::Error(name + ": " + field + " " + rule);
-  };
+  const core::FieldCheck need(ppo_variant_name(variant));
   need(env_steps >= 1, "env_steps", "must be at least 1");
   need(envs >= 1, "envs", "must be at least 1");
   need(rollout >= 0, "rollout", "must not be negative (0: one episode)");

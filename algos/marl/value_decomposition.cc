@@ -24,49 +24,28 @@ std::string value_mixer_name(ValueMixer mixer) {
 }
 
 void ValueDecompositionConfig::validate() const {
-  const std::string name = value_mixer_name(mixer);
-  auto need = [&](bool ok, const std::string& field, const std::string& rule) {
-    if (!ok) throw core::Error(name + ": " + field + " " + rule);
-  };
-  need(env_steps >= 1, "env_steps", "must be at least 1");
-  need(envs >= 1, "envs", "must be at least 1");
-  need(batch >= 1, "batch", "must be at least 1");
-  need(buffer >= batch, "buffer", "must hold at least one minibatch (batch)");
-  need(warmup >= 0, "warmup", "must not be negative");
+  const core::FieldCheck need(value_mixer_name(mixer));
+  check_shared_fields(*this, need);
   need(lr > 0, "lr", "must be positive");
-  need(gamma >= 0 && gamma <= 1, "gamma", "must be in [0, 1]");
   need(epsilon_start >= 0 && epsilon_start <= 1 && epsilon_end >= 0 && epsilon_end <= 1,
        "epsilon_start and epsilon_end", "must be in [0, 1]");
   need(epsilon_steps >= 1, "epsilon_steps", "must be at least 1");
   need(target_interval >= 1, "target_interval", "must be at least 1");
-  need(hidden >= 1 && layers >= 1, "hidden and layers", "must be at least 1");
   need(mixing_embed >= 1 && hyper_embed >= 1, "mixing_embed and hyper_embed", "must be at least 1");
-  need(report_every >= 1, "report_every", "must be at least 1");
 }
 
 core::Json ValueDecompositionConfig::to_json() const {
-  return {{"algo", value_mixer_name(mixer)},
-          {"env_steps", env_steps},
-          {"envs", envs},
-          {"buffer", buffer},
-          {"batch", batch},
-          {"warmup", warmup},
-          {"lr", lr},
-          {"gamma", gamma},
-          {"max_grad_norm", max_grad_norm},
-          {"epsilon_start", epsilon_start},
-          {"epsilon_end", epsilon_end},
-          {"epsilon_steps", epsilon_steps},
-          {"target_interval", target_interval},
-          {"hidden", hidden},
-          {"layers", layers},
-          {"activation", "relu"},
-          {"mixing_embed", mixing_embed},
-          {"hyper_embed", hyper_embed},
-          {"double_q", double_q},
-          {"standardize_rewards", standardize_rewards},
-          {"bootstrap_truncation", bootstrap_truncation},
-          {"seed", seed}};
+  core::Json out = {{"algo", value_mixer_name(mixer)},
+                    {"lr", lr},
+                    {"epsilon_start", epsilon_start},
+                    {"epsilon_end", epsilon_end},
+                    {"epsilon_steps", epsilon_steps},
+                    {"target_interval", target_interval},
+                    {"mixing_embed", mixing_embed},
+                    {"hyper_embed", hyper_embed},
+                    {"double_q", double_q}};
+  add_shared_fields(*this, out);
+  return out;
 }
 
 namespace {
@@ -394,10 +373,7 @@ ValueDecompositionResult train_value_decomposition(
   MultiAgentReplay replay(spec, config.buffer, config.standardize_rewards);
   ValueDecompositionResult result;
   Learner learner(spec, config, replay, result, on_report);
-  run_off_policy(batch,
-                 {config.env_steps, config.batch, config.warmup, config.report_every,
-                  config.bootstrap_truncation},
-                 learner, replay);
+  run_off_policy(batch, schedule_of(config), learner, replay);
   result.actors = learner.actors();
   return result;
 }
