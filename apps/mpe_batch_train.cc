@@ -112,19 +112,73 @@ core::Json write_group_policies(const RunFolder& folder, const rl::BatchSpec& sp
   return written;
 }
 
-// summary.json (the last report's numbers), and the last line of the run.
+// What a training ends with: a policy per learning group and summary.json's numbers.
+struct Trained {
+  std::vector<policy::SharedActorPolicy> actors;
+  long long env_steps = 0, updates = 0;
+  double mean_return = 0, seconds = 0, update_seconds = 0;
+};
+
 template <class Report>
-void finish(const TrainArgs& a, const RunFolder& folder, const Report& last,
-            const core::Json& written) {
-  const core::Json summary = {{"env_steps", last.env_steps},           {"updates", last.updates},
-                              {"final_mean_return", last.mean_return}, {"seconds", last.seconds},
-                              {"update_seconds", last.update_seconds}, {"policies", written}};
+Trained trained(std::vector<policy::SharedActorPolicy> actors, const Report& last,
+                long long updates) {
+  return {std::move(actors), last.env_steps, updates,
+          last.mean_return,  last.seconds,   last.update_seconds};
+}
+
+// The scenario with the learner's kind of actions: continuous ones implied where not given, the
+// other kind refused naming the option. `options` gets the scenario's options.
+std::shared_ptr<const envs::mpe::Scenario> learner_scenario(const TrainArgs& a, bool continuous,
+                                                            core::Json& options) {
+  options = scenario_options(a.scenario, a.agents);
+  if (options.contains("continuous_actions") &&
+      options["continuous_actions"].get<bool>() != continuous)
+    throw CLI::ValidationError("--algo " + a.algo + " learns " +
+                               (continuous ? "continuous actions; drop continuous_actions=false"
+                                           : "discrete actions; drop continuous_actions=true"));
+  if (!continuous || options.contains("continuous_actions"))
+    return make_scenario(a.scenario, a.agents);
+  ScenarioArgs implied = a.scenario;
+  implied.options.push_back("continuous_actions=true");
+  options = scenario_options(implied, a.agents);
+  return make_scenario(implied, a.agents);
+}
+
+// One training's run folder: config.json, then `train(batch, folder, csv)` (which appends one
+// metrics row per report to csv, and returns a Trained), metrics.csv, a policy per learning
+// group, summary.json and the last line.
+template <class Train>
+void train_run(const TrainArgs& a, bool continuous, int envs, std::uint64_t seed,
+               const core::Json& config, const std::string& header, Train train) {
+  core::Json options;
+  const auto scenario = learner_scenario(a, continuous, options);
+  const auto batch = training_batch(a, scenario, envs, seed);
+  const core::Json learner = with_opponents(config, a);
+  const RunFolder folder(a.out);
+  folder.write_config("coral mpe train", learner, scenario->name(), options);
+  // metrics.csv and the policies are the same whatever --threads (timings: summary.json).
+  std::string csv = header + "\n";
+  const Trained t = train(*batch, folder, csv);
+  folder.write_metrics(csv);
+  const core::Json written =
+      write_group_policies(folder, batch->spec(), *scenario, options, learner, t.actors);
+  const core::Json summary = {{"env_steps", t.env_steps},           {"updates", t.updates},
+                              {"final_mean_return", t.mean_return}, {"seconds", t.seconds},
+                              {"update_seconds", t.update_seconds}, {"policies", written}};
   folder.write_summary(summary);
   if (a.json) {
     std::printf("%s\n", summary.dump().c_str());
   } else {
     std::printf("policies written to %s\n", folder.path().string().c_str());
   }
+}
+
+// A report's line on stdout (unless --json).
+template <class... Values>
+void progress(const TrainArgs& a, const char* format, Values... values) {
+  if (a.json) return;
+  std::printf(format, values...);
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -141,35 +195,23 @@ void run_value_train(const TrainArgs& a) {
   config.lr = a.lr.value_or(config.lr);
   config.seed = a.seed;
   config.validate();
-  const core::Json options = scenario_options(a.scenario, a.agents);
-  const auto scenario = make_scenario(a.scenario, a.agents);
-  if (scenario->continuous_actions())
-    throw CLI::ValidationError("--algo " + a.algo +
-                               " learns discrete actions; drop continuous_actions=true");
-  const auto batch = training_batch(a, scenario, config.envs, config.seed);
-  const core::Json learner = with_opponents(config.to_json(), a);
-  const RunFolder folder(a.out);
-  folder.write_config("coral mpe train", learner, scenario->name(), options);
-  // metrics.csv and the policies are the same whatever --threads (timings: summary.json).
-  std::string csv = "env_steps,updates,episodes,mean_return,epsilon,loss\n";
-  const auto result = algos::marl::train_value_decomposition(
-      *batch, config, [&](const algos::marl::ValueReport& r) {
-        char row[200];
-        std::snprintf(row, sizeof row, "%lld,%lld,%d,%.17g,%.17g,%.17g\n", r.env_steps, r.updates,
-                      r.episodes, r.mean_return, r.epsilon, r.loss);
-        csv += row;
-        if (!a.json) {
-          std::printf(
-              "%lld steps, %lld updates: mean per-agent return %.2f, ε %.3f, loss %.4f, "
-              "%.0f s\n",
-              r.env_steps, r.updates, r.mean_return, r.epsilon, r.loss, r.seconds);
-          std::fflush(stdout);
-        }
-      });
-  folder.write_metrics(csv);
-  const core::Json written =
-      write_group_policies(folder, batch->spec(), *scenario, options, learner, result.actors);
-  finish(a, folder, result.reports.back(), written);
+  train_run(a, false, config.envs, config.seed, config.to_json(),
+            "env_steps,updates,episodes,mean_return,epsilon,loss",
+            [&](rl::MultiAgentBatch& batch, const RunFolder&, std::string& csv) {
+              auto result = algos::marl::train_value_decomposition(
+                  batch, config, [&](const algos::marl::ValueReport& r) {
+                    char row[200];
+                    std::snprintf(row, sizeof row, "%lld,%lld,%d,%.17g,%.17g,%.17g\n", r.env_steps,
+                                  r.updates, r.episodes, r.mean_return, r.epsilon, r.loss);
+                    csv += row;
+                    progress(a,
+                             "%lld steps, %lld updates: mean per-agent return %.2f, ε %.3f, "
+                             "loss %.4f, %.0f s\n",
+                             r.env_steps, r.updates, r.mean_return, r.epsilon, r.loss, r.seconds);
+                  });
+              const auto& last = result.reports.back();
+              return trained(std::move(result.actors), last, last.updates);
+            });
 }
 
 void run_actor_critic_train(const TrainArgs& a) {
@@ -186,39 +228,25 @@ void run_actor_critic_train(const TrainArgs& a) {
   if (a.lr) config.actor_lr = config.critic_lr = *a.lr;
   config.seed = a.seed;
   config.validate();
-  // Continuous actions unless told otherwise: these learners have no discrete form.
-  core::Json options = scenario_options(a.scenario, a.agents);
-  if (options.contains("continuous_actions") && !options["continuous_actions"].get<bool>())
-    throw CLI::ValidationError("--algo " + a.algo +
-                               " learns continuous actions; drop continuous_actions=false");
-  ScenarioArgs continuous = a.scenario;
-  if (!options.contains("continuous_actions"))
-    continuous.options.push_back("continuous_actions=true");
-  options = scenario_options(continuous, a.agents);
-  const auto scenario = make_scenario(continuous, a.agents);
-  const auto batch = training_batch(a, scenario, config.envs, config.seed);
-  const core::Json learner = with_opponents(config.to_json(), a);
-  const RunFolder folder(a.out);
-  folder.write_config("coral mpe train", learner, scenario->name(), options);
-  std::string csv = "env_steps,updates,episodes,mean_return,critic_loss,actor_loss,alpha\n";
-  const auto result =
-      algos::marl::train_actor_critic(*batch, config, [&](const algos::marl::ActorCriticReport& r) {
-        char row[240];
-        std::snprintf(row, sizeof row, "%lld,%lld,%d,%.17g,%.17g,%.17g,%.17g\n", r.env_steps,
-                      r.updates, r.episodes, r.mean_return, r.critic_loss, r.actor_loss, r.alpha);
-        csv += row;
-        if (!a.json) {
-          std::printf(
-              "%lld steps, %lld updates: mean per-agent return %.2f, critic loss %.4f, "
-              "actor loss %.3f, %.0f s\n",
-              r.env_steps, r.updates, r.mean_return, r.critic_loss, r.actor_loss, r.seconds);
-          std::fflush(stdout);
-        }
-      });
-  folder.write_metrics(csv);
-  const core::Json written =
-      write_group_policies(folder, batch->spec(), *scenario, options, learner, result.actors);
-  finish(a, folder, result.reports.back(), written);
+  train_run(a, true, config.envs, config.seed, config.to_json(),
+            "env_steps,updates,episodes,mean_return,critic_loss,actor_loss,alpha",
+            [&](rl::MultiAgentBatch& batch, const RunFolder&, std::string& csv) {
+              auto result = algos::marl::train_actor_critic(
+                  batch, config, [&](const algos::marl::ActorCriticReport& r) {
+                    char row[240];
+                    std::snprintf(row, sizeof row, "%lld,%lld,%d,%.17g,%.17g,%.17g,%.17g\n",
+                                  r.env_steps, r.updates, r.episodes, r.mean_return, r.critic_loss,
+                                  r.actor_loss, r.alpha);
+                    csv += row;
+                    progress(a,
+                             "%lld steps, %lld updates: mean per-agent return %.2f, critic "
+                             "loss %.4f, actor loss %.3f, %.0f s\n",
+                             r.env_steps, r.updates, r.mean_return, r.critic_loss, r.actor_loss,
+                             r.seconds);
+                  });
+              const auto& last = result.reports.back();
+              return trained(std::move(result.actors), last, last.updates);
+            });
 }
 
 void run_ppo_train(const TrainArgs& a) {
@@ -241,39 +269,25 @@ void run_ppo_train(const TrainArgs& a) {
   if (a.lr) config.actor_lr = config.critic_lr = *a.lr;
   config.seed = a.seed;
   config.validate();
-  const core::Json options = scenario_options(a.scenario, a.agents);
-  const auto scenario = make_scenario(a.scenario, a.agents);
-  if (scenario->continuous_actions())
-    throw CLI::ValidationError("--algo " + a.algo +
-                               " learns discrete actions; drop continuous_actions=true");
-  const auto batch = training_batch(a, scenario, config.envs, config.seed);
-  const core::Json learner = with_opponents(config.to_json(), a);
-  const RunFolder folder(a.out);
-  folder.write_config("coral mpe train", learner, scenario->name(), options);
-  std::string csv = "update,env_steps,episodes,mean_return,entropy\n";
-  const auto result =
-      algos::marl::train_ppo_learner(*batch, config, [&](const algos::marl::PpoLearnerReport& r) {
-        char row[200];
-        std::snprintf(row, sizeof row, "%d,%lld,%d,%.17g,%.17g\n", r.update, r.env_steps,
-                      r.episodes, r.mean_return, r.entropy);
-        csv += row;
-        if (r.update % 100 == 0) folder.write_metrics(csv);  // a long run can be watched
-        if (!a.json && (r.update % 50 == 0 || r.update == 1)) {
-          std::printf("update %d, %lld steps: mean per-agent return %.2f, entropy %.3f, %.0f s\n",
-                      r.update, r.env_steps, r.mean_return, r.entropy, r.seconds);
-          std::fflush(stdout);
-        }
-      });
-  folder.write_metrics(csv);
-  const core::Json written =
-      write_group_policies(folder, batch->spec(), *scenario, options, learner, result.actors);
-  const auto& last = result.reports.back();
-  const core::Json summary = {{"env_steps", last.env_steps},           {"updates", last.update},
-                              {"final_mean_return", last.mean_return}, {"seconds", last.seconds},
-                              {"update_seconds", last.update_seconds}, {"policies", written}};
-  folder.write_summary(summary);
-  std::printf("%s\n", a.json ? summary.dump().c_str()
-                             : ("policies written to " + folder.path().string()).c_str());
+  train_run(a, false, config.envs, config.seed, config.to_json(),
+            "update,env_steps,episodes,mean_return,entropy",
+            [&](rl::MultiAgentBatch& batch, const RunFolder& folder, std::string& csv) {
+              auto result = algos::marl::train_ppo_learner(
+                  batch, config, [&](const algos::marl::PpoLearnerReport& r) {
+                    char row[200];
+                    std::snprintf(row, sizeof row, "%d,%lld,%d,%.17g,%.17g\n", r.update,
+                                  r.env_steps, r.episodes, r.mean_return, r.entropy);
+                    csv += row;
+                    if (r.update % 100 == 0) folder.write_metrics(csv);  // a long run is watched
+                    if (r.update % 50 == 0 || r.update == 1)
+                      progress(a,
+                               "update %d, %lld steps: mean per-agent return %.2f, entropy "
+                               "%.3f, %.0f s\n",
+                               r.update, r.env_steps, r.mean_return, r.entropy, r.seconds);
+                  });
+              const auto& last = result.reports.back();
+              return trained(std::move(result.actors), last, last.update);
+            });
 }
 
 }  // namespace coral::apps
