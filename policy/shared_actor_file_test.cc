@@ -21,6 +21,16 @@ SharedActorPolicy linear(SharedActorPolicy::Rule rule) {
   return SharedActorPolicy(std::move(network), rule);
 }
 
+// What reading `body` as actor.json's throws ("accepted" when it reads).
+std::string message(const core::Json& body) {
+  try {
+    SharedActorPolicy::from_json(body, "actor.json");
+  } catch (const core::Error& error) {
+    return std::string(error.what());
+  }
+  return std::string("accepted");
+}
+
 TEST(SharedActor, GreedyTakesTheLargestLogitAndSampleFollowsTheSoftmax) {
   auto greedy = linear(SharedActorPolicy::Rule::kGreedy);
   core::Rng rng(1);
@@ -91,14 +101,6 @@ TEST(SharedActor, TheAssignedLandmarkInputGoesBeforeTheObservation) {
 
 TEST(SharedActor, BadBodiesAreNamed) {
   const core::Json good = linear(SharedActorPolicy::Rule::kGreedy).to_json();
-  auto message = [](const core::Json& body) {
-    try {
-      SharedActorPolicy::from_json(body, "actor.json");
-    } catch (const core::Error& error) {
-      return std::string(error.what());
-    }
-    return std::string("accepted");
-  };
   core::Json body = good;
   body["observation_size"] = 3;
   EXPECT_NE(message(body).find("actor.json.policy.observation_size is 3"), std::string::npos)
@@ -158,14 +160,6 @@ TEST(SharedActor, AContinuousActorMapsItsTanhOntoTheBounds) {
   back.act_continuous(std::vector<float>{0.4f, 0.1f}, again);
   EXPECT_EQ(again, action);
 
-  auto message = [](const core::Json& body) {
-    try {
-      SharedActorPolicy::from_json(body, "actor.json");
-    } catch (const core::Error& error) {
-      return std::string(error.what());
-    }
-    return std::string("accepted");
-  };
   core::Json body = document.body;
   body.erase("action_high");
   EXPECT_NE(message(body).find("action_high"), std::string::npos) << message(body);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "algos/marl/dense_net.h"
+#include "algos/marl/learner_test_support.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "envs/arena/arena.h"
@@ -24,13 +25,9 @@
 namespace coral::algos::marl {
 namespace {
 
-std::shared_ptr<const envs::mpe::Scenario> scenario(const std::string& name, int n = 0,
-                                                    bool continuous = true) {
-  core::Json options = core::Json::object();
-  if (n > 0) options["N"] = n;
-  options["continuous_actions"] = continuous;
-  return envs::mpe::make_scenario(name, options);
-}
+using testing::config_error;
+using testing::mpe_scenario;
+using testing::play_return;
 
 ActorCriticConfig small(const std::string& algo, long long steps) {
   const ActorCriticName name = actor_critic_from_name(algo);
@@ -46,43 +43,34 @@ ActorCriticConfig small(const std::string& algo, long long steps) {
   return c;
 }
 
-std::string error_of(const ActorCriticConfig& c) {
-  try {
-    c.validate();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(ActorCritic, ABadConfigNamesItsField) {
   ActorCriticConfig c;
-  EXPECT_EQ(error_of(c), "");
+  EXPECT_EQ(config_error(c), "");
   c.buffer = 10;
-  EXPECT_NE(error_of(c).find("buffer"), std::string::npos);
+  EXPECT_NE(config_error(c).find("buffer"), std::string::npos);
   c = {};
   c.tau = 0;
-  EXPECT_NE(error_of(c).find("tau"), std::string::npos);
+  EXPECT_NE(config_error(c).find("tau"), std::string::npos);
   c = {};
   c.policy_delay = 0;
-  EXPECT_NE(error_of(c).find("policy_delay"), std::string::npos);
+  EXPECT_NE(config_error(c).find("policy_delay"), std::string::npos);
   c = {};
   c.critic_lr = -1;
-  EXPECT_NE(error_of(c).find("critic_lr"), std::string::npos);
+  EXPECT_NE(config_error(c).find("critic_lr"), std::string::npos);
   EXPECT_THROW(actor_critic_from_name("ppo"), core::Error);
   for (const std::string name : {"maddpg", "matd3", "masac", "iddpg", "itd3", "isac"}) {
     const auto parsed = actor_critic_from_name(name);
     EXPECT_EQ(actor_critic_name(parsed.kind, parsed.centralized), name);
   }
 
-  envs::mpe::Batch discrete(scenario("simple_spread_v3", 2, false), 8, 0);
+  envs::mpe::Batch discrete(mpe_scenario("simple_spread_v3", 2), 8, 0);
   try {
     train_actor_critic(discrete, small("maddpg", 100));
     ADD_FAILURE() << "a discrete batch was accepted";
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("continuous_actions=true"), std::string::npos) << e.what();
   }
-  envs::mpe::Batch other(scenario("simple_spread_v3", 2), 4, 0);
+  envs::mpe::Batch other(mpe_scenario("simple_spread_v3", 2, true), 4, 0);
   EXPECT_THROW(train_actor_critic(other, small("maddpg", 100)), core::Error);
   auto grid = envs::thesis_arena(envs::ArenaTask::kLandmarks);
   envs::CoverageBatch coverage(grid, 8, 0);  // the coverage world's moves are discrete
@@ -155,8 +143,8 @@ TEST(ActorCritic, TheSameSeedGivesTheSameNetworksWhateverTheThreads) {
   for (const std::string algo : {"maddpg", "matd3", "masac", "isac"}) {
     auto c = small(algo, 3'000);
     c.warmup = 500;
-    envs::mpe::Batch one(scenario("simple_spread_v3", 2), c.envs, 5, 1);
-    envs::mpe::Batch two(scenario("simple_spread_v3", 2), c.envs, 5, 2);
+    envs::mpe::Batch one(mpe_scenario("simple_spread_v3", 2, true), c.envs, 5, 1);
+    envs::mpe::Batch two(mpe_scenario("simple_spread_v3", 2, true), c.envs, 5, 2);
     const auto a = train_actor_critic(one, c);
     const auto b = train_actor_critic(two, c);
     EXPECT_EQ(fingerprint(a), fingerprint(b)) << algo;
@@ -164,48 +152,8 @@ TEST(ActorCritic, TheSameSeedGivesTheSameNetworksWhateverTheThreads) {
   }
 }
 
-// Mean per-agent return of `episodes` episodes with every agent on its group's deterministic
-// actor (or uniformly random numbers without actors).
-double play_return(const std::shared_ptr<const envs::mpe::Scenario>& s,
-                   std::vector<policy::SharedActorPolicy>* actors, int episodes) {
-  envs::mpe::Batch batch(s, episodes, 99);
-  const rl::BatchSpec& spec = batch.spec();
-  rl::BatchBuffers buffers(spec, false);
-  batch.reset(buffers.observations);
-  core::Rng rng(4);
-  const auto width = static_cast<std::size_t>(spec.action_total());
-  std::vector<float> actions(static_cast<std::size_t>(spec.envs) * width);
-  double total = 0;
-  for (int t = 0; t < spec.max_steps; ++t) {
-    for (int e = 0; e < spec.envs; ++e) {
-      std::size_t at = static_cast<std::size_t>(e) * width;
-      for (int i = 0; i < spec.agents; ++i) {
-        const auto& group = spec.group_of(i);
-        const auto action =
-            std::span<float>(actions).subspan(at, static_cast<std::size_t>(group.action_width));
-        at += action.size();
-        if (actors == nullptr) {
-          for (float& a : action) a = static_cast<float>(rng.uniform());
-          continue;
-        }
-        std::size_t g = 0;
-        while (spec.groups[g].name != group.name) ++g;
-        (*actors)[g].act_continuous(
-            std::span<const float>(buffers.observations)
-                .subspan(static_cast<std::size_t>(e * spec.observation_total() +
-                                                  spec.observation_offset[i]),
-                         static_cast<std::size_t>(group.observation_size)),
-            action);
-      }
-    }
-    batch.step_continuous(actions, buffers.output());
-    for (const double r : buffers.rewards) total += r;
-  }
-  return total / (spec.envs * spec.agents);
-}
-
 TEST(ActorCritic, EachShortRunLearnsBeyondChance) {
-  const auto simple = scenario("simple_v3");
+  const auto simple = mpe_scenario("simple_v3", 0, true);
   const double random = play_return(simple, nullptr, 200);
   for (const std::string algo : {"maddpg", "matd3", "masac"}) {
     envs::mpe::Batch batch(simple, 8, 1);
@@ -213,7 +161,7 @@ TEST(ActorCritic, EachShortRunLearnsBeyondChance) {
     const double learned = play_return(simple, &result.actors, 200);
     EXPECT_GT(learned, random + 15) << algo << ", random " << random;
   }
-  const auto spread = scenario("simple_spread_v3", 2);
+  const auto spread = mpe_scenario("simple_spread_v3", 2, true);
   const double random_spread = play_return(spread, nullptr, 200);
   envs::mpe::Batch batch(spread, 8, 1);
   auto result = train_actor_critic(batch, small("maddpg", 40'000));
@@ -222,7 +170,7 @@ TEST(ActorCritic, EachShortRunLearnsBeyondChance) {
 }
 
 TEST(ActorCritic, TwoGroupsOfTheirOwnSizesGetAnActorEach) {
-  envs::mpe::Batch listener(scenario("simple_speaker_listener_v4"), 8, 0);
+  envs::mpe::Batch listener(mpe_scenario("simple_speaker_listener_v4", 0, true), 8, 0);
   for (const std::string algo : {"maddpg", "isac"}) {
     auto c = small(algo, 2'000);
     c.warmup = 500;

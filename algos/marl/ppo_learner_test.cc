@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "algos/marl/learner_test_support.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "envs/arena/arena.h"
@@ -22,13 +23,8 @@
 namespace coral::algos::marl {
 namespace {
 
-std::shared_ptr<const envs::mpe::Scenario> scenario(const std::string& name, int n = 0,
-                                                    bool continuous = false) {
-  core::Json options = core::Json::object();
-  if (n > 0) options["N"] = n;
-  options["continuous_actions"] = continuous;
-  return envs::mpe::make_scenario(name, options);
-}
+using testing::mpe_scenario;
+using testing::play_return;
 
 PpoLearnerConfig small(PpoVariant variant, long long steps) {
   PpoLearnerConfig c;
@@ -52,9 +48,9 @@ TEST(PpoLearner, ABadConfigNamesItsFieldAndABatchThatDoesNotFitIsRefused) {
   c = {};
   c.gamma = 2;
   EXPECT_THROW(c.validate(), core::Error);
-  envs::mpe::Batch continuous(scenario("simple_spread_v3", 2, true), 8, 0);
+  envs::mpe::Batch continuous(mpe_scenario("simple_spread_v3", 2, true), 8, 0);
   EXPECT_THROW(train_ppo_learner(continuous, small(PpoVariant::kMappo, 100)), core::Error);
-  envs::mpe::Batch other(scenario("simple_spread_v3", 2), 4, 0);
+  envs::mpe::Batch other(mpe_scenario("simple_spread_v3", 2), 4, 0);
   EXPECT_THROW(train_ppo_learner(other, small(PpoVariant::kMappo, 100)), core::Error);
 }
 
@@ -70,46 +66,15 @@ TEST(PpoLearner, TheSameSeedGivesTheSameNetworksWhateverTheThreads) {
   for (const PpoVariant variant : {PpoVariant::kMappo, PpoVariant::kIppo}) {
     auto c = small(variant, 600);
     c.minibatches = 2;
-    envs::mpe::Batch one(scenario("simple_speaker_listener_v4"), c.envs, 5, 1);
-    envs::mpe::Batch two(scenario("simple_speaker_listener_v4"), c.envs, 5, 2);
+    envs::mpe::Batch one(mpe_scenario("simple_speaker_listener_v4"), c.envs, 5, 1);
+    envs::mpe::Batch two(mpe_scenario("simple_speaker_listener_v4"), c.envs, 5, 2);
     EXPECT_EQ(fingerprint(train_ppo_learner(one, c)), fingerprint(train_ppo_learner(two, c)))
         << ppo_variant_name(variant);
   }
 }
 
-// Mean per-agent return of `episodes` greedy episodes (or uniformly random without actors).
-double play_return(const std::shared_ptr<const envs::mpe::Scenario>& s,
-                   std::vector<policy::SharedActorPolicy>* actors, int episodes) {
-  envs::mpe::Batch batch(s, episodes, 99);
-  const rl::BatchSpec& spec = batch.spec();
-  rl::BatchBuffers buffers(spec, false);
-  batch.reset(buffers.observations);
-  core::Rng rng(4);
-  std::vector<int> actions(static_cast<std::size_t>(spec.envs * spec.agents));
-  double total = 0;
-  for (int t = 0; t < spec.max_steps; ++t) {
-    for (int e = 0; e < spec.envs; ++e)
-      for (std::size_t g = 0; g < spec.groups.size(); ++g)
-        for (const int i : spec.groups[g].agents) {
-          const auto k = static_cast<std::size_t>(e * spec.agents + i);
-          actions[k] =
-              actors == nullptr
-                  ? rng.uniform_int(0, spec.groups[g].actions - 1)
-                  : (*actors)[g].act(
-                        std::span<const float>(buffers.observations)
-                            .subspan(static_cast<std::size_t>(e * spec.observation_total() +
-                                                              spec.observation_offset[i]),
-                                     static_cast<std::size_t>(spec.groups[g].observation_size)),
-                        rng);
-        }
-    batch.step(actions, buffers.output());
-    for (const double r : buffers.rewards) total += r;
-  }
-  return total / (spec.envs * spec.agents);
-}
-
 TEST(PpoLearner, EachShortRunLearnsBeyondChance) {
-  const auto simple = scenario("simple_v3");
+  const auto simple = mpe_scenario("simple_v3");
   const double random = play_return(simple, nullptr, 200);
   for (const PpoVariant variant : {PpoVariant::kMappo, PpoVariant::kIppo}) {
     envs::mpe::Batch batch(simple, 8, 1);
@@ -117,7 +82,7 @@ TEST(PpoLearner, EachShortRunLearnsBeyondChance) {
     const double learned = play_return(simple, &result.actors, 200);
     EXPECT_GT(learned, random + 15) << ppo_variant_name(variant) << ", random " << random;
   }
-  const auto listener = scenario("simple_speaker_listener_v4");
+  const auto listener = mpe_scenario("simple_speaker_listener_v4");
   envs::mpe::Batch batch(listener, 8, 1);
   auto result = train_ppo_learner(batch, small(PpoVariant::kMappo, 100'000));
   const double learned = play_return(listener, &result.actors, 200);
@@ -126,7 +91,7 @@ TEST(PpoLearner, EachShortRunLearnsBeyondChance) {
 }
 
 TEST(PpoLearner, OneLearnerOnEveryImplementationOfTheInterface) {
-  envs::mpe::Batch listener(scenario("simple_speaker_listener_v4"), 8, 0);
+  envs::mpe::Batch listener(mpe_scenario("simple_speaker_listener_v4"), 8, 0);
   const auto sl = train_ppo_learner(listener, small(PpoVariant::kMappo, 400));
   ASSERT_EQ(sl.actors.size(), 2u);
   EXPECT_EQ(sl.actors[0].num_actions(), 3);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "algos/marl/learner_test_support.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "envs/arena/arena.h"
@@ -23,13 +24,9 @@
 namespace coral::algos::marl {
 namespace {
 
-std::shared_ptr<const envs::mpe::Scenario> scenario(const std::string& name, int n = 0,
-                                                    bool continuous = false) {
-  core::Json options = core::Json::object();
-  if (n > 0) options["N"] = n;
-  options["continuous_actions"] = continuous;
-  return envs::mpe::make_scenario(name, options);
-}
+using testing::config_error;
+using testing::mpe_scenario;
+using testing::play_return;
 
 ValueDecompositionConfig small(ValueMixer mixer, long long steps) {
   ValueDecompositionConfig c;
@@ -44,32 +41,23 @@ ValueDecompositionConfig small(ValueMixer mixer, long long steps) {
   return c;
 }
 
-std::string error_of(const ValueDecompositionConfig& c) {
-  try {
-    c.validate();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(ValueDecomposition, ABadConfigNamesItsField) {
   ValueDecompositionConfig c;
-  EXPECT_EQ(error_of(c), "");
+  EXPECT_EQ(config_error(c), "");
   c.buffer = 10;
-  EXPECT_NE(error_of(c).find("buffer"), std::string::npos);
+  EXPECT_NE(config_error(c).find("buffer"), std::string::npos);
   c = {};
   c.gamma = 1.5f;
-  EXPECT_NE(error_of(c).find("gamma"), std::string::npos);
+  EXPECT_NE(config_error(c).find("gamma"), std::string::npos);
   c = {};
   c.target_interval = 0;
-  EXPECT_NE(error_of(c).find("target_interval"), std::string::npos);
+  EXPECT_NE(config_error(c).find("target_interval"), std::string::npos);
   EXPECT_THROW(value_mixer_from_name("qtran"), core::Error);
   EXPECT_EQ(value_mixer_from_name("vdn"), ValueMixer::kSum);
 
-  envs::mpe::Batch continuous(scenario("simple_spread_v3", 2, true), 8, 0);
+  envs::mpe::Batch continuous(mpe_scenario("simple_spread_v3", 2, true), 8, 0);
   EXPECT_THROW(train_value_decomposition(continuous, small(ValueMixer::kQmix, 100)), core::Error);
-  envs::mpe::Batch other(scenario("simple_spread_v3", 2), 4, 0);
+  envs::mpe::Batch other(mpe_scenario("simple_spread_v3", 2), 4, 0);
   EXPECT_THROW(train_value_decomposition(other, small(ValueMixer::kQmix, 100)), core::Error);
 }
 
@@ -90,8 +78,8 @@ std::vector<double> parameters(const ValueDecompositionResult& r) {
 TEST(ValueDecomposition, TheSameSeedGivesTheSameNetworksWhateverTheThreads) {
   for (const ValueMixer mixer : {ValueMixer::kIndependent, ValueMixer::kSum, ValueMixer::kQmix}) {
     const auto c = small(mixer, 3'000);
-    envs::mpe::Batch one(scenario("simple_spread_v3", 2), c.envs, 5, 1);
-    envs::mpe::Batch two(scenario("simple_spread_v3", 2), c.envs, 5, 2);
+    envs::mpe::Batch one(mpe_scenario("simple_spread_v3", 2), c.envs, 5, 1);
+    envs::mpe::Batch two(mpe_scenario("simple_spread_v3", 2), c.envs, 5, 2);
     const auto a = train_value_decomposition(one, c);
     const auto b = train_value_decomposition(two, c);
     EXPECT_EQ(parameters(a), parameters(b)) << value_mixer_name(mixer);
@@ -99,52 +87,20 @@ TEST(ValueDecomposition, TheSameSeedGivesTheSameNetworksWhateverTheThreads) {
   }
 }
 
-// Mean per-agent return of `episodes` episodes with every agent greedy on its group's actor
-// (or uniformly random without actors).
-double greedy_return(const std::shared_ptr<const envs::mpe::Scenario>& s,
-                     std::vector<policy::SharedActorPolicy>* actors, int episodes) {
-  envs::mpe::Batch batch(s, episodes, 99);
-  const rl::BatchSpec& spec = batch.spec();
-  rl::BatchBuffers buffers(spec, false);
-  batch.reset(buffers.observations);
-  core::Rng rng(4);
-  std::vector<int> actions(static_cast<std::size_t>(spec.envs * spec.agents));
-  double total = 0;
-  for (int t = 0; t < spec.max_steps; ++t) {
-    for (int e = 0; e < spec.envs; ++e)
-      for (std::size_t g = 0; g < spec.groups.size(); ++g)
-        for (const int i : spec.groups[g].agents) {
-          const auto k = static_cast<std::size_t>(e * spec.agents + i);
-          if (actors == nullptr) {
-            actions[k] = rng.uniform_int(0, spec.groups[g].actions - 1);
-            continue;
-          }
-          const auto obs = std::span<const float>(buffers.observations)
-                               .subspan(static_cast<std::size_t>(e * spec.observation_total() +
-                                                                 spec.observation_offset[i]),
-                                        static_cast<std::size_t>(spec.groups[g].observation_size));
-          actions[k] = (*actors)[g].act(obs, rng);
-        }
-    batch.step(actions, buffers.output());
-    for (const double r : buffers.rewards) total += r;
-  }
-  return total / (spec.envs * spec.agents);
-}
-
 TEST(ValueDecomposition, EachShortRunLearnsBeyondChance) {
-  const auto simple = scenario("simple_v3");
+  const auto simple = mpe_scenario("simple_v3");
   auto iql = train_value_decomposition(*std::make_unique<envs::mpe::Batch>(simple, 8, 1),
                                        small(ValueMixer::kIndependent, 30'000));
-  const double random_simple = greedy_return(simple, nullptr, 200);
-  const double learned_simple = greedy_return(simple, &iql.actors, 200);
+  const double random_simple = play_return(simple, nullptr, 200);
+  const double learned_simple = play_return(simple, &iql.actors, 200);
   EXPECT_GT(learned_simple, random_simple + 15) << "random " << random_simple;
 
-  const auto spread = scenario("simple_spread_v3", 2);
-  const double random_spread = greedy_return(spread, nullptr, 200);
+  const auto spread = mpe_scenario("simple_spread_v3", 2);
+  const double random_spread = play_return(spread, nullptr, 200);
   for (const ValueMixer mixer : {ValueMixer::kSum, ValueMixer::kQmix}) {
     envs::mpe::Batch batch(spread, 8, 1);
     auto result = train_value_decomposition(batch, small(mixer, 40'000));
-    const double learned = greedy_return(spread, &result.actors, 200);
+    const double learned = play_return(spread, &result.actors, 200);
     EXPECT_GT(learned, random_spread + 3)
         << value_mixer_name(mixer) << ", random " << random_spread;
   }
@@ -152,7 +108,7 @@ TEST(ValueDecomposition, EachShortRunLearnsBeyondChance) {
 
 TEST(ValueDecomposition, OneLearnerOnEveryImplementationOfTheInterface) {
   // Two groups of their own sizes and actions: a network each.
-  envs::mpe::Batch listener(scenario("simple_speaker_listener_v4"), 8, 0);
+  envs::mpe::Batch listener(mpe_scenario("simple_speaker_listener_v4"), 8, 0);
   const auto sl = train_value_decomposition(listener, small(ValueMixer::kQmix, 2'000));
   ASSERT_EQ(sl.actors.size(), 2u);
   EXPECT_EQ(sl.actors[0].num_actions(), 3);
