@@ -22,22 +22,23 @@ bool is_mpe_training(const fs::path& dir) {
 
 namespace {
 
-// The method's name from config.json: the learner's algo, with its opponents.
-std::string method_of(const fs::path& dir) {
+// The method's name (the learner's algo, with its opponents) and the scenario, from config.json.
+void method_of(const fs::path& dir, RunCurve& run) {
   const auto config = core::read_json_file(dir / RunFolder::kConfig);
   const std::string where = (dir / RunFolder::kConfig).string();
   const auto learner = core::get_field<core::Json>(config, "learner", where);
-  std::string name = core::get_field<std::string>(learner, "algo", where + ".learner");
+  run.method = core::get_field<std::string>(learner, "algo", where + ".learner");
   if (learner.contains("opponents"))
-    for (const auto& o : learner["opponents"]) name += " vs " + o.get<std::string>();
-  return name;
+    for (const auto& o : learner["opponents"]) run.method += " vs " + o.get<std::string>();
+  if (config.contains("env") && config["env"].contains("name"))
+    run.scenario = config["env"]["name"].get<std::string>();
 }
 
 }  // namespace
 
 RunCurve read_run_curve(const fs::path& dir) {
   RunCurve run;
-  run.method = method_of(dir);
+  method_of(dir, run);
   const fs::path metrics = dir / RunFolder::kMetrics;
   std::ifstream in(metrics);
   if (!in) throw core::Error(metrics.string() + " cannot be read", "is the run finished?");

@@ -18,7 +18,8 @@ namespace coral::apps {
 
 /// One run folder's curve.
 struct RunCurve {
-  std::string method;  ///< "qmix", "maddpg vs agent=scripted", …
+  std::string method;    ///< "qmix", "maddpg vs agent=scripted", …
+  std::string scenario;  ///< the env's name in config.json
   std::vector<double> env_steps, mean_return;
   double seconds = 0;  ///< the whole run's wall time (summary.json)
 };

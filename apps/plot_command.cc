@@ -103,9 +103,7 @@ void plot_learning_curves(const PlotOptions& o) {
                                                 " is not a run folder of coral mpe train, and "
                                                 "the others are");
     runs.push_back(read_run_curve(dir));
-    const auto config = core::read_json_file(fs::path(dir) / RunFolder::kConfig);
-    if (config.contains("env") && config["env"].contains("name"))
-      scenario = config["env"]["name"].get<std::string>();
+    if (!runs.back().scenario.empty()) scenario = runs.back().scenario;
   }
   const bool wall = o.x == "wall-time";
   viz::LineChart chart;

@@ -72,6 +72,10 @@ TeamBatch::TeamBatch(std::shared_ptr<const Scenario> scenario,
 
 void TeamBatch::observe(int e, float* out) const {
   envs_[static_cast<std::size_t>(e)].observe_all(all_);
+  learners_part(out);
+}
+
+void TeamBatch::learners_part(float* out) const {
   for (std::size_t j = 0; j < learners_.size(); ++j) {
     const auto i = static_cast<std::size_t>(learners_[j]);
     std::copy(all_.begin() + full_offset_[i], all_.begin() + full_offset_[i + 1],
@@ -101,14 +105,15 @@ void TeamBatch::finish(int e, const rl::BatchStep& out) {
     out.truncations[k] = !env.terminated() && env.truncated() ? 1 : 0;
   }
   const auto per_env = static_cast<std::size_t>(spec_.observation_total());
-  if (ended) {
+  if (ended && (!out.final_observations.empty() || !out.final_states.empty())) {
+    env.observe_all(all_);  // the final state, once for both
     if (!out.final_observations.empty())
-      observe(e, out.final_observations.data() + static_cast<std::size_t>(e) * per_env);
+      learners_part(out.final_observations.data() + static_cast<std::size_t>(e) * per_env);
     if (!out.final_states.empty())
-      env.observe_all(
-          out.final_states.subspan(static_cast<std::size_t>(e) * all_.size(), all_.size()));
-    env.reset(seeds_[static_cast<std::size_t>(e)].next());
+      std::copy(all_.begin(), all_.end(),
+                out.final_states.begin() + static_cast<std::ptrdiff_t>(e * all_.size()));
   }
+  if (ended) env.reset(seeds_[static_cast<std::size_t>(e)].next());
   observe(e, out.observations.data() + static_cast<std::size_t>(e) * per_env);
 }
 

@@ -55,6 +55,7 @@ class TeamBatch final : public rl::MultiAgentBatch {
 
  private:
   void observe(int e, float* out) const;  // the learners' observations of environment e
+  void learners_part(float* out) const;   // the learners' observations out of all_
   void finish(int e, const rl::BatchStep& out);
   void check_output(const rl::BatchStep& out) const;  // throws for a buffer of the wrong size
 
