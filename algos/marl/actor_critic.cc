@@ -541,13 +541,8 @@ ActorCriticResult train_actor_critic(
     const std::function<void(const ActorCriticReport&)>& on_report) {
   config.validate();
   const rl::BatchSpec& spec = batch.spec();
-  const std::string name = actor_critic_name(config.kind, config.centralized);
-  if (!spec.continuous)
-    throw core::Error(name + ": the batch's actions are discrete",
-                      name + " learns continuous actions (continuous_actions=true)");
-  if (spec.envs != config.envs)
-    throw core::Error(name + ": the batch has " + std::to_string(spec.envs) +
-                      " environments, the config's envs is " + std::to_string(config.envs));
+  require_fitting_batch(spec, actor_critic_name(config.kind, config.centralized), true,
+                        config.envs);
   MultiAgentReplay replay(spec, config.buffer, config.standardize_rewards);
   ActorCriticResult result;
   Learner learner(spec, config, replay, result, on_report);

@@ -49,6 +49,19 @@ void MultiAgentReplay::saw(double x) {
   squares += d * (x - mean);
 }
 
+void require_fitting_batch(const rl::BatchSpec& spec, const std::string& learner, bool continuous,
+                           int envs) {
+  if (spec.continuous != continuous)
+    throw core::Error(
+        learner + ": the batch's actions are " + (spec.continuous ? "continuous" : "discrete"),
+        learner + " learns " +
+            (continuous ? "continuous actions (continuous_actions=true)"
+                        : "discrete actions (continuous_actions=false)"));
+  if (spec.envs != envs)
+    throw core::Error(learner + ": the batch has " + std::to_string(spec.envs) +
+                      " environments, the config's envs is " + std::to_string(envs));
+}
+
 void gather_observations(const rl::BatchSpec& spec, const rl::AgentGroup& group, const float* base,
                          std::span<const std::size_t> picks, std::size_t rows,
                          Eigen::MatrixXf& out) {

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -92,6 +93,11 @@ void gather_observations(const rl::BatchSpec& spec, const rl::AgentGroup& group,
 /// The rows picks[k] of a [slot][width] array as the columns of `out`, in pick order.
 void picked_columns(const std::vector<float>& source, std::size_t width,
                     std::span<const std::size_t> picks, Eigen::MatrixXf& out);
+
+/// Throws core::Error naming `learner` unless the batch's actions are of its kind (`continuous`)
+/// and the batch has the configuration's `envs` environments (every learner on the interface).
+void require_fitting_batch(const rl::BatchSpec& spec, const std::string& learner, bool continuous,
+                           int envs);
 
 /// What every off-policy configuration (ValueDecompositionConfig, ActorCriticConfig) shares:
 /// its schedule, and the checks and JSON entries of its common fields (env_steps, envs, buffer,

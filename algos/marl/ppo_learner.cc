@@ -386,13 +386,7 @@ PpoLearnerResult train_ppo_learner(rl::MultiAgentBatch& batch, const PpoLearnerC
                                    const std::function<void(const PpoLearnerReport&)>& on_report) {
   config.validate();
   const rl::BatchSpec& spec = batch.spec();
-  const std::string name = ppo_variant_name(config.variant);
-  if (spec.continuous)
-    throw core::Error(name + ": the batch's actions are continuous",
-                      name + " learns discrete actions here (continuous_actions=false)");
-  if (spec.envs != config.envs)
-    throw core::Error(name + ": the batch has " + std::to_string(spec.envs) +
-                      " environments, the config's envs is " + std::to_string(config.envs));
+  require_fitting_batch(spec, ppo_variant_name(config.variant), false, config.envs);
   const auto started = std::chrono::steady_clock::now();
   auto since = [](auto from) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();

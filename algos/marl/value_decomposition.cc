@@ -363,13 +363,7 @@ ValueDecompositionResult train_value_decomposition(
     const std::function<void(const ValueReport&)>& on_report) {
   config.validate();
   const rl::BatchSpec& spec = batch.spec();
-  const std::string name = value_mixer_name(config.mixer);
-  if (spec.continuous)
-    throw core::Error(name + ": the batch's actions are continuous",
-                      "iql, vdn and qmix learn discrete actions (continuous_actions=false)");
-  if (spec.envs != config.envs)
-    throw core::Error(name + ": the batch has " + std::to_string(spec.envs) +
-                      " environments, the config's envs is " + std::to_string(config.envs));
+  require_fitting_batch(spec, value_mixer_name(config.mixer), false, config.envs);
   MultiAgentReplay replay(spec, config.buffer, config.standardize_rewards);
   ValueDecompositionResult result;
   Learner learner(spec, config, replay, result, on_report);
